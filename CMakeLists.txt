@@ -1,0 +1,109 @@
+cmake_minimum_required(VERSION 3.22)
+project(scooter_twin VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the twin and the stack are numerical code that runs far slower unoptimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SCOOTER_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+# ---- Dependencies (all from Debian 12) --------------------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco 2.2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree search)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+
+# The project root, so the executable and tests find models/ and scenes/ from any directory
+# (overridable at run time with SCOOTER_ROOT).
+add_compile_definitions(SCOOTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Warnings on for our code only.
+set(SCOOTER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-deprecated-copy)
+
+# One library per module; the link graph is the architecture (DESIGN.md §1): only `twin` links
+# MuJoCo and OSMesa, and no stack module (wire, perception, grasping, motion, interface,
+# workflow) links `twin`, so a stray MuJoCo include in the stack does not compile.
+function(scooter_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_compile_options(${name} PRIVATE ${SCOOTER_WARNINGS})
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  set_target_properties(${name} PROPERTIES OUTPUT_NAME scooter_${name})
+endfunction()
+
+# PCL's imported include dirs, without letting PCL's flags leak into other targets.
+add_library(scooter_pcl INTERFACE)
+target_include_directories(scooter_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(scooter_pcl INTERFACE ${PCL_LIBRARIES})
+target_compile_definitions(scooter_pcl INTERFACE ${PCL_DEFINITIONS})
+
+# ---- The wire: value types and the Robot interface ----------------------------------------------
+scooter_library(wire
+  SOURCES src/wire/camera_model.cpp
+  PUBLIC Eigen3::Eigen)
+
+# ---- The stack ----------------------------------------------------------------------------------
+scooter_library(perception
+  SOURCES src/perception/cloud_fusion.cpp src/perception/point_cloud_io.cpp
+  PUBLIC wire
+  PRIVATE scooter_pcl)
+scooter_library(grasping
+  SOURCES src/grasping/grasp.cpp
+  PUBLIC wire perception)
+scooter_library(motion
+  SOURCES src/motion/kinematics.cpp
+  PUBLIC wire
+  PRIVATE PkgConfig::URDFDOM)
+scooter_library(interface
+  SOURCES src/interface/image_io.cpp
+  PUBLIC wire
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+scooter_library(workflow
+  SOURCES src/workflow/stage.cpp
+  PUBLIC wire perception grasping motion interface)
+
+# ---- The twin (MuJoCo + OSMesa; the only target that sees the simulator) ------------------------
+scooter_library(twin
+  SOURCES
+    src/twin/object_catalogue.cpp
+    src/twin/scene_model.cpp
+    src/twin/world.cpp
+    src/twin/gl_context.cpp
+    src/twin/renderer.cpp
+    src/twin/depth_noise.cpp
+    src/twin/ir_model.cpp
+    src/twin/sensor_rig.cpp
+    src/twin/arm_driver.cpp
+  PUBLIC wire
+  PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads)
+
+# ---- Experiments and the executable --------------------------------------------------------------
+scooter_library(experiment
+  SOURCES src/experiment/preview.cpp src/experiment/placement.cpp
+  PUBLIC wire twin perception interface
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+
+add_executable(scooter-twin src/app/main.cpp)
+target_compile_options(scooter-twin PRIVATE ${SCOOTER_WARNINGS})
+target_link_libraries(scooter-twin PRIVATE experiment CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(scooter-twin PRIVATE SCOOTER_VERSION="${PROJECT_VERSION}")
+
+
+if(SCOOTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

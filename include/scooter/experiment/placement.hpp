@@ -1,0 +1,27 @@
+#pragma once
+// Seeded random placement of objects on a surface, at least a gap apart (paper §8.1: random
+// positions at least 2 cm from each other).
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scooter/twin/world.hpp"
+
+namespace scooter::experiment {
+
+struct Placement {
+  std::string object;
+  double x_m = 0, y_m = 0, yaw_rad = 0;  // in the surface's frame
+};
+
+/// Positions for `objects` on `surface`, each footprint's bounding circle at least gap_m from the
+/// others and inside the surface with a margin. Throws std::runtime_error if they do not fit.
+std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twin::Surface& surface,
+                                        const std::vector<std::string>& objects, double gap_m,
+                                        std::mt19937_64& rng);
+
+/// The surface whose centre is nearest the robot's vehicle frame origin.
+const twin::Surface& nearestSurface(const twin::World& world);
+
+}  // namespace scooter::experiment

@@ -1,0 +1,58 @@
+#pragma once
+// Off-screen rendering through OSMesa: one GL context and one mjrContext per rendering thread
+// (a context is current on one thread at a time). Not copyable, not to be shared across threads.
+
+#include <Eigen/Geometry>
+#include <memory>
+
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/image.hpp"
+
+namespace scooter::twin {
+
+/// A colour image and metric depth (metres along the optical axis; 0 where nothing was hit)
+/// from one camera, rows from the top.
+struct RenderedView {
+  wire::RgbImage rgb;
+  wire::DepthImage depth;
+};
+
+/// What to draw in a view.
+struct RenderOptions {
+  bool shadows = false;
+  bool show_laser_device = false;  // geom group 4
+  bool show_sites = false;
+};
+
+/// A free camera looking at a point (degrees for its angles, as in MuJoCo's viewer).
+struct FreeCamera {
+  Eigen::Vector3d lookat_W = Eigen::Vector3d::Zero();
+  double distance_m = 3;
+  double azimuth_deg = 90;
+  double elevation_deg = -30;
+};
+
+class Renderer {
+ public:
+  /// Creates the GL context (OSMesa) and MuJoCo's render context for this model. Throws if
+  /// OSMesa or MuJoCo's off-screen buffer is unavailable.
+  explicit Renderer(const mjModel* model);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders the model camera `camera_id` at width x height (at most the model's offwidth x
+  /// offheight).
+  RenderedView renderCamera(const World& world, int camera_id, int width_px, int height_px,
+                            const RenderOptions& options = {});
+  RenderedView renderFree(const World& world, const FreeCamera& camera, int width_px,
+                          int height_px, const RenderOptions& options = {});
+  /// A free camera framing the whole scene around the robot.
+  static FreeCamera overviewCamera(const World& world);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace scooter::twin

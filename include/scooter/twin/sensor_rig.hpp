@@ -1,0 +1,55 @@
+#pragma once
+// The five Structure sensors: renders each one's depth and IR image off-screen, applies the
+// sensor models, and reports each sensor's calibration (intrinsics and pose in the vehicle frame)
+// as wire types.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "scooter/twin/depth_noise.hpp"
+#include "scooter/twin/ir_model.hpp"
+#include "scooter/twin/renderer.hpp"
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/types.hpp"
+
+namespace scooter::twin {
+
+struct SensorRigOptions {
+  int width_px = 640;
+  int height_px = 480;
+  bool noise = true;      // the structured-light model; off: exact depth within range
+  bool sunlight = false;  // the paper's day condition in the IR images
+  std::uint64_t seed = 0;
+  DepthNoiseParams depth;
+  IrParams ir;
+};
+
+class SensorRig {
+ public:
+  SensorRig(const SceneModel& scene, SensorRigOptions options);
+
+  /// Captures every sensor in the scene's order; capture k of this rig uses generators derived
+  /// from (seed, k, sensor), so a run is reproducible.
+  std::vector<wire::SensorFrame> capture(const World& world, Renderer& renderer);
+  /// One sensor's calibration in the world's current state.
+  wire::CameraModel cameraModel(const World& world, int sensor_index) const;
+  /// The clean (noise-free, unlimited) depth of the last capture, per sensor: for tests and
+  /// ground-truth scoring only.
+  const std::vector<wire::DepthImage>& lastCleanDepth() const { return clean_depth_; }
+  int sensorCount() const { return static_cast<int>(cameras_.size()); }
+  const SensorRigOptions& options() const { return options_; }
+
+ private:
+  SensorRigOptions options_;
+  std::vector<int> cameras_;
+  std::vector<std::string> names_;
+  std::vector<DotPattern> patterns_;
+  std::vector<wire::DepthImage> clean_depth_;
+  std::uint64_t captures_ = 0;
+};
+
+/// Intrinsics of a MuJoCo camera (fovy only, square pixels, centred principal point).
+wire::Intrinsics intrinsicsFromFovy(double fovy_deg, int width_px, int height_px);
+
+}  // namespace scooter::twin

@@ -1,0 +1,122 @@
+#pragma once
+// One running trial: an mjData on a shared SceneModel, with the robot's low-level controllers,
+// the scooter's planar drive, object placement and the laser device. Ground truth lives here;
+// only the twin's operator and judge may read it.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scooter/twin/arm_driver.hpp"
+#include "scooter/twin/scene_model.hpp"
+#include "scooter/wire/types.hpp"
+
+struct mjData_;
+typedef struct mjData_ mjData;
+
+namespace scooter::twin {
+
+/// A folded arm pose that keeps the arm out of the sensors' view of the workspace.
+wire::ArmVector homeConfiguration();
+
+/// Where a laser beam hit the scene.
+struct LaserHit {
+  int beam = 0;                                      // 0 or 1
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();     // hit point in the world
+  int geom = -1;                                     // the geom it hit
+  int body = -1;                                     // that geom's body
+};
+
+class World {
+ public:
+  explicit World(std::shared_ptr<const SceneModel> scene);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const SceneModel& scene() const { return *scene_; }
+  const mjModel* model() const { return scene_->model(); }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+
+  /// Back to the model's initial state: arm at home, gripper open, base at the scene's default
+  /// start point, every object stowed out of the way, laser off.
+  void reset();
+  double time_s() const;
+
+  // ---- scooter base (planar, on the floor) ----
+  void setBasePose(const Pose2d& pose_W);
+  Pose2d basePose() const;
+  /// The vehicle frame V in the world.
+  Eigen::Isometry3d X_WV() const;
+  /// Drives with a forward speed and a yaw rate in the vehicle frame until changed.
+  void driveBase(double forward_mps, double yaw_rate_radps);
+
+  // ---- objects ----
+  /// Puts an object at a pose (its bounding-box centre) at rest.
+  void placeObject(const std::string& name, const Eigen::Isometry3d& X_WO);
+  /// Puts an object upright on a surface at (x, y) in the surface's frame, yawed by yaw_rad.
+  void placeOnSurface(const std::string& name, const Surface& surface, double x_m, double y_m,
+                      double yaw_rad = 0);
+  /// Moves an object far away from everything, at rest.
+  void stowObject(const std::string& name);
+  Eigen::Isometry3d objectPose(const std::string& name) const;
+  Eigen::Vector3d objectLinearVelocity(const std::string& name) const;
+
+  // ---- arm and gripper (encoders, and the controllers' commands) ----
+  wire::ArmVector armPositions() const;
+  wire::ArmVector armVelocities() const;
+  /// Teleports the arm to q (at rest) and holds it there.
+  void setArmConfiguration(const wire::ArmVector& q_rad);
+  /// Holds the arm at q from now on (the PD loop moves it there).
+  void holdArm(const wire::ArmVector& q_rad);
+  /// Follows a trajectory, stepping physics until it ends and the arm settles.
+  wire::MotionResult executeTrajectory(const wire::JointTrajectory& trajectory);
+  /// Sets the gripper's fingers to a pad distance at once (at rest, no force).
+  void setGripperWidth(double width_m);
+  /// Runs a gripper command, stepping physics until the fingers stop.
+  wire::MotionResult runGripper(const wire::GripperCommand& command, double timeout_s = 4.0);
+  double gripperWidth() const;
+  GripperDriver::State gripperState() const { return gripper_.state(); }
+  /// The tool centre point (between the pads; z approach, y closing) in the world.
+  Eigen::Isometry3d X_WTcp() const;
+  wire::JointState jointState() const;
+
+  // ---- laser device ----
+  /// Places the handheld device at origin_W pointing along direction_W with 0, 1 (aiming) or 2
+  /// (confirming) beams lit.
+  void setLaser(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W, int beams_lit);
+  /// Aims from the user's hand at a world point (the beams are 3 cm apart: one lands beside it).
+  void aimLaserAt(const Eigen::Vector3d& target_W, int beams_lit);
+  int laserBeamsLit() const { return beams_lit_; }
+  /// Ray-casts the lit beams against the scene (the laser device itself excluded).
+  std::vector<LaserHit> laserHits() const;
+  /// The user's hand, where the laser device is held, in the world.
+  Eigen::Vector3d laserHandPosition_W() const;
+
+  // ---- physics ----
+  /// Steps physics n times (controllers run every step). Returns false if MuJoCo reported the
+  /// simulation unstable (it then resets the state: the attempt is lost, not the run).
+  bool step(int n = 1);
+  /// Steps for a duration of simulated time.
+  bool stepFor(double duration_s);
+  bool diverged() const { return diverged_; }
+  /// Recomputes positions (after a teleport) without advancing time.
+  void forward();
+
+ private:
+  void stepOnce();
+
+  std::shared_ptr<const SceneModel> scene_;
+  mjData* data_ = nullptr;
+  ArmDriver arm_;
+  GripperDriver gripper_;
+  double drive_forward_mps_ = 0;
+  double drive_yaw_rate_radps_ = 0;
+  int beams_lit_ = 0;
+  bool diverged_ = false;
+};
+
+}  // namespace scooter::twin

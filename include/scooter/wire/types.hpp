@@ -1,0 +1,72 @@
+#pragma once
+// The observations and commands that cross the wire between the robot (real or twin) and the
+// stack. Plain values: Eigen and std::vector only, no MuJoCo, PCL or OpenCV types.
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "scooter/wire/camera_model.hpp"
+#include "scooter/wire/image.hpp"
+
+namespace scooter::wire {
+
+constexpr int kArmDof = 6;
+using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
+
+/// One capture of one depth/IR sensor. Depth and IR share the camera model (registered).
+struct SensorFrame {
+  std::string sensor_name;
+  CameraModel camera;
+  DepthImage depth;  // metres along the optical axis, 0 = no data
+  IrImage ir;        // IR intensity with the projector's dot pattern and any laser spots
+  double stamp_s = 0;  // robot clock at capture
+};
+
+/// Arm and gripper state as the robot's encoders report it.
+struct JointState {
+  ArmVector q_rad = ArmVector::Zero();
+  ArmVector qd_radps = ArmVector::Zero();
+  double gripper_width_m = 0;  // distance between the finger pads
+  double stamp_s = 0;
+};
+
+/// A joint-space trajectory: time-stamped waypoints, starting at the current configuration.
+struct TrajectoryPoint {
+  double t_s = 0;  // from the start of the trajectory
+  ArmVector q_rad = ArmVector::Zero();
+  ArmVector qd_radps = ArmVector::Zero();
+};
+struct JointTrajectory {
+  std::vector<TrajectoryPoint> points;
+  double duration_s() const { return points.empty() ? 0.0 : points.back().t_s; }
+};
+
+/// Move the fingers to a pad distance with a speed and a force limit (Robotiq 2F-85 semantics:
+/// closing stops where the force limit is reached).
+struct GripperCommand {
+  double width_m = 0.085;     // 0 .. 0.085
+  double speed_mps = 0.05;    // 0.02 .. 0.15
+  double force_N = 100;       // 20 .. 235
+};
+
+/// How a motion or gripper command ended.
+enum class MotionStatus { kSucceeded, kCollision, kDiverged, kTimeout, kRejected };
+struct MotionResult {
+  MotionStatus status = MotionStatus::kSucceeded;
+  std::string reason;
+  double duration_s = 0;  // robot time the motion took
+};
+
+/// The image the projector shows (1920 x 1080 grey: 255 lit, 0 dark).
+using ProjectorImage = GrayImage;
+
+/// The user's inputs: the key stick and the laser device's buttons.
+enum class Key { kNext, kPrevious, kConfirm, kCancel };
+struct KeyEvent {
+  Key key = Key::kConfirm;
+  double stamp_s = 0;
+};
+
+}  // namespace scooter::wire

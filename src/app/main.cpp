@@ -1,0 +1,123 @@
+// scooter-twin: the digital twin's command line. Parse, load, run, and the one catch that turns
+// errors into messages.
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scooter/experiment/preview.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace {
+
+using scooter::experiment::PreviewOptions;
+
+/// "X,Y,Z" as three finite numbers; throws CLI::ValidationError naming the flag.
+Eigen::Vector3d parsePoint(const std::string& text, const std::string& flag) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
+      values.push_back(v);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError(flag, "'" + text + "' is not X,Y,Z (three numbers in metres)");
+    }
+  }
+  if (values.size() != 3)
+    throw CLI::ValidationError(flag, "'" + text + "' is not X,Y,Z (three numbers in metres)");
+  return {values[0], values[1], values[2]};
+}
+
+void addPreview(CLI::App& app, PreviewOptions& options, std::string& laser, std::string& objects) {
+  CLI::App* preview = app.add_subcommand(
+      "preview",
+      "Look at a scene through the robot's five sensors: writes each sensor's colour-mapped depth\n"
+      "and IR image (PNG), the fused cloud (cloud.pcd, vehicle frame), an overview render and\n"
+      "the sensors' calibration (cameras.json) into --out.");
+  preview->add_option("scene", options.scene, "Scene MJCF file (e.g. scenes/isolation.xml)")
+      ->required();
+  preview->add_option("--out", options.out_dir, "Output folder (created if missing)")->required();
+  preview->add_option("--seed", options.seed, "Seed of the object placement and sensor noise")
+      ->check(CLI::NonNegativeNumber);
+  preview->add_option("--laser", laser,
+                      "Aim both laser beams at X,Y,Z in the vehicle frame (m; x right, y forward, "
+                      "z up), e.g. 0,1.1,0.5");
+  preview->add_option("--objects", objects,
+                      "Objects to place on the surface nearest the robot: a number of random "
+                      "catalogue objects, or a comma-separated list of names");
+  preview->add_flag("--sun", options.sunlight, "Sunlight in the IR images (the paper's day)");
+  preview->add_flag("!--no-noise", options.noise, "Exact depth (no structured-light noise)");
+}
+
+void parseObjects(const std::string& text, PreviewOptions& options) {
+  if (text.empty()) return;
+  if (std::all_of(text.begin(), text.end(), ::isdigit)) {
+    options.random_objects = std::stoi(text);
+    return;
+  }
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) options.objects.push_back(item);
+}
+
+int runPreviewCommand(PreviewOptions options) {
+  options.scene = scooter::wire::resolveProjectPath(options.scene);
+  const auto report = scooter::experiment::runPreview(options);
+  for (const auto& placed : report.placed) std::printf("placed %s\n", placed.c_str());
+  for (const auto& hit : report.laser_hits_V)
+    std::printf("laser hit (vehicle frame) %.3f %.3f %.3f\n", hit.x(), hit.y(), hit.z());
+  std::printf("%-18s %8s %10s %6s\n", "sensor", "depth %", "median m", "laser");
+  for (const auto& s : report.sensors)
+    std::printf("%-18s %7.1f%% %10.3f %6d\n", s.name.c_str(), 100 * s.valid_fraction,
+                s.median_depth_m, s.laser_spots_visible);
+  std::printf("fused cloud: %zu points\nwrote %zu files to %s\n", report.cloud_points,
+              report.files.size(), options.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "ScooterTwin: a physics-simulated digital twin of an assistive robotic mobility scooter\n"
+      "(UR5 + Robotiq 2F-85 on a mobility scooter, five depth/IR sensors, dual laser pointer,\n"
+      "projector) that drives the robot's whole software stack.",
+      "scooter-twin"};
+  app.set_version_flag("--version", std::string(SCOOTER_VERSION));
+  app.require_subcommand(1);
+  app.footer("Project data (models/, scenes/) is found in " + scooter::wire::projectRoot().string() +
+             " (override with SCOOTER_ROOT).");
+
+  PreviewOptions preview;
+  std::string laser, objects;
+  addPreview(app, preview, laser, objects);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (app.got_subcommand("preview")) {
+      if (!laser.empty()) preview.laser_V = parsePoint(laser, "--laser");
+      parseObjects(objects, preview);
+      return runPreviewCommand(preview);
+    }
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scooter-twin: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

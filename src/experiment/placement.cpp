@@ -1,0 +1,55 @@
+#include "scooter/experiment/placement.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace scooter::experiment {
+
+std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twin::Surface& surface,
+                                        const std::vector<std::string>& objects, double gap_m,
+                                        std::mt19937_64& rng) {
+  std::vector<Placement> placed;
+  std::vector<double> radii;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  constexpr double kEdgeMargin_m = 0.03;
+  for (const auto& name : objects) {
+    const auto& size = scene.object(name).spec.size_m;
+    const double radius = 0.5 * std::hypot(size.x(), size.y());
+    const double hx = surface.half_extent_m.x() - radius - kEdgeMargin_m;
+    const double hy = surface.half_extent_m.y() - radius - kEdgeMargin_m;
+    if (hx <= 0 || hy <= 0)
+      throw std::runtime_error("object '" + name + "' does not fit on surface '" + surface.name + "'");
+    bool ok = false;
+    for (int attempt = 0; attempt < 2000 && !ok; ++attempt) {
+      Placement p{name, (2 * unit(rng) - 1) * hx, (2 * unit(rng) - 1) * hy,
+                  (2 * unit(rng) - 1) * M_PI};
+      ok = true;
+      for (size_t i = 0; i < placed.size() && ok; ++i)
+        ok = std::hypot(p.x_m - placed[i].x_m, p.y_m - placed[i].y_m) >= radius + radii[i] + gap_m;
+      if (ok) {
+        placed.push_back(p);
+        radii.push_back(radius);
+      }
+    }
+    if (!ok)
+      throw std::runtime_error("cannot place object '" + name + "' on surface '" + surface.name +
+                               "' at least " + std::to_string(gap_m) + " m from the others");
+  }
+  return placed;
+}
+
+const twin::Surface& nearestSurface(const twin::World& world) {
+  const auto& surfaces = world.scene().surfaces();
+  if (surfaces.empty())
+    throw std::runtime_error(world.scene().scenePath().string() +
+                             ": the scene has no surface_* sites to place objects on");
+  const Eigen::Vector3d origin = world.X_WV().translation();
+  const twin::Surface* best = &surfaces.front();
+  for (const auto& s : surfaces)
+    if ((s.X_WS.translation() - origin).head<2>().norm() <
+        (best->X_WS.translation() - origin).head<2>().norm())
+      best = &s;
+  return *best;
+}
+
+}  // namespace scooter::experiment

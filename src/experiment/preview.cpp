@@ -1,0 +1,129 @@
+#include "scooter/experiment/preview.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+#include "scooter/experiment/placement.hpp"
+#include "scooter/interface/image_io.hpp"
+#include "scooter/perception/cloud_fusion.hpp"
+#include "scooter/twin/object_catalogue.hpp"
+#include "scooter/twin/renderer.hpp"
+#include "scooter/twin/sensor_rig.hpp"
+#include "scooter/twin/world.hpp"
+
+namespace scooter::experiment {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json cameraJson(const wire::SensorFrame& frame) {
+  const auto& k = frame.camera.intrinsics;
+  const Eigen::Matrix4d X = frame.camera.X_VS.matrix();
+  nlohmann::json pose = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) pose.push_back({X(r, 0), X(r, 1), X(r, 2), X(r, 3)});
+  return {{"name", frame.sensor_name},
+          {"width_px", k.width_px}, {"height_px", k.height_px},
+          {"fx_px", k.fx_px}, {"fy_px", k.fy_px}, {"cx_px", k.cx_px}, {"cy_px", k.cy_px},
+          {"X_VS", pose}};
+}
+
+}  // namespace
+
+PreviewReport runPreview(const PreviewOptions& options) {
+  PreviewReport report;
+  // 1. Objects from the catalogue.
+  const twin::ObjectCatalogue catalogue = twin::ObjectCatalogue::loadDefault();
+  std::mt19937_64 rng(options.seed);
+  std::vector<std::string> names = options.objects;
+  if (options.random_objects > 0) {
+    std::vector<std::string> all;
+    for (const auto& o : catalogue.objects()) all.push_back(o.name);
+    std::shuffle(all.begin(), all.end(), rng);
+    const int n = std::min<int>(options.random_objects, static_cast<int>(all.size()));
+    names.insert(names.end(), all.begin(), all.begin() + n);
+  }
+  std::vector<twin::ObjectSpec> specs;
+  for (const auto& n : names) specs.push_back(catalogue.get(n));
+
+  // 2. The scene, the objects on the surface nearest the robot, settled.
+  const auto scene = twin::SceneModel::load(options.scene, specs);
+  twin::World world(scene);
+  if (!names.empty()) {
+    const twin::Surface& surface = nearestSurface(world);
+    for (const auto& p : randomPlacements(*scene, surface, names, 0.02, rng)) {
+      world.placeOnSurface(p.object, surface, p.x_m, p.y_m, p.yaw_rad);
+      report.placed.push_back(p.object + " on " + surface.name);
+    }
+  }
+  world.stepFor(1.0);
+
+  // 3. The laser, aimed by the user at a vehicle-frame point.
+  if (options.laser_V) world.aimLaserAt(world.X_WV() * *options.laser_V, 2);
+  for (const auto& hit : world.laserHits()) report.laser_hits_V.push_back(world.X_WV().inverse() * hit.p_W);
+
+  // 4. Capture.
+  twin::SensorRigOptions rig_options;
+  rig_options.seed = options.seed;
+  rig_options.noise = options.noise;
+  rig_options.sunlight = options.sunlight;
+  twin::SensorRig rig(*scene, rig_options);
+  twin::Renderer renderer(scene->model());
+  const auto frames = rig.capture(world, renderer);
+
+  // 5. Write each sensor's depth and IR, the fused cloud, the overview and the calibration.
+  fs::create_directories(options.out_dir);
+  nlohmann::json cameras = nlohmann::json::array();
+  for (const auto& frame : frames) {
+    const fs::path depth_png = options.out_dir / ("depth_" + frame.sensor_name + ".png");
+    const fs::path ir_png = options.out_dir / ("ir_" + frame.sensor_name + ".png");
+    interface::writePng(depth_png, interface::colorizeDepth(frame.depth));
+    interface::writePng(ir_png, frame.ir);
+    report.files.push_back(depth_png);
+    report.files.push_back(ir_png);
+    cameras.push_back(cameraJson(frame));
+
+    SensorSummary summary;
+    summary.name = frame.sensor_name;
+    std::vector<float> valid;
+    for (float z : frame.depth.data)
+      if (z > 0) valid.push_back(z);
+    summary.valid_fraction = static_cast<double>(valid.size()) / frame.depth.data.size();
+    if (!valid.empty()) {
+      std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+      summary.median_depth_m = valid[valid.size() / 2];
+    }
+    for (const auto& p_V : report.laser_hits_V) {
+      const auto px = frame.camera.projectFromVehicle(p_V);
+      if (px && frame.ir.contains(static_cast<int>(px->x()), static_cast<int>(px->y())) &&
+          frame.ir.at(static_cast<int>(px->x()), static_cast<int>(px->y())) >= 250)
+        ++summary.laser_spots_visible;
+    }
+    report.sensors.push_back(summary);
+  }
+  const perception::PointCloud cloud = perception::CloudFusion().compute(frames);
+  report.cloud_points = cloud.size();
+  const fs::path pcd = options.out_dir / "cloud.pcd";
+  perception::savePcd(pcd, cloud);
+  report.files.push_back(pcd);
+
+  twin::RenderOptions overview_options;
+  overview_options.shadows = true;
+  overview_options.show_laser_device = true;
+  const auto overview = renderer.renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960,
+                                            overview_options);
+  const fs::path overview_png = options.out_dir / "overview.png";
+  interface::writePng(overview_png, overview.rgb);
+  report.files.push_back(overview_png);
+
+  const fs::path cameras_json = options.out_dir / "cameras.json";
+  std::ofstream(cameras_json) << cameras.dump(2) << "\n";
+  report.files.push_back(cameras_json);
+  return report;
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,63 @@
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "scooter/perception/point_cloud.hpp"
+
+namespace scooter::perception {
+
+void savePcd(const std::filesystem::path& path, const PointCloud& cloud) {
+  pcl::PointCloud<pcl::PointXYZL> out;
+  out.reserve(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    pcl::PointXYZL p;
+    p.x = cloud.points_V[i].x();
+    p.y = cloud.points_V[i].y();
+    p.z = cloud.points_V[i].z();
+    p.label = cloud.sensor.empty() ? 0 : cloud.sensor[i];
+    out.push_back(p);
+  }
+  out.width = static_cast<std::uint32_t>(out.size());
+  out.height = 1;
+  if (out.empty()) {
+    // PCL refuses to write an empty cloud; an empty file with a header is still a valid answer.
+    pcl::PCDWriter writer;
+    if (writer.writeASCII(path.string(), out) != 0)
+      throw std::runtime_error(path.string() + ": cannot write PCD");
+    return;
+  }
+  if (pcl::io::savePCDFileBinary(path.string(), out) != 0)
+    throw std::runtime_error(path.string() + ": cannot write PCD");
+}
+
+PointCloud loadPcd(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error(path.string() + ": PCD file does not exist");
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  pcl::PCDReader reader;
+  if (reader.read(path.string(), blob, origin, orientation, version) != 0)
+    throw std::runtime_error(path.string() + ": not a readable PCD file");
+  bool has_xyz[3] = {false, false, false};
+  for (const auto& f : blob.fields)
+    for (int a = 0; a < 3; ++a)
+      if (f.name == std::string(1, "xyz"[a])) has_xyz[a] = true;
+  if (!(has_xyz[0] && has_xyz[1] && has_xyz[2]))
+    throw std::runtime_error(path.string() + ": PCD has no x, y, z fields");
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  pcl::fromPCLPointCloud2(blob, xyz);
+  PointCloud cloud;
+  cloud.viewpoints_V.push_back(origin.head<3>());
+  for (const auto& p : xyz) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    cloud.points_V.emplace_back(p.x, p.y, p.z);
+    cloud.sensor.push_back(0);
+  }
+  return cloud;
+}
+
+}  // namespace scooter::perception

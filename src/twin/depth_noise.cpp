@@ -1,0 +1,80 @@
+#include "scooter/twin/depth_noise.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scooter::twin {
+
+double axialSigma(const DepthNoiseParams& p, double z) {
+  const double dz = z - p.z0_m;
+  return p.sigma0_m + p.sigma2_per_m2 * dz * dz;
+}
+
+wire::DepthImage applyRangeLimits(const wire::DepthImage& clean, const DepthNoiseParams& p) {
+  wire::DepthImage out = clean;
+  for (float& z : out.data)
+    if (z < p.min_range_m || z > p.max_range_m) z = 0;
+  return out;
+}
+
+wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intrinsics& k,
+                                 const DepthNoiseParams& p, std::mt19937_64& rng) {
+  const int w = clean.width_px, h = clean.height_px;
+  wire::DepthImage out(w, h, 0.0f);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double fb = k.fx_px * p.baseline_m;  // disparity (px) = fb / z
+  const double cos_limit = std::cos(p.grazing_limit_deg * M_PI / 180.0);
+
+  auto depthAt = [&](int u, int v) -> double {
+    return clean.contains(u, v) ? clean.at(u, v) : 0.0;
+  };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      // 1. Lateral jitter: the pattern match lands on a neighbouring pixel.
+      const int su = u + static_cast<int>(std::lround(p.lateral_sigma_px * unit(rng)));
+      const int sv = v + static_cast<int>(std::lround(p.lateral_sigma_px * unit(rng)));
+      const double z = depthAt(su, sv);
+      const double n1 = unit(rng), drop = uniform(rng);
+      if (!(z >= p.min_range_m && z <= p.max_range_m)) continue;
+
+      // 2. Edges: a depth jump next to the pixel loses the pattern half the time.
+      double zmin = z, zmax = z;
+      for (int dv = -1; dv <= 1; ++dv)
+        for (int du = -1; du <= 1; ++du) {
+          const double zn = depthAt(su + du, sv + dv);
+          if (zn <= 0) continue;
+          zmin = std::min(zmin, zn);
+          zmax = std::max(zmax, zn);
+        }
+      if (zmax - zmin > p.edge_jump_m && drop < p.edge_dropout_probability) continue;
+
+      // 3. Grazing angles: the normal from the depth gradient against the viewing ray.
+      const double zr = depthAt(su + 1, sv), zd = depthAt(su, sv + 1);
+      if (zr > 0 && zd > 0 && std::abs(zr - z) < p.edge_jump_m && std::abs(zd - z) < p.edge_jump_m) {
+        const double x0 = (su + 0.5 - k.cx_px) * z / k.fx_px, y0 = (sv + 0.5 - k.cy_px) * z / k.fy_px;
+        const double x1 = (su + 1.5 - k.cx_px) * zr / k.fx_px, y1 = (sv + 0.5 - k.cy_px) * zr / k.fy_px;
+        const double x2 = (su + 0.5 - k.cx_px) * zd / k.fx_px, y2 = (sv + 1.5 - k.cy_px) * zd / k.fy_px;
+        const double ax = x1 - x0, ay = y1 - y0, az = zr - z;
+        const double bx = x2 - x0, by = y2 - y0, bz = zd - z;
+        const double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+        const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
+        const double rn = std::sqrt(x0 * x0 + y0 * y0 + z * z);
+        if (nn > 0 && std::abs(nx * x0 + ny * y0 + nz * z) / (nn * rn) < cos_limit) continue;
+      }
+
+      // 4. Axial noise, then quantisation in disparity.
+      const double q = z * z / fb * p.disparity_step_px;
+      const double sigma = axialSigma(p, z);
+      const double sigma_g = std::sqrt(std::max(0.0, sigma * sigma - q * q / 12.0));
+      const double zn = z + sigma_g * n1;
+      const double disparity = fb / zn;
+      const double quantised = std::round(disparity / p.disparity_step_px) * p.disparity_step_px;
+      const double zq = fb / quantised;
+      if (zq >= p.min_range_m && zq <= p.max_range_m) out.at(u, v) = static_cast<float>(zq);
+    }
+  }
+  return out;
+}
+
+}  // namespace scooter::twin

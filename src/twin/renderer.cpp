@@ -1,0 +1,147 @@
+#include "scooter/twin/renderer.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "gl_context.hpp"
+#include "mj_convert.hpp"
+
+namespace scooter::twin {
+
+struct Renderer::Impl {
+  const mjModel* model = nullptr;
+  GlContext gl;
+  mjvScene scene;
+  mjrContext context;
+  mjvOption option;
+  std::vector<float> depth_buffer;
+};
+
+Renderer::Renderer(const mjModel* model) : impl_(std::make_unique<Impl>()) {
+  impl_->model = model;
+  mjv_defaultScene(&impl_->scene);
+  mjr_defaultContext(&impl_->context);
+  mjv_defaultOption(&impl_->option);
+  mjv_makeScene(model, &impl_->scene, 4000);
+  mjr_makeContext(model, &impl_->context, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
+  if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&impl_->context);
+    mjv_freeScene(&impl_->scene);
+    throw std::runtime_error(
+        "[twin::Renderer] MuJoCo's off-screen buffer is unavailable (set <visual><global "
+        "offwidth offheight/> in the model)");
+  }
+}
+
+Renderer::~Renderer() {
+  impl_->gl.makeCurrent();
+  mjr_freeContext(&impl_->context);
+  mjv_freeScene(&impl_->scene);
+}
+
+namespace {
+
+RenderedView readView(const mjModel* m, mjrContext* con, const mjrRect& viewport,
+                      std::vector<float>* depth_buffer) {
+  const int w = viewport.width, h = viewport.height;
+  RenderedView view;
+  std::vector<unsigned char> rgb(static_cast<size_t>(w) * h * 3);
+  depth_buffer->resize(static_cast<size_t>(w) * h);
+  mjr_readPixels(rgb.data(), depth_buffer->data(), viewport, con);
+
+  // Rows come bottom-up; depth is the [0, 1] buffer value (DESIGN.md §7).
+  const double extent = m->stat.extent;
+  const double znear = m->vis.map.znear * extent;
+  const double zfar = m->vis.map.zfar * extent;
+  view.rgb.width_px = w;
+  view.rgb.height_px = h;
+  view.rgb.data.resize(rgb.size());
+  view.depth = wire::DepthImage(w, h);
+  for (int v = 0; v < h; ++v) {
+    const int src = h - 1 - v;
+    std::copy_n(rgb.data() + static_cast<size_t>(src) * w * 3, w * 3,
+                view.rgb.data.data() + static_cast<size_t>(v) * w * 3);
+    for (int u = 0; u < w; ++u) {
+      const double d = (*depth_buffer)[static_cast<size_t>(src) * w + u];
+      view.depth.at(u, v) =
+          d >= 1.0 ? 0.0f : static_cast<float>(znear / (1.0 - d * (1.0 - znear / zfar)));
+    }
+  }
+  return view;
+}
+
+void configure(mjvScene* scene, mjvOption* option, const RenderOptions& options) {
+  scene->flags[mjRND_SHADOW] = options.shadows;
+  scene->flags[mjRND_REFLECTION] = 0;
+  scene->flags[mjRND_SKYBOX] = 0;
+  for (int g = 0; g < mjNGROUP; ++g) {
+    option->geomgroup[g] = g < 4;
+    option->sitegroup[g] = options.show_sites && g < 5;
+  }
+  option->geomgroup[4] = options.show_laser_device;
+}
+
+}  // namespace
+
+RenderedView Renderer::renderCamera(const World& world, int camera_id, int width_px,
+                                    int height_px, const RenderOptions& options) {
+  const mjModel* m = impl_->model;
+  if (camera_id < 0 || camera_id >= m->ncam)
+    throw std::out_of_range("[twin::Renderer::renderCamera] camera id " +
+                            std::to_string(camera_id) + " out of range");
+  if (width_px > impl_->context.offWidth || height_px > impl_->context.offHeight)
+    throw std::invalid_argument("[twin::Renderer] " + std::to_string(width_px) + "x" +
+                                std::to_string(height_px) + " exceeds the off-screen buffer " +
+                                std::to_string(impl_->context.offWidth) + "x" +
+                                std::to_string(impl_->context.offHeight));
+  impl_->gl.makeCurrent();
+  mjvCamera camera;
+  mjv_defaultCamera(&camera);
+  camera.type = mjCAMERA_FIXED;
+  camera.fixedcamid = camera_id;
+  configure(&impl_->scene, &impl_->option, options);
+  // mjv_updateScene takes a mutable mjData in 2.2 but only reads the state for drawing.
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL, &impl_->scene);
+  const mjrRect viewport = {0, 0, width_px, height_px};
+  mjr_render(viewport, &impl_->scene, &impl_->context);
+  return readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+}
+
+RenderedView Renderer::renderFree(const World& world, const FreeCamera& free, int width_px,
+                                  int height_px, const RenderOptions& options) {
+  const mjModel* m = impl_->model;
+  impl_->gl.makeCurrent();
+  mjvCamera camera;
+  mjv_defaultCamera(&camera);
+  camera.type = mjCAMERA_FREE;
+  mj::fromVec(free.lookat_W, camera.lookat);
+  camera.distance = free.distance_m;
+  camera.azimuth = free.azimuth_deg;
+  camera.elevation = free.elevation_deg;
+  configure(&impl_->scene, &impl_->option, options);
+  // mjv_updateScene takes a mutable mjData in 2.2 but only reads the state for drawing.
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL, &impl_->scene);
+  const mjrRect viewport = {0, 0, std::min(width_px, impl_->context.offWidth),
+                            std::min(height_px, impl_->context.offHeight)};
+  mjr_render(viewport, &impl_->scene, &impl_->context);
+  return readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+}
+
+FreeCamera Renderer::overviewCamera(const World& world) {
+  // From ahead and to the right of the scooter, looking back at it and its workspace.
+  const Eigen::Isometry3d X_WV = world.X_WV();
+  const Eigen::Vector3d forward = X_WV.linear().col(1);
+  FreeCamera camera;
+  camera.lookat_W = X_WV * Eigen::Vector3d(0.0, 0.75, 0.6);
+  camera.distance_m = 3.3;
+  const double heading_deg = std::atan2(forward.y(), forward.x()) * 180.0 / M_PI;
+  camera.azimuth_deg = heading_deg - 140;  // MuJoCo: the direction the camera looks along
+  camera.elevation_deg = -28;
+  return camera;
+}
+
+}  // namespace scooter::twin

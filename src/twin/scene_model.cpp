@@ -1,0 +1,240 @@
+#include "scooter/twin/scene_model.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "mj_convert.hpp"
+
+namespace scooter::twin {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string trimmed(const char* message) {
+  std::string s(message);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+/// Compiles one MJCF file from disk; nullptr and the message on failure.
+mjModel* compileFile(const fs::path& path, std::string* error) {
+  char err[2000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
+  if (!m) *error = trimmed(err);
+  return m;
+}
+
+/// Compiles an in-memory wrapper as if it were the file `virtual_path` (so that MuJoCo resolves
+/// the wrapper's includes relative to that file's directory, as for any main file).
+mjModel* compileVirtual(const fs::path& virtual_path, const std::string& xml, std::string* error) {
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  if (mj_makeEmptyFileVFS(&vfs, virtual_path.c_str(), static_cast<int>(xml.size())) != 0) {
+    *error = "cannot create the virtual file " + virtual_path.string();
+    return nullptr;
+  }
+  const int slot = mj_findFileVFS(&vfs, virtual_path.c_str());
+  std::memcpy(vfs.filedata[slot], xml.data(), xml.size());
+  char err[2000] = "";
+  mjModel* m = mj_loadXML(virtual_path.c_str(), &vfs, err, sizeof err);
+  mj_deleteVFS(&vfs);
+  if (!m) *error = trimmed(err);
+  return m;
+}
+
+int requireId(const mjModel* m, mjtObj type, const char* name, const fs::path& scene) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) {
+    static const char* kinds[] = {"", "body", "", "joint", "", "geom", "site", "camera"};
+    const char* kind = type < 8 ? kinds[type] : "element";
+    throw std::runtime_error(scene.string() + ": no " + std::string(kind) + " named '" + name +
+                             "'; a scene must include models/robot.xml (as scenes/*.xml do)");
+  }
+  return id;
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+}  // namespace
+
+Eigen::Isometry3d Pose2d::toIsometry() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x_m, y_m, 0);
+  return X;
+}
+
+std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
+                                                   const std::vector<ObjectSpec>& objects) {
+  const fs::path scene = fs::absolute(scene_xml).lexically_normal();
+  if (!fs::is_regular_file(scene))
+    throw std::runtime_error(scene_xml.string() + ": scene file does not exist");
+
+  // 1. The scene alone: MuJoCo's message then names the scene's own lines.
+  std::string error;
+  mjModel* model = compileFile(scene, &error);
+  if (!model) throw std::runtime_error(scene.string() + ": MuJoCo cannot load the scene: " + error);
+
+  // 2. With objects: a wrapper beside the scene includes it and each object file.
+  if (!objects.empty()) {
+    mj_deleteModel(model);
+    std::ostringstream xml;
+    xml << "<mujoco>\n  <include file=\"" << scene.filename().string() << "\"/>\n";
+    for (const auto& spec : objects)
+      xml << "  <include file=\""
+          << fs::relative(spec.file, scene.parent_path()).generic_string() << "\"/>\n";
+    xml << "</mujoco>\n";
+    const fs::path wrapper = scene.parent_path() / ("__scooter_trial_" + scene.filename().string());
+    model = compileVirtual(wrapper, xml.str(), &error);
+    if (!model) {
+      // Name the object file that fails on its own, if one does.
+      for (const auto& spec : objects) {
+        std::string object_error;
+        mjModel* alone = compileFile(spec.file, &object_error);
+        if (!alone)
+          throw std::runtime_error(spec.file.string() + ": MuJoCo cannot load object '" +
+                                   spec.name + "': " + object_error);
+        mj_deleteModel(alone);
+      }
+      throw std::runtime_error(scene.string() + ": MuJoCo cannot add the objects to the scene: " +
+                               error);
+    }
+  }
+
+  std::shared_ptr<SceneModel> result(new SceneModel());
+  result->model_ = model;
+  result->scene_path_ = scene;
+  for (const auto& spec : objects) result->objects_.push_back(SceneObject{spec});
+  result->index();
+  return result;
+}
+
+SceneModel::~SceneModel() {
+  if (model_) mj_deleteModel(model_);
+}
+
+void SceneModel::index() {
+  const mjModel* m = model_;
+  const fs::path& scene = scene_path_;
+  RobotIndex& r = robot_;
+
+  const char* base[3] = {"base_x", "base_y", "base_yaw"};
+  const char* base_act[3] = {"base_x_vel", "base_y_vel", "base_yaw_vel"};
+  for (int i = 0; i < 3; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, base[i], scene);
+    r.base_qpos[i] = m->jnt_qposadr[j];
+    r.base_dof[i] = m->jnt_dofadr[j];
+    r.base_actuator[i] = requireId(m, mjOBJ_ACTUATOR, base_act[i], scene);
+  }
+  const char* arm[6] = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
+  for (int i = 0; i < 6; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, arm[i], scene);
+    r.arm_qpos[i] = m->jnt_qposadr[j];
+    r.arm_dof[i] = m->jnt_dofadr[j];
+    r.arm_actuator[i] =
+        requireId(m, mjOBJ_ACTUATOR, (std::string(arm[i]) + "_motor").c_str(), scene);
+  }
+  const char* fingers[2] = {"finger_left", "finger_right"};
+  for (int i = 0; i < 2; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, fingers[i], scene);
+    r.finger_qpos[i] = m->jnt_qposadr[j];
+    r.finger_dof[i] = m->jnt_dofadr[j];
+  }
+  r.gripper_actuator = requireId(m, mjOBJ_ACTUATOR, "gripper_motor", scene);
+  r.scooter_body = requireId(m, mjOBJ_BODY, "scooter", scene);
+  r.gripper_body = requireId(m, mjOBJ_BODY, "gripper_base", scene);
+  r.laser_body = requireId(m, mjOBJ_BODY, "laser_pointer", scene);
+  r.laser_mocap = m->body_mocapid[r.laser_body];
+  r.tcp_site = requireId(m, mjOBJ_SITE, "tcp", scene);
+  r.basket_site = requireId(m, mjOBJ_SITE, "basket_volume", scene);
+  r.laser_site[0] = requireId(m, mjOBJ_SITE, "laser_beam_a", scene);
+  r.laser_site[1] = requireId(m, mjOBJ_SITE, "laser_beam_b", scene);
+  for (const char* pad : {"pad_left_a", "pad_left_b", "pad_right_a", "pad_right_b"})
+    r.pad_geoms.push_back(requireId(m, mjOBJ_GEOM, pad, scene));
+  for (int c = 0; c < m->ncam; ++c) {
+    const char* name = mj_id2name(m, mjOBJ_CAMERA, c);
+    if (name && startsWith(name, "sensor_")) {
+      r.sensor_cameras.push_back(c);
+      r.sensor_names.push_back(name);
+    }
+  }
+  if (r.sensor_cameras.empty())
+    throw std::runtime_error(scene.string() + ": no cameras named 'sensor_*' (the depth sensors)");
+  r.projector_camera = requireId(m, mjOBJ_CAMERA, "projector", scene);
+
+  for (auto& object : objects_) {
+    object.body = mj_name2id(m, mjOBJ_BODY, object.spec.name.c_str());
+    if (object.body < 0)
+      throw std::runtime_error(object.spec.file.string() + ": defines no body named '" +
+                               object.spec.name + "' (the body name must equal the catalogue name)");
+    const int joint = m->body_jntadr[object.body];
+    if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE || m->body_jntnum[object.body] != 1)
+      throw std::runtime_error(object.spec.file.string() + ": body '" + object.spec.name +
+                               "' must have exactly one <freejoint/>");
+    object.qpos_adr = m->jnt_qposadr[joint];
+    object.dof_adr = m->jnt_dofadr[joint];
+  }
+
+  // Sites in world coordinates at qpos0 (surfaces, tags and start points are static).
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  for (int s = 0; s < m->nsite; ++s) {
+    const char* raw = mj_id2name(m, mjOBJ_SITE, s);
+    if (!raw) continue;
+    const std::string name(raw);
+    const Eigen::Isometry3d X_WS = mj::pose(d->site_xpos + 3 * s, d->site_xmat + 9 * s);
+    if (startsWith(name, "surface_")) {
+      Surface surface;
+      surface.name = name.substr(8);
+      surface.X_WS = X_WS;
+      surface.half_extent_m = Eigen::Vector2d(m->site_size[3 * s], m->site_size[3 * s + 1]);
+      surfaces_.push_back(surface);
+    } else if (startsWith(name, "start_point")) {
+      const Eigen::Vector3d y = X_WS.linear().col(1);
+      starts_.emplace_back(name, Pose2d{X_WS.translation().x(), X_WS.translation().y(),
+                                        std::atan2(-y.x(), y.y())});
+    } else if (startsWith(name, "tag_")) {
+      const auto last = name.rfind('_');
+      Tag tag;
+      tag.name = name;
+      tag.surface = name.substr(4, last - 4);
+      tag.number = std::atoi(name.c_str() + last + 1);
+      tag.p_W = X_WS.translation();
+      tags_.push_back(tag);
+    }
+  }
+  mj_deleteData(d);
+  std::sort(starts_.begin(), starts_.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+const SceneObject& SceneModel::object(const std::string& name) const {
+  for (const auto& o : objects_)
+    if (o.spec.name == name) return o;
+  throw std::out_of_range("scene " + scene_path_.string() + " holds no object '" + name + "'");
+}
+
+const Surface& SceneModel::surface(const std::string& name) const {
+  for (const auto& s : surfaces_)
+    if (s.name == name) return s;
+  std::string known;
+  for (const auto& s : surfaces_) known += (known.empty() ? "" : ", ") + s.name;
+  throw std::out_of_range("scene " + scene_path_.string() + " has no surface '" + name +
+                          "' (it has: " + known + ")");
+}
+
+std::optional<Pose2d> SceneModel::startPoint(const std::string& name) const {
+  for (const auto& [n, pose] : starts_)
+    if (n == name) return pose;
+  return std::nullopt;
+}
+
+Pose2d SceneModel::defaultStart() const { return starts_.empty() ? Pose2d{} : starts_.front().second; }
+
+}  // namespace scooter::twin

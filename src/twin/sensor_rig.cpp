@@ -1,0 +1,82 @@
+#include "scooter/twin/sensor_rig.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+#include "mj_convert.hpp"
+
+namespace scooter::twin {
+
+wire::Intrinsics intrinsicsFromFovy(double fovy_deg, int width_px, int height_px) {
+  wire::Intrinsics k;
+  k.width_px = width_px;
+  k.height_px = height_px;
+  k.fy_px = (height_px / 2.0) / std::tan(fovy_deg * M_PI / 360.0);
+  k.fx_px = k.fy_px;
+  k.cx_px = width_px / 2.0;
+  k.cy_px = height_px / 2.0;
+  return k;
+}
+
+SensorRig::SensorRig(const SceneModel& scene, SensorRigOptions options)
+    : options_(std::move(options)),
+      cameras_(scene.robot().sensor_cameras),
+      names_(scene.robot().sensor_names) {
+  // The dot pattern is etched into each sensor's projector: fixed, independent of the run seed.
+  for (size_t i = 0; i < cameras_.size(); ++i)
+    patterns_.emplace_back(options_.width_px, options_.height_px, options_.ir.dot_density,
+                           0x5354525543ull + i);
+}
+
+wire::CameraModel SensorRig::cameraModel(const World& world, int sensor_index) const {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const int cam = cameras_.at(sensor_index);
+  wire::CameraModel model;
+  model.intrinsics = intrinsicsFromFovy(m->cam_fovy[cam], options_.width_px, options_.height_px);
+  // MuJoCo's camera frame looks along -z with y up; the optical frame S looks along +z, y down.
+  Eigen::Isometry3d X_WC = mj::pose(d->cam_xpos + 3 * cam, d->cam_xmat + 9 * cam);
+  Eigen::Isometry3d C_S = Eigen::Isometry3d::Identity();
+  C_S.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  model.X_VS = world.X_WV().inverse() * X_WC * C_S;
+  return model;
+}
+
+std::vector<wire::SensorFrame> SensorRig::capture(const World& world, Renderer& renderer) {
+  const std::uint64_t capture_index = captures_++;
+  std::vector<wire::SensorFrame> frames;
+  clean_depth_.clear();
+
+  // Laser hit points, seen from the vehicle frame.
+  std::vector<Eigen::Vector3d> hits_V;
+  const Eigen::Isometry3d X_VW = world.X_WV().inverse();
+  for (const auto& hit : world.laserHits()) hits_V.push_back(X_VW * hit.p_W);
+
+  for (size_t i = 0; i < cameras_.size(); ++i) {
+    std::seed_seq seq{static_cast<std::uint32_t>(options_.seed),
+                      static_cast<std::uint32_t>(options_.seed >> 32),
+                      static_cast<std::uint32_t>(capture_index), static_cast<std::uint32_t>(i)};
+    std::mt19937_64 rng(seq);
+
+    wire::SensorFrame frame;
+    frame.sensor_name = names_[i];
+    frame.camera = cameraModel(world, static_cast<int>(i));
+    frame.stamp_s = world.time_s();
+    const RenderedView view =
+        renderer.renderCamera(world, cameras_[i], options_.width_px, options_.height_px);
+
+    std::vector<LaserSpot> spots;
+    for (const auto& p_V : hits_V) spots.push_back({frame.camera.X_VS.inverse() * p_V});
+    frame.ir = synthesiseIr(view.rgb, view.depth, frame.camera.intrinsics, patterns_[i], spots,
+                            options_.sunlight, options_.ir, rng);
+    frame.depth = options_.noise
+                      ? applyDepthNoise(view.depth, frame.camera.intrinsics, options_.depth, rng)
+                      : applyRangeLimits(view.depth, options_.depth);
+    clean_depth_.push_back(view.depth);
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+}  // namespace scooter::twin

@@ -1,0 +1,339 @@
+#include "scooter/twin/world.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "mj_convert.hpp"
+
+namespace scooter::twin {
+
+using wire::ArmVector;
+
+ArmVector homeConfiguration() {
+  // Panned to the right, elbow up, forearm folded down and the gripper pointing down beside the
+  // scooter's front right corner: outside the sensors' view of the workspace in front.
+  return (ArmVector() << -1.92, -0.7, 2.1, -2.97, -1.5708, 0).finished();
+}
+
+World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene)) {
+  if (!scene_) throw std::invalid_argument("[twin::World] scene must not be null");
+  data_ = mj_makeData(scene_->model());
+  if (!data_) throw std::runtime_error("[twin::World] MuJoCo could not allocate mjData");
+  reset();
+}
+
+World::~World() {
+  if (data_) mj_deleteData(data_);
+}
+
+void World::reset() {
+  const mjModel* m = model();
+  mj_resetData(m, data_);
+  diverged_ = false;
+  drive_forward_mps_ = drive_yaw_rate_radps_ = 0;
+  for (const auto& object : scene_->objects()) stowObject(object.spec.name);
+  setBasePose(scene_->defaultStart());
+  setArmConfiguration(homeConfiguration());
+  setGripperWidth(0.085);
+  setLaser(laserHandPosition_W(), X_WV().linear().col(1), 0);
+  forward();
+}
+
+double World::time_s() const { return data_->time; }
+
+// ---- base ---------------------------------------------------------------------------------------
+
+void World::setBasePose(const Pose2d& pose) {
+  const RobotIndex& r = scene_->robot();
+  data_->qpos[r.base_qpos[0]] = pose.x_m;
+  data_->qpos[r.base_qpos[1]] = pose.y_m;
+  data_->qpos[r.base_qpos[2]] = pose.yaw_rad;
+  for (int i = 0; i < 3; ++i) data_->qvel[r.base_dof[i]] = 0;
+  forward();
+}
+
+Pose2d World::basePose() const {
+  const RobotIndex& r = scene_->robot();
+  return {data_->qpos[r.base_qpos[0]], data_->qpos[r.base_qpos[1]], data_->qpos[r.base_qpos[2]]};
+}
+
+Eigen::Isometry3d World::X_WV() const {
+  const int b = scene_->robot().scooter_body;
+  return mj::pose(data_->xpos + 3 * b, data_->xmat + 9 * b);
+}
+
+void World::driveBase(double forward_mps, double yaw_rate_radps) {
+  drive_forward_mps_ = forward_mps;
+  drive_yaw_rate_radps_ = yaw_rate_radps;
+}
+
+// ---- objects ------------------------------------------------------------------------------------
+
+void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) {
+  const SceneObject& object = scene_->object(name);
+  mjtNum* qpos = data_->qpos + object.qpos_adr;
+  mj::fromVec(X_WO.translation(), qpos);
+  mj::fromQuat(Eigen::Quaterniond(X_WO.linear()).normalized(), qpos + 3);
+  for (int i = 0; i < 6; ++i) data_->qvel[object.dof_adr + i] = 0;
+}
+
+void World::placeOnSurface(const std::string& name, const Surface& surface, double x_m,
+                           double y_m, double yaw_rad) {
+  const SceneObject& object = scene_->object(name);
+  Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();
+  X_SO.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // 1 mm above the top face: the object settles onto it without an impact.
+  X_SO.translation() = Eigen::Vector3d(x_m, y_m, object.spec.size_m.z() / 2 + 0.001);
+  placeObject(name, surface.X_WS * X_SO);
+}
+
+void World::stowObject(const std::string& name) {
+  const auto& objects = scene_->objects();
+  const auto it = std::find_if(objects.begin(), objects.end(),
+                               [&](const SceneObject& o) { return o.spec.name == name; });
+  if (it == objects.end()) throw std::out_of_range("[twin::World] no object '" + name + "'");
+  const int index = static_cast<int>(it - objects.begin());
+  // A row on the floor 100 m away, 0.5 m apart: in no sensor's range, touching nothing else.
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(100 + 0.5 * index, 100, it->spec.size_m.z() / 2 + 0.001);
+  placeObject(name, X);
+}
+
+Eigen::Isometry3d World::objectPose(const std::string& name) const {
+  const SceneObject& object = scene_->object(name);
+  const mjtNum* qpos = data_->qpos + object.qpos_adr;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = mj::toQuat(qpos + 3).normalized().toRotationMatrix();
+  X.translation() = mj::toVec(qpos);
+  return X;
+}
+
+Eigen::Vector3d World::objectLinearVelocity(const std::string& name) const {
+  return mj::toVec(data_->qvel + scene_->object(name).dof_adr);
+}
+
+// ---- arm and gripper ----------------------------------------------------------------------------
+
+ArmVector World::armPositions() const {
+  ArmVector q;
+  for (int i = 0; i < 6; ++i) q[i] = data_->qpos[scene_->robot().arm_qpos[i]];
+  return q;
+}
+
+ArmVector World::armVelocities() const {
+  ArmVector qd;
+  for (int i = 0; i < 6; ++i) qd[i] = data_->qvel[scene_->robot().arm_dof[i]];
+  return qd;
+}
+
+void World::setArmConfiguration(const ArmVector& q) {
+  const RobotIndex& r = scene_->robot();
+  for (int i = 0; i < 6; ++i) {
+    data_->qpos[r.arm_qpos[i]] = q[i];
+    data_->qvel[r.arm_dof[i]] = 0;
+  }
+  arm_.hold(q);
+  forward();
+}
+
+void World::holdArm(const ArmVector& q) { arm_.hold(q); }
+
+wire::MotionResult World::executeTrajectory(const wire::JointTrajectory& trajectory) {
+  wire::MotionResult result;
+  if (trajectory.points.empty()) return result;
+  const double start = time_s();
+  arm_.follow(trajectory, start);
+  if (!stepFor(trajectory.duration_s())) {
+    result.status = wire::MotionStatus::kDiverged;
+    result.reason = "physics diverged while the arm moved";
+    return result;
+  }
+  // Settle: at most 1 s for the tracking error to fall under 2 mrad.
+  const ArmVector goal = trajectory.points.back().q_rad;
+  const double settle_end = time_s() + 1.0;
+  while ((armPositions() - goal).cwiseAbs().maxCoeff() > 2e-3 && time_s() < settle_end)
+    if (!step(5)) {
+      result.status = wire::MotionStatus::kDiverged;
+      result.reason = "physics diverged while the arm settled";
+      return result;
+    }
+  const double error = (armPositions() - goal).cwiseAbs().maxCoeff();
+  if (error > 0.02) {
+    result.status = wire::MotionStatus::kTimeout;
+    result.reason = "arm did not reach the trajectory's end (error " + std::to_string(error) +
+                    " rad): blocked by contact or torque limits";
+  }
+  result.duration_s = time_s() - start;
+  return result;
+}
+
+void World::setGripperWidth(double width_m) {
+  const RobotIndex& r = scene_->robot();
+  const double q = std::clamp(width_m / 2, 0.0, GripperDriver::kMaxFingerTravel_m);
+  for (int i = 0; i < 2; ++i) {
+    data_->qpos[r.finger_qpos[i]] = q;
+    data_->qvel[r.finger_dof[i]] = 0;
+  }
+  gripper_.command({2 * q, 0.15, 20}, q);
+  forward();
+}
+
+wire::MotionResult World::runGripper(const wire::GripperCommand& command, double timeout_s) {
+  wire::MotionResult result;
+  const RobotIndex& r = scene_->robot();
+  const double start = time_s();
+  gripper_.command(command, data_->qpos[r.finger_qpos[0]]);
+  double still_since = -1;
+  while (time_s() - start < timeout_s) {
+    if (!step(5)) {
+      result.status = wire::MotionStatus::kDiverged;
+      result.reason = "physics diverged while the gripper moved";
+      return result;
+    }
+    if (gripper_.state() == GripperDriver::State::kReached) break;
+    if (gripper_.state() == GripperDriver::State::kHolding) {
+      // Holding: done once the fingers have been still for 0.2 s.
+      const bool still = std::abs(data_->qvel[r.finger_dof[0]]) < 1e-3;
+      if (!still) still_since = -1;
+      else if (still_since < 0) still_since = time_s();
+      else if (time_s() - still_since > 0.2) break;
+    }
+  }
+  if (time_s() - start >= timeout_s) {
+    result.status = wire::MotionStatus::kTimeout;
+    result.reason = "gripper did not settle";
+  }
+  result.duration_s = time_s() - start;
+  return result;
+}
+
+double World::gripperWidth() const {
+  const RobotIndex& r = scene_->robot();
+  return data_->qpos[r.finger_qpos[0]] + data_->qpos[r.finger_qpos[1]];
+}
+
+Eigen::Isometry3d World::X_WTcp() const {
+  const int s = scene_->robot().tcp_site;
+  return mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
+}
+
+wire::JointState World::jointState() const {
+  wire::JointState state;
+  state.q_rad = armPositions();
+  state.qd_radps = armVelocities();
+  state.gripper_width_m = gripperWidth();
+  state.stamp_s = time_s();
+  return state;
+}
+
+// ---- laser --------------------------------------------------------------------------------------
+
+Eigen::Vector3d World::laserHandPosition_W() const {
+  // The seated user's left hand, reaching forward beside the left sensor post: from there the beams
+  // clear the handlebar, the basket and the arm in its home pose on the right.
+  return X_WV() * Eigen::Vector3d(-0.46, 0.56, 1.10);
+}
+
+void World::setLaser(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                     int beams_lit) {
+  const RobotIndex& r = scene_->robot();
+  const Eigen::Vector3d y = direction_W.normalized();
+  // The device's x axis (the beams' offset) stays horizontal, as a hand holds it.
+  Eigen::Vector3d x = y.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  const Eigen::Vector3d z = x.cross(y);
+  Eigen::Matrix3d R;
+  R << x, y, z;
+  mj::fromVec(origin_W, data_->mocap_pos + 3 * r.laser_mocap);
+  mj::fromQuat(Eigen::Quaterniond(R).normalized(), data_->mocap_quat + 4 * r.laser_mocap);
+  beams_lit_ = std::clamp(beams_lit, 0, 2);
+  forward();
+}
+
+void World::aimLaserAt(const Eigen::Vector3d& target_W, int beams_lit) {
+  const Eigen::Vector3d hand = laserHandPosition_W();
+  setLaser(hand, target_W - hand, beams_lit);
+}
+
+std::vector<LaserHit> World::laserHits() const {
+  const RobotIndex& r = scene_->robot();
+  const mjModel* m = model();
+  std::vector<LaserHit> hits;
+  const mjtByte groups[mjNGROUP] = {1, 1, 1, 1, 0, 0};  // not the device (4) nor helpers (5)
+  const int b = r.laser_body;
+  const Eigen::Vector3d dir = mj::toMat(data_->xmat + 9 * b).col(1);
+  for (int beam = 0; beam < beams_lit_; ++beam) {
+    const int s = r.laser_site[beam];
+    const mjtNum* origin = data_->site_xpos + 3 * s;
+    mjtNum vec[3];
+    mj::fromVec(dir, vec);
+    int geom = -1;
+    const mjtNum distance = mj_ray(m, data_, origin, vec, groups, 1, b, &geom);
+    if (distance < 0 || geom < 0) continue;
+    LaserHit hit;
+    hit.beam = beam;
+    hit.p_W = mj::toVec(origin) + distance * dir;
+    hit.geom = geom;
+    hit.body = m->geom_bodyid[geom];
+    hits.push_back(hit);
+  }
+  return hits;
+}
+
+// ---- physics ------------------------------------------------------------------------------------
+
+void World::forward() { mj_forward(model(), data_); }
+
+void World::stepOnce() {
+  const mjModel* m = model();
+  const RobotIndex& r = scene_->robot();
+  // Positions and velocities first, so the controllers see this step's state and bias forces.
+  mj_step1(m, data_);
+
+  ArmVector q, qd, bias;
+  for (int i = 0; i < 6; ++i) {
+    q[i] = data_->qpos[r.arm_qpos[i]];
+    qd[i] = data_->qvel[r.arm_dof[i]];
+    bias[i] = data_->qfrc_bias[r.arm_dof[i]];
+  }
+  const ArmVector tau = arm_.torque(data_->time, q, qd, bias);
+  for (int i = 0; i < 6; ++i) {
+    const int a = r.arm_actuator[i];
+    data_->ctrl[a] = std::clamp(tau[i], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+  }
+  data_->ctrl[r.gripper_actuator] =
+      gripper_.force(m->opt.timestep, data_->qpos[r.finger_qpos[0]], data_->qvel[r.finger_dof[0]]);
+
+  // Planar drive: the vehicle-frame command turned into world-axis velocities.
+  const double yaw = data_->qpos[r.base_qpos[2]];
+  data_->ctrl[r.base_actuator[0]] = -std::sin(yaw) * drive_forward_mps_;
+  data_->ctrl[r.base_actuator[1]] = std::cos(yaw) * drive_forward_mps_;
+  data_->ctrl[r.base_actuator[2]] = drive_yaw_rate_radps_;
+
+  mj_step2(m, data_);
+}
+
+bool World::step(int n) {
+  for (int i = 0; i < n; ++i) {
+    const int before = data_->warning[mjWARN_BADQACC].number;
+    stepOnce();
+    bool bad = data_->warning[mjWARN_BADQACC].number != before;
+    for (int k = 0; k < model()->nq && !bad; ++k) bad = !std::isfinite(data_->qpos[k]);
+    if (bad) {
+      diverged_ = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+bool World::stepFor(double duration_s) {
+  const int n = static_cast<int>(std::ceil(duration_s / model()->opt.timestep - 1e-9));
+  return step(std::max(0, n));
+}
+
+}  // namespace scooter::twin
