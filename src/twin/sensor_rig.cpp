@@ -43,40 +43,57 @@ wire::CameraModel SensorRig::cameraModel(const World& world, int sensor_index) c
   return model;
 }
 
-std::vector<wire::SensorFrame> SensorRig::capture(const World& world, Renderer& renderer) {
-  const std::uint64_t capture_index = captures_++;
-  std::vector<wire::SensorFrame> frames;
-  clean_depth_.clear();
+namespace {
 
-  // Laser hit points, seen from the vehicle frame.
+std::vector<Eigen::Vector3d> laserHitsInVehicle(const World& world) {
   std::vector<Eigen::Vector3d> hits_V;
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
   for (const auto& hit : world.laserHits()) hits_V.push_back(X_VW * hit.p_W);
+  return hits_V;
+}
 
-  for (size_t i = 0; i < cameras_.size(); ++i) {
-    std::seed_seq seq{static_cast<std::uint32_t>(options_.seed),
-                      static_cast<std::uint32_t>(options_.seed >> 32),
-                      static_cast<std::uint32_t>(capture_index), static_cast<std::uint32_t>(i)};
-    std::mt19937_64 rng(seq);
+}  // namespace
 
-    wire::SensorFrame frame;
-    frame.sensor_name = names_[i];
-    frame.camera = cameraModel(world, static_cast<int>(i));
-    frame.stamp_s = world.time_s();
-    const RenderedView view =
-        renderer.renderCamera(world, cameras_[i], options_.width_px, options_.height_px);
-
-    std::vector<LaserSpot> spots;
-    for (const auto& p_V : hits_V) spots.push_back({frame.camera.X_VS.inverse() * p_V});
-    frame.ir = synthesiseIr(view.rgb, view.depth, frame.camera.intrinsics, patterns_[i], spots,
-                            options_.sunlight, options_.ir, rng);
-    frame.depth = options_.noise
-                      ? applyDepthNoise(view.depth, frame.camera.intrinsics, options_.depth, rng)
-                      : applyRangeLimits(view.depth, options_.depth);
-    clean_depth_.push_back(view.depth);
-    frames.push_back(std::move(frame));
-  }
+std::vector<wire::SensorFrame> SensorRig::capture(const World& world, Renderer& renderer) {
+  const std::uint64_t capture_index = captures_++;
+  const auto hits_V = laserHitsInVehicle(world);
+  std::vector<wire::SensorFrame> frames;
+  clean_depth_.clear();
+  for (size_t i = 0; i < cameras_.size(); ++i)
+    frames.push_back(render(world, renderer, i, capture_index, hits_V));
   return frames;
+}
+
+wire::SensorFrame SensorRig::captureOne(const World& world, Renderer& renderer, int sensor_index) {
+  clean_depth_.clear();
+  return render(world, renderer, static_cast<size_t>(sensor_index), captures_++,
+                laserHitsInVehicle(world));
+}
+
+wire::SensorFrame SensorRig::render(const World& world, Renderer& renderer, size_t i,
+                                    std::uint64_t capture_index,
+                                    const std::vector<Eigen::Vector3d>& hits_V) {
+  std::seed_seq seq{static_cast<std::uint32_t>(options_.seed),
+                    static_cast<std::uint32_t>(options_.seed >> 32),
+                    static_cast<std::uint32_t>(capture_index), static_cast<std::uint32_t>(i)};
+  std::mt19937_64 rng(seq);
+
+  wire::SensorFrame frame;
+  frame.sensor_name = names_.at(i);
+  frame.camera = cameraModel(world, static_cast<int>(i));
+  frame.stamp_s = world.time_s();
+  const RenderedView view =
+      renderer.renderCamera(world, cameras_[i], options_.width_px, options_.height_px);
+
+  std::vector<LaserSpot> spots;
+  for (const auto& p_V : hits_V) spots.push_back({frame.camera.X_VS.inverse() * p_V});
+  frame.ir = synthesiseIr(view.rgb, view.depth, frame.camera.intrinsics, patterns_[i], spots,
+                          options_.sunlight, options_.ir, rng);
+  frame.depth = options_.noise
+                    ? applyDepthNoise(view.depth, frame.camera.intrinsics, options_.depth, rng)
+                    : applyRangeLimits(view.depth, options_.depth);
+  clean_depth_.push_back(view.depth);
+  return frame;
 }
 
 }  // namespace scooter::twin

@@ -32,6 +32,8 @@ class SensorRig {
   /// Captures every sensor in the scene's order; capture k of this rig uses generators derived
   /// from (seed, k, sensor), so a run is reproducible.
   std::vector<wire::SensorFrame> capture(const World& world, Renderer& renderer);
+  /// Captures one sensor (a capture of its own for the seeding).
+  wire::SensorFrame captureOne(const World& world, Renderer& renderer, int sensor_index);
   /// One sensor's calibration in the world's current state.
   wire::CameraModel cameraModel(const World& world, int sensor_index) const;
   /// The clean (noise-free, unlimited) depth of the last capture, per sensor: for tests and
@@ -47,6 +49,9 @@ class SensorRig {
   std::vector<DotPattern> patterns_;
   std::vector<wire::DepthImage> clean_depth_;
   std::uint64_t captures_ = 0;
+
+  wire::SensorFrame render(const World& world, Renderer& renderer, size_t sensor,
+                           std::uint64_t capture_index, const std::vector<Eigen::Vector3d>& hits_V);
 };
 
 /// Intrinsics of a MuJoCo camera (fovy only, square pixels, centred principal point).

@@ -1,0 +1,89 @@
+// The command line as a user meets it: help, bad input, and a preview run. Label: render.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+using testing::HasSubstr;
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = 0;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult run(const std::string& args) {
+  const std::string command = std::string(SCOOTER_TWIN_BIN) + " " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, HelpIsUseful) {
+  const CommandResult top = run("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_THAT(top.output, HasSubstr("preview"));
+  const CommandResult preview = run("preview --help");
+  EXPECT_EQ(preview.exit_code, 0);
+  EXPECT_THAT(preview.output, HasSubstr("--laser"));
+  EXPECT_THAT(preview.output, HasSubstr("vehicle frame"));
+  EXPECT_NE(run("").exit_code, 0);
+  EXPECT_NE(run("frobnicate").exit_code, 0);
+}
+
+TEST(Cli, MalformedSceneIsNamedWithItsLine) {
+  const fs::path bad = fs::path(testing::TempDir()) / "malformed.xml";
+  std::ofstream(bad) << "<mujoco>\n<worldbody>\n<body>\n<geom type=\"sphere\" size=\"abc\"/>\n</body>\n</worldbody>\n</mujoco>\n";
+  const CommandResult r = run("preview " + bad.string() + " --out " + testing::TempDir() + "/x");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("malformed.xml"));
+  EXPECT_THAT(r.output, HasSubstr("line 4"));
+  const CommandResult missing = run("preview /no/such/scene.xml --out /tmp/x");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_THAT(missing.output, HasSubstr("/no/such/scene.xml"));
+}
+
+TEST(Cli, BadFlagsAreClearErrors) {
+  const CommandResult laser = run("preview scenes/isolation.xml --out /tmp/x --laser 1,2");
+  EXPECT_NE(laser.exit_code, 0);
+  EXPECT_THAT(laser.output, HasSubstr("--laser"));
+  const CommandResult seed = run("preview scenes/isolation.xml --out /tmp/x --seed -3");
+  EXPECT_NE(seed.exit_code, 0);
+  EXPECT_THAT(seed.output, HasSubstr("--seed"));
+  const CommandResult object = run("preview scenes/isolation.xml --out /tmp/x --objects piano");
+  EXPECT_NE(object.exit_code, 0);
+  EXPECT_THAT(object.output, HasSubstr("unknown object 'piano'"));
+  const CommandResult no_out = run("preview scenes/isolation.xml");
+  EXPECT_NE(no_out.exit_code, 0);
+  EXPECT_THAT(no_out.output, HasSubstr("--out"));
+}
+
+TEST(Cli, PreviewWritesEverySensorsImagesTheCloudAndTheOverview) {
+  const fs::path out = fs::path(testing::TempDir()) / "preview";
+  fs::remove_all(out);
+  const CommandResult r = run("preview scenes/isolation.xml --objects soda_can,mug --laser 0,1.1,0.46 --out " +
+                    out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("fused cloud"));
+  for (const char* sensor : {"sensor_left_25", "sensor_left_55", "sensor_right_25",
+                             "sensor_right_55", "sensor_high_44"}) {
+    EXPECT_TRUE(fs::exists(out / (std::string("depth_") + sensor + ".png"))) << sensor;
+    EXPECT_TRUE(fs::exists(out / (std::string("ir_") + sensor + ".png"))) << sensor;
+  }
+  EXPECT_GT(fs::file_size(out / "cloud.pcd"), 100000u);
+  EXPECT_TRUE(fs::exists(out / "overview.png"));
+  EXPECT_TRUE(fs::exists(out / "cameras.json"));
+}
+
+}  // namespace

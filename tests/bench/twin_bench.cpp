@@ -1,0 +1,78 @@
+// Benchmarks of the twin: one capture of all five sensors, and the physics real-time factor with
+// the arm moving and six objects on the table. Run: build/tests/scooter_bench
+// (--benchmark_repetitions=5 --benchmark_report_aggregates_only=true for medians).
+
+#include <benchmark/benchmark.h>
+
+#include "scooter/perception/cloud_fusion.hpp"
+#include "scooter/twin/sensor_rig.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::twin {
+namespace {
+
+const std::vector<std::string> kSix = {"soda_can", "mug", "cereal_box", "apple", "toy_block", "water_bottle"};
+
+std::shared_ptr<const SceneModel> sixObjects(World** world_out = nullptr) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  std::vector<ObjectSpec> specs;
+  for (const auto& n : kSix) specs.push_back(catalogue.get(n));
+  return SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", specs);
+}
+
+void placeSix(World& world) {
+  const Surface& table = world.scene().surface("table46");
+  for (size_t i = 0; i < kSix.size(); ++i)
+    world.placeOnSurface(kSix[i], table, -0.4 + 0.16 * i, (i % 2) ? 0.1 : -0.1);
+  world.stepFor(0.5);
+}
+
+void BM_CaptureFiveSensors(benchmark::State& state) {
+  const auto scene = sixObjects();
+  World world(scene);
+  placeSix(world);
+  SensorRig rig(*scene, {});
+  Renderer renderer(scene->model());
+  for (auto _ : state) benchmark::DoNotOptimize(rig.capture(world, renderer));
+  state.SetLabel("depth + IR, 5 x 640x480, noise on");
+}
+BENCHMARK(BM_CaptureFiveSensors)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+void BM_FuseCloud(benchmark::State& state) {
+  const auto scene = sixObjects();
+  World world(scene);
+  placeSix(world);
+  SensorRig rig(*scene, {});
+  Renderer renderer(scene->model());
+  const auto frames = rig.capture(world, renderer);
+  size_t points = 0;
+  for (auto _ : state) points = perception::CloudFusion().compute(frames).size();
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_FuseCloud)->Unit(benchmark::kMillisecond);
+
+void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
+  const auto scene = sixObjects();
+  World world(scene);
+  placeSix(world);
+  // A 2 s sweep of the arm between its home and a reach over the table, and back.
+  wire::JointTrajectory sweep;
+  const wire::ArmVector home = homeConfiguration();
+  const wire::ArmVector reach = (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished();
+  sweep.points = {{0.0, home, wire::ArmVector::Zero()}, {1.0, reach, wire::ArmVector::Zero()},
+                  {2.0, home, wire::ArmVector::Zero()}};
+  double simulated = 0;
+  for (auto _ : state) {
+    world.setArmConfiguration(home);
+    world.executeTrajectory(sweep);
+    simulated += 2.0;
+  }
+  state.counters["realtime_factor"] =
+      benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // simulated s per wall s
+}
+BENCHMARK(BM_PhysicsArmMovingSixObjects)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace
+}  // namespace scooter::twin
+
+BENCHMARK_MAIN();

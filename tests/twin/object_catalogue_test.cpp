@@ -1,0 +1,95 @@
+#include "scooter/twin/object_catalogue.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::twin {
+namespace {
+
+using testing::HasSubstr;
+using testing::ThrowsMessage;
+
+std::filesystem::path writeCatalogue(const std::string& name, const std::string& entries) {
+  // Beside the real object files, so that `file:` can name one of them.
+  const auto dir = std::filesystem::path(testing::TempDir()) / "catalogue_test";
+  std::filesystem::create_directories(dir);
+  const auto objects = wire::projectRoot() / "models" / "objects";
+  const auto path = dir / name;
+  std::ofstream out(path);
+  out << "objects:\n" << std::regex_replace(entries, std::regex("OBJDIR"), objects.string());
+  return path;
+}
+
+TEST(ObjectCatalogue, TheProjectCatalogueHoldsThe30Objects) {
+  const ObjectCatalogue c = ObjectCatalogue::loadDefault();
+  ASSERT_EQ(c.objects().size(), 30u);
+  int top_down = 0;
+  for (const auto& o : c.objects()) {
+    EXPECT_TRUE(std::filesystem::exists(o.file)) << o.name;
+    EXPECT_LE(o.size_m.minCoeff(), kGripperStroke_m) << o.name;
+    EXPECT_GT(o.mass_kg, 0.01) << o.name;
+    EXPECT_LT(o.mass_kg, 1.0) << o.name;
+    top_down += o.top_down_only;
+  }
+  EXPECT_EQ(top_down, 3);  // bowl, sponge, tape roll
+  EXPECT_TRUE(c.get("bowl").top_down_only);
+  EXPECT_THAT([&] { c.get("piano"); }, ThrowsMessage<std::out_of_range>(HasSubstr("soda_can")));
+}
+
+TEST(ObjectCatalogue, MissingFileIsAnError) {
+  const auto path = writeCatalogue("missing.yaml", R"(  - name: ghost
+    file: OBJDIR/ghost.xml
+    size_m: [0.05, 0.05, 0.05]
+    mass_kg: 0.1
+    top_down_only: false
+)");
+  EXPECT_THAT([&] { ObjectCatalogue::load(path); },
+              ThrowsMessage<std::runtime_error>(
+                  testing::AllOf(HasSubstr("missing.yaml:3"), HasSubstr("ghost.xml does not exist"))));
+}
+
+TEST(ObjectCatalogue, ObjectWiderThanTheGripperEverywhereIsAnError) {
+  const auto path = writeCatalogue("wide.yaml", R"(  - name: soda_can
+    file: OBJDIR/soda_can.xml
+    size_m: [0.30, 0.20, 0.10]
+    mass_kg: 0.4
+    top_down_only: false
+)");
+  EXPECT_THAT([&] { ObjectCatalogue::load(path); },
+              ThrowsMessage<std::runtime_error>(
+                  testing::AllOf(HasSubstr("wide.yaml:4"), HasSubstr("wider than the gripper"))));
+}
+
+TEST(ObjectCatalogue, UnknownAndMissingKeysAreErrors) {
+  const auto typo = writeCatalogue("typo.yaml", R"(  - name: soda_can
+    file: OBJDIR/soda_can.xml
+    size_m: [0.066, 0.066, 0.122]
+    mass_kgs: 0.4
+    top_down_only: false
+)");
+  EXPECT_THAT([&] { ObjectCatalogue::load(typo); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("unknown key 'mass_kgs'")));
+  const auto missing = writeCatalogue("nokey.yaml", R"(  - name: soda_can
+    file: OBJDIR/soda_can.xml
+    size_m: [0.066, 0.066, 0.122]
+    top_down_only: false
+)");
+  EXPECT_THAT([&] { ObjectCatalogue::load(missing); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("missing key 'mass_kg'")));
+  const auto negative = writeCatalogue("neg.yaml", R"(  - name: soda_can
+    file: OBJDIR/soda_can.xml
+    size_m: [0.066, -0.066, 0.122]
+    mass_kg: 0.4
+    top_down_only: false
+)");
+  EXPECT_THAT([&] { ObjectCatalogue::load(negative); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("size_m[1] = -0.066")));
+}
+
+}  // namespace
+}  // namespace scooter::twin

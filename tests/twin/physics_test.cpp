@@ -1,0 +1,163 @@
+// Physics tests: every catalogue object rests on the 46 cm table; the gripper holds a box and a
+// can through a lift. Label: physics.
+
+#include <mujoco/mujoco.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "scooter/motion/kinematics.hpp"
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::twin {
+namespace {
+
+std::filesystem::path isolation() { return wire::projectRoot() / "scenes" / "isolation.xml"; }
+
+TEST(Physics, EveryObjectDroppedUprightOnTheTableRestsAndStays) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(isolation(), catalogue.objects());
+  const Surface& table = scene->surface("table46");
+  for (const auto& object : catalogue.objects()) {
+    SCOPED_TRACE(object.name);
+    World world(scene);
+    world.placeOnSurface(object.name, table, 0.05, 0.02, 0.3);
+    const Eigen::Isometry3d start = world.objectPose(object.name);
+    ASSERT_TRUE(world.stepFor(2.0));
+    const Eigen::Isometry3d end = world.objectPose(object.name);
+    EXPECT_LT(world.objectLinearVelocity(object.name).norm(), 0.01);
+    EXPECT_LT((end.translation() - start.translation()).norm(), 0.01);  // stayed where placed
+    EXPECT_NEAR(end.translation().z(), 0.46 + object.size_m.z() / 2, 0.005);
+    EXPECT_GT(end.linear().col(2).z(), std::cos(5 * M_PI / 180));  // still upright
+  }
+}
+
+/// Damped least squares on the URDF's forward kinematics: the tcp at X_V_target (test utility,
+/// the stack's analytic IK comes with the motion module).
+wire::ArmVector solveIk(const motion::Kinematics& k, const Eigen::Isometry3d& target,
+                        wire::ArmVector q) {
+  for (int it = 0; it < 200; ++it) {
+    const Eigen::Isometry3d X = k.linkPose("tcp", q);
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = target.translation() - X.translation();
+    const Eigen::AngleAxisd r(target.linear() * X.linear().transpose());
+    e.tail<3>() = r.angle() * r.axis();
+    if (e.norm() < 1e-9) break;
+    Eigen::Matrix<double, 6, 6> J;
+    for (int j = 0; j < 6; ++j) {
+      wire::ArmVector dq = q;
+      dq[j] += 1e-6;
+      const Eigen::Isometry3d Xd = k.linkPose("tcp", dq);
+      J.block<3, 1>(0, j) = (Xd.translation() - X.translation()) / 1e-6;
+      const Eigen::AngleAxisd dr(Xd.linear() * X.linear().transpose());
+      J.block<3, 1>(3, j) = dr.angle() * dr.axis() / 1e-6;
+    }
+    q += J.transpose() * (J * J.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
+  }
+  return q;
+}
+
+wire::JointTrajectory line(const wire::ArmVector& a, const wire::ArmVector& b, double duration_s) {
+  wire::JointTrajectory t;
+  t.points.push_back({0.0, a, wire::ArmVector::Zero()});
+  t.points.push_back({duration_s, b, wire::ArmVector::Zero()});
+  return t;
+}
+
+/// Top-down grasp of `object` on the table by joint commands; returns the slip (m) of the object
+/// relative to the hand between the start of the lift and 5 s of holding it 20 cm up.
+double liftAndHold(const std::string& object, double* lifted_m) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(isolation(), {catalogue.get(object)});
+  World world(scene);
+  const Surface& table = scene->surface("table46");
+  // Far enough out that the upper arm leans forward, clear of the basket behind it.
+  world.placeOnSurface(object, table, 0.05, 0.12);
+  world.stepFor(0.5);
+  const motion::Kinematics k = motion::Kinematics::loadDefault();
+
+  const Eigen::Isometry3d X_VW = world.X_WV().inverse();
+  const Eigen::Vector3d p_V = X_VW * world.objectPose(object).translation();
+  // Approach straight down (tcp z = -V z), closing along V x.
+  Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+  grasp.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // columns: x = V y, y = V x, z = -V z
+  const double half_height = catalogue.get(object).size_m.z() / 2;
+  grasp.translation() = p_V + Eigen::Vector3d(0, 0, std::max(0.0, half_height - 0.02));
+  Eigen::Isometry3d pre = grasp, lift = grasp;
+  pre.translation().z() += 0.15;
+  lift.translation().z() += 0.20;
+  const wire::ArmVector seed = (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished();
+  const wire::ArmVector q_pre = solveIk(k, pre, seed);
+  const wire::ArmVector q_grasp = solveIk(k, grasp, q_pre);
+  const wire::ArmVector q_lift = solveIk(k, lift, q_grasp);
+  EXPECT_LT((k.linkPose("tcp", q_grasp).translation() - grasp.translation()).norm(), 1e-4);
+
+  world.setGripperWidth(0.085);
+  world.setArmConfiguration(q_pre);
+  const auto descend = world.executeTrajectory(line(q_pre, q_grasp, 2.0));
+  EXPECT_EQ(descend.status, wire::MotionStatus::kSucceeded) << descend.reason << "\nq_pre "
+      << q_pre.transpose() << "\nq_grasp " << q_grasp.transpose();
+  world.runGripper({0.0, 0.05, 100});
+  EXPECT_EQ(world.gripperState(), GripperDriver::State::kHolding);
+
+  const Eigen::Isometry3d start_rel = world.X_WTcp().inverse() * world.objectPose(object);
+  const double z0 = world.objectPose(object).translation().z();
+  const auto up = world.executeTrajectory(line(q_grasp, q_lift, 2.0));
+  EXPECT_EQ(up.status, wire::MotionStatus::kSucceeded) << up.reason << "\nq_lift " << q_lift.transpose()
+      << "\nq " << world.armPositions().transpose();
+  if (std::getenv("SCOOTER_DEBUG_CONTACTS")) {
+    const mjModel* m = world.model();
+    const mjData* d = world.data();
+    for (int c = 0; c < d->ncon; ++c) {
+      mjtNum f[6];
+      mj_contactForce(m, d, c, f);
+      std::printf("contact %s - %s  %.1f N\n", mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[d->contact[c].geom1]),
+                  mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[d->contact[c].geom2]), f[0]);
+    }
+  }
+  world.stepFor(5.0);
+  *lifted_m = world.objectPose(object).translation().z() - z0;
+  const Eigen::Isometry3d end_rel = world.X_WTcp().inverse() * world.objectPose(object);
+  return (end_rel.translation() - start_rel.translation()).norm();
+}
+
+TEST(Physics, GripperLiftsAndHoldsA50mmBox) {
+  double lifted = 0;
+  const double slip = liftAndHold("toy_block", &lifted);
+  EXPECT_NEAR(lifted, 0.20, 0.01);
+  EXPECT_LT(slip, 0.005);
+  RecordProperty("slip_m", std::to_string(slip));
+}
+
+TEST(Physics, GripperLiftsAndHoldsA66mmCan) {
+  double lifted = 0;
+  const double slip = liftAndHold("soda_can", &lifted);
+  EXPECT_NEAR(lifted, 0.20, 0.01);
+  EXPECT_LT(slip, 0.005);
+  RecordProperty("slip_m", std::to_string(slip));
+}
+
+TEST(Physics, BaseDrivesOnTheFloor) {
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml");
+  World world(scene);
+  const Pose2d start = world.basePose();
+  world.driveBase(0.5, 0.0);
+  ASSERT_TRUE(world.stepFor(2.0));
+  world.driveBase(0.0, 0.0);
+  ASSERT_TRUE(world.stepFor(0.5));
+  const Pose2d end = world.basePose();
+  const Eigen::Vector2d forward(-std::sin(start.yaw_rad), std::cos(start.yaw_rad));
+  const double travelled = (Eigen::Vector2d(end.x_m - start.x_m, end.y_m - start.y_m)).dot(forward);
+  EXPECT_NEAR(travelled, 1.0, 0.05);
+  world.driveBase(0.0, 0.5);
+  ASSERT_TRUE(world.stepFor(2.0));
+  world.driveBase(0.0, 0.0);
+  ASSERT_TRUE(world.stepFor(0.5));
+  EXPECT_NEAR(world.basePose().yaw_rad - end.yaw_rad, 1.0, 0.05);
+}
+
+}  // namespace
+}  // namespace scooter::twin

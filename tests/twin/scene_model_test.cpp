@@ -1,0 +1,120 @@
+#include "scooter/twin/scene_model.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::twin {
+namespace {
+
+using testing::HasSubstr;
+using testing::ThrowsMessage;
+namespace fs = std::filesystem;
+
+fs::path scene(const std::string& name) { return wire::projectRoot() / "scenes" / name; }
+
+TEST(SceneModel, EverySceneLoadsWithItsSurfacesAndStartPoints) {
+  struct Expect {
+    const char* file;
+    std::vector<std::string> surfaces;
+    std::vector<std::string> starts;
+    size_t tags;
+  };
+  const std::vector<Expect> scenes = {
+      {"isolation.xml", {"table46"}, {"start_point"}, 0},
+      {"kitchen_insitu.xml", {"table73", "table31", "shelf_top", "shelf_middle"}, {"start_point_1"}, 0},
+      {"kitchen_pnp.xml",
+       {"table73", "table31", "shelf_top", "shelf_middle", "table108", "counter87", "ground"},
+       {"start_point_1", "start_point_2"}, 28},
+  };
+  for (const auto& e : scenes) {
+    SCOPED_TRACE(e.file);
+    const auto model = SceneModel::load(scene(e.file));
+    EXPECT_EQ(model->robot().sensor_cameras.size(), 5u);
+    for (const auto& s : e.surfaces) EXPECT_NO_THROW(model->surface(s));
+    for (const auto& s : e.starts) EXPECT_TRUE(model->startPoint(s));
+    EXPECT_EQ(model->tags().size(), e.tags);
+  }
+  const auto isolation = SceneModel::load(scene("isolation.xml"));
+  EXPECT_NEAR(isolation->surface("table46").X_WS.translation().z(), 0.46, 1e-9);
+  const auto insitu = SceneModel::load(scene("kitchen_insitu.xml"));
+  EXPECT_NEAR(insitu->surface("shelf_top").X_WS.translation().z(), 1.00, 1e-9);
+  EXPECT_NEAR(insitu->surface("shelf_middle").X_WS.translation().z(), 0.69, 1e-9);
+  EXPECT_NEAR(insitu->surface("table31").X_WS.translation().z(), 0.31, 1e-9);
+  EXPECT_NEAR(insitu->surface("table73").X_WS.translation().z(), 0.73, 1e-9);
+  const auto pnp = SceneModel::load(scene("kitchen_pnp.xml"));
+  EXPECT_NEAR(pnp->surface("table108").X_WS.translation().z(), 1.08, 1e-9);
+  EXPECT_NEAR(pnp->surface("counter87").X_WS.translation().z(), 0.87, 1e-9);
+}
+
+TEST(SceneModel, RobotModelAloneAndEveryObjectLoad) {
+  char error[1000] = "";
+  mjModel* robot = mj_loadXML((wire::projectRoot() / "models/robot.xml").c_str(), nullptr, error,
+                              sizeof error);
+  ASSERT_TRUE(robot) << error;
+  mj_deleteModel(robot);
+
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto model = SceneModel::load(scene("isolation.xml"), catalogue.objects());
+  ASSERT_EQ(model->objects().size(), 30u);
+  for (const auto& object : model->objects()) {
+    // The MJCF's mass is the catalogue's (within 1%).
+    double mass = 0;
+    for (int b = 0; b < model->model()->nbody; ++b)
+      if (b == object.body || model->model()->body_parentid[b] == object.body)
+        mass += model->model()->body_mass[b];
+    EXPECT_NEAR(mass, object.spec.mass_kg, 0.01 * object.spec.mass_kg) << object.spec.name;
+  }
+}
+
+TEST(SceneModel, MalformedSceneNamesTheFileAndLine) {
+  const fs::path bad = fs::path(testing::TempDir()) / "bad_scene.xml";
+  std::ofstream(bad) << "<mujoco>\n  <worldbody>\n    <geom type=\"box\" size=\"1 1\"/>\n  </worldbody>\n</mujoco>\n";
+  EXPECT_THAT([&] { SceneModel::load(bad); },
+              ThrowsMessage<std::runtime_error>(
+                  testing::AllOf(HasSubstr("bad_scene.xml"), HasSubstr("line = 3"))));
+  EXPECT_THAT([&] { SceneModel::load("/no/such/scene.xml"); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("/no/such/scene.xml")));
+}
+
+TEST(SceneModel, SceneWithoutTheRobotIsAClearError) {
+  const fs::path bare = fs::path(testing::TempDir()) / "bare_scene.xml";
+  std::ofstream(bare) << "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 1\"/></worldbody></mujoco>\n";
+  EXPECT_THAT([&] { SceneModel::load(bare); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("must include models/robot.xml")));
+}
+
+TEST(SceneModel, MalformedObjectFileIsNamed) {
+  const fs::path dir = fs::path(testing::TempDir()) / "objects";
+  fs::create_directories(dir);
+  const fs::path bad = dir / "broken_thing.xml";
+  std::ofstream(bad) << "<mujoco><worldbody><body name=\"broken_thing\"><freejoint/>"
+                        "<geom type=\"sphere\" size=\"oops\"/></body></worldbody></mujoco>\n";
+  ObjectSpec spec;
+  spec.name = "broken_thing";
+  spec.file = bad;
+  spec.size_m = Eigen::Vector3d(0.05, 0.05, 0.05);
+  spec.mass_kg = 0.1;
+  EXPECT_THAT([&] { SceneModel::load(scene("isolation.xml"), {spec}); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("broken_thing.xml")));
+}
+
+TEST(World, StartsAtTheStartPointWithObjectsStowed) {
+  const auto model = SceneModel::load(scene("kitchen_pnp.xml"),
+                                      {ObjectCatalogue::loadDefault().get("soda_can")});
+  World world(model);
+  const Pose2d start = *model->startPoint("start_point_1");
+  EXPECT_NEAR(world.basePose().x_m, start.x_m, 1e-12);
+  EXPECT_GT(world.objectPose("soda_can").translation().x(), 50);
+  world.setBasePose(*model->startPoint("start_point_2"));
+  EXPECT_NEAR(world.X_WV().linear().col(1).dot(Eigen::Vector3d(-1, 0, 0)), 1, 1e-9);  // faces -x
+}
+
+}  // namespace
+}  // namespace scooter::twin

@@ -1,0 +1,201 @@
+// Rendering tests (OSMesa): depth accuracy, the noise model on real renders, the laser spots and
+// their occlusion. Label: render.
+
+#include "scooter/twin/sensor_rig.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <gtest/gtest.h>
+
+#include "scooter/perception/cloud_fusion.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::twin {
+namespace {
+
+std::shared_ptr<const SceneModel> testScene() {
+  return SceneModel::load(wire::projectRoot() / "tests" / "data" / "sensor_scene.xml");
+}
+
+void setMocap(World& world, const char* body, const Eigen::Isometry3d& X_WB) {
+  const mjModel* m = world.model();
+  const int mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, body)];
+  mjData* d = world.data();
+  const Eigen::Quaterniond q(X_WB.linear());
+  for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mocap + i] = X_WB.translation()[i];
+  d->mocap_quat[4 * mocap] = q.w();
+  d->mocap_quat[4 * mocap + 1] = q.x();
+  d->mocap_quat[4 * mocap + 2] = q.y();
+  d->mocap_quat[4 * mocap + 3] = q.z();
+  world.forward();
+}
+
+/// Puts the wall's front face perpendicular to sensor i's optical axis, distance_m away.
+void wallInFront(World& world, const SensorRig& rig, int sensor, double distance_m) {
+  const Eigen::Isometry3d X_WS = world.X_WV() * rig.cameraModel(world, sensor).X_VS;
+  Eigen::Isometry3d X_WB = X_WS;  // the box's z along the optical axis
+  X_WB.translation() = X_WS * Eigen::Vector3d(0, 0, distance_m + 0.005);
+  setMocap(world, "wall", X_WB);
+}
+
+TEST(SensorRig, PlaneAtOneMetreRendersAtThatDepth) {
+  const auto scene = testScene();
+  World world(scene);
+  SensorRigOptions options;
+  options.noise = false;
+  SensorRig rig(*scene, options);
+  Renderer renderer(scene->model());
+  world.setBasePose({0, 0, M_PI});  // facing away from the table: only the wall in front
+  for (int sensor = 0; sensor < rig.sensorCount(); ++sensor) {
+    wallInFront(world, rig, sensor, 1.0);
+    const auto frame = rig.captureOne(world, renderer, sensor);
+    double sum = 0;
+    int n = 0, central = 0;
+    for (int v = 120; v < 360; ++v)
+      for (int u = 160; u < 480; ++u, ++central) {
+        const float z = frame.depth.at(u, v);
+        if (std::abs(z - 1.0) > 0.1) continue;  // something nearer (the robot's own parts)
+        sum += z - 1.0;
+        ++n;
+      }
+    EXPECT_GT(n, central * 0.8) << frame.sensor_name;
+    EXPECT_LE(std::abs(sum / n), 0.002) << frame.sensor_name;
+  }
+}
+
+TEST(SensorRig, NoiseSpreadOnARenderedPlaneMatchesTheModel) {
+  const auto scene = testScene();
+  World world(scene);
+  SensorRigOptions options;
+  options.seed = 11;
+  SensorRig rig(*scene, options);
+  Renderer renderer(scene->model());
+  const int sensor = 0;
+  wallInFront(world, rig, sensor, 1.0);
+  constexpr int kFrames = 40;
+  std::vector<double> sum(640 * 480, 0), sum2(640 * 480, 0);
+  std::vector<int> count(640 * 480, 0);
+  for (int f = 0; f < kFrames; ++f) {
+    const auto frame = rig.captureOne(world, renderer, sensor);
+    for (int v = 140; v < 340; v += 2)
+      for (int u = 200; u < 440; u += 2) {
+        const size_t i = v * 640 + u;
+        const float z = frame.depth.data[i];
+        if (z <= 0) continue;
+        sum[i] += z;
+        sum2[i] += double(z) * z;
+        ++count[i];
+      }
+  }
+  double var = 0;
+  int n = 0;
+  for (size_t i = 0; i < sum.size(); ++i) {
+    if (count[i] < kFrames) continue;
+    const double mean = sum[i] / count[i];
+    var += (sum2[i] / count[i] - mean * mean) * count[i] / (count[i] - 1.0);
+    ++n;
+  }
+  ASSERT_GT(n, 5000);
+  const double measured = std::sqrt(var / n);
+  const double model = axialSigma(options.depth, 1.0);
+  EXPECT_NEAR(measured / model, 1.0, 0.2) << "measured " << measured << " model " << model;
+}
+
+/// Intensity-weighted centre of the laser's contribution (image with laser minus without).
+std::optional<Eigen::Vector2d> spotCentre(const wire::IrImage& on, const wire::IrImage& off) {
+  double su = 0, sv = 0, sw = 0;
+  for (int v = 0; v < on.height_px; ++v)
+    for (int u = 0; u < on.width_px; ++u) {
+      const double w = std::max(0, int(on.at(u, v)) - int(off.at(u, v)));
+      if (w < 20) continue;
+      su += w * (u + 0.5);
+      sv += w * (v + 0.5);
+      sw += w;
+    }
+  if (sw <= 0) return std::nullopt;
+  return Eigen::Vector2d(su / sw, sv / sw);
+}
+
+TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
+  const auto scene = testScene();
+  World world(scene);
+  Renderer renderer(scene->model());
+  SensorRigOptions options;
+  options.seed = 5;
+  const Eigen::Vector3d target_W = world.X_WV() * Eigen::Vector3d(-0.1, 1.05, 0.46);
+
+  auto captureWithAndWithout = [&]() {
+    SensorRig off_rig(*scene, options), on_rig(*scene, options);  // same seed: same noise
+    world.aimLaserAt(target_W, 0);
+    const auto off = off_rig.capture(world, renderer);
+    world.aimLaserAt(target_W, 1);
+    const auto on = on_rig.capture(world, renderer);
+    return std::make_pair(on, off);
+  };
+
+  auto [on, off] = captureWithAndWithout();
+  const auto hits = world.laserHits();
+  ASSERT_EQ(hits.size(), 1u);
+  const Eigen::Vector3d hit_V = world.X_WV().inverse() * hits[0].p_W;
+  EXPECT_NEAR(hit_V.z(), 0.46, 1e-6);  // on the table top
+  int seen = 0;
+  for (size_t s = 0; s < on.size(); ++s) {
+    const auto px = on[s].camera.projectFromVehicle(hit_V);
+    const auto centre = spotCentre(on[s].ir, off[s].ir);
+    if (!px || !on[s].ir.contains(int(px->x()), int(px->y()))) {
+      EXPECT_FALSE(centre) << on[s].sensor_name << " shows a spot it cannot see";
+      continue;
+    }
+    ASSERT_TRUE(centre) << on[s].sensor_name;
+    EXPECT_LE((*centre - *px).norm(), 2.0) << on[s].sensor_name;
+    ++seen;
+  }
+  EXPECT_GE(seen, 3);
+
+  // An occluder halfway between the high sensor and the hit point hides the spot from it only.
+  const int high = 4;
+  ASSERT_EQ(on[high].sensor_name, "sensor_high_44");
+  const Eigen::Vector3d sensor_W = world.X_WV() * on[high].camera.X_VS.translation();
+  Eigen::Isometry3d X_occluder = Eigen::Isometry3d::Identity();
+  X_occluder.translation() = 0.5 * (sensor_W + hits[0].p_W);
+  setMocap(world, "occluder", X_occluder);
+  ASSERT_EQ(world.laserHits().size(), 1u);  // the beam itself still reaches the table
+  auto [on2, off2] = captureWithAndWithout();
+  EXPECT_FALSE(spotCentre(on2[high].ir, off2[high].ir));
+  int still_seen = 0;
+  for (size_t s = 0; s < on2.size(); ++s) still_seen += spotCentre(on2[s].ir, off2[s].ir).has_value();
+  EXPECT_GE(still_seen, 2);
+}
+
+TEST(SensorRig, SameSeedSameCaptureAndFusedCloudInVehicleFrame) {
+  const auto scene = testScene();
+  World world(scene);
+  Renderer renderer(scene->model());
+  SensorRigOptions options;
+  options.seed = 21;
+  SensorRig a(*scene, options), b(*scene, options);
+  const auto fa = a.capture(world, renderer);
+  const auto fb = b.capture(world, renderer);
+  ASSERT_EQ(fa.size(), 5u);
+  for (size_t s = 0; s < fa.size(); ++s) {
+    EXPECT_EQ(fa[s].depth.data, fb[s].depth.data);
+    EXPECT_EQ(fa[s].ir.data, fb[s].ir.data);
+  }
+  // The table top, seen by several sensors, fuses at 0.46 m in the vehicle frame.
+  const auto cloud = perception::CloudFusion().compute(fa);
+  int on_table = 0;
+  for (const auto& p : cloud.points_V)
+    if (std::abs(p.x()) < 0.5 && p.y() > 0.85 && p.y() < 1.35 && std::abs(p.z() - 0.46) < 0.01)
+      ++on_table;
+  EXPECT_GT(on_table, 50000);
+
+  // The same when the scooter stands elsewhere: the cloud is in the vehicle frame.
+  world.setBasePose({2.0, -1.0, 0.0});
+  const auto moved = perception::CloudFusion().compute(SensorRig(*scene, options).capture(world, renderer));
+  int floor_points = 0;
+  for (const auto& p : moved.points_V) floor_points += std::abs(p.z()) < 0.01;
+  EXPECT_GT(floor_points, 50000);
+}
+
+}  // namespace
+}  // namespace scooter::twin
