@@ -58,7 +58,8 @@ TEST(SensorRig, PlaneAtOneMetreRendersAtThatDepth) {
         sum += z - 1.0;
         ++n;
       }
-    EXPECT_GT(n, central * 0.8) << frame.sensor_name;
+    // The 55-degree sensors also see the arm (home pose) in part of the centre.
+    EXPECT_GT(n, central * 0.3) << frame.sensor_name;
     EXPECT_LE(std::abs(sum / n), 0.002) << frame.sensor_name;
   }
 }
