@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "scooter/motion/kinematics.hpp"
@@ -61,8 +62,7 @@ TEST(KinematicsCrossCheck, UrdfForwardKinematicsEqualsMjcfAt200Configurations) {
   }
   EXPECT_LE(worst_m, 1e-3);
   EXPECT_LE(worst_rad, 0.1 * M_PI / 180);
-  RecordProperty("worst_position_m", std::to_string(worst_m));
-  RecordProperty("worst_angle_rad", std::to_string(worst_rad));
+  std::printf("worst position error %.3e m, worst angle error %.3e rad\n", worst_m, worst_rad);
 }
 
 TEST(KinematicsCrossCheck, InertiaAndLimitsAgree) {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "scooter/perception/cloud_fusion.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -61,6 +63,8 @@ TEST(SensorRig, PlaneAtOneMetreRendersAtThatDepth) {
     // The 55-degree sensors also see the arm (home pose) in part of the centre.
     EXPECT_GT(n, central * 0.3) << frame.sensor_name;
     EXPECT_LE(std::abs(sum / n), 0.002) << frame.sensor_name;
+    std::printf("%s: mean depth error %.2e m over %d wall pixels\n", frame.sensor_name.c_str(),
+                sum / n, n);
   }
 }
 
@@ -100,6 +104,7 @@ TEST(SensorRig, NoiseSpreadOnARenderedPlaneMatchesTheModel) {
   const double measured = std::sqrt(var / n);
   const double model = axialSigma(options.depth, 1.0);
   EXPECT_NEAR(measured / model, 1.0, 0.2) << "measured " << measured << " model " << model;
+  std::printf("noise spread at 1 m: measured %.3f mm, model %.3f mm\n", 1e3 * measured, 1e3 * model);
 }
 
 /// Intensity-weighted centre of the laser's contribution (image with laser minus without).
