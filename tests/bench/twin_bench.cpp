@@ -13,7 +13,7 @@ namespace {
 
 const std::vector<std::string> kSix = {"soda_can", "mug", "cereal_box", "apple", "toy_block", "water_bottle"};
 
-std::shared_ptr<const SceneModel> sixObjects(World** world_out = nullptr) {
+std::shared_ptr<const SceneModel> sixObjects() {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
   std::vector<ObjectSpec> specs;
   for (const auto& n : kSix) specs.push_back(catalogue.get(n));
