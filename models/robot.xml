@@ -21,7 +21,10 @@
           tolerance="1e-10" noslip_iterations="0">
     <flag multiccd="enable"/>
   </option>
-  <size nconmax="2000" njmax="8000"/>
+  <!-- Room for ~400 contacts and 2000 constraint rows (30 objects resting: ~250 contacts). MuJoCo
+       2.2 sizes its stack from njmax quadratically: njmax 8000 meant 2.5 GB and 2 s per mjData;
+       2000 gives 160 MB and 0.12 s. -->
+  <size nconmax="400" njmax="2000"/>
   <visual>
     <global offwidth="1920" offheight="1080" fovy="45"/>
     <quality shadowsize="2048"/>

@@ -27,6 +27,17 @@ void placeSix(World& world) {
   world.stepFor(0.5);
 }
 
+// What a protocol pays to compile one trial's model: the scene with its objects.
+void BM_CompileScene(benchmark::State& state) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  std::vector<ObjectSpec> specs(catalogue.objects().begin(),
+                                catalogue.objects().begin() + state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", specs));
+  state.SetLabel(std::to_string(state.range(0)) + " objects");
+}
+BENCHMARK(BM_CompileScene)->Arg(6)->Arg(30)->Unit(benchmark::kMillisecond);
+
 void BM_CaptureFiveSensors(benchmark::State& state) {
   const auto scene = sixObjects();
   World world(scene);
