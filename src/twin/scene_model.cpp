@@ -49,8 +49,13 @@ mjModel* compileVirtual(const fs::path& virtual_path, const std::string& xml, st
 int requireId(const mjModel* m, mjtObj type, const char* name, const fs::path& scene) {
   const int id = mj_name2id(m, type, name);
   if (id < 0) {
-    static const char* kinds[] = {"", "body", "", "joint", "", "geom", "site", "camera"};
-    const char* kind = type < 8 ? kinds[type] : "element";
+    const char* kind = type == mjOBJ_BODY       ? "body"
+                       : type == mjOBJ_JOINT    ? "joint"
+                       : type == mjOBJ_GEOM     ? "geom"
+                       : type == mjOBJ_SITE     ? "site"
+                       : type == mjOBJ_CAMERA   ? "camera"
+                       : type == mjOBJ_ACTUATOR ? "actuator"
+                                                : "element";
     throw std::runtime_error(scene.string() + ": no " + std::string(kind) + " named '" + name +
                              "'; a scene must include models/robot.xml (as scenes/*.xml do)");
   }
@@ -76,14 +81,15 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
   if (!fs::is_regular_file(scene))
     throw std::runtime_error(scene_xml.string() + ": scene file does not exist");
 
-  // 1. The scene alone: MuJoCo's message then names the scene's own lines.
   std::string error;
-  mjModel* model = compileFile(scene, &error);
-  if (!model) throw std::runtime_error(scene.string() + ": MuJoCo cannot load the scene: " + error);
-
-  // 2. With objects: a wrapper beside the scene includes it and each object file.
-  if (!objects.empty()) {
-    mj_deleteModel(model);
+  mjModel* model = nullptr;
+  if (objects.empty()) {
+    model = compileFile(scene, &error);
+    if (!model)
+      throw std::runtime_error(scene.string() + ": MuJoCo cannot load the scene: " + error);
+  } else {
+    // A wrapper beside the scene (virtual: MuJoCo resolves includes relative to the main file)
+    // includes it and each object file, so the whole trial compiles once.
     std::ostringstream xml;
     xml << "<mujoco>\n  <include file=\"" << scene.filename().string() << "\"/>\n";
     for (const auto& spec : objects)
@@ -93,13 +99,18 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
     const fs::path wrapper = scene.parent_path() / ("__scooter_trial_" + scene.filename().string());
     model = compileVirtual(wrapper, xml.str(), &error);
     if (!model) {
-      // Name the object file that fails on its own, if one does.
+      // Only on failure: compile the parts alone, so the message names the culprit's own file
+      // and lines rather than the wrapper's include element.
+      std::string part_error;
+      mjModel* alone = compileFile(scene, &part_error);
+      if (!alone)
+        throw std::runtime_error(scene.string() + ": MuJoCo cannot load the scene: " + part_error);
+      mj_deleteModel(alone);
       for (const auto& spec : objects) {
-        std::string object_error;
-        mjModel* alone = compileFile(spec.file, &object_error);
+        alone = compileFile(spec.file, &part_error);
         if (!alone)
           throw std::runtime_error(spec.file.string() + ": MuJoCo cannot load object '" +
-                                   spec.name + "': " + object_error);
+                                   spec.name + "': " + part_error);
         mj_deleteModel(alone);
       }
       throw std::runtime_error(scene.string() + ": MuJoCo cannot add the objects to the scene: " +
