@@ -78,7 +78,8 @@ PreviewReport runPreview(const PreviewOptions& options) {
   // 5. Write each sensor's depth and IR, the fused cloud, the overview and the calibration.
   fs::create_directories(options.out_dir);
   nlohmann::json cameras = nlohmann::json::array();
-  for (const auto& frame : frames) {
+  for (size_t s = 0; s < frames.size(); ++s) {
+    const wire::SensorFrame& frame = frames[s];
     const fs::path depth_png = options.out_dir / ("depth_" + frame.sensor_name + ".png");
     const fs::path ir_png = options.out_dir / ("ir_" + frame.sensor_name + ".png");
     interface::writePng(depth_png, interface::colorizeDepth(frame.depth));
@@ -97,12 +98,7 @@ PreviewReport runPreview(const PreviewOptions& options) {
       std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
       summary.median_depth_m = valid[valid.size() / 2];
     }
-    for (const auto& p_V : report.laser_hits_V) {
-      const auto px = frame.camera.projectFromVehicle(p_V);
-      if (px && frame.ir.contains(static_cast<int>(px->x()), static_cast<int>(px->y())) &&
-          frame.ir.at(static_cast<int>(px->x()), static_cast<int>(px->y())) >= 250)
-        ++summary.laser_spots_visible;
-    }
+    summary.laser_spots_visible = static_cast<int>(rig.lastLaserSpots()[s].size());
     report.sensors.push_back(summary);
   }
   const perception::PointCloud cloud = perception::CloudFusion().compute(frames);

@@ -41,7 +41,8 @@ void addSpot(std::vector<double>* image, int w, int h, double cu, double cv, dou
 wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& depth,
                            const wire::Intrinsics& k, const DotPattern& pattern,
                            const std::vector<LaserSpot>& spots, bool sunlight, const IrParams& p,
-                           std::mt19937_64& rng) {
+                           std::mt19937_64& rng, std::vector<Eigen::Vector2d>* drawn_px) {
+  if (drawn_px) drawn_px->clear();
   const int w = depth.width_px, h = depth.height_px;
   std::vector<double> image(static_cast<size_t>(w) * h, p.ambient);
   std::normal_distribution<double> noise(0.0, p.read_noise);
@@ -86,6 +87,7 @@ wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& de
     if (z_seen <= 0 || std::abs(z_seen - spot.p_S.z()) > p.laser_depth_tolerance_m) continue;
     const double sigma = std::hypot(p.laser_radius_m * k.fx_px / spot.p_S.z(), p.laser_bloom_px);
     addSpot(&image, w, h, cu, cv, sigma, p.laser_peak);
+    if (drawn_px) drawn_px->emplace_back(cu, cv);
   }
 
   // 4. Read noise and 8-bit quantisation.

@@ -58,14 +58,14 @@ std::vector<wire::SensorFrame> SensorRig::capture(const World& world, Renderer& 
   const std::uint64_t capture_index = captures_++;
   const auto hits_V = laserHitsInVehicle(world);
   std::vector<wire::SensorFrame> frames;
-  clean_depth_.clear();
+  spots_px_.clear();
   for (size_t i = 0; i < cameras_.size(); ++i)
     frames.push_back(render(world, renderer, i, capture_index, hits_V));
   return frames;
 }
 
 wire::SensorFrame SensorRig::captureOne(const World& world, Renderer& renderer, int sensor_index) {
-  clean_depth_.clear();
+  spots_px_.clear();
   return render(world, renderer, static_cast<size_t>(sensor_index), captures_++,
                 laserHitsInVehicle(world));
 }
@@ -87,12 +87,12 @@ wire::SensorFrame SensorRig::render(const World& world, Renderer& renderer, size
 
   std::vector<LaserSpot> spots;
   for (const auto& p_V : hits_V) spots.push_back({frame.camera.X_VS.inverse() * p_V});
+  spots_px_.emplace_back();
   frame.ir = synthesiseIr(view.rgb, view.depth, frame.camera.intrinsics, patterns_[i], spots,
-                          options_.sunlight, options_.ir, rng);
+                          options_.sunlight, options_.ir, rng, &spots_px_.back());
   frame.depth = options_.noise
                     ? applyDepthNoise(view.depth, frame.camera.intrinsics, options_.depth, rng)
                     : applyRangeLimits(view.depth, options_.depth);
-  clean_depth_.push_back(view.depth);
   return frame;
 }
 

@@ -28,7 +28,7 @@ struct SensorSummary {
   std::string name;
   double valid_fraction = 0;  // pixels with depth
   double median_depth_m = 0;
-  int laser_spots_visible = 0;
+  int laser_spots_visible = 0;  // spots the sensor sees (twin ground truth, not a detection)
 };
 
 struct PreviewReport {

@@ -48,10 +48,12 @@ class DotPattern {
 };
 
 /// Synthesises the IR image from the rendered colour (its luminance stands in for the IR
-/// reflectance) and the clean depth.
+/// reflectance) and the clean depth. If drawn_px is given, it receives the pixel centre of each
+/// laser spot the sensor could see and that was drawn (ground truth, for the twin's own use).
 wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& clean_depth,
                            const wire::Intrinsics& k, const DotPattern& pattern,
                            const std::vector<LaserSpot>& spots, bool sunlight,
-                           const IrParams& p, std::mt19937_64& rng);
+                           const IrParams& p, std::mt19937_64& rng,
+                           std::vector<Eigen::Vector2d>* drawn_px = nullptr);
 
 }  // namespace scooter::twin

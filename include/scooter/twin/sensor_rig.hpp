@@ -36,9 +36,9 @@ class SensorRig {
   wire::SensorFrame captureOne(const World& world, Renderer& renderer, int sensor_index);
   /// One sensor's calibration in the world's current state.
   wire::CameraModel cameraModel(const World& world, int sensor_index) const;
-  /// The clean (noise-free, unlimited) depth of the last capture, per sensor: for tests and
-  /// ground-truth scoring only.
-  const std::vector<wire::DepthImage>& lastCleanDepth() const { return clean_depth_; }
+  /// Ground truth of the last capture, per sensor (in capture order): the pixel centres of the
+  /// laser spots drawn into its IR image. For the twin's operator, judge and reports only.
+  const std::vector<std::vector<Eigen::Vector2d>>& lastLaserSpots() const { return spots_px_; }
   int sensorCount() const { return static_cast<int>(cameras_.size()); }
   const SensorRigOptions& options() const { return options_; }
 
@@ -47,7 +47,7 @@ class SensorRig {
   std::vector<int> cameras_;
   std::vector<std::string> names_;
   std::vector<DotPattern> patterns_;
-  std::vector<wire::DepthImage> clean_depth_;
+  std::vector<std::vector<Eigen::Vector2d>> spots_px_;
   std::uint64_t captures_ = 0;
 
   wire::SensorFrame render(const World& world, Renderer& renderer, size_t sensor,
