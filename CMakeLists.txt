@@ -23,7 +23,6 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
-find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 
 # The project root, so the executable and tests find models/ and scenes/ from any directory
@@ -95,11 +94,11 @@ scooter_library(twin
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp
   PUBLIC wire twin perception interface
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+  PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(scooter-twin src/app/main.cpp)
 target_compile_options(scooter-twin PRIVATE ${SCOOTER_WARNINGS})
-target_link_libraries(scooter-twin PRIVATE experiment CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(scooter-twin PRIVATE experiment CLI11::CLI11)
 target_compile_definitions(scooter-twin PRIVATE SCOOTER_VERSION="${PROJECT_VERSION}")
 
 

@@ -22,7 +22,7 @@ scooter_test(kinematics_twin_test SOURCES twin/kinematics_cross_test.cpp
 scooter_test(depth_noise_test SOURCES twin/depth_noise_test.cpp LIBS twin LABELS quick)
 scooter_test(sensor_test SOURCES twin/sensor_rig_test.cpp LIBS twin perception mujoco::mujoco
              LABELS render)
-scooter_test(physics_test SOURCES twin/physics_test.cpp LIBS twin motion mujoco::mujoco LABELS physics)
+scooter_test(physics_test SOURCES twin/physics_test.cpp LIBS twin motion LABELS physics)
 scooter_test(perception_test SOURCES perception/cloud_fusion_test.cpp LIBS perception
              LABELS quick)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)

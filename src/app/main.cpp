@@ -3,9 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -60,7 +61,7 @@ void addPreview(CLI::App& app, PreviewOptions& options, std::string& laser, std:
 
 void parseObjects(const std::string& text, PreviewOptions& options) {
   if (text.empty()) return;
-  if (std::all_of(text.begin(), text.end(), ::isdigit)) {
+  if (std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); })) {
     options.random_objects = std::stoi(text);
     return;
   }

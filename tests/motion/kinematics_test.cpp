@@ -17,9 +17,8 @@ TEST(Kinematics, LoadsTheRobotUrdf) {
   }
 }
 
-// The UR5's DH parameters (DESIGN §2): at q = 0 the arm is stretched out; the flange lies
-// a2 + a3 from the shoulder axis horizontally, d1 - d5 up... checked via the distances the DH
-// table implies.
+// The UR5's DH parameters (DESIGN §2): at q = 0 the arm is stretched out along the base's x
+// axis, so the flange lies |a2| + |a3| out, d4 + d6 to the side and d1 - d5 up.
 TEST(Kinematics, MatchesTheUr5DhTable) {
   const Kinematics k = Kinematics::loadDefault();
   const wire::ArmVector q = wire::ArmVector::Zero();

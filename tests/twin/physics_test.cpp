@@ -1,12 +1,7 @@
 // Physics tests: every catalogue object rests on the 46 cm table; the gripper holds a box and a
 // can through a lift. Label: physics.
 
-#include <mujoco/mujoco.h>
-
 #include <gtest/gtest.h>
-
-#include <cstdio>
-#include <cstdlib>
 
 #include "scooter/motion/kinematics.hpp"
 #include "scooter/twin/world.hpp"
@@ -108,16 +103,6 @@ double liftAndHold(const std::string& object, double* lifted_m) {
   const auto up = world.executeTrajectory(line(q_grasp, q_lift, 2.0));
   EXPECT_EQ(up.status, wire::MotionStatus::kSucceeded) << up.reason << "\nq_lift " << q_lift.transpose()
       << "\nq " << world.armPositions().transpose();
-  if (std::getenv("SCOOTER_DEBUG_CONTACTS")) {
-    const mjModel* m = world.model();
-    const mjData* d = world.data();
-    for (int c = 0; c < d->ncon; ++c) {
-      mjtNum f[6];
-      mj_contactForce(m, d, c, f);
-      std::printf("contact %s - %s  %.1f N\n", mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[d->contact[c].geom1]),
-                  mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[d->contact[c].geom2]), f[0]);
-    }
-  }
   world.stepFor(5.0);
   *lifted_m = world.objectPose(object).translation().z() - z0;
   const Eigen::Isometry3d end_rel = world.X_WTcp().inverse() * world.objectPose(object);
