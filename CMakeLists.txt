@@ -18,7 +18,7 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree search)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree octree search sample_consensus segmentation)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -57,9 +57,15 @@ scooter_library(wire
 
 # ---- The stack ----------------------------------------------------------------------------------
 scooter_library(perception
-  SOURCES src/perception/cloud_fusion.cpp src/perception/point_cloud_io.cpp
+  SOURCES
+    src/perception/cloud_fusion.cpp
+    src/perception/point_cloud_io.cpp
+    src/perception/laser_detector.cpp
+    src/perception/segmenter.cpp
+    src/perception/perception.cpp
+    src/perception/params.cpp
   PUBLIC wire
-  PRIVATE scooter_pcl)
+  PRIVATE scooter_pcl opencv_core opencv_imgproc yaml-cpp)
 scooter_library(grasping
   SOURCES src/grasping/grasp.cpp
   PUBLIC wire perception)
@@ -87,12 +93,14 @@ scooter_library(twin
     src/twin/ir_model.cpp
     src/twin/sensor_rig.cpp
     src/twin/arm_driver.cpp
+    src/twin/operator.cpp
   PUBLIC wire
   PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads)
 
 # ---- Experiments and the executable --------------------------------------------------------------
 scooter_library(experiment
-  SOURCES src/experiment/preview.cpp src/experiment/placement.cpp
+  SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
+    src/experiment/scoring.cpp
   PUBLIC wire twin perception interface
   PRIVATE nlohmann_json::nlohmann_json)
 

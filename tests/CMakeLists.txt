@@ -23,8 +23,12 @@ scooter_test(depth_noise_test SOURCES twin/depth_noise_test.cpp LIBS twin LABELS
 scooter_test(sensor_test SOURCES twin/sensor_rig_test.cpp LIBS twin perception mujoco::mujoco
              LABELS render)
 scooter_test(physics_test SOURCES twin/physics_test.cpp LIBS twin motion LABELS physics)
-scooter_test(perception_test SOURCES perception/cloud_fusion_test.cpp LIBS perception
-             LABELS quick)
+scooter_test(perception_test
+             SOURCES perception/cloud_fusion_test.cpp perception/laser_detector_test.cpp
+                     perception/segmenter_test.cpp
+             LIBS perception LABELS quick)
+scooter_test(perception_eval_test SOURCES experiment/perception_eval_test.cpp LIBS experiment
+             LABELS render)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)
 target_compile_definitions(cli_test PRIVATE SCOOTER_TWIN_BIN="$<TARGET_FILE:scooter-twin>")
 add_dependencies(cli_test scooter-twin)

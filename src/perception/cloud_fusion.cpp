@@ -42,11 +42,13 @@ PointCloud CloudFusion::compute(const std::vector<wire::SensorFrame>& frames) co
         const Eigen::Vector3f p_S((u + 0.5f - cx) * z / fx, (v + 0.5f - cy) * z / fy, z);
         cloud.points_V.push_back(R * p_S + t);
         cloud.sensor.push_back(static_cast<std::uint8_t>(s));
+        cloud.pixel.push_back(static_cast<std::uint32_t>(v) * k.width_px + u);
       }
   }
   if (params_.voxel_leaf_m <= 0 || cloud.empty()) return cloud;
 
-  // Voxel filter per sensor, so each point keeps the sensor that saw it.
+  // Voxel filter per sensor, so each point keeps the sensor that saw it (not its pixel: a voxel's
+  // centroid is no pixel's point).
   PointCloud filtered;
   filtered.viewpoints_V = cloud.viewpoints_V;
   const float leaf = static_cast<float>(params_.voxel_leaf_m);

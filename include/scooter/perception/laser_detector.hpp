@@ -1,0 +1,76 @@
+#pragma once
+// Step 2 of perception (paper §5.2, DESIGN §3 "Laser pointer"): find the dual laser pointer's
+// spots in the sensors' IR images, place them in 3D with each sensor's own depth, and keep the
+// positions that agree across sensors.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "scooter/wire/types.hpp"
+
+namespace scooter::perception {
+
+struct LaserDetectorParams {
+  double blur_sigma_px = 1.0;         // smoothing matched to a spot (a spot is 2-5 px across)
+  double background_sigma_px = 8.0;   // the local background the spot must stand out from
+  double min_contrast = 125;          // grey levels above the local background, after smoothing
+                                      //   (spots measured 127-171 at night; edges and dot
+                                      //   clusters mostly under 120)
+  int min_peak = 250;                 // a 5 mW spot saturates the IR camera: the area must
+                                      //   hold a pixel this bright (edges and dots do not)
+  int min_area_px = 6;                // smaller: a dot of the IR pattern, not a laser spot
+  int max_area_px = 200;              // larger: a sunlit patch
+  int depth_window_px = 3;            // median depth over (2w+1)^2 pixels around a spot
+  double agree_m = 0.02;              // spots closer than this in 3D are the same spot
+  int min_sensors = 2;                // a position must be seen by this many sensors, except
+  bool accept_single_if_unique = true;  // a spot only one sensor sees, when it is the only
+                                        //   candidate in every image (nothing to confuse it)
+  double pair_min_m = 0.01;           // the two beams' spots: 3 cm apart on a surface facing
+  double pair_max_m = 0.10;           //   the user, farther apart on slanted surfaces
+};
+
+/// A bright area in one IR image.
+struct SpotCandidate {
+  int sensor = 0;
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();  // intensity-weighted centre (pixel centres +0.5)
+  double contrast = 0;
+  int peak = 0;                  // brightest raw grey level in the area
+  int area_px = 0;
+  bool has_depth = false;
+  Eigen::Vector3d p_V = Eigen::Vector3d::Zero();
+};
+
+struct LaserDetection {
+  enum class State { kNotDetected, kAiming, kConfirming };
+  State state = State::kNotDetected;
+  /// The detected spots (one when aiming, two when confirming), vehicle frame, most supported
+  /// first; each is the mean of the agreeing sensors' positions.
+  std::vector<Eigen::Vector3d> spots_V;
+  std::vector<int> support;              // sensors agreeing on each spot
+  std::vector<SpotCandidate> candidates;  // every bright area found, for drawing
+  std::string reason;                     // why nothing was detected
+
+  bool detected() const { return state != State::kNotDetected; }
+  /// The point the user means: the aiming spot; when confirming, the spot nearest previous_V
+  /// (the aiming spot seen before the second beam came on), or the first spot.
+  Eigen::Vector3d pointOfInterest(const Eigen::Vector3d* previous_V = nullptr) const;
+};
+
+class LaserDetector {
+ public:
+  explicit LaserDetector(LaserDetectorParams params = {});
+  /// Never throws on bad data: missing depth, NaNs, empty or malformed frames give fewer
+  /// candidates and, in the end, kNotDetected with a reason.
+  LaserDetection compute(const std::vector<wire::SensorFrame>& frames) const;
+  /// The bright areas of one frame (step 1, exposed for tests and images).
+  std::vector<SpotCandidate> candidates(const wire::SensorFrame& frame, int sensor) const;
+  const LaserDetectorParams& params() const { return params_; }
+
+ private:
+  LaserDetectorParams params_;
+};
+
+const char* name(LaserDetection::State state);
+
+}  // namespace scooter::perception

@@ -1,0 +1,62 @@
+#pragma once
+// Steps 3 and 4 of perception (paper §5.3, DESIGN §3 "Preprocessing"): remove the roughly
+// horizontal planes (tables, shelves, floor) with RANSAC, then keep the Euclidean cluster nearest
+// the laser point; a cluster under min_cluster_points gives way to every point within
+// ball_radius_m of the laser point.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "scooter/perception/point_cloud.hpp"
+
+namespace scooter::perception {
+
+struct SegmenterParams {
+  double plane_distance_m = 0.015;      // RANSAC inlier distance
+  double plane_max_angle_deg = 5;       // a plane's normal at most this far from vertical
+  int plane_min_inliers = 13000;        // a plane is removed only with this many inliers
+  double max_removed_fraction = 0.7;    // no new plane is sought once this much is removed
+  int max_planes = 5;
+  int ransac_sample_points = 20000;     // RANSAC fits on an even subsample (speed); inliers are
+                                        //   then counted and removed on the whole cloud
+  int ransac_iterations = 300;
+  double cluster_tolerance_m = 0.005;   // Euclidean clustering
+  int min_cluster_points = 500;
+  double ball_radius_m = 0.1;           // the fallback
+  double crop_half_extent_m = 0.3;      // clustering runs in this box around the laser point
+                                        //   (every catalogue object fits in it)
+};
+
+/// A removed plane: n . p + d = 0 in the vehicle frame, |n| = 1, n.z > 0.
+struct Plane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double d = 0;
+  size_t inliers = 0;
+};
+
+struct Segment {
+  std::vector<int> indices;       // into the input cloud
+  bool ball_fallback = false;
+  size_t cluster_points = 0;      // size of the nearest cluster (before any fallback)
+  std::vector<Plane> planes;      // removed, in order
+  size_t plane_points_removed = 0;
+};
+
+class Segmenter {
+ public:
+  explicit Segmenter(SegmenterParams params = {});
+  /// Removes planes, then segments around laser_V. An empty cloud or a non-finite laser point
+  /// gives an empty segment (never an exception).
+  Segment compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V) const;
+  /// Step 3 alone: keep[i] is false for points on removed planes.
+  std::vector<bool> removePlanes(const PointCloud& cloud, std::vector<Plane>* planes) const;
+
+ private:
+  SegmenterParams params_;
+};
+
+/// The points of a cloud at the given indices (viewpoints kept).
+PointCloud select(const PointCloud& cloud, const std::vector<int>& indices);
+
+}  // namespace scooter::perception

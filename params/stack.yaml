@@ -1,0 +1,31 @@
+# The robot software's parameters (DESIGN.md §3), with the paper's values. Every key is optional:
+# a key left out keeps the default shown here; an unknown key is an error.
+perception:
+  fusion:
+    voxel_leaf_m: 0.0          # 0 = keep every point (see perception/cloud_fusion.hpp)
+    stride_px: 1
+  laser:
+    blur_sigma_px: 1.0
+    background_sigma_px: 8.0
+    min_contrast: 125          # grey levels above the local background
+    min_peak: 250              # the spot saturates the IR camera
+    min_area_px: 6
+    max_area_px: 200
+    depth_window_px: 3
+    agree_m: 0.02              # positions that agree across sensors
+    min_sensors: 2
+    accept_single_if_unique: true
+    pair_min_m: 0.01           # the two beams' spots
+    pair_max_m: 0.10
+  segment:                     # paper §5.3
+    plane_distance_m: 0.015
+    plane_max_angle_deg: 5
+    plane_min_inliers: 13000
+    max_removed_fraction: 0.7  # no new plane once 70% is removed
+    max_planes: 5
+    ransac_sample_points: 20000
+    ransac_iterations: 300
+    cluster_tolerance_m: 0.005
+    min_cluster_points: 500
+    ball_radius_m: 0.1
+    crop_half_extent_m: 0.3

@@ -1,0 +1,194 @@
+#include "scooter/perception/laser_detector.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace scooter::perception {
+
+const char* name(LaserDetection::State state) {
+  switch (state) {
+    case LaserDetection::State::kNotDetected: return "not_detected";
+    case LaserDetection::State::kAiming: return "aiming";
+    case LaserDetection::State::kConfirming: return "confirming";
+  }
+  return "unknown";
+}
+
+Eigen::Vector3d LaserDetection::pointOfInterest(const Eigen::Vector3d* previous_V) const {
+  if (spots_V.empty()) return Eigen::Vector3d::Constant(std::nan(""));
+  if (state != State::kConfirming || !previous_V || spots_V.size() < 2) return spots_V.front();
+  return (spots_V[0] - *previous_V).norm() <= (spots_V[1] - *previous_V).norm() ? spots_V[0]
+                                                                               : spots_V[1];
+}
+
+LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
+  auto positive = [](double v, const char* field) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("perception.laser.") + field + " = " +
+                                  std::to_string(v) + "; must be > 0");
+  };
+  positive(params_.blur_sigma_px, "blur_sigma_px");
+  positive(params_.background_sigma_px, "background_sigma_px");
+  positive(params_.min_contrast, "min_contrast");
+  positive(params_.agree_m, "agree_m");
+  positive(params_.pair_max_m, "pair_max_m");
+  if (params_.min_area_px < 1 || params_.max_area_px < params_.min_area_px)
+    throw std::invalid_argument("perception.laser.min_area_px/max_area_px = " +
+                                std::to_string(params_.min_area_px) + "/" +
+                                std::to_string(params_.max_area_px) +
+                                "; need 1 <= min_area_px <= max_area_px");
+  if (params_.min_sensors < 1)
+    throw std::invalid_argument("perception.laser.min_sensors = " +
+                                std::to_string(params_.min_sensors) + "; must be >= 1");
+}
+
+std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& frame,
+                                                     int sensor) const {
+  std::vector<SpotCandidate> out;
+  const wire::IrImage& ir = frame.ir;
+  if (ir.width_px <= 0 || ir.height_px <= 0 ||
+      ir.data.size() != static_cast<size_t>(ir.width_px) * ir.height_px)
+    return out;
+
+  // 1. Contrast against the local background, after smoothing at the spot's scale.
+  cv::Mat image(ir.height_px, ir.width_px, CV_8UC1, const_cast<std::uint8_t*>(ir.data.data()));
+  cv::Mat f, spot, background;
+  image.convertTo(f, CV_32F);
+  cv::GaussianBlur(f, spot, cv::Size(0, 0), params_.blur_sigma_px);
+  cv::GaussianBlur(f, background, cv::Size(0, 0), params_.background_sigma_px);
+  const cv::Mat contrast = spot - background;
+  cv::Mat mask;
+  cv::threshold(contrast, mask, params_.min_contrast, 255, cv::THRESH_BINARY);
+  mask.convertTo(mask, CV_8U);
+
+  // 2. Bright areas: connected pixels above the threshold, of a laser spot's size.
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  std::vector<double> su(n, 0), sv(n, 0), sw(n, 0), peak(n, 0);
+  std::vector<int> raw_peak(n, 0);
+  for (int v = 0; v < labels.rows; ++v)
+    for (int u = 0; u < labels.cols; ++u) {
+      const int l = labels.at<int>(v, u);
+      if (l == 0) continue;
+      const double w = contrast.at<float>(v, u);
+      su[l] += w * (u + 0.5);
+      sv[l] += w * (v + 0.5);
+      sw[l] += w;
+      peak[l] = std::max(peak[l], w);
+      raw_peak[l] = std::max<int>(raw_peak[l], image.at<std::uint8_t>(v, u));
+    }
+
+  const wire::CameraModel& camera = frame.camera;
+  const bool depth_ok = frame.depth.width_px == ir.width_px && frame.depth.height_px == ir.height_px &&
+                        frame.depth.data.size() == ir.data.size() &&
+                        camera.intrinsics.fx_px > 0 && camera.intrinsics.fy_px > 0;
+  for (int l = 1; l < n; ++l) {
+    const int area = stats.at<int>(l, cv::CC_STAT_AREA);
+    if (area < params_.min_area_px || area > params_.max_area_px || sw[l] <= 0) continue;
+    if (raw_peak[l] < params_.min_peak) continue;
+    SpotCandidate c;
+    c.sensor = sensor;
+    c.px = Eigen::Vector2d(su[l] / sw[l], sv[l] / sw[l]);
+    c.contrast = peak[l];
+    c.peak = raw_peak[l];
+    c.area_px = area;
+    // 3. Into 3D with this sensor's depth: the median of the valid depths around the spot.
+    if (depth_ok) {
+      std::vector<float> z;
+      const int cu = static_cast<int>(c.px.x()), cv_ = static_cast<int>(c.px.y());
+      for (int dv = -params_.depth_window_px; dv <= params_.depth_window_px; ++dv)
+        for (int du = -params_.depth_window_px; du <= params_.depth_window_px; ++du) {
+          const int u = cu + du, v = cv_ + dv;
+          if (!frame.depth.contains(u, v)) continue;
+          const float d = frame.depth.at(u, v);
+          if (d > 0 && std::isfinite(d)) z.push_back(d);
+        }
+      if (!z.empty()) {
+        std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+        c.has_depth = true;
+        c.p_V = camera.X_VS * camera.backProject(c.px.x(), c.px.y(), z[z.size() / 2]);
+      }
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& frames) const {
+  LaserDetection result;
+  // 1.-3. Candidates in every image, placed in 3D.
+  for (size_t s = 0; s < frames.size(); ++s)
+    for (const auto& c : candidates(frames[s], static_cast<int>(s))) result.candidates.push_back(c);
+  std::vector<const SpotCandidate*> placed;
+  for (const auto& c : result.candidates)
+    if (c.has_depth && c.p_V.allFinite()) placed.push_back(&c);
+  if (placed.empty()) {
+    result.reason = result.candidates.empty() ? "no bright spot in any IR image"
+                                              : "bright spots, but no depth under any of them";
+    return result;
+  }
+
+  // 4. Positions that agree across sensors: single-linkage groups within agree_m.
+  std::vector<int> group;
+  const double agree = params_.agree_m;
+  const int groups = cv::partition(placed, group, [agree](const SpotCandidate* a, const SpotCandidate* b) {
+    return (a->p_V - b->p_V).norm() <= agree;
+  });
+  struct Cluster {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int members = 0;
+    std::set<int> sensors;
+  };
+  std::vector<Cluster> clusters(groups);
+  for (size_t i = 0; i < placed.size(); ++i) {
+    Cluster& c = clusters[group[i]];
+    c.sum += placed[i]->p_V;
+    ++c.members;
+    c.sensors.insert(placed[i]->sensor);
+  }
+  std::vector<std::pair<int, Eigen::Vector3d>> supported;  // (sensors, position)
+  for (const auto& c : clusters)
+    if (static_cast<int>(c.sensors.size()) >= params_.min_sensors)
+      supported.emplace_back(static_cast<int>(c.sensors.size()), c.sum / c.members);
+  std::stable_sort(supported.begin(), supported.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (supported.empty() && params_.accept_single_if_unique && groups == 1)
+    supported.emplace_back(static_cast<int>(clusters[0].sensors.size()),
+                           clusters[0].sum / clusters[0].members);
+  if (supported.empty()) {
+    result.reason = "no spot position seen by " + std::to_string(params_.min_sensors) +
+                    " sensors (" + std::to_string(placed.size()) + " single-sensor candidates)";
+    return result;
+  }
+
+  // 5. One spot: aiming. Two spots at the beams' spacing: confirming (the best supported pair).
+  int best_i = -1, best_j = -1, best_support = 0;
+  for (size_t i = 0; i < supported.size(); ++i)
+    for (size_t j = i + 1; j < supported.size(); ++j) {
+      const double d = (supported[i].second - supported[j].second).norm();
+      const int support = supported[i].first + supported[j].first;
+      if (d >= params_.pair_min_m && d <= params_.pair_max_m && support > best_support) {
+        best_i = static_cast<int>(i);
+        best_j = static_cast<int>(j);
+        best_support = support;
+      }
+    }
+  if (best_i >= 0) {
+    result.state = LaserDetection::State::kConfirming;
+    result.spots_V = {supported[best_i].second, supported[best_j].second};
+    result.support = {supported[best_i].first, supported[best_j].first};
+  } else {
+    result.state = LaserDetection::State::kAiming;
+    result.spots_V = {supported.front().second};
+    result.support = {supported.front().first};
+  }
+  return result;
+}
+
+}  // namespace scooter::perception

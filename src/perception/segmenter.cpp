@@ -1,0 +1,201 @@
+#include "scooter/perception/segmenter.hpp"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/octree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace scooter::perception {
+namespace {
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const PointCloud& cloud, const std::vector<int>& indices) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr out(new pcl::PointCloud<pcl::PointXYZ>);
+  out->reserve(indices.size());
+  for (int i : indices) {
+    const auto& p = cloud.points_V[i];
+    out->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  }
+  return out;
+}
+
+}  // namespace
+
+PointCloud select(const PointCloud& cloud, const std::vector<int>& indices) {
+  PointCloud out;
+  out.viewpoints_V = cloud.viewpoints_V;
+  for (int i : indices) {
+    out.points_V.push_back(cloud.points_V[i]);
+    if (!cloud.sensor.empty()) out.sensor.push_back(cloud.sensor[i]);
+    if (!cloud.pixel.empty()) out.pixel.push_back(cloud.pixel[i]);
+  }
+  return out;
+}
+
+Segmenter::Segmenter(SegmenterParams params) : params_(params) {
+  auto positive = [](double v, const char* field) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("perception.segment.") + field + " = " +
+                                  std::to_string(v) + "; must be > 0");
+  };
+  positive(params_.plane_distance_m, "plane_distance_m");
+  positive(params_.plane_max_angle_deg, "plane_max_angle_deg");
+  positive(params_.cluster_tolerance_m, "cluster_tolerance_m");
+  positive(params_.ball_radius_m, "ball_radius_m");
+  positive(params_.crop_half_extent_m, "crop_half_extent_m");
+  positive(params_.ransac_sample_points, "ransac_sample_points");
+  positive(params_.ransac_iterations, "ransac_iterations");
+  if (!(params_.max_removed_fraction >= 0 && params_.max_removed_fraction <= 1))
+    throw std::invalid_argument("perception.segment.max_removed_fraction = " +
+                                std::to_string(params_.max_removed_fraction) + "; must be in [0, 1]");
+  if (params_.plane_min_inliers < 3 || params_.min_cluster_points < 1 || params_.max_planes < 0)
+    throw std::invalid_argument(
+        "perception.segment: plane_min_inliers must be >= 3, min_cluster_points >= 1, "
+        "max_planes >= 0");
+}
+
+std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<Plane>* planes) const {
+  std::vector<bool> keep(cloud.size(), true);
+  std::vector<int> remaining;
+  for (size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.points_V[i].allFinite()) remaining.push_back(static_cast<int>(i));
+      else keep[i] = false;
+  // "We eliminate at most 70% of the points this way" (paper §6.1), read as PCL's plane
+  // extraction loop does it: look for another plane while more than 30% of the cloud remains.
+  const double keep_at_least = (1.0 - params_.max_removed_fraction) * cloud.size();
+  for (int k = 0; k < params_.max_planes && remaining.size() >= 3 &&
+                  static_cast<double>(remaining.size()) > keep_at_least;
+       ++k) {
+    // RANSAC on an even subsample of what remains: the largest near-horizontal plane.
+    const size_t stride = std::max<size_t>(1, remaining.size() / params_.ransac_sample_points);
+    std::vector<int> sample;
+    for (size_t i = 0; i < remaining.size(); i += stride) sample.push_back(remaining[i]);
+    pcl::SACSegmentation<pcl::PointXYZ> sac;  // deterministic: PCL seeds its sampler with a constant
+    sac.setOptimizeCoefficients(true);
+    sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+    sac.setMethodType(pcl::SAC_RANSAC);
+    sac.setAxis(Eigen::Vector3f::UnitZ());
+    sac.setEpsAngle(params_.plane_max_angle_deg * M_PI / 180.0);
+    sac.setDistanceThreshold(params_.plane_distance_m);
+    sac.setMaxIterations(params_.ransac_iterations);
+    sac.setInputCloud(toPcl(cloud, sample));
+    pcl::PointIndices inliers;
+    pcl::ModelCoefficients coefficients;
+    sac.segment(inliers, coefficients);
+    if (inliers.indices.empty() || coefficients.values.size() != 4) break;
+
+    Plane plane;
+    plane.normal = Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+    const double norm = plane.normal.norm();
+    if (!(norm > 0)) break;
+    plane.d = coefficients.values[3] / norm;
+    plane.normal /= norm;
+    if (plane.normal.z() < 0) {
+      plane.normal = -plane.normal;
+      plane.d = -plane.d;
+    }
+    // The optimised fit may tilt; hold it to the rule.
+    if (std::acos(std::min(1.0, plane.normal.z())) > params_.plane_max_angle_deg * M_PI / 180.0) break;
+
+    // Inliers on the whole remaining cloud.
+    std::vector<int> on_plane, off_plane;
+    for (int i : remaining) {
+      const double distance = std::abs(plane.normal.dot(cloud.points_V[i].cast<double>()) + plane.d);
+      (distance <= params_.plane_distance_m ? on_plane : off_plane).push_back(i);
+    }
+    plane.inliers = on_plane.size();
+    if (static_cast<int>(on_plane.size()) < params_.plane_min_inliers) break;
+    for (int i : on_plane) keep[i] = false;
+    remaining.swap(off_plane);
+    if (planes) planes->push_back(plane);
+  }
+  return keep;
+}
+
+Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V) const {
+  Segment segment;
+  if (cloud.empty() || !laser_V.allFinite()) return segment;
+
+  // 3. Horizontal planes out.
+  const std::vector<bool> keep = removePlanes(cloud, &segment.planes);
+  for (const auto& plane : segment.planes) segment.plane_points_removed += plane.inliers;
+
+  // 4. Euclidean clusters in a box around the laser point; the one holding the point nearest it.
+  const Eigen::Vector3f laser = laser_V.cast<float>();
+  const float h = static_cast<float>(params_.crop_half_extent_m);
+  std::vector<int> crop;
+  int nearest = -1;
+  float nearest_d2 = std::numeric_limits<float>::max();
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    if (!keep[i]) continue;
+    const Eigen::Vector3f d = cloud.points_V[i] - laser;
+    if (std::abs(d.x()) > h || std::abs(d.y()) > h || std::abs(d.z()) > h) continue;
+    if (d.squaredNorm() < nearest_d2) {
+      nearest_d2 = d.squaredNorm();
+      nearest = static_cast<int>(crop.size());
+    }
+    crop.push_back(static_cast<int>(i));
+  }
+  if (crop.empty()) return segment;
+
+  // Clustering runs on a voxel grid of the crop (leaf = half the tolerance, so neighbours within
+  // the tolerance stay neighbours) and each point takes its voxel's cluster: the same clusters at
+  // a fraction of the radius searches on a dense five-sensor cloud.
+  const auto pcl_crop = toPcl(cloud, crop);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr voxels(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  const float leaf = static_cast<float>(params_.cluster_tolerance_m / 2);
+  grid.setInputCloud(pcl_crop);
+  grid.setLeafSize(leaf, leaf, leaf);
+  grid.setSaveLeafLayout(true);
+  grid.filter(*voxels);
+  std::vector<int> voxel_of(crop.size());
+  for (size_t j = 0; j < crop.size(); ++j) {
+    const auto& p = (*pcl_crop)[j];
+    voxel_of[j] = grid.getCentroidIndexAt(grid.getGridCoordinates(p.x, p.y, p.z));
+  }
+
+  // An octree answers these small-radius searches about 3x faster than a kd-tree here.
+  pcl::search::Octree<pcl::PointXYZ>::Ptr tree(
+      new pcl::search::Octree<pcl::PointXYZ>(2 * params_.cluster_tolerance_m));
+  tree->setInputCloud(voxels);
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
+  extraction.setClusterTolerance(params_.cluster_tolerance_m);
+  extraction.setMinClusterSize(1);
+  extraction.setMaxClusterSize(std::numeric_limits<int>::max());
+  extraction.setSearchMethod(tree);
+  extraction.setInputCloud(voxels);
+  std::vector<pcl::PointIndices> clusters;
+  extraction.extract(clusters);
+  std::vector<int> cluster_of_voxel(voxels->size(), -1);
+  for (size_t k = 0; k < clusters.size(); ++k)
+    for (int v : clusters[k].indices) cluster_of_voxel[v] = static_cast<int>(k);
+  const int nearest_voxel = voxel_of[nearest];
+  const int chosen = nearest_voxel >= 0 ? cluster_of_voxel[nearest_voxel] : -1;
+  std::vector<int> members;
+  for (size_t j = 0; j < crop.size(); ++j)
+    if (chosen >= 0 && voxel_of[j] >= 0 && cluster_of_voxel[voxel_of[j]] == chosen)
+      members.push_back(crop[j]);
+  segment.cluster_points = members.size();
+  if (static_cast<int>(members.size()) >= params_.min_cluster_points) segment.indices = members;
+
+  // 5. Too small: every (non-plane) point within the ball around the laser point.
+  if (segment.indices.empty()) {
+    segment.ball_fallback = true;
+    const float r2 = static_cast<float>(params_.ball_radius_m * params_.ball_radius_m);
+    for (int i : crop)
+      if ((cloud.points_V[i] - laser).squaredNorm() <= r2) segment.indices.push_back(i);
+  }
+  std::sort(segment.indices.begin(), segment.indices.end());
+  return segment;
+}
+
+}  // namespace scooter::perception

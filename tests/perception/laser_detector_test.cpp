@@ -1,0 +1,131 @@
+#include "scooter/perception/laser_detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace scooter::perception {
+namespace {
+
+/// A sensor at `origin` looking at the floor plane z = 0 straight down, 1.0 m above it.
+wire::SensorFrame floorFrame(const Eigen::Vector3d& origin, const std::string& name) {
+  wire::SensorFrame f;
+  f.sensor_name = name;
+  f.camera.intrinsics = {160, 120, 580.0, 580.0, 80.0, 60.0};  // the Structure's focal length
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  X.translation() = origin;
+  f.camera.X_VS = X;
+  f.depth = wire::DepthImage(160, 120, static_cast<float>(origin.z()));
+  f.ir = wire::IrImage(160, 120, 40);
+  return f;
+}
+
+/// Draws a saturated laser spot where the floor point p_V appears.
+void drawSpot(wire::SensorFrame& f, const Eigen::Vector3d& p_V) {
+  const auto px = f.camera.projectFromVehicle(p_V);
+  ASSERT_TRUE(px);
+  for (int v = 0; v < f.ir.height_px; ++v)
+    for (int u = 0; u < f.ir.width_px; ++u) {
+      const double d2 = std::pow(u + 0.5 - px->x(), 2) + std::pow(v + 0.5 - px->y(), 2);
+      const double value = 40 + 255 * std::exp(-d2 / (2 * 1.8 * 1.8));
+      f.ir.at(u, v) = static_cast<std::uint8_t>(std::min(255.0, value));
+    }
+}
+
+void drawSpots(wire::SensorFrame& f, const std::vector<Eigen::Vector3d>& points) {
+  wire::IrImage sum(f.ir.width_px, f.ir.height_px, 40);
+  for (const auto& p : points) {
+    wire::SensorFrame one = f;
+    drawSpot(one, p);
+    for (size_t i = 0; i < sum.data.size(); ++i) sum.data[i] = std::max(sum.data[i], one.ir.data[i]);
+  }
+  f.ir = sum;
+}
+
+TEST(LaserDetector, OneSpotSeenByTwoSensorsIsAiming) {
+  const Eigen::Vector3d spot(0.05, 0.02, 0);
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.04, 0.03, 1}, "b");
+  drawSpot(a, spot);
+  drawSpot(b, spot);
+  const LaserDetection d = LaserDetector().compute({a, b});
+  ASSERT_EQ(d.state, LaserDetection::State::kAiming) << d.reason;
+  EXPECT_LT((d.spots_V[0] - spot).norm(), 0.005);
+  EXPECT_EQ(d.support[0], 2);
+  EXPECT_LT((d.pointOfInterest() - spot).norm(), 0.005);
+}
+
+TEST(LaserDetector, TwoSpotsAtTheBeamSpacingAreConfirming) {
+  const Eigen::Vector3d s1(0.0, 0.0, 0), s2(0.03, 0.0, 0);
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({-0.04, 0.02, 1}, "b");
+  drawSpots(a, {s1, s2});
+  drawSpots(b, {s1, s2});
+  const LaserDetection d = LaserDetector().compute({a, b});
+  ASSERT_EQ(d.state, LaserDetection::State::kConfirming) << d.reason;
+  ASSERT_EQ(d.spots_V.size(), 2u);
+  // The point of interest is the spot nearest the earlier aiming spot.
+  const Eigen::Vector3d previous(0.028, 0.001, 0);
+  EXPECT_LT((d.pointOfInterest(&previous) - s2).norm(), 0.005);
+}
+
+TEST(LaserDetector, SpotsThatDoNotAgreeAcrossSensorsAreRejected) {
+  // Each sensor sees a bright spot, at different places: glints, not the laser.
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.05, 0, 1}, "b");
+  drawSpot(a, {0.05, 0.05, 0});
+  drawSpot(b, {-0.02, 0.06, 0});
+  const LaserDetection d = LaserDetector().compute({a, b});
+  EXPECT_EQ(d.state, LaserDetection::State::kNotDetected);
+  EXPECT_EQ(d.candidates.size(), 2u);
+  EXPECT_NE(d.reason.find("sensors"), std::string::npos);
+}
+
+TEST(LaserDetector, AUniqueSpotOnlyOneSensorSeesIsAccepted) {
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.05, 0, 1}, "b");
+  drawSpot(a, {0.02, 0.01, 0});
+  EXPECT_EQ(LaserDetector().compute({a, b}).state, LaserDetection::State::kAiming);
+  LaserDetectorParams strict;
+  strict.accept_single_if_unique = false;
+  EXPECT_EQ(LaserDetector(strict).compute({a, b}).state, LaserDetection::State::kNotDetected);
+}
+
+TEST(LaserDetector, BadInputsAreNotDetectedNeverACrash) {
+  const Eigen::Vector3d spot(0.05, 0.02, 0);
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.04, 0.03, 1}, "b");
+  drawSpot(a, spot);
+  drawSpot(b, spot);
+  // No laser visible.
+  EXPECT_EQ(LaserDetector().compute({floorFrame({0, 0, 1}, "a")}).state,
+            LaserDetection::State::kNotDetected);
+  // All depth missing.
+  auto a0 = a, b0 = b;
+  std::fill(a0.depth.data.begin(), a0.depth.data.end(), 0.0f);
+  std::fill(b0.depth.data.begin(), b0.depth.data.end(), 0.0f);
+  const auto no_depth = LaserDetector().compute({a0, b0});
+  EXPECT_EQ(no_depth.state, LaserDetection::State::kNotDetected);
+  EXPECT_NE(no_depth.reason.find("no depth"), std::string::npos);
+  // NaN depth and NaN calibration.
+  auto an = a, bn = b;
+  std::fill(an.depth.data.begin(), an.depth.data.end(), std::nanf(""));
+  bn.camera.X_VS.translation().x() = std::nan("");
+  EXPECT_EQ(LaserDetector().compute({an, bn}).state, LaserDetection::State::kNotDetected);
+  // Malformed and empty frames.
+  auto broken = a;
+  broken.ir.data.resize(7);
+  EXPECT_EQ(LaserDetector().compute({broken, wire::SensorFrame{}}).state,
+            LaserDetection::State::kNotDetected);
+  EXPECT_EQ(LaserDetector().compute({}).state, LaserDetection::State::kNotDetected);
+}
+
+TEST(LaserDetector, BadParametersNameTheField) {
+  LaserDetectorParams p;
+  p.agree_m = -1;
+  try {
+    LaserDetector{p};
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("agree_m"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace scooter::perception

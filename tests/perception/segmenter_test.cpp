@@ -1,0 +1,123 @@
+#include "scooter/perception/segmenter.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "scooter/perception/perception.hpp"
+
+namespace scooter::perception {
+namespace {
+
+/// A 1 m x 1 m table top at z = 0.46 sampled every 5 mm (40,000 points), with noise.
+void addTable(PointCloud& c, std::mt19937_64& rng) {
+  std::normal_distribution<float> noise(0, 0.002f);
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j)
+      c.points_V.emplace_back(-0.5f + 0.005f * i, 0.6f + 0.005f * j, 0.46f + noise(rng));
+}
+
+/// The surface of an axis-aligned box standing on the table, sampled every `step` metres.
+std::vector<int> addBox(PointCloud& c, const Eigen::Vector3f& min, const Eigen::Vector3f& max,
+                        float step) {
+  std::vector<int> added;
+  for (float x = min.x(); x <= max.x() + 1e-6f; x += step)
+    for (float y = min.y(); y <= max.y() + 1e-6f; y += step)
+      for (float z = min.z(); z <= max.z() + 1e-6f; z += step) {
+        const bool surface = std::abs(x - min.x()) < 1e-4f || std::abs(x - max.x()) < step * 0.5f ||
+                             std::abs(y - min.y()) < 1e-4f || std::abs(y - max.y()) < step * 0.5f ||
+                             std::abs(z - max.z()) < step * 0.5f;
+        if (!surface) continue;
+        added.push_back(static_cast<int>(c.size()));
+        c.points_V.emplace_back(x, y, z);
+      }
+  return added;
+}
+
+TEST(Segmenter, RemovesTheTableAndKeepsTheObjectUnderTheLaser) {
+  std::mt19937_64 rng(3);
+  PointCloud cloud;
+  addTable(cloud, rng);
+  const auto near = addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.06f, 0.96f, 0.60f}, 0.003f);
+  const auto far = addBox(cloud, {-0.3f, 0.7f, 0.46f}, {-0.24f, 0.76f, 0.60f}, 0.003f);
+  const Segment s = Segmenter().compute(cloud, Eigen::Vector3d(0.03, 0.9, 0.55));
+  ASSERT_EQ(s.planes.size(), 1u);
+  EXPECT_NEAR(-s.planes[0].d, 0.46, 0.005);
+  EXPECT_FALSE(s.ball_fallback);
+  // Everything of the near box above the plane band, nothing of the far one.
+  size_t from_near = 0;
+  for (int i : s.indices) {
+    EXPECT_EQ(std::count(far.begin(), far.end(), i), 0);
+    from_near += std::count(near.begin(), near.end(), i);
+  }
+  EXPECT_EQ(from_near, s.indices.size());
+  EXPECT_GT(s.indices.size(), 0.8 * near.size());
+}
+
+TEST(Segmenter, ASmallClusterFallsBackToTheBall) {
+  std::mt19937_64 rng(4);
+  PointCloud cloud;
+  addTable(cloud, rng);
+  // A 2 cm cube sampled coarsely: well under 500 points.
+  const auto tiny = addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.02f, 0.92f, 0.50f}, 0.004f);
+  ASSERT_LT(tiny.size(), 500u);
+  // And a point 8 cm away from it, inside the ball: returned only by the fallback.
+  cloud.points_V.emplace_back(0.09f, 0.9f, 0.52f);
+  const Segment s = Segmenter().compute(cloud, Eigen::Vector3d(0.01, 0.9, 0.49));
+  EXPECT_TRUE(s.ball_fallback);
+  EXPECT_EQ(s.cluster_points, tiny.size() - 0 - std::count_if(tiny.begin(), tiny.end(), [&](int i) {
+                                return std::abs(cloud.points_V[i].z() - 0.46f) <= 0.015f;
+                              }));
+  EXPECT_NE(std::find(s.indices.begin(), s.indices.end(), static_cast<int>(cloud.size() - 1)),
+            s.indices.end());
+}
+
+TEST(Segmenter, SmallPlanesStayAndBadInputGivesAnEmptySegment) {
+  PointCloud cloud;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) cloud.points_V.emplace_back(0.01f * i, 0.01f * j, 0.3f);
+  std::vector<Plane> planes;
+  const auto keep = Segmenter().removePlanes(cloud, &planes);
+  EXPECT_TRUE(planes.empty());  // 2,500 inliers < 13,000
+  EXPECT_EQ(std::count(keep.begin(), keep.end(), true), 2500);
+  EXPECT_TRUE(Segmenter().compute(PointCloud{}, Eigen::Vector3d::Zero()).indices.empty());
+  EXPECT_TRUE(Segmenter().compute(cloud, Eigen::Vector3d::Constant(std::nan(""))).indices.empty());
+  cloud.points_V[0] = Eigen::Vector3f::Constant(std::nanf(""));
+  EXPECT_NO_THROW(Segmenter().compute(cloud, Eigen::Vector3d(0.2, 0.2, 0.3)));
+}
+
+TEST(PerceptionParams, TheProjectFileLoadsWithThePapersValues) {
+  const auto p = loadPerceptionParams(std::filesystem::path(SCOOTER_SOURCE_DIR) / "params" / "stack.yaml");
+  EXPECT_DOUBLE_EQ(p.segment.plane_distance_m, 0.015);
+  EXPECT_DOUBLE_EQ(p.segment.plane_max_angle_deg, 5);
+  EXPECT_EQ(p.segment.plane_min_inliers, 13000);
+  EXPECT_DOUBLE_EQ(p.segment.max_removed_fraction, 0.7);
+  EXPECT_DOUBLE_EQ(p.segment.cluster_tolerance_m, 0.005);
+  EXPECT_EQ(p.segment.min_cluster_points, 500);
+  EXPECT_DOUBLE_EQ(p.segment.ball_radius_m, 0.1);
+}
+
+TEST(PerceptionParams, BadKeysTypesAndValuesAreClearErrors) {
+  using testing::HasSubstr;
+  using testing::ThrowsMessage;
+  const auto write = [](const std::string& name, const std::string& text) {
+    const auto path = std::filesystem::path(testing::TempDir()) / name;
+    std::ofstream(path) << text;
+    return path;
+  };
+  EXPECT_THAT([&] { loadPerceptionParams(write("typo.yaml", "perception:\n  segment:\n    plane_distance: 0.01\n")); },
+              ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  HasSubstr("typo.yaml:3"), HasSubstr("unknown key perception.segment.plane_distance"))));
+  EXPECT_THAT([&] { loadPerceptionParams(write("type.yaml", "perception:\n  laser:\n    min_sensors: two\n")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("perception.laser.min_sensors has the wrong type")));
+  EXPECT_THAT([&] { loadPerceptionParams(write("rule.yaml", "perception:\n  segment:\n    ball_radius_m: -0.1\n")); },
+              ThrowsMessage<std::runtime_error>(testing::AllOf(HasSubstr("rule.yaml"),
+                                                               HasSubstr("ball_radius_m = -0.1"))));
+  EXPECT_THAT([&] { loadPerceptionParams(write("section.yaml", "perceptoin: {}\n")); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("unknown section 'perceptoin'")));
+}
+
+}  // namespace
+}  // namespace scooter::perception
