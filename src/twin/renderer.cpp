@@ -75,6 +75,8 @@ RenderedView readView(const mjModel* m, mjrContext* con, const mjrRect& viewport
 }
 
 void configure(mjvScene* scene, mjvOption* option, const RenderOptions& options) {
+  scene->flags[mjRND_SEGMENT] = 0;
+  scene->flags[mjRND_IDCOLOR] = 0;
   scene->flags[mjRND_SHADOW] = options.shadows;
   scene->flags[mjRND_REFLECTION] = 0;
   scene->flags[mjRND_SKYBOX] = 0;
@@ -109,6 +111,44 @@ RenderedView Renderer::renderCamera(const World& world, int camera_id, int width
   const mjrRect viewport = {0, 0, width_px, height_px};
   mjr_render(viewport, &impl_->scene, &impl_->context);
   return readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+}
+
+wire::Image<int> Renderer::renderGeomIds(const World& world, int camera_id, int width_px,
+                                         int height_px) {
+  const mjModel* m = impl_->model;
+  if (camera_id < 0 || camera_id >= m->ncam)
+    throw std::out_of_range("[twin::Renderer::renderGeomIds] camera id " +
+                            std::to_string(camera_id) + " out of range");
+  impl_->gl.makeCurrent();
+  mjvCamera camera;
+  mjv_defaultCamera(&camera);
+  camera.type = mjCAMERA_FIXED;
+  camera.fixedcamid = camera_id;
+  configure(&impl_->scene, &impl_->option, {});
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera,
+                  mjCAT_ALL, &impl_->scene);
+  // Each drawn geom in its segmentation colour: (segid + 1) as 24-bit RGB.
+  impl_->scene.flags[mjRND_SEGMENT] = 1;
+  impl_->scene.flags[mjRND_IDCOLOR] = 1;
+  const mjrRect viewport = {0, 0, width_px, height_px};
+  mjr_render(viewport, &impl_->scene, &impl_->context);
+  impl_->scene.flags[mjRND_SEGMENT] = 0;
+  impl_->scene.flags[mjRND_IDCOLOR] = 0;
+  const RenderedView view = readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+
+  std::vector<int> geom_of_segid(impl_->scene.ngeom + 1, -1);
+  for (int k = 0; k < impl_->scene.ngeom; ++k) {
+    const mjvGeom& g = impl_->scene.geoms[k];
+    if (g.segid >= 0 && g.segid < static_cast<int>(geom_of_segid.size()) && g.objtype == mjOBJ_GEOM)
+      geom_of_segid[g.segid] = g.objid;
+  }
+  wire::Image<int> ids(width_px, height_px, -1);
+  for (size_t i = 0; i < ids.data.size(); ++i) {
+    const unsigned char* c = view.rgb.data.data() + 3 * i;
+    const int segid = (c[0] | (c[1] << 8) | (c[2] << 16)) - 1;
+    if (segid >= 0 && segid < static_cast<int>(geom_of_segid.size())) ids.data[i] = geom_of_segid[segid];
+  }
+  return ids;
 }
 
 RenderedView Renderer::renderFree(const World& world, const FreeCamera& free, int width_px,

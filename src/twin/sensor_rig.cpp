@@ -96,4 +96,19 @@ wire::SensorFrame SensorRig::render(const World& world, Renderer& renderer, size
   return frame;
 }
 
+wire::Image<std::int16_t> SensorRig::objectIds(const World& world, Renderer& renderer,
+                                               int sensor_index) const {
+  const mjModel* m = world.model();
+  std::vector<std::int16_t> object_of_body(m->nbody, -1);
+  const auto& objects = world.scene().objects();
+  for (size_t o = 0; o < objects.size(); ++o)
+    object_of_body[objects[o].body] = static_cast<std::int16_t>(o);
+  const wire::Image<int> geoms = renderer.renderGeomIds(world, cameras_.at(sensor_index),
+                                                        options_.width_px, options_.height_px);
+  wire::Image<std::int16_t> ids(geoms.width_px, geoms.height_px, -1);
+  for (size_t i = 0; i < ids.data.size(); ++i)
+    if (geoms.data[i] >= 0) ids.data[i] = object_of_body[m->geom_bodyid[geoms.data[i]]];
+  return ids;
+}
+
 }  // namespace scooter::twin

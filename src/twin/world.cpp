@@ -259,6 +259,12 @@ void World::aimLaserAt(const Eigen::Vector3d& target_W, int beams_lit) {
   setLaser(hand, target_W - hand, beams_lit);
 }
 
+void World::setLaserBeams(int beams_lit) { beams_lit_ = std::clamp(beams_lit, 0, 2); }
+
+Eigen::Vector3d World::laserBeamOrigin_W(int beam) const {
+  return mj::toVec(data_->site_xpos + 3 * scene_->robot().laser_site.at(beam));
+}
+
 std::vector<LaserHit> World::laserHits() const {
   const RobotIndex& r = scene_->robot();
   const mjModel* m = model();

@@ -45,6 +45,9 @@ class Renderer {
   /// offheight).
   RenderedView renderCamera(const World& world, int camera_id, int width_px, int height_px,
                             const RenderOptions& options = {});
+  /// The MuJoCo geom seen at each pixel of camera `camera_id` (-1: nothing), from the same
+  /// viewpoint and resolution as renderCamera: ground truth for scoring.
+  wire::Image<int> renderGeomIds(const World& world, int camera_id, int width_px, int height_px);
   RenderedView renderFree(const World& world, const FreeCamera& camera, int width_px,
                           int height_px, const RenderOptions& options = {});
   /// A free camera framing the whole scene around the robot.

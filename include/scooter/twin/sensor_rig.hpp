@@ -39,6 +39,9 @@ class SensorRig {
   /// Ground truth of the last capture, per sensor (in capture order): the pixel centres of the
   /// laser spots drawn into its IR image. For the twin's operator, judge and reports only.
   const std::vector<std::vector<Eigen::Vector2d>>& lastLaserSpots() const { return spots_px_; }
+  /// Ground truth for scoring: the scene object (index into SceneModel::objects()) seen at each
+  /// pixel of a sensor, -1 for anything else (furniture, robot, nothing).
+  wire::Image<std::int16_t> objectIds(const World& world, Renderer& renderer, int sensor_index) const;
   int sensorCount() const { return static_cast<int>(cameras_.size()); }
   const SensorRigOptions& options() const { return options_; }
 

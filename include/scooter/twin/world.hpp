@@ -91,6 +91,10 @@ class World {
   /// Aims from the user's hand at a world point (the beams are 3 cm apart: one lands beside it).
   void aimLaserAt(const Eigen::Vector3d& target_W, int beams_lit);
   int laserBeamsLit() const { return beams_lit_; }
+  /// Switches beams on or off (0, 1, 2) without moving the device.
+  void setLaserBeams(int beams_lit);
+  /// Where beam 0 or 1 leaves the device, in the world.
+  Eigen::Vector3d laserBeamOrigin_W(int beam) const;
   /// Ray-casts the lit beams against the scene (the laser device itself excluded).
   std::vector<LaserHit> laserHits() const;
   /// The user's hand, where the laser device is held, in the world.
