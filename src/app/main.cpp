@@ -9,9 +9,13 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <filesystem>
+#include <random>
 #include <vector>
 
+#include "scooter/experiment/perceive.hpp"
 #include "scooter/experiment/preview.hpp"
+#include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
 
 namespace {
@@ -71,6 +75,82 @@ void parseObjects(const std::string& text, PreviewOptions& options) {
     if (!item.empty()) options.objects.push_back(item);
 }
 
+struct PerceiveCommand {
+  std::filesystem::path scene;
+  std::filesystem::path params;
+  std::string others = "5";
+  scooter::experiment::PerceiveTrial trial;
+};
+
+void addPerceive(CLI::App& app, PerceiveCommand& command) {
+  CLI::App* perceive = app.add_subcommand(
+      "perceive",
+      "The user aims the laser at --target among other objects and confirms; the robot's\n"
+      "perception fuses the clouds, finds the laser, removes the planes and segments the target.\n"
+      "Writes cloud.pcd, segment.pcd (vehicle frame), the IR images with the spots found\n"
+      "(green: positions the sensors agree on, red: rejected) and overview.png into --out; prints\n"
+      "the laser point and the segment with the twin's ground-truth scores.");
+  perceive->add_option("scene", command.scene, "Scene MJCF file (e.g. scenes/isolation.xml)")->required();
+  perceive->add_option("--target", command.trial.target, "Catalogue object to aim at")->required();
+  perceive->add_option("--out", command.trial.out_dir, "Output folder (created if missing)")->required();
+  perceive->add_option("--others", command.others,
+                       "Other objects beside the target: a number of random catalogue objects "
+                       "(default 5) or a comma-separated list of names");
+  perceive->add_option("--seed", command.trial.seed, "Seed of placement, aim and sensor noise")
+      ->check(CLI::NonNegativeNumber);
+  perceive->add_option("--params", command.params, "Stack parameter file (default params/stack.yaml)")
+      ->check(CLI::ExistingFile);
+  perceive->add_flag("--sun", command.trial.sunlight, "Sunlight in the IR images (the paper's day)");
+}
+
+int runPerceiveCommand(PerceiveCommand command) {
+  namespace ex = scooter::experiment;
+  const auto catalogue = scooter::twin::ObjectCatalogue::loadDefault();
+  catalogue.get(command.trial.target);  // a clear error for an unknown target
+  if (std::all_of(command.others.begin(), command.others.end(), [](unsigned char c) { return std::isdigit(c); })) {
+    std::vector<std::string> pool;
+    for (const auto& o : catalogue.objects())
+      if (o.name != command.trial.target) pool.push_back(o.name);
+    std::mt19937_64 rng(command.trial.seed + 1);
+    std::shuffle(pool.begin(), pool.end(), rng);
+    pool.resize(std::min<size_t>(pool.size(), std::stoul(command.others)));
+    command.trial.others = pool;
+  } else {
+    std::stringstream in(command.others);
+    std::string item;
+    while (std::getline(in, item, ','))
+      if (!item.empty()) command.trial.others.push_back(catalogue.get(item).name);
+  }
+  const auto params_path = command.params.empty()
+                               ? scooter::wire::projectRoot() / "params" / "stack.yaml"
+                               : command.params;
+  ex::PerceiveSession session(scooter::wire::resolveProjectPath(command.scene),
+                              scooter::perception::loadPerceptionParams(params_path));
+  const ex::PerceiveReport r = session.run(command.trial);
+  std::printf("placed:");
+  for (const auto& p : r.placed) std::printf(" %s", p.c_str());
+  std::printf("\nuser aimed at %s: %s after %d tries\n", command.trial.target.c_str(),
+              r.aim.on_target ? "on target" : "MISSED", r.aim.tries);
+  std::printf("aiming capture: %s; confirming capture: %s (%zu spots, support",
+              scooter::perception::name(r.aiming.state), scooter::perception::name(r.confirming.state),
+              r.confirming.spots_V.size());
+  for (int s : r.confirming.support) std::printf(" %d", s);
+  std::printf(")\n");
+  if (!r.laser_V) {
+    std::printf("laser: not detected (%s)\n", r.confirming.reason.c_str());
+  } else {
+    std::printf("laser point (vehicle frame) %.3f %.3f %.3f; truth %.3f %.3f %.3f; error %.1f mm\n",
+                r.laser_V->x(), r.laser_V->y(), r.laser_V->z(), r.truth_V.x(), r.truth_V.y(),
+                r.truth_V.z(), 1000 * r.laser_error_m);
+    std::printf("planes removed: %zu (%zu points); segment: %zu points%s; precision %.3f recall %.3f\n",
+                r.segment.planes.size(), r.segment.plane_points_removed, r.segment.indices.size(),
+                r.segment.ball_fallback ? " (ball fallback)" : "", r.score.precision, r.score.recall);
+  }
+  std::printf("fused cloud: %zu points\nwrote %zu files to %s\n", r.cloud_points, r.files.size(),
+              command.trial.out_dir.c_str());
+  return 0;
+}
+
 int runPreviewCommand(PreviewOptions options) {
   options.scene = scooter::wire::resolveProjectPath(options.scene);
   const auto report = scooter::experiment::runPreview(options);
@@ -102,6 +182,8 @@ int main(int argc, char** argv) {
   PreviewOptions preview;
   std::string laser, objects;
   addPreview(app, preview, laser, objects);
+  PerceiveCommand perceive;
+  addPerceive(app, perceive);
 
   try {
     app.parse(argc, argv);
@@ -114,6 +196,7 @@ int main(int argc, char** argv) {
       parseObjects(objects, preview);
       return runPreviewCommand(preview);
     }
+    if (app.got_subcommand("perceive")) return runPerceiveCommand(perceive);
   } catch (const CLI::Error& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

@@ -3,6 +3,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <Eigen/Core>
+
 #include <stdexcept>
 
 namespace scooter::interface {
@@ -52,6 +54,24 @@ wire::RgbImage colorizeDepth(const wire::DepthImage& depth, double near_m, doubl
   out.width_px = w;
   out.height_px = h;
   out.data.assign(colored.data, colored.data + static_cast<size_t>(w) * h * 3);
+  return out;
+}
+
+wire::RgbImage markSpots(const wire::IrImage& ir, const std::vector<Eigen::Vector2d>& accepted,
+                         const std::vector<Eigen::Vector2d>& rejected) {
+  cv::Mat grey(ir.height_px, ir.width_px, CV_8UC1, const_cast<std::uint8_t*>(ir.data.data()));
+  cv::Mat rgb;
+  cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
+  for (const auto& p : rejected)
+    cv::circle(rgb, cv::Point(static_cast<int>(p.x()), static_cast<int>(p.y())), 6,
+               cv::Scalar(255, 40, 40), 1, cv::LINE_AA);
+  for (const auto& p : accepted)
+    cv::circle(rgb, cv::Point(static_cast<int>(p.x()), static_cast<int>(p.y())), 9,
+               cv::Scalar(40, 255, 40), 2, cv::LINE_AA);
+  wire::RgbImage out;
+  out.width_px = ir.width_px;
+  out.height_px = ir.height_px;
+  out.data.assign(rgb.data, rgb.data + static_cast<size_t>(ir.width_px) * ir.height_px * 3);
   return out;
 }
 

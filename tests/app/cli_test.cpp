@@ -86,4 +86,25 @@ TEST(Cli, PreviewWritesEverySensorsImagesTheCloudAndTheOverview) {
   EXPECT_TRUE(fs::exists(out / "cameras.json"));
 }
 
+TEST(Cli, PerceiveFindsTheLaserAndWritesTheSegment) {
+  const fs::path out = fs::path(testing::TempDir()) / "perceive";
+  fs::remove_all(out);
+  const CommandResult r = run("perceive scenes/isolation.xml --target soda_can --others mug,apple --seed 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("laser point (vehicle frame)"));
+  EXPECT_THAT(r.output, HasSubstr("precision"));
+  EXPECT_TRUE(fs::exists(out / "segment.pcd"));
+  EXPECT_TRUE(fs::exists(out / "cloud.pcd"));
+  EXPECT_TRUE(fs::exists(out / "ir_sensor_high_44.png"));
+  const CommandResult unknown = run("perceive scenes/isolation.xml --target piano --out /tmp/x");
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_THAT(unknown.output, HasSubstr("unknown object 'piano'"));
+  const CommandResult no_target = run("perceive scenes/isolation.xml --out /tmp/x");
+  EXPECT_NE(no_target.exit_code, 0);
+  EXPECT_THAT(no_target.output, HasSubstr("--target"));
+  const CommandResult bad_params = run("perceive scenes/isolation.xml --target mug --out /tmp/x --params /no/such.yaml");
+  EXPECT_NE(bad_params.exit_code, 0);
+  EXPECT_THAT(bad_params.output, HasSubstr("--params"));
+}
+
 }  // namespace

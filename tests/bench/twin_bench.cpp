@@ -4,7 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "scooter/perception/cloud_fusion.hpp"
+#include "scooter/perception/perception.hpp"
+#include "scooter/twin/operator.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -61,6 +62,61 @@ void BM_FuseCloud(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points);
 }
 BENCHMARK(BM_FuseCloud)->Unit(benchmark::kMillisecond);
+
+/// One night capture with both beams on the soda can: the input of the perception benchmarks.
+struct LaserCapture {
+  std::vector<wire::SensorFrame> frames;
+  perception::PointCloud cloud;
+  Eigen::Vector3d laser_V;
+};
+const LaserCapture& laserCapture() {
+  static const LaserCapture capture = [] {
+    LaserCapture c;
+    const auto scene = sixObjects();
+    World world(scene);
+    placeSix(world);
+    Operator user(1);
+    user.aimAt(world, "soda_can", 2);
+    SensorRig rig(*scene, {});
+    Renderer renderer(scene->model());
+    c.frames = rig.capture(world, renderer);
+    c.cloud = perception::CloudFusion().compute(c.frames);
+    c.laser_V = perception::LaserDetector().compute(c.frames).pointOfInterest();
+    return c;
+  }();
+  return capture;
+}
+
+void BM_DetectLaser(benchmark::State& state) {
+  const auto& c = laserCapture();
+  const perception::LaserDetector detector;
+  for (auto _ : state) benchmark::DoNotOptimize(detector.compute(c.frames));
+}
+BENCHMARK(BM_DetectLaser)->Unit(benchmark::kMillisecond);
+
+void BM_RemovePlanesAndSegment(benchmark::State& state) {
+  const auto& c = laserCapture();
+  const perception::Segmenter segmenter;
+  size_t points = 0;
+  for (auto _ : state) points = segmenter.compute(c.cloud, c.laser_V).indices.size();
+  state.counters["segment_points"] = static_cast<double>(points);
+  state.counters["cloud_points"] = static_cast<double>(c.cloud.size());
+}
+BENCHMARK(BM_RemovePlanesAndSegment)->Unit(benchmark::kMillisecond);
+
+void BM_RemovePlanes(benchmark::State& state) {
+  const auto& c = laserCapture();
+  const perception::Segmenter segmenter;
+  for (auto _ : state) benchmark::DoNotOptimize(segmenter.removePlanes(c.cloud, nullptr));
+}
+BENCHMARK(BM_RemovePlanes)->Unit(benchmark::kMillisecond);
+
+void BM_PerceptionFuseLaserSegment(benchmark::State& state) {
+  const auto& c = laserCapture();
+  const perception::Perception perception;
+  for (auto _ : state) benchmark::DoNotOptimize(perception.compute(c.frames));
+}
+BENCHMARK(BM_PerceptionFuseLaserSegment)->Unit(benchmark::kMillisecond);
 
 void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   const auto scene = sixObjects();

@@ -1,0 +1,111 @@
+#include "scooter/experiment/perceive.hpp"
+
+#include <random>
+#include <stdexcept>
+
+#include "scooter/experiment/placement.hpp"
+#include "scooter/interface/image_io.hpp"
+#include "scooter/twin/renderer.hpp"
+#include "scooter/twin/sensor_rig.hpp"
+#include "scooter/twin/world.hpp"
+
+namespace scooter::experiment {
+
+namespace fs = std::filesystem;
+
+PerceiveSession::PerceiveSession(const fs::path& scene, perception::PerceptionParams params)
+    : scene_(twin::SceneModel::load(scene, twin::ObjectCatalogue::loadDefault().objects())),
+      world_(std::make_unique<twin::World>(scene_)),
+      renderer_(std::make_unique<twin::Renderer>(scene_->model())),
+      perception_(params) {}
+
+PerceiveSession::~PerceiveSession() = default;
+
+PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
+  PerceiveReport report;
+  twin::World& world = *world_;
+  world.reset();
+  std::mt19937_64 rng(trial.seed);
+
+  // 1. The objects on the surface in front of the robot, at rest.
+  std::vector<std::string> names = {trial.target};
+  names.insert(names.end(), trial.others.begin(), trial.others.end());
+  const twin::Surface& surface = nearestSurface(world);
+  for (const auto& p : randomPlacements(*scene_, surface, names, 0.02, rng)) {
+    world.placeOnSurface(p.object, surface, p.x_m, p.y_m, p.yaw_rad);
+    report.placed.push_back(p.object);
+  }
+  if (!world.stepFor(1.0)) throw std::runtime_error("physics diverged while the objects settled");
+
+  // 2. The user aims one beam at the target; the sensors look; then the second beam confirms.
+  twin::SensorRigOptions rig_options;
+  rig_options.seed = trial.seed;
+  rig_options.noise = trial.noise;
+  rig_options.sunlight = trial.sunlight;
+  twin::SensorRig rig(*scene_, rig_options);
+  twin::Operator user(trial.seed ^ 0x9e3779b97f4a7c15ull);
+  report.aim = user.aimAt(world, trial.target, 1);
+  const Eigen::Isometry3d X_VW = world.X_WV().inverse();
+  report.truth_V = X_VW * report.aim.hit_W;
+  const auto aim_frames = rig.capture(world, *renderer_);
+  report.aiming = perception_.laser().compute(aim_frames);
+
+  world.setLaserBeams(2);
+  const auto frames = rig.capture(world, *renderer_);
+
+  // 3. The stack's perception on the confirming capture, cut at the aiming spot.
+  std::optional<Eigen::Vector3d> previous;
+  if (report.aiming.detected()) previous = report.aiming.pointOfInterest();
+  const perception::PerceptionResult result = perception_.compute(frames, previous);
+  report.confirming = result.laser;
+  report.cloud_points = result.cloud.size();
+  report.segment = result.segment;
+  if (result.laser.detected()) {
+    report.laser_V = result.laser.pointOfInterest(previous ? &*previous : nullptr);
+    report.laser_error_m = (*report.laser_V - report.truth_V).norm();
+  }
+
+  // 4. Ground truth: which fused points lie on the target.
+  if (trial.score && report.laser_V) {
+    std::vector<wire::Image<std::int16_t>> ids;
+    for (int s = 0; s < rig.sensorCount(); ++s) ids.push_back(rig.objectIds(world, *renderer_, s));
+    const auto& objects = scene_->objects();
+    int target = -1;
+    for (size_t o = 0; o < objects.size(); ++o)
+      if (objects[o].spec.name == trial.target) target = static_cast<int>(o);
+    report.score = scoreSegment(result.cloud, result.segment.indices, ids, target);
+  }
+
+  // 5. Files: clouds, IR images with the spots found (green: agreed, red: rejected), overview.
+  if (!trial.out_dir.empty()) {
+    fs::create_directories(trial.out_dir);
+    const fs::path cloud_pcd = trial.out_dir / "cloud.pcd";
+    const fs::path segment_pcd = trial.out_dir / "segment.pcd";
+    perception::savePcd(cloud_pcd, result.cloud);
+    perception::savePcd(segment_pcd, result.segment_cloud);
+    report.files = {cloud_pcd, segment_pcd};
+    for (size_t s = 0; s < frames.size(); ++s) {
+      std::vector<Eigen::Vector2d> accepted, rejected;
+      for (const auto& c : result.laser.candidates) {
+        if (c.sensor != static_cast<int>(s)) continue;
+        bool agreed = false;
+        for (const auto& spot : result.laser.spots_V)
+          agreed |= c.has_depth && (c.p_V - spot).norm() <= perception_.laser().params().agree_m;
+        (agreed ? accepted : rejected).push_back(c.px);
+      }
+      const fs::path png = trial.out_dir / ("ir_" + frames[s].sensor_name + ".png");
+      interface::writePng(png, interface::markSpots(frames[s].ir, accepted, rejected));
+      report.files.push_back(png);
+    }
+    twin::RenderOptions overview;
+    overview.shadows = true;
+    overview.show_laser_device = true;
+    const fs::path overview_png = trial.out_dir / "overview.png";
+    interface::writePng(overview_png,
+                        renderer_->renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960, overview).rgb);
+    report.files.push_back(overview_png);
+  }
+  return report;
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,103 @@
+// The stack's perception scored by the twin's ground truth on seeded isolation scenes
+// (issue 3): laser accuracy and detection rate by night and by day, segment precision and
+// recall against the object-id images. Label: render.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "scooter/experiment/perceive.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+/// Target and five others drawn from the catalogue by the seed.
+PerceiveTrial trial(std::uint64_t seed, bool sunlight) {
+  static const twin::ObjectCatalogue catalogue = twin::ObjectCatalogue::loadDefault();
+  std::vector<std::string> names;
+  for (const auto& o : catalogue.objects()) names.push_back(o.name);
+  std::mt19937_64 rng(seed);
+  std::shuffle(names.begin(), names.end(), rng);
+  PerceiveTrial t;
+  t.target = names[0];
+  t.others.assign(names.begin() + 1, names.begin() + 6);
+  t.seed = seed;
+  t.sunlight = sunlight;
+  return t;
+}
+
+struct Tally {
+  int runs = 0, on_target = 0, aiming = 0, confirming = 0, detected = 0;
+  std::vector<double> errors_m, precision, recall;
+};
+
+Tally evaluate(PerceiveSession& session, bool sunlight, int n, bool score) {
+  Tally t;
+  for (int i = 0; i < n; ++i) {
+    PerceiveTrial spec = trial(5000 + i, sunlight);
+    spec.score = score;
+    const PerceiveReport r = session.run(spec);
+    ++t.runs;
+    t.on_target += r.aim.on_target;
+    t.aiming += r.aiming.state == perception::LaserDetection::State::kAiming;
+    t.confirming += r.confirming.state == perception::LaserDetection::State::kConfirming;
+    if (!r.laser_V) continue;
+    ++t.detected;
+    t.errors_m.push_back(r.laser_error_m);
+    if (score) {
+      t.precision.push_back(r.score.precision);
+      t.recall.push_back(r.score.recall);
+      // The table's plane is among those removed.
+      bool table = false;
+      for (const auto& p : r.segment.planes) table |= std::abs(-p.d - 0.46) < 0.01;
+      EXPECT_TRUE(table) << "seed " << spec.seed;
+    }
+  }
+  return t;
+}
+
+class PerceptionEval : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    session_ = new PerceiveSession(wire::projectRoot() / "scenes" / "isolation.xml");
+  }
+  static void TearDownTestSuite() { delete session_; }
+  static PerceiveSession* session_;
+};
+PerceiveSession* PerceptionEval::session_ = nullptr;
+
+TEST_F(PerceptionEval, LaserWithin1cmAndSegmentsOnTheTargetAtNight) {
+  const Tally t = evaluate(*session_, false, 50, true);
+  std::printf("night: %d aims, on target %d, aiming detected %d, confirming detected %d, laser "
+              "point found %d; median error %.1f mm; segment median precision %.3f recall %.3f "
+              "(%zu scored)\n",
+              t.runs, t.on_target, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m),
+              median(t.precision), median(t.recall), t.precision.size());
+  EXPECT_GE(t.detected, 40);
+  EXPECT_LE(median(t.errors_m), 0.01);
+  ASSERT_GE(t.precision.size(), 30u);
+  EXPECT_GE(median(t.precision), 0.9);
+  EXPECT_GE(median(t.recall), 0.9);
+}
+
+TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
+  const Tally t = evaluate(*session_, true, 50, false);
+  std::printf("sunlight: %d aims, aiming detected %d, confirming detected %d, laser point found "
+              "%d; median error %.1f mm\n",
+              t.runs, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m));
+  // By day the detector may fail more often, but what it finds must still be the laser.
+  EXPECT_GE(t.detected, 1);
+  EXPECT_LE(median(t.errors_m), 0.01);
+}
+
+}  // namespace
+}  // namespace scooter::experiment
