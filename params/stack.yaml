@@ -7,7 +7,8 @@ perception:
   laser:
     blur_sigma_px: 1.0
     background_sigma_px: 8.0
-    min_contrast: 125          # grey levels above the local background
+    min_contrast: 40           # grey levels above the local background, at least, and
+    min_contrast_fraction: 0.6 #   this fraction of the headroom to saturation
     min_peak: 250              # the spot saturates the IR camera
     min_area_px: 6
     max_area_px: 200

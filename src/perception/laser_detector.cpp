@@ -36,6 +36,9 @@ LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
   positive(params_.blur_sigma_px, "blur_sigma_px");
   positive(params_.background_sigma_px, "background_sigma_px");
   positive(params_.min_contrast, "min_contrast");
+  if (!(params_.min_contrast_fraction >= 0 && params_.min_contrast_fraction <= 1))
+    throw std::invalid_argument("perception.laser.min_contrast_fraction = " +
+                                std::to_string(params_.min_contrast_fraction) + "; must be in [0, 1]");
   positive(params_.agree_m, "agree_m");
   positive(params_.pair_max_m, "pair_max_m");
   if (params_.min_area_px < 1 || params_.max_area_px < params_.min_area_px)
@@ -63,9 +66,9 @@ std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& fr
   cv::GaussianBlur(f, spot, cv::Size(0, 0), params_.blur_sigma_px);
   cv::GaussianBlur(f, background, cv::Size(0, 0), params_.background_sigma_px);
   const cv::Mat contrast = spot - background;
-  cv::Mat mask;
-  cv::threshold(contrast, mask, params_.min_contrast, 255, cv::THRESH_BINARY);
-  mask.convertTo(mask, CV_8U);
+  cv::Mat needed = (255.0 - background) * params_.min_contrast_fraction;
+  needed = cv::max(needed, params_.min_contrast);
+  cv::Mat mask = contrast > needed;  // 8-bit, 255 where true
 
   // 2. Bright areas: connected pixels above the threshold, of a laser spot's size.
   cv::Mat labels, stats, centroids;

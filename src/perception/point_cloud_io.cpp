@@ -2,6 +2,7 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 #include "scooter/perception/point_cloud.hpp"
@@ -22,10 +23,13 @@ void savePcd(const std::filesystem::path& path, const PointCloud& cloud) {
   out.width = static_cast<std::uint32_t>(out.size());
   out.height = 1;
   if (out.empty()) {
-    // PCL refuses to write an empty cloud; an empty file with a header is still a valid answer.
-    pcl::PCDWriter writer;
-    if (writer.writeASCII(path.string(), out) != 0)
-      throw std::runtime_error(path.string() + ": cannot write PCD");
+    // PCL refuses to write an empty cloud; a header with no points is still a valid PCD (an
+    // empty segment is an answer, not an error).
+    std::ofstream file(path);
+    file << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z label\n"
+            "SIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 0\nHEIGHT 1\n"
+            "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n";
+    if (!file) throw std::runtime_error(path.string() + ": cannot write PCD");
     return;
   }
   if (pcl::io::savePCDFileBinary(path.string(), out) != 0)

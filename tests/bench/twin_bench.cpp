@@ -50,6 +50,7 @@ void BM_CaptureFiveSensors(benchmark::State& state) {
 }
 BENCHMARK(BM_CaptureFiveSensors)->Unit(benchmark::kMillisecond)->Iterations(10);
 
+/// Fusion, with the voxel filter's leaf in mm as the argument (0 = off).
 void BM_FuseCloud(benchmark::State& state) {
   const auto scene = sixObjects();
   World world(scene);
@@ -57,11 +58,14 @@ void BM_FuseCloud(benchmark::State& state) {
   SensorRig rig(*scene, {});
   Renderer renderer(scene->model());
   const auto frames = rig.capture(world, renderer);
+  perception::CloudFusionParams params;
+  params.voxel_leaf_m = state.range(0) / 1000.0;
+  const perception::CloudFusion fusion(params);
   size_t points = 0;
-  for (auto _ : state) points = perception::CloudFusion().compute(frames).size();
+  for (auto _ : state) points = fusion.compute(frames).size();
   state.counters["points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_FuseCloud)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FuseCloud)->Arg(0)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
 
 /// One night capture with both beams on the soda can: the input of the perception benchmarks.
 struct LaserCapture {

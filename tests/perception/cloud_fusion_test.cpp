@@ -64,6 +64,9 @@ TEST(PointCloudIo, SavesAndLoadsPcd) {
   ASSERT_EQ(back.size(), cloud.size());
   EXPECT_TRUE(back.points_V[5].isApprox(cloud.points_V[5]));
   EXPECT_THROW(loadPcd("/no/such.pcd"), std::runtime_error);
+  const auto empty_path = std::filesystem::path(testing::TempDir()) / "empty.pcd";
+  savePcd(empty_path, PointCloud{});
+  EXPECT_TRUE(loadPcd(empty_path).empty());
 }
 
 }  // namespace

@@ -203,5 +203,37 @@ TEST(SensorRig, SameSeedSameCaptureAndFusedCloudInVehicleFrame) {
   EXPECT_GT(floor_points, 50000);
 }
 
+TEST(SensorRig, ObjectIdImagesMarkTheObjectWhereItsDepthIs) {
+  const auto catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml",
+                                      {catalogue.get("soda_can"), catalogue.get("cereal_box")});
+  World world(scene);
+  world.placeOnSurface("soda_can", scene->surface("table46"), 0.0, 0.0);
+  world.placeOnSurface("cereal_box", scene->surface("table46"), -0.25, 0.1);
+  world.stepFor(0.3);
+  SensorRigOptions options;
+  options.noise = false;
+  SensorRig rig(*scene, options);
+  Renderer renderer(scene->model());
+  const auto frames = rig.capture(world, renderer);
+  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose("soda_can");
+  int can_pixels = 0, inside = 0;
+  for (int s = 0; s < rig.sensorCount(); ++s) {
+    const auto ids = rig.objectIds(world, renderer, s);
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 640; ++u) {
+        if (ids.at(u, v) != 0) continue;  // object 0: the soda can
+        const float z = frames[s].depth.at(u, v);
+        if (z <= 0) continue;
+        ++can_pixels;
+        const Eigen::Vector3d p_O = X_VO.inverse() * (frames[s].camera.X_VS *
+                                    frames[s].camera.backProject(u + 0.5, v + 0.5, z));
+        inside += std::hypot(p_O.x(), p_O.y()) < 0.033 + 0.002 && std::abs(p_O.z()) < 0.061 + 0.002;
+      }
+  }
+  ASSERT_GT(can_pixels, 3000);
+  EXPECT_GT(inside, 0.99 * can_pixels);  // the id image and the depth image agree pixel by pixel
+}
+
 }  // namespace
 }  // namespace scooter::twin

@@ -10,9 +10,12 @@
 namespace scooter::perception {
 
 struct CloudFusionParams {
-  /// Voxel filter leaf size in metres; 0 keeps every point. A leaf of 3-5 mm thins the fused
-  /// cloud where the five sensors overlap (the table is seen two or three times) and bounds its
-  /// size, at the cost of the finest detail; keep it 0 where the segment's point count matters.
+  /// Voxel filter leaf size in metres; 0 keeps every point. Measured on the isolation scene
+  /// (tests/bench, BM_FuseCloud): 1.12 M points unfiltered in 8 ms; a 3 mm leaf keeps 842 k, a
+  /// 5 mm leaf 570 k (where the sensors' views overlap), but the filter itself costs ~210 ms,
+  /// more than it saves downstream (plane removal fits on a subsample, clustering on its own
+  /// voxel grid), and it loses each point's pixel. Hence off by default. Note that the paper's
+  /// point-count thresholds (13,000 plane inliers, 500 cluster points) assume a dense cloud.
   double voxel_leaf_m = 0;
   /// Use every stride_px-th pixel in u and v (1 = all).
   int stride_px = 1;

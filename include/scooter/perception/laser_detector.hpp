@@ -14,9 +14,12 @@ namespace scooter::perception {
 struct LaserDetectorParams {
   double blur_sigma_px = 1.0;         // smoothing matched to a spot (a spot is 2-5 px across)
   double background_sigma_px = 8.0;   // the local background the spot must stand out from
-  double min_contrast = 125;          // grey levels above the local background, after smoothing
-                                      //   (spots measured 127-171 at night; edges and dot
-                                      //   clusters mostly under 120)
+  /// A spot must stand above its local background b (after smoothing) by at least
+  /// max(min_contrast, min_contrast_fraction * (255 - b)): a fraction of the headroom left
+  /// before saturation, so the test adapts to the raised background of daylight. At night
+  /// (b ~ 40) spots measured 0.6-0.8 of the headroom, edges and dot clusters under 0.58.
+  double min_contrast = 40;
+  double min_contrast_fraction = 0.6;
   int min_peak = 250;                 // a 5 mW spot saturates the IR camera: the area must
                                       //   hold a pixel this bright (edges and dots do not)
   int min_area_px = 6;                // smaller: a dot of the IR pattern, not a laser spot
