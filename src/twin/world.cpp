@@ -13,9 +13,12 @@ namespace scooter::twin {
 using wire::ArmVector;
 
 ArmVector homeConfiguration() {
-  // Panned to the right, elbow up, forearm folded down and the gripper pointing down beside the
-  // scooter's front right corner: outside the sensors' view of the workspace in front.
-  return (ArmVector() << -1.92, -0.7, 2.1, -2.97, -1.5708, 0).finished();
+  // Panned to the right and back, elbow low, forearm folded down and the gripper pointing down
+  // beside the scooter's front right corner, clear of the post. Chosen by the table points the
+  // five sensors fuse with the arm there (isolation scene): 551 k, against 489 k for the first
+  // tuck tried and 467 k with the arm upright; the right 55-degree sensor still loses ~11% of
+  // its table view to the elbow.
+  return (ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
 }
 
 World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene)) {

@@ -61,7 +61,7 @@ TEST(SensorRig, PlaneAtOneMetreRendersAtThatDepth) {
         ++n;
       }
     // The 55-degree sensors also see the arm (home pose) in part of the centre.
-    EXPECT_GT(n, central * 0.3) << frame.sensor_name;
+    EXPECT_GT(n, central * 0.4) << frame.sensor_name;
     EXPECT_LE(std::abs(sum / n), 0.002) << frame.sensor_name;
     std::printf("%s: mean depth error %.2e m over %d wall pixels\n", frame.sensor_name.c_str(),
                 sum / n, n);
