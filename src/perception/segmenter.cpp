@@ -56,6 +56,12 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
   if (!(params_.max_removed_fraction >= 0 && params_.max_removed_fraction <= 1))
     throw std::invalid_argument("perception.segment.max_removed_fraction = " +
                                 std::to_string(params_.max_removed_fraction) + "; must be in [0, 1]");
+  // The clustering grid (leaf = tolerance / 2) over the crop box must fit PCL's 32-bit indices.
+  const double cells = std::pow(4 * params_.crop_half_extent_m / params_.cluster_tolerance_m, 3);
+  if (cells > 1e9)
+    throw std::invalid_argument("perception.segment.crop_half_extent_m / cluster_tolerance_m = " +
+                                std::to_string(params_.crop_half_extent_m / params_.cluster_tolerance_m) +
+                                "; must stay under 250 (the clustering grid would overflow)");
   if (params_.plane_min_inliers < 3 || params_.min_cluster_points < 1 || params_.max_planes < 0)
     throw std::invalid_argument(
         "perception.segment: plane_min_inliers must be >= 3, min_cluster_points >= 1, "
