@@ -18,7 +18,7 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree octree search sample_consensus segmentation)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree octree search sample_consensus segmentation features)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -67,8 +67,9 @@ scooter_library(perception
   PUBLIC wire
   PRIVATE scooter_pcl opencv_core opencv_imgproc yaml-cpp)
 scooter_library(grasping
-  SOURCES src/grasping/grasp.cpp
-  PUBLIC wire perception)
+  SOURCES src/grasping/grasp.cpp src/grasping/grasp_detector.cpp src/grasping/grasp_io.cpp
+  PUBLIC wire perception
+  PRIVATE scooter_pcl nlohmann_json::nlohmann_json)
 scooter_library(motion
   SOURCES src/motion/kinematics.cpp
   PUBLIC wire
@@ -101,7 +102,7 @@ scooter_library(twin
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
     src/experiment/scoring.cpp
-  PUBLIC wire twin perception interface
+  PUBLIC wire twin perception grasping interface
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(scooter-twin src/app/main.cpp)

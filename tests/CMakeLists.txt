@@ -14,7 +14,8 @@ endfunction()
 
 scooter_test(wire_test SOURCES wire/camera_model_test.cpp LIBS wire LABELS quick)
 scooter_test(motion_test SOURCES motion/kinematics_test.cpp LIBS motion LABELS quick)
-scooter_test(grasping_test SOURCES grasping/grasp_test.cpp LIBS grasping LABELS quick)
+scooter_test(grasping_test SOURCES grasping/grasp_test.cpp grasping/grasp_detector_test.cpp
+             LIBS grasping LABELS quick)
 scooter_test(catalogue_test SOURCES twin/object_catalogue_test.cpp LIBS twin LABELS quick)
 scooter_test(scene_test SOURCES twin/scene_model_test.cpp LIBS twin LABELS quick)
 scooter_test(kinematics_twin_test SOURCES twin/kinematics_cross_test.cpp
@@ -29,9 +30,10 @@ scooter_test(perception_test
              LIBS perception LABELS quick)
 scooter_test(perception_eval_test SOURCES experiment/perception_eval_test.cpp LIBS experiment
              LABELS render)
+scooter_test(grasp_eval_test SOURCES experiment/grasp_eval_test.cpp LIBS experiment LABELS render)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)
 target_compile_definitions(cli_test PRIVATE SCOOTER_TWIN_BIN="$<TARGET_FILE:scooter-twin>")
 add_dependencies(cli_test scooter-twin)
 
 add_executable(scooter_bench bench/twin_bench.cpp)
-target_link_libraries(scooter_bench PRIVATE twin perception mujoco::mujoco benchmark::benchmark)
+target_link_libraries(scooter_bench PRIVATE twin perception grasping mujoco::mujoco benchmark::benchmark)

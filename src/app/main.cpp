@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,9 @@
 #include <vector>
 
 #include "scooter/experiment/perceive.hpp"
+#include "scooter/grasping/grasp_detector.hpp"
+#include "scooter/grasping/grasp_io.hpp"
+#include "scooter/perception/segmenter.hpp"
 #include "scooter/experiment/preview.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
@@ -151,6 +155,72 @@ int runPerceiveCommand(PerceiveCommand command) {
   return 0;
 }
 
+struct DetectCommand {
+  std::filesystem::path full, segment, out;
+  std::string laser, viewpoint;
+  bool outward = false;
+  int seeds = 120;
+  std::uint64_t seed = 0;
+};
+
+void addDetect(CLI::App& app, DetectCommand& command) {
+  CLI::App* detect = app.add_subcommand(
+      "detect-grasps",
+      "Detect 6-DOF grasps for the Robotiq 2F-85 on any point cloud (PCD), e.g. from a real\n"
+      "sensor. The segment seeds the candidates; the full cloud only vetoes hands that collide.\n"
+      "Without --segment: the cluster at --laser (planes removed, z up) or, with no --laser, the\n"
+      "whole cloud. Writes the grasps as JSON (schema in the README), best first.");
+  detect->add_option("full", command.full, "Full cloud (PCD), the environment included")
+      ->required()->check(CLI::ExistingFile);
+  detect->add_option("--segment", command.segment, "The object's cloud (PCD)")->check(CLI::ExistingFile);
+  detect->add_option("--laser", command.laser, "Segment the cluster at X,Y,Z (the cloud's frame)");
+  auto* vp = detect->add_option("--viewpoint", command.viewpoint,
+                                "Turn normals towards X,Y,Z (default: the PCD's VIEWPOINT)");
+  detect->add_flag("--normals-outward", command.outward,
+                   "Normals away from the segment's centroid (a complete object scan)")
+      ->excludes(vp);
+  detect->add_option("--out", command.out, "Output JSON file")->required();
+  detect->add_option("--seeds", command.seeds, "Points sampled from the segment")
+      ->check(CLI::PositiveNumber);
+  detect->add_option("--seed", command.seed, "Sampling seed")->check(CLI::NonNegativeNumber);
+}
+
+int runDetectCommand(const DetectCommand& command) {
+  namespace g = scooter::grasping;
+  namespace p = scooter::perception;
+  p::PointCloud full = p::loadPcd(command.full);
+  p::PointCloud segment;
+  if (!command.segment.empty()) {
+    segment = p::loadPcd(command.segment);
+  } else if (!command.laser.empty()) {
+    const auto s = p::Segmenter().compute(full, parsePoint(command.laser, "--laser"));
+    segment = p::select(full, s.indices);
+    std::printf("segment at the laser point: %zu points%s\n", segment.size(),
+                s.ball_fallback ? " (ball fallback)" : "");
+  } else {
+    segment = full;
+  }
+  if (!command.viewpoint.empty()) {
+    const Eigen::Vector3f v = parsePoint(command.viewpoint, "--viewpoint").cast<float>();
+    for (auto* c : {&full, &segment}) {
+      c->viewpoints_V = {v};
+      c->sensor.assign(c->size(), 0);
+    }
+  }
+  g::DetectorParams params;
+  params.seeds = command.seeds;
+  params.seed = command.seed;
+  if (command.outward) params.normals = g::DetectorParams::Normals::kOutwardFromCentroid;
+  const auto start = std::chrono::steady_clock::now();
+  const auto grasps = g::OurGraspDetector(params).detect(full, segment);
+  const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  g::writeJson(command.out, grasps, "pcd");
+  std::printf("%zu grasps (best score %.3f) from %zu segment points in %.0f ms; wrote %s\n",
+              grasps.size(), grasps.empty() ? 0.0 : grasps.front().score, segment.size(),
+              1000 * compute_s, command.out.c_str());
+  return 0;
+}
+
 int runPreviewCommand(PreviewOptions options) {
   options.scene = scooter::wire::resolveProjectPath(options.scene);
   const auto report = scooter::experiment::runPreview(options);
@@ -184,6 +254,8 @@ int main(int argc, char** argv) {
   addPreview(app, preview, laser, objects);
   PerceiveCommand perceive;
   addPerceive(app, perceive);
+  DetectCommand detect;
+  addDetect(app, detect);
 
   try {
     app.parse(argc, argv);
@@ -197,6 +269,7 @@ int main(int argc, char** argv) {
       return runPreviewCommand(preview);
     }
     if (app.got_subcommand("perceive")) return runPerceiveCommand(perceive);
+    if (app.got_subcommand("detect-grasps")) return runDetectCommand(detect);
   } catch (const CLI::Error& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

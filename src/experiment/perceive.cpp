@@ -56,7 +56,9 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
   // 3. The stack's perception on the confirming capture, cut at the aiming spot.
   std::optional<Eigen::Vector3d> previous;
   if (report.aiming.detected()) previous = report.aiming.pointOfInterest();
-  const perception::PerceptionResult result = perception_.compute(frames, previous);
+  report.perception = perception_.compute(frames, previous);
+  const perception::PerceptionResult& result = report.perception;
+  report.X_VO_target = world.X_WV().inverse() * world.objectPose(trial.target);
   report.confirming = result.laser;
   report.cloud_points = result.cloud.size();
   report.segment = result.segment;

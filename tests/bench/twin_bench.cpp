@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/perception/perception.hpp"
 #include "scooter/twin/operator.hpp"
 #include "scooter/twin/sensor_rig.hpp"
@@ -121,6 +122,22 @@ void BM_PerceptionFuseLaserSegment(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(perception.compute(c.frames));
 }
 BENCHMARK(BM_PerceptionFuseLaserSegment)->Unit(benchmark::kMillisecond);
+
+/// Grasp detection on the soda can's segment (full isolation cloud for collisions).
+void BM_DetectGraspsSegment(benchmark::State& state) {
+  const auto& c = laserCapture();
+  const auto segment = perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
+  const grasping::OurGraspDetector detector;
+  size_t grasps = 0, candidates = detector.candidates(c.cloud, segment).size();
+  for (auto _ : state) grasps = detector.detect(c.cloud, segment).size();
+  state.counters["seeds"] = detector.params().seeds;
+  state.counters["evaluated"] = detector.params().seeds * detector.params().orientations *
+                                detector.params().lateral_steps;
+  state.counters["candidates"] = static_cast<double>(candidates);
+  state.counters["grasps"] = static_cast<double>(grasps);
+  state.counters["segment_points"] = static_cast<double>(segment.size());
+}
+BENCHMARK(BM_DetectGraspsSegment)->Unit(benchmark::kMillisecond);
 
 void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   const auto scene = sixObjects();

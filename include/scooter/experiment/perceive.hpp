@@ -43,6 +43,8 @@ struct PerceiveReport {
   SegmentScore score;
   std::vector<std::string> placed;
   std::vector<std::filesystem::path> files;
+  perception::PerceptionResult perception;  // the fused cloud and the segment, vehicle frame
+  Eigen::Isometry3d X_VO_target = Eigen::Isometry3d::Identity();  // ground truth
 };
 
 /// One scene with every catalogue object compiled in (one model; objects not in a trial are

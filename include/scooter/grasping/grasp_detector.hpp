@@ -1,0 +1,112 @@
+#pragma once
+// Grasp pose detection in the spirit of GPD (ten Pas et al.; paper §6.2, DESIGN §3): 6-DOF
+// candidates for the Robotiq 2F-85 from local surface frames at points sampled on the segment,
+// kept when the closing region holds object points and the hand misses the full cloud, scored by
+// a small classifier interface (geometric antipodal scorer first).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scooter/grasping/grasp.hpp"
+#include "scooter/perception/point_cloud.hpp"
+
+namespace scooter::grasping {
+
+/// The hand as the detector sees it, in the hand frame G (x approach, y closing, z hand axis).
+/// Defaults: Robotiq 2F-85.
+struct HandGeometry {
+  double max_opening_m = 0.085;  // between the pads, fully open
+  double finger_width_m = 0.012; // finger thickness along the closing direction
+  double finger_height_m = 0.022;// finger extent along the hand axis
+  double hand_depth_m = 0.038;   // finger length along the approach (pad length + tip)
+  double palm_depth_m = 0.10;    // gripper body behind the fingers, along the approach
+  double palm_width_m = 0.088;   // gripper body along the closing direction
+  double palm_height_m = 0.068;  // gripper body along the hand axis
+  double pad_center_m = 0.018;   // tcp (pad centre) behind the fingertips, along the approach
+};
+
+struct DetectorParams {
+  HandGeometry hand;
+  int seeds = 120;                 // points sampled from the segment
+  std::uint64_t seed = 0;          // sampling seed
+  double normal_radius_m = 0.01;   // normals and local frames (GPD: 1 cm)
+  int orientations = 8;            // hand rotations about the curvature axis over [-90, 90) deg
+  int lateral_steps = 10;          // finger placements along the closing direction
+  double push_step_m = 0.005;      // deeper in these steps while the fingers stay free
+  int min_closing_points = 20;     // object points between the fingers
+  double width_margin_m = 0.006;   // added to the measured width (both sides)
+  double collision_voxel_m = 0.003;// the full cloud thinned for collision checks
+  double friction = 0.5;           // Coulomb coefficient of the antipodal test
+  double min_score = 0.3;          // keep grasps scoring at least this (scores in [0, 1])
+  double dedupe_distance_m = 0.01; // a grasp this close to a better one ...
+  double dedupe_angle_deg = 20;    // ... and turned less than this is a duplicate
+  int max_grasps = 100;
+  enum class Normals { kTowardViewpoint, kOutwardFromCentroid } normals = Normals::kTowardViewpoint;
+};
+
+/// One candidate before scoring: the hand pose and what lies between the fingers.
+struct Candidate {
+  Eigen::Isometry3d X_VG = Eigen::Isometry3d::Identity();  // tcp: between the pads
+  double width_m = 0;
+  std::vector<Eigen::Vector3f> closing_points_G;   // in the hand frame
+  std::vector<Eigen::Vector3f> closing_normals_G;
+};
+
+/// The classifier: a score in [0, 1] for a candidate. Small on purpose, so a learned scorer can
+/// replace the geometric one.
+class GraspScorer {
+ public:
+  virtual ~GraspScorer() = default;
+  virtual double score(const Candidate& candidate, const HandGeometry& hand) const = 0;
+};
+
+/// Antipodal quality (GPD labels its training data this way): f_l, f_r = the fraction of contact
+/// points on each jaw whose surface normal lies in the friction cone of that jaw's closing
+/// direction. With both jaws' surfaces seen, 0.5 + 0.5 sqrt(f_l f_r); with one side unseen (the
+/// far face of a box, which no front sensor sees), 0.5 max(f_l, f_r). Times a fill term for how
+/// much of the finger height the closing region covers (0.5 .. 1). In [0, 1].
+class AntipodalScorer : public GraspScorer {
+ public:
+  explicit AntipodalScorer(double friction) : friction_(friction) {}
+  double score(const Candidate& candidate, const HandGeometry& hand) const override;
+
+ private:
+  double friction_;
+};
+
+/// What every detector is: two clouds in (the segment seeds candidates, the full cloud only
+/// vetoes hands that collide), grasps out, best first, scores in [0, 1].
+class GraspDetector {
+ public:
+  virtual ~GraspDetector() = default;
+  virtual std::vector<Grasp> detect(const perception::PointCloud& full,
+                                    const perception::PointCloud& segment) const = 0;
+};
+
+/// Ours: GPD's candidate search with a pluggable scorer.
+class OurGraspDetector : public GraspDetector {
+ public:
+  explicit OurGraspDetector(DetectorParams params = {},
+                            std::shared_ptr<const GraspScorer> scorer = nullptr);
+  std::vector<Grasp> detect(const perception::PointCloud& full,
+                            const perception::PointCloud& segment) const override;
+  /// The unscored candidates (step 1), for tests and pictures.
+  std::vector<Candidate> candidates(const perception::PointCloud& full,
+                                    const perception::PointCloud& segment) const;
+  const DetectorParams& params() const { return params_; }
+
+ private:
+  DetectorParams params_;
+  std::shared_ptr<const GraspScorer> scorer_;
+};
+
+/// True if any point of `cloud` lies inside the hand (fingers open at `opening_m`, palm) at the
+/// tcp pose X_VG: the check every returned grasp passes against the full cloud.
+bool handCollides(const HandGeometry& hand, const Eigen::Isometry3d& X_VG, double opening_m,
+                  const std::vector<Eigen::Vector3f>& cloud_V, double tolerance_m = 0);
+
+}  // namespace scooter::grasping

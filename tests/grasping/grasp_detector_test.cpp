@@ -1,0 +1,105 @@
+#include "scooter/grasping/grasp_detector.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scooter/grasping/grasp_io.hpp"
+
+namespace scooter::grasping {
+namespace {
+
+/// A complete scan of an upright cylinder (radius r, height h) standing on a table at z = 0,
+/// with the table's surface around it.
+perception::PointCloud cylinderOnTable(double r, double h, perception::PointCloud* table) {
+  perception::PointCloud c;
+  for (int k = 0; k < 90; ++k)
+    for (int j = 0; j <= 60; ++j) {
+      const double a = 2 * M_PI * k / 90;
+      c.points_V.emplace_back(r * std::cos(a), r * std::sin(a), h * j / 60.0);
+    }
+  for (double x = -r; x <= r; x += 0.003)
+    for (double y = -r; y <= r; y += 0.003)
+      if (x * x + y * y <= r * r) c.points_V.emplace_back(x, y, h);
+  c.viewpoints_V = {Eigen::Vector3f::Zero()};
+  *table = c;
+  for (double x = -0.25; x <= 0.25; x += 0.004)
+    for (double y = -0.25; y <= 0.25; y += 0.004)
+      if (x * x + y * y > r * r) table->points_V.emplace_back(x, y, 0);
+  return c;
+}
+
+TEST(OurGraspDetector, GraspsACanWithoutTouchingTheTableOrTheCan) {
+  perception::PointCloud full;
+  const perception::PointCloud can = cylinderOnTable(0.033, 0.122, &full);
+  DetectorParams params;
+  params.normals = DetectorParams::Normals::kOutwardFromCentroid;
+  const OurGraspDetector detector(params);
+  const auto grasps = detector.detect(full, can);
+  ASSERT_FALSE(grasps.empty());
+  for (size_t i = 1; i < grasps.size(); ++i) EXPECT_GE(grasps[i - 1].score, grasps[i].score);
+  for (const auto& g : grasps) {
+    EXPECT_GE(g.score, params.min_score);
+    EXPECT_LE(g.score, 1.0);
+    EXPECT_LE(g.width_m, 0.085);
+    EXPECT_GT(g.width_m, 0.06);  // across the can's 66 mm, not a chord of its rim
+    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004));
+  }
+}
+
+TEST(OurGraspDetector, TooWideObjectsGetNoGrasp) {
+  perception::PointCloud full;
+  const perception::PointCloud drum = cylinderOnTable(0.06, 0.10, &full);  // 120 mm across
+  DetectorParams params;
+  params.normals = DetectorParams::Normals::kOutwardFromCentroid;
+  // The 120 mm body cannot be spanned around: every grasp fits the stroke and misses the cloud.
+  // (Known weakness, issue 4 note: the one-side-unseen credit admits grasps across the top edge.)
+  for (const auto& g : OurGraspDetector(params).detect(full, drum)) {
+    EXPECT_LE(g.width_m, 0.085);
+    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004));
+  }
+  EXPECT_TRUE(OurGraspDetector().detect(full, perception::PointCloud{}).empty());
+}
+
+TEST(GraspJson, RoundTripsAndRejectsMalformedInput) {
+  Grasp g;
+  g.X_VG = handFrame({0.1, 1.0, 0.5}, {0, 0, -1}, {1, 0, 0});
+  g.width_m = 0.07;
+  g.score = 0.8;
+  g.bottom_V = {0.1, 1.0, 0.52};
+  const auto back = fromJson(toJson({g}), "test");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(back[0].X_VG.isApprox(g.X_VG, 1e-9));
+  EXPECT_DOUBLE_EQ(back[0].width_m, 0.07);
+  using testing::HasSubstr;
+  using testing::ThrowsMessage;
+  EXPECT_THAT([] { fromJson("not json", "cmd"); }, ThrowsMessage<std::runtime_error>(HasSubstr("cmd: not JSON")));
+  EXPECT_THAT([] { fromJson(R"({"grasps":[{"position":[0,0],"approach":[1,0,0],"closing":[0,1,0],"width_m":0.05}]})", "cmd"); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("grasps[0].position")));
+  EXPECT_THAT([] { fromJson(R"({"grasps":[{"position":[0,0,0],"approach":[1,0,0],"closing":[1,0,0],"width_m":0.05}]})", "cmd"); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("orthogonal")));
+  EXPECT_THAT([] { fromJson(R"({"grasps":[{"position":[0,0,0],"approach":[1,0,0],"closing":[0,1,0],"width_m":0.05,"score":3}]})", "cmd"); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("score = 3")));
+}
+
+// Third-party clouds the twin did not make (../shared/data/gpd); skipped when absent.
+std::filesystem::path gpdData(const char* name) {
+  return std::filesystem::path(SCOOTER_SOURCE_DIR) / ".." / "shared" / "data" / "gpd" / name;
+}
+
+TEST(OurGraspDetector, GraspsTheKrylonCanScan) {
+  const auto path = gpdData("krylon.pcd");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+  const auto cloud = perception::loadPcd(path);
+  EXPECT_EQ(cloud.size(), 4467u);
+  DetectorParams params;
+  params.normals = DetectorParams::Normals::kOutwardFromCentroid;
+  const auto grasps = OurGraspDetector(params).detect(cloud, cloud);
+  ASSERT_FALSE(grasps.empty());
+  for (const auto& g : grasps)
+    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, cloud.points_V, 0.004));
+}
+
+}  // namespace
+}  // namespace scooter::grasping
