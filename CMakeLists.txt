@@ -68,6 +68,7 @@ scooter_library(perception
   PRIVATE scooter_pcl opencv_core opencv_imgproc yaml-cpp)
 scooter_library(grasping
   SOURCES src/grasping/grasp.cpp src/grasping/grasp_detector.cpp src/grasping/grasp_io.cpp
+    src/grasping/external_detector.cpp
   PUBLIC wire perception
   PRIVATE scooter_pcl nlohmann_json::nlohmann_json)
 scooter_library(motion

@@ -31,10 +31,11 @@ Cloud::Ptr toPcl(const std::vector<Eigen::Vector3f>& points) {
 /// Surface normals of the segment, turned towards the sensor that saw each point (or away from
 /// the centroid for a complete scan).
 std::vector<Eigen::Vector3f> normals(const perception::PointCloud& segment, Cloud::Ptr cloud,
-                                     const DetectorParams& params) {
+                                     Cloud::Ptr surface, const DetectorParams& params) {
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>(false));
   estimation.setInputCloud(cloud);
+  estimation.setSearchSurface(surface);  // all the segment's points: normals as exact as before
   estimation.setSearchMethod(tree);
   estimation.setRadiusSearch(params.normal_radius_m);
   pcl::PointCloud<pcl::Normal> out;
@@ -160,14 +161,21 @@ OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const 
 std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud& full,
                                                     const perception::PointCloud& segment) const {
   std::vector<Candidate> out;
-  std::vector<Eigen::Vector3f> object;
+  // The segment, thinned evenly to at most max_object_points (each kept point keeps its sensor).
+  std::vector<Eigen::Vector3f> all_object;
   for (const auto& p : segment.points_V)
-    if (p.allFinite()) object.push_back(p);
-  if (object.size() < 10) return out;
-  perception::PointCloud seg = segment;
+    if (p.allFinite()) all_object.push_back(p);
+  if (all_object.size() < 10) return out;
+  const size_t stride = (segment.size() + params_.max_object_points - 1) / params_.max_object_points;
+  perception::PointCloud seg;
+  seg.viewpoints_V = segment.viewpoints_V;
+  std::vector<Eigen::Vector3f> object;
+  for (size_t i = 0; i < segment.size(); i += std::max<size_t>(1, stride)) {
+    if (!segment.points_V[i].allFinite()) continue;
+    object.push_back(segment.points_V[i]);
+    if (segment.sensor.size() == segment.size()) seg.sensor.push_back(segment.sensor[i]);
+  }
   seg.points_V = object;
-  if (seg.sensor.size() != segment.size()) seg.sensor.clear();
-  else if (object.size() != segment.size()) seg.sensor.clear();
 
   const HandGeometry& h = params_.hand;
   // Everything a hand holding the seed between its fingers can touch: laterally the hand may sit
@@ -179,7 +187,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
 
   // 1. The full cloud near the segment, thinned, for collision checks.
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(kInf), hi = -lo;
-  for (const auto& p : object) {
+  for (const auto& p : all_object) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
@@ -189,7 +197,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   for (const auto& p : full.points_V)
     if (p.allFinite() && (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all())
       near->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  for (const auto& p : object) near->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  for (const auto& p : all_object) near->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   Cloud::Ptr obstacles(new Cloud);
   pcl::VoxelGrid<pcl::PointXYZ> grid;
   const float leaf = static_cast<float>(params_.collision_voxel_m);
@@ -201,7 +209,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
 
   // 2. Normals and a kd-tree of the segment.
   const Cloud::Ptr object_pcl = toPcl(object);
-  const std::vector<Eigen::Vector3f> n = normals(seg, object_pcl, params_);
+  const std::vector<Eigen::Vector3f> n = normals(seg, object_pcl, toPcl(all_object), params_);
   pcl::KdTreeFLANN<pcl::PointXYZ> object_tree(false);
   object_tree.setInputCloud(object_pcl);
 
@@ -263,19 +271,34 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
       for (size_t j = 0; j < obs.size(); ++j) obs[j] = R_HV * obstacle_local[j];
       for (size_t j = 0; j < obj.size(); ++j) obj[j] = R_HV * object_local[j];
 
-      // The deepest collision-free fingertip position for a hand centred at y = c, open fully.
+      // The nearest obstacle along the approach in 1 mm bins across the closing direction: for
+      // the fingers' height band and for the palm's. Queries then cost a few hundred bins.
+      constexpr float kBin = 0.001f;
+      const float y_extent = 2 * half_open + fw + py + kBin;
+      const int bins = static_cast<int>(std::ceil(2 * y_extent / kBin)) + 1;
+      std::vector<float> finger_min(bins, kInf), palm_min(bins, kInf);
+      for (const auto& q : obs) {
+        const int bin = static_cast<int>(std::floor((q.y() + y_extent) / kBin));
+        if (bin < 0 || bin >= bins) continue;
+        palm_min[bin] = std::min(palm_min[bin], q.x());
+        if (std::abs(q.z()) <= fz) finger_min[bin] = std::min(finger_min[bin], q.x());
+      }
+      // Minimum over the bins that overlap [y0, y1] (a bin counts if any part of it does:
+      // conservative by at most one bin).
+      auto rangeMin = [&](const std::vector<float>& table, float y0, float y1) {
+        const int b0 = std::max(0, static_cast<int>(std::floor((y0 + y_extent) / kBin)));
+        const int b1 = std::min(bins - 1, static_cast<int>(std::floor((y1 + y_extent) / kBin)));
+        float m = kInf;
+        for (int b = b0; b <= b1; ++b) m = std::min(m, table[b]);
+        return m;
+      };
+      // The deepest collision-free fingertip position for a hand centred at y = c, open fully;
+      // `start` is where the fingertips first meet a point.
       auto deepest = [&](float c, float* start) {
-        float first = kInf, finger_limit = kInf, palm_limit = kInf;
-        for (const auto& q : obs) {
-          const float dy = q.y() - c;
-          if (std::abs(dy) > py) continue;
-          const bool finger_band = std::abs(q.z()) <= fz;
-          if (finger_band && std::abs(dy) <= half_open + fw) first = std::min(first, q.x());
-          if (finger_band && std::abs(dy) >= half_open && std::abs(dy) <= half_open + fw)
-            finger_limit = std::min(finger_limit, q.x());
-          palm_limit = std::min(palm_limit, q.x() + hd);  // the palm's front is hd behind the tips
-        }
-        *start = first;
+        *start = rangeMin(finger_min, c - half_open - fw, c + half_open + fw);
+        const float finger_limit = std::min(rangeMin(finger_min, c - half_open - fw, c - half_open),
+                                            rangeMin(finger_min, c + half_open, c + half_open + fw));
+        const float palm_limit = rangeMin(palm_min, c - py, c + py) + hd;  // palm front: hd behind the tips
         return std::min(finger_limit, palm_limit) - 1e-4f;
       };
 

@@ -101,5 +101,60 @@ TEST(OurGraspDetector, GraspsTheKrylonCanScan) {
     EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, cloud.points_V, 0.004));
 }
 
+TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
+  const auto path = gpdData("table_mug.pcd");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+  const auto full = perception::loadPcd(path);  // camera frame, table not removed
+  EXPECT_EQ(full.size(), 104444u);
+  // The mug: the points more than 2 cm in front of the table plane (measured once from this
+  // file: a least-squares plane, then their bounding box), as a user's segmentation gives it.
+  const Eigen::Vector3f lo(0.0f, 0.0f, 0.70f), hi(0.145f, 0.13f, 0.81f);
+  perception::PointCloud mug;
+  mug.viewpoints_V = full.viewpoints_V;
+  for (const auto& p : full.points_V)
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) {
+      mug.points_V.push_back(p);
+      mug.sensor.push_back(0);
+    }
+  ASSERT_GT(mug.size(), 10000u);
+  DetectorParams params;  // normals towards the PCD's viewpoint (the camera)
+  const auto grasps = OurGraspDetector(params).detect(full, mug);
+  ASSERT_FALSE(grasps.empty());
+  for (const auto& g : grasps) {
+    const Eigen::Vector3f p = g.position().cast<float>();
+    EXPECT_TRUE((p.array() >= lo.array() - 0.03f).all() && (p.array() <= hi.array() + 0.03f).all());
+    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004));
+  }
+}
+
+TEST(ExternalGraspDetector, RunsAProgramAndReadsItsGrasps) {
+  perception::PointCloud full;
+  const perception::PointCloud can = cylinderOnTable(0.033, 0.122, &full);
+  // A "detector" that checks its inputs exist and answers with one grasp.
+  const ExternalGraspDetector external(
+      "test -s {full} && test -s {segment} && echo '{\"grasps\":[{\"position\":[0,0,0.1],"
+      "\"approach\":[0,0,-1],\"closing\":[1,0,0],\"width_m\":0.07,\"score\":0.9}]}' > {out}");
+  const auto grasps = external.detect(full, can);
+  ASSERT_EQ(grasps.size(), 1u);
+  EXPECT_NEAR(grasps[0].position().z(), 0.1, 1e-12);
+  EXPECT_NEAR(grasps[0].approach().z(), -1, 1e-12);
+}
+
+TEST(ExternalGraspDetector, CrashGarbageAndHangAreDetectorErrors) {
+  perception::PointCloud full;
+  const perception::PointCloud can = cylinderOnTable(0.033, 0.122, &full);
+  using testing::HasSubstr;
+  using testing::ThrowsMessage;
+  EXPECT_THAT([&] { ExternalGraspDetector("echo boom >&2; exit 3 # {out}").detect(full, can); },
+              ThrowsMessage<GraspDetectorError>(testing::AllOf(HasSubstr("exit status 3"), HasSubstr("boom"))));
+  EXPECT_THAT([&] { ExternalGraspDetector("echo garbage > {out}").detect(full, can); },
+              ThrowsMessage<GraspDetectorError>(HasSubstr("not JSON")));
+  EXPECT_THAT([&] { ExternalGraspDetector("true # {out}").detect(full, can); },
+              ThrowsMessage<GraspDetectorError>(HasSubstr("wrote no grasps.json")));
+  EXPECT_THAT([&] { ExternalGraspDetector("sleep 5 # {out}", 0.5).detect(full, can); },
+              ThrowsMessage<GraspDetectorError>(HasSubstr("timed out")));
+  EXPECT_THROW(ExternalGraspDetector("no placeholder"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace scooter::grasping

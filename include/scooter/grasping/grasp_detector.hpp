@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,14 @@ struct HandGeometry {
 struct DetectorParams {
   HandGeometry hand;
   int seeds = 120;                 // points sampled from the segment
+  int max_object_points = 4000;    // the segment thinned evenly to this many for the search
+                                   //   (normals still use every point)
   std::uint64_t seed = 0;          // sampling seed
   double normal_radius_m = 0.01;   // normals and local frames (GPD: 1 cm)
   int orientations = 8;            // hand rotations about the curvature axis over [-90, 90) deg
   int lateral_steps = 10;          // finger placements along the closing direction
   double push_step_m = 0.005;      // deeper in these steps while the fingers stay free
-  int min_closing_points = 20;     // object points between the fingers
+  int min_closing_points = 10;     // (thinned) object points between the fingers
   double width_margin_m = 0.006;   // added to the measured width (both sides)
   double collision_voxel_m = 0.003;// the full cloud thinned for collision checks
   double friction = 0.5;           // Coulomb coefficient of the antipodal test
@@ -102,6 +105,26 @@ class OurGraspDetector : public GraspDetector {
  private:
   DetectorParams params_;
   std::shared_ptr<const GraspScorer> scorer_;
+};
+
+/// A detector that is another program, so a user can plug in GPD itself or a learned detector:
+/// the command template's {full}, {segment} and {out} are replaced by paths of two PCD files it
+/// reads (vehicle frame, binary, field `label` = sensor) and the JSON file it must write (schema
+/// in grasp_io.hpp). Throws GraspDetectorError when the program fails, times out or writes
+/// garbage: the workflow records that attempt as a grasp detection failure.
+class ExternalGraspDetector : public GraspDetector {
+ public:
+  explicit ExternalGraspDetector(std::string command_template, double timeout_s = 120);
+  std::vector<Grasp> detect(const perception::PointCloud& full,
+                            const perception::PointCloud& segment) const override;
+
+ private:
+  std::string command_;
+  double timeout_s_;
+};
+
+struct GraspDetectorError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 /// True if any point of `cloud` lies inside the hand (fingers open at `opening_m`, palm) at the
