@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/test_ik.hpp"
 #include "scooter/motion/kinematics.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/paths.hpp"
@@ -30,38 +31,6 @@ TEST(Physics, EveryObjectDroppedUprightOnTheTableRestsAndStays) {
   }
 }
 
-/// Damped least squares on the URDF's forward kinematics: the tcp at X_V_target (test utility,
-/// the stack's analytic IK comes with the motion module).
-wire::ArmVector solveIk(const motion::Kinematics& k, const Eigen::Isometry3d& target,
-                        wire::ArmVector q) {
-  for (int it = 0; it < 200; ++it) {
-    const Eigen::Isometry3d X = k.linkPose("tcp", q);
-    Eigen::Matrix<double, 6, 1> e;
-    e.head<3>() = target.translation() - X.translation();
-    const Eigen::AngleAxisd r(target.linear() * X.linear().transpose());
-    e.tail<3>() = r.angle() * r.axis();
-    if (e.norm() < 1e-9) break;
-    Eigen::Matrix<double, 6, 6> J;
-    for (int j = 0; j < 6; ++j) {
-      wire::ArmVector dq = q;
-      dq[j] += 1e-6;
-      const Eigen::Isometry3d Xd = k.linkPose("tcp", dq);
-      J.block<3, 1>(0, j) = (Xd.translation() - X.translation()) / 1e-6;
-      const Eigen::AngleAxisd dr(Xd.linear() * X.linear().transpose());
-      J.block<3, 1>(3, j) = dr.angle() * dr.axis() / 1e-6;
-    }
-    q += J.transpose() * (J * J.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
-  }
-  return q;
-}
-
-wire::JointTrajectory line(const wire::ArmVector& a, const wire::ArmVector& b, double duration_s) {
-  wire::JointTrajectory t;
-  t.points.push_back({0.0, a, wire::ArmVector::Zero()});
-  t.points.push_back({duration_s, b, wire::ArmVector::Zero()});
-  return t;
-}
-
 /// Top-down grasp of `object` on the table by joint commands; returns the slip (m) of the object
 /// relative to the hand between the start of the lift and 5 s of holding it 20 cm up.
 double liftAndHold(const std::string& object, double* lifted_m) {
@@ -85,14 +54,14 @@ double liftAndHold(const std::string& object, double* lifted_m) {
   pre.translation().z() += 0.15;
   lift.translation().z() += 0.20;
   const wire::ArmVector seed = (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished();
-  const wire::ArmVector q_pre = solveIk(k, pre, seed);
-  const wire::ArmVector q_grasp = solveIk(k, grasp, q_pre);
-  const wire::ArmVector q_lift = solveIk(k, lift, q_grasp);
+  const wire::ArmVector q_pre = testing_ik::solveIk(k, pre, seed);
+  const wire::ArmVector q_grasp = testing_ik::solveIk(k, grasp, q_pre);
+  const wire::ArmVector q_lift = testing_ik::solveIk(k, lift, q_grasp);
   EXPECT_LT((k.linkPose("tcp", q_grasp).translation() - grasp.translation()).norm(), 1e-4);
 
   world.setGripperWidth(0.085);
   world.setArmConfiguration(q_pre);
-  const auto descend = world.executeTrajectory(line(q_pre, q_grasp, 2.0));
+  const auto descend = world.executeTrajectory(testing_ik::line(q_pre, q_grasp, 2.0));
   EXPECT_EQ(descend.status, wire::MotionStatus::kSucceeded) << descend.reason << "\nq_pre "
       << q_pre.transpose() << "\nq_grasp " << q_grasp.transpose();
   world.runGripper({0.0, 0.05, 100});
@@ -100,7 +69,7 @@ double liftAndHold(const std::string& object, double* lifted_m) {
 
   const Eigen::Isometry3d start_rel = world.X_WTcp().inverse() * world.objectPose(object);
   const double z0 = world.objectPose(object).translation().z();
-  const auto up = world.executeTrajectory(line(q_grasp, q_lift, 2.0));
+  const auto up = world.executeTrajectory(testing_ik::line(q_grasp, q_lift, 2.0));
   EXPECT_EQ(up.status, wire::MotionStatus::kSucceeded) << up.reason << "\nq_lift " << q_lift.transpose()
       << "\nq " << world.armPositions().transpose();
   world.stepFor(5.0);

@@ -56,6 +56,8 @@ class PerceiveSession {
   /// Places the objects on the surface nearest the robot (seeded), aims, captures twice, runs
   /// perception. Throws std::runtime_error for unknown objects or objects that do not fit.
   PerceiveReport run(const PerceiveTrial& trial);
+  /// The world as the last trial left it (twin side: for tests that act on what was perceived).
+  twin::World& world() { return *world_; }
 
  private:
   std::shared_ptr<const twin::SceneModel> scene_;
