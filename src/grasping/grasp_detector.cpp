@@ -14,6 +14,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "scooter/wire/validate.hpp"
+
 namespace scooter::grasping {
 namespace {
 
@@ -138,10 +140,9 @@ OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const 
     : params_(params), scorer_(scorer ? std::move(scorer)
                                       : std::make_shared<AntipodalScorer>(params.friction)) {
   auto positive = [](double v, const char* field) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("grasping.") + field + " = " + std::to_string(v) +
-                                  "; must be > 0");
+    wire::requirePositive(v, std::string("grasping.") + field);
   };
+
   const HandGeometry& h = params_.hand;
   positive(h.max_opening_m, "hand.max_opening_m");
   positive(h.finger_width_m, "hand.finger_width_m");
@@ -153,9 +154,7 @@ OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const 
   positive(params_.collision_voxel_m, "collision_voxel_m");
   if (params_.seeds < 1 || params_.orientations < 1 || params_.lateral_steps < 1)
     throw std::invalid_argument("grasping.seeds, orientations and lateral_steps must be >= 1");
-  if (!(params_.min_score >= 0 && params_.min_score <= 1))
-    throw std::invalid_argument("grasping.min_score = " + std::to_string(params_.min_score) +
-                                "; must be in [0, 1]");
+  wire::requireInRange(params_.min_score, 0, 1, "grasping.min_score");
 }
 
 std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud& full,

@@ -9,6 +9,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "scooter/wire/validate.hpp"
+
 namespace scooter::perception {
 
 const char* name(LaserDetection::State state) {
@@ -29,16 +31,13 @@ Eigen::Vector3d LaserDetection::pointOfInterest(const Eigen::Vector3d* previous_
 
 LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
   auto positive = [](double v, const char* field) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("perception.laser.") + field + " = " +
-                                  std::to_string(v) + "; must be > 0");
+    wire::requirePositive(v, std::string("perception.laser.") + field);
   };
+
   positive(params_.blur_sigma_px, "blur_sigma_px");
   positive(params_.background_sigma_px, "background_sigma_px");
   positive(params_.min_contrast, "min_contrast");
-  if (!(params_.min_contrast_fraction >= 0 && params_.min_contrast_fraction <= 1))
-    throw std::invalid_argument("perception.laser.min_contrast_fraction = " +
-                                std::to_string(params_.min_contrast_fraction) + "; must be in [0, 1]");
+  wire::requireInRange(params_.min_contrast_fraction, 0, 1, "perception.laser.min_contrast_fraction");
   positive(params_.agree_m, "agree_m");
   positive(params_.pair_max_m, "pair_max_m");
   if (params_.min_area_px < 1 || params_.max_area_px < params_.min_area_px)

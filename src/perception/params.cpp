@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../common/yaml_errors.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -16,11 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
-  std::ostringstream out;
-  out << file.string();
-  if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
-  out << ": " << what;
-  throw std::runtime_error(out.str());
+  yaml::failAt(file, node, what);
 }
 
 using Setter = std::function<void(const YAML::Node&)>;
@@ -54,14 +52,7 @@ void apply(const fs::path& file, const YAML::Node& section, const std::string& p
 
 PerceptionParams loadPerceptionParams(const fs::path& path) {
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path.string() + ": cannot read the parameter file");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(path.string() + ":" + std::to_string(e.mark.line + 1) +
-                             ": YAML syntax error: " + e.msg);
-  }
+  root = yaml::load(path, "the parameter file");
   PerceptionParams p;
   if (!root.IsMap()) fail(path, root, "expected a mapping of module sections");
   static const char* kModules[] = {"perception", "grasping", "motion", "interface", "workflow"};

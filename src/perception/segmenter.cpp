@@ -14,6 +14,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "scooter/wire/validate.hpp"
+
 namespace scooter::perception {
 namespace {
 
@@ -42,10 +44,9 @@ PointCloud select(const PointCloud& cloud, const std::vector<int>& indices) {
 
 Segmenter::Segmenter(SegmenterParams params) : params_(params) {
   auto positive = [](double v, const char* field) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("perception.segment.") + field + " = " +
-                                  std::to_string(v) + "; must be > 0");
+    wire::requirePositive(v, std::string("perception.segment.") + field);
   };
+
   positive(params_.plane_distance_m, "plane_distance_m");
   positive(params_.plane_max_angle_deg, "plane_max_angle_deg");
   positive(params_.cluster_tolerance_m, "cluster_tolerance_m");
@@ -53,9 +54,7 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
   positive(params_.crop_half_extent_m, "crop_half_extent_m");
   positive(params_.ransac_sample_points, "ransac_sample_points");
   positive(params_.ransac_iterations, "ransac_iterations");
-  if (!(params_.max_removed_fraction >= 0 && params_.max_removed_fraction <= 1))
-    throw std::invalid_argument("perception.segment.max_removed_fraction = " +
-                                std::to_string(params_.max_removed_fraction) + "; must be in [0, 1]");
+  wire::requireInRange(params_.max_removed_fraction, 0, 1, "perception.segment.max_removed_fraction");
   // The clustering grid (leaf = tolerance / 2) over the crop box must fit PCL's 32-bit indices.
   const double cells = std::pow(4 * params_.crop_half_extent_m / params_.cluster_tolerance_m, 3);
   if (cells > 1e9)

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../common/yaml_errors.hpp"
+
 #include <algorithm>
 #include <regex>
 #include <set>
@@ -16,11 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
-  std::ostringstream out;
-  out << file.string();
-  if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
-  out << ": " << what;
-  throw std::runtime_error(out.str());
+  yaml::failAt(file, node, what);
 }
 
 double positiveNumber(const fs::path& file, const YAML::Node& node, const std::string& field) {
@@ -85,14 +83,7 @@ ObjectCatalogue ObjectCatalogue::load(const fs::path& yaml_path) {
   ObjectCatalogue catalogue;
   catalogue.source_ = yaml_path;
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path.string());
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(yaml_path.string() + ": cannot read the object catalogue");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(yaml_path.string() + ":" + std::to_string(e.mark.line + 1) +
-                             ": YAML syntax error: " + e.msg);
-  }
+  root = yaml::load(yaml_path, "the object catalogue");
   if (!root.IsMap() || !root["objects"] || !root["objects"].IsSequence())
     fail(yaml_path, root, "expected a top-level key 'objects' holding a list of entries");
   for (const auto& kv : root)
