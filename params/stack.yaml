@@ -30,3 +30,29 @@ perception:
     min_cluster_points: 500
     ball_radius_m: 0.1
     crop_half_extent_m: 0.3
+grasping:                    # GPD-style detection for the Robotiq 2F-85 (grasping/grasp_detector.hpp)
+  hand:
+    max_opening_m: 0.085
+    finger_width_m: 0.012
+    finger_height_m: 0.022
+    hand_depth_m: 0.038
+    palm_depth_m: 0.10
+    palm_width_m: 0.088
+    palm_height_m: 0.068
+    pad_center_m: 0.018
+  seeds: 120
+  seed: 0
+  max_object_points: 4000
+  normal_radius_m: 0.01        # GPD: 1 cm
+  orientations: 8              # over [-90, 90) deg about the curvature axis
+  lateral_steps: 10
+  push_step_m: 0.005
+  min_closing_points: 10
+  width_margin_m: 0.006
+  collision_voxel_m: 0.003
+  friction: 0.5
+  min_score: 0.3
+  dedupe_distance_m: 0.01
+  dedupe_angle_deg: 20
+  max_grasps: 100
+  normals: toward_viewpoint    # or outward_from_centroid (a complete object scan)

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -156,11 +157,11 @@ int runPerceiveCommand(PerceiveCommand command) {
 }
 
 struct DetectCommand {
-  std::filesystem::path full, segment, out;
+  std::filesystem::path full, segment, out, params;
   std::string laser, viewpoint;
   bool outward = false;
-  int seeds = 120;
-  std::uint64_t seed = 0;
+  std::optional<int> seeds;
+  std::optional<std::uint64_t> seed;
 };
 
 void addDetect(CLI::App& app, DetectCommand& command) {
@@ -180,9 +181,11 @@ void addDetect(CLI::App& app, DetectCommand& command) {
                    "Normals away from the segment's centroid (a complete object scan)")
       ->excludes(vp);
   detect->add_option("--out", command.out, "Output JSON file")->required();
-  detect->add_option("--seeds", command.seeds, "Points sampled from the segment")
+  detect->add_option("--seeds", command.seeds, "Points sampled from the segment (default: params)")
       ->check(CLI::PositiveNumber);
   detect->add_option("--seed", command.seed, "Sampling seed")->check(CLI::NonNegativeNumber);
+  detect->add_option("--params", command.params, "Stack parameter file (default params/stack.yaml)")
+      ->check(CLI::ExistingFile);
 }
 
 int runDetectCommand(const DetectCommand& command) {
@@ -207,9 +210,10 @@ int runDetectCommand(const DetectCommand& command) {
       c->sensor.assign(c->size(), 0);
     }
   }
-  g::DetectorParams params;
-  params.seeds = command.seeds;
-  params.seed = command.seed;
+  g::DetectorParams params = g::loadDetectorParams(
+      command.params.empty() ? scooter::wire::projectRoot() / "params" / "stack.yaml" : command.params);
+  if (command.seeds) params.seeds = *command.seeds;
+  if (command.seed) params.seed = *command.seed;
   if (command.outward) params.normals = g::DetectorParams::Normals::kOutwardFromCentroid;
   const auto start = std::chrono::steady_clock::now();
   const auto grasps = g::OurGraspDetector(params).detect(full, segment);

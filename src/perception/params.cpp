@@ -4,10 +4,6 @@
 
 #include "../common/yaml_errors.hpp"
 
-#include <algorithm>
-#include <functional>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include "scooter/perception/perception.hpp"
@@ -17,35 +13,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using yaml::apply;
+using yaml::field;
 [[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
   yaml::failAt(file, node, what);
-}
-
-using Setter = std::function<void(const YAML::Node&)>;
-
-template <typename T>
-Setter field(T* target) {
-  return [target](const YAML::Node& node) { *target = node.as<T>(); };
-}
-
-/// Applies a mapping's keys through the setters; unknown keys and bad types are errors.
-void apply(const fs::path& file, const YAML::Node& section, const std::string& prefix,
-           const std::map<std::string, Setter>& setters) {
-  if (!section.IsMap()) fail(file, section, prefix + " must be a mapping");
-  for (const auto& kv : section) {
-    const auto key = kv.first.as<std::string>();
-    const auto it = setters.find(key);
-    if (it == setters.end()) {
-      std::string known;
-      for (const auto& [k, _] : setters) known += (known.empty() ? "" : ", ") + k;
-      fail(file, kv.first, "unknown key " + prefix + "." + key + " (known: " + known + ")");
-    }
-    try {
-      it->second(kv.second);
-    } catch (const YAML::Exception&) {
-      fail(file, kv.second, prefix + "." + key + " has the wrong type");
-    }
-  }
 }
 
 }  // namespace
@@ -54,14 +25,7 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
   YAML::Node root;
   root = yaml::load(path, "the parameter file");
   PerceptionParams p;
-  if (!root.IsMap()) fail(path, root, "expected a mapping of module sections");
-  static const char* kModules[] = {"perception", "grasping", "motion", "interface", "workflow"};
-  for (const auto& kv : root) {
-    const auto key = kv.first.as<std::string>();
-    if (std::find(std::begin(kModules), std::end(kModules), key) == std::end(kModules))
-      fail(path, kv.first, "unknown section '" + key +
-                               "' (known: perception, grasping, motion, interface, workflow)");
-  }
+  yaml::checkSections(path, root);
   const YAML::Node section = root["perception"];
   if (!section) return p;
   apply(path, section, "perception",

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "scooter/perception/point_cloud.hpp"
@@ -36,9 +38,39 @@ void savePcd(const std::filesystem::path& path, const PointCloud& cloud) {
     throw std::runtime_error(path.string() + ": cannot write PCD");
 }
 
+namespace {
+
+/// PCL's reader crashes on some malformed files: check the header's shape first (PCD v0.7: the
+/// keys FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, POINTS, DATA, with x, y and z among the fields).
+void checkHeader(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::set<std::string> keys;
+  bool xyz[3] = {false, false, false};
+  for (int n = 0; n < 40 && std::getline(in, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    keys.insert(key);
+    if (key == "FIELDS")
+      for (std::string f; words >> f;)
+        for (int a = 0; a < 3; ++a) xyz[a] |= f == std::string(1, "xyz"[a]);
+    if (key == "DATA") break;
+  }
+  for (const char* k : {"FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "POINTS", "DATA"})
+    if (!keys.count(k))
+      throw std::runtime_error(path.string() + ": not a PCD file (its header has no " + k + " line)");
+  if (!(xyz[0] && xyz[1] && xyz[2]))
+    throw std::runtime_error(path.string() + ": PCD has no x, y, z fields");
+}
+
+}  // namespace
+
 PointCloud loadPcd(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path))
     throw std::runtime_error(path.string() + ": PCD file does not exist");
+  checkHeader(path);
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;

@@ -107,4 +107,28 @@ TEST(Cli, PerceiveFindsTheLaserAndWritesTheSegment) {
   EXPECT_THAT(bad_params.output, HasSubstr("--params"));
 }
 
+TEST(Cli, DetectGraspsOnAPcdWritesJson) {
+  const fs::path dir = fs::path(testing::TempDir()) / "detect";
+  fs::create_directories(dir);
+  // A cloud the CLI can read: the fused cloud perceive wrote, if that test ran; else make one.
+  const fs::path out = dir / "perceive";
+  ASSERT_EQ(run("perceive scenes/isolation.xml --target soda_can --others 0 --seed 3 --out " + out.string()).exit_code, 0);
+  const fs::path json = dir / "grasps.json";
+  const CommandResult r = run("detect-grasps " + (out / "cloud.pcd").string() + " --segment " +
+                              (out / "segment.pcd").string() + " --out " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("grasps (best score"));
+  std::ifstream in(json);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("\"approach\""));
+  const CommandResult missing = run("detect-grasps /no/such.pcd --out " + json.string());
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_THAT(missing.output, HasSubstr("/no/such.pcd"));
+  const fs::path garbage = dir / "garbage.pcd";
+  std::ofstream(garbage) << "this is not a point cloud\n";
+  const CommandResult bad = run("detect-grasps " + garbage.string() + " --out " + json.string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.output, HasSubstr("garbage.pcd"));
+}
+
 }  // namespace

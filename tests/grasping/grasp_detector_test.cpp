@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "scooter/grasping/grasp_io.hpp"
 
@@ -154,6 +155,20 @@ TEST(ExternalGraspDetector, CrashGarbageAndHangAreDetectorErrors) {
   EXPECT_THAT([&] { ExternalGraspDetector("sleep 5 # {out}", 0.5).detect(full, can); },
               ThrowsMessage<GraspDetectorError>(HasSubstr("timed out")));
   EXPECT_THROW(ExternalGraspDetector("no placeholder"), std::invalid_argument);
+}
+
+TEST(DetectorParams, TheProjectFileLoadsAndBadValuesAreNamed) {
+  const auto p = loadDetectorParams(std::filesystem::path(SCOOTER_SOURCE_DIR) / "params" / "stack.yaml");
+  EXPECT_DOUBLE_EQ(p.hand.max_opening_m, 0.085);
+  EXPECT_EQ(p.orientations, 8);
+  const auto bad = std::filesystem::path(testing::TempDir()) / "bad_grasping.yaml";
+  std::ofstream(bad) << "grasping:\n  hand:\n    hand_depth_m: -0.01\n";
+  EXPECT_THAT([&] { loadDetectorParams(bad); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("grasping.hand.hand_depth_m = -0.01")));
+  std::ofstream(bad) << "grasping:\n  seedz: 3\n";
+  EXPECT_THAT([&] { loadDetectorParams(bad); },
+              testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  testing::HasSubstr("bad_grasping.yaml:2"), testing::HasSubstr("unknown key grasping.seedz"))));
 }
 
 }  // namespace

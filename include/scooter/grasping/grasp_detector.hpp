@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -50,6 +51,10 @@ struct DetectorParams {
   int max_grasps = 100;
   enum class Normals { kTowardViewpoint, kOutwardFromCentroid } normals = Normals::kTowardViewpoint;
 };
+
+/// Reads the `grasping:` section of a stack parameter file (params/stack.yaml); keys left out
+/// keep their defaults; unknown keys, wrong types and broken rules are errors with file and line.
+DetectorParams loadDetectorParams(const std::filesystem::path& yaml_path);
 
 /// One candidate before scoring: the hand pose and what lies between the fingers.
 struct Candidate {

@@ -1,0 +1,59 @@
+// The `grasping:` section of the stack's parameter file.
+
+#include <yaml-cpp/yaml.h>
+
+#include "../common/yaml_errors.hpp"
+#include "scooter/grasping/grasp_detector.hpp"
+
+namespace scooter::grasping {
+
+DetectorParams loadDetectorParams(const std::filesystem::path& path) {
+  const YAML::Node root = yaml::load(path, "the parameter file");
+  yaml::checkSections(path, root);
+  DetectorParams p;
+  const YAML::Node section = root["grasping"];
+  if (!section) return p;
+  using yaml::field;
+  std::string normals = "toward_viewpoint";
+  yaml::apply(path, section, "grasping",
+              {{"hand", [&](const YAML::Node& n) {
+                  auto& h = p.hand;
+                  yaml::apply(path, n, "grasping.hand",
+                              {{"max_opening_m", field(&h.max_opening_m)},
+                               {"finger_width_m", field(&h.finger_width_m)},
+                               {"finger_height_m", field(&h.finger_height_m)},
+                               {"hand_depth_m", field(&h.hand_depth_m)},
+                               {"palm_depth_m", field(&h.palm_depth_m)},
+                               {"palm_width_m", field(&h.palm_width_m)},
+                               {"palm_height_m", field(&h.palm_height_m)},
+                               {"pad_center_m", field(&h.pad_center_m)}});
+                }},
+               {"seeds", field(&p.seeds)},
+               {"seed", field(&p.seed)},
+               {"max_object_points", field(&p.max_object_points)},
+               {"normal_radius_m", field(&p.normal_radius_m)},
+               {"orientations", field(&p.orientations)},
+               {"lateral_steps", field(&p.lateral_steps)},
+               {"push_step_m", field(&p.push_step_m)},
+               {"min_closing_points", field(&p.min_closing_points)},
+               {"width_margin_m", field(&p.width_margin_m)},
+               {"collision_voxel_m", field(&p.collision_voxel_m)},
+               {"friction", field(&p.friction)},
+               {"min_score", field(&p.min_score)},
+               {"dedupe_distance_m", field(&p.dedupe_distance_m)},
+               {"dedupe_angle_deg", field(&p.dedupe_angle_deg)},
+               {"max_grasps", field(&p.max_grasps)},
+               {"normals", field(&normals)}});
+  if (normals == "outward_from_centroid") p.normals = DetectorParams::Normals::kOutwardFromCentroid;
+  else if (normals != "toward_viewpoint")
+    yaml::failAt(path, section["normals"], "grasping.normals = '" + normals +
+                                               "'; must be toward_viewpoint or outward_from_centroid");
+  try {
+    OurGraspDetector check(p);  // the rules live in the detector's constructor
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  return p;
+}
+
+}  // namespace scooter::grasping
