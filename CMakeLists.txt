@@ -70,7 +70,7 @@ scooter_library(grasping
   SOURCES src/grasping/grasp.cpp src/grasping/grasp_detector.cpp src/grasping/grasp_io.cpp
     src/grasping/external_detector.cpp src/grasping/params.cpp
   PUBLIC wire perception
-  PRIVATE scooter_pcl nlohmann_json::nlohmann_json yaml-cpp)
+  PRIVATE scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
 scooter_library(motion
   SOURCES src/motion/kinematics.cpp
   PUBLIC wire

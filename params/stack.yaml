@@ -48,9 +48,13 @@ grasping:                    # GPD-style detection for the Robotiq 2F-85 (graspi
   lateral_steps: 10
   push_step_m: 0.005
   min_closing_points: 10
-  width_margin_m: 0.006
+  width_margin_m: 0.004
   collision_voxel_m: 0.003
+  occlusion_check: true        # fingers stay in space a sensor saw free (needs calibration)
+  occlusion_margin_m: 0.006
+  approach_sweep_m: 0.06
   friction: 0.5
+  hidden_contact: 0.15         # a jaw's contact counts as unseen (not bad) above this hidden share
   min_score: 0.3
   dedupe_distance_m: 0.01
   dedupe_angle_deg: 20

@@ -5,6 +5,8 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -63,6 +65,101 @@ std::vector<Eigen::Vector3f> normals(const perception::PointCloud& segment, Clou
   }
   return n;
 }
+
+/// What the sensors saw free. Each sensor's depth image is rebuilt from the full cloud's points
+/// (each keeps its pixel); a pixel without data takes the farthest depth of its 3 x 3
+/// neighbours, so a dropout does not hide space (an edge pixel keeps its own depth). A
+/// point is seen when some sensor's ray to it ends on a surface no nearer than the point (less a
+/// noise margin); behind every surface that hides it, it may be the object's unseen part.
+class FreeSpace {
+ public:
+  /// Only the pixels whose rays pass through the box [lo, hi] (where hands will be) are kept.
+  FreeSpace(const perception::PointCloud& full, double margin_m, const Eigen::Vector3f& lo,
+            const Eigen::Vector3f& hi)
+      : margin_(static_cast<float>(margin_m)) {
+    const size_t sensors = full.cameras.size();
+    if (sensors == 0 || sensors != full.viewpoints_V.size() || full.pixel.size() != full.size() ||
+        full.sensor.size() != full.size())
+      return;
+    views_.resize(sensors);
+    for (size_t s = 0; s < sensors; ++s) {
+      const wire::Intrinsics& k = full.cameras[s].intrinsics;
+      if (k.width_px <= 0 || k.height_px <= 0) return;
+      View& view = views_[s];
+      view.k = k;
+      view.fx = static_cast<float>(k.fx_px), view.fy = static_cast<float>(k.fy_px);
+      view.cx = static_cast<float>(k.cx_px), view.cy = static_cast<float>(k.cy_px);
+      view.R_SV = full.cameras[s].X_VS.linear().transpose().cast<float>();
+      view.t_V = full.cameras[s].X_VS.translation().cast<float>();
+      view.far = cv::Mat(k.height_px, k.width_px, CV_32F, cv::Scalar(0));
+      // The box's image: the pixel rectangle around its corners' projections (one pixel more
+      // for the hole filling), the whole image if a corner is behind the camera.
+      view.u0 = k.width_px, view.v0 = k.height_px, view.u1 = -1, view.v1 = -1;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3f corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                     (c & 4) ? hi.z() : lo.z());
+        const Eigen::Vector3f p = view.R_SV * (corner - view.t_V);
+        if (p.z() <= 0) {
+          view.u0 = view.v0 = 0, view.u1 = k.width_px - 1, view.v1 = k.height_px - 1;
+          break;
+        }
+        const float u = static_cast<float>(k.fx_px) * p.x() / p.z() + static_cast<float>(k.cx_px);
+        const float v = static_cast<float>(k.fy_px) * p.y() / p.z() + static_cast<float>(k.cy_px);
+        view.u0 = std::min(view.u0, static_cast<int>(std::floor(u)) - 1);
+        view.v0 = std::min(view.v0, static_cast<int>(std::floor(v)) - 1);
+        view.u1 = std::max(view.u1, static_cast<int>(std::floor(u)) + 1);
+        view.v1 = std::max(view.v1, static_cast<int>(std::floor(v)) + 1);
+      }
+      view.u0 = std::max(view.u0, 0), view.v0 = std::max(view.v0, 0);
+      view.u1 = std::min(view.u1, k.width_px - 1), view.v1 = std::min(view.v1, k.height_px - 1);
+    }
+    for (size_t i = 0; i < full.size(); ++i) {
+      View& view = views_[full.sensor[i]];
+      const int u = static_cast<int>(full.pixel[i] % view.k.width_px);
+      const int v = static_cast<int>(full.pixel[i] / view.k.width_px);
+      if (v >= view.k.height_px) return;  // pixels that do not fit the calibration: no reasoning
+      if (u < view.u0 || u > view.u1 || v < view.v0 || v > view.v1) continue;
+      view.far.at<float>(v, u) = (view.R_SV * (full.points_V[i] - view.t_V)).z();
+    }
+    for (View& view : views_) {
+      if (view.u1 < view.u0 || view.v1 < view.v0) continue;
+      const cv::Rect box(view.u0, view.v0, view.u1 - view.u0 + 1, view.v1 - view.v0 + 1);
+      cv::Mat far = view.far(box), around;
+      cv::dilate(far, around, cv::Mat::ones(3, 3, CV_8U));
+      around.copyTo(far, far == 0);  // fill holes only: an edge keeps its depth
+    }
+    active_ = true;
+  }
+
+  bool active() const { return active_; }
+
+  bool seen(const Eigen::Vector3f& p_V) const {
+    for (const View& view : views_) {
+      const Eigen::Vector3f p = view.R_SV * (p_V - view.t_V);
+      if (p.z() <= 0) continue;
+      const float inv_z = 1.0f / p.z();
+      const int u = static_cast<int>(std::floor(view.fx * p.x() * inv_z + view.cx));
+      const int v = static_cast<int>(std::floor(view.fy * p.y() * inv_z + view.cy));
+      if (u < view.u0 || v < view.v0 || u > view.u1 || v > view.v1) continue;
+      const float far = view.far.at<float>(v, u);
+      if (far > 0 && far >= p.z() - margin_) return true;
+    }
+    return false;
+  }
+
+ private:
+  struct View {
+    wire::Intrinsics k;
+    Eigen::Matrix3f R_SV;
+    Eigen::Vector3f t_V;
+    cv::Mat far;  // the depth seen at each pixel, holes filled (0: nothing)
+    int u0, v0, u1, v1;  // the part of the image that is filled
+    float fx, fy, cx, cy;
+  };
+  std::vector<View> views_;
+  float margin_;
+  bool active_ = false;
+};
 
 struct HandBox {
   float x0, x1, y0, y1, z0, z1;
@@ -128,17 +225,19 @@ double AntipodalScorer::score(const Candidate& c, const HandGeometry& hand) cons
   }
   if (left == 0 || right == 0) return 0;
   const double fl = static_cast<double>(left_ok) / left, fr = static_cast<double>(right_ok) / right;
-  // Both jaws' surfaces seen: the antipodal score. The sensors all look from the front, so the
-  // face opposite a seen one is often unseen: then half credit for the seen jaw's quality
-  // (a grasp with evidence on both sides always ranks above one with evidence on one).
-  const double antipodal = (fl > 0 && fr > 0) ? 0.5 + 0.5 * std::sqrt(fl * fr) : 0.5 * std::max(fl, fr);
+  double antipodal = std::sqrt(fl * fr);
+  if (antipodal == 0) {
+    // One jaw without a good contact: unseen (half credit for the other jaw) or bad (none).
+    const float hidden = fl == 0 ? c.jaw_hidden[0] : c.jaw_hidden[1];
+    antipodal = (hidden < 0 || hidden >= hidden_contact_) ? 0.5 * std::max(fl, fr) : 0.0;
+  }
   const double fill = std::min(1.0, (zmax - zmin) / hand.finger_height_m);
   return antipodal * (0.5 + 0.5 * fill);
 }
 
 OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const GraspScorer> scorer)
     : params_(params), scorer_(scorer ? std::move(scorer)
-                                      : std::make_shared<AntipodalScorer>(params.friction)) {
+                                      : std::make_shared<AntipodalScorer>(params.friction, params.hidden_contact)) {
   auto positive = [](double v, const char* field) {
     wire::requirePositive(v, std::string("grasping.") + field);
   };
@@ -152,6 +251,9 @@ OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const 
   positive(params_.normal_radius_m, "normal_radius_m");
   positive(params_.push_step_m, "push_step_m");
   positive(params_.collision_voxel_m, "collision_voxel_m");
+  wire::requireInRange(params_.hidden_contact, 0, 1, "grasping.hidden_contact");
+  wire::requireInRange(params_.occlusion_margin_m, 0, 0.1, "grasping.occlusion_margin_m");
+  wire::requireInRange(params_.approach_sweep_m, 0, 1, "grasping.approach_sweep_m");
   if (params_.seeds < 1 || params_.orientations < 1 || params_.lateral_steps < 1)
     throw std::invalid_argument("grasping.seeds, orientations and lateral_steps must be >= 1");
   wire::requireInRange(params_.min_score, 0, 1, "grasping.min_score");
@@ -205,6 +307,9 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   grid.filter(*obstacles);
   pcl::KdTreeFLANN<pcl::PointXYZ> obstacle_tree(false);
   obstacle_tree.setInputCloud(obstacles);
+
+  const FreeSpace free_space(full, params_.occlusion_margin_m, lo, hi);
+  const bool occlusion = params_.occlusion_check && free_space.active();
 
   // 2. Normals and a kd-tree of the segment.
   const Cloud::Ptr object_pcl = toPcl(object);
@@ -315,6 +420,37 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
         return count;
       };
 
+      // Samples over each finger's cross-section (inner and outer face by three heights)
+      // from its tip back through its final place and the approach sweep.
+      const float sweep = static_cast<float>(params_.approach_sweep_m);
+      auto fingersSeenFree = [&](float c, float tip) {
+        constexpr float kStep = 0.006f;
+        for (float side : {1.0f, -1.0f}) {
+          for (float x = tip; x >= tip - hd - sweep; x -= kStep)
+            for (float dy : {0.0f, fw})
+              for (float z : {-fz, 0.0f, fz}) {
+                const Eigen::Vector3f q_H(x, c + side * (half_open + dy), z);
+                if (!free_space.seen(seed + R_VH * q_H)) return false;
+              }
+        }
+        return true;
+      };
+
+      // The fraction of the slab just inside a jaw's contact (8 mm from the outermost point
+      // between the fingers towards the other jaw), over the fingers' depth and height, that no
+      // sensor saw: high where the jaw's surface lies hidden under a seen face (a box's far
+      // face below its top), low where the jaw closes through seen free space onto an edge.
+      auto hiddenFraction = [&](float y_contact, float toward, float tip) {
+        int hidden = 0, total = 0;
+        for (float dy : {0.001f, 0.004f, 0.008f})
+          for (float x = tip; x >= tip - hd; x -= 0.004f)
+            for (float z : {-fz, 0.0f, fz}) {
+              ++total;
+              hidden += !free_space.seen(seed + R_VH * Eigen::Vector3f(x, y_contact + toward * dy, z));
+            }
+        return static_cast<float>(hidden) / static_cast<float>(total);
+      };
+
       for (int l = 0; l < params_.lateral_steps; ++l) {
         float centre = -half_open + (l + 0.5f) * 2 * half_open / params_.lateral_steps;
         float tip = 0, ymin = 0, ymax = 0;
@@ -344,8 +480,14 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
         if (count < params_.min_closing_points) continue;
         const double width = (ymax - ymin) + 2 * params_.width_margin_m;
         if (width > h.max_opening_m) continue;
+        // 8. Both fingers, open, and their way in must lie in space a sensor saw free.
+        if (occlusion && !fingersSeenFree(centre, tip)) continue;
 
         Candidate cand;
+        if (occlusion) {
+          cand.jaw_hidden[0] = hiddenFraction(ymin, 1, tip);
+          cand.jaw_hidden[1] = hiddenFraction(ymax, -1, tip);
+        }
         const Eigen::Vector3f tcp_H(tip - tip_ahead, centre, 0);
         cand.X_VG.linear() = R_VH.cast<double>();
         cand.X_VG.translation() = (seed + R_VH * tcp_H).cast<double>();
@@ -366,7 +508,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
 
 std::vector<Grasp> OurGraspDetector::detect(const perception::PointCloud& full,
                                             const perception::PointCloud& segment) const {
-  // 1.-7. Candidates; 8. scored; 9. best first without duplicates.
+  // 1.-8. Candidates; 9. scored; 10. best first without duplicates.
   std::vector<Candidate> cands = candidates(full, segment);
   std::vector<std::pair<double, size_t>> ranked;
   for (size_t i = 0; i < cands.size(); ++i) {

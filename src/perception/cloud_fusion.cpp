@@ -26,6 +26,7 @@ PointCloud CloudFusion::compute(const std::vector<wire::SensorFrame>& frames) co
     const wire::CameraModel& camera = frame.camera;
     const wire::Intrinsics& k = camera.intrinsics;
     cloud.viewpoints_V.push_back(camera.X_VS.translation().cast<float>());
+    cloud.cameras.push_back(camera);
     if (frame.depth.width_px != k.width_px || frame.depth.height_px != k.height_px ||
         frame.depth.data.size() != static_cast<size_t>(k.width_px) * k.height_px ||
         !(k.fx_px > 0 && k.fy_px > 0))
@@ -51,6 +52,7 @@ PointCloud CloudFusion::compute(const std::vector<wire::SensorFrame>& frames) co
   // centroid is no pixel's point).
   PointCloud filtered;
   filtered.viewpoints_V = cloud.viewpoints_V;
+  filtered.cameras = cloud.cameras;
   const float leaf = static_cast<float>(params_.voxel_leaf_m);
   for (size_t s = 0; s < frames.size(); ++s) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr in(new pcl::PointCloud<pcl::PointXYZ>);

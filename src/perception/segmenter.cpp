@@ -34,6 +34,7 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const PointCloud& cloud, const std::ve
 PointCloud select(const PointCloud& cloud, const std::vector<int>& indices) {
   PointCloud out;
   out.viewpoints_V = cloud.viewpoints_V;
+  out.cameras = cloud.cameras;
   for (int i : indices) {
     out.points_V.push_back(cloud.points_V[i]);
     if (!cloud.sensor.empty()) out.sensor.push_back(cloud.sensor[i]);

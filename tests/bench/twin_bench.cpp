@@ -139,6 +139,19 @@ void BM_DetectGraspsSegment(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectGraspsSegment)->Unit(benchmark::kMillisecond);
 
+/// Grasp detection with no segment: the whole isolation cloud (six objects, table, floor, robot)
+/// seeds the candidates, as `detect-grasps` does without --segment or --laser.
+void BM_DetectGraspsFullCloud(benchmark::State& state) {
+  const auto& c = laserCapture();
+  const grasping::OurGraspDetector detector;
+  size_t grasps = 0;
+  for (auto _ : state) grasps = detector.detect(c.cloud, c.cloud).size();
+  state.counters["seeds"] = detector.params().seeds;
+  state.counters["grasps"] = static_cast<double>(grasps);
+  state.counters["cloud_points"] = static_cast<double>(c.cloud.size());
+}
+BENCHMARK(BM_DetectGraspsFullCloud)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   const auto scene = sixObjects();
   World world(scene);

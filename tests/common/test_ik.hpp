@@ -4,7 +4,9 @@
 // "put the hand there" use these.
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "scooter/motion/kinematics.hpp"
 
@@ -48,6 +50,34 @@ inline wire::JointTrajectory line(const wire::ArmVector& a, const wire::ArmVecto
   wire::JointTrajectory t;
   t.points.push_back({0.0, a, wire::ArmVector::Zero()});
   t.points.push_back({duration_s, b, wire::ArmVector::Zero()});
+  return t;
+}
+
+/// A straight tcp line from the tcp at q_from to `to` (the orientation slerped), as waypoints
+/// 1 cm apart each solved from the previous one; nothing if a waypoint is out of reach or the
+/// arm would jump (a joint more than 0.3 rad between waypoints).
+inline std::optional<wire::JointTrajectory> cartesianLine(const motion::Kinematics& k,
+                                                          const wire::ArmVector& q_from,
+                                                          const Eigen::Isometry3d& to,
+                                                          double duration_s) {
+  const Eigen::Isometry3d from = k.linkPose("tcp", q_from);
+  const int n = std::max(2, static_cast<int>(std::ceil((to.translation() - from.translation()).norm() / 0.01)));
+  const Eigen::Quaterniond qa(from.linear()), qb(to.linear());
+  wire::JointTrajectory t;
+  t.points.push_back({0.0, q_from, wire::ArmVector::Zero()});
+  wire::ArmVector q = q_from;
+  for (int i = 1; i <= n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = qa.slerp(s, qb).toRotationMatrix();
+    X.translation() = (1 - s) * from.translation() + s * to.translation();
+    wire::ArmVector next = solveIk(k, X, q);
+    // solveIk wraps into (-pi, pi]: unwrap next to the branch nearest q.
+    for (int j = 0; j < 6; ++j) next[j] = q[j] + std::remainder(next[j] - q[j], 2 * M_PI);
+    if (!reaches(k, next, X) || (next - q).cwiseAbs().maxCoeff() > 0.3) return std::nullopt;
+    q = next;
+    t.points.push_back({duration_s * s, q, wire::ArmVector::Zero()});
+  }
   return t;
 }
 

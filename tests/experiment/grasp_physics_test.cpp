@@ -1,12 +1,14 @@
 // The physics check of issue 4: the best grasp ours finds on each of the 30 objects (alone on the
 // isolation table, perceived by the stack), executed by joint commands in the twin: teleport the
-// hand to a pre-grasp 10 cm back along the approach, approach, close at 100 N, lift 20 cm, hold
-// 1 s. No planner: the arm goes by joint-space lines (test IK on the URDF). Label: physics.
+// hand to a pre-grasp 10 cm back along the approach, approach and lift 20 cm along straight tcp
+// lines (test IK on the URDF, no planner), close at 100 N, hold 1 s. Label: physics.
 
 #include <mujoco/mujoco.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "../common/test_ik.hpp"
@@ -82,34 +84,49 @@ TEST(GraspPhysics, TheBestGraspHoldsMostObjectsThroughALift) {
       const int target_body = world.scene().object(object.name).body;
       const auto q_pre = ik(kinematics, pre, twin::homeConfiguration(), world);
       if (!q_pre) { outcome = "no IK"; continue; }
+      // Approach and lift as straight tcp lines (a joint-space line would swing the fingers
+      // through the object on the way in).
       const auto q_grasp = ik(kinematics, grasp, *q_pre, world, target_body);
-      const auto q_lift = q_grasp ? ik(kinematics, lift, *q_grasp, world, target_body) : std::nullopt;
-      if (!q_grasp || !q_lift || (*q_grasp - *q_pre).cwiseAbs().maxCoeff() > 1.0) {
+      const auto in = q_grasp ? testing_ik::cartesianLine(kinematics, *q_pre, grasp, 3.0) : std::nullopt;
+      if (!in || armCollides(world, in->points.back().q_rad, target_body)) {
         outcome = "no IK";
         continue;
       }
-
-      const Eigen::Vector3d start = world.objectPose(object.name).translation();
+      const Eigen::Isometry3d X_start = world.objectPose(object.name);
       world.setGripperWidth(0.085);
       world.setArmConfiguration(*q_pre);
-      const auto approach = world.executeTrajectory(testing_ik::line(*q_pre, *q_grasp, 3.0));
+      const auto approach = world.executeTrajectory(*in);
       if (approach.status == wire::MotionStatus::kDiverged) { outcome = "diverged"; break; }
+      // Why a grasp fails, in the order it would: pushed or tipped on the way in, closed on
+      // nothing, dropped in the lift.
+      const Eigen::Isometry3d X_in = world.objectPose(object.name);
+      const double pushed = (X_in.translation() - X_start.translation()).norm();
+      const double tipped = std::acos(std::clamp(X_in.linear().col(2).dot(X_start.linear().col(2)), -1.0, 1.0));
       world.runGripper({0.0, 0.05, 100});
-      world.executeTrajectory(testing_ik::line(world.armPositions(), *q_lift, 2.0));
+      const double closed_width = world.gripperWidth();
+      const double held_at = (world.objectPose(object.name).translation() - world.X_WTcp().translation()).norm();
+      const auto up = testing_ik::cartesianLine(kinematics, world.armPositions(), lift, 2.0);
+      if (up) world.executeTrajectory(*up);
       world.stepFor(1.0);
       const Eigen::Vector3d end = world.objectPose(object.name).translation();
+      // Held: lifted with the hand, and still where the fingers closed on it (within 2 cm).
       const double to_hand = (end - world.X_WTcp().translation()).norm();
-      if (end.z() - start.z() > 0.15 && to_hand < 0.08) outcome = "held";
-      else outcome = approach.status == wire::MotionStatus::kSucceeded ? "not held" : "approach blocked";
+      char why[96];
+      std::snprintf(why, sizeof why, "(grasp %zu, score %.2f, width %.0f mm)", i, grasps[i].score,
+                    1e3 * grasps[i].width_m);
+      if (end.z() - X_start.translation().z() > 0.15 && std::abs(to_hand - held_at) < 0.02) outcome = "held";
+      else if (pushed > 0.02 || tipped > 0.35) outcome = std::string("pushed on the way in ") + why;
+      else if (closed_width < 0.002) outcome = std::string("closed on nothing ") + why;
+      else if (!up) outcome = "no IK for the lift";
+      else outcome = std::string("dropped in the lift ") + why;
       break;  // the reachable best grasp was tried
     }
     held += outcome == "held";
-    report += " " + object.name + ":" + outcome;
+    report += "\n  " + object.name + ": " + outcome;
   }
-  std::printf("held %d of 30;%s\n", held, report.c_str());
-  // Issue 4 asks for >= 24 of 30; this build holds 16 (see the issue note: boxes fail, mostly
-  // from grasps across a face the front sensors cannot see). A floor against regressions.
-  EXPECT_GE(held, 16) << report;
+  std::printf("held %d of 30:%s\n", held, report.c_str());
+  // Issue 4 asks for >= 24 of 30.
+  EXPECT_GE(held, 24) << report;
 }
 
 }  // namespace

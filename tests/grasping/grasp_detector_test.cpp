@@ -63,6 +63,79 @@ TEST(OurGraspDetector, TooWideObjectsGetNoGrasp) {
   EXPECT_TRUE(OurGraspDetector().detect(full, perception::PointCloud{}).empty());
 }
 
+/// What a pinhole camera at X_VS sees of an axis-aligned box [lo, hi] in front of a wall at
+/// y = wall_y (vehicle frame, no noise): the points of both, each with its sensor and pixel.
+void look(const wire::CameraModel& camera, int sensor, const Eigen::Vector3d& lo,
+          const Eigen::Vector3d& hi, double wall_y, perception::PointCloud* full,
+          perception::PointCloud* box) {
+  const wire::Intrinsics& k = camera.intrinsics;
+  const Eigen::Vector3d o = camera.X_VS.translation();
+  for (int v = 0; v < k.height_px; ++v)
+    for (int u = 0; u < k.width_px; ++u) {
+      const Eigen::Vector3d d = camera.X_VS.linear() *
+                                Eigen::Vector3d((u + 0.5 - k.cx_px) / k.fx_px, (v + 0.5 - k.cy_px) / k.fy_px, 1);
+      double t0 = 0, t1 = 1e9;  // slab test against the box
+      for (int a = 0; a < 3; ++a) {
+        const double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        t0 = std::max(t0, std::min(ta, tb));
+        t1 = std::min(t1, std::max(ta, tb));
+      }
+      const bool hits_box = t0 <= t1;
+      const double t = hits_box ? t0 : (wall_y - o.y()) / d.y();
+      if (!(t > 0)) continue;
+      const Eigen::Vector3f p = (o + t * d).cast<float>();
+      for (auto* c : {full, hits_box ? box : nullptr}) {
+        if (!c) continue;
+        c->points_V.push_back(p);
+        c->sensor.push_back(static_cast<std::uint8_t>(sensor));
+        c->pixel.push_back(static_cast<std::uint32_t>(v * k.width_px + u));
+      }
+    }
+}
+
+TEST(OurGraspDetector, KeepsTheFingersOutOfSpaceNoSensorSaw) {
+  // A box 40 mm wide (x), 150 mm deep (y, away from the sensors), 80 mm tall, floating in front
+  // of a wall; one sensor straight in front sees its front face, one to the right its right face.
+  // Its back and left faces and all of its inside are hidden.
+  const Eigen::Vector3d lo(-0.02, 0.80, -0.04), hi(0.02, 0.95, 0.04);
+  wire::CameraModel front, right;
+  front.intrinsics = right.intrinsics = {320, 240, 285, 285, 160, 120};
+  // Optical frames: z along the view, y down (vehicle z up).
+  front.X_VS.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  right.X_VS.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * front.X_VS.linear();
+  right.X_VS.translation() = Eigen::Vector3d(0.5, 0.2, 0);
+  perception::PointCloud full, box;
+  look(front, 0, lo, hi, 1.4, &full, &box);
+  look(right, 1, lo, hi, 1.4, &full, &box);
+  for (auto* c : {&full, &box}) {
+    c->viewpoints_V = {front.X_VS.translation().cast<float>(), right.X_VS.translation().cast<float>()};
+    c->cameras = {front, right};
+  }
+  // The box's true volume, filled, to test the open hand against.
+  std::vector<Eigen::Vector3f> solid;
+  for (double x = lo.x(); x <= hi.x(); x += 0.003)
+    for (double y = lo.y(); y <= hi.y(); y += 0.003)
+      for (double z = lo.z(); z <= hi.z(); z += 0.003) solid.emplace_back(x, y, z);
+
+  DetectorParams params;
+  const HandGeometry& hand = params.hand;
+  const auto grasps = OurGraspDetector(params).detect(full, box);
+  ASSERT_FALSE(grasps.empty());
+  for (const auto& g : grasps) {
+    // No open finger inside the real box; every grasp closes across its 40 mm (x).
+    EXPECT_FALSE(handCollides(hand, g.X_VG, hand.max_opening_m, solid, 0.002))
+        << "grasp at " << g.position().transpose() << " closing " << g.closing().transpose()
+        << " approach " << g.approach().transpose() << " width " << g.width_m << " score " << g.score;
+    EXPECT_GT(std::abs(g.closing().x()), 0.9) << g.closing().transpose();
+  }
+  // Without the reasoning (or without calibration: a PCD file) the far finger goes into the box.
+  params.occlusion_check = false;
+  int inside = 0;
+  for (const auto& g : OurGraspDetector(params).detect(full, box))
+    inside += handCollides(hand, g.X_VG, hand.max_opening_m, solid, 0.002);
+  EXPECT_GT(inside, 0);
+}
+
 TEST(GraspJson, RoundTripsAndRejectsMalformedInput) {
   Grasp g;
   g.X_VG = handFrame({0.1, 1.0, 0.5}, {0, 0, -1}, {1, 0, 0});

@@ -42,9 +42,19 @@ struct DetectorParams {
   int lateral_steps = 10;          // finger placements along the closing direction
   double push_step_m = 0.005;      // deeper in these steps while the fingers stay free
   int min_closing_points = 10;     // (thinned) object points between the fingers
-  double width_margin_m = 0.006;   // added to the measured width (both sides)
+  double width_margin_m = 0.004;   // added to the measured width (both sides)
   double collision_voxel_m = 0.003;// the full cloud thinned for collision checks
+  // Occlusion reasoning (when the full cloud carries its sensors' calibration and pixels): a
+  // finger, open and on its way in along the approach, must stay where some sensor saw free
+  // space; space hidden behind a seen surface may be the unseen part of the object (the far face
+  // of a box no front sensor sees).
+  bool occlusion_check = true;
+  double occlusion_margin_m = 0.006;  // a point this far behind the first surface still counts
+                                      //   as seen (depth noise)
+  double approach_sweep_m = 0.06;     // the fingers' way in, behind their final position, checked
   double friction = 0.5;           // Coulomb coefficient of the antipodal test
+  double hidden_contact = 0.15;    // a jaw without a seen good contact counts as unseen (half
+                                   //   credit) when this much of the slab inside it is hidden
   double min_score = 0.3;          // keep grasps scoring at least this (scores in [0, 1])
   double dedupe_distance_m = 0.01; // a grasp this close to a better one ...
   double dedupe_angle_deg = 20;    // ... and turned less than this is a duplicate
@@ -62,6 +72,11 @@ struct Candidate {
   double width_m = 0;
   std::vector<Eigen::Vector3f> closing_points_G;   // in the hand frame
   std::vector<Eigen::Vector3f> closing_normals_G;
+  // For each jaw (0: at -y, 1: at +y), the fraction of the slab just inside its contact (8 mm
+  // from the outermost point between the fingers) that no sensor saw (-1: no calibration to
+  // tell). High: the jaw's surface lies hidden (a box's far face below its seen top); low: the
+  // jaw meets only the points seen, as they are (an edge, say).
+  float jaw_hidden[2] = {-1, -1};
 };
 
 /// The classifier: a score in [0, 1] for a candidate. Small on purpose, so a learned scorer can
@@ -74,16 +89,22 @@ class GraspScorer {
 
 /// Antipodal quality (GPD labels its training data this way): f_l, f_r = the fraction of contact
 /// points on each jaw whose surface normal lies in the friction cone of that jaw's closing
-/// direction. With both jaws' surfaces seen, 0.5 + 0.5 sqrt(f_l f_r); with one side unseen (the
-/// far face of a box, which no front sensor sees), 0.5 max(f_l, f_r). Times a fill term for how
-/// much of the finger height the closing region covers (0.5 .. 1). In [0, 1].
+/// direction. Both jaws' contacts good: sqrt(f_l f_r). One jaw without a good contact: if that
+/// jaw closes through space no sensor saw (the far face of a box, which no front sensor sees) its
+/// surface is unseen, not bad: 0.5 f of the other jaw; if it closes through seen free space it
+/// meets only what was seen (an edge): 0. "Hidden": at least `hidden_contact` of the slab inside
+/// the jaw's contact (Candidate::jaw_hidden). Without calibration to tell, the unseen reading. Times a
+/// fill term for how much of the finger height the closing region covers (0.5 .. 1). In [0, 1]:
+/// above 0.5 only with both jaws' contacts seen and good.
 class AntipodalScorer : public GraspScorer {
  public:
-  explicit AntipodalScorer(double friction) : friction_(friction) {}
+  explicit AntipodalScorer(double friction, double hidden_contact = 0.15)
+      : friction_(friction), hidden_contact_(hidden_contact) {}
   double score(const Candidate& candidate, const HandGeometry& hand) const override;
 
  private:
   double friction_;
+  double hidden_contact_;
 };
 
 /// What every detector is: two clouds in (the segment seeds candidates, the full cloud only

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "scooter/wire/camera_model.hpp"
+
 namespace scooter::perception {
 
 struct PointCloud {
@@ -14,6 +16,9 @@ struct PointCloud {
   std::vector<std::uint8_t> sensor;            // (n) index into viewpoints_V, or empty
   std::vector<std::uint32_t> pixel;            // (n) v * width + u in that sensor's image, or empty
   std::vector<Eigen::Vector3f> viewpoints_V;   // (sensors) each sensor's optical centre
+  std::vector<wire::CameraModel> cameras;      // (sensors) each sensor's calibration, or empty
+                                               //   (a PCD file): with `pixel`, what each sensor
+                                               //   saw free, for occlusion reasoning
   size_t size() const { return points_V.size(); }
   bool empty() const { return points_V.empty(); }
 };
