@@ -72,7 +72,7 @@ scooter_library(grasping
   PUBLIC wire perception
   PRIVATE scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
 scooter_library(motion
-  SOURCES src/motion/kinematics.cpp
+  SOURCES src/motion/kinematics.cpp src/motion/ur5_ik.cpp
   PUBLIC wire
   PRIVATE PkgConfig::URDFDOM)
 scooter_library(interface

@@ -34,7 +34,40 @@ Kinematics Kinematics::loadUrdf(const std::filesystem::path& path) {
 
   Kinematics k;
   k.root_ = model->getRoot()->name;
-  for (const auto& [name, link] : model->links_) k.links_.push_back(name);
+  for (const auto& [name, link] : model->links_) {
+    k.links_.push_back(name);
+    for (const auto& collision : link->collision_array) {
+      if (!collision || !collision->geometry) continue;
+      CollisionShape shape;
+      shape.link = name;
+      shape.X_LS = toIsometry(collision->origin);
+      switch (collision->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*collision->geometry);
+          shape.type = CollisionShape::Type::kBox;
+          shape.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& c = static_cast<const urdf::Cylinder&>(*collision->geometry);
+          shape.type = CollisionShape::Type::kCylinder;
+          shape.size = Eigen::Vector3d(c.radius, c.length, 0);
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& sp = static_cast<const urdf::Sphere&>(*collision->geometry);
+          shape.type = CollisionShape::Type::kSphere;
+          shape.size = Eigen::Vector3d(sp.radius, 0, 0);
+          break;
+        }
+        default:
+          throw std::runtime_error(path.string() + ": link '" + name +
+                                   "' has a mesh collision; the stack models boxes, cylinders "
+                                   "and spheres");
+      }
+      k.shapes_.push_back(shape);
+    }
+  }
   for (const auto& [name, joint] : model->joints_) {
     Joint j;
     j.name = name;

@@ -20,6 +20,15 @@ struct JointLimits {
   double lower = 0, upper = 0, velocity = 0, effort = 0;
 };
 
+/// One collision primitive of a link, from the URDF's <collision> elements.
+struct CollisionShape {
+  std::string link;
+  enum class Type { kBox, kCylinder, kSphere } type = Type::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: edge lengths; cylinder: radius, length;
+                                                   //   sphere: radius
+  Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  // shape frame in the link frame
+};
+
 class Kinematics {
  public:
   /// Parses a URDF; throws std::runtime_error naming the file if urdfdom rejects it or if the
@@ -33,6 +42,8 @@ class Kinematics {
   /// Names of the six arm joints in order.
   static const std::array<std::string, 6>& armJointNames();
   const JointLimits& limits(const std::string& joint) const;
+  /// Every link's collision primitives (meshes are not modelled: the URDF's are primitives).
+  const std::vector<CollisionShape>& collisionShapes() const { return shapes_; }
 
   /// Pose of `link` in the root frame for arm configuration q and finger opening (per finger,
   /// 0 .. 0.0425 m; the right finger mimics the left). Throws std::out_of_range on an unknown link.
@@ -54,6 +65,7 @@ class Kinematics {
   std::map<std::string, Joint> parent_joint_;  // by child link
   std::map<std::string, JointLimits> limits_;
   std::vector<std::string> links_;
+  std::vector<CollisionShape> shapes_;
 };
 
 }  // namespace scooter::motion
