@@ -18,6 +18,8 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl octomap)
+find_package(ompl REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree octree search sample_consensus segmentation features)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
@@ -72,9 +74,9 @@ scooter_library(grasping
   PUBLIC wire perception
   PRIVATE scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
 scooter_library(motion
-  SOURCES src/motion/kinematics.cpp src/motion/ur5_ik.cpp
-  PUBLIC wire
-  PRIVATE PkgConfig::URDFDOM)
+  SOURCES src/motion/kinematics.cpp src/motion/ur5_ik.cpp src/motion/collision_world.cpp
+  PUBLIC wire perception
+  PRIVATE PkgConfig::URDFDOM PkgConfig::FCL)
 scooter_library(interface
   SOURCES src/interface/image_io.cpp
   PUBLIC wire

@@ -1,0 +1,80 @@
+#pragma once
+// The robot's collision world (FCL, with the fused cloud as an octomap octree): what the arm and
+// gripper may not touch, as the robot knows it — its URDF's collision primitives, the scooter's
+// body (the URDF's "vehicle" link) and the cloud its sensors fused. FCL and octomap stay inside
+// the .cpp.
+
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "scooter/motion/kinematics.hpp"
+#include "scooter/perception/point_cloud.hpp"
+
+namespace scooter::motion {
+
+struct CollisionWorldParams {
+  double voxel_m = 0.01;              // octree resolution of the cloud
+  double self_filter_padding_m = 0.03;// cloud points this close to the robot (arm at its joint
+                                      //   state, scooter body, user) are the robot, not obstacles
+  double target_padding_m = 0.015;    // cloud points this close to the target's box are the
+                                      //   target: the hand may touch it
+  double min_height_m = 0.02;         // cloud points below this (the floor under the scooter's
+                                      //   footprint, noise) are ignored
+};
+
+/// An oriented box: centre, axes (columns) and half extents, in the vehicle frame.
+struct OrientedBox {
+  Eigen::Isometry3d X_VB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
+  /// The upright box around a segment: its yaw from the points' principal horizontal axis.
+  static OrientedBox aroundSegment(const perception::PointCloud& segment);
+};
+
+/// Where a configuration collides: the two bodies' names ("octree" for the cloud, "target" for
+/// the held object).
+struct CollisionPair {
+  std::string a, b;
+};
+
+class CollisionWorld {
+ public:
+  explicit CollisionWorld(const Kinematics& kinematics, CollisionWorldParams params = {});
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+
+  /// The environment from a fused cloud seen with the arm at q_now: points on the arm, the
+  /// scooter or its user (self filter) and inside the target's box (see setTarget) are dropped,
+  /// the rest becomes an occupancy octree.
+  void setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now);
+  /// The object to grasp: the hand may touch it; call before setCloud.
+  void setTarget(const OrientedBox& target);
+  /// After the grasp: the target's box rides with the tcp as it is at q (fingers closed on it);
+  /// it then collides with everything but the gripper.
+  void attachTarget(const wire::ArmVector& q);
+  void detachTarget();
+  bool holding() const;
+
+  /// The first collision of the robot at q with the fingers open by `finger_opening_m` each
+  /// (0 .. 0.0425), or nothing: environment, scooter body, self-collision pairs, held object.
+  std::optional<CollisionPair> collision(const wire::ArmVector& q, double finger_opening_m = 0.0425) const;
+  bool collides(const wire::ArmVector& q, double finger_opening_m = 0.0425) const {
+    return collision(q, finger_opening_m).has_value();
+  }
+
+  /// Collision checks made so far (the planners' budget counts these).
+  std::size_t checks() const;
+  /// Occupied voxels in the octree.
+  std::size_t occupiedVoxels() const;
+  const Kinematics& kinematics() const;
+  const CollisionWorldParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace scooter::motion

@@ -1,0 +1,283 @@
+#include "scooter/motion/collision_world.hpp"
+
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/halfspace.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <octomap/OcTree.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <array>
+#include <set>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace scooter::motion {
+namespace {
+
+// The arm's links from the base out; shapes on other links belong to the vehicle.
+const std::array<std::string, 10> kArmLinks = {"base_link",   "shoulder_link", "upper_arm_link",
+                                               "forearm_link", "wrist_1_link", "wrist_2_link",
+                                               "wrist_3_link", "gripper_base", "finger_left",
+                                               "finger_right"};
+enum Link { kBase, kShoulder, kUpperArm, kForearm, kWrist1, kWrist2, kWrist3, kGripper, kFingerL, kFingerR };
+
+/// Link pairs that can touch without being neighbours in the chain.
+std::vector<std::pair<int, int>> selfPairs() {
+  std::vector<std::pair<int, int>> pairs;
+  for (int a : {kForearm, kWrist1, kWrist2, kWrist3, kGripper, kFingerL, kFingerR})
+    for (int b : {kBase, kShoulder})
+      if (!(a == kForearm && b == kShoulder)) pairs.emplace_back(a, b);
+  pairs.emplace_back(kForearm, kShoulder);
+  for (int a : {kWrist2, kWrist3, kGripper, kFingerL, kFingerR}) pairs.emplace_back(a, kUpperArm);
+  for (int a : {kGripper, kFingerL, kFingerR}) pairs.emplace_back(a, kForearm);
+  return pairs;
+}
+
+fcl::Transform3d toFcl(const Eigen::Isometry3d& X) {
+  fcl::Transform3d T = fcl::Transform3d::Identity();
+  T.linear() = X.linear();
+  T.translation() = X.translation();
+  return T;
+}
+
+struct Shape {
+  CollisionShape spec;
+  int arm_link = -1;  // index into kArmLinks, or -1 for the vehicle
+  std::unique_ptr<fcl::CollisionObjectd> object;
+
+  /// Whether p (vehicle frame) lies inside the shape at pose X_VL, grown by `pad`.
+  bool contains(const Eigen::Isometry3d& X_VL, const Eigen::Vector3d& p, double pad) const {
+    const Eigen::Vector3d q = (X_VL * spec.X_LS).inverse() * p;
+    switch (spec.type) {
+      case CollisionShape::Type::kBox:
+        return (q.cwiseAbs().array() <= (0.5 * spec.size).array() + pad).all();
+      case CollisionShape::Type::kCylinder:
+        return std::hypot(q.x(), q.y()) <= spec.size[0] + pad && std::abs(q.z()) <= 0.5 * spec.size[1] + pad;
+      case CollisionShape::Type::kSphere:
+        return q.norm() <= spec.size[0] + pad;
+    }
+    return false;
+  }
+};
+
+bool aabbOverlap(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  return a.getAABB().overlap(b.getAABB());
+}
+
+bool touch(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  if (!aabbOverlap(a, b)) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(&a, &b, request, result) > 0;
+}
+
+}  // namespace
+
+OrientedBox OrientedBox::aroundSegment(const perception::PointCloud& segment) {
+  OrientedBox box;
+  if (segment.empty()) return box;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : segment.points_V) mean += p.head<2>().cast<double>();
+  mean /= static_cast<double>(segment.size());
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const auto& p : segment.points_V) {
+    const Eigen::Vector2d d = p.head<2>().cast<double>() - mean;
+    C += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
+  const Eigen::Vector2d major = eig.eigenvectors().col(1);
+  const double yaw = std::atan2(major.y(), major.x());
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (const auto& p : segment.points_V) {
+    const Eigen::Vector3d q = R.transpose() * p.cast<double>();
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  box.X_VB.linear() = R;
+  box.X_VB.translation() = R * (0.5 * (lo + hi));
+  box.half_extents = 0.5 * (hi - lo);
+  return box;
+}
+
+struct CollisionWorld::Impl {
+  Kinematics kinematics;
+  CollisionWorldParams params;
+  std::vector<Shape> shapes;
+  std::vector<std::vector<int>> by_link;  // shape indices per arm link
+  std::vector<int> vehicle;               // shape indices of the vehicle
+  std::unique_ptr<fcl::CollisionObjectd> floor;
+  std::vector<std::pair<int, int>> self_pairs = selfPairs();
+  std::shared_ptr<octomap::OcTree> octree;
+  std::unique_ptr<fcl::CollisionObjectd> octree_object;
+  std::optional<OrientedBox> target;
+  std::unique_ptr<fcl::CollisionObjectd> held;  // the target's box, riding with the tcp
+  Eigen::Isometry3d X_tcp_held = Eigen::Isometry3d::Identity();
+  mutable std::size_t checks = 0;
+
+  explicit Impl(const Kinematics& k, CollisionWorldParams p) : kinematics(k), params(p) {
+    if (!(params.voxel_m > 0.001 && params.voxel_m <= 0.1))
+      throw std::invalid_argument("motion.collision.voxel_m must be in (0.001, 0.1] m");
+    by_link.resize(kArmLinks.size());
+    for (const auto& spec : kinematics.collisionShapes()) {
+      Shape s;
+      s.spec = spec;
+      const auto it = std::find(kArmLinks.begin(), kArmLinks.end(), spec.link);
+      s.arm_link = it == kArmLinks.end() ? -1 : static_cast<int>(it - kArmLinks.begin());
+      std::shared_ptr<fcl::CollisionGeometryd> geometry;
+      switch (spec.type) {
+        case CollisionShape::Type::kBox:
+          geometry = std::make_shared<fcl::Boxd>(spec.size.x(), spec.size.y(), spec.size.z());
+          break;
+        case CollisionShape::Type::kCylinder:
+          geometry = std::make_shared<fcl::Cylinderd>(spec.size[0], spec.size[1]);
+          break;
+        case CollisionShape::Type::kSphere:
+          geometry = std::make_shared<fcl::Sphered>(spec.size[0]);
+          break;
+      }
+      s.object = std::make_unique<fcl::CollisionObjectd>(geometry);
+      const int index = static_cast<int>(shapes.size());
+      if (s.arm_link < 0) {
+        // The vehicle's shapes do not move: in the root frame once.
+        s.object->setTransform(toFcl(kinematics.linkPose(spec.link, wire::ArmVector::Zero()) * spec.X_LS));
+        s.object->computeAABB();
+        vehicle.push_back(index);
+      } else {
+        by_link[s.arm_link].push_back(index);
+      }
+      shapes.push_back(std::move(s));
+    }
+    if (vehicle.empty() || by_link[kGripper].empty())
+      throw std::runtime_error("the URDF has no collision shapes for the vehicle or the gripper");
+    floor = std::make_unique<fcl::CollisionObjectd>(
+        std::make_shared<fcl::Halfspaced>(Eigen::Vector3d::UnitZ(), 0.0));
+    floor->computeAABB();
+  }
+
+  std::array<Eigen::Isometry3d, 10> linkPoses(const wire::ArmVector& q, double opening) const {
+    std::array<Eigen::Isometry3d, 10> X;
+    for (size_t i = 0; i < kArmLinks.size(); ++i) X[i] = kinematics.linkPose(kArmLinks[i], q, opening);
+    return X;
+  }
+
+  void place(const std::array<Eigen::Isometry3d, 10>& X) const {
+    for (size_t l = 0; l < kArmLinks.size(); ++l)
+      for (int i : by_link[l]) {
+        shapes[i].object->setTransform(toFcl(X[l] * shapes[i].spec.X_LS));
+        shapes[i].object->computeAABB();
+      }
+  }
+};
+
+CollisionWorld::CollisionWorld(const Kinematics& k, CollisionWorldParams params)
+    : impl_(std::make_unique<Impl>(k, params)) {}
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+void CollisionWorld::setTarget(const OrientedBox& target) { impl_->target = target; }
+
+void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now) {
+  Impl& w = *impl_;
+  const double pad = w.params.self_filter_padding_m;
+  const auto X = w.linkPoses(q_now, 0.0425);
+  auto octree = std::make_shared<octomap::OcTree>(w.params.voxel_m);
+  std::unordered_set<std::uint64_t> seen;
+  seen.reserve(1 << 16);
+  for (const auto& pf : cloud.points_V) {
+    if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
+    octomap::OcTreeKey key;
+    if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
+    const std::uint64_t packed = (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
+    if (!seen.insert(packed).second) continue;
+    // The voxel's centre stands for all its points.
+    const octomap::point3d c = octree->keyToCoord(key);
+    const Eigen::Vector3d p(c.x(), c.y(), c.z());
+    bool robot = false;
+    for (const auto& s : w.shapes) {
+      const Eigen::Isometry3d X_VL = s.arm_link < 0 ? Eigen::Isometry3d::Identity() : X[s.arm_link];
+      if (s.contains(X_VL, p, pad)) {
+        robot = true;
+        break;
+      }
+    }
+    if (robot) continue;
+    if (w.target) {
+      const Eigen::Vector3d q = w.target->X_VB.inverse() * p;
+      if ((q.cwiseAbs().array() <= w.target->half_extents.array() + w.params.target_padding_m).all())
+        continue;
+    }
+    octree->updateNode(key, true, true);
+  }
+  octree->updateInnerOccupancy();
+  w.octree = octree;
+  w.octree_object = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(octree));
+  w.octree_object->computeAABB();
+}
+
+void CollisionWorld::attachTarget(const wire::ArmVector& q) {
+  Impl& w = *impl_;
+  if (!w.target) throw std::logic_error("attachTarget: no target set");
+  const Eigen::Isometry3d X_V_tcp = w.kinematics.linkPose("tcp", q);
+  w.X_tcp_held = X_V_tcp.inverse() * w.target->X_VB;
+  const Eigen::Vector3d size = 2 * w.target->half_extents;
+  w.held = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
+}
+
+void CollisionWorld::detachTarget() { impl_->held.reset(); }
+bool CollisionWorld::holding() const { return impl_->held != nullptr; }
+
+std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q, double opening) const {
+  const Impl& w = *impl_;
+  ++w.checks;
+  const auto X = w.linkPoses(q, opening);
+  w.place(X);
+  // Self: the pairs that can meet.
+  for (const auto& [a, b] : w.self_pairs)
+    for (int i : w.by_link[a])
+      for (int j : w.by_link[b])
+        if (touch(*w.shapes[i].object, *w.shapes[j].object)) return CollisionPair{kArmLinks[a], kArmLinks[b]};
+  // The scooter's body and the floor (the base sits on its pedestal).
+  for (size_t l = kShoulder; l < kArmLinks.size(); ++l)
+    for (int i : w.by_link[l]) {
+      for (int v : w.vehicle)
+        if (touch(*w.shapes[i].object, *w.shapes[v].object))
+          return CollisionPair{kArmLinks[l], "vehicle:" + w.shapes[v].spec.link};
+      if (touch(*w.shapes[i].object, *w.floor)) return CollisionPair{kArmLinks[l], "floor"};
+      if (w.octree_object && touch(*w.shapes[i].object, *w.octree_object))
+        return CollisionPair{kArmLinks[l], "octree"};
+    }
+  // The held object: everything but the hand that holds it.
+  if (w.held) {
+    w.held->setTransform(toFcl(w.kinematics.linkPose("tcp", q, opening) * w.X_tcp_held));
+    w.held->computeAABB();
+    for (int v : w.vehicle)
+      if (touch(*w.held, *w.shapes[v].object)) return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.link};
+    if (touch(*w.held, *w.floor)) return CollisionPair{"target", "floor"};
+    if (w.octree_object && touch(*w.held, *w.octree_object)) return CollisionPair{"target", "octree"};
+    for (int l = kBase; l <= kWrist2; ++l)
+      for (int i : w.by_link[l])
+        if (touch(*w.held, *w.shapes[i].object)) return CollisionPair{"target", kArmLinks[l]};
+  }
+  return std::nullopt;
+}
+
+std::size_t CollisionWorld::checks() const { return impl_->checks; }
+std::size_t CollisionWorld::occupiedVoxels() const {
+  if (!impl_->octree) return 0;
+  std::size_t n = 0;
+  for (auto it = impl_->octree->begin_leafs(); it != impl_->octree->end_leafs(); ++it)
+    n += impl_->octree->isNodeOccupied(*it);
+  return n;
+}
+const Kinematics& CollisionWorld::kinematics() const { return impl_->kinematics; }
+const CollisionWorldParams& CollisionWorld::params() const { return impl_->params; }
+
+}  // namespace scooter::motion

@@ -1,0 +1,137 @@
+#include "scooter/motion/collision_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scooter/motion/ur5_ik.hpp"
+
+namespace scooter::motion {
+namespace {
+
+// The home pose the twin starts in (twin::homeConfiguration; the stack knows it as a number).
+wire::ArmVector home() {
+  wire::ArmVector q;
+  q << -2.15, -0.45, 1.7, -2.82, -1.5708, 0;
+  return q;
+}
+
+/// A wall of points (a 1 cm grid) across x in [x0, x1], z in [z0, z1] at y.
+perception::PointCloud wall(double x0, double x1, double y, double z0, double z1) {
+  perception::PointCloud c;
+  for (double x = x0; x <= x1; x += 0.01)
+    for (double z = z0; z <= z1; z += 0.01) c.points_V.emplace_back(x, y, z);
+  return c;
+}
+
+TEST(CollisionWorld, HomeIsFreeAndTheArmMeetsTheScooterTheFloorAndItself) {
+  const Kinematics k = Kinematics::loadDefault();
+  CollisionWorld world(k);
+  world.setCloud({}, home());
+  EXPECT_FALSE(world.collision(home())) << world.collision(home())->a << " / " << world.collision(home())->b;
+  // Shoulder lift folded down onto the chassis side: the arm goes into the scooter or the floor.
+  wire::ArmVector down = home();
+  down[1] = 1.2;
+  ASSERT_TRUE(world.collision(down));
+  // Elbow folded fully: the forearm meets the upper arm's neighbours (self-collision).
+  wire::ArmVector folded = wire::ArmVector::Zero();
+  folded[1] = -M_PI / 2;
+  folded[2] = 3.0;
+  const auto self = world.collision(folded);
+  ASSERT_TRUE(self);
+  EXPECT_GT(world.checks(), 2u);
+}
+
+TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
+  const Kinematics k = Kinematics::loadDefault();
+  const Ur5Ik ik(k);
+  CollisionWorld world(k);
+  // A tcp pose in front of the robot, hand pointing down.
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // tcp z (approach) along -z
+  X.translation() = Eigen::Vector3d(0.0, 1.1, 0.6);
+  const auto solutions = ik.solveNear(X, home());
+  ASSERT_FALSE(solutions.empty());
+  wire::ArmVector q;
+  bool found = false;
+  world.setCloud({}, home());
+  for (const auto& s : solutions)
+    if (!world.collides(s)) {
+      q = s;
+      found = true;
+      break;
+    }
+  ASSERT_TRUE(found);
+  // A wall through the hand: collision with the octree.
+  CollisionWorld walled(k);
+  walled.setCloud(wall(-0.3, 0.3, 1.1, 0.3, 0.9), home());
+  const auto hit = walled.collision(q);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->b, "octree");
+  EXPECT_GT(walled.occupiedVoxels(), 1000u);
+  // The same points seen while the arm stood there are the arm itself (self filter).
+  CollisionWorld self_seen(k);
+  perception::PointCloud on_arm;
+  for (const char* link : {"forearm_link", "wrist_2_link", "gripper_base"})
+    on_arm.points_V.push_back(k.linkPose(link, q).translation().cast<float>());
+  self_seen.setCloud(on_arm, q);
+  EXPECT_EQ(self_seen.occupiedVoxels(), 0u);
+  // A target box between the fingers: its points leave the octree; held, it collides with a wall.
+  OrientedBox box;
+  box.X_VB.translation() = X.translation();
+  box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
+  perception::PointCloud object;
+  for (double z = -0.05; z <= 0.05; z += 0.005) object.points_V.emplace_back(0.0f, 1.1f, static_cast<float>(0.6 + z));
+  CollisionWorld grasping(k);
+  grasping.setTarget(box);
+  grasping.setCloud(object, home());
+  EXPECT_EQ(grasping.occupiedVoxels(), 0u);
+  EXPECT_FALSE(grasping.collides(q, 0.02));
+  grasping.attachTarget(q);
+  EXPECT_TRUE(grasping.holding());
+  EXPECT_FALSE(grasping.collides(q, 0.02));
+  // Carried over a small table 3 cm below it: lowered 4 cm, the held box hits the table first.
+  perception::PointCloud table;
+  for (double x = -0.1; x <= 0.1; x += 0.01)
+    for (double y = 1.0; y <= 1.2; y += 0.01) table.points_V.emplace_back(x, y, 0.515);
+  CollisionWorld carrying(k);
+  carrying.setTarget(box);
+  carrying.setCloud(table, home());
+  Eigen::Isometry3d lower = X;
+  lower.translation().z() -= 0.04;
+  bool target_hits = false;
+  for (const auto& s : ik.solveNear(X, home())) {
+    if (carrying.collides(s, 0.02)) continue;
+    const wire::ArmVector s_low = ik.solveNear(lower, s).front();
+    if (carrying.collides(s_low, 0.02)) continue;  // the hand alone clears the table
+    carrying.attachTarget(s);
+    EXPECT_FALSE(carrying.collides(s, 0.02));
+    const auto hit_low = carrying.collision(s_low, 0.02);
+    ASSERT_TRUE(hit_low);
+    EXPECT_EQ(hit_low->a, "target");
+    target_hits = true;
+    carrying.detachTarget();
+    break;
+  }
+  EXPECT_TRUE(target_hits);
+}
+
+TEST(OrientedBox, FitsARotatedSegment) {
+  perception::PointCloud seg;
+  const double yaw = 0.4;
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -5; j <= 5; ++j)
+      for (int k = 0; k <= 10; ++k) {
+        const double u = 0.004 * i, v = 0.004 * j;
+        seg.points_V.emplace_back(static_cast<float>(std::cos(yaw) * u - std::sin(yaw) * v + 0.1),
+                                  static_cast<float>(std::sin(yaw) * u + std::cos(yaw) * v + 1.0),
+                                  static_cast<float>(0.5 + 0.01 * k));
+      }
+  const OrientedBox b = OrientedBox::aroundSegment(seg);
+  EXPECT_NEAR(b.half_extents.x(), 0.08, 0.003);
+  EXPECT_NEAR(b.half_extents.y(), 0.02, 0.003);
+  EXPECT_NEAR(b.half_extents.z(), 0.05, 0.003);
+  EXPECT_NEAR(std::abs(b.X_VB.linear().col(0).dot(Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0))), 1, 1e-3);
+  EXPECT_TRUE(b.X_VB.translation().isApprox(Eigen::Vector3d(0.1, 1.0, 0.55), 1e-3));
+}
+
+}  // namespace
+}  // namespace scooter::motion
