@@ -75,8 +75,10 @@ scooter_library(grasping
   PRIVATE scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
 scooter_library(motion
   SOURCES src/motion/kinematics.cpp src/motion/ur5_ik.cpp src/motion/collision_world.cpp
-  PUBLIC wire perception
-  PRIVATE PkgConfig::URDFDOM PkgConfig::FCL)
+    src/motion/grasp_selection.cpp src/motion/planner.cpp
+  PUBLIC wire perception grasping
+  PRIVATE PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES})
+target_include_directories(motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 scooter_library(interface
   SOURCES src/interface/image_io.cpp
   PUBLIC wire

@@ -249,7 +249,7 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
     for (int i : w.by_link[l]) {
       for (int v : w.vehicle)
         if (touch(*w.shapes[i].object, *w.shapes[v].object))
-          return CollisionPair{kArmLinks[l], "vehicle:" + w.shapes[v].spec.link};
+          return CollisionPair{kArmLinks[l], "vehicle:" + w.shapes[v].spec.name};
       if (touch(*w.shapes[i].object, *w.floor)) return CollisionPair{kArmLinks[l], "floor"};
       if (w.octree_object && touch(*w.shapes[i].object, *w.octree_object))
         return CollisionPair{kArmLinks[l], "octree"};
@@ -259,7 +259,7 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
     w.held->setTransform(toFcl(w.kinematics.linkPose("tcp", q, opening) * w.X_tcp_held));
     w.held->computeAABB();
     for (int v : w.vehicle)
-      if (touch(*w.held, *w.shapes[v].object)) return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.link};
+      if (touch(*w.held, *w.shapes[v].object)) return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.name};
     if (touch(*w.held, *w.floor)) return CollisionPair{"target", "floor"};
     if (w.octree_object && touch(*w.held, *w.octree_object)) return CollisionPair{"target", "octree"};
     for (int l = kBase; l <= kWrist2; ++l)

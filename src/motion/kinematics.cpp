@@ -40,6 +40,7 @@ Kinematics Kinematics::loadUrdf(const std::filesystem::path& path) {
       if (!collision || !collision->geometry) continue;
       CollisionShape shape;
       shape.link = name;
+      shape.name = collision->name;
       shape.X_LS = toIsometry(collision->origin);
       switch (collision->geometry->type) {
         case urdf::Geometry::BOX: {

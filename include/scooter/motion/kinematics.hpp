@@ -23,6 +23,7 @@ struct JointLimits {
 /// One collision primitive of a link, from the URDF's <collision> elements.
 struct CollisionShape {
   std::string link;
+  std::string name;  // the <collision> element's name, or empty
   enum class Type { kBox, kCylinder, kSphere } type = Type::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: edge lengths; cylinder: radius, length;
                                                    //   sphere: radius

@@ -1,0 +1,103 @@
+#pragma once
+// Arm motion for a task (DESIGN §3 "Motion planning"): joint-space lines first, OMPL's
+// RRTConnect in joint space when a line collides, Cartesian straight lines for the approach and
+// the lift, a deterministic shortcut, and rest-to-rest trapezoidal timing within the joint
+// speed and acceleration limits. Planning stops on a budget of collision checks, never on the
+// clock, and every random draw comes from the seed: the same seed gives the same path on a
+// loaded machine. OMPL stays inside the .cpp.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scooter/motion/collision_world.hpp"
+#include "scooter/motion/grasp_selection.hpp"
+#include "scooter/motion/ur5_ik.hpp"
+
+namespace scooter::motion {
+
+struct PlannerParams {
+  double max_velocity_radps = 1.0;       // per joint (the UR5 allows pi rad/s)
+  double max_acceleration_radps2 = 2.0;  // per joint
+  double sample_period_s = 0.05;         // trajectory points this far apart in time
+  double check_displacement_m = 0.01;    // no robot point moves farther between two collision
+                                         //   checks: every link and finger is thicker, so none
+                                         //   steps through a 1 cm obstacle (the cloud's voxel)
+  double cartesian_step_m = 0.005;       // Cartesian lines: an IK solution every step ...
+  double max_joint_step_rad = 0.2;       // ... and no joint jumping more between steps
+  int check_budget = 50000;              // collision checks one OMPL query may spend
+  double range_rad = 0.6;                // RRTConnect's step
+  double lift_m = 0.20;                  // straight up after closing
+  Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};  // the handlebar basket's opening, centre
+  double drop_clearance_m = 0.06;        // the held object's lowest point above the rim
+  double release_width_m = 0.085;        // open this wide to drop or place
+  double grasp_force_n = 100;            // the 2F-85's closing force limit
+  std::uint64_t seed = 0;                // the run's seed (OMPL draws from it)
+};
+
+/// A joint path (waypoints; collision-free between them at the check resolution).
+using JointPath = std::vector<wire::ArmVector>;
+
+enum class PlanFailure { kNone, kNoIk, kCollision, kBudget };
+const char* toString(PlanFailure f);
+
+struct PathResult {
+  PlanFailure failure = PlanFailure::kNone;
+  std::string detail;
+  JointPath path;
+  bool used_sampling = false;  // the line collided; OMPL found it
+  bool ok() const { return failure == PlanFailure::kNone; }
+};
+
+/// One step of a task: an arm trajectory or a gripper command.
+struct TaskStep {
+  std::string name;  // "reach", "approach", "close", "lift", "carry", "release", "retreat"
+  enum class Kind { kArm, kGripper } kind = Kind::kArm;
+  wire::JointTrajectory trajectory;
+  wire::GripperCommand gripper;
+};
+
+struct TaskPlan {
+  PlanFailure failure = PlanFailure::kNone;
+  std::string detail;                    // for the grasp that was chosen, or the last rejected
+  std::size_t grasp = 0;                 // index into the ranked list that was feasible
+  std::vector<TaskStep> steps;
+  std::vector<RejectedGrasp> rejected;   // the grasps tried before, with the reason each failed
+  std::size_t collision_checks = 0;
+  double wall_s = 0;                     // compute time (reported apart, never a stop rule)
+  bool ok() const { return failure == PlanFailure::kNone; }
+};
+
+class MotionPlanner {
+ public:
+  MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerParams params = {});
+
+  /// Whether the straight joint-space segment a -> b is free at the check resolution.
+  bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m) const;
+  /// a -> b: the line if free, else RRTConnect seeded from `seed_salt` and the run's seed,
+  /// shortcut.
+  PathResult planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m,
+                       std::uint64_t seed_salt) const;
+  /// A straight tcp line from the tcp at q_from to X_to, orientation slerped, IK continuous.
+  PathResult planCartesian(const wire::ArmVector& q_from, const Eigen::Isometry3d& X_to,
+                           double finger_opening_m) const;
+  /// Rest-to-rest trapezoidal timing of a path within the joint limits (synchronised joints).
+  wire::JointTrajectory timeParameterise(const JointPath& path) const;
+
+  /// The pick-and-drop task for the first grasp (in ranked order) whose whole plan works:
+  /// reach the pre-grasp, approach, close, lift, carry above the basket with the object attached,
+  /// release, retreat to q_now. The world's target must be set (and the cloud given).
+  TaskPlan planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                           const OrientedBox& target) const;
+
+  const PlannerParams& params() const { return params_; }
+
+ private:
+  const Ur5Ik& ik_;
+  CollisionWorld& world_;
+  PlannerParams params_;
+};
+
+}  // namespace scooter::motion

@@ -1,0 +1,376 @@
+#include "scooter/motion/planner.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace scooter::motion {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace {
+
+// The farthest any robot point lies from each joint's axis (arm links, gripper and fingers), m:
+// a joint step dq moves no point farther than sum(r_i |dq_i|). A held object adds its reach.
+constexpr double kLever[6] = {1.15, 1.15, 0.75, 0.40, 0.35, 0.30};
+constexpr double kHeldLever = 0.15;
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {  // splitmix64 of a combined seed
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+wire::ArmVector toArm(const ob::State* s) {
+  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  wire::ArmVector q;
+  for (int i = 0; i < 6; ++i) q[i] = v->values[i];
+  return q;
+}
+
+/// Uniform sampling from our own seeded generator (OMPL's samplers draw from a process-wide seed
+/// sequence, which would tie a path to what ran before it).
+class SeededSampler : public ob::StateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint64_t seed) : ob::StateSampler(space), gen_(seed) {}
+  void sampleUniform(ob::State* state) override {
+    const auto& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    auto* v = state->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 6; ++i) v->values[i] = std::uniform_real_distribution<double>(b.low[i], b.high[i])(gen_);
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    const auto& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    auto* v = state->as<ob::RealVectorStateSpace::StateType>();
+    const auto* n = near->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 6; ++i)
+      v->values[i] = std::uniform_real_distribution<double>(std::max(b.low[i], n->values[i] - distance),
+                                                            std::min(b.high[i], n->values[i] + distance))(gen_);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
+    const auto& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    auto* v = state->as<ob::RealVectorStateSpace::StateType>();
+    const auto* m = mean->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < 6; ++i)
+      v->values[i] = std::clamp(std::normal_distribution<double>(m->values[i], stddev)(gen_), b.low[i], b.high[i]);
+  }
+
+ private:
+  std::mt19937_64 gen_;
+};
+
+/// Motions checked at the planner's displacement resolution (the same rule as segmentFree).
+class LeverMotionValidator : public ob::MotionValidator {
+ public:
+  LeverMotionValidator(const ob::SpaceInformationPtr& si, const MotionPlanner& planner, double opening)
+      : ob::MotionValidator(si), planner_(planner), opening_(opening) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = planner_.segmentFree(toArm(s1), toArm(s2), opening_);
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last) const override {
+    // Only the answer is used by RRTConnect; the last valid state is the start (conservative).
+    const bool ok = checkMotion(s1, s2);
+    if (!ok) {
+      if (last.first) si_->copyState(last.first, s1);
+      last.second = 0;
+    }
+    return ok;
+  }
+
+ private:
+  const MotionPlanner& planner_;
+  double opening_;
+};
+
+double leverDisplacement(const wire::ArmVector& d, bool holding) {
+  double m = 0;
+  for (int i = 0; i < 6; ++i) m += (kLever[i] + (holding ? kHeldLever : 0)) * std::abs(d[i]);
+  return m;
+}
+
+}  // namespace
+
+const char* toString(PlanFailure f) {
+  switch (f) {
+    case PlanFailure::kNone: return "none";
+    case PlanFailure::kNoIk: return "no IK";
+    case PlanFailure::kCollision: return "collision";
+    case PlanFailure::kBudget: return "planner budget spent";
+  }
+  return "?";
+}
+
+MotionPlanner::MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerParams params)
+    : ik_(ik), world_(world), params_(params) {
+  if (!(params_.max_velocity_radps > 0 && params_.max_acceleration_radps2 > 0 &&
+        params_.sample_period_s > 0 && params_.check_displacement_m > 0 && params_.cartesian_step_m > 0 &&
+        params_.check_budget > 0 && params_.range_rad > 0))
+    throw std::invalid_argument("motion planner: speeds, steps, budget and range must be > 0");
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+}
+
+bool MotionPlanner::segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, double opening) const {
+  const int n = std::max(1, static_cast<int>(std::ceil(leverDisplacement(b - a, world_.holding()) /
+                                                       params_.check_displacement_m)));
+  for (int k = 1; k <= n; ++k)
+    if (world_.collides(a + (b - a) * (static_cast<double>(k) / n), opening)) return false;
+  return true;
+}
+
+PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double opening,
+                                    std::uint64_t salt) const {
+  PathResult r;
+  if (const auto hit = world_.collision(b, opening)) {
+    r.failure = PlanFailure::kCollision;
+    r.detail = "goal in collision: " + hit->a + " / " + hit->b;
+    return r;
+  }
+  if (segmentFree(a, b, opening)) {
+    r.path = {a, b};
+    return r;
+  }
+  // RRTConnect in joint space, within pi of the two ends on each joint (and the limits).
+  auto space = std::make_shared<ob::RealVectorStateSpace>(6);
+  ob::RealVectorBounds bounds(6);
+  const wire::ArmVector lo = a.cwiseMin(b).array() - M_PI, hi = a.cwiseMax(b).array() + M_PI;
+  for (int i = 0; i < 6; ++i) {
+    bounds.setLow(i, std::max(lo[i], -2 * M_PI));
+    bounds.setHigh(i, std::min(hi[i], 2 * M_PI));
+  }
+  space->setBounds(bounds);
+  const std::uint64_t seed = mix(params_.seed, salt);
+  auto allocations = std::make_shared<std::uint64_t>(0);
+  space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, mix(seed, (*allocations)++));
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([this, opening](const ob::State* s) { return !world_.collides(toArm(s), opening); });
+  si->setMotionValidator(std::make_shared<LeverMotionValidator>(si, *this, opening));
+  si->setup();
+  ob::ScopedState<> start(space), goal(space);
+  for (int i = 0; i < 6; ++i) start[i] = a[i], goal[i] = b[i];
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start, goal);
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  planner->setRange(params_.range_rad);
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const std::size_t first = world_.checks();
+  const std::size_t budget = static_cast<std::size_t>(params_.check_budget);
+  const ob::PlannerTerminationCondition stop([&] { return world_.checks() - first >= budget; });
+  const ob::PlannerStatus status = planner->solve(stop);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    r.failure = PlanFailure::kBudget;
+    r.detail = "no joint path within " + std::to_string(budget) + " collision checks";
+    return r;
+  }
+  JointPath raw;
+  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) raw.push_back(toArm(s));
+  // Deterministic shortcut: from each kept waypoint, jump to the farthest one in free line.
+  r.path = {raw.front()};
+  for (std::size_t i = 0; i + 1 < raw.size();) {
+    std::size_t j = raw.size() - 1;
+    while (j > i + 1 && !segmentFree(raw[i], raw[j], opening)) --j;
+    r.path.push_back(raw[j]);
+    i = j;
+  }
+  r.used_sampling = true;
+  return r;
+}
+
+PathResult MotionPlanner::planCartesian(const wire::ArmVector& q_from, const Eigen::Isometry3d& to,
+                                        double opening) const {
+  PathResult r;
+  const Eigen::Isometry3d from = ik_.forward(q_from);
+  const double angle = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
+  const int n = std::max({1, static_cast<int>(std::ceil((to.translation() - from.translation()).norm() /
+                                                        params_.cartesian_step_m)),
+                          static_cast<int>(std::ceil(angle / 0.05))});
+  const Eigen::Quaterniond qa(from.linear()), qb(to.linear());
+  r.path = {q_from};
+  for (int k = 1; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = qa.slerp(s, qb).toRotationMatrix();
+    X.translation() = (1 - s) * from.translation() + s * to.translation();
+    const auto solutions = ik_.solveNear(X, r.path.back());
+    if (solutions.empty() ||
+        (solutions.front() - r.path.back()).cwiseAbs().maxCoeff() > params_.max_joint_step_rad) {
+      r.failure = PlanFailure::kNoIk;
+      r.detail = "no continuous IK along the line at " + std::to_string(static_cast<int>(100 * s)) + "%";
+      return r;
+    }
+    if (!segmentFree(r.path.back(), solutions.front(), opening)) {
+      const auto hit = world_.collision(solutions.front(), opening);
+      r.failure = PlanFailure::kCollision;
+      r.detail = "line collides at " + std::to_string(static_cast<int>(100 * s)) + "%" +
+                 (hit ? ": " + hit->a + " / " + hit->b : std::string());
+      return r;
+    }
+    r.path.push_back(solutions.front());
+  }
+  return r;
+}
+
+wire::JointTrajectory MotionPlanner::timeParameterise(const JointPath& input) const {
+  wire::JointTrajectory out;
+  JointPath path;
+  for (const auto& q : input)
+    if (path.empty() || (q - path.back()).norm() > 1e-9) path.push_back(q);
+  if (path.empty()) return out;
+  out.points.push_back({0.0, path.front(), wire::ArmVector::Zero()});
+  // Runs between corners (direction change > ~11 deg) are timed as one trapezoid along their
+  // joint-space arc length; the robot stops at corners.
+  std::size_t begin = 0;
+  double t0 = 0;
+  while (begin + 1 < path.size()) {
+    std::size_t end = begin + 1;
+    while (end + 1 < path.size()) {
+      const wire::ArmVector u = (path[end] - path[end - 1]).normalized();
+      const wire::ArmVector v = (path[end + 1] - path[end]).normalized();
+      if (u.dot(v) < std::cos(0.2)) break;
+      ++end;
+    }
+    std::vector<double> s = {0};
+    double worst = 0;  // the largest joint component of the unit direction: the rate limit
+    for (std::size_t k = begin + 1; k <= end; ++k) {
+      const wire::ArmVector d = path[k] - path[k - 1];
+      s.push_back(s.back() + d.norm());
+      worst = std::max(worst, d.cwiseAbs().maxCoeff() / d.norm());
+    }
+    const double L = s.back();
+    const double v = params_.max_velocity_radps / worst, a = params_.max_acceleration_radps2 / worst;
+    const double t_acc = std::min(v / a, std::sqrt(L / a));
+    const double v_peak = a * t_acc;
+    const double t_cruise = std::max(0.0, (L - a * t_acc * t_acc) / v_peak);
+    const double T = 2 * t_acc + t_cruise;
+    auto at = [&](double t, double* speed) {
+      if (t < t_acc) { *speed = a * t; return 0.5 * a * t * t; }
+      if (t < t_acc + t_cruise) { *speed = v_peak; return 0.5 * a * t_acc * t_acc + v_peak * (t - t_acc); }
+      const double r = std::max(0.0, T - t);
+      *speed = a * r;
+      return L - 0.5 * a * r * r;
+    };
+    const int samples = std::max(1, static_cast<int>(std::ceil(T / params_.sample_period_s)));
+    std::size_t k = 0;
+    for (int i = 1; i <= samples; ++i) {
+      const double t = T * i / samples;
+      double speed = 0;
+      const double here = i == samples ? L : at(t, &speed);
+      while (k + 2 < s.size() && s[k + 1] < here) ++k;
+      const double len = s[k + 1] - s[k];
+      const double f = len > 0 ? std::clamp((here - s[k]) / len, 0.0, 1.0) : 1.0;
+      const wire::ArmVector d = path[begin + k + 1] - path[begin + k];
+      const wire::ArmVector q = path[begin + k] + f * d;
+      const wire::ArmVector qd = i == samples ? wire::ArmVector::Zero() : wire::ArmVector(d.normalized() * speed);
+      out.points.push_back({t0 + t, q, qd});
+    }
+    t0 += T;
+    begin = end;
+  }
+  return out;
+}
+
+TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                                        const OrientedBox& target) const {
+  const auto started = std::chrono::steady_clock::now();
+  const std::size_t first_check = world_.checks();
+  TaskPlan plan;
+  plan.failure = PlanFailure::kNoIk;
+  plan.detail = "no grasp to plan for";
+  const double open = 0.0425;
+  for (std::size_t g = 0; g < ranked.size(); ++g) {
+    const ReachableGrasp& rg = ranked[g];
+    const double holding_opening = std::clamp(rg.grasp.width_m / 2, 0.0, open);
+    std::vector<TaskStep> steps;
+    auto reject = [&](const std::string& stage, const PathResult& r) {
+      plan.rejected.push_back({rg.index, stage + ": " + toString(r.failure) + (r.detail.empty() ? "" : " (" + r.detail + ")")});
+      plan.failure = r.failure;
+      plan.detail = plan.rejected.back().reason;
+      world_.detachTarget();
+    };
+    auto arm = [&](const char* name, const JointPath& path) {
+      TaskStep step;
+      step.name = name;
+      step.trajectory = timeParameterise(path);
+      steps.push_back(step);
+    };
+    auto gripper = [&](const char* name, double width) {
+      TaskStep step;
+      step.name = name;
+      step.kind = TaskStep::Kind::kGripper;
+      step.gripper = {width, 0.05, params_.grasp_force_n};
+      steps.push_back(step);
+    };
+    const PathResult reach = planJoint(q_now, rg.q_pre, open, 8 * g + 1);
+    if (!reach.ok()) { reject("reach", reach); continue; }
+    arm("reach", reach.path);
+    const PathResult approach = planCartesian(rg.q_pre, tcpPose(rg.grasp), open);
+    if (!approach.ok()) { reject("approach", approach); continue; }
+    arm("approach", approach.path);
+    gripper("close", 0.0);
+    const wire::ArmVector q_grasp = approach.path.back();
+    world_.attachTarget(q_grasp);
+    Eigen::Isometry3d X_lift = tcpPose(rg.grasp);
+    X_lift.translation().z() += params_.lift_m;
+    const PathResult lift = planCartesian(q_grasp, X_lift, holding_opening);
+    if (!lift.ok()) { reject("lift", lift); continue; }
+    arm("lift", lift.path);
+    // Above the basket: the object's box centred over the rim, its lowest corner clear of it,
+    // the hand turned about the vertical as needed.
+    const Eigen::Isometry3d X_tcp_obj = tcpPose(rg.grasp).inverse() * target.X_VB;
+    PathResult carry;
+    carry.failure = PlanFailure::kNoIk;
+    carry.detail = "no IK above the basket";
+    for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+      Eigen::Isometry3d X_drop = X_lift;
+      X_drop.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_lift.linear();
+      const Eigen::Isometry3d X_obj = X_drop * X_tcp_obj;
+      double lowest = 1e9;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1 ? 1 : -1) * target.half_extents.x(),
+                                     (c & 2 ? 1 : -1) * target.half_extents.y(),
+                                     (c & 4 ? 1 : -1) * target.half_extents.z());
+        lowest = std::min(lowest, (X_obj * corner).z());
+      }
+      X_drop.translation().head<2>() += params_.basket_rim_V.head<2>() - X_obj.translation().head<2>();
+      X_drop.translation().z() += params_.basket_rim_V.z() + params_.drop_clearance_m - lowest;
+      for (const auto& q_drop : ik_.solveNear(X_drop, lift.path.back())) {
+        if (world_.collides(q_drop, holding_opening)) continue;
+        carry = planJoint(lift.path.back(), q_drop, holding_opening, 8 * g + 2);
+        if (carry.ok()) break;
+      }
+      if (carry.ok()) break;
+    }
+    if (!carry.ok()) { reject("carry", carry); continue; }
+    arm("carry", carry.path);
+    gripper("release", params_.release_width_m);
+    world_.detachTarget();
+    const PathResult retreat = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
+    if (!retreat.ok()) { reject("retreat", retreat); continue; }
+    arm("retreat", retreat.path);
+    plan.failure = PlanFailure::kNone;
+    plan.detail.clear();
+    plan.grasp = g;
+    plan.steps = std::move(steps);
+    break;
+  }
+  plan.collision_checks = world_.checks() - first_check;
+  plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return plan;
+}
+
+}  // namespace scooter::motion

@@ -1,0 +1,152 @@
+#include "scooter/motion/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace scooter::motion {
+namespace {
+
+wire::ArmVector home() {
+  wire::ArmVector q;
+  q << -2.15, -0.45, 1.7, -2.82, -1.5708, 0;
+  return q;
+}
+
+/// A top-down tcp pose at (x, y, z).
+Eigen::Isometry3d down(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+/// Whether the path collides anywhere when checked every 1 mm of robot motion and 0.5 deg.
+bool collidesDensely(const CollisionWorld& world, const JointPath& path, double opening) {
+  constexpr double kLever[6] = {1.15, 1.15, 0.75, 0.40, 0.35, 0.30};
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const wire::ArmVector d = path[i + 1] - path[i];
+    double move = 0;
+    for (int j = 0; j < 6; ++j) move += kLever[j] * std::abs(d[j]);
+    const int n = std::max({1, static_cast<int>(std::ceil(move / 0.001)),
+                            static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / (0.5 * M_PI / 180)))});
+    for (int k = 0; k <= n; ++k)
+      if (world.collides(path[i] + d * (static_cast<double>(k) / n), opening)) return true;
+  }
+  return false;
+}
+
+struct Fixture {
+  Kinematics k = Kinematics::loadDefault();
+  Ur5Ik ik{k};
+  wire::ArmVector solve(CollisionWorld& world, const Eigen::Isometry3d& X,
+                        const wire::ArmVector& near = home()) const {
+    for (const auto& q : ik.solveNear(X, near))
+      if (!world.collides(q)) return q;
+    ADD_FAILURE() << "no free IK solution at " << X.translation().transpose();
+    return home();
+  }
+};
+
+TEST(MotionPlanner, GoesAroundAWallAndTheSameSeedGivesTheSamePath) {
+  Fixture f;
+  // A wall (1 cm points) across x = 0 in front of the robot, 1.0 .. 1.3 m ahead, up to 0.8 m.
+  perception::PointCloud wall;
+  for (double y = 1.0; y <= 1.3; y += 0.01)
+    for (double z = 0.30; z <= 0.80; z += 0.01) wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
+  CollisionWorld world(f.k);
+  world.setCloud(wall, home());
+  const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
+  const wire::ArmVector b = f.solve(world, down(0.25, 1.15, 0.6), a);  // the same IK branch
+  PlannerParams params;
+  params.seed = 11;
+  MotionPlanner planner(f.ik, world, params);
+  ASSERT_FALSE(planner.segmentFree(a, b, 0.0425)) << "the line must cross the wall";
+  const std::size_t before = world.checks();
+  const PathResult r = planner.planJoint(a, b, 0.0425, 1);
+  ASSERT_TRUE(r.ok()) << r.detail;
+  EXPECT_TRUE(r.used_sampling);
+  std::printf("around the wall: %zu waypoints, %zu collision checks\n", r.path.size(), world.checks() - before);
+  EXPECT_TRUE(r.path.front().isApprox(a));
+  EXPECT_TRUE(r.path.back().isApprox(b));
+  EXPECT_FALSE(collidesDensely(world, r.path, 0.0425));
+  // Reproducible: same seed and salt, same path; the trajectory respects the limits.
+  const PathResult again = planner.planJoint(a, b, 0.0425, 1);
+  ASSERT_EQ(again.path.size(), r.path.size());
+  for (std::size_t i = 0; i < r.path.size(); ++i) EXPECT_EQ(again.path[i], r.path[i]);
+  const wire::JointTrajectory t = planner.timeParameterise(r.path);
+  ASSERT_GE(t.points.size(), 3u);
+  EXPECT_TRUE(t.points.back().q_rad.isApprox(b));
+  for (std::size_t i = 1; i < t.points.size(); ++i) {
+    const double dt = t.points[i].t_s - t.points[i - 1].t_s;
+    ASSERT_GT(dt, 0);
+    EXPECT_LE(t.points[i].qd_radps.cwiseAbs().maxCoeff(), params.max_velocity_radps + 1e-9);
+    EXPECT_LE((t.points[i].qd_radps - t.points[i - 1].qd_radps).cwiseAbs().maxCoeff() / dt,
+              params.max_acceleration_radps2 * 1.05);
+    EXPECT_LE(((t.points[i].q_rad - t.points[i - 1].q_rad) / dt).cwiseAbs().maxCoeff(),
+              params.max_velocity_radps * 1.05);
+  }
+}
+
+TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
+  Fixture f;
+  CollisionWorldParams tight;
+  tight.self_filter_padding_m = 0.01;
+  CollisionWorld free_world(f.k, tight);
+  free_world.setCloud({}, home());
+  const Eigen::Isometry3d X_goal = down(0.0, 1.1, 0.6);
+  const wire::ArmVector goal = f.solve(free_world, X_goal);
+  // A closed box (1 cm points) around the hand at the goal; the self filter cuts the snug hole
+  // the wrist passes through at the goal, too small for the open hand.
+  perception::PointCloud cage;
+  const Eigen::Vector3d c = X_goal.translation() + Eigen::Vector3d(0, 0, 0.05);
+  const double h = 0.16;
+  for (double u = -h; u <= h + 1e-9; u += 0.01)
+    for (double v = -h; v <= h + 1e-9; v += 0.01)
+      for (int axis = 0; axis < 3; ++axis)
+        for (double side : {-h, h}) {
+          Eigen::Vector3d p;
+          p[axis] = side, p[(axis + 1) % 3] = u, p[(axis + 2) % 3] = v;
+          cage.points_V.push_back((c + p).cast<float>());
+        }
+  CollisionWorld world(f.k, tight);
+  world.setCloud(cage, goal);
+  ASSERT_FALSE(world.collides(goal)) << world.collision(goal)->a << " / " << world.collision(goal)->b;
+  ASSERT_FALSE(world.collides(home()));
+  PlannerParams params;
+  params.check_budget = 3000;
+  MotionPlanner planner(f.ik, world, params);
+  const std::size_t before = world.checks();
+  const PathResult r = planner.planJoint(home(), goal, 0.0425, 7);
+  EXPECT_EQ(r.failure, PlanFailure::kBudget) << r.detail;
+  EXPECT_FALSE(r.ok());
+  // Stops on the count (one motion check may overrun it by its own steps).
+  EXPECT_LE(world.checks() - before, 3000u + 2000u);
+}
+
+TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
+  Fixture f;
+  CollisionWorld world(f.k);
+  world.setCloud({}, home());
+  const wire::ArmVector a = f.solve(world, down(0.1, 1.05, 0.7));
+  MotionPlanner planner(f.ik, world);
+  const PathResult r = planner.planCartesian(a, down(0.1, 1.05, 0.55), 0.0425);
+  ASSERT_TRUE(r.ok()) << r.detail;
+  EXPECT_GE(r.path.size(), 30u);  // 15 cm in 5 mm steps
+  for (const auto& q : r.path) {
+    const Eigen::Vector3d p = f.ik.forward(q).translation();
+    EXPECT_NEAR(p.x(), 0.1, 1e-6);
+    EXPECT_NEAR(p.y(), 1.05, 1e-6);
+  }
+  // Into a table: the line stops with a collision.
+  perception::PointCloud table;
+  for (double x = -0.3; x <= 0.5; x += 0.01)
+    for (double y = 0.85; y <= 1.35; y += 0.01) table.points_V.emplace_back(x, y, 0.55);
+  CollisionWorld blocked(f.k);
+  blocked.setCloud(table, home());
+  MotionPlanner blocked_planner(f.ik, blocked);
+  EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), 0.0425).failure, PlanFailure::kCollision);
+}
+
+}  // namespace
+}  // namespace scooter::motion
