@@ -75,9 +75,9 @@ scooter_library(grasping
   PRIVATE scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
 scooter_library(motion
   SOURCES src/motion/kinematics.cpp src/motion/ur5_ik.cpp src/motion/collision_world.cpp
-    src/motion/grasp_selection.cpp src/motion/planner.cpp
+    src/motion/grasp_selection.cpp src/motion/planner.cpp src/motion/params.cpp
   PUBLIC wire perception grasping
-  PRIVATE PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES})
+  PRIVATE PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES} yaml-cpp)
 target_include_directories(motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 scooter_library(interface
   SOURCES src/interface/image_io.cpp

@@ -123,7 +123,7 @@
             <geom type="capsule" size="0.054" fromto="0 0 0.06 0 0 0.38" rgba="0.7 0.7 0.72 1"/>
             <geom type="cylinder" size="0.058 0.065" pos="0 -0.06 0.425" quat="0.7071068 0.7071068 0 0" rgba="0.35 0.55 0.75 1"/>
             <body name="forearm_link" pos="0 -0.1197 0.425">
-              <joint name="elbow" axis="0 1 0" range="-360 360"/>
+              <joint name="elbow" axis="0 1 0" range="-180 180"/>  <!-- ur_description: the elbow folds into itself beyond +-180 -->
               <inertial pos="0 0 0.25" mass="2.275" diaginertia="0.0494 0.0494 0.004095"/>
               <geom type="capsule" size="0.04" fromto="0 0 0.05 0 0 0.35" rgba="0.7 0.7 0.72 1"/>
               <geom type="cylinder" size="0.045 0.05" pos="0 0.03 0.39225" quat="0.7071068 0.7071068 0 0" rgba="0.35 0.55 0.75 1"/>

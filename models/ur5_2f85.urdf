@@ -63,7 +63,7 @@
   <joint name="elbow" type="revolute">
     <parent link="upper_arm_link"/><child link="forearm_link"/>
     <origin xyz="0 -0.1197 0.425" rpy="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="150" velocity="3.14159"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="150" velocity="3.14159"/>
   </joint>
   <link name="forearm_link">
     <inertial><origin xyz="0 0 0.25"/><mass value="2.275"/><inertia ixx="0.0494" iyy="0.0494" izz="0.004095" ixy="0" ixz="0" iyz="0"/></inertial>

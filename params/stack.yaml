@@ -60,3 +60,36 @@ grasping:                    # GPD-style detection for the Robotiq 2F-85 (graspi
   dedupe_angle_deg: 20
   max_grasps: 100
   normals: toward_viewpoint    # or outward_from_centroid (a complete object scan)
+motion:                      # arm motion (motion/*.hpp): collision world, grasp selection, planner
+  collision:
+    voxel_m: 0.01              # octree resolution of the fused cloud
+    self_filter_padding_m: 0.03  # cloud points this close to the robot are the robot
+    target_padding_m: 0.015    # ... this close to the target's box are the target
+    min_height_m: 0.02
+  selection:                   # DESIGN §3: C = Cw Cj Ca Cs Cp
+    width_window_m: 0.015      # Wd
+    min_width_m: 0.0           # Wmin (2F-85 closed)
+    max_width_m: 0.085         # Wmax (2F-85 open)
+    joint_range_rad: 6.283185307179586  # Jm
+    side_axis_z: 0.8
+    gripper_length_m: 0.1425   # l: flange to pad centre
+    laser_threshold_m: 0.05    # th
+    laser_gain: 10
+    pregrasp_distance_m: 0.10
+    max_branch_jump_rad: 1.0
+    cluster_distance_m: 0.02   # manual selection, complete linkage
+  planner:
+    max_velocity_radps: 1.0
+    max_acceleration_radps2: 2.0
+    sample_period_s: 0.05
+    check_displacement_m: 0.01 # no robot point moves farther between collision checks
+    cartesian_step_m: 0.005
+    max_joint_step_rad: 0.2
+    check_budget: 50000        # collision checks per OMPL query (never wall time)
+    range_rad: 0.6
+    max_grasps: 10
+    lift_m: 0.20
+    basket_rim_V: [0.0, 0.52, 0.88]
+    drop_clearance_m: 0.06
+    release_width_m: 0.085
+    grasp_force_n: 100

@@ -34,9 +34,10 @@ scooter_test(perception_eval_test SOURCES experiment/perception_eval_test.cpp LI
 scooter_test(grasp_eval_test SOURCES experiment/grasp_eval_test.cpp LIBS experiment LABELS render)
 scooter_test(grasp_physics_test SOURCES experiment/grasp_physics_test.cpp LIBS experiment motion mujoco::mujoco
              LABELS physics)
+scooter_test(task_plan_test SOURCES experiment/task_plan_test.cpp LIBS experiment motion LABELS physics)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)
 target_compile_definitions(cli_test PRIVATE SCOOTER_TWIN_BIN="$<TARGET_FILE:scooter-twin>")
 add_dependencies(cli_test scooter-twin)
 
 add_executable(scooter_bench bench/twin_bench.cpp)
-target_link_libraries(scooter_bench PRIVATE twin perception grasping mujoco::mujoco benchmark::benchmark)
+target_link_libraries(scooter_bench PRIVATE twin perception grasping motion mujoco::mujoco benchmark::benchmark)

@@ -115,10 +115,30 @@ struct CollisionWorld::Impl {
   std::unique_ptr<fcl::CollisionObjectd> floor;
   std::vector<std::pair<int, int>> self_pairs = selfPairs();
   std::shared_ptr<octomap::OcTree> octree;
+  // A coarse occupancy grid over the octree's extent: a shape whose box meets no occupied coarse
+  // cell cannot touch the cloud, and skips the octree traversal (most shapes, most of the time).
+  struct Coarse {
+    double cell = 0.05;
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    Eigen::Vector3i size = Eigen::Vector3i::Zero();
+    std::vector<std::uint8_t> occupied;
+    bool any(const fcl::AABBd& box) const {
+      if (occupied.empty()) return false;
+      const Eigen::Vector3d lo = (box.min_ - origin) / cell, hi = (box.max_ - origin) / cell;
+      const Eigen::Vector3i a = lo.array().floor().cast<int>().max(0).matrix();
+      const Eigen::Vector3i b = hi.array().floor().cast<int>().min((size.array() - 1)).matrix();
+      for (int x = a.x(); x <= b.x(); ++x)
+        for (int y = a.y(); y <= b.y(); ++y)
+          for (int z = a.z(); z <= b.z(); ++z)
+            if (occupied[(static_cast<std::size_t>(x) * size.y() + y) * size.z() + z]) return true;
+      return false;
+    }
+  } coarse;
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   std::optional<OrientedBox> target;
   std::unique_ptr<fcl::CollisionObjectd> held;  // the target's box, riding with the tcp
   Eigen::Isometry3d X_tcp_held = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_gripper_tcp = Eigen::Isometry3d::Identity();  // tcp in gripper_base
   mutable std::size_t checks = 0;
 
   explicit Impl(const Kinematics& k, CollisionWorldParams p) : kinematics(k), params(p) {
@@ -156,14 +176,46 @@ struct CollisionWorld::Impl {
     }
     if (vehicle.empty() || by_link[kGripper].empty())
       throw std::runtime_error("the URDF has no collision shapes for the vehicle or the gripper");
+    compileChains();
+    X_gripper_tcp = kinematics.linkPose("gripper_base", wire::ArmVector::Zero()).inverse() *
+                    kinematics.linkPose("tcp", wire::ArmVector::Zero());
     floor = std::make_unique<fcl::CollisionObjectd>(
         std::make_shared<fcl::Halfspaced>(Eigen::Vector3d::UnitZ(), 0.0));
     floor->computeAABB();
   }
 
+  // Each arm link's chain from the root, compiled: (fixed transform, axis, kind, arm joint).
+  struct ChainJoint {
+    Eigen::Isometry3d X_PJ;
+    Eigen::Vector3d axis;
+    Kinematics::Joint::Type type;
+    int arm_joint;  // 0..5, or -1 for a finger (the opening)
+  };
+  std::array<std::vector<ChainJoint>, 10> chains;
+
+  void compileChains() {
+    const auto& names = Kinematics::armJointNames();
+    for (size_t l = 0; l < kArmLinks.size(); ++l)
+      for (const auto& j : kinematics.chain(kArmLinks[l])) {
+        const std::string& driver = j.mimic.empty() ? j.name : j.mimic;
+        const auto it = std::find(names.begin(), names.end(), driver);
+        chains[l].push_back({j.X_PJ, j.axis.normalized(), j.type,
+                             it == names.end() ? -1 : static_cast<int>(it - names.begin())});
+      }
+  }
+
   std::array<Eigen::Isometry3d, 10> linkPoses(const wire::ArmVector& q, double opening) const {
     std::array<Eigen::Isometry3d, 10> X;
-    for (size_t i = 0; i < kArmLinks.size(); ++i) X[i] = kinematics.linkPose(kArmLinks[i], q, opening);
+    for (size_t l = 0; l < kArmLinks.size(); ++l) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      for (const auto& j : chains[l]) {
+        T = T * j.X_PJ;
+        const double value = j.arm_joint >= 0 ? q[j.arm_joint] : opening;
+        if (j.type == Kinematics::Joint::Type::kRevolute) T.rotate(Eigen::AngleAxisd(value, j.axis));
+        else if (j.type == Kinematics::Joint::Type::kPrismatic) T.translate(value * j.axis);
+      }
+      X[l] = T;
+    }
     return X;
   }
 
@@ -217,6 +269,31 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
     octree->updateNode(key, true, true);
   }
   octree->updateInnerOccupancy();
+  // The coarse grid: one cell per 5 cm, over the occupied voxels' extent (plus a voxel).
+  Impl::Coarse coarse;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  std::vector<Eigen::Vector3d> centres;
+  for (auto it = octree->begin_leafs(); it != octree->end_leafs(); ++it)
+    if (octree->isNodeOccupied(*it)) {
+      centres.emplace_back(it.getX(), it.getY(), it.getZ());
+      lo = lo.cwiseMin(centres.back());
+      hi = hi.cwiseMax(centres.back());
+    }
+  if (!centres.empty()) {
+    coarse.origin = lo.array() - w.params.voxel_m;
+    coarse.size = (((hi - coarse.origin).array() + w.params.voxel_m) / coarse.cell).ceil().cast<int>().max(1).matrix();
+    coarse.occupied.assign(static_cast<std::size_t>(coarse.size.prod()), 0);
+    const double half = 0.5 * w.params.voxel_m;
+    for (const auto& c : centres)  // each voxel marks every cell its cube touches
+      for (int dx : {-1, 1})
+        for (int dy : {-1, 1})
+          for (int dz : {-1, 1}) {
+            const Eigen::Vector3i k = ((c + half * Eigen::Vector3d(dx, dy, dz) - coarse.origin) / coarse.cell)
+                                          .array().floor().cast<int>().max(0).min(coarse.size.array() - 1).matrix();
+            coarse.occupied[(static_cast<std::size_t>(k.x()) * coarse.size.y() + k.y()) * coarse.size.z() + k.z()] = 1;
+          }
+  }
+  w.coarse = std::move(coarse);
   w.octree = octree;
   w.octree_object = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(octree));
   w.octree_object->computeAABB();
@@ -251,17 +328,19 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
         if (touch(*w.shapes[i].object, *w.shapes[v].object))
           return CollisionPair{kArmLinks[l], "vehicle:" + w.shapes[v].spec.name};
       if (touch(*w.shapes[i].object, *w.floor)) return CollisionPair{kArmLinks[l], "floor"};
-      if (w.octree_object && touch(*w.shapes[i].object, *w.octree_object))
+      if (w.octree_object && w.coarse.any(w.shapes[i].object->getAABB()) &&
+          touch(*w.shapes[i].object, *w.octree_object))
         return CollisionPair{kArmLinks[l], "octree"};
     }
   // The held object: everything but the hand that holds it.
   if (w.held) {
-    w.held->setTransform(toFcl(w.kinematics.linkPose("tcp", q, opening) * w.X_tcp_held));
+    w.held->setTransform(toFcl(X[kGripper] * w.X_gripper_tcp * w.X_tcp_held));
     w.held->computeAABB();
     for (int v : w.vehicle)
       if (touch(*w.held, *w.shapes[v].object)) return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.name};
     if (touch(*w.held, *w.floor)) return CollisionPair{"target", "floor"};
-    if (w.octree_object && touch(*w.held, *w.octree_object)) return CollisionPair{"target", "octree"};
+    if (w.octree_object && w.coarse.any(w.held->getAABB()) && touch(*w.held, *w.octree_object))
+      return CollisionPair{"target", "octree"};
     for (int l = kBase; l <= kWrist2; ++l)
       for (int i : w.by_link[l])
         if (touch(*w.held, *w.shapes[i].object)) return CollisionPair{"target", kArmLinks[l]};

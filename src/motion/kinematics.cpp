@@ -2,6 +2,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+
 #include <stdexcept>
 
 #include "scooter/wire/paths.hpp"
@@ -109,6 +111,17 @@ const JointLimits& Kinematics::limits(const std::string& joint) const {
   const auto it = limits_.find(joint);
   if (it == limits_.end()) throw std::out_of_range("no limits for joint '" + joint + "'");
   return it->second;
+}
+
+std::vector<Kinematics::Joint> Kinematics::chain(const std::string& link) const {
+  if (link != root_ && !parent_joint_.count(link)) throw std::out_of_range("unknown link '" + link + "'");
+  std::vector<Joint> joints;
+  for (std::string current = link; current != root_;) {
+    joints.push_back(parent_joint_.at(current));
+    current = joints.back().parent;
+  }
+  std::reverse(joints.begin(), joints.end());
+  return joints;
 }
 
 Eigen::Isometry3d Kinematics::linkPose(const std::string& link, const wire::ArmVector& q,

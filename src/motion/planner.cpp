@@ -141,6 +141,19 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
     r.path = {a, b};
     return r;
   }
+  for (const auto& via : params_.via)
+    if (!world_.collides(via, opening) && segmentFree(a, via, opening) && segmentFree(via, b, opening)) {
+      r.path = {a, via, b};
+      return r;
+    }
+  std::string blocked;  // what the line met first, for the record
+  {
+    const int n = std::max(1, static_cast<int>(std::ceil(leverDisplacement(b - a, world_.holding()) /
+                                                         params_.check_displacement_m)));
+    for (int k = 1; k <= n && blocked.empty(); ++k)
+      if (const auto hit = world_.collision(a + (b - a) * (static_cast<double>(k) / n), opening))
+        blocked = "the line meets " + hit->a + " / " + hit->b + " at " + std::to_string(100 * k / n) + "%";
+  }
   // RRTConnect in joint space, within pi of the two ends on each joint (and the limits).
   auto space = std::make_shared<ob::RealVectorStateSpace>(6);
   ob::RealVectorBounds bounds(6);
@@ -174,7 +187,7 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
   const ob::PlannerStatus status = planner->solve(stop);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     r.failure = PlanFailure::kBudget;
-    r.detail = "no joint path within " + std::to_string(budget) + " collision checks";
+    r.detail = "no joint path within " + std::to_string(budget) + " collision checks; " + blocked;
     return r;
   }
   JointPath raw;
@@ -188,6 +201,7 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
     i = j;
   }
   r.used_sampling = true;
+  r.detail = blocked;
   return r;
 }
 
@@ -292,7 +306,8 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
   plan.failure = PlanFailure::kNoIk;
   plan.detail = "no grasp to plan for";
   const double open = 0.0425;
-  for (std::size_t g = 0; g < ranked.size(); ++g) {
+  const std::size_t tries = std::min<std::size_t>(ranked.size(), std::max(0, params_.max_grasps));
+  for (std::size_t g = 0; g < tries; ++g) {
     const ReachableGrasp& rg = ranked[g];
     const double holding_opening = std::clamp(rg.grasp.width_m / 2, 0.0, open);
     std::vector<TaskStep> steps;
@@ -302,10 +317,15 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
       plan.detail = plan.rejected.back().reason;
       world_.detachTarget();
     };
-    auto arm = [&](const char* name, const JointPath& path) {
+    std::size_t step_start = world_.checks();
+    auto arm = [&](const char* name, const PathResult& r) {
       TaskStep step;
       step.name = name;
-      step.trajectory = timeParameterise(path);
+      step.trajectory = timeParameterise(r.path);
+      step.sampled = r.used_sampling;
+      step.detail = r.detail;
+      step.checks = world_.checks() - step_start;
+      step_start = world_.checks();
       steps.push_back(step);
     };
     auto gripper = [&](const char* name, double width) {
@@ -317,10 +337,10 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
     };
     const PathResult reach = planJoint(q_now, rg.q_pre, open, 8 * g + 1);
     if (!reach.ok()) { reject("reach", reach); continue; }
-    arm("reach", reach.path);
+    arm("reach", reach);
     const PathResult approach = planCartesian(rg.q_pre, tcpPose(rg.grasp), open);
     if (!approach.ok()) { reject("approach", approach); continue; }
-    arm("approach", approach.path);
+    arm("approach", approach);
     gripper("close", 0.0);
     const wire::ArmVector q_grasp = approach.path.back();
     world_.attachTarget(q_grasp);
@@ -328,7 +348,7 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
     X_lift.translation().z() += params_.lift_m;
     const PathResult lift = planCartesian(q_grasp, X_lift, holding_opening);
     if (!lift.ok()) { reject("lift", lift); continue; }
-    arm("lift", lift.path);
+    arm("lift", lift);
     // Above the basket: the object's box centred over the rim, its lowest corner clear of it,
     // the hand turned about the vertical as needed.
     const Eigen::Isometry3d X_tcp_obj = tcpPose(rg.grasp).inverse() * target.X_VB;
@@ -356,12 +376,12 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
       if (carry.ok()) break;
     }
     if (!carry.ok()) { reject("carry", carry); continue; }
-    arm("carry", carry.path);
+    arm("carry", carry);
     gripper("release", params_.release_width_m);
     world_.detachTarget();
     const PathResult retreat = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
     if (!retreat.ok()) { reject("retreat", retreat); continue; }
-    arm("retreat", retreat.path);
+    arm("retreat", retreat);
     plan.failure = PlanFailure::kNone;
     plan.detail.clear();
     plan.grasp = g;

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "scooter/grasping/grasp_detector.hpp"
+#include "scooter/motion/planner.hpp"
 #include "scooter/perception/perception.hpp"
 #include "scooter/twin/operator.hpp"
 #include "scooter/twin/sensor_rig.hpp"
@@ -151,6 +152,88 @@ void BM_DetectGraspsFullCloud(benchmark::State& state) {
   state.counters["cloud_points"] = static_cast<double>(c.cloud.size());
 }
 BENCHMARK(BM_DetectGraspsFullCloud)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// The motion stage's input for the soda can: its grasps (more seeds, up to 200 grasps), the
+/// collision world with the fused cloud, the arm at home.
+struct MotionInput {
+  perception::PointCloud segment;
+  std::vector<grasping::Grasp> grasps;
+  motion::Kinematics kinematics = motion::Kinematics::loadDefault();
+  motion::OrientedBox target;
+  wire::ArmVector q_now = homeConfiguration();
+};
+const MotionInput& motionInput() {
+  static const MotionInput input = [] {
+    MotionInput in;
+    const auto& c = laserCapture();
+    in.segment = perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
+    grasping::DetectorParams p;
+    p.seeds = 1200;
+    p.max_grasps = 200;
+    p.dedupe_distance_m = 0.002;  // more, nearer grasps: the filter's load
+    in.grasps = grasping::OurGraspDetector(p).detect(c.cloud, in.segment);
+    in.target = motion::OrientedBox::aroundSegment(in.segment);
+    return in;
+  }();
+  return input;
+}
+
+void BM_BuildCollisionWorld(benchmark::State& state) {
+  const auto& in = motionInput();
+  std::size_t voxels = 0;
+  for (auto _ : state) {
+    motion::CollisionWorld world(in.kinematics);
+    world.setTarget(in.target);
+    world.setCloud(laserCapture().cloud, in.q_now);
+    voxels = world.occupiedVoxels();
+  }
+  state.counters["cloud_points"] = static_cast<double>(laserCapture().cloud.size());
+  state.counters["voxels"] = static_cast<double>(voxels);
+}
+BENCHMARK(BM_BuildCollisionWorld)->Unit(benchmark::kMillisecond);
+
+/// The grasp filter: collision-free IK for each grasp and its pre-grasp.
+void BM_FilterGrasps(benchmark::State& state) {
+  const auto& in = motionInput();
+  const motion::Ur5Ik ik(in.kinematics);
+  motion::CollisionWorld world(in.kinematics);
+  world.setTarget(in.target);
+  world.setCloud(laserCapture().cloud, in.q_now);
+  std::size_t kept = 0;
+  const std::size_t first = world.checks();
+  for (auto _ : state) kept = motion::filterGrasps(in.grasps, ik, world, in.q_now, {}).size();
+  state.counters["grasps"] = static_cast<double>(in.grasps.size());
+  state.counters["reachable"] = static_cast<double>(kept);
+  state.counters["checks"] = static_cast<double>(world.checks() - first) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FilterGrasps)->Unit(benchmark::kMillisecond);
+
+/// Filter + select + plan the whole pick-and-drop (the paper's robot: 1.6 s + 2.4 s).
+void BM_FilterSelectPlan(benchmark::State& state) {
+  const auto& in = motionInput();
+  const motion::Ur5Ik ik(in.kinematics);
+  motion::CollisionWorld world(in.kinematics);
+  world.setTarget(in.target);
+  world.setCloud(laserCapture().cloud, in.q_now);
+  motion::TaskPlan plan;
+  // The detector's default output: its best 100.
+  std::vector<grasping::Grasp> grasps(in.grasps.begin(), in.grasps.begin() + std::min<std::size_t>(100, in.grasps.size()));
+  for (auto _ : state) {
+    auto reachable = motion::filterGrasps(grasps, ik, world, in.q_now, {});
+    motion::rankGrasps(&reachable, in.q_now, in.segment, laserCapture().laser_V, {});
+    plan = motion::MotionPlanner(ik, world).planPickAndDrop(reachable, in.q_now, in.target);
+  }
+  state.counters["grasps"] = static_cast<double>(grasps.size());
+  state.counters["planned"] = plan.ok();
+  state.counters["tried"] = static_cast<double>(plan.rejected.size() + plan.ok());
+  state.counters["plan_checks"] = static_cast<double>(plan.collision_checks);
+  std::string steps;
+  for (const auto& step : plan.steps)
+    if (step.kind == motion::TaskStep::Kind::kArm)
+      steps += step.name + (step.sampled ? "(sampled: " + step.detail + ")" : "") + ":" + std::to_string(step.checks) + " ";
+  state.SetLabel(steps);
+}
+BENCHMARK(BM_FilterSelectPlan)->Unit(benchmark::kMillisecond);
 
 void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   const auto scene = sixObjects();

@@ -15,7 +15,7 @@ TEST(Kinematics, LoadsTheRobotUrdf) {
   const Kinematics k = Kinematics::loadDefault();
   EXPECT_EQ(k.rootLink(), "vehicle");
   for (const auto& j : Kinematics::armJointNames()) {
-    EXPECT_NEAR(k.limits(j).upper, 2 * M_PI, 1e-9) << j;
+    EXPECT_NEAR(k.limits(j).upper, j == "elbow" ? M_PI : 2 * M_PI, 1e-9) << j;  // as ur_description
     EXPECT_NEAR(k.limits(j).velocity, M_PI, 1e-4) << j;  // 180 deg/s
   }
 }

@@ -1,5 +1,10 @@
 #include "scooter/motion/grasp_selection.hpp"
 
+#include <gmock/gmock.h>
+#include "scooter/motion/params.hpp"
+#include "scooter/wire/paths.hpp"
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -109,6 +114,26 @@ TEST(GraspPoses, TcpFrameAndPreGrasp) {
   EXPECT_TRUE(X.linear().col(1).isApprox(Eigen::Vector3d(1, 0, 0)));   // tcp y = closing
   EXPECT_NEAR(X.linear().determinant(), 1, 1e-12);
   EXPECT_TRUE(preGraspPose(g, 0.1).translation().isApprox(Eigen::Vector3d(0, 1, 0.6)));
+}
+
+TEST(MotionParams, TheParameterFileLoadsAndBadValuesNameTheField) {
+  const MotionParams p = loadMotionParams(wire::projectRoot() / "params" / "stack.yaml");
+  EXPECT_DOUBLE_EQ(p.selection.width_window_m, 0.015);
+  EXPECT_DOUBLE_EQ(p.selection.laser_threshold_m, 0.05);
+  EXPECT_EQ(p.planner.check_budget, 50000);
+  EXPECT_TRUE(p.planner.basket_rim_V.isApprox(Eigen::Vector3d(0, 0.52, 0.88)));
+  using testing::AllOf;
+  using testing::HasSubstr;
+  using testing::ThrowsMessage;
+  const std::string bad = testing::TempDir() + "/bad_motion.yaml";
+  std::ofstream(bad) << "motion:\n  selection:\n    width_window_m: -1\n";
+  EXPECT_THAT([&] { loadMotionParams(bad); },
+              ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("bad_motion.yaml"), HasSubstr("width_window_m"))));
+  std::ofstream(bad) << "motion:\n  planner:\n    no_such_key: 1\n";
+  EXPECT_THAT([&] { loadMotionParams(bad); },
+              ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(":3"), HasSubstr("motion.planner.no_such_key"))));
+  std::ofstream(bad) << "motion:\n  planner:\n    basket_rim_V: [1, 2]\n";
+  EXPECT_THAT([&] { loadMotionParams(bad); }, ThrowsMessage<std::runtime_error>(HasSubstr("basket_rim_V")));
 }
 
 }  // namespace

@@ -51,6 +51,10 @@ class Kinematics {
   Eigen::Isometry3d linkPose(const std::string& link, const wire::ArmVector& q_rad,
                              double finger_opening_m = 0) const;
 
+  struct Joint;
+  /// The joints from the root to `link`, in order (throws std::out_of_range on an unknown link).
+  std::vector<Joint> chain(const std::string& link) const;
+
   /// One joint on a link's path to the root.
   struct Joint {
     std::string name;

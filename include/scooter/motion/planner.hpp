@@ -29,6 +29,10 @@ struct PlannerParams {
   double max_joint_step_rad = 0.2;       // ... and no joint jumping more between steps
   int check_budget = 50000;              // collision checks one OMPL query may spend
   double range_rad = 0.6;                // RRTConnect's step
+  // Known free configurations a joint move may pass through when its line collides, before
+  // sampling: "ready", the hand raised over the table's right side, reached from home in a line.
+  std::vector<wire::ArmVector> via = {(wire::ArmVector() << -1.16, -1.75, 1.31, -1.13, -1.5708, -1.16).finished()};
+  int max_grasps = 10;                   // the ranked grasps tried, at most, before giving up
   double lift_m = 0.20;                  // straight up after closing
   Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};  // the handlebar basket's opening, centre
   double drop_clearance_m = 0.06;        // the held object's lowest point above the rim
@@ -57,6 +61,9 @@ struct TaskStep {
   enum class Kind { kArm, kGripper } kind = Kind::kArm;
   wire::JointTrajectory trajectory;
   wire::GripperCommand gripper;
+  bool sampled = false;       // the joint line collided: the path came from OMPL
+  std::size_t checks = 0;     // collision checks its planning spent
+  std::string detail;         // when sampled: what the line met
 };
 
 struct TaskPlan {
@@ -76,8 +83,8 @@ class MotionPlanner {
 
   /// Whether the straight joint-space segment a -> b is free at the check resolution.
   bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m) const;
-  /// a -> b: the line if free, else RRTConnect seeded from `seed_salt` and the run's seed,
-  /// shortcut.
+  /// a -> b: the line if free, else two lines through a `via` configuration, else RRTConnect
+  /// seeded from `seed_salt` and the run's seed, shortcut.
   PathResult planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m,
                        std::uint64_t seed_salt) const;
   /// A straight tcp line from the tcp at q_from to X_to, orientation slerped, IK continuous.
