@@ -379,15 +379,80 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
     arm("carry", carry);
     gripper("release", params_.release_width_m);
     world_.detachTarget();
-    const PathResult retreat = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
-    if (!retreat.ok()) { reject("retreat", retreat); continue; }
-    arm("retreat", retreat);
+    // Nothing below the hand to back away from: straight home.
+    const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
+    if (!back.ok()) { reject("home", back); continue; }
+    arm("home", back);
     plan.failure = PlanFailure::kNone;
     plan.detail.clear();
     plan.grasp = g;
     plan.steps = std::move(steps);
     break;
   }
+  plan.collision_checks = world_.checks() - first_check;
+  plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return plan;
+}
+
+TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_place,
+                                  double holding_opening, const wire::ArmVector& q_home) const {
+  const auto started = std::chrono::steady_clock::now();
+  const std::size_t first_check = world_.checks();
+  TaskPlan plan;
+  const double open = 0.0425;
+  std::size_t step_start = world_.checks();
+  auto fail = [&](const std::string& stage, const PathResult& r) {
+    plan.failure = r.failure;
+    plan.detail = stage + ": " + toString(r.failure) + (r.detail.empty() ? "" : " (" + r.detail + ")");
+    plan.steps.clear();
+    plan.collision_checks = world_.checks() - first_check;
+    plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return plan;
+  };
+  auto arm = [&](const char* name, const PathResult& r) {
+    TaskStep step;
+    step.name = name;
+    step.trajectory = timeParameterise(r.path);
+    step.sampled = r.used_sampling;
+    step.detail = r.detail;
+    step.checks = world_.checks() - step_start;
+    step_start = world_.checks();
+    plan.steps.push_back(step);
+  };
+  if (!world_.holding()) throw std::logic_error("planPlace: the world holds no object");
+  Eigen::Isometry3d X_above = X_place;
+  X_above.translation().z() += params_.place_approach_m;
+  PathResult carry;
+  carry.failure = PlanFailure::kNoIk;
+  carry.detail = "no IK above the place spot";
+  for (const auto& q : ik_.solveNear(X_above, q_now)) {
+    if (world_.collides(q, holding_opening)) {
+      carry.failure = PlanFailure::kCollision;
+      carry.detail = "above the place spot in collision";
+      continue;
+    }
+    carry = planJoint(q_now, q, holding_opening, 101);
+    if (carry.ok()) break;
+  }
+  if (!carry.ok()) return fail("carry", carry);
+  arm("carry", carry);
+  const PathResult lower = planCartesian(carry.path.back(), X_place, holding_opening);
+  if (!lower.ok()) return fail("lower", lower);
+  arm("lower", lower);
+  TaskStep release;
+  release.name = "release";
+  release.kind = TaskStep::Kind::kGripper;
+  release.gripper = {params_.release_width_m, 0.05, params_.grasp_force_n};
+  plan.steps.push_back(release);
+  world_.detachTarget();
+  Eigen::Isometry3d X_back = X_place;
+  X_back.translation() -= params_.retreat_m * X_place.linear().col(2);  // tcp z is the approach
+  const PathResult retreat = planCartesian(lower.path.back(), X_back, open);
+  if (!retreat.ok()) return fail("retreat", retreat);
+  arm("retreat", retreat);
+  const PathResult back = planJoint(retreat.path.back(), q_home, open, 102);
+  if (!back.ok()) return fail("home", back);
+  arm("home", back);
   plan.collision_checks = world_.checks() - first_check;
   plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return plan;

@@ -148,5 +148,37 @@ TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
   EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), 0.0425).failure, PlanFailure::kCollision);
 }
 
+TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {
+  Fixture f;
+  // A table top (1 cm points) at 0.46 m; the held box (4 x 4 x 10 cm) hangs from a top-down
+  // hand 5 cm above its centre, taken from the table's left; placed on its right.
+  perception::PointCloud table;
+  for (double x = -0.4; x <= 0.4; x += 0.01)
+    for (double y = 0.85; y <= 1.35; y += 0.01) table.points_V.emplace_back(x, y, 0.46);
+  OrientedBox box;
+  box.X_VB.translation() = Eigen::Vector3d(-0.2, 1.05, 0.51 + 0.015);
+  box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05 - 0.015);  // the segment misses the bottom
+  CollisionWorld world(f.k);
+  world.setTarget(box);
+  world.setCloud(table, home());
+  const Eigen::Isometry3d X_grasp = down(-0.2, 1.05, 0.56);
+  const wire::ArmVector q_grasp = f.solve(world, X_grasp);
+  world.attachTarget(q_grasp);
+  MotionPlanner planner(f.ik, world);
+  const Eigen::Isometry3d X_place = placePose(X_grasp, 0.46, {0.2, 1.1, 0.46});
+  const TaskPlan plan = planner.planPlace(q_grasp, X_place, 0.02, home());
+  ASSERT_TRUE(plan.ok()) << plan.detail;
+  std::vector<std::string> names;
+  for (const auto& s : plan.steps) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"carry", "lower", "release", "retreat", "home"}));
+  EXPECT_FALSE(world.holding());
+  // The lowered tcp is at the place pose; the retreat backs 10 cm up.
+  const auto& lower = plan.steps[1].trajectory.points.back().q_rad;
+  EXPECT_LT((f.ik.forward(lower).translation() - X_place.translation()).norm(), 1e-6);
+  const auto& back = plan.steps[3].trajectory.points.back().q_rad;
+  EXPECT_NEAR(f.ik.forward(back).translation().z(), X_place.translation().z() + 0.10, 1e-6);
+  EXPECT_TRUE(plan.steps[4].trajectory.points.back().q_rad.isApprox(home()));
+}
+
 }  // namespace
 }  // namespace scooter::motion

@@ -34,6 +34,8 @@ struct PlannerParams {
   std::vector<wire::ArmVector> via = {(wire::ArmVector() << -1.16, -1.75, 1.31, -1.13, -1.5708, -1.16).finished()};
   int max_grasps = 10;                   // the ranked grasps tried, at most, before giving up
   double lift_m = 0.20;                  // straight up after closing
+  double retreat_m = 0.10;               // straight back along the approach after opening
+  double place_approach_m = 0.10;        // placing: lowered onto the spot from this high
   Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};  // the handlebar basket's opening, centre
   double drop_clearance_m = 0.06;        // the held object's lowest point above the rim
   double release_width_m = 0.085;        // open this wide to drop or place
@@ -95,9 +97,15 @@ class MotionPlanner {
 
   /// The pick-and-drop task for the first grasp (in ranked order) whose whole plan works:
   /// reach the pre-grasp, approach, close, lift, carry above the basket with the object attached,
-  /// release, retreat to q_now. The world's target must be set (and the cloud given).
+  /// release, return to q_now ("home"). The world's target must be set (and the cloud given).
   TaskPlan planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
                            const OrientedBox& target) const;
+
+  /// The placing task, the object held (the world's target attached at the grasp): carry to
+  /// `place_approach_m` above the place pose, lower along a straight line, open, retreat
+  /// straight back along the approach, return to q_home.
+  TaskPlan planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_V_tcp_place,
+                     double holding_opening_m, const wire::ArmVector& q_home) const;
 
   const PlannerParams& params() const { return params_; }
 
