@@ -84,7 +84,7 @@ scooter_library(interface
   PUBLIC wire
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 scooter_library(workflow
-  SOURCES src/workflow/stage.cpp
+  SOURCES src/workflow/stage.cpp src/workflow/pick_workflow.cpp
   PUBLIC wire perception grasping motion interface)
 
 # ---- The twin (MuJoCo + OSMesa; the only target that sees the simulator) ------------------------
@@ -106,8 +106,8 @@ scooter_library(twin
 # ---- Experiments and the executable --------------------------------------------------------------
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
-    src/experiment/scoring.cpp
-  PUBLIC wire twin perception grasping interface
+    src/experiment/scoring.cpp src/experiment/twin_robot.cpp
+  PUBLIC wire twin perception grasping interface workflow
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(scooter-twin src/app/main.cpp)

@@ -1,0 +1,52 @@
+#pragma once
+// The twin behind the wire: wire::Robot implemented by the simulated scooter. The stack's
+// workflow talks to this as it would to the real robot; the simulated user (the operator) acts
+// when the workflow waits for a key.
+
+#include <functional>
+#include <optional>
+
+#include "scooter/twin/renderer.hpp"
+#include "scooter/twin/sensor_rig.hpp"
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/robot.hpp"
+
+namespace scooter::experiment {
+
+struct TwinRobotParams {
+  double sensor_switch_s = 0.3;  // the paper switches its sensors one at a time (IR
+                                 //   interference): each sensor costs this much robot time
+};
+
+class TwinRobot : public wire::Robot {
+ public:
+  TwinRobot(twin::World& world, twin::Renderer& renderer, twin::SensorRigOptions rig,
+            TwinRobotParams params = {});
+
+  std::vector<wire::SensorFrame> captureSensors() override;
+  wire::JointState jointState() override { return world_.jointState(); }
+  wire::MotionResult execute(const wire::JointTrajectory& trajectory) override {
+    return world_.executeTrajectory(trajectory);
+  }
+  wire::MotionResult commandGripper(const wire::GripperCommand& command) override {
+    return world_.runGripper(command);
+  }
+  void showProjectorImage(const wire::ProjectorImage& image) override { projector_ = image; }
+  /// The user's next key: whatever the user callback does (aim, then confirm); nothing without one.
+  std::optional<wire::KeyEvent> waitForKey() override { return user_ ? user_() : std::nullopt; }
+  double now_s() override { return world_.time_s(); }
+
+  void setUser(std::function<std::optional<wire::KeyEvent>()> user) { user_ = std::move(user); }
+  const wire::ProjectorImage& projectorImage() const { return projector_; }
+  twin::SensorRig& rig() { return rig_; }
+
+ private:
+  twin::World& world_;
+  twin::Renderer& renderer_;
+  twin::SensorRig rig_;
+  TwinRobotParams params_;
+  std::function<std::optional<wire::KeyEvent>()> user_;
+  wire::ProjectorImage projector_;
+};
+
+}  // namespace scooter::experiment

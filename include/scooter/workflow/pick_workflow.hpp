@@ -1,0 +1,70 @@
+#pragma once
+// The paper's workflow (Fig. 3) in pick-and-drop mode, on the wire only: wait for the user's
+// laser (aim, key, capture, spot; confirm with the second beam, key, capture) -> detect the
+// laser -> segment -> detect
+// grasps -> filter -> select -> plan -> execute -> report. Every stage records its compute time
+// (wall clock of this code) apart from the robot's time (its clock: sensor switching, motion).
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scooter/grasping/grasp_detector.hpp"
+#include "scooter/motion/params.hpp"
+#include "scooter/perception/perception.hpp"
+#include "scooter/wire/robot.hpp"
+#include "scooter/workflow/stage.hpp"
+
+namespace scooter::workflow {
+
+struct WorkflowParams {
+  perception::PerceptionParams perception;
+  grasping::DetectorParams detector;
+  motion::MotionParams motion;
+  wire::ArmVector home = (wire::ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
+};
+
+struct StageRecord {
+  Stage stage = Stage::kAcquire;
+  bool ok = true;
+  double compute_s = 0;  // wall time of the stack's code
+  double robot_s = 0;    // the robot's clock (the twin's simulated seconds)
+  std::string detail;
+};
+
+/// What the stack knows of one attempt when it ends.
+struct AttemptRecord {
+  Failure failure = Failure::kNone;  // the stack's own view (the judge adds wrong object)
+  std::string detail;
+  std::vector<StageRecord> stages;
+  std::optional<Eigen::Vector3d> laser_V;
+  std::size_t cloud_points = 0, segment_points = 0, grasps = 0, reachable = 0;
+  std::optional<grasping::Grasp> selected;       // the grasp the plan is for
+  std::vector<motion::RejectedGrasp> rejected;   // by the planner, with reasons
+  bool executed = false;                         // every step ran to its end
+  const StageRecord* find(Stage s) const;
+};
+
+class PickWorkflow {
+ public:
+  /// `detector` null: ours with params.detector.
+  PickWorkflow(wire::Robot& robot, const motion::Kinematics& kinematics, WorkflowParams params = {},
+               std::shared_ptr<const grasping::GraspDetector> detector = nullptr);
+  ~PickWorkflow();
+
+  /// One pick-and-drop attempt; `seed` seeds the planner. Never throws for a failed stage: the
+  /// failure is recorded (a detector that throws is a grasp detection failure).
+  AttemptRecord pickAndDrop(std::uint64_t seed);
+
+ private:
+  wire::Robot& robot_;
+  const motion::Kinematics& kinematics_;
+  WorkflowParams params_;
+  std::shared_ptr<const grasping::GraspDetector> detector_;
+  perception::Perception perception_;
+  std::unique_ptr<motion::Ur5Ik> ik_;
+};
+
+}  // namespace scooter::workflow

@@ -1,0 +1,139 @@
+#include "scooter/workflow/pick_workflow.hpp"
+
+#include <utility>
+
+namespace scooter::workflow {
+
+const StageRecord* AttemptRecord::find(Stage s) const {
+  for (const auto& r : stages)
+    if (r.stage == s) return &r;
+  return nullptr;
+}
+
+PickWorkflow::PickWorkflow(wire::Robot& robot, const motion::Kinematics& kinematics, WorkflowParams params,
+                           std::shared_ptr<const grasping::GraspDetector> detector)
+    : robot_(robot), kinematics_(kinematics), params_(std::move(params)),
+      detector_(detector ? std::move(detector)
+                         : std::make_shared<grasping::OurGraspDetector>(params_.detector)),
+      perception_(params_.perception), ik_(std::make_unique<motion::Ur5Ik>(kinematics)) {}
+
+PickWorkflow::~PickWorkflow() = default;
+
+AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
+  AttemptRecord rec;
+  // One stage: its compute time, the robot's time, its outcome.
+  struct Clock {
+    ComputeTimer compute;
+    double robot_start;
+  };
+  auto start = [&] { return Clock{ComputeTimer(), robot_.now_s()}; };
+  auto finish = [&](Stage stage, const Clock& c, bool ok, std::string detail = {}) {
+    rec.stages.push_back({stage, ok, c.compute.elapsed_s(), robot_.now_s() - c.robot_start, std::move(detail)});
+    return ok;
+  };
+  auto fail = [&](Failure f, const std::string& detail) {
+    rec.failure = f;
+    rec.detail = detail;
+    return rec;
+  };
+
+  // The user aims one beam and presses; the sensors look, one by one, and find the spot; the
+  // user lights the second beam to confirm and presses again; the sensors look again.
+  auto userPresses = [&] {
+    const auto key = robot_.waitForKey();
+    return key && key->key == wire::Key::kConfirm;
+  };
+  if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not aim");
+  Clock c = start();
+  const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
+  finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
+  c = start();
+  const perception::LaserDetection aiming = perception_.laser().compute(aim_frames);
+  finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: no laser spot");
+  if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not confirm");
+  c = start();
+  const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
+  const wire::JointState joints = robot_.jointState();
+  finish(Stage::kAcquire, c, !frames.empty(), "confirming");
+
+  c = start();
+  const perception::PointCloud cloud = perception_.fusion().compute(frames);
+  const perception::LaserDetection laser = perception_.laser().compute(frames);
+  rec.cloud_points = cloud.size();
+  // The point of interest: the confirming capture's spot nearest the aiming one (or the aiming
+  // spot itself when the pair was not seen again).
+  std::optional<Eigen::Vector3d> previous;
+  if (aiming.detected()) previous = aiming.pointOfInterest();
+  if (laser.detected()) rec.laser_V = laser.pointOfInterest(previous ? &*previous : nullptr);
+  else rec.laser_V = previous;
+  if (!finish(Stage::kDetectLaser, c, rec.laser_V.has_value(),
+              laser.detected() ? "confirming" : (previous ? "confirming: pair not seen, aiming spot kept" : "no laser spot")))
+    return fail(Failure::kDetectLaser, "no laser point found");
+
+  c = start();
+  const perception::Segment segment = perception_.segmenter().compute(cloud, *rec.laser_V);
+  const perception::PointCloud segment_cloud = perception::select(cloud, segment.indices);
+  rec.segment_points = segment_cloud.size();
+  if (!finish(Stage::kSegment, c, !segment_cloud.empty()))
+    return fail(Failure::kDetectGrasp, "the segment at the laser point is empty");
+
+  c = start();
+  std::vector<grasping::Grasp> grasps;
+  std::string error;
+  try {
+    grasps = detector_->detect(cloud, segment_cloud);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  rec.grasps = grasps.size();
+  if (!finish(Stage::kDetectGrasps, c, !grasps.empty(), error))
+    return fail(Failure::kDetectGrasp, error.empty() ? "no grasp on the segment" : "grasp detector failed: " + error);
+
+  c = start();
+  motion::CollisionWorld world(kinematics_, params_.motion.collision);
+  const motion::OrientedBox target = motion::OrientedBox::aroundSegment(segment_cloud);
+  world.setTarget(target);
+  world.setCloud(cloud, joints.q_rad);
+  std::vector<motion::RejectedGrasp> filtered_out;
+  auto reachable = motion::filterGrasps(grasps, *ik_, world, joints.q_rad, params_.motion.selection, &filtered_out);
+  rec.reachable = reachable.size();
+  if (!finish(Stage::kFilterGrasps, c, !reachable.empty(),
+              reachable.empty() && !filtered_out.empty() ? filtered_out.back().reason : ""))
+    return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution");
+
+  c = start();
+  motion::rankGrasps(&reachable, joints.q_rad, segment_cloud, *rec.laser_V, params_.motion.selection);
+  finish(Stage::kSelectGrasp, c, true);
+
+  c = start();
+  motion::PlannerParams planner_params = params_.motion.planner;
+  planner_params.seed = seed;
+  const motion::MotionPlanner planner(*ik_, world, planner_params);
+  const motion::TaskPlan plan = planner.planPickAndDrop(reachable, joints.q_rad, target);
+  rec.rejected = plan.rejected;
+  if (!finish(Stage::kPlan, c, plan.ok(), plan.detail)) return fail(Failure::kIkOrPlanning, plan.detail);
+  rec.selected = reachable[plan.grasp].grasp;
+
+  c = start();
+  std::string trouble;
+  for (const auto& step : plan.steps) {
+    const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm ? robot_.execute(step.trajectory)
+                                                                           : robot_.commandGripper(step.gripper);
+    if (m.status == wire::MotionStatus::kDiverged) {
+      finish(Stage::kExecute, c, false, step.name + ": " + m.reason);
+      return fail(Failure::kSimulation, step.name + ": " + m.reason);
+    }
+    // The approach ends in contact by design; any other step that stops short is a failure.
+    if (m.status != wire::MotionStatus::kSucceeded && step.kind == motion::TaskStep::Kind::kArm &&
+        step.name != "approach") {
+      trouble = step.name + ": " + m.reason;
+      break;
+    }
+  }
+  rec.executed = trouble.empty();
+  finish(Stage::kExecute, c, rec.executed, trouble);
+  if (!rec.executed) return fail(Failure::kExecute, trouble);
+  return rec;
+}
+
+}  // namespace scooter::workflow

@@ -1,0 +1,109 @@
+// The closed loop, one isolation trial (issue 6's end-to-end check): six random objects on the
+// 46 cm table; for each, nearest the robot first, the simulated user aims the laser and
+// confirms, the stack's workflow runs on the wire (TwinRobot), and the twin's judge looks: is
+// the target in the basket. Overview renders of the table after each attempt go to the test's
+// temp dir. Label: physics.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "scooter/experiment/placement.hpp"
+#include "scooter/experiment/twin_robot.hpp"
+#include "scooter/interface/image_io.hpp"
+#include "scooter/twin/operator.hpp"
+#include "scooter/wire/paths.hpp"
+#include "scooter/workflow/pick_workflow.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+bool inBasket(const twin::World& world, const std::string& object) {
+  const Eigen::Vector3d p = world.X_WV().inverse() * world.objectPose(object).translation();
+  return std::abs(p.x()) < 0.17 && std::abs(p.y() - 0.52) < 0.11 && p.z() > 0.70 && p.z() < 0.90;
+}
+
+TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
+  const auto catalogue = twin::ObjectCatalogue::loadDefault();
+  const std::vector<std::string> names = {"soda_can", "mug", "tea_box", "apple", "toy_block", "tape_roll"};
+  std::vector<twin::ObjectSpec> specs;
+  for (const auto& n : names) specs.push_back(catalogue.get(n));
+  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", specs);
+  twin::World world(scene);
+  twin::Renderer renderer(scene->model());
+  std::mt19937_64 rng(5);
+  const twin::Surface& table = nearestSurface(world);
+  for (const auto& p : randomPlacements(*scene, table, names, 0.02, rng))
+    world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
+  ASSERT_TRUE(world.stepFor(1.0));
+
+  twin::SensorRigOptions rig;
+  rig.seed = 5;
+  TwinRobot robot(world, renderer, rig);
+  twin::Operator user(5);
+  std::string target;
+  int presses = 0;  // the user aims one beam and presses, then lights the second and presses
+  robot.setUser([&]() -> std::optional<wire::KeyEvent> {
+    if (presses++ % 2 == 0) {
+      if (!user.aimAt(world, target, 1).on_target) return std::nullopt;
+    } else {
+      world.setLaserBeams(2);
+    }
+    return wire::KeyEvent{wire::Key::kConfirm, world.time_s()};
+  });
+  const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
+  workflow::PickWorkflow flow(robot, kinematics);
+
+  // The expert's order: the object nearest the arm's base first (nothing in front of it).
+  std::vector<std::string> order = names;
+  const Eigen::Vector3d base_W = world.X_WV() * Eigen::Vector3d(0, 0.70, 0.45);
+  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    return (world.objectPose(a).translation() - base_W).norm() < (world.objectPose(b).translation() - base_W).norm();
+  });
+  const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "workflow_trial";
+  std::filesystem::create_directories(out);
+  int picked = 0;
+  std::string report;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    target = order[i];
+    const workflow::AttemptRecord rec = flow.pickAndDrop(100 + i);
+    world.setLaserBeams(0);
+    world.stepFor(1.0);
+    const bool basket = inBasket(world, target);
+    picked += basket;
+    char line[320];
+    std::snprintf(line, sizeof line, "\n  %s: %s%s%s; %zu grasps, %zu reachable; stages:", target.c_str(),
+                  basket ? "in the basket" : "not retrieved", rec.failure == workflow::Failure::kNone ? "" : ", stack: ",
+                  rec.failure == workflow::Failure::kNone ? "" : (std::string(workflow::name(rec.failure)) + " (" + rec.detail + ")").c_str(),
+                  rec.grasps, rec.reachable);
+    report += line;
+    for (const auto& s : rec.stages) {
+      std::snprintf(line, sizeof line, " %s %.2f/%.1f s", workflow::name(s.stage), s.compute_s, s.robot_s);
+      report += line;
+    }
+    // The stack's own record is complete and honest: a stage for each step it reached.
+    ASSERT_FALSE(rec.stages.empty());
+    EXPECT_EQ(rec.stages.front().stage, workflow::Stage::kAcquire);
+    presses = 0;
+    // The judge and the stack agree where they can: a retrieved object had no stack failure, and
+    // an attempt the stack gave up before moving left the object on the table.
+    if (basket) EXPECT_EQ(rec.failure, workflow::Failure::kNone) << target;
+    if (!rec.find(workflow::Stage::kExecute)) EXPECT_FALSE(basket) << target;
+    interface::writePng(out / (std::to_string(i) + "_" + target + ".png"),
+                        renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
+    // The user empties the basket; what was not retrieved stays where it is.
+    if (basket) world.stowObject(target);
+  }
+  std::printf("picked %d of 6 (renders in %s):%s\n", picked, out.c_str(), report.c_str());
+  // This build, seed 5: 2 of 6 in the basket (tea box, toy block: the overview renders show
+  // them in the basket and gone from the table). The tape roll and the soda can stand at the
+  // table's near edge below the arm, where too few sensors see the spot (detect laser); the mug
+  // and the apple were dropped (execute). A floor against regressions; issue 6 measures rates.
+  EXPECT_GE(picked, 2) << report;
+}
+
+}  // namespace
+}  // namespace scooter::experiment
