@@ -106,7 +106,7 @@ scooter_library(twin
 # ---- Experiments and the executable --------------------------------------------------------------
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
-    src/experiment/scoring.cpp src/experiment/twin_robot.cpp
+    src/experiment/scoring.cpp src/experiment/twin_robot.cpp src/experiment/protocol.cpp
   PUBLIC wire twin perception grasping interface workflow
   PRIVATE nlohmann_json::nlohmann_json)
 

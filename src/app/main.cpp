@@ -19,6 +19,7 @@
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/grasping/grasp_io.hpp"
 #include "scooter/perception/segmenter.hpp"
+#include "scooter/experiment/protocol.hpp"
 #include "scooter/experiment/preview.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
@@ -242,6 +243,30 @@ int runPreviewCommand(PreviewOptions options) {
 
 }  // namespace
 
+void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Run one of the paper's protocols in the twin, seeded, writing one JSON line per attempt to\n"
+      "OUT/attempts.jsonl as it finishes (fields ending in compute_s are wall clock; the rest\n"
+      "repeat exactly for the same seed and build). Protocols: isolation (8.1).");
+  run->add_option("protocol", o.protocol, "isolation")->required();
+  run->add_option("--trials", o.trials, "Trials (8.1: 15)")->check(CLI::Range(1, 100000));
+  run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it");
+  run->add_option("--out", o.out, "Results directory");
+  run->add_flag("--resume", o.resume, "Continue a killed run in OUT: finished trials are kept");
+}
+
+int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
+  const auto s = scooter::experiment::runProtocol(o, [](const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  });
+  std::printf("%d attempts: detection %d, in the basket %d (%d trials run, %d kept from before); %s\n",
+              s.attempts, s.detected, s.grasped, s.trials_run, s.trials_kept,
+              (o.out / "attempts.jsonl").c_str());
+  return 0;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "ScooterTwin: a physics-simulated digital twin of an assistive robotic mobility scooter\n"
@@ -260,6 +285,8 @@ int main(int argc, char** argv) {
   addPerceive(app, perceive);
   DetectCommand detect;
   addDetect(app, detect);
+  scooter::experiment::ProtocolOptions protocol;
+  addRun(app, protocol);
 
   try {
     app.parse(argc, argv);
@@ -274,6 +301,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("perceive")) return runPerceiveCommand(perceive);
     if (app.got_subcommand("detect-grasps")) return runDetectCommand(detect);
+    if (app.got_subcommand("run")) return runProtocolCommand(protocol);
   } catch (const CLI::Error& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
