@@ -107,6 +107,7 @@ scooter_library(twin
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
     src/experiment/scoring.cpp src/experiment/twin_robot.cpp src/experiment/protocol.cpp
+    src/experiment/report.cpp
   PUBLIC wire twin perception grasping interface workflow
   PRIVATE nlohmann_json::nlohmann_json)
 

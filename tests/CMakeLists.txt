@@ -36,6 +36,7 @@ scooter_test(grasp_physics_test SOURCES experiment/grasp_physics_test.cpp LIBS e
              LABELS physics)
 scooter_test(task_plan_test SOURCES experiment/task_plan_test.cpp LIBS experiment motion LABELS physics)
 scooter_test(workflow_test SOURCES experiment/workflow_test.cpp LIBS experiment workflow LABELS physics)
+scooter_test(report_test SOURCES experiment/report_test.cpp LIBS experiment LABELS quick)
 scooter_test(protocol_test SOURCES experiment/protocol_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)
 target_compile_definitions(cli_test PRIVATE SCOOTER_TWIN_BIN="$<TARGET_FILE:scooter-twin>")

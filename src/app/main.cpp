@@ -20,6 +20,7 @@
 #include "scooter/grasping/grasp_io.hpp"
 #include "scooter/perception/segmenter.hpp"
 #include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/report.hpp"
 #include "scooter/experiment/preview.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
@@ -267,6 +268,22 @@ int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
   return 0;
 }
 
+struct ReportCommand {
+  std::filesystem::path dir, base, now;
+};
+
+void addReport(CLI::App& app, ReportCommand& c) {
+  CLI::App* report = app.add_subcommand(
+      "report", "Regenerate the paper's Tables 1 and 2 from a results directory (Markdown and CSV\n"
+                "beside attempts.jsonl), the twin's numbers beside the paper's, 95% Wilson intervals.");
+  report->add_option("dir", c.dir, "Results directory")->required()->check(CLI::ExistingDirectory);
+  CLI::App* regress = app.add_subcommand(
+      "regress", "Exit 1 on a statistically significant drop (one-sided two-proportion test,\n"
+                 "p < 0.05) of any success rate from BASE to NEW; prints the differences.");
+  regress->add_option("base", c.base, "Reference results directory")->required()->check(CLI::ExistingDirectory);
+  regress->add_option("new", c.now, "New results directory")->required()->check(CLI::ExistingDirectory);
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "ScooterTwin: a physics-simulated digital twin of an assistive robotic mobility scooter\n"
@@ -287,6 +304,8 @@ int main(int argc, char** argv) {
   addDetect(app, detect);
   scooter::experiment::ProtocolOptions protocol;
   addRun(app, protocol);
+  ReportCommand report;
+  addReport(app, report);
 
   try {
     app.parse(argc, argv);
@@ -302,6 +321,17 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("perceive")) return runPerceiveCommand(perceive);
     if (app.got_subcommand("detect-grasps")) return runDetectCommand(detect);
     if (app.got_subcommand("run")) return runProtocolCommand(protocol);
+    if (app.got_subcommand("report")) {
+      std::printf("%s", scooter::experiment::writeReport(report.dir).c_str());
+      return 0;
+    }
+    if (app.got_subcommand("regress")) {
+      const auto rows = scooter::experiment::regress(report.base, report.now);
+      std::printf("%s", scooter::experiment::formatRegression(rows).c_str());
+      for (const auto& r : rows)
+        if (r.dropped) return 1;
+      return 0;
+    }
   } catch (const CLI::Error& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

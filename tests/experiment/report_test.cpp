@@ -1,0 +1,68 @@
+#include "scooter/experiment/report.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace scooter::experiment {
+namespace {
+
+/// A results directory with `detected` of `n` attempts on target and `grasped` of those in the basket.
+std::filesystem::path results(const std::string& name, int n, int detected, int grasped) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::create_directories(dir);
+  std::ofstream out(dir / "attempts.jsonl");
+  for (int i = 0; i < n; ++i) {
+    const bool d = i < detected, g = i < grasped;
+    out << R"({"protocol":"isolation","trial":0,"attempt":)" << i << R"(,"detection_success":)" << (d ? "true" : "false")
+        << R"(,"grasp_success":)" << (g ? "true" : "false")
+        << R"(,"compute_s":2.0,"twin_s":30.0,"stages":{"acquire":{"ok":true,"compute_s":1.0,"twin_s":3.0},"execute":{"ok":)"
+        << (d ? "true" : "false") << R"(,"compute_s":1.0,"twin_s":20.0}}})" << '\n';
+  }
+  return dir;
+}
+
+TEST(Report, WilsonIntervalsAndThePapersLayout) {
+  Rate r{90, 96};
+  EXPECT_NEAR(r.value(), 0.9375, 1e-12);
+  EXPECT_NEAR(r.low(), 0.8703, 1e-3);
+  EXPECT_NEAR(r.high(), 0.9711, 1e-3);
+  EXPECT_NEAR((Rate{0, 10}).low(), 0.0, 1e-12);
+  EXPECT_LT((Rate{10, 10}).low(), 1.0);
+  const auto dir = results("report_a", 104, 96, 90);
+  const std::string md = writeReport(dir);
+  EXPECT_THAT(md, testing::HasSubstr("| Detect SR | 92.3% (96/104)"));
+  EXPECT_THAT(md, testing::HasSubstr("| Grasp SR | 93.8% (90/96)"));
+  EXPECT_THAT(md, testing::HasSubstr("| execution | 1.00 | 20.0 | 24.2 |"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "table1.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "table2.csv"));
+}
+
+TEST(Regress, FlagsOnlyASignificantDrop) {
+  const auto base = results("regress_base", 96, 96, 90);
+  const auto same = results("regress_same", 96, 96, 88);
+  const auto worse = results("regress_worse", 96, 96, 70);
+  for (const auto& row : regress(base, same)) EXPECT_FALSE(row.dropped) << row.rate;
+  const auto rows = regress(base, worse);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_FALSE(rows[0].dropped);  // detection unchanged
+  EXPECT_TRUE(rows[1].dropped);   // grasp 93.8% -> 72.9%
+  EXPECT_LT(rows[1].p_value, 0.001);
+  EXPECT_THAT(formatRegression(rows), testing::HasSubstr("SIGNIFICANT DROP"));
+  // An improvement is never a drop.
+  for (const auto& row : regress(worse, base)) EXPECT_FALSE(row.dropped);
+}
+
+TEST(Report, UnreadableResultsNameTheFileAndLine) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "report_bad";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "attempts.jsonl") << "{\"detection_success\":true,\"grasp_success\":true,\"stages\":{}}\n{oops\n";
+  EXPECT_THAT([&] { writeReport(dir); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:2: not an attempt line")));
+  EXPECT_THAT([&] { writeReport(std::filesystem::path(testing::TempDir()) / "nothing_here"); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("cannot read")));
+}
+
+}  // namespace
+}  // namespace scooter::experiment
