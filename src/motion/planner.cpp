@@ -178,9 +178,8 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
   pdef->setStartAndGoalStates(start, goal);
   auto planner = std::make_shared<og::RRTConnect>(si);
   planner->setRange(params_.range_rad);
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
   planner->setProblemDefinition(pdef);
-  planner->setup();
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();  // (sets the planner up)
   const std::size_t first = world_.checks();
   const std::size_t budget = static_cast<std::size_t>(params_.check_budget);
   const ob::PlannerTerminationCondition stop([&] { return world_.checks() - first >= budget; });
