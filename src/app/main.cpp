@@ -255,6 +255,9 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
   run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it");
   run->add_option("--out", o.out, "Results directory");
   run->add_flag("--resume", o.resume, "Continue a killed run in OUT: finished trials are kept");
+  run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
+  run->add_option("--grasp-command", o.grasp_command,
+                  "The external detector: a command with {full}, {segment} (PCD in) and {out} (JSON)");
 }
 
 int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {

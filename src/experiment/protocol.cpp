@@ -87,6 +87,16 @@ ProtocolSummary runProtocol(const ProtocolOptions& o, const std::function<void(c
   if (o.trials < 1) throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
   if (o.objects_per_trial < 1 || o.objects_per_trial > 30)
     throw std::invalid_argument("objects per trial must be in 1 .. 30");
+  std::shared_ptr<const grasping::GraspDetector> detector;
+  if (o.grasp_detector == "external") {
+    if (o.grasp_command.empty())
+      throw std::invalid_argument("--grasp-detector external needs --grasp-command 'CMD {full} {segment} {out}'");
+    detector = std::make_shared<grasping::ExternalGraspDetector>(o.grasp_command);  // checks {out}
+  } else if (o.grasp_detector != "ours") {
+    throw std::invalid_argument("--grasp-detector must be ours or external (got '" + o.grasp_detector + "')");
+  } else if (!o.grasp_command.empty()) {
+    throw std::invalid_argument("--grasp-command is for --grasp-detector external");
+  }
 
   std::filesystem::create_directories(o.out);
   const std::filesystem::path file = o.out / "attempts.jsonl";
@@ -139,7 +149,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& o, const std::function<void(c
       }
       return wire::KeyEvent{wire::Key::kConfirm, world.time_s()};
     });
-    workflow::PickWorkflow flow(robot, kinematics);
+    workflow::PickWorkflow flow(robot, kinematics, {}, detector);
 
     // The expert's order: nearest the arm's base first.
     const Eigen::Vector3d base_W = world.X_WV() * Eigen::Vector3d(0, 0.70, 0.45);

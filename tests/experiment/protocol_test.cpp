@@ -71,6 +71,26 @@ TEST(Protocol, SameSeedSameAttemptsAndAResumedRunEndsTheSame) {
   EXPECT_EQ(repeatable(c.out / "attempts.jsonl"), lines_a);
 }
 
+// An external detector that fails (here: a command that exits 1) fails each attempt's grasp
+// detection, not the run.
+TEST(Protocol, AFailingExternalDetectorIsAGraspDetectionFailure) {
+  ProtocolOptions o = small("protocol_external");
+  o.trials = 1;
+  o.objects_per_trial = 1;
+  o.attempts_per_object = 1;
+  o.grasp_detector = "external";
+  o.grasp_command = "sh -c 'exit 1' {full} {segment} {out}";
+  const ProtocolSummary s = runProtocol(o, [](const std::string&) {});
+  EXPECT_EQ(s.attempts, 1);
+  std::ifstream in(o.out / "attempts.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const auto j = nlohmann::json::parse(line);
+  ASSERT_TRUE(j["laser_detected"].get<bool>()) << line;  // seed 9: the spot is found
+  EXPECT_EQ(j["failure"], "detect_grasp") << line;
+  EXPECT_THAT(j["detail"].get<std::string>(), testing::HasSubstr("grasp detector failed"));
+}
+
 TEST(Protocol, BadOptionsAreClearErrors) {
   using testing::HasSubstr;
   using testing::ThrowsMessage;
@@ -81,6 +101,13 @@ TEST(Protocol, BadOptionsAreClearErrors) {
   o = small("protocol_bad");
   o.trials = -1;
   EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--trials")));
+  o = small("protocol_bad");
+  o.grasp_detector = "gpd";
+  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("ours or external")));
+  o.grasp_detector = "external";
+  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--grasp-command")));
+  o.grasp_command = "my_detector {full} {segment}";
+  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("must name {out}")));
   // Resuming a different seed's file is refused, naming the file and line.
   o = small("protocol_bad");
   std::filesystem::create_directories(o.out);

@@ -28,6 +28,8 @@ struct ProtocolOptions {
   bool resume = false;
   int objects_per_trial = 6;
   int attempts_per_object = 2;  // the first try and one re-trigger
+  std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
+  std::string grasp_command;            // template with {full}, {segment}, {out} (see README)
 };
 
 struct ProtocolSummary {
