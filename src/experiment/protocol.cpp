@@ -1,3 +1,4 @@
+#include "scooter/wire/seed.hpp"
 #include "scooter/experiment/protocol.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,7 +15,6 @@
 
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/twin_robot.hpp"
-#include "scooter/twin/operator.hpp"
 #include "scooter/wire/paths.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
 
@@ -23,17 +23,7 @@ namespace {
 
 using nlohmann::json;
 
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
-bool inBasket(const twin::World& world, const std::string& object) {
-  const Eigen::Vector3d p = world.X_WV().inverse() * world.objectPose(object).translation();
-  return std::abs(p.x()) < 0.17 && std::abs(p.y() - 0.52) < 0.11 && p.z() > 0.70 && p.z() < 0.90;
-}
 
 /// The judge's detection: most of the selected grasp's closing points lie on the target (within
 /// its box, grown 5 mm, where it stood when the sensors looked).
@@ -123,7 +113,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& o, const std::function<void(c
 
   for (int t = 0; t < o.trials; ++t) {
     if (done.count(t)) continue;
-    const std::uint64_t trial_seed = mix(o.seed, static_cast<std::uint64_t>(t));
+    const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
     std::mt19937_64 rng(trial_seed);
     world.reset();
     std::vector<std::string> names;
@@ -138,36 +128,20 @@ ProtocolSummary runProtocol(const ProtocolOptions& o, const std::function<void(c
     twin::SensorRigOptions rig;
     rig.seed = trial_seed;
     TwinRobot robot(world, renderer, rig);
-    twin::Operator user(mix(trial_seed, 1));
-    std::string target;
-    int presses = 0;
-    robot.setUser([&]() -> std::optional<wire::KeyEvent> {
-      if (presses++ % 2 == 0) {
-        if (!user.aimAt(world, target, 1).on_target) return std::nullopt;
-      } else {
-        world.setLaserBeams(2);
-      }
-      return wire::KeyEvent{wire::Key::kConfirm, world.time_s()};
-    });
+    ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
+    robot.setUser([&] { return user.press(); });
     workflow::PickWorkflow flow(robot, kinematics, {}, detector);
-
-    // The expert's order: nearest the arm's base first.
-    const Eigen::Vector3d base_W = world.X_WV() * Eigen::Vector3d(0, 0.70, 0.45);
-    std::vector<std::string> order = names;
-    std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
-      return (world.objectPose(a).translation() - base_W).norm() < (world.objectPose(b).translation() - base_W).norm();
-    });
+    const std::vector<std::string> order = ExpertUser::order(world, names);
     int attempt = 0;
     for (const std::string& object : order) {
       for (int k = 0; k < o.attempts_per_object; ++k) {
-        target = object;
-        presses = 0;
+        user.pointAt(object);
         const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
-        const workflow::AttemptRecord rec = flow.pickAndDrop(mix(trial_seed, 100 + attempt));
+        const workflow::AttemptRecord rec = flow.pickAndDrop(wire::deriveSeed(trial_seed, 100 + attempt));
         world.setLaserBeams(0);
         world.stepFor(1.0);
         const bool detected = rec.selected && onTarget(*rec.selected, X_VO, catalogue.get(object).size_m);
-        const bool grasped = inBasket(world, object);
+        const bool grasped = world.inBasket(object);
         workflow::Failure failure = rec.failure;
         if (failure == workflow::Failure::kNone && !detected) failure = workflow::Failure::kWrongObject;
         if (failure == workflow::Failure::kNone && !grasped) failure = workflow::Failure::kExecute;

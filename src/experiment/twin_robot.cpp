@@ -1,5 +1,7 @@
 #include "scooter/experiment/twin_robot.hpp"
 
+#include <algorithm>
+
 namespace scooter::experiment {
 
 TwinRobot::TwinRobot(twin::World& world, twin::Renderer& renderer, twin::SensorRigOptions rig,
@@ -14,6 +16,22 @@ std::vector<wire::SensorFrame> TwinRobot::captureSensors() {
     frames.push_back(rig_.captureOne(world_, renderer_, i));
   }
   return frames;
+}
+
+std::optional<wire::KeyEvent> ExpertUser::press() {
+  if (presses_++ == 0) {
+    if (!operator_.aimAt(world_, target_, 1).on_target) return std::nullopt;
+  } else {
+    world_.setLaserBeams(2);
+  }
+  return wire::KeyEvent{wire::Key::kConfirm, world_.time_s()};
+}
+
+std::vector<std::string> ExpertUser::order(const twin::World& world, std::vector<std::string> objects) {
+  const Eigen::Vector3d base_W = world.X_WV() * Eigen::Vector3d(0, 0.70, 0.45);
+  auto distance = [&](const std::string& o) { return (world.objectPose(o).translation() - base_W).norm(); };
+  std::sort(objects.begin(), objects.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+  return objects;
 }
 
 }  // namespace scooter::experiment

@@ -1,3 +1,4 @@
+#include "scooter/wire/seed.hpp"
 #include "scooter/motion/planner.hpp"
 
 #include <ompl/base/MotionValidator.h>
@@ -25,12 +26,6 @@ namespace {
 constexpr double kLever[6] = {1.15, 1.15, 0.75, 0.40, 0.35, 0.30};
 constexpr double kHeldLever = 0.15;
 
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {  // splitmix64 of a combined seed
-  std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 wire::ArmVector toArm(const ob::State* s) {
   const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
@@ -102,6 +97,13 @@ double leverDisplacement(const wire::ArmVector& d, bool holding) {
 
 }  // namespace
 
+namespace {
+/// "<stage>: <failure> (<detail>)", the reason a task plan records.
+std::string describe(const std::string& stage, const PathResult& r) {
+  return stage + ": " + toString(r.failure) + (r.detail.empty() ? "" : " (" + r.detail + ")");
+}
+}  // namespace
+
 const char* toString(PlanFailure f) {
   switch (f) {
     case PlanFailure::kNone: return "none";
@@ -121,12 +123,33 @@ MotionPlanner::MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerPara
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }
 
-bool MotionPlanner::segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, double opening) const {
+std::optional<std::string> MotionPlanner::firstCollision(const wire::ArmVector& a, const wire::ArmVector& b,
+                                                         double opening) const {
   const int n = std::max(1, static_cast<int>(std::ceil(leverDisplacement(b - a, world_.holding()) /
                                                        params_.check_displacement_m)));
   for (int k = 1; k <= n; ++k)
-    if (world_.collides(a + (b - a) * (static_cast<double>(k) / n), opening)) return false;
-  return true;
+    if (const auto hit = world_.collision(a + (b - a) * (static_cast<double>(k) / n), opening))
+      return hit->a + " / " + hit->b + " at " + std::to_string(100 * k / n) + "%";
+  return std::nullopt;
+}
+
+TaskStep MotionPlanner::armStep(const char* name, const PathResult& r, std::size_t* since) const {
+  TaskStep step;
+  step.name = name;
+  step.trajectory = timeParameterise(r.path);
+  step.sampled = r.used_sampling;
+  step.detail = r.detail;
+  step.checks = world_.checks() - *since;
+  *since = world_.checks();
+  return step;
+}
+
+TaskStep MotionPlanner::gripperStep(const char* name, double width) const {
+  TaskStep step;
+  step.name = name;
+  step.kind = TaskStep::Kind::kGripper;
+  step.gripper = {width, 0.05, params_.grasp_force_n};
+  return step;
 }
 
 PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double opening,
@@ -137,7 +160,8 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
     r.detail = "goal in collision: " + hit->a + " / " + hit->b;
     return r;
   }
-  if (segmentFree(a, b, opening)) {
+  const auto blocked = firstCollision(a, b, opening);  // what the line meets, for the record
+  if (!blocked) {
     r.path = {a, b};
     return r;
   }
@@ -146,14 +170,6 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
       r.path = {a, via, b};
       return r;
     }
-  std::string blocked;  // what the line met first, for the record
-  {
-    const int n = std::max(1, static_cast<int>(std::ceil(leverDisplacement(b - a, world_.holding()) /
-                                                         params_.check_displacement_m)));
-    for (int k = 1; k <= n && blocked.empty(); ++k)
-      if (const auto hit = world_.collision(a + (b - a) * (static_cast<double>(k) / n), opening))
-        blocked = "the line meets " + hit->a + " / " + hit->b + " at " + std::to_string(100 * k / n) + "%";
-  }
   // RRTConnect in joint space, within pi of the two ends on each joint (and the limits).
   auto space = std::make_shared<ob::RealVectorStateSpace>(6);
   ob::RealVectorBounds bounds(6);
@@ -163,10 +179,10 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
     bounds.setHigh(i, std::min(hi[i], 2 * M_PI));
   }
   space->setBounds(bounds);
-  const std::uint64_t seed = mix(params_.seed, salt);
+  const std::uint64_t seed = wire::deriveSeed(params_.seed, salt);
   auto allocations = std::make_shared<std::uint64_t>(0);
   space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
-    return std::make_shared<SeededSampler>(s, mix(seed, (*allocations)++));
+    return std::make_shared<SeededSampler>(s, wire::deriveSeed(seed, (*allocations)++));
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([this, opening](const ob::State* s) { return !world_.collides(toArm(s), opening); });
@@ -186,7 +202,7 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
   const ob::PlannerStatus status = planner->solve(stop);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     r.failure = PlanFailure::kBudget;
-    r.detail = "no joint path within " + std::to_string(budget) + " collision checks; " + blocked;
+    r.detail = "no joint path within " + std::to_string(budget) + " collision checks; the line meets " + *blocked;
     return r;
   }
   JointPath raw;
@@ -200,7 +216,7 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
     i = j;
   }
   r.used_sampling = true;
-  r.detail = blocked;
+  r.detail = "the line meets " + *blocked;
   return r;
 }
 
@@ -226,11 +242,9 @@ PathResult MotionPlanner::planCartesian(const wire::ArmVector& q_from, const Eig
       r.detail = "no continuous IK along the line at " + std::to_string(static_cast<int>(100 * s)) + "%";
       return r;
     }
-    if (!segmentFree(r.path.back(), solutions.front(), opening)) {
-      const auto hit = world_.collision(solutions.front(), opening);
+    if (const auto hit = firstCollision(r.path.back(), solutions.front(), opening)) {
       r.failure = PlanFailure::kCollision;
-      r.detail = "line collides at " + std::to_string(static_cast<int>(100 * s)) + "%" +
-                 (hit ? ": " + hit->a + " / " + hit->b : std::string());
+      r.detail = "line collides at " + std::to_string(static_cast<int>(100 * s)) + "%: " + *hit;
       return r;
     }
     r.path.push_back(solutions.front());
@@ -311,29 +325,14 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
     const double holding_opening = std::clamp(rg.grasp.width_m / 2, 0.0, open);
     std::vector<TaskStep> steps;
     auto reject = [&](const std::string& stage, const PathResult& r) {
-      plan.rejected.push_back({rg.index, stage + ": " + toString(r.failure) + (r.detail.empty() ? "" : " (" + r.detail + ")")});
+      plan.rejected.push_back({rg.index, describe(stage, r)});
       plan.failure = r.failure;
       plan.detail = plan.rejected.back().reason;
       world_.detachTarget();
     };
     std::size_t step_start = world_.checks();
-    auto arm = [&](const char* name, const PathResult& r) {
-      TaskStep step;
-      step.name = name;
-      step.trajectory = timeParameterise(r.path);
-      step.sampled = r.used_sampling;
-      step.detail = r.detail;
-      step.checks = world_.checks() - step_start;
-      step_start = world_.checks();
-      steps.push_back(step);
-    };
-    auto gripper = [&](const char* name, double width) {
-      TaskStep step;
-      step.name = name;
-      step.kind = TaskStep::Kind::kGripper;
-      step.gripper = {width, 0.05, params_.grasp_force_n};
-      steps.push_back(step);
-    };
+    auto arm = [&](const char* name, const PathResult& r) { steps.push_back(armStep(name, r, &step_start)); };
+    auto gripper = [&](const char* name, double width) { steps.push_back(gripperStep(name, width)); };
     const PathResult reach = planJoint(q_now, rg.q_pre, open, 8 * g + 1);
     if (!reach.ok()) { reject("reach", reach); continue; }
     arm("reach", reach);
@@ -402,22 +401,13 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   std::size_t step_start = world_.checks();
   auto fail = [&](const std::string& stage, const PathResult& r) {
     plan.failure = r.failure;
-    plan.detail = stage + ": " + toString(r.failure) + (r.detail.empty() ? "" : " (" + r.detail + ")");
+    plan.detail = describe(stage, r);
     plan.steps.clear();
     plan.collision_checks = world_.checks() - first_check;
     plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return plan;
   };
-  auto arm = [&](const char* name, const PathResult& r) {
-    TaskStep step;
-    step.name = name;
-    step.trajectory = timeParameterise(r.path);
-    step.sampled = r.used_sampling;
-    step.detail = r.detail;
-    step.checks = world_.checks() - step_start;
-    step_start = world_.checks();
-    plan.steps.push_back(step);
-  };
+  auto arm = [&](const char* name, const PathResult& r) { plan.steps.push_back(armStep(name, r, &step_start)); };
   if (!world_.holding()) throw std::logic_error("planPlace: the world holds no object");
   Eigen::Isometry3d X_above = X_place;
   X_above.translation().z() += params_.place_approach_m;
@@ -438,11 +428,7 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   const PathResult lower = planCartesian(carry.path.back(), X_place, holding_opening);
   if (!lower.ok()) return fail("lower", lower);
   arm("lower", lower);
-  TaskStep release;
-  release.name = "release";
-  release.kind = TaskStep::Kind::kGripper;
-  release.gripper = {params_.release_width_m, 0.05, params_.grasp_force_n};
-  plan.steps.push_back(release);
+  plan.steps.push_back(gripperStep("release", params_.release_width_m));
   world_.detachTarget();
   Eigen::Isometry3d X_back = X_place;
   X_back.translation() -= params_.retreat_m * X_place.linear().col(2);  // tcp z is the approach

@@ -223,6 +223,13 @@ Eigen::Isometry3d World::X_WTcp() const {
   return mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
 }
 
+bool World::inBasket(const std::string& object) const {
+  const int s = scene_->robot().basket_site;
+  const Eigen::Isometry3d X_WB = mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
+  const Eigen::Vector3d p = X_WB.inverse() * objectPose(object).translation();
+  return (p.cwiseAbs().array() <= mj::toVec(model()->site_size + 3 * s).array()).all();
+}
+
 wire::JointState World::jointState() const {
   wire::JointState state;
   state.q_rad = armPositions();

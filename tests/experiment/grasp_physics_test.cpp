@@ -14,19 +14,13 @@
 #include "../common/test_ik.hpp"
 #include "scooter/experiment/perceive.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
+#include "scooter/motion/grasp_selection.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/paths.hpp"
 
 namespace scooter::experiment {
 namespace {
 
-/// The URDF's tcp frame (z approach, y closing, x = -hand axis) of a grasp's hand frame.
-Eigen::Isometry3d tcpPose(const grasping::Grasp& g) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() << -g.handAxis(), g.closing(), g.approach();
-  X.translation() = g.position();
-  return X;
-}
 
 /// Whether the arm or gripper at q penetrates anything but `allowed` (a body) by over 3 mm.
 bool armCollides(twin::World& world, const wire::ArmVector& q, int allowed = -1) {
@@ -76,7 +70,7 @@ TEST(GraspPhysics, TheBestGraspHoldsMostObjectsThroughALift) {
     std::string outcome = "no grasp";
     // The best-scored grasp the arm can reach (the filter of issue 5 will do this properly).
     for (size_t i = 0; i < std::min<size_t>(grasps.size(), 10) && outcome != "held"; ++i) {
-      const Eigen::Isometry3d grasp = tcpPose(grasps[i]);
+      const Eigen::Isometry3d grasp = motion::tcpPose(grasps[i]);
       Eigen::Isometry3d pre = grasp, lift = grasp;
       pre.translation() -= 0.10 * grasps[i].approach();
       lift.translation().z() += 0.20;

@@ -78,8 +78,7 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
       }
     }
     world.stepFor(1.0);
-    const Eigen::Vector3d p_V = world.X_WV().inverse() * world.objectPose(object.name).translation();
-    const bool basket = std::abs(p_V.x()) < 0.17 && std::abs(p_V.y() - 0.52) < 0.11 && p_V.z() > 0.70 && p_V.z() < 0.90;
+    const bool basket = world.inBasket(object.name);
     if (outcome == "in the basket" && !basket) outcome = "not in the basket";
     in_basket += basket;
     std::snprintf(line, sizeof line, "\n  %s: grasp %zu of %zu reachable, %zu checks, %.0f ms; %s", object.name.c_str(),

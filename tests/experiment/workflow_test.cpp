@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -14,17 +13,12 @@
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/twin_robot.hpp"
 #include "scooter/interface/image_io.hpp"
-#include "scooter/twin/operator.hpp"
 #include "scooter/wire/paths.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
 
 namespace scooter::experiment {
 namespace {
 
-bool inBasket(const twin::World& world, const std::string& object) {
-  const Eigen::Vector3d p = world.X_WV().inverse() * world.objectPose(object).translation();
-  return std::abs(p.x()) < 0.17 && std::abs(p.y() - 0.52) < 0.11 && p.z() > 0.70 && p.z() < 0.90;
-}
 
 TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
@@ -43,36 +37,23 @@ TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
   twin::SensorRigOptions rig;
   rig.seed = 5;
   TwinRobot robot(world, renderer, rig);
-  twin::Operator user(5);
-  std::string target;
-  int presses = 0;  // the user aims one beam and presses, then lights the second and presses
-  robot.setUser([&]() -> std::optional<wire::KeyEvent> {
-    if (presses++ % 2 == 0) {
-      if (!user.aimAt(world, target, 1).on_target) return std::nullopt;
-    } else {
-      world.setLaserBeams(2);
-    }
-    return wire::KeyEvent{wire::Key::kConfirm, world.time_s()};
-  });
+  ExpertUser user(world, 5);
+  robot.setUser([&] { return user.press(); });
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   workflow::PickWorkflow flow(robot, kinematics);
 
-  // The expert's order: the object nearest the arm's base first (nothing in front of it).
-  std::vector<std::string> order = names;
-  const Eigen::Vector3d base_W = world.X_WV() * Eigen::Vector3d(0, 0.70, 0.45);
-  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
-    return (world.objectPose(a).translation() - base_W).norm() < (world.objectPose(b).translation() - base_W).norm();
-  });
+  const std::vector<std::string> order = ExpertUser::order(world, names);
   const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "workflow_trial";
   std::filesystem::create_directories(out);
   int picked = 0;
   std::string report;
   for (std::size_t i = 0; i < order.size(); ++i) {
-    target = order[i];
+    const std::string& target = order[i];
+    user.pointAt(target);
     const workflow::AttemptRecord rec = flow.pickAndDrop(100 + i);
     world.setLaserBeams(0);
     world.stepFor(1.0);
-    const bool basket = inBasket(world, target);
+    const bool basket = world.inBasket(target);
     picked += basket;
     char line[320];
     std::snprintf(line, sizeof line, "\n  %s: %s%s%s; %zu grasps, %zu reachable; stages:", target.c_str(),
@@ -87,11 +68,14 @@ TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
     // The stack's own record is complete and honest: a stage for each step it reached.
     ASSERT_FALSE(rec.stages.empty());
     EXPECT_EQ(rec.stages.front().stage, workflow::Stage::kAcquire);
-    presses = 0;
     // The judge and the stack agree where they can: a retrieved object had no stack failure, and
     // an attempt the stack gave up before moving left the object on the table.
-    if (basket) EXPECT_EQ(rec.failure, workflow::Failure::kNone) << target;
-    if (!rec.find(workflow::Stage::kExecute)) EXPECT_FALSE(basket) << target;
+    if (basket) {
+      EXPECT_EQ(rec.failure, workflow::Failure::kNone) << target;
+    }
+    if (!rec.find(workflow::Stage::kExecute)) {
+      EXPECT_FALSE(basket) << target;
+    }
     interface::writePng(out / (std::to_string(i) + "_" + target + ".png"),
                         renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
     // The user empties the basket; what was not retrieved stays where it is.

@@ -58,8 +58,6 @@ class PerceiveSession {
   PerceiveReport run(const PerceiveTrial& trial);
   /// The world as the last trial left it (twin side: for tests that act on what was perceived).
   twin::World& world() { return *world_; }
-  /// The session's renderer (its GL context is current on this thread).
-  twin::Renderer& renderer() { return *renderer_; }
 
  private:
   std::shared_ptr<const twin::SceneModel> scene_;

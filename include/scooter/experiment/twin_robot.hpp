@@ -6,6 +6,10 @@
 #include <functional>
 #include <optional>
 
+#include <string>
+#include <vector>
+
+#include "scooter/twin/operator.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/twin/world.hpp"
@@ -47,6 +51,29 @@ class TwinRobot : public wire::Robot {
   TwinRobotParams params_;
   std::function<std::optional<wire::KeyEvent>()> user_;
   wire::ProjectorImage projector_;
+};
+
+/// The simulated expert at the keys (paper §5.1): for a target, the first press comes after
+/// aiming one beam at it, the second after lighting the second beam to confirm.
+class ExpertUser {
+ public:
+  ExpertUser(twin::World& world, std::uint64_t seed) : world_(world), operator_(seed) {}
+  /// The next object to point at (the next press is its first).
+  void pointAt(const std::string& target) {
+    target_ = target;
+    presses_ = 0;
+  }
+  /// The key press the workflow waits for; nothing if the beam cannot be made to land on it.
+  std::optional<wire::KeyEvent> press();
+  /// The order an expert takes objects in: nearest the arm's base first (nothing stands
+  /// between the arm and it).
+  static std::vector<std::string> order(const twin::World& world, std::vector<std::string> objects);
+
+ private:
+  twin::World& world_;
+  twin::Operator operator_;
+  std::string target_;
+  int presses_ = 0;
 };
 
 }  // namespace scooter::experiment

@@ -83,8 +83,13 @@ class MotionPlanner {
  public:
   MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerParams params = {});
 
-  /// Whether the straight joint-space segment a -> b is free at the check resolution.
-  bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m) const;
+  /// What the straight joint-space segment a -> b meets first at the check resolution ("<link> /
+  /// <what> at N%"), or nothing if it is free.
+  std::optional<std::string> firstCollision(const wire::ArmVector& a, const wire::ArmVector& b,
+                                            double finger_opening_m) const;
+  bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m) const {
+    return !firstCollision(a, b, finger_opening_m);
+  }
   /// a -> b: the line if free, else two lines through a `via` configuration, else RRTConnect
   /// seeded from `seed_salt` and the run's seed, shortcut.
   PathResult planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m,
@@ -110,6 +115,10 @@ class MotionPlanner {
   const PlannerParams& params() const { return params_; }
 
  private:
+  /// A task step from a planned path (timed), charged the checks spent since *since.
+  TaskStep armStep(const char* name, const PathResult& r, std::size_t* since) const;
+  TaskStep gripperStep(const char* name, double width_m) const;
+
   const Ur5Ik& ik_;
   CollisionWorld& world_;
   PlannerParams params_;
