@@ -107,9 +107,9 @@ scooter_library(twin
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
     src/experiment/scoring.cpp src/experiment/twin_robot.cpp src/experiment/protocol.cpp
-    src/experiment/report.cpp
+    src/experiment/report.cpp src/experiment/chart.cpp
   PUBLIC wire twin perception grasping interface workflow
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
 
 add_executable(scooter-twin src/app/main.cpp)
 target_compile_options(scooter-twin PRIVATE ${SCOOTER_WARNINGS})

@@ -249,11 +249,15 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
       "run",
       "Run one of the paper's protocols in the twin, seeded, writing one JSON line per attempt to\n"
       "OUT/attempts.jsonl as it finishes (fields ending in compute_s are wall clock; the rest\n"
-      "repeat exactly for the same seed and build). Protocols: isolation (8.1).");
-  run->add_option("protocol", o.protocol, "isolation")->required();
-  run->add_option("--trials", o.trials, "Trials (8.1: 15)")->check(CLI::Range(1, 100000));
+      "repeat exactly for the same seed and build, whatever --jobs).");
+  run->add_option("protocol", o.protocol, std::string("Protocol: ") + scooter::experiment::protocolNames())
+      ->required();
+  run->add_option("--trials", o.trials, "Trials (default 8.1: 15, 8.4: 50)")->check(CLI::Range(1, 100000));
   run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it");
-  run->add_option("--out", o.out, "Results directory");
+  run->add_option("--jobs", o.jobs, "Trials run in parallel (each its own simulator and GL context)")
+      ->check(CLI::Range(1, 64));
+  run->add_option("--out", o.out, "Results directory (default results/PROTOCOL)");
+  run->add_option("--scene", o.scene, "Scene MJCF (default the project's scenes/isolation.xml)");
   run->add_flag("--resume", o.resume, "Continue a killed run in OUT: finished trials are kept");
   run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
   run->add_option("--grasp-command", o.grasp_command,

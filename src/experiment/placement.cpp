@@ -1,5 +1,8 @@
 #include "scooter/experiment/placement.hpp"
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,6 +39,33 @@ std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twi
                                "' at least " + std::to_string(gap_m) + " m from the others");
   }
   return placed;
+}
+
+std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene, const twin::Surface& surface,
+                                            const std::string& left, const std::string& right,
+                                            double min_gap_m, double max_gap_m, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  constexpr double kEdgeMargin_m = 0.03;
+  Placement a{left, 0, 0, (2 * unit(rng) - 1) * M_PI}, b{right, 0, 0, (2 * unit(rng) - 1) * M_PI};
+  // Half extents of a yawed footprint box along the surface's x and y.
+  auto half = [&](const Placement& p) {
+    const auto& size = scene.object(p.object).spec.size_m;
+    const double c = std::abs(std::cos(p.yaw_rad)), s = std::abs(std::sin(p.yaw_rad));
+    return Eigen::Vector2d(0.5 * (c * size.x() + s * size.y()), 0.5 * (s * size.x() + c * size.y()));
+  };
+  const Eigen::Vector2d ha = half(a), hb = half(b);
+  const double gap = min_gap_m + (max_gap_m - min_gap_m) * unit(rng);
+  const double pair = 2 * ha.x() + gap + 2 * hb.x();  // a's left edge to b's right edge
+  const double span_x = surface.half_extent_m.x() - kEdgeMargin_m - 0.5 * pair;
+  const double span_y = surface.half_extent_m.y() - kEdgeMargin_m - std::max(ha.y(), hb.y());
+  if (span_x <= 0 || span_y <= 0)
+    throw std::runtime_error("objects '" + left + "' and '" + right + "' do not fit side by side on surface '" +
+                             surface.name + "'");
+  const double cx = (2 * unit(rng) - 1) * span_x, cy = (2 * unit(rng) - 1) * span_y;
+  a.x_m = cx - 0.5 * pair + ha.x();
+  b.x_m = cx + 0.5 * pair - hb.x();
+  a.y_m = b.y_m = cy;
+  return {a, b};
 }
 
 const twin::Surface& nearestSurface(const twin::World& world) {

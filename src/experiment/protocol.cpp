@@ -1,21 +1,27 @@
-#include "scooter/wire/seed.hpp"
 #include "scooter/experiment/protocol.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "scooter/experiment/placement.hpp"
+#include "scooter/experiment/scoring.hpp"
 #include "scooter/experiment/twin_robot.hpp"
+#include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
+#include "scooter/wire/seed.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
 
 namespace scooter::experiment {
@@ -23,24 +29,10 @@ namespace {
 
 using nlohmann::json;
 
-
-
-/// The judge's detection: most of the selected grasp's closing points lie on the target (within
-/// its box, grown 5 mm, where it stood when the sensors looked).
-bool onTarget(const grasping::Grasp& g, const Eigen::Isometry3d& X_VO, const Eigen::Vector3d& size) {
-  if (g.closing_points_V.empty()) return false;
-  int inside = 0;
-  for (const auto& p : g.closing_points_V) {
-    const Eigen::Vector3d q = X_VO.inverse() * p.cast<double>();
-    inside += (q.cwiseAbs().array() <= 0.5 * size.array() + 0.005).all();
-  }
-  return 2 * inside >= static_cast<int>(g.closing_points_V.size());
-}
-
-/// The finished trials' lines of an existing results file (the rest is dropped).
-std::vector<std::string> finishedTrials(const std::filesystem::path& file, const ProtocolOptions& o,
-                                        std::set<int>* done) {
-  std::vector<std::string> kept, pending;
+/// The finished trials' lines of an existing results file, by trial (the rest is dropped).
+std::map<int, std::vector<std::string>> finishedTrials(const std::filesystem::path& file, const ProtocolOptions& o) {
+  std::map<int, std::vector<std::string>> lines;
+  std::set<int> done;
   std::ifstream in(file);
   std::string line;
   int number = 0;
@@ -59,24 +51,245 @@ std::vector<std::string> finishedTrials(const std::filesystem::path& file, const
                                j.value("protocol", "?") + " run with seed " +
                                std::to_string(j.value("seed", std::uint64_t(0))) +
                                "; --resume continues only the same protocol and --seed");
-    pending.push_back(line);
-    if (j.value("trial_done", false)) {
-      kept.insert(kept.end(), pending.begin(), pending.end());
-      pending.clear();
-      done->insert(j.at("trial").get<int>());
+    if (!j.contains("trial") || !j["trial"].is_number_integer())
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": no integer \"trial\" field");
+    const int trial = j["trial"].get<int>();
+    lines[trial].push_back(line);
+    if (j.value("trial_done", false)) done.insert(trial);
+  }
+  for (auto it = lines.begin(); it != lines.end();) it = done.count(it->first) ? std::next(it) : lines.erase(it);
+  return lines;
+}
+
+/// Rewrites the file in (trial, attempt) order, atomically.
+void sortLines(const std::filesystem::path& file) {
+  std::vector<std::pair<std::pair<int, int>, std::string>> lines;
+  {
+    std::ifstream in(file);
+    for (std::string l; std::getline(in, l);) {
+      if (l.empty()) continue;
+      const json j = json::parse(l);
+      lines.push_back({{j.at("trial").get<int>(), j.at("attempt").get<int>()}, l});
     }
   }
-  return kept;
+  std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::filesystem::path tmp = file.string() + ".sorting";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    for (const auto& l : lines) out << l.second << '\n';
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+/// What every worker reads and nothing writes.
+struct Shared {
+  const ProtocolOptions& o;
+  const twin::ObjectCatalogue catalogue;
+  std::shared_ptr<const twin::SceneModel> scene;
+  const motion::Kinematics kinematics;
+  std::shared_ptr<const grasping::GraspDetector> detector;  // null: ours
+};
+
+/// One worker's simulator: its own mjData and GL context.
+struct Worker {
+  twin::World world;
+  twin::Renderer renderer;
+  explicit Worker(const Shared& s) : world(s.scene), renderer(s.scene->model()) {}
+};
+
+/// Where finished attempts go: the results file (a line each, flushed) and the progress lines.
+class Sink {
+ public:
+  Sink(const std::filesystem::path& file, const std::function<void(const std::string&)>& progress,
+       int expected_attempts)
+      : out_(file, std::ios::app), progress_(progress), expected_(expected_attempts),
+        started_(std::chrono::steady_clock::now()) {}
+
+  void write(const json& line, const PickJudgement& judged, const std::string& what) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    out_ << line.dump() << '\n';
+    out_.flush();
+    ++summary.attempts;
+    summary.detected += judged.detected;
+    summary.grasped += judged.grasped;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const double to_go = elapsed / summary.attempts * std::max(0, expected_ - summary.attempts);
+    char text[320];
+    std::snprintf(text, sizeof text, "%-44s %-13s grasp SR %d/%d  %.0f s elapsed, ~%.0f s to go", what.c_str(),
+                  judged.grasped ? "in basket" : workflow::name(judged.failure), summary.grasped,
+                  summary.attempts, elapsed, to_go);
+    progress_(text);
+  }
+  ProtocolSummary summary;
+
+ private:
+  std::mutex mutex_;
+  std::ofstream out_;
+  const std::function<void(const std::string&)>& progress_;
+  int expected_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+/// The attempt's line: outcome, judge, stages with both clocks.
+json attemptLine(const ProtocolOptions& o, int trial, int attempt, const std::string& target,
+                 const workflow::AttemptRecord& rec, const PickJudgement& judged) {
+  json j;
+  j["protocol"] = o.protocol;
+  j["seed"] = o.seed;
+  j["trial"] = trial;
+  j["attempt"] = attempt;
+  j["target"] = target;
+  j["laser_detected"] = rec.laser_V.has_value();
+  j["detection_success"] = judged.detected;
+  j["grasp_success"] = judged.grasped;
+  j["failure"] = workflow::name(judged.failure);
+  j["detail"] = rec.detail;
+  j["grasps"] = rec.grasps;
+  j["reachable"] = rec.reachable;
+  json stages = json::object();
+  double twin_total = 0, compute_total = 0;
+  for (const auto& s : rec.stages) {
+    json& st = stages[workflow::name(s.stage)];
+    st["ok"] = s.ok;
+    st["twin_s"] = std::round(1e6 * (st.value("twin_s", 0.0) + s.robot_s)) / 1e6;
+    st["compute_s"] = st.value("compute_s", 0.0) + s.compute_s;
+    twin_total += s.robot_s;
+    compute_total += s.compute_s;
+  }
+  j["stages"] = stages;
+  j["twin_s"] = std::round(1e6 * twin_total) / 1e6;  // simulated seconds, to the microsecond
+  j["compute_s"] = compute_total;
+  return j;
+}
+
+/// Settles freshly placed objects; a diverging settle is the scene's fault, named.
+void settle(twin::World& world, int trial) {
+  if (!world.stepFor(1.0))
+    throw std::runtime_error("physics diverged while trial " + std::to_string(trial) + "'s objects settled");
+}
+
+std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue, std::mt19937_64& rng) {
+  std::vector<std::string> names;
+  for (const auto& s : catalogue.objects()) names.push_back(s.name);
+  std::shuffle(names.begin(), names.end(), rng);
+  return names;
+}
+
+/// One pick-and-drop attempt at `target`, judged; the user's key presses come from `user`.
+struct Judged {
+  workflow::AttemptRecord record;
+  PickJudgement judgement;
+};
+Judged attempt(twin::World& world, ExpertUser& user, workflow::PickWorkflow& flow,
+               const std::string& target, std::uint64_t seed, workflow::Selection selection) {
+  user.pointAt(target);
+  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
+  Judged r;
+  r.record = flow.pickAndDrop(seed, selection);
+  world.setLaserBeams(0);
+  world.stepFor(1.0);  // whatever was dropped comes to rest
+  r.judgement = judgePick(world, r.record, target, X_VO);
+  return r;
+}
+
+void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
+  const ProtocolOptions& o = s.o;
+  const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
+  std::mt19937_64 rng(trial_seed);
+  twin::World& world = w.world;
+  world.reset();
+  std::vector<std::string> names = shuffledNames(s.catalogue, rng);
+  names.resize(o.objects_per_trial);
+  const twin::Surface& table = nearestSurface(world);
+  for (const auto& p : randomPlacements(*s.scene, table, names, 0.02, rng))
+    world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
+  settle(world, t);
+
+  twin::SensorRigOptions rig;
+  rig.seed = trial_seed;
+  TwinRobot robot(world, w.renderer, rig);
+  ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
+  robot.setUser([&] { return user.press(robot.monitor()); });
+  workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+  const std::vector<std::string> order = ExpertUser::order(world, names);
+  int n = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::string& object = order[i];
+    for (int k = 0; k < o.attempts_per_object; ++k) {
+      const Judged r = attempt(world, user, flow, object, wire::deriveSeed(trial_seed, 100 + n),
+                               workflow::Selection::kAutomatic);
+      json j = attemptLine(o, t, n++, object, r.record, r.judgement);
+      j["retry"] = k;
+      const bool grasped = r.judgement.grasped;
+      // The trial's last line is marked when it is known.
+      if ((grasped || k + 1 == o.attempts_per_object) && i + 1 == order.size()) j["trial_done"] = true;
+      char what[96];
+      std::snprintf(what, sizeof what, "trial %d/%d  %s%s", t + 1, o.trials, object.c_str(), k ? " (again)" : "");
+      sink.write(j, r.judgement, what);
+      if (grasped) {
+        world.stowObject(object);  // the user empties the basket
+        break;
+      }
+    }
+  }
+}
+
+void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
+  const ProtocolOptions& o = s.o;
+  const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
+  std::mt19937_64 rng(trial_seed);
+  twin::World& world = w.world;
+  std::vector<std::string> names = shuffledNames(s.catalogue, rng);
+  names.resize(2);
+  const std::string target = names[std::uniform_int_distribution<int>(0, 1)(rng)];
+  world.reset();
+  const twin::Surface& table = nearestSurface(world);
+  const std::vector<Placement> pair = sideBySidePlacements(*s.scene, table, names[0], names[1], 0.0, 0.02, rng);
+
+  const workflow::Selection modes[] = {workflow::Selection::kAutomatic, workflow::Selection::kManual};
+  for (int m = 0; m < 2; ++m) {
+    // Each mode from the same scene, with the same sensor noise, aim and planner seed.
+    world.reset();
+    for (const auto& p : pair) world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
+    settle(world, t);
+    twin::SensorRigOptions rig;
+    rig.seed = trial_seed;
+    TwinRobot robot(world, w.renderer, rig);
+    ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
+    robot.setUser([&] { return user.press(robot.monitor()); });
+    workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+    const Judged r = attempt(world, user, flow, target, wire::deriveSeed(trial_seed, 100), modes[m]);
+    json j = attemptLine(o, t, m, target, r.record, r.judgement);
+    j["mode"] = workflow::name(modes[m]);
+    j["neighbour"] = names[0] == target ? names[1] : names[0];
+    j["clusters"] = r.record.clusters;
+    j["key_presses"] = r.record.key_presses;
+    if (m == 1) j["trial_done"] = true;
+    char what[96];
+    std::snprintf(what, sizeof what, "trial %d/%d  %s %s", t + 1, o.trials, target.c_str(), workflow::name(modes[m]));
+    sink.write(j, r.judgement, what);
+  }
 }
 
 }  // namespace
 
-ProtocolSummary runProtocol(const ProtocolOptions& o, const std::function<void(const std::string&)>& progress) {
-  if (o.protocol != "isolation")
-    throw std::invalid_argument("unknown protocol '" + o.protocol + "' (this build runs: isolation)");
+const char* protocolNames() { return "isolation (8.1), selection (8.4)"; }
+
+ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<void(const std::string&)>& progress) {
+  ProtocolOptions o = options;
+  const bool isolation = o.protocol == "isolation", selection = o.protocol == "selection";
+  if (!isolation && !selection)
+    throw std::invalid_argument("unknown protocol '" + o.protocol + "' (this build runs: " + protocolNames() + ")");
+  if (o.trials == 0) o.trials = isolation ? 15 : 50;
   if (o.trials < 1) throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
+  if (o.jobs < 1 || o.jobs > 64) throw std::invalid_argument("--jobs must be in 1 .. 64 (got " + std::to_string(o.jobs) + ")");
   if (o.objects_per_trial < 1 || o.objects_per_trial > 30)
     throw std::invalid_argument("objects per trial must be in 1 .. 30");
+  if (o.attempts_per_object < 1) throw std::invalid_argument("attempts per object must be >= 1");
+  if (o.out.empty()) o.out = std::filesystem::path("results") / o.protocol;
+  if (o.scene.empty()) o.scene = wire::projectRoot() / "scenes" / "isolation.xml";
+  if (!std::filesystem::is_regular_file(o.scene))
+    throw std::invalid_argument("--scene " + o.scene.string() + ": no such file (an MJCF scene, e.g. scenes/isolation.xml)");
   std::shared_ptr<const grasping::GraspDetector> detector;
   if (o.grasp_detector == "external") {
     if (o.grasp_command.empty())
@@ -88,119 +301,63 @@ ProtocolSummary runProtocol(const ProtocolOptions& o, const std::function<void(c
     throw std::invalid_argument("--grasp-command is for --grasp-detector external");
   }
 
-  std::filesystem::create_directories(o.out);
   const std::filesystem::path file = o.out / "attempts.jsonl";
-  std::set<int> done;
-  std::vector<std::string> kept;
-  if (o.resume && std::filesystem::exists(file)) kept = finishedTrials(file, o, &done);
+  std::map<int, std::vector<std::string>> kept;
+  if (o.resume && std::filesystem::exists(file)) kept = finishedTrials(file, o);
   else if (!o.resume && std::filesystem::exists(file) && std::filesystem::file_size(file) > 0)
     throw std::invalid_argument(file.string() + " exists: pass --resume to continue it, or another --out");
+
+  auto catalogue = twin::ObjectCatalogue::loadDefault();
+  auto scene = twin::SceneModel::load(o.scene, catalogue.objects());  // names the file on error
+  Shared shared{o, std::move(catalogue), std::move(scene), motion::Kinematics::loadDefault(), detector};
+
+  std::filesystem::create_directories(o.out);
   {
     std::ofstream rewrite(file, std::ios::trunc);
-    for (const auto& l : kept) rewrite << l << '\n';
+    for (const auto& [trial, lines] : kept)
+      for (const auto& l : lines) rewrite << l << '\n';
   }
-  std::ofstream out(file, std::ios::app);
+  std::vector<int> pending;
+  for (int t = 0; t < o.trials; ++t)
+    if (!kept.count(t)) pending.push_back(t);
+  const int expected = static_cast<int>(pending.size()) * (isolation ? o.objects_per_trial * 6 / 5 : 2);
+  auto sink = std::make_unique<Sink>(file, progress, expected);
 
-  const auto catalogue = twin::ObjectCatalogue::loadDefault();
-  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", catalogue.objects());
-  twin::World world(scene);
-  twin::Renderer renderer(scene->model());
-  const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
-  ProtocolSummary summary;
-  summary.trials_kept = static_cast<int>(done.size());
-  const auto started = std::chrono::steady_clock::now();
-  int attempts_this_run = 0;
-
-  for (int t = 0; t < o.trials; ++t) {
-    if (done.count(t)) continue;
-    const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
-    std::mt19937_64 rng(trial_seed);
-    world.reset();
-    std::vector<std::string> names;
-    for (const auto& s : catalogue.objects()) names.push_back(s.name);
-    std::shuffle(names.begin(), names.end(), rng);
-    names.resize(o.objects_per_trial);
-    const twin::Surface& table = nearestSurface(world);
-    for (const auto& p : randomPlacements(*scene, table, names, 0.02, rng))
-      world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
-    if (!world.stepFor(1.0)) throw std::runtime_error("physics diverged while trial " + std::to_string(t) + "'s objects settled");
-
-    twin::SensorRigOptions rig;
-    rig.seed = trial_seed;
-    TwinRobot robot(world, renderer, rig);
-    ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
-    robot.setUser([&] { return user.press(); });
-    workflow::PickWorkflow flow(robot, kinematics, {}, detector);
-    const std::vector<std::string> order = ExpertUser::order(world, names);
-    int attempt = 0;
-    for (const std::string& object : order) {
-      for (int k = 0; k < o.attempts_per_object; ++k) {
-        user.pointAt(object);
-        const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
-        const workflow::AttemptRecord rec = flow.pickAndDrop(wire::deriveSeed(trial_seed, 100 + attempt));
-        world.setLaserBeams(0);
-        world.stepFor(1.0);
-        const bool detected = rec.selected && onTarget(*rec.selected, X_VO, catalogue.get(object).size_m);
-        const bool grasped = world.inBasket(object);
-        workflow::Failure failure = rec.failure;
-        if (failure == workflow::Failure::kNone && !detected) failure = workflow::Failure::kWrongObject;
-        if (failure == workflow::Failure::kNone && !grasped) failure = workflow::Failure::kExecute;
-        if (grasped) failure = workflow::Failure::kNone;  // in the basket is success, whatever was selected
-        json j;
-        j["protocol"] = o.protocol;
-        j["seed"] = o.seed;
-        j["trial"] = t;
-        j["attempt"] = attempt;
-        j["target"] = object;
-        j["retry"] = k;
-        j["laser_detected"] = rec.laser_V.has_value();
-        j["detection_success"] = detected;
-        j["grasp_success"] = grasped;
-        j["failure"] = workflow::name(failure);
-        j["detail"] = rec.detail;
-        j["grasps"] = rec.grasps;
-        j["reachable"] = rec.reachable;
-        json stages = json::object();
-        double twin_total = 0, compute_total = 0;
-        for (const auto& s : rec.stages) {
-          json& st = stages[workflow::name(s.stage)];
-          st["ok"] = s.ok;
-          st["twin_s"] = std::round(1e6 * (st.value("twin_s", 0.0) + s.robot_s)) / 1e6;
-          st["compute_s"] = st.value("compute_s", 0.0) + s.compute_s;
-          twin_total += s.robot_s;
-          compute_total += s.compute_s;
-        }
-        j["stages"] = stages;
-        j["twin_s"] = std::round(1e6 * twin_total) / 1e6;  // simulated seconds, to the microsecond
-        j["compute_s"] = compute_total;
-        ++attempt;
-        ++attempts_this_run;
-        summary.attempts++;
-        summary.detected += detected;
-        summary.grasped += grasped;
-        // A line per attempt, as it finishes (the trial's last one is marked when it is known).
-        const bool last = grasped || k + 1 == o.attempts_per_object;
-        const bool trial_end = last && object == order.back();
-        if (trial_end) j["trial_done"] = true;
-        out << j.dump() << '\n';
-        out.flush();
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        const int remaining_trials = o.trials - t - 1;
-        char line[256];
-        std::snprintf(line, sizeof line, "trial %d/%d  %-18s %-12s  grasp SR %d/%d  %.0f s elapsed, ~%.0f s to go",
-                      t + 1, o.trials, object.c_str(), grasped ? "in basket" : workflow::name(failure),
-                      summary.grasped, summary.attempts, elapsed,
-                      elapsed / attempts_this_run * (remaining_trials * o.objects_per_trial * 1.2 +
-                                                     (order.end() - std::find(order.begin(), order.end(), object) - 1)));
-        progress(line);
-        if (grasped) {
-          world.stowObject(object);  // the user empties the basket
-          break;
-        }
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex error_mutex, gl_mutex;
+  std::exception_ptr error;
+  auto work = [&] {
+    try {
+      std::unique_ptr<Worker> worker;
+      {
+        std::lock_guard<std::mutex> lock(gl_mutex);  // MuJoCo's GL loader: one context made at a time
+        worker = std::make_unique<Worker>(shared);
       }
+      for (std::size_t i; !stop && (i = next++) < pending.size();) {
+        if (isolation) isolationTrial(pending[i], shared, *worker, *sink);
+        else selectionTrial(pending[i], shared, *worker, *sink);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
     }
-    summary.trials_run++;
+  };
+  const int threads = std::min<int>(o.jobs, std::max<std::size_t>(1, pending.size()));
+  if (threads == 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k) pool.emplace_back(work);
+    for (auto& th : pool) th.join();
   }
+  ProtocolSummary summary = sink->summary;
+  sink.reset();  // closes the file
+  if (error) std::rethrow_exception(error);
+  sortLines(file);
+  summary.trials_kept = static_cast<int>(kept.size());
+  summary.trials_run = static_cast<int>(pending.size());
   return summary;
 }
 

@@ -7,6 +7,9 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <tuple>
+
+#include "scooter/experiment/chart.hpp"
 
 namespace scooter::experiment {
 namespace {
@@ -39,9 +42,10 @@ struct Rates {
   Rate detect, grasp;
 };
 
-Rates rates(const std::vector<json>& attempts) {
+Rates rates(const std::vector<json>& attempts, const std::string& mode = "") {
   Rates r;
   for (const auto& a : attempts) {
+    if (!mode.empty() && a.value("mode", "") != mode) continue;
     const bool d = a["detection_success"].get<bool>(), g = a["grasp_success"].get<bool>();
     r.detect.trials++;
     r.detect.successes += d;
@@ -50,6 +54,27 @@ Rates rates(const std::vector<json>& attempts) {
       r.grasp.successes += g;
     }
   }
+  return r;
+}
+
+/// The protocol all lines are from (isolation when they do not say).
+std::string protocolOf(const std::vector<json>& attempts, const std::filesystem::path& dir) {
+  const std::string p = attempts.front().value("protocol", "isolation");
+  for (const auto& a : attempts)
+    if (a.value("protocol", "isolation") != p)
+      throw std::runtime_error(dir.string() + ": mixes protocols " + p + " and " + a.value("protocol", "isolation"));
+  if (p != "isolation" && p != "selection") throw std::runtime_error(dir.string() + ": unknown protocol '" + p + "'");
+  return p;
+}
+
+/// Attempts of `mode` whose failure is `failure`, over that mode's attempts.
+Rate failureRate(const std::vector<json>& attempts, const std::string& mode, const std::string& failure) {
+  Rate r;
+  for (const auto& a : attempts)
+    if (a.value("mode", "") == mode) {
+      r.trials++;
+      r.successes += a.value("failure", "") == failure;
+    }
   return r;
 }
 
@@ -74,8 +99,9 @@ double Rate::high() const {
   return (p + z2 / (2 * n) + kZ * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n))) / (1 + z2 / n);
 }
 
-std::string writeReport(const std::filesystem::path& dir) {
-  const auto attempts = readAttempts(dir);
+namespace {
+
+std::string isolationReport(const std::vector<json>& attempts, const std::filesystem::path& out) {
   const Rates r = rates(attempts);
   std::string md = "## Table 1: isolation (8.1), success rates with 95% Wilson intervals\n\n"
                    "| rate | twin | paper (real robot) |\n|---|---|---|\n";
@@ -141,29 +167,99 @@ std::string writeReport(const std::filesystem::path& dir) {
         "user's time too). Twin physical time: sensor switching (0.3 s per sensor, two captures), "
         "arm and gripper motion.\n";
 
-  const std::filesystem::path out = std::filesystem::is_directory(dir) ? dir : dir.parent_path();
-  std::ofstream(out / "tables.md") << md;
   std::ofstream(out / "table1.csv") << csv1;
   std::ofstream(out / "table2.csv") << csv2;
+  writeRateChart(out / "rates.png", "Isolation (8.1): success rates, twin and paper",
+                 {{"Detect SR", r.detect, 0.923}, {"Grasp SR", r.grasp, 0.938}});
+  md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
+  return md;
+}
+
+std::string selectionReport(const std::vector<json>& attempts, const std::filesystem::path& out) {
+  // Table 7: failure rates per mode over that mode's attempts (one per trial).
+  struct Row {
+    const char* label;
+    const char* failure;
+    const char* paper_auto;
+    const char* paper_manual;
+    double auto_value, manual_value;
+  };
+  const std::vector<Row> rows = {{"Wrong object failure", "wrong_object", "26.0% (13/50)", "6.0% (3/50)", 0.26, 0.06},
+                                 {"Grasp execution failure", "execute", "8.0% (4/50)", "14.0% (7/50)", 0.08, 0.14}};
+  std::string md = "## Table 7: automatic vs manual grasp selection (8.4), failure rates with 95% Wilson intervals\n\n"
+                   "| failure | automatic (twin) | automatic (paper) | manual (twin) | manual (paper) |\n"
+                   "|---|---|---|---|---|\n";
+  std::string csv = "failure,mode,count,attempts,value,ci_low,ci_high,paper\n";
+  char b[256];
+  std::vector<ChartBar> bars;
+  for (const auto& row : rows) {
+    const Rate a = failureRate(attempts, "auto", row.failure), m = failureRate(attempts, "manual", row.failure);
+    md += std::string("| ") + row.label + " | " + percent(a) + " | " + row.paper_auto + " | " + percent(m) + " | " +
+          row.paper_manual + " |\n";
+    for (const auto& [mode, r, paper] : {std::tuple{"auto", a, row.auto_value}, std::tuple{"manual", m, row.manual_value}}) {
+      std::snprintf(b, sizeof b, "%s,%s,%d,%d,%.4f,%.4f,%.4f,%.2f\n", row.failure, mode, r.successes, r.trials,
+                    r.value(), r.low(), r.high(), paper);
+      csv += b;
+    }
+    const std::string shortname = std::string(row.failure) == "execute" ? "execute" : "wrong obj.";
+    bars.push_back({shortname + " auto", a, row.auto_value});
+    bars.push_back({shortname + " manual", m, row.manual_value});
+  }
+  // What else happened, twin only (the paper reports the two rows above).
+  md += "\nEvery outcome in the twin (the paper reports only the two failures above):\n\n"
+        "| outcome | automatic | manual |\n|---|---|---|\n";
+  for (const char* f : {"none", "detect_laser", "detect_grasp", "ik_planning", "wrong_object", "execute",
+                        "simulation", "cancelled"}) {
+    const Rate a = failureRate(attempts, "auto", f), m = failureRate(attempts, "manual", f);
+    if (!a.successes && !m.successes) continue;
+    md += std::string("| ") + (std::string(f) == "none" ? "in the basket" : f) + " | " + percent(a) + " | " +
+          percent(m) + " |\n";
+  }
+  const Rates ra = rates(attempts, "auto"), rm = rates(attempts, "manual");
+  md += "| Detect SR | " + percent(ra.detect) + " | " + percent(rm.detect) + " |\n";
+  md += "| Grasp SR | " + percent(ra.grasp) + " | " + percent(rm.grasp) + " |\n";
+  std::ofstream(out / "table7.csv") << csv;
+  writeRateChart(out / "rates.png", "Auto vs manual selection (8.4): failure rates, twin and paper", bars);
+  md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
+  return md;
+}
+
+}  // namespace
+
+std::string writeReport(const std::filesystem::path& dir) {
+  const auto attempts = readAttempts(dir);
+  const std::filesystem::path out = std::filesystem::is_directory(dir) ? dir : dir.parent_path();
+  const std::string protocol = protocolOf(attempts, dir);
+  const std::string md = protocol == "selection" ? selectionReport(attempts, out) : isolationReport(attempts, out);
+  std::ofstream(out / "tables.md") << md;
   return md;
 }
 
 std::vector<RegressionRow> regress(const std::filesystem::path& base, const std::filesystem::path& now) {
-  const Rates a = rates(readAttempts(base)), b = rates(readAttempts(now));
+  const auto base_attempts = readAttempts(base), now_attempts = readAttempts(now);
+  const std::string protocol = protocolOf(base_attempts, base);
+  if (protocolOf(now_attempts, now) != protocol)
+    throw std::runtime_error(now.string() + ": a " + protocolOf(now_attempts, now) + " run, but " + base.string() +
+                             " is a " + protocol + " run: regress compares runs of one protocol");
+  std::vector<std::pair<std::string, std::string>> groups = {{"", ""}};
+  if (protocol == "selection") groups = {{"auto", " (auto)"}, {"manual", " (manual)"}};
   std::vector<RegressionRow> rows;
-  for (const auto& [name, ra, rb] : {std::tuple{"Detect SR", a.detect, b.detect}, std::tuple{"Grasp SR", a.grasp, b.grasp}}) {
-    RegressionRow row;
-    row.rate = name;
-    row.base = ra;
-    row.now = rb;
-    if (ra.trials && rb.trials) {
-      const double pooled = static_cast<double>(ra.successes + rb.successes) / (ra.trials + rb.trials);
-      const double se = std::sqrt(pooled * (1 - pooled) * (1.0 / ra.trials + 1.0 / rb.trials));
-      const double z = se > 0 ? (ra.value() - rb.value()) / se : 0;  // > 0: a drop
-      row.p_value = 0.5 * std::erfc(z / std::sqrt(2.0));
-      row.dropped = row.p_value < 0.05 && rb.value() < ra.value();
+  for (const auto& [mode, suffix] : groups) {
+    const Rates a = rates(base_attempts, mode), b = rates(now_attempts, mode);
+    for (const auto& [name, ra, rb] : {std::tuple{"Detect SR", a.detect, b.detect}, std::tuple{"Grasp SR", a.grasp, b.grasp}}) {
+      RegressionRow row;
+      row.rate = name + suffix;
+      row.base = ra;
+      row.now = rb;
+      if (ra.trials && rb.trials) {
+        const double pooled = static_cast<double>(ra.successes + rb.successes) / (ra.trials + rb.trials);
+        const double se = std::sqrt(pooled * (1 - pooled) * (1.0 / ra.trials + 1.0 / rb.trials));
+        const double z = se > 0 ? (ra.value() - rb.value()) / se : 0;  // > 0: a drop
+        row.p_value = 0.5 * std::erfc(z / std::sqrt(2.0));
+        row.dropped = row.p_value < 0.05 && rb.value() < ra.value();
+      }
+      rows.push_back(row);
     }
-    rows.push_back(row);
   }
   return rows;
 }

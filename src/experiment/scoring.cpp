@@ -22,4 +22,28 @@ SegmentScore scoreSegment(const perception::PointCloud& cloud, const std::vector
   return score;
 }
 
+bool graspOnTarget(const grasping::Grasp& g, const Eigen::Isometry3d& X_VO, const Eigen::Vector3d& size) {
+  if (g.closing_points_V.empty()) return false;
+  int inside = 0;
+  const Eigen::Isometry3d X_OV = X_VO.inverse();
+  for (const auto& p : g.closing_points_V) {
+    const Eigen::Vector3d q = X_OV * p.cast<double>();
+    inside += (q.cwiseAbs().array() <= 0.5 * size.array() + 0.005).all();
+  }
+  return 2 * inside >= static_cast<int>(g.closing_points_V.size());
+}
+
+PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& rec, const std::string& target,
+                        const Eigen::Isometry3d& X_VO) {
+  using workflow::Failure;
+  PickJudgement j;
+  j.detected = rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
+  j.grasped = world.inBasket(target);
+  j.failure = rec.failure;
+  if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
+  if (j.failure == Failure::kNone && !j.grasped) j.failure = Failure::kExecute;
+  if (j.grasped) j.failure = Failure::kNone;
+  return j;
+}
+
 }  // namespace scooter::experiment

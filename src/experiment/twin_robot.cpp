@@ -1,6 +1,7 @@
 #include "scooter/experiment/twin_robot.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace scooter::experiment {
 
@@ -18,13 +19,43 @@ std::vector<wire::SensorFrame> TwinRobot::captureSensors() {
   return frames;
 }
 
-std::optional<wire::KeyEvent> ExpertUser::press() {
-  if (presses_++ == 0) {
+std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monitor) {
+  const int press = presses_++;
+  auto key = [&](wire::Key k) { return wire::KeyEvent{k, world_.time_s()}; };
+  if (press == 0) {
     if (!operator_.aimAt(world_, target_, 1).on_target) return std::nullopt;
-  } else {
-    world_.setLaserBeams(2);
+    return key(wire::Key::kConfirm);
   }
-  return wire::KeyEvent{wire::Key::kConfirm, world_.time_s()};
+  if (press == 1) {
+    world_.setLaserBeams(2);
+    return key(wire::Key::kConfirm);
+  }
+  // Manual selection: the toggle is on monitor.current.
+  const int n = static_cast<int>(monitor.clusters.size());
+  if (n == 0 || monitor.current < 0) return key(wire::Key::kConfirm);
+  if (choice_ < 0) choice_ = chooseCluster(world_, target_, monitor);
+  if (monitor.current == choice_) return key(wire::Key::kConfirm);
+  const int ahead = (choice_ - monitor.current + n) % n;
+  return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
+}
+
+int ExpertUser::chooseCluster(const twin::World& world, const std::string& target, const wire::MonitorFrame& monitor) {
+  if (monitor.clusters.empty()) return -1;
+  // The person sees the object and the outline's fingers: the grip point between the pads on the
+  // object (its box, grown 5 mm, where it stands now) reads as "on it".
+  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
+  const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
+  int nearest = 0;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(monitor.clusters.size());
+  for (int k = 0; k < n; ++k) {
+    const int i = (std::max(monitor.current, 0) + k) % n;  // in toggle order from the current one
+    const Eigen::Vector3d q = X_VO.inverse() * monitor.clusters[i].X_V_tcp.translation();
+    const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
+    if (outside_m <= 0.005) return i;
+    if (outside_m < nearest_m) nearest_m = outside_m, nearest = i;
+  }
+  return nearest;
 }
 
 std::vector<std::string> ExpertUser::order(const twin::World& world, std::vector<std::string> objects) {

@@ -15,9 +15,6 @@ namespace fs = std::filesystem;
 
 using yaml::apply;
 using yaml::field;
-[[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& what) {
-  yaml::failAt(file, node, what);
-}
 
 }  // namespace
 

@@ -19,7 +19,7 @@ PickWorkflow::PickWorkflow(wire::Robot& robot, const motion::Kinematics& kinemat
 
 PickWorkflow::~PickWorkflow() = default;
 
-AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
+AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed, Selection selection) {
   AttemptRecord rec;
   // One stage: its compute time, the robot's time, its outcome.
   struct Clock {
@@ -31,14 +31,23 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
     rec.stages.push_back({stage, ok, c.compute.elapsed_s(), robot_.now_s() - c.robot_start, std::move(detail)});
     return ok;
   };
+  wire::MonitorFrame monitor;
+  auto show = [&](const std::string& status) {
+    monitor.status = status;
+    robot_.showMonitor(monitor);
+  };
   auto fail = [&](Failure f, const std::string& detail) {
     rec.failure = f;
     rec.detail = detail;
+    monitor.clusters.clear();
+    monitor.current = -1;
+    show("failed: " + detail);
     return rec;
   };
 
   // The user aims one beam and presses; the sensors look, one by one, and find the spot; the
   // user lights the second beam to confirm and presses again; the sensors look again.
+  show("point the laser at the object and press");
   auto userPresses = [&] {
     const auto key = robot_.waitForKey();
     return key && key->key == wire::Key::kConfirm;
@@ -50,6 +59,7 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
   c = start();
   const perception::LaserDetection aiming = perception_.laser().compute(aim_frames);
   finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: no laser spot");
+  show(aiming.detected() ? "light the second beam to confirm and press" : "no spot seen: confirm or aim again");
   if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not confirm");
   c = start();
   const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
@@ -69,6 +79,8 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
   if (!finish(Stage::kDetectLaser, c, rec.laser_V.has_value(),
               laser.detected() ? "confirming" : (previous ? "confirming: pair not seen, aiming spot kept" : "no laser spot")))
     return fail(Failure::kDetectLaser, "no laser point found");
+  monitor.laser_V = rec.laser_V;
+  show("detecting grasps");
 
   c = start();
   const perception::Segment segment = perception_.segmenter().compute(cloud, *rec.laser_V);
@@ -103,7 +115,42 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
 
   c = start();
   motion::rankGrasps(&reachable, joints.q_rad, segment_cloud, *rec.laser_V, params_.motion.selection);
-  finish(Stage::kSelectGrasp, c, true);
+  if (selection == Selection::kManual) {
+    // The clusters of the reachable grasps, best-ranked first; the user toggles and confirms.
+    std::vector<Eigen::Vector3d> positions;
+    for (const auto& r : reachable) positions.push_back(r.grasp.position());
+    const auto clusters = motion::clusterCompleteLinkage(positions, params_.motion.selection.cluster_distance_m);
+    rec.clusters = clusters.size();
+    monitor.clusters.clear();
+    for (const auto& members : clusters)
+      monitor.clusters.push_back({motion::tcpPose(reachable[members.front()].grasp),
+                                  reachable[members.front()].grasp.width_m, static_cast<int>(members.size())});
+    motion::ClusterCursor cursor(clusters.size());
+    const double compute_s = c.compute.elapsed_s();
+    const int max_presses = 3 * static_cast<int>(clusters.size()) + 10;
+    while (!cursor.confirmed() && rec.key_presses < max_presses) {
+      monitor.current = static_cast<int>(cursor.current());
+      show("grasp " + std::to_string(cursor.current() + 1) + " of " + std::to_string(cursor.size()) +
+           ": next / previous, confirm");
+      const auto key = robot_.waitForKey();
+      ++rec.key_presses;
+      if (!key || key->key == wire::Key::kCancel) break;
+      if (key->key == wire::Key::kNext) cursor.next();
+      else if (key->key == wire::Key::kPrevious) cursor.previous();
+      else cursor.confirm();
+    }
+    // The user's own time is not the stack's: the stage's compute time is the clustering.
+    rec.stages.push_back({Stage::kSelectGrasp, cursor.confirmed(), compute_s, robot_.now_s() - c.robot_start,
+                          "manual: " + std::to_string(clusters.size()) + " clusters"});
+    if (!cursor.confirmed()) return fail(Failure::kCancelled, "the user did not confirm a grasp");
+    std::vector<motion::ReachableGrasp> chosen;
+    for (std::size_t i : clusters[cursor.current()]) chosen.push_back(reachable[i]);
+    reachable = std::move(chosen);
+    show("planning the chosen grasp");
+  } else {
+    finish(Stage::kSelectGrasp, c, true, "auto");
+    show("planning");
+  }
 
   c = start();
   motion::PlannerParams planner_params = params_.motion.planner;
@@ -113,6 +160,7 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
   rec.rejected = plan.rejected;
   if (!finish(Stage::kPlan, c, plan.ok(), plan.detail)) return fail(Failure::kIkOrPlanning, plan.detail);
   rec.selected = reachable[plan.grasp].grasp;
+  show("executing");
 
   c = start();
   std::string trouble;
@@ -133,6 +181,7 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed) {
   rec.executed = trouble.empty();
   finish(Stage::kExecute, c, rec.executed, trouble);
   if (!rec.executed) return fail(Failure::kExecute, trouble);
+  show("done");
   return rec;
 }
 

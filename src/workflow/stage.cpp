@@ -25,14 +25,19 @@ const char* name(Failure failure) {
     case Failure::kWrongObject: return "wrong_object";
     case Failure::kExecute: return "execute";
     case Failure::kSimulation: return "simulation";
+    case Failure::kCancelled: return "cancelled";
   }
   return "unknown";
+}
+
+const char* name(Selection selection) {
+  return selection == Selection::kManual ? "manual" : "auto";
 }
 
 std::optional<Failure> parseFailure(const std::string& text) {
   for (Failure f : {Failure::kNone, Failure::kDetectLaser, Failure::kDetectGrasp,
                     Failure::kIkOrPlanning, Failure::kWrongObject, Failure::kExecute,
-                    Failure::kSimulation})
+                    Failure::kSimulation, Failure::kCancelled})
     if (text == name(f)) return f;
   return std::nullopt;
 }

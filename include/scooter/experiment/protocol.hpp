@@ -1,17 +1,27 @@
 #pragma once
-// The paper's protocols run in the twin (DESIGN §4). Isolation (8.1): per trial six random objects
-// of the 30 stand upright on the 46 cm table, at least 2 cm apart; the expert user takes them
-// nearest the arm first (nothing stands between the arm and it), aims, confirms; automatic
-// selection, pick-and-drop. An object that was not retrieved is re-triggered once. The judge
-// (ground truth, twin side) decides detection success (the selected grasp closes on the target)
-// and grasp success (the target ends in the basket).
+// The paper's protocols run in the twin (DESIGN §4).
+//
+// Isolation (8.1): per trial six random objects of the 30 stand upright on the 46 cm table, at
+// least 2 cm apart; the expert user takes them nearest the arm first (nothing stands between the
+// arm and it), aims, confirms; automatic selection, pick-and-drop. An object that was not
+// retrieved is re-triggered once.
+//
+// Selection (8.4): per trial two random objects stand side by side on the table, one of them
+// (a coin flip) the target; one pick-and-drop attempt with automatic selection and one with
+// manual selection, each from the same scene (reset and placed again), with the same sensor
+// noise, aim and planner seeds: the two modes are paired.
+//
+// The judge (ground truth, twin side) decides detection success (the selected grasp closes on the
+// target) and grasp success (the target ends in the basket).
 //
 // Output: <out>/attempts.jsonl, one JSON line per attempt as it finishes. Fields whose names end
-// in `compute_s` are wall-clock; every other field is the same for the same seed and build.
-// A trial's last line carries "trial_done": true. --resume keeps the finished trials' lines and
-// runs the rest from their start (a trial continues from the physical state its earlier attempts
-// left, so a partly written trial is run again from its start, its partial lines replaced: the
-// file ends the same as an uninterrupted run's).
+// in `compute_s` are wall-clock; every other field is the same for the same seed and build,
+// whatever --jobs. A trial's last line carries "trial_done": true. --resume keeps the finished
+// trials' lines and runs the rest from their start (a trial continues from the physical state its
+// earlier attempts left, so a partly written trial is run again from its start, its partial lines
+// replaced). With --jobs J, J trials run at once, each on its own mjData and GL context; lines
+// are written as attempts finish, and when the run ends the file is rewritten in (trial, attempt)
+// order, so it ends the same as a --jobs 1 run's.
 
 #include <cstdint>
 #include <filesystem>
@@ -21,13 +31,15 @@
 namespace scooter::experiment {
 
 struct ProtocolOptions {
-  std::string protocol = "isolation";
-  int trials = 15;
+  std::string protocol = "isolation";  // isolation (8.1) or selection (8.4)
+  int trials = 0;                      // 0: the protocol's own (8.1: 15, 8.4: 50)
   std::uint64_t seed = 1;
-  std::filesystem::path out = "results/isolation";
+  std::filesystem::path out;           // empty: results/<protocol>
+  std::filesystem::path scene;         // empty: scenes/isolation.xml of the project
   bool resume = false;
-  int objects_per_trial = 6;
-  int attempts_per_object = 2;  // the first try and one re-trigger
+  int jobs = 1;                        // trials run in parallel
+  int objects_per_trial = 6;           // isolation
+  int attempts_per_object = 2;         // isolation: the first try and one re-trigger
   std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
   std::string grasp_command;            // template with {full}, {segment}, {out} (see README)
 };
@@ -36,9 +48,13 @@ struct ProtocolSummary {
   int attempts = 0, detected = 0, grasped = 0, trials_run = 0, trials_kept = 0;
 };
 
+/// The protocols `run` knows.
+const char* protocolNames();
+
 /// Runs the protocol, writing and flushing each attempt's line; `progress` gets one line per
 /// attempt. Throws std::invalid_argument for bad options (naming the flag) and
-/// std::runtime_error for an unreadable or foreign results file when resuming.
+/// std::runtime_error for an unreadable scene, or an unreadable or foreign results file when
+/// resuming.
 ProtocolSummary runProtocol(const ProtocolOptions& options,
                             const std::function<void(const std::string&)>& progress);
 

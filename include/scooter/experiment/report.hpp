@@ -15,9 +15,11 @@ struct Rate {
   double high() const;
 };
 
-/// Tables 1 and 2 of the paper (isolation) from DIR/attempts.jsonl: writes table1.md/.csv and
-/// table2.md/.csv into DIR and returns the Markdown. Throws std::runtime_error naming the file
-/// and line for unreadable results.
+/// The paper's tables from DIR/attempts.jsonl, by the protocol its lines name: isolation (8.1)
+/// gives Tables 1 and 2 (table1.csv, table2.csv), selection (8.4) Table 7 (table7.csv); each
+/// also writes tables.md and rates.png (the rates with their intervals beside the paper's) into
+/// DIR and returns the Markdown. Throws std::runtime_error naming the file and line for
+/// unreadable results.
 std::string writeReport(const std::filesystem::path& dir);
 
 struct RegressionRow {
@@ -27,7 +29,8 @@ struct RegressionRow {
   bool dropped = false;  // significant at p < 0.05
 };
 
-/// Compares each success rate of NEW against BASE.
+/// Compares each success rate of NEW against BASE (Detect SR and Grasp SR; for 8.4 per mode).
+/// Throws std::runtime_error when the two are runs of different protocols.
 std::vector<RegressionRow> regress(const std::filesystem::path& base, const std::filesystem::path& now);
 std::string formatRegression(const std::vector<RegressionRow>& rows);
 

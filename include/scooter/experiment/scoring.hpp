@@ -1,8 +1,14 @@
 #pragma once
-// Ground-truth scores of the stack's perception (twin side: uses the object-id images).
+// Ground-truth scores of the stack's perception (twin side: uses the object-id images) and the
+// judge of a pick attempt (ground truth: where the target was, and where it ended).
 
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "scooter/twin/world.hpp"
+#include "scooter/workflow/pick_workflow.hpp"
 
 #include "scooter/perception/point_cloud.hpp"
 #include "scooter/wire/image.hpp"
@@ -20,5 +26,22 @@ struct SegmentScore {
 /// the cloud must carry its sensor and pixel (the un-voxelised fused cloud does).
 SegmentScore scoreSegment(const perception::PointCloud& cloud, const std::vector<int>& segment,
                           const std::vector<wire::Image<std::int16_t>>& object_ids, int target);
+
+/// The judge's detection: most of the grasp's closing points lie on the target (its box, grown
+/// 5 mm, at X_VO: where it stood when the sensors looked).
+bool graspOnTarget(const grasping::Grasp& grasp, const Eigen::Isometry3d& X_VO, const Eigen::Vector3d& size_m);
+
+struct PickJudgement {
+  bool detected = false;   // the selected grasp is on the target
+  bool grasped = false;    // the target is in the basket
+  workflow::Failure failure = workflow::Failure::kNone;
+};
+
+/// Judges a finished pick-and-drop attempt: the stack's own failure, else wrong object when the
+/// selected grasp is not on the target, else execute when the target is not in the basket; a
+/// target in the basket is a success whatever was selected. X_VO: the target at the attempt's
+/// start.
+PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& record,
+                        const std::string& target, const Eigen::Isometry3d& X_VO);
 
 }  // namespace scooter::experiment

@@ -36,12 +36,15 @@ class TwinRobot : public wire::Robot {
     return world_.runGripper(command);
   }
   void showProjectorImage(const wire::ProjectorImage& image) override { projector_ = image; }
+  void showMonitor(const wire::MonitorFrame& frame) override { monitor_ = frame; }
   /// The user's next key: whatever the user callback does (aim, then confirm); nothing without one.
   std::optional<wire::KeyEvent> waitForKey() override { return user_ ? user_() : std::nullopt; }
   double now_s() override { return world_.time_s(); }
 
   void setUser(std::function<std::optional<wire::KeyEvent>()> user) { user_ = std::move(user); }
   const wire::ProjectorImage& projectorImage() const { return projector_; }
+  /// What the monitor shows now (the user looks at it to choose in manual selection).
+  const wire::MonitorFrame& monitor() const { return monitor_; }
   twin::SensorRig& rig() { return rig_; }
 
  private:
@@ -51,10 +54,14 @@ class TwinRobot : public wire::Robot {
   TwinRobotParams params_;
   std::function<std::optional<wire::KeyEvent>()> user_;
   wire::ProjectorImage projector_;
+  wire::MonitorFrame monitor_;
 };
 
 /// The simulated expert at the keys (paper §5.1): for a target, the first press comes after
-/// aiming one beam at it, the second after lighting the second beam to confirm.
+/// aiming one beam at it, the second after lighting the second beam to confirm. In manual
+/// selection the expert then looks at the monitor and at the scene: toggles to the first cluster
+/// (in toggle order) whose gripper outline is on the target, or the one nearest the target if
+/// none is, by the shorter way round, and confirms it.
 class ExpertUser {
  public:
   ExpertUser(twin::World& world, std::uint64_t seed) : world_(world), operator_(seed) {}
@@ -62,9 +69,13 @@ class ExpertUser {
   void pointAt(const std::string& target) {
     target_ = target;
     presses_ = 0;
+    choice_ = -1;
   }
-  /// The key press the workflow waits for; nothing if the beam cannot be made to land on it.
-  std::optional<wire::KeyEvent> press();
+  /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
+  /// cannot be made to land on the target.
+  std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
+  /// The cluster a person would choose for `target` on this monitor frame (-1 if none is shown).
+  static int chooseCluster(const twin::World& world, const std::string& target, const wire::MonitorFrame& monitor);
   /// The order an expert takes objects in: nearest the arm's base first (nothing stands
   /// between the arm and it).
   static std::vector<std::string> order(const twin::World& world, std::vector<std::string> objects);
@@ -74,6 +85,7 @@ class ExpertUser {
   twin::Operator operator_;
   std::string target_;
   int presses_ = 0;
+  int choice_ = -1;
 };
 
 }  // namespace scooter::experiment

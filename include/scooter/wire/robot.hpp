@@ -24,6 +24,8 @@ class Robot {
   virtual MotionResult commandGripper(const GripperCommand& command) = 0;
   /// Shows an image on the projector (an empty image switches it off).
   virtual void showProjectorImage(const ProjectorImage& image) = 0;
+  /// Shows a frame on the handlebar monitor.
+  virtual void showMonitor(const MonitorFrame& frame) = 0;
   /// Waits for the user's next key press; nothing if the user gave up.
   virtual std::optional<KeyEvent> waitForKey() = 0;
   /// The robot's clock in seconds.

@@ -3,7 +3,9 @@
 // stack. Plain values: Eigen and std::vector only, no MuJoCo, PCL or OpenCV types.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,21 @@ struct MotionResult {
 
 /// The image the projector shows (1920 x 1080 grey: 255 lit, 0 dark).
 using ProjectorImage = GrayImage;
+
+/// What the stack shows on the handlebar monitor (the paper's RViz screen): the status line, the
+/// laser point, and in manual selection the grasp clusters with the toggle's current one. Each
+/// cluster is drawn as the gripper outline of its best grasp.
+struct MonitorGrasp {
+  Eigen::Isometry3d X_V_tcp = Eigen::Isometry3d::Identity();  // tcp: z approach, y closing
+  double width_m = 0;
+  int members = 1;  // grasps in the cluster
+};
+struct MonitorFrame {
+  std::string status;
+  std::optional<Eigen::Vector3d> laser_V;
+  std::vector<MonitorGrasp> clusters;
+  int current = -1;  // the toggle's cluster; -1 when none is shown
+};
 
 /// The user's inputs: the key stick and the laser device's buttons.
 enum class Key { kNext, kPrevious, kConfirm, kCancel };

@@ -44,6 +44,8 @@ struct AttemptRecord {
   std::optional<grasping::Grasp> selected;       // the grasp the plan is for
   std::vector<motion::RejectedGrasp> rejected;   // by the planner, with reasons
   bool executed = false;                         // every step ran to its end
+  std::size_t clusters = 0;                      // manual selection: clusters shown
+  int key_presses = 0;                           // manual selection: toggles and the confirm
   const StageRecord* find(Stage s) const;
 };
 
@@ -54,9 +56,11 @@ class PickWorkflow {
                std::shared_ptr<const grasping::GraspDetector> detector = nullptr);
   ~PickWorkflow();
 
-  /// One pick-and-drop attempt; `seed` seeds the planner. Never throws for a failed stage: the
-  /// failure is recorded (a detector that throws is a grasp detection failure).
-  AttemptRecord pickAndDrop(std::uint64_t seed);
+  /// One pick-and-drop attempt; `seed` seeds the planner. Automatic selection plans the ranked
+  /// grasps best first; manual selection shows the grasp clusters on the monitor and plans the
+  /// grasps of the cluster the user confirms (next / previous toggle, confirm). Never throws for a
+  /// failed stage: the failure is recorded (a detector that throws is a grasp detection failure).
+  AttemptRecord pickAndDrop(std::uint64_t seed, Selection selection = Selection::kAutomatic);
 
  private:
   wire::Robot& robot_;

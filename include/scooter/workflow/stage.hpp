@@ -28,7 +28,12 @@ enum class Failure {
   kWrongObject,     // the selected grasp is not on the target
   kExecute,         // the arm moved but the object was not retrieved (or placed)
   kSimulation,      // the physics diverged: the attempt is lost, not the run
+  kCancelled,       // the user gave up (no key press, or cancel, during manual selection)
 };
+
+/// How the grasp is chosen among the reachable ones (paper §7.1, §7.2).
+enum class Selection { kAutomatic, kManual };
+const char* name(Selection selection);
 
 const char* name(Stage stage);
 const char* name(Failure failure);
