@@ -36,6 +36,8 @@ scooter_test(grasp_physics_test SOURCES experiment/grasp_physics_test.cpp LIBS e
              LABELS physics)
 scooter_test(task_plan_test SOURCES experiment/task_plan_test.cpp LIBS experiment motion LABELS physics)
 scooter_test(workflow_test SOURCES experiment/workflow_test.cpp LIBS experiment workflow LABELS physics)
+scooter_test(failure_types_test SOURCES experiment/failure_types_test.cpp LIBS experiment workflow mujoco::mujoco
+  LABELS physics)
 scooter_test(report_test SOURCES experiment/report_test.cpp LIBS experiment LABELS quick)
 scooter_test(protocol_test SOURCES experiment/protocol_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)

@@ -33,9 +33,9 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   // Manual selection: the toggle is on monitor.current.
   const int n = static_cast<int>(monitor.clusters.size());
   if (n == 0 || monitor.current < 0) return key(wire::Key::kConfirm);
-  if (choice_ < 0) choice_ = chooseCluster(world_, target_, monitor);
-  if (monitor.current == choice_) return key(wire::Key::kConfirm);
-  const int ahead = (choice_ - monitor.current + n) % n;
+  const int choice = chooseCluster(world_, target_, monitor);
+  if (monitor.current == choice) return key(wire::Key::kConfirm);
+  const int ahead = (choice - monitor.current + n) % n;
   return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
 }
 
@@ -48,8 +48,7 @@ int ExpertUser::chooseCluster(const twin::World& world, const std::string& targe
   int nearest = 0;
   double nearest_m = std::numeric_limits<double>::infinity();
   const int n = static_cast<int>(monitor.clusters.size());
-  for (int k = 0; k < n; ++k) {
-    const int i = (std::max(monitor.current, 0) + k) % n;  // in toggle order from the current one
+  for (int i = 0; i < n; ++i) {  // in the monitor's order (the stack's best first)
     const Eigen::Vector3d q = X_VO.inverse() * monitor.clusters[i].X_V_tcp.translation();
     const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
     if (outside_m <= 0.005) return i;

@@ -335,9 +335,13 @@ void World::stepOnce() {
 
 bool World::step(int n) {
   for (int i = 0; i < n; ++i) {
-    const int before = data_->warning[mjWARN_BADQACC].number;
+    // MuJoCo resets the state when it finds a bad position, velocity or acceleration; any of the
+    // three is a divergence.
+    const int before = data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number +
+                       data_->warning[mjWARN_BADQACC].number;
     stepOnce();
-    bool bad = data_->warning[mjWARN_BADQACC].number != before;
+    bool bad = data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number +
+                   data_->warning[mjWARN_BADQACC].number != before;
     for (int k = 0; k < model()->nq && !bad; ++k) bad = !std::isfinite(data_->qpos[k]);
     if (bad) {
       diverged_ = true;

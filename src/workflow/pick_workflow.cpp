@@ -115,56 +115,72 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed, Selection selection)
 
   c = start();
   motion::rankGrasps(&reachable, joints.q_rad, segment_cloud, *rec.laser_V, params_.motion.selection);
-  if (selection == Selection::kManual) {
-    // The clusters of the reachable grasps, best-ranked first; the user toggles and confirms.
-    std::vector<Eigen::Vector3d> positions;
-    for (const auto& r : reachable) positions.push_back(r.grasp.position());
-    const auto clusters = motion::clusterCompleteLinkage(positions, params_.motion.selection.cluster_distance_m);
-    rec.clusters = clusters.size();
-    monitor.clusters.clear();
-    for (const auto& members : clusters)
-      monitor.clusters.push_back({motion::tcpPose(reachable[members.front()].grasp),
-                                  reachable[members.front()].grasp.width_m, static_cast<int>(members.size())});
-    motion::ClusterCursor cursor(clusters.size());
-    const double compute_s = c.compute.elapsed_s();
-    const int max_presses = 3 * static_cast<int>(clusters.size()) + 10;
-    while (!cursor.confirmed() && rec.key_presses < max_presses) {
-      monitor.current = static_cast<int>(cursor.current());
-      show("grasp " + std::to_string(cursor.current() + 1) + " of " + std::to_string(cursor.size()) +
-           ": next / previous, confirm");
-      const auto key = robot_.waitForKey();
-      ++rec.key_presses;
-      if (!key || key->key == wire::Key::kCancel) break;
-      if (key->key == wire::Key::kNext) cursor.next();
-      else if (key->key == wire::Key::kPrevious) cursor.previous();
-      else cursor.confirm();
-    }
-    // The user's own time is not the stack's: the stage's compute time is the clustering.
-    rec.stages.push_back({Stage::kSelectGrasp, cursor.confirmed(), compute_s, robot_.now_s() - c.robot_start,
-                          "manual: " + std::to_string(clusters.size()) + " clusters"});
-    if (!cursor.confirmed()) return fail(Failure::kCancelled, "the user did not confirm a grasp");
-    std::vector<motion::ReachableGrasp> chosen;
-    for (std::size_t i : clusters[cursor.current()]) chosen.push_back(reachable[i]);
-    reachable = std::move(chosen);
-    show("planning the chosen grasp");
-  } else {
-    finish(Stage::kSelectGrasp, c, true, "auto");
-    show("planning");
-  }
-
-  c = start();
   motion::PlannerParams planner_params = params_.motion.planner;
   planner_params.seed = seed;
   const motion::MotionPlanner planner(*ik_, world, planner_params);
-  const motion::TaskPlan plan = planner.planPickAndDrop(reachable, joints.q_rad, target);
-  rec.rejected = plan.rejected;
-  if (!finish(Stage::kPlan, c, plan.ok(), plan.detail)) return fail(Failure::kIkOrPlanning, plan.detail);
-  rec.selected = reachable[plan.grasp].grasp;
+  // Plans the whole task for `candidates` (best first) and records the stage.
+  auto plan = [&](const std::vector<motion::ReachableGrasp>& candidates) {
+    const Clock p = start();
+    motion::TaskPlan task = planner.planPickAndDrop(candidates, joints.q_rad, target);
+    rec.rejected.insert(rec.rejected.end(), task.rejected.begin(), task.rejected.end());
+    finish(Stage::kPlan, p, task.ok(), task.detail);
+    if (task.ok()) rec.selected = candidates[task.grasp].grasp;
+    return task;
+  };
+
+  motion::TaskPlan task;
+  if (selection == Selection::kAutomatic) {
+    finish(Stage::kSelectGrasp, c, true, "auto");
+    show("planning");
+    task = plan(reachable);
+  } else {
+    // The clusters of the reachable grasps, best-ranked first, on the monitor; the user toggles
+    // and confirms one; the plan is for its grasps. When the chosen cluster has no plan, the
+    // monitor says so and the user chooses again among the rest.
+    std::vector<Eigen::Vector3d> positions;
+    for (const auto& r : reachable) positions.push_back(r.grasp.position());
+    auto clusters = motion::clusterCompleteLinkage(positions, params_.motion.selection.cluster_distance_m);
+    rec.clusters = clusters.size();
+    std::string note;
+    for (int round = 0; round == 0 || !task.ok(); ++round) {
+      if (clusters.empty()) return fail(Failure::kIkOrPlanning, "no chosen grasp has a plan: " + task.detail);
+      if (round > 0) c = start();
+      monitor.clusters.clear();
+      for (const auto& members : clusters)
+        monitor.clusters.push_back({motion::tcpPose(reachable[members.front()].grasp),
+                                    reachable[members.front()].grasp.width_m, static_cast<int>(members.size())});
+      motion::ClusterCursor cursor(clusters.size());
+      const double compute_s = c.compute.elapsed_s();
+      const int max_presses = rec.key_presses + 3 * static_cast<int>(clusters.size()) + 10;
+      while (!cursor.confirmed() && rec.key_presses < max_presses) {
+        monitor.current = static_cast<int>(cursor.current());
+        show(note + "grasp " + std::to_string(cursor.current() + 1) + " of " + std::to_string(cursor.size()) +
+             ": next / previous, confirm");
+        const auto key = robot_.waitForKey();
+        ++rec.key_presses;
+        if (!key || key->key == wire::Key::kCancel) break;
+        if (key->key == wire::Key::kNext) cursor.next();
+        else if (key->key == wire::Key::kPrevious) cursor.previous();
+        else cursor.confirm();
+      }
+      // The user's own time is not the stack's: the stage's compute time is the clustering.
+      rec.stages.push_back({Stage::kSelectGrasp, cursor.confirmed(), compute_s, robot_.now_s() - c.robot_start,
+                            "manual: " + std::to_string(clusters.size()) + " clusters"});
+      if (!cursor.confirmed()) return fail(Failure::kCancelled, "the user did not confirm a grasp");
+      std::vector<motion::ReachableGrasp> chosen;
+      for (std::size_t i : clusters[cursor.current()]) chosen.push_back(reachable[i]);
+      show("planning the chosen grasp");
+      task = plan(chosen);
+      clusters.erase(clusters.begin() + static_cast<std::ptrdiff_t>(cursor.current()));
+      note = "no plan for that grasp, choose another: ";
+    }
+  }
+  if (!task.ok()) return fail(Failure::kIkOrPlanning, task.detail);
   show("executing");
 
   c = start();
   std::string trouble;
-  for (const auto& step : plan.steps) {
+  for (const auto& step : task.steps) {
     const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm ? robot_.execute(step.trajectory)
                                                                            : robot_.commandGripper(step.gripper);
     if (m.status == wire::MotionStatus::kDiverged) {

@@ -1,6 +1,7 @@
 // The protocol runner's promises (issue 6): the same seed gives the same attempts (every field
-// but the wall-clock compute_s ones), and a run killed mid-way and resumed ends with the same
-// file as an uninterrupted one. Small trials (3 objects) to keep it quick. Label: physics.
+// but the wall-clock compute_s ones) whatever --jobs, and a run killed mid-way and resumed ends
+// with the same file as an uninterrupted one. Small trials (3 objects) to keep it quick.
+// Label: physics.
 
 #include "scooter/experiment/protocol.hpp"
 
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 namespace scooter::experiment {
@@ -45,9 +47,11 @@ TEST(Protocol, SameSeedSameAttemptsAndAResumedRunEndsTheSame) {
   const auto lines_a = repeatable(a.out / "attempts.jsonl");
   ASSERT_GE(lines_a.size(), 6u);  // at least one attempt per object
 
-  const ProtocolOptions b = small("protocol_b");
+  // Again, two trials at once on two simulators: the same file.
+  ProtocolOptions b = small("protocol_b");
+  b.jobs = 2;
   runProtocol(b, quiet);
-  EXPECT_EQ(repeatable(b.out / "attempts.jsonl"), lines_a);
+  EXPECT_EQ(repeatable(b.out / "attempts.jsonl"), lines_a) << "--jobs 2 differs from --jobs 1";
 
   // Killed during trial 1: its first line written, the next cut half way.
   std::vector<std::string> raw;
@@ -91,6 +95,71 @@ TEST(Protocol, AFailingExternalDetectorIsAGraspDetectionFailure) {
   EXPECT_THAT(j["detail"].get<std::string>(), testing::HasSubstr("grasp detector failed"));
 }
 
+// 8.4: per trial an automatic and a manual attempt at one target beside one neighbour, from the
+// same scene; --jobs 2 and --jobs 1 write the same file.
+TEST(Protocol, SelectionPairsTheTwoModesOnOneScene) {
+  const auto quiet = [](const std::string&) {};
+  ProtocolOptions a = small("protocol_sel_a");
+  a.protocol = "selection";
+  a.trials = 3;
+  a.jobs = 2;
+  const ProtocolSummary s = runProtocol(a, quiet);
+  EXPECT_EQ(s.attempts, 6);
+  std::vector<nlohmann::json> lines;
+  {
+    std::ifstream in(a.out / "attempts.jsonl");
+    for (std::string l; std::getline(in, l);) lines.push_back(nlohmann::json::parse(l));
+  }
+  ASSERT_EQ(lines.size(), 6u);
+  for (int t = 0; t < 3; ++t) {
+    const auto& autom = lines[2 * t];
+    const auto& manual = lines[2 * t + 1];
+    EXPECT_EQ(autom["trial"], t);
+    EXPECT_EQ(autom["mode"], "auto");
+    EXPECT_EQ(manual["mode"], "manual");
+    EXPECT_EQ(autom["target"], manual["target"]);
+    EXPECT_EQ(autom["neighbour"], manual["neighbour"]);
+    EXPECT_NE(autom["target"], autom["neighbour"]);
+    // Paired: the same scene, noise and aim give the same perception in both modes.
+    EXPECT_EQ(autom["laser_detected"], manual["laser_detected"]);
+    EXPECT_EQ(autom["grasps"], manual["grasps"]);
+    EXPECT_EQ(autom["reachable"], manual["reachable"]);
+    if (manual["reachable"].get<int>() > 0) {
+      EXPECT_GT(manual["clusters"].get<int>(), 0);
+      EXPECT_GE(manual["key_presses"].get<int>(), 1);
+    }
+    EXPECT_TRUE(manual.value("trial_done", false));
+  }
+  ProtocolOptions b = small("protocol_sel_b");
+  b.protocol = "selection";
+  b.trials = 3;
+  runProtocol(b, quiet);
+  EXPECT_EQ(repeatable(b.out / "attempts.jsonl"), repeatable(a.out / "attempts.jsonl"));
+}
+
+// A detector that crashes, or writes garbage, fails that attempt's grasp detection with its
+// reason; the run goes on.
+TEST(Protocol, ACrashingOrGarbageDetectorFailsTheAttemptNotTheRun) {
+  for (const auto& [name, command, reason] :
+       {std::tuple{"crash", "kill -SEGV $$ {full} {segment} {out}", "grasp detector failed"},
+        std::tuple{"garbage", "echo 'grasps: 12' > {out} {full} {segment}", "grasp detector failed"}}) {
+    ProtocolOptions o = small(std::string("protocol_detector_") + name);
+    o.trials = 1;
+    o.objects_per_trial = 1;
+    o.attempts_per_object = 2;
+    o.grasp_detector = "external";
+    o.grasp_command = command;
+    const ProtocolSummary s = runProtocol(o, [](const std::string&) {});
+    EXPECT_EQ(s.attempts, 2) << name;
+    std::ifstream in(o.out / "attempts.jsonl");
+    for (std::string line; std::getline(in, line);) {
+      const auto j = nlohmann::json::parse(line);
+      EXPECT_EQ(j["failure"], "detect_grasp") << name << ": " << line;
+      EXPECT_THAT(j["detail"].get<std::string>(), testing::HasSubstr(reason)) << name;
+    }
+  }
+}
+
 TEST(Protocol, BadOptionsAreClearErrors) {
   using testing::HasSubstr;
   using testing::ThrowsMessage;
@@ -101,6 +170,13 @@ TEST(Protocol, BadOptionsAreClearErrors) {
   o = small("protocol_bad");
   o.trials = -1;
   EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--trials")));
+  o = small("protocol_bad");
+  o.jobs = 0;
+  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--jobs")));
+  o = small("protocol_bad");
+  o.scene = "/nonexistent/kitchen.xml";
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("--scene /nonexistent/kitchen.xml: no such file")));
   o = small("protocol_bad");
   o.grasp_detector = "gpd";
   EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("ours or external")));

@@ -60,8 +60,8 @@ class TwinRobot : public wire::Robot {
 /// The simulated expert at the keys (paper §5.1): for a target, the first press comes after
 /// aiming one beam at it, the second after lighting the second beam to confirm. In manual
 /// selection the expert then looks at the monitor and at the scene: toggles to the first cluster
-/// (in toggle order) whose gripper outline is on the target, or the one nearest the target if
-/// none is, by the shorter way round, and confirms it.
+/// (in the monitor's order) whose gripper outline is on the target, or the one nearest the target
+/// if none is, by the shorter way round, and confirms it.
 class ExpertUser {
  public:
   ExpertUser(twin::World& world, std::uint64_t seed) : world_(world), operator_(seed) {}
@@ -69,7 +69,6 @@ class ExpertUser {
   void pointAt(const std::string& target) {
     target_ = target;
     presses_ = 0;
-    choice_ = -1;
   }
   /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
   /// cannot be made to land on the target.
@@ -85,7 +84,6 @@ class ExpertUser {
   twin::Operator operator_;
   std::string target_;
   int presses_ = 0;
-  int choice_ = -1;
 };
 
 }  // namespace scooter::experiment
