@@ -10,7 +10,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libmujoco-dev libosmesa6-dev libeigen3-dev libpcl-dev libfcl-dev libompl-dev libopencv-dev
   liburdfdom-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev time
 )
 
 install_missing_packages() {
