@@ -100,6 +100,7 @@ scooter_library(twin
     src/twin/sensor_rig.cpp
     src/twin/arm_driver.cpp
     src/twin/operator.cpp
+    src/twin/driver.cpp
   PUBLIC wire
   PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads)
 

@@ -25,6 +25,7 @@ scooter_test(depth_noise_test SOURCES twin/depth_noise_test.cpp LIBS twin LABELS
 scooter_test(sensor_test SOURCES twin/sensor_rig_test.cpp LIBS twin perception mujoco::mujoco
              LABELS render)
 scooter_test(physics_test SOURCES twin/physics_test.cpp LIBS twin motion LABELS physics)
+scooter_test(driver_test SOURCES twin/driver_test.cpp LIBS twin LABELS physics)
 scooter_test(perception_test
              SOURCES perception/cloud_fusion_test.cpp perception/laser_detector_test.cpp
                      perception/segmenter_test.cpp

@@ -19,6 +19,7 @@
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/scoring.hpp"
 #include "scooter/experiment/twin_robot.hpp"
+#include "scooter/twin/driver.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
 #include "scooter/wire/seed.hpp"
@@ -271,23 +272,111 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   }
 }
 
+/// 8.2: ten objects on the kitchen's four surfaces; for each, in random order, the user drives
+/// from Start Point 1 up to it and triggers until it is retrieved or the retry limit is reached.
+void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
+  const ProtocolOptions& o = s.o;
+  const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
+  std::mt19937_64 rng(trial_seed);
+  twin::World& world = w.world;
+  world.reset();
+  // Two objects that can be taken from the side go on the middle shelf (the arm does not fit
+  // above them there), then three, three and two on the others.
+  std::vector<std::string> pool = shuffledNames(s.catalogue, rng);
+  const std::vector<std::pair<std::string, int>> layout = {
+      {"shelf_middle", 2}, {"table73", 3}, {"table31", 3}, {"shelf_top", 2}};
+  std::map<std::string, std::string> surface_of;
+  std::vector<std::string> objects;
+  for (const auto& [surface, count] : layout) {
+    std::vector<std::string> here;
+    for (auto it = pool.begin(); it != pool.end() && static_cast<int>(here.size()) < count;) {
+      if (surface == "shelf_middle" && s.catalogue.get(*it).top_down_only) {
+        ++it;
+        continue;
+      }
+      here.push_back(*it);
+      it = pool.erase(it);
+    }
+    const twin::Surface& top = s.scene->surface(surface);
+    for (const auto& p : randomPlacements(*s.scene, top, here, 0.02, rng))
+      world.placeOnSurface(p.object, top, p.x_m, p.y_m, p.yaw_rad);
+    for (const auto& name : here) surface_of[name] = surface, objects.push_back(name);
+  }
+  settle(world, t);
+  std::shuffle(objects.begin(), objects.end(), rng);
+
+  twin::SensorRigOptions rig;
+  rig.seed = trial_seed;
+  rig.sunlight = o.sunlight;
+  TwinRobot robot(world, w.renderer, rig);
+  ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
+  robot.setUser([&] { return user.press(robot.monitor()); });
+  workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+  const twin::Pose2d start = s.scene->startPoint("start_point_1").value_or(s.scene->defaultStart());
+  std::normal_distribution<double> parking(0.0, 1.0);
+  int n = 0;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const std::string& object = objects[i];
+    // Back at Start Point 1 (that drive is not timed, as in the paper), then up to the object:
+    // the person parks with it in front of the arm, within their own parking error.
+    world.setBasePose(start);
+    world.stepFor(0.2);
+    const twin::Surface& surface = s.scene->surface(surface_of[object]);
+    const Eigen::Vector3d p_S = surface.X_WS.inverse() * world.objectPose(object).translation();
+    const double along = std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x());
+    // As close as is comfortable (0.75 m: the arm's shoulder clear of the edge), never closer
+    // than the scooter fits (it does not bump the furniture).
+    const double x_along = along + o.parking_sigma_m * parking(rng);
+    const double standoff = std::max(twin::clearStandoff(world, surface, x_along),
+                                     0.75 + o.parking_sigma_m * parking(rng));
+    twin::Pose2d goal = twin::parkingPose(surface, x_along, standoff);
+    goal.yaw_rad += o.parking_sigma_rad * parking(rng);
+    const twin::DriveResult drive = twin::driveTo(world, goal);
+    for (int k = 0; k < o.attempts_per_task; ++k) {
+      const Judged r = attempt(world, user, flow, object, wire::deriveSeed(trial_seed, 100 + n),
+                               workflow::Selection::kAutomatic);
+      json j = attemptLine(o, t, n++, object, r.record, r.judgement);
+      j["task"] = static_cast<int>(i);
+      j["retry"] = k;
+      j["surface"] = surface_of[object];
+      j["driving_twin_s"] = k == 0 ? std::round(1e6 * drive.duration_s) / 1e6 : 0.0;
+      j["driving_m"] = k == 0 ? std::round(1e4 * drive.path_m) / 1e4 : 0.0;
+      if (k == 0 && !drive.arrived) j["driving_detail"] = drive.detail;
+      const bool grasped = r.judgement.grasped;
+      const bool last = grasped || k + 1 == o.attempts_per_task;
+      if (last) j["task_done"] = true, j["task_success"] = grasped;
+      if (last && i + 1 == objects.size()) j["trial_done"] = true;
+      char what[96];
+      std::snprintf(what, sizeof what, "trial %d/%d  %s on %s%s", t + 1, o.trials, object.c_str(),
+                    surface_of[object].c_str(), k ? " (again)" : "");
+      sink.write(j, r.judgement, what);
+      if (grasped) {
+        world.stowObject(object);  // the user empties the basket
+        break;
+      }
+    }
+  }
+}
+
 }  // namespace
 
-const char* protocolNames() { return "isolation (8.1), selection (8.4)"; }
+const char* protocolNames() { return "isolation (8.1), insitu (8.2), selection (8.4)"; }
 
 ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<void(const std::string&)>& progress) {
   ProtocolOptions o = options;
-  const bool isolation = o.protocol == "isolation", selection = o.protocol == "selection";
-  if (!isolation && !selection)
+  const bool isolation = o.protocol == "isolation", selection = o.protocol == "selection",
+             insitu = o.protocol == "insitu";
+  if (!isolation && !selection && !insitu)
     throw std::invalid_argument("unknown protocol '" + o.protocol + "' (this build runs: " + protocolNames() + ")");
-  if (o.trials == 0) o.trials = isolation ? 15 : 50;
+  if (o.trials == 0) o.trials = isolation ? 15 : insitu ? 5 : 50;
+  if (o.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
   if (o.trials < 1) throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
   if (o.jobs < 1 || o.jobs > 64) throw std::invalid_argument("--jobs must be in 1 .. 64 (got " + std::to_string(o.jobs) + ")");
   if (o.objects_per_trial < 1 || o.objects_per_trial > 30)
     throw std::invalid_argument("objects per trial must be in 1 .. 30");
   if (o.attempts_per_object < 1) throw std::invalid_argument("attempts per object must be >= 1");
   if (o.out.empty()) o.out = std::filesystem::path("results") / o.protocol;
-  if (o.scene.empty()) o.scene = wire::projectRoot() / "scenes" / "isolation.xml";
+  if (o.scene.empty()) o.scene = wire::projectRoot() / "scenes" / (insitu ? "kitchen_insitu.xml" : "isolation.xml");
   if (!std::filesystem::is_regular_file(o.scene))
     throw std::invalid_argument("--scene " + o.scene.string() + ": no such file (an MJCF scene, e.g. scenes/isolation.xml)");
   std::shared_ptr<const grasping::GraspDetector> detector;
@@ -320,7 +409,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
   std::vector<int> pending;
   for (int t = 0; t < o.trials; ++t)
     if (!kept.count(t)) pending.push_back(t);
-  const int expected = static_cast<int>(pending.size()) * (isolation ? o.objects_per_trial * 6 / 5 : 2);
+  const int expected = static_cast<int>(pending.size()) * (isolation ? o.objects_per_trial * 6 / 5 : insitu ? 13 : 2);
   auto sink = std::make_unique<Sink>(file, progress, expected);
 
   std::atomic<std::size_t> next{0};
@@ -336,6 +425,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
       }
       for (std::size_t i; !stop && (i = next++) < pending.size();) {
         if (isolation) isolationTrial(pending[i], shared, *worker, *sink);
+        else if (insitu) insituTrial(pending[i], shared, *worker, *sink);
         else selectionTrial(pending[i], shared, *worker, *sink);
       }
     } catch (...) {

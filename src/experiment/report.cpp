@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -63,7 +64,7 @@ std::string protocolOf(const std::vector<json>& attempts, const std::filesystem:
   for (const auto& a : attempts)
     if (a.value("protocol", "isolation") != p)
       throw std::runtime_error(dir.string() + ": mixes protocols " + p + " and " + a.value("protocol", "isolation"));
-  if (p != "isolation" && p != "selection") throw std::runtime_error(dir.string() + ": unknown protocol '" + p + "'");
+  if (p != "isolation" && p != "selection" && p != "insitu") throw std::runtime_error(dir.string() + ": unknown protocol '" + p + "'");
   return p;
 }
 
@@ -101,6 +102,60 @@ double Rate::high() const {
 
 namespace {
 
+/// The paper's timing table: mean seconds per stage over the attempts where that stage succeeded
+/// (the paper's rule), compute (wall clock of the stack) and twin (simulated physical time), and
+/// the mean successful attempt. `paper`: acquire, laser, grasp detection, filter, planning,
+/// execution, attempt.
+struct Timing {
+  std::string md, csv;
+};
+Timing timingTable(const std::vector<json>& attempts, const std::array<double, 7>& paper) {
+  struct Row {
+    const char* label;
+    std::vector<const char*> stages;
+  };
+  const std::vector<Row> rows = {{"acquire", {"acquire"}},
+                                 {"laser detection", {"detect_laser"}},
+                                 {"grasp detection", {"segment", "detect_grasps"}},
+                                 {"grasp filter", {"filter_grasps"}},
+                                 {"planning", {"select_grasp", "plan"}},
+                                 {"execution", {"execute"}}};
+  Timing out;
+  out.md = "| stage | twin compute | twin physical | paper |\n|---|---|---|---|\n";
+  out.csv = "stage,compute_s,twin_s,n,paper_s\n";
+  char b[256];
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    double compute = 0, twin = 0;
+    int n = 0;
+    for (const auto& a : attempts) {
+      bool all = true;
+      double c = 0, t = 0;
+      for (const char* s : rows[k].stages) {
+        if (!a["stages"].contains(s) || !a["stages"][s].value("ok", false)) { all = false; break; }
+        c += a["stages"][s].value("compute_s", 0.0);
+        t += a["stages"][s].value("twin_s", 0.0);
+      }
+      if (!all) continue;
+      compute += c, twin += t, ++n;
+    }
+    if (n) compute /= n, twin /= n;
+    std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | %.1f |\n", rows[k].label, compute, twin, paper[k]);
+    out.md += b;
+    std::snprintf(b, sizeof b, "%s,%.4f,%.4f,%d,%.1f\n", rows[k].label, compute, twin, n, paper[k]);
+    out.csv += b;
+  }
+  double compute = 0, twin = 0;
+  int n = 0;
+  for (const auto& a : attempts)
+    if (a["grasp_success"].get<bool>()) compute += a.value("compute_s", 0.0), twin += a.value("twin_s", 0.0), ++n;
+  if (n) compute /= n, twin /= n;
+  std::snprintf(b, sizeof b, "| attempt (successful) | %.2f | %.1f | %.1f |\n", compute, twin, paper[6]);
+  out.md += b;
+  std::snprintf(b, sizeof b, "attempt,%.4f,%.4f,%d,%.1f\n", compute, twin, n, paper[6]);
+  out.csv += b;
+  return out;
+}
+
 std::string isolationReport(const std::vector<json>& attempts, const std::filesystem::path& out) {
   const Rates r = rates(attempts);
   std::string md = "## Table 1: isolation (8.1), success rates with 95% Wilson intervals\n\n"
@@ -114,55 +169,9 @@ std::string isolationReport(const std::vector<json>& attempts, const std::filesy
                 r.grasp.successes, r.grasp.trials, r.grasp.value(), r.grasp.low(), r.grasp.high());
   csv1 += b;
 
-  // Table 2: mean seconds per stage over the attempts where that stage succeeded (the paper's
-  // rule), compute (wall clock of the stack) and twin (simulated physical time).
-  struct Row {
-    const char* label;
-    std::vector<const char*> stages;
-    double paper;
-  };
-  const std::vector<Row> rows = {{"acquire", {"acquire"}, 8.0},
-                                 {"laser detection", {"detect_laser"}, 5.8},
-                                 {"grasp detection", {"segment", "detect_grasps"}, 7.4},
-                                 {"grasp filter", {"filter_grasps"}, 1.6},
-                                 {"planning", {"select_grasp", "plan"}, 2.4},
-                                 {"execution", {"execute"}, 24.2}};
-  md += "\n## Table 2: timing per stage (s), mean over successful stages\n\n"
-        "| stage | twin compute | twin physical | paper |\n|---|---|---|---|\n";
-  std::string csv2 = "stage,compute_s,twin_s,n,paper_s\n";
-  double attempt_compute = 0, attempt_twin = 0;
-  int attempt_n = 0;
-  for (const auto& a : attempts)
-    if (a["grasp_success"].get<bool>()) {
-      attempt_compute += a.value("compute_s", 0.0);
-      attempt_twin += a.value("twin_s", 0.0);
-      ++attempt_n;
-    }
-  for (const auto& row : rows) {
-    double compute = 0, twin = 0;
-    int n = 0;
-    for (const auto& a : attempts) {
-      bool all = true;
-      double c = 0, t = 0;
-      for (const char* s : row.stages) {
-        if (!a["stages"].contains(s) || !a["stages"][s].value("ok", false)) { all = false; break; }
-        c += a["stages"][s].value("compute_s", 0.0);
-        t += a["stages"][s].value("twin_s", 0.0);
-      }
-      if (!all) continue;
-      compute += c, twin += t, ++n;
-    }
-    if (n) compute /= n, twin /= n;
-    std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | %.1f |\n", row.label, compute, twin, row.paper);
-    md += b;
-    std::snprintf(b, sizeof b, "%s,%.4f,%.4f,%d,%.1f\n", row.label, compute, twin, n, row.paper);
-    csv2 += b;
-  }
-  if (attempt_n) attempt_compute /= attempt_n, attempt_twin /= attempt_n;
-  std::snprintf(b, sizeof b, "| attempt (successful) | %.2f | %.1f | 51.7 |\n", attempt_compute, attempt_twin);
-  md += b;
-  std::snprintf(b, sizeof b, "attempt,%.4f,%.4f,%d,51.7\n", attempt_compute, attempt_twin, attempt_n);
-  csv2 += b;
+  const Timing timing = timingTable(attempts, {8.0, 5.8, 7.4, 1.6, 2.4, 24.2, 51.7});
+  md += "\n## Table 2: timing per stage (s), mean over successful stages\n\n" + timing.md;
+  const std::string csv2 = timing.csv;
   md += "\nThe twin's user takes no time for the aim and the key presses (the paper excludes the "
         "user's time too). Twin physical time: sensor switching (0.3 s per sensor, two captures), "
         "arm and gripper motion.\n";
@@ -171,6 +180,90 @@ std::string isolationReport(const std::vector<json>& attempts, const std::filesy
   std::ofstream(out / "table2.csv") << csv2;
   writeRateChart(out / "rates.png", "Isolation (8.1): success rates, twin and paper",
                  {{"Detect SR", r.detect, 0.923}, {"Grasp SR", r.grasp, 0.938}});
+  md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
+  return md;
+}
+
+/// Tasks (one object each) of an in-situ run: their attempts, in order.
+std::vector<std::vector<const json*>> tasks(const std::vector<json>& attempts) {
+  std::map<std::pair<int, int>, std::vector<const json*>> by;
+  for (const auto& a : attempts) by[{a.value("trial", 0), a.value("task", 0)}].push_back(&a);
+  std::vector<std::vector<const json*>> out;
+  for (auto& [key, list] : by) out.push_back(list);
+  return out;
+}
+
+Rate taskRate(const std::vector<json>& attempts) {
+  Rate r;
+  for (const auto& task : tasks(attempts)) {
+    r.trials++;
+    bool ok = false;
+    for (const json* a : task) ok = ok || a->value("grasp_success", false);
+    r.successes += ok;
+  }
+  return r;
+}
+
+std::string insituReport(const std::vector<json>& attempts, const std::filesystem::path& out) {
+  // Table 3: the task success rate and each failure type over the attempts that could meet it
+  // (the paper's denominators: laser and wrong object over all attempts, planning over those
+  // with grasps, execution over those executed on the target).
+  const Rate task = taskRate(attempts);
+  Rate laser, grasp, plan, wrong, execute;
+  for (const auto& a : attempts) {
+    const std::string f = a.value("failure", "");
+    const json& st = a["stages"];
+    laser.trials++, laser.successes += f == "detect_laser";
+    wrong.trials++, wrong.successes += f == "wrong_object";
+    if (st.contains("segment")) grasp.trials++, grasp.successes += f == "detect_grasp";
+    if (st.contains("filter_grasps")) plan.trials++, plan.successes += f == "ik_planning";
+    if (st.contains("execute") && f != "wrong_object") execute.trials++, execute.successes += f == "execute";
+  }
+  std::string md = "## Table 3: grasping in situ (8.2), with 95% Wilson intervals\n\n"
+                   "| | twin | paper (real robot) |\n|---|---|---|\n";
+  md += "| Task SR | " + percent(task) + " | 96.0% (48/50) |\n";
+  md += "| Detect laser failure | " + percent(laser) + " | 10.3% (7/68) |\n";
+  md += "| Detect grasp failure | " + percent(grasp) + " | n.a. |\n";
+  md += "| Plan grasp failure | " + percent(plan) + " | 10.3% (6/58) |\n";
+  md += "| Wrong object failure | " + percent(wrong) + " | 4.4% (3/68) |\n";
+  md += "| Execute grasp failure | " + percent(execute) + " | 4.0% (2/50) |\n";
+  std::string csv3 = "rate,count,trials,value,ci_low,ci_high,paper\n";
+  char b[256];
+  for (const auto& [name, r, paper] : {std::tuple{"task_sr", task, 0.96}, std::tuple{"detect_laser", laser, 0.103},
+                                       std::tuple{"detect_grasp", grasp, -1.0}, std::tuple{"plan_grasp", plan, 0.103},
+                                       std::tuple{"wrong_object", wrong, 0.044}, std::tuple{"execute_grasp", execute, 0.04}}) {
+    std::snprintf(b, sizeof b, "%s,%d,%d,%.4f,%.4f,%.4f,%s\n", name, r.successes, r.trials, r.value(), r.low(), r.high(),
+                  paper < 0 ? "" : std::to_string(paper).c_str());
+    csv3 += b;
+  }
+
+  // Table 4: timing, with driving and the task totals.
+  const Timing timing = timingTable(attempts, {8.6, 6.0, 4.7, 1.6, 2.9, 24.3, 50.7});
+  double driving = 0, system_total = 0;
+  int driven = 0, done = 0;
+  for (const auto& t : tasks(attempts)) {
+    double d = 0, sum = 0;
+    bool ok = false;
+    for (const json* a : t) d += a->value("driving_twin_s", 0.0), sum += a->value("twin_s", 0.0), ok = ok || a->value("grasp_success", false);
+    driving += d, ++driven;
+    if (ok) system_total += sum + d, ++done;
+  }
+  if (driven) driving /= driven;
+  if (done) system_total /= done;
+  md += "\n## Table 4: timing in situ (s), mean over successful stages\n\n" + timing.md;
+  std::snprintf(b, sizeof b, "| driving (per task) | | %.1f | 11.4 |\n| task total (successful: attempts + driving) | | %.1f | 57.7 |\n",
+                driving, system_total);
+  md += b;
+  std::string csv4 = timing.csv;
+  std::snprintf(b, sizeof b, "driving,,%.4f,%d,11.4\ntask_total,,%.4f,%d,57.7\n", driving, driven, system_total, done);
+  csv4 += b;
+  md += "\nThe paper's task total of 57.7 s is its system task total (69.0 s with the user's own time); "
+        "the twin's user takes no time. Driving: from Start Point 1 to the parking spot, in physics.\n";
+  std::ofstream(out / "table3.csv") << csv3;
+  std::ofstream(out / "table4.csv") << csv4;
+  writeRateChart(out / "rates.png", "In situ (8.2): task success and failure rates, twin and paper",
+                 {{"Task SR", task, 0.96}, {"laser", laser, 0.103}, {"plan", plan, 0.103},
+                  {"wrong obj.", wrong, 0.044}, {"execute", execute, 0.04}});
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
   return md;
 }
@@ -230,10 +323,32 @@ std::string writeReport(const std::filesystem::path& dir) {
   const auto attempts = readAttempts(dir);
   const std::filesystem::path out = std::filesystem::is_directory(dir) ? dir : dir.parent_path();
   const std::string protocol = protocolOf(attempts, dir);
-  const std::string md = protocol == "selection" ? selectionReport(attempts, out) : isolationReport(attempts, out);
+  const std::string md = protocol == "selection" ? selectionReport(attempts, out)
+                         : protocol == "insitu"  ? insituReport(attempts, out)
+                                                 : isolationReport(attempts, out);
   std::ofstream(out / "tables.md") << md;
   return md;
 }
+
+namespace {
+
+/// One-sided two-proportion z-test for a drop from `base` to `now`.
+RegressionRow compare(const std::string& rate, const Rate& base, const Rate& now) {
+  RegressionRow row;
+  row.rate = rate;
+  row.base = base;
+  row.now = now;
+  if (base.trials && now.trials) {
+    const double pooled = static_cast<double>(base.successes + now.successes) / (base.trials + now.trials);
+    const double se = std::sqrt(pooled * (1 - pooled) * (1.0 / base.trials + 1.0 / now.trials));
+    const double z = se > 0 ? (base.value() - now.value()) / se : 0;  // > 0: a drop
+    row.p_value = 0.5 * std::erfc(z / std::sqrt(2.0));
+    row.dropped = row.p_value < 0.05 && now.value() < base.value();
+  }
+  return row;
+}
+
+}  // namespace
 
 std::vector<RegressionRow> regress(const std::filesystem::path& base, const std::filesystem::path& now) {
   const auto base_attempts = readAttempts(base), now_attempts = readAttempts(now);
@@ -246,21 +361,10 @@ std::vector<RegressionRow> regress(const std::filesystem::path& base, const std:
   std::vector<RegressionRow> rows;
   for (const auto& [mode, suffix] : groups) {
     const Rates a = rates(base_attempts, mode), b = rates(now_attempts, mode);
-    for (const auto& [name, ra, rb] : {std::tuple{"Detect SR", a.detect, b.detect}, std::tuple{"Grasp SR", a.grasp, b.grasp}}) {
-      RegressionRow row;
-      row.rate = name + suffix;
-      row.base = ra;
-      row.now = rb;
-      if (ra.trials && rb.trials) {
-        const double pooled = static_cast<double>(ra.successes + rb.successes) / (ra.trials + rb.trials);
-        const double se = std::sqrt(pooled * (1 - pooled) * (1.0 / ra.trials + 1.0 / rb.trials));
-        const double z = se > 0 ? (ra.value() - rb.value()) / se : 0;  // > 0: a drop
-        row.p_value = 0.5 * std::erfc(z / std::sqrt(2.0));
-        row.dropped = row.p_value < 0.05 && rb.value() < ra.value();
-      }
-      rows.push_back(row);
-    }
+    for (const auto& [name, ra, rb] : {std::tuple{"Detect SR", a.detect, b.detect}, std::tuple{"Grasp SR", a.grasp, b.grasp}})
+      rows.push_back(compare(name + suffix, ra, rb));
   }
+  if (protocol == "insitu") rows.insert(rows.begin(), compare("Task SR", taskRate(base_attempts), taskRate(now_attempts)));
   return rows;
 }
 

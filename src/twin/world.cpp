@@ -73,6 +73,22 @@ void World::driveBase(double forward_mps, double yaw_rate_radps) {
   drive_yaw_rate_radps_ = yaw_rate_radps;
 }
 
+std::optional<std::string> World::scooterContact() const {
+  const mjModel* m = model();
+  const int scooter = scene_->robot().scooter_body;
+  auto name = [&](int g) {
+    const char* n = mj_id2name(m, mjOBJ_GEOM, g);
+    return n ? std::string(n) : "geom " + std::to_string(g) + " of " + mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+  };
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const bool a = m->body_rootid[m->geom_bodyid[c.geom1]] == scooter;
+    const bool b = m->body_rootid[m->geom_bodyid[c.geom2]] == scooter;
+    if (a != b) return a ? name(c.geom1) + " / " + name(c.geom2) : name(c.geom2) + " / " + name(c.geom1);
+  }
+  return std::nullopt;
+}
+
 // ---- objects ------------------------------------------------------------------------------------
 
 void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) {

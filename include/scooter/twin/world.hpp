@@ -53,6 +53,9 @@ class World {
   Eigen::Isometry3d X_WV() const;
   /// Drives with a forward speed and a yaw rate in the vehicle frame until changed.
   void driveBase(double forward_mps, double yaw_rate_radps);
+  /// The first contact (now, as last computed) between the scooter with its arm and anything
+  /// else, as "<scooter geom> / <other geom>", or nothing.
+  std::optional<std::string> scooterContact() const;
 
   // ---- objects ----
   /// Puts an object at a pose (its bounding-box centre) at rest.

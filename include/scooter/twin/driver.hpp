@@ -1,0 +1,47 @@
+#pragma once
+// The user at the scooter's tiller (twin side, DESIGN §4 rows 8.2 and 8.3): drives the planar base
+// in physics as a person does when parking at a surface: turn towards a point in front of the
+// parking spot, drive there, turn to face the surface, roll in and stop. Speeds ramp (a held
+// object feels the accelerations); a base that is blocked stops where it is. The twin's clock
+// charges the time the drive took.
+
+#include <string>
+
+#include "scooter/twin/scene_model.hpp"
+#include "scooter/twin/world.hpp"
+
+namespace scooter::twin {
+
+struct DriveParams {
+  double speed_mps = 0.5;         // a mobility scooter indoors
+  double yaw_rate_radps = 0.6;
+  double accel_mps2 = 0.5;        // speed ramps, forward and in yaw (rad/s^2 for yaw)
+  double staging_m = 0.7;         // the last straight roll-in to the parking spot
+  double control_period_s = 0.02;
+  double position_tolerance_m = 0.02;
+  double yaw_tolerance_rad = 0.015;
+  double timeout_factor = 3;      // a leg gives up after this times its nominal duration
+};
+
+struct DriveResult {
+  bool arrived = false;
+  double duration_s = 0;  // twin time
+  double path_m = 0;      // distance the base travelled
+  Pose2d final_pose;
+  std::string detail;     // which leg stopped short, when one did
+};
+
+/// The parking pose in front of `surface`: facing it (the surface's yaw), the vehicle's origin
+/// `standoff_m` back from the front edge, `x_along_m` along the front edge from its centre.
+Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m = 0.75);
+
+/// The nearest standoff (in 1 cm steps, from 1.5 m in) at which the scooter with its arm at
+/// home, parked at `x_along_m`, touches nothing, plus `margin_m`: how close a person can roll up
+/// (the arm's pedestal does not fit under a coffee table or a shelf's lower board). The base is
+/// put back where it was.
+double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m = 0.03);
+
+/// Drives from where the scooter stands to `goal` (turn, straight, turn, roll in, align).
+DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& params = {});
+
+}  // namespace scooter::twin

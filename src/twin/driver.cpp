@@ -1,0 +1,121 @@
+#include "scooter/twin/driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace scooter::twin {
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+
+/// The yaw that points the vehicle's forward (+y) along a world direction.
+double yawFacing(double dx, double dy) { return std::atan2(dy, dx) - M_PI / 2; }
+
+class Leg {
+ public:
+  Leg(World& world, const DriveParams& p, DriveResult* result) : world_(world), p_(p), result_(result) {}
+
+  /// Steps physics one control period at a commanded (forward, yaw rate), ramped.
+  bool command(double forward, double yaw_rate) {
+    const double dv = p_.accel_mps2 * p_.control_period_s;
+    v_ = std::clamp(forward, v_ - dv, v_ + dv);
+    w_ = std::clamp(yaw_rate, w_ - dv * 2, w_ + dv * 2);
+    world_.driveBase(v_, w_);
+    const Pose2d before = world_.basePose();
+    const bool ok = world_.stepFor(p_.control_period_s);
+    const Pose2d after = world_.basePose();
+    result_->path_m += std::hypot(after.x_m - before.x_m, after.y_m - before.y_m);
+    return ok;
+  }
+  /// Turns in place to `yaw`; false if it timed out or diverged.
+  bool turn(double yaw) {
+    const double nominal = std::abs(wrap(yaw - world_.basePose().yaw_rad)) / p_.yaw_rate_radps + 1.0;
+    for (double t = 0; t < p_.timeout_factor * nominal; t += p_.control_period_s) {
+      const double err = wrap(yaw - world_.basePose().yaw_rad);
+      if (std::abs(err) < p_.yaw_tolerance_rad && std::abs(w_) < 0.05) return stop();
+      // Slow down into the goal: at most the rate that can still brake in the remaining angle.
+      const double brake = std::sqrt(2 * 2 * p_.accel_mps2 * std::abs(err));
+      if (!command(0, std::copysign(std::min({p_.yaw_rate_radps, brake, 3 * std::abs(err) + 0.05}), err))) return false;
+    }
+    return false;
+  }
+  /// Drives straight to (x, y), steering at it; false if blocked (timed out) or diverged.
+  bool straight(double x, double y, bool reverse_ok = false) {
+    const Pose2d start = world_.basePose();
+    const double nominal = std::hypot(x - start.x_m, y - start.y_m) / p_.speed_mps + 2.0;
+    for (double t = 0; t < p_.timeout_factor * nominal; t += p_.control_period_s) {
+      const Pose2d now = world_.basePose();
+      const double fx = -std::sin(now.yaw_rad), fy = std::cos(now.yaw_rad);
+      const double dx = x - now.x_m, dy = y - now.y_m;
+      const double along = dx * fx + dy * fy;
+      if (std::hypot(dx, dy) < p_.position_tolerance_m || (along < 0 && !reverse_ok)) return stop();
+      const double brake = std::sqrt(2 * p_.accel_mps2 * std::abs(along));
+      const double v = std::copysign(std::min({p_.speed_mps, brake, 2 * std::abs(along) + 0.03}), along);
+      // Steer at the point while it is ahead (a person looks where they drive).
+      const double heading = std::hypot(dx, dy) > 0.1 ? wrap(yawFacing(dx, dy) - now.yaw_rad) : 0.0;
+      if (!command(v, std::clamp(2.0 * heading, -p_.yaw_rate_radps, p_.yaw_rate_radps))) return false;
+    }
+    return false;
+  }
+  bool stop() {
+    for (int k = 0; k < 100 && (std::abs(v_) > 1e-3 || std::abs(w_) > 1e-3); ++k)
+      if (!command(0, 0)) return false;
+    world_.driveBase(0, 0);
+    v_ = w_ = 0;
+    return true;
+  }
+
+ private:
+  World& world_;
+  const DriveParams& p_;
+  DriveResult* result_;
+  double v_ = 0, w_ = 0;
+};
+
+}  // namespace
+
+Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m) {
+  const Eigen::Vector3d p = surface.X_WS * Eigen::Vector3d(x_along_m, -surface.half_extent_m.y() - standoff_m, 0);
+  const Eigen::Vector3d y_axis = surface.X_WS.linear().col(1);
+  return {p.x(), p.y(), yawFacing(y_axis.x(), y_axis.y())};
+}
+
+double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m) {
+  const Pose2d was = world.basePose();
+  double clear = 1.5;
+  for (double s = 1.5; s > 0.3; s -= 0.01) {
+    world.setBasePose(parkingPose(surface, x_along_m, s));
+    if (world.scooterContact()) break;
+    clear = s;
+  }
+  world.setBasePose(was);
+  return clear + margin_m;
+}
+
+DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& p) {
+  DriveResult result;
+  const double t0 = world.time_s();
+  Leg leg(world, p, &result);
+  // The staging point: `staging_m` straight back from the goal.
+  const double sx = goal.x_m + std::sin(goal.yaw_rad) * p.staging_m;
+  const double sy = goal.y_m - std::cos(goal.yaw_rad) * p.staging_m;
+  const Pose2d start = world.basePose();
+  auto finish = [&](bool ok, const std::string& leg_name) {
+    world.driveBase(0, 0);
+    result.arrived = ok;
+    result.duration_s = world.time_s() - t0;
+    result.final_pose = world.basePose();
+    if (!ok) result.detail = (world.diverged() ? "physics diverged while " : "blocked while ") + leg_name;
+    return result;
+  };
+  if (std::hypot(sx - start.x_m, sy - start.y_m) > p.position_tolerance_m) {
+    if (!leg.turn(yawFacing(sx - start.x_m, sy - start.y_m))) return finish(false, "turning to the staging point");
+    if (!leg.straight(sx, sy)) return finish(false, "driving to the staging point");
+  }
+  if (!leg.turn(goal.yaw_rad)) return finish(false, "turning to face the surface");
+  if (!leg.straight(goal.x_m, goal.y_m)) return finish(false, "rolling in");
+  if (!leg.turn(goal.yaw_rad)) return finish(false, "aligning");
+  return finish(true, "");
+}
+
+}  // namespace scooter::twin

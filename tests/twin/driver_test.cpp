@@ -1,0 +1,100 @@
+// Driving tests: the user parks the scooter in front of each kitchen surface from Start Point 1,
+// in physics, within tolerance, and the drive's time and path are what a 0.5 m/s scooter takes.
+// Label: physics.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "scooter/twin/driver.hpp"
+#include "scooter/twin/object_catalogue.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::twin {
+namespace {
+
+std::shared_ptr<const SceneModel> kitchen() {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  return SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml", {catalogue.get("soda_can")});
+}
+
+TEST(Driver, ParkingPoseFacesTheSurfaceFromItsFrontEdge) {
+  const auto scene = kitchen();
+  for (const char* name : {"table73", "table31", "shelf_top", "shelf_middle"}) {
+    SCOPED_TRACE(name);
+    const Surface& s = scene->surface(name);
+    const Pose2d p = parkingPose(s, 0.1, 0.75);
+    // In the surface frame: 0.1 along its front edge, 0.75 in front of it.
+    const Eigen::Vector3d p_S = s.X_WS.inverse() * Eigen::Vector3d(p.x_m, p.y_m, s.X_WS.translation().z());
+    EXPECT_NEAR(p_S.x(), 0.1, 1e-9);
+    EXPECT_NEAR(p_S.y(), -s.half_extent_m.y() - 0.75, 1e-9);
+    // The vehicle's forward (+y) is the surface's +y: it looks across the surface.
+    const Eigen::Vector3d forward(-std::sin(p.yaw_rad), std::cos(p.yaw_rad), 0);
+    EXPECT_GT(forward.dot(s.X_WS.linear().col(1)), 1 - 1e-9);
+  }
+}
+
+TEST(Driver, ParksInFrontOfEverySurfaceFromStartPoint1) {
+  const auto scene = kitchen();
+  const Pose2d start = scene->startPoint("start_point_1").value();
+  for (const char* name : {"table73", "table31", "shelf_top", "shelf_middle"}) {
+    SCOPED_TRACE(name);
+    World world(scene);
+    world.setBasePose(start);
+    ASSERT_TRUE(world.stepFor(0.2));
+    const Surface& surface = scene->surface(name);
+    const double standoff = std::max(0.75, clearStandoff(world, surface, 0.05));
+    const Pose2d goal = parkingPose(surface, 0.05, standoff);
+    const double t0 = world.time_s();
+    const DriveResult r = driveTo(world, goal);
+    ASSERT_TRUE(r.arrived) << r.detail;
+    const Pose2d end = world.basePose();
+    EXPECT_LT(std::hypot(end.x_m - goal.x_m, end.y_m - goal.y_m), 0.03);
+    EXPECT_LT(std::abs(std::remainder(end.yaw_rad - goal.yaw_rad, 2 * M_PI)), 0.03);
+    // The clock charged the drive, and it took at least the time at top speed over the path
+    // (plus the turns), no more than a slow person's three times that.
+    const double straight = std::hypot(goal.x_m - start.x_m, goal.y_m - start.y_m);
+    EXPECT_NEAR(r.duration_s, world.time_s() - t0, 1e-9);
+    EXPECT_GE(r.path_m, straight - 0.03);
+    EXPECT_LT(r.path_m, straight + 2 * DriveParams{}.staging_m);
+    EXPECT_GT(r.duration_s, r.path_m / DriveParams{}.speed_mps);
+    EXPECT_LT(r.duration_s, 3 * (r.path_m / DriveParams{}.speed_mps) + 3 * M_PI / DriveParams{}.yaw_rate_radps);
+    // Stopped: the base is at rest.
+    ASSERT_TRUE(world.stepFor(0.5));
+    const Pose2d later = world.basePose();
+    EXPECT_LT(std::hypot(later.x_m - end.x_m, later.y_m - end.y_m), 0.002);
+  }
+}
+
+TEST(Driver, TheClearStandoffTouchesNothingAndACloserOneDoes) {
+  const auto scene = kitchen();
+  World world(scene);
+  for (const char* name : {"table73", "table31", "shelf_top", "shelf_middle"}) {
+    SCOPED_TRACE(name);
+    const Surface& surface = scene->surface(name);
+    const double clear = clearStandoff(world, surface, 0.0, 0.0);
+    world.setBasePose(parkingPose(surface, 0.0, clear));
+    EXPECT_FALSE(world.scooterContact()) << *world.scooterContact();
+    world.setBasePose(parkingPose(surface, 0.0, clear - 0.02));
+    EXPECT_TRUE(world.scooterContact());
+  }
+  // The coffee table is lower than the arm's pedestal: the scooter stops short of it.
+  EXPECT_GT(clearStandoff(world, scene->surface("table31"), 0.0), 0.8);
+}
+
+TEST(Driver, ABlockedDriveStopsAndSaysWhere) {
+  const auto scene = kitchen();
+  World world(scene);
+  world.setBasePose(scene->startPoint("start_point_1").value());
+  // A goal beyond the wall behind the bookshelf: the scooter cannot get there.
+  const Surface& shelf = scene->surface("shelf_top");
+  Pose2d goal = parkingPose(shelf, 0.0, -1.5);
+  const DriveResult r = driveTo(world, goal);
+  EXPECT_FALSE(r.arrived);
+  EXPECT_NE(r.detail.find("blocked"), std::string::npos) << r.detail;
+  EXPECT_FALSE(world.diverged());
+}
+
+}  // namespace
+}  // namespace scooter::twin
