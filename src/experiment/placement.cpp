@@ -10,7 +10,7 @@ namespace scooter::experiment {
 
 std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twin::Surface& surface,
                                         const std::vector<std::string>& objects, double gap_m,
-                                        std::mt19937_64& rng) {
+                                        std::mt19937_64& rng, double front_band_m) {
   std::vector<Placement> placed;
   std::vector<double> radii;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -26,6 +26,8 @@ std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twi
     for (int attempt = 0; attempt < 2000 && !ok; ++attempt) {
       Placement p{name, (2 * unit(rng) - 1) * hx, (2 * unit(rng) - 1) * hy,
                   (2 * unit(rng) - 1) * M_PI};
+      // In the front band: the same draw mapped onto [-hy, front edge + band].
+      if (front_band_m > 0) p.y_m = -hy + 0.5 * (p.y_m / hy + 1) * (std::min(hy, front_band_m - surface.half_extent_m.y()) + hy);
       ok = true;
       for (size_t i = 0; i < placed.size() && ok; ++i)
         ok = std::hypot(p.x_m - placed[i].x_m, p.y_m - placed[i].y_m) >= radius + radii[i] + gap_m;

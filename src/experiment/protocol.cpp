@@ -106,7 +106,8 @@ class Sink {
       : out_(file, std::ios::app), progress_(progress), expected_(expected_attempts),
         started_(std::chrono::steady_clock::now()) {}
 
-  void write(const json& line, const PickJudgement& judged, const std::string& what) {
+  void write(const json& line, const PickJudgement& judged, const std::string& what,
+             const char* success = "in basket") {
     std::lock_guard<std::mutex> lock(mutex_);
     out_ << line.dump() << '\n';
     out_.flush();
@@ -117,7 +118,7 @@ class Sink {
     const double to_go = elapsed / summary.attempts * std::max(0, expected_ - summary.attempts);
     char text[320];
     std::snprintf(text, sizeof text, "%-44s %-13s grasp SR %d/%d  %.0f s elapsed, ~%.0f s to go", what.c_str(),
-                  judged.grasped ? "in basket" : workflow::name(judged.failure), summary.grasped,
+                  judged.grasped ? success : workflow::name(judged.failure), summary.grasped,
                   summary.attempts, elapsed, to_go);
     progress_(text);
   }
@@ -272,6 +273,27 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   }
 }
 
+/// Where the user parks to reach p_W on `surface`: in front of it at p_W's place along the
+/// edge, as close as is comfortable (0.75 m: the arm's shoulder clear of the edge) but never
+/// closer than the scooter, and what it carries, fit; with the person's parking error.
+twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
+                         const ProtocolOptions& o, std::mt19937_64& rng, const std::string& carried = "") {
+  std::normal_distribution<double> parking(0.0, 1.0);
+  const Eigen::Vector3d p_S = surface.X_WS.inverse() * p_W;
+  const double along = std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x());
+  const double x_along = along + o.parking_sigma_m * parking(rng);
+  const double comfortable = 0.75 + o.parking_sigma_m * parking(rng);
+  const double standoff = std::max(twin::clearStandoff(world, surface, x_along, 0.03, carried), comfortable);
+  twin::Pose2d goal = twin::parkingPose(surface, x_along, standoff);
+  goal.yaw_rad += o.parking_sigma_rad * parking(rng);
+  return goal;
+}
+
+/// 8.2: where the objects go on a surface, from its front edge: within the arm's reach of a
+/// scooter parked at that edge (the user drives "up to the object"; the back of a 60 cm deep
+/// table is beyond a UR5 on a scooter, whoever parks it).
+constexpr double kInsituFrontBand_m = 0.35;
+
 /// 8.2: ten objects on the kitchen's four surfaces; for each, in random order, the user drives
 /// from Start Point 1 up to it and triggers until it is retrieved or the retry limit is reached.
 void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
@@ -298,7 +320,7 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       it = pool.erase(it);
     }
     const twin::Surface& top = s.scene->surface(surface);
-    for (const auto& p : randomPlacements(*s.scene, top, here, 0.02, rng))
+    for (const auto& p : randomPlacements(*s.scene, top, here, 0.02, rng, kInsituFrontBand_m))
       world.placeOnSurface(p.object, top, p.x_m, p.y_m, p.yaw_rad);
     for (const auto& name : here) surface_of[name] = surface, objects.push_back(name);
   }
@@ -313,7 +335,6 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   robot.setUser([&] { return user.press(robot.monitor()); });
   workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
   const twin::Pose2d start = s.scene->startPoint("start_point_1").value_or(s.scene->defaultStart());
-  std::normal_distribution<double> parking(0.0, 1.0);
   int n = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const std::string& object = objects[i];
@@ -322,15 +343,7 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     world.setBasePose(start);
     world.stepFor(0.2);
     const twin::Surface& surface = s.scene->surface(surface_of[object]);
-    const Eigen::Vector3d p_S = surface.X_WS.inverse() * world.objectPose(object).translation();
-    const double along = std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x());
-    // As close as is comfortable (0.75 m: the arm's shoulder clear of the edge), never closer
-    // than the scooter fits (it does not bump the furniture).
-    const double x_along = along + o.parking_sigma_m * parking(rng);
-    const double standoff = std::max(twin::clearStandoff(world, surface, x_along),
-                                     0.75 + o.parking_sigma_m * parking(rng));
-    twin::Pose2d goal = twin::parkingPose(surface, x_along, standoff);
-    goal.yaw_rad += o.parking_sigma_rad * parking(rng);
+    const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(), o, rng);
     const twin::DriveResult drive = twin::driveTo(world, goal);
     for (int k = 0; k < o.attempts_per_task; ++k) {
       const Judged r = attempt(world, user, flow, object, wire::deriveSeed(trial_seed, 100 + n),
@@ -358,17 +371,318 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   }
 }
 
+
+/// 8.3: an object on a tag, upright or on its side: its pose on the surface with the narrower
+/// side along the tags' line (as a person lines things up), and its footprint there.
+struct OnTag {
+  std::string object, tag, surface;
+  bool upright = true;
+  Eigen::Matrix3d R_SO = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d half_S = Eigen::Vector3d::Zero();  // the posed box's half extents, surface axes
+  double x_S = 0, y_S = 0;
+};
+
+OnTag poseOnTag(const twin::SceneModel& scene, const twin::Tag& tag, const std::string& object, bool upright) {
+  OnTag p{object, tag.name, tag.surface, upright};
+  const twin::Surface& surface = scene.surface(tag.surface);
+  const Eigen::Vector3d size = scene.object(object).spec.size_m;
+  const Eigen::Matrix3d lie = upright ? Eigen::Matrix3d::Identity()
+                                      : Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (double yaw : {0.0, M_PI / 2}) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * lie;
+    const Eigen::Vector3d half = 0.5 * (R.cwiseAbs() * size);
+    if (yaw == 0.0 || half.x() < p.half_S.x()) p.R_SO = R, p.half_S = half;
+  }
+  const Eigen::Vector3d t_S = surface.X_WS.inverse() * tag.p_W;
+  p.x_S = t_S.x();
+  // On the tag, but not hanging over the front or back edge.
+  p.y_S = std::clamp(t_S.y(), -surface.half_extent_m.y() + p.half_S.y() + 0.01,
+                     surface.half_extent_m.y() - p.half_S.y() - 0.01);
+  return p;
+}
+
+/// Spreads a surface's objects along its tags' line where wide ones would overlap (at least 5 mm
+/// apart), keeping their order, and inside the surface.
+void spreadAlongLine(std::vector<OnTag*>& row, const twin::Surface& surface) {
+  std::sort(row.begin(), row.end(), [](const OnTag* a, const OnTag* b) { return a->x_S < b->x_S; });
+  for (int pass = 0; pass < 200; ++pass) {
+    bool moved = false;
+    for (std::size_t i = 0; i + 1 < row.size(); ++i) {
+      const double need = row[i]->half_S.x() + row[i + 1]->half_S.x() + 0.005;
+      const double gap = row[i + 1]->x_S - row[i]->x_S;
+      if (gap < need - 1e-9) {
+        row[i]->x_S -= 0.5 * (need - gap);
+        row[i + 1]->x_S += 0.5 * (need - gap);
+        moved = true;
+      }
+    }
+    if (!row.empty()) {  // the row inside the surface
+      const double lo = -surface.half_extent_m.x() + 0.01, hi = surface.half_extent_m.x() - 0.01;
+      const double under = lo - (row.front()->x_S - row.front()->half_S.x());
+      const double over = (row.back()->x_S + row.back()->half_S.x()) - hi;
+      const double shift = under > 0 ? under : over > 0 ? -over : 0.0;
+      for (OnTag* p : row) p->x_S += shift;
+    }
+    if (!moved) break;
+  }
+}
+
+/// A spot on `surface` a person would point at to put `object` down: in the front 25 cm, its
+/// footprint's circle at least 3 cm from every other object's there. Nothing if none is free.
+std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Surface& surface,
+                                        const std::string& object, const std::vector<std::string>& others,
+                                        std::mt19937_64& rng) {
+  const auto& scene = world.scene();
+  const double radius = 0.5 * scene.object(object).spec.size_m.head<2>().norm();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double hx = surface.half_extent_m.x() - radius - 0.02, hy = surface.half_extent_m.y() - radius - 0.02;
+  if (hx <= 0 || hy <= 0) return std::nullopt;
+  const double y_hi = std::min(hy, -surface.half_extent_m.y() + 0.25);
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d p_S((2 * unit(rng) - 1) * hx, -hy + unit(rng) * (y_hi + hy), 0);
+    const Eigen::Vector3d p_W = surface.X_WS * p_S;
+    bool free = true;
+    for (const auto& other : others) {
+      if (other == object) continue;
+      const Eigen::Vector3d q = world.objectPose(other).translation();
+      const double r = 0.5 * scene.object(other).spec.size_m.norm();
+      if ((q - p_W).head<2>().norm() < radius + r + 0.03 && std::abs(q.z() - p_W.z()) < 0.4) free = false;
+    }
+    if (free) return p_W;
+  }
+  return std::nullopt;
+}
+
+/// The nearest other object on the same surface closer than `gap_m` to `target` (their boxes'
+/// centres' horizontal distance less the two half diagonals), or "".
+std::string blockingNeighbour(const twin::World& world, const std::string& target, const std::vector<std::string>& objects,
+                              double gap_m) {
+  const auto& scene = world.scene();
+  const Eigen::Vector3d p = world.objectPose(target).translation();
+  const double r = 0.5 * scene.object(target).spec.size_m.head<2>().norm();
+  std::string best;
+  double best_gap = gap_m;
+  for (const auto& other : objects) {
+    if (other == target) continue;
+    const Eigen::Vector3d q = world.objectPose(other).translation();
+    if (std::abs(q.z() - p.z()) > 0.15) continue;  // not on the same surface
+    const double gap = (q - p).head<2>().norm() - r - 0.5 * scene.object(other).spec.size_m.head<2>().norm();
+    if (gap < best_gap) best_gap = gap, best = other;
+  }
+  return best;
+}
+
+/// 8.3: 28 objects on the 28 tags (seven surfaces, four each), upright or lying by a coin flip,
+/// each with a random other surface as its target; in random order, for each the user drives from
+/// Start Point 2 to it, triggers a pick with manual selection (re-triggering up to the retry
+/// limit; after a failed pick with a neighbour closer than 3 cm, the user first moves that
+/// neighbour aside with a separate pick/place, counted), drives to the target surface and points
+/// at a free spot there; the stack places the object (re-pointing up to the retry limit).
+void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
+  const ProtocolOptions& o = s.o;
+  const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
+  std::mt19937_64 rng(trial_seed);
+  twin::World& world = w.world;
+  world.reset();
+  const std::vector<twin::Tag>& tags = s.scene->tags();
+  std::vector<std::string> names = shuffledNames(s.catalogue, rng);
+  names.resize(std::min(names.size(), tags.size()));
+  std::vector<std::string> surfaces;
+  for (const auto& tag : tags)
+    if (std::find(surfaces.begin(), surfaces.end(), tag.surface) == surfaces.end()) surfaces.push_back(tag.surface);
+  std::bernoulli_distribution coin(0.5);
+  std::vector<OnTag> items;
+  std::vector<std::string> target_of;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    items.push_back(poseOnTag(*s.scene, tags[k], names[k], coin(rng)));
+    std::vector<std::string> elsewhere;
+    for (const auto& surface : surfaces)
+      if (surface != tags[k].surface) elsewhere.push_back(surface);
+    target_of.push_back(elsewhere[std::uniform_int_distribution<std::size_t>(0, elsewhere.size() - 1)(rng)]);
+  }
+  for (const auto& surface : surfaces) {
+    std::vector<OnTag*> row;
+    for (auto& item : items)
+      if (item.surface == surface) row.push_back(&item);
+    spreadAlongLine(row, s.scene->surface(surface));
+  }
+  for (const auto& item : items) {
+    const twin::Surface& surface = s.scene->surface(item.surface);
+    Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();
+    X_SO.linear() = item.R_SO;
+    X_SO.translation() = Eigen::Vector3d(item.x_S, item.y_S, item.half_S.z() + 0.002);
+    world.placeObject(item.object, surface.X_WS * X_SO);
+  }
+  settle(world, t);
+  std::vector<std::size_t> order(items.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::shuffle(order.begin(), order.end(), rng);
+
+  twin::SensorRigOptions rig;
+  rig.seed = trial_seed;
+  rig.sunlight = false;  // the paper ran 8.3 at night
+  TwinRobot robot(world, w.renderer, rig);
+  ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
+  robot.setUser([&] { return user.press(robot.monitor()); });
+  workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+  const twin::Pose2d start = s.scene->startPoint("start_point_2").value_or(s.scene->defaultStart());
+  constexpr double kBlockingGap_m = 0.03;
+
+  // Lines go out one behind, so the task's last can be marked when it is known.
+  int n = 0;
+  std::optional<std::pair<json, PickJudgement>> held_back;
+  std::string held_back_what;
+  const char* held_back_word = "";
+  auto emit = [&](json j, const PickJudgement& judged, const std::string& what, const char* word) {
+    if (held_back) sink.write(held_back->first, held_back->second, held_back_what, held_back_word);
+    held_back = {{std::move(j), judged}};
+    held_back_what = what;
+    held_back_word = word;
+  };
+  auto drive = [&](const twin::Surface& surface, const Eigen::Vector3d& p_W, const std::string& carried) {
+    return twin::driveTo(world, parkingGoal(world, surface, p_W, o, rng, carried));
+  };
+
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const OnTag& item = items[order[i]];
+    const std::string& object = item.object;
+    const twin::Surface& from = s.scene->surface(item.surface);
+    const twin::Surface& to = s.scene->surface(target_of[order[i]]);
+    char what[128];
+    auto line = [&](const std::string& phase, int retry, const workflow::AttemptRecord& rec, const PickJudgement& pj,
+                    const twin::DriveResult* driven) {
+      json j = attemptLine(o, t, n++, object, rec, pj);
+      j["task"] = static_cast<int>(i);
+      j["phase"] = phase;
+      j["retry"] = retry;
+      j["surface"] = item.surface;
+      j["target_surface"] = to.name;
+      j["tag"] = item.tag;
+      j["upright"] = item.upright;
+      j["clusters"] = rec.clusters;
+      j["key_presses"] = rec.key_presses;
+      j["driving_twin_s"] = driven ? std::round(1e6 * driven->duration_s) / 1e6 : 0.0;
+      j["driving_m"] = driven ? std::round(1e4 * driven->path_m) / 1e4 : 0.0;
+      if (driven && !driven->arrived) j["driving_detail"] = driven->detail;
+      return j;
+    };
+
+    // To the object, from Start Point 2.
+    world.setBasePose(start);
+    world.stepFor(0.2);
+    twin::DriveResult to_object = drive(from, world.objectPose(object).translation(), "");
+    bool held = false, moved = false;
+    for (int k = 0; k < o.attempts_per_task && !held; ++k) {
+      user.pointAt(object);
+      const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
+      const workflow::AttemptRecord rec = flow.pickAndHold(wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kManual);
+      world.setLaserBeams(0);
+      world.stepFor(0.5);
+      const PickJudgement pj = judgeHold(world, rec, object, X_VO);
+      held = pj.grasped;
+      if (!held && flow.holding()) flow.release(), world.stepFor(0.5);  // it holds the wrong thing
+      std::snprintf(what, sizeof what, "trial %d/%d  %s from %s%s", t + 1, o.trials, object.c_str(), item.surface.c_str(),
+                    k ? " (again)" : "");
+      emit(line("pick", k, rec, pj, k == 0 ? &to_object : nullptr), pj, what, "held");
+      if (held || moved || k + 1 == o.attempts_per_task) continue;
+      // The user sees what is in the way and clears it: a separate pick and place of the
+      // neighbour onto a free spot of the same surface, from where the scooter stands.
+      const std::string neighbour = blockingNeighbour(world, object, names, kBlockingGap_m);
+      if (neighbour.empty()) continue;
+      moved = true;
+      user.pointAt(neighbour);
+      const Eigen::Isometry3d X_VN = world.X_WV().inverse() * world.objectPose(neighbour);
+      const workflow::AttemptRecord mrec = flow.pickAndHold(wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kManual);
+      world.setLaserBeams(0);
+      world.stepFor(0.5);
+      PickJudgement mj = judgeHold(world, mrec, neighbour, X_VN);
+      json mline = line("move_pick", k, mrec, mj, nullptr);
+      mline["target"] = neighbour;
+      mline["moving_for"] = object;
+      std::snprintf(what, sizeof what, "trial %d/%d  %s moved aside for %s", t + 1, o.trials, neighbour.c_str(), object.c_str());
+      emit(mline, mj, what, "held");
+      if (!mj.grasped) {
+        if (flow.holding()) flow.release(), world.stepFor(0.5);
+        continue;
+      }
+      const auto spot = freeSpot(world, from, neighbour, names, rng);
+      workflow::AttemptRecord prec;
+      PlaceJudgement place;
+      if (spot) {
+        user.pointAtSpot(*spot);
+        prec = flow.place(wire::deriveSeed(trial_seed, 100 + n));
+        world.setLaserBeams(0);
+        world.stepFor(1.0);
+        place = judgePlace(world, prec, neighbour, from, *spot);
+      } else {
+        prec.failure = workflow::Failure::kCancelled;
+        prec.detail = "no free spot on " + from.name;
+        place.failure = workflow::Failure::kCancelled;
+      }
+      if (flow.holding()) flow.release(), world.stepFor(0.5);
+      PickJudgement as_pick{place.placed, place.placed, place.failure};
+      json pline = line("move_place", k, prec, as_pick, nullptr);
+      pline["target"] = neighbour;
+      pline["moving_for"] = object;
+      pline["place_success"] = place.placed;
+      pline["place_error_m"] = std::round(1e4 * place.error_m) / 1e4;
+      if (!place.detail.empty()) pline["place_detail"] = place.detail;
+      emit(pline, as_pick, what, "placed");
+    }
+
+    bool placed = false;
+    if (held) {
+      const auto spot = freeSpot(world, to, object, names, rng);
+      twin::DriveResult to_place = drive(to, spot ? *spot : to.X_WS.translation(), object);
+      for (int k = 0; k < o.attempts_per_task && flow.holding(); ++k) {
+        workflow::AttemptRecord prec;
+        PlaceJudgement place;
+        if (spot) {
+          user.pointAtSpot(*spot);
+          prec = flow.place(wire::deriveSeed(trial_seed, 100 + n));
+          world.setLaserBeams(0);
+          world.stepFor(1.0);
+          place = judgePlace(world, prec, object, to, *spot);
+        } else {
+          prec.failure = workflow::Failure::kCancelled;
+          prec.detail = "no free spot on " + to.name;
+          place.failure = workflow::Failure::kCancelled;
+          flow.release();
+        }
+        placed = place.placed;
+        PickJudgement as_pick{placed, placed, place.failure};
+        json pline = line("place", k, prec, as_pick, k == 0 ? &to_place : nullptr);
+        pline["place_success"] = placed;
+        pline["place_error_m"] = std::round(1e4 * place.error_m) / 1e4;
+        if (!place.detail.empty()) pline["place_detail"] = place.detail;
+        std::snprintf(what, sizeof what, "trial %d/%d  %s onto %s%s", t + 1, o.trials, object.c_str(), to.name.c_str(),
+                      k ? " (again)" : "");
+        emit(pline, as_pick, what, "placed");
+        if (placed) break;
+      }
+      if (flow.holding()) {  // the user gives up and takes it out of the hand
+        flow.release();
+        world.stowObject(object);
+      }
+    }
+    held_back->first["task_done"] = true;
+    held_back->first["task_success"] = placed;
+    if (i + 1 == order.size()) held_back->first["trial_done"] = true;
+  }
+  if (held_back) sink.write(held_back->first, held_back->second, held_back_what, held_back_word);
+}
+
 }  // namespace
 
-const char* protocolNames() { return "isolation (8.1), insitu (8.2), selection (8.4)"; }
+const char* protocolNames() { return "isolation (8.1), insitu (8.2), pnp (8.3), selection (8.4)"; }
 
 ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<void(const std::string&)>& progress) {
   ProtocolOptions o = options;
   const bool isolation = o.protocol == "isolation", selection = o.protocol == "selection",
-             insitu = o.protocol == "insitu";
-  if (!isolation && !selection && !insitu)
+             insitu = o.protocol == "insitu", pnp = o.protocol == "pnp";
+  if (!isolation && !selection && !insitu && !pnp)
     throw std::invalid_argument("unknown protocol '" + o.protocol + "' (this build runs: " + protocolNames() + ")");
-  if (o.trials == 0) o.trials = isolation ? 15 : insitu ? 5 : 50;
+  if (o.trials == 0) o.trials = isolation ? 15 : insitu ? 5 : pnp ? 3 : 50;
   if (o.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
   if (o.trials < 1) throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
   if (o.jobs < 1 || o.jobs > 64) throw std::invalid_argument("--jobs must be in 1 .. 64 (got " + std::to_string(o.jobs) + ")");
@@ -376,7 +690,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
     throw std::invalid_argument("objects per trial must be in 1 .. 30");
   if (o.attempts_per_object < 1) throw std::invalid_argument("attempts per object must be >= 1");
   if (o.out.empty()) o.out = std::filesystem::path("results") / o.protocol;
-  if (o.scene.empty()) o.scene = wire::projectRoot() / "scenes" / (insitu ? "kitchen_insitu.xml" : "isolation.xml");
+  if (o.scene.empty()) o.scene = wire::projectRoot() / "scenes" / (insitu ? "kitchen_insitu.xml" : pnp ? "kitchen_pnp.xml" : "isolation.xml");
   if (!std::filesystem::is_regular_file(o.scene))
     throw std::invalid_argument("--scene " + o.scene.string() + ": no such file (an MJCF scene, e.g. scenes/isolation.xml)");
   std::shared_ptr<const grasping::GraspDetector> detector;
@@ -409,7 +723,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
   std::vector<int> pending;
   for (int t = 0; t < o.trials; ++t)
     if (!kept.count(t)) pending.push_back(t);
-  const int expected = static_cast<int>(pending.size()) * (isolation ? o.objects_per_trial * 6 / 5 : insitu ? 13 : 2);
+  const int expected = static_cast<int>(pending.size()) * (isolation ? o.objects_per_trial * 6 / 5 : insitu ? 13 : pnp ? 70 : 2);
   auto sink = std::make_unique<Sink>(file, progress, expected);
 
   std::atomic<std::size_t> next{0};
@@ -426,6 +740,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
       for (std::size_t i; !stop && (i = next++) < pending.size();) {
         if (isolation) isolationTrial(pending[i], shared, *worker, *sink);
         else if (insitu) insituTrial(pending[i], shared, *worker, *sink);
+        else if (pnp) pnpTrial(pending[i], shared, *worker, *sink);
         else selectionTrial(pending[i], shared, *worker, *sink);
       }
     } catch (...) {

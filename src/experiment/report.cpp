@@ -64,7 +64,7 @@ std::string protocolOf(const std::vector<json>& attempts, const std::filesystem:
   for (const auto& a : attempts)
     if (a.value("protocol", "isolation") != p)
       throw std::runtime_error(dir.string() + ": mixes protocols " + p + " and " + a.value("protocol", "isolation"));
-  if (p != "isolation" && p != "selection" && p != "insitu") throw std::runtime_error(dir.string() + ": unknown protocol '" + p + "'");
+  if (p != "isolation" && p != "selection" && p != "insitu" && p != "pnp") throw std::runtime_error(dir.string() + ": unknown protocol '" + p + "'");
   return p;
 }
 
@@ -139,7 +139,12 @@ Timing timingTable(const std::vector<json>& attempts, const std::array<double, 7
       compute += c, twin += t, ++n;
     }
     if (n) compute /= n, twin /= n;
-    std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | %.1f |\n", rows[k].label, compute, twin, paper[k]);
+    if (paper[k] < 0) {
+      if (!n) continue;  // a stage this kind of attempt does not have
+      std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | n.a. |\n", rows[k].label, compute, twin);
+    } else {
+      std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | %.1f |\n", rows[k].label, compute, twin, paper[k]);
+    }
     out.md += b;
     std::snprintf(b, sizeof b, "%s,%.4f,%.4f,%d,%.1f\n", rows[k].label, compute, twin, n, paper[k]);
     out.csv += b;
@@ -198,7 +203,8 @@ Rate taskRate(const std::vector<json>& attempts) {
   for (const auto& task : tasks(attempts)) {
     r.trials++;
     bool ok = false;
-    for (const json* a : task) ok = ok || a->value("grasp_success", false);
+    for (const json* a : task)
+      ok = ok || (a->contains("task_success") ? a->value("task_success", false) : a->value("grasp_success", false));
     r.successes += ok;
   }
   return r;
@@ -268,6 +274,114 @@ std::string insituReport(const std::vector<json>& attempts, const std::filesyste
   return md;
 }
 
+
+/// A CSV's rows (its header dropped), each prefixed with a first column.
+std::string prefixRows(const std::string& first, const std::string& csv) {
+  std::string rows;
+  for (std::size_t p = csv.find('\n') + 1; p < csv.size();) {
+    const std::size_t e = csv.find('\n', p);
+    rows += first + "," + csv.substr(p, e - p) + "\n";
+    p = e + 1;
+  }
+  return rows;
+}
+
+std::vector<json> phase(const std::vector<json>& attempts, const char* name) {
+  std::vector<json> out;
+  for (const auto& a : attempts)
+    if (a.value("phase", "") == name) out.push_back(a);
+  return out;
+}
+
+std::string pnpReport(const std::vector<json>& attempts, const std::filesystem::path& out) {
+  // Table 5: the paper's denominators (its counts: laser and grasp detection over every grasping
+  // attempt, IK/planning and wrong object over those that got grasps, execute over those executed
+  // on the target; placing: laser over every place attempt, IK/planning over those with a spot,
+  // execute over those executed).
+  const Rate task = taskRate(attempts);
+  const std::vector<json> picks = phase(attempts, "pick"), places = phase(attempts, "place");
+  Rate g_laser, g_grasp, g_plan, g_wrong, g_execute, p_laser, p_plan, p_execute;
+  for (const auto& a : picks) {
+    const std::string f = a.value("failure", "");
+    const json& st = a["stages"];
+    g_laser.trials++, g_laser.successes += f == "detect_laser";
+    g_grasp.trials++, g_grasp.successes += f == "detect_grasp";
+    if (st.contains("filter_grasps")) {
+      g_plan.trials++, g_plan.successes += f == "ik_planning";
+      g_wrong.trials++, g_wrong.successes += f == "wrong_object";
+    }
+    if (st.contains("execute") && f != "wrong_object") g_execute.trials++, g_execute.successes += f == "execute";
+  }
+  for (const auto& a : places) {
+    const std::string f = a.value("failure", "");
+    if (f == "cancelled") continue;  // no free spot to point at: not the system's attempt
+    p_laser.trials++, p_laser.successes += f == "detect_laser";
+    if (a.value("laser_detected", false)) p_plan.trials++, p_plan.successes += f == "ik_planning";
+    if (a["stages"].contains("execute")) p_execute.trials++, p_execute.successes += f == "execute";
+  }
+  int moved_tasks = 0;
+  for (const auto& t : tasks(attempts)) {
+    bool moved = false;
+    for (const json* a : t) moved = moved || a->value("phase", "") == "move_pick";
+    moved_tasks += moved;
+  }
+  std::string md = "## Table 5: pick-and-place in situ (8.3), with 95% Wilson intervals\n\n"
+                   "| | twin | paper (real robot) |\n|---|---|---|\n";
+  md += "| Task SR | " + percent(task) + " | 96.4% (81/84) |\n";
+  md += "| grasping: detect laser failure | " + percent(g_laser) + " | 2.0% (3/150) |\n";
+  md += "| grasping: detect grasp failure | " + percent(g_grasp) + " | 8.0% (12/150) |\n";
+  md += "| grasping: IK/planning failure | " + percent(g_plan) + " | 20.0% (27/135) |\n";
+  md += "| grasping: wrong object failure | " + percent(g_wrong) + " | 0.0% (0/135) |\n";
+  md += "| grasping: execute failure | " + percent(g_execute) + " | 12.0% (13/108) |\n";
+  md += "| placing: detect laser failure | " + percent(p_laser) + " | 1.0% (1/104) |\n";
+  md += "| placing: IK/planning failure | " + percent(p_plan) + " | 7.8% (8/103) |\n";
+  md += "| placing: execute failure | " + percent(p_execute) + " | 3.2% (3/95) |\n";
+  char b[256];
+  std::snprintf(b, sizeof b, "\nTasks where the user first moved a neighbour aside: %d of %d (paper: 13 of 81 successful).\n",
+                moved_tasks, task.trials);
+  md += b;
+  std::string csv5 = "rate,count,trials,value,ci_low,ci_high,paper\n";
+  for (const auto& [name, r, paper] :
+       {std::tuple{"task_sr", task, 0.964}, std::tuple{"grasp_detect_laser", g_laser, 0.02},
+        std::tuple{"grasp_detect_grasp", g_grasp, 0.08}, std::tuple{"grasp_ik_planning", g_plan, 0.2},
+        std::tuple{"grasp_wrong_object", g_wrong, 0.0}, std::tuple{"grasp_execute", g_execute, 0.12},
+        std::tuple{"place_detect_laser", p_laser, 0.01}, std::tuple{"place_ik_planning", p_plan, 0.078},
+        std::tuple{"place_execute", p_execute, 0.032}}) {
+    std::snprintf(b, sizeof b, "%s,%d,%d,%.4f,%.4f,%.4f,%.3f\n", name, r.successes, r.trials, r.value(), r.low(), r.high(), paper);
+    csv5 += b;
+  }
+
+  // Table 6: timing, grasping and placing apart; the task total over successful tasks, every
+  // attempt of the task counted (neighbour moves included), driving not.
+  const Timing grasping = timingTable(picks, {8.3, 6.0, 3.7, 4.9, 10.0, 17.1, 53.3});
+  const Timing placing = timingTable(places, {9.5, 4.7, -1, -1, 1.1, 15.6, 35.1});
+  double task_total = 0, driving = 0;
+  int done = 0, driven = 0;
+  for (const auto& t : tasks(attempts)) {
+    double sum = 0, d = 0;
+    bool ok = false;
+    for (const json* a : t) sum += a->value("twin_s", 0.0), d += a->value("driving_twin_s", 0.0), ok = ok || a->value("task_success", false);
+    driving += d, ++driven;
+    if (ok) task_total += sum, ++done;
+  }
+  if (done) task_total /= done;
+  if (driven) driving /= driven;
+  md += "\n## Table 6: timing of pick-and-place in situ (s), mean over successful stages\n\n### grasping\n\n" + grasping.md;
+  md += "\n(paper: selection 2.5 s + planning 7.5 s in the planning row)\n\n### placing\n\n" + placing.md;
+  std::snprintf(b, sizeof b, "\n| task total (successful, driving excluded) | %.1f s | paper 129.9 s |\n| driving per task (to the object and to the target) | %.1f s | |\n",
+                task_total, driving);
+  md += b;
+  std::ofstream(out / "table5.csv") << csv5;
+  std::ofstream(out / "table6.csv") << "phase," << grasping.csv.substr(0, grasping.csv.find('\n') + 1)
+                                    << prefixRows("grasping", grasping.csv) << prefixRows("placing", placing.csv);
+  writeRateChart(out / "rates.png", "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
+                 {{"Task SR", task, 0.964}, {"g: laser", g_laser, 0.02}, {"g: grasp", g_grasp, 0.08},
+                  {"g: plan", g_plan, 0.2}, {"g: execute", g_execute, 0.12}, {"p: laser", p_laser, 0.01},
+                  {"p: plan", p_plan, 0.078}, {"p: execute", p_execute, 0.032}});
+  md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
+  return md;
+}
+
 std::string selectionReport(const std::vector<json>& attempts, const std::filesystem::path& out) {
   // Table 7: failure rates per mode over that mode's attempts (one per trial).
   struct Row {
@@ -325,6 +439,7 @@ std::string writeReport(const std::filesystem::path& dir) {
   const std::string protocol = protocolOf(attempts, dir);
   const std::string md = protocol == "selection" ? selectionReport(attempts, out)
                          : protocol == "insitu"  ? insituReport(attempts, out)
+                         : protocol == "pnp"     ? pnpReport(attempts, out)
                                                  : isolationReport(attempts, out);
   std::ofstream(out / "tables.md") << md;
   return md;
@@ -364,7 +479,8 @@ std::vector<RegressionRow> regress(const std::filesystem::path& base, const std:
     for (const auto& [name, ra, rb] : {std::tuple{"Detect SR", a.detect, b.detect}, std::tuple{"Grasp SR", a.grasp, b.grasp}})
       rows.push_back(compare(name + suffix, ra, rb));
   }
-  if (protocol == "insitu") rows.insert(rows.begin(), compare("Task SR", taskRate(base_attempts), taskRate(now_attempts)));
+  if (protocol == "insitu" || protocol == "pnp")
+    rows.insert(rows.begin(), compare("Task SR", taskRate(base_attempts), taskRate(now_attempts)));
   return rows;
 }
 

@@ -1,5 +1,8 @@
 #include "scooter/experiment/scoring.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <stdexcept>
 
 namespace scooter::experiment {
@@ -43,6 +46,51 @@ PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord&
   if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
   if (j.failure == Failure::kNone && !j.grasped) j.failure = Failure::kExecute;
   if (j.grasped) j.failure = Failure::kNone;
+  return j;
+}
+
+bool inHand(const twin::World& world, const std::string& target) {
+  const Eigen::Vector3d p = world.objectPose(target).translation();
+  const double reach = 0.5 * world.scene().object(target).spec.size_m.norm() + 0.02;
+  return (p - world.X_WTcp().translation()).norm() <= reach;
+}
+
+PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& rec, const std::string& target,
+                        const Eigen::Isometry3d& X_VO) {
+  using workflow::Failure;
+  PickJudgement j;
+  j.detected = rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
+  const Eigen::Isometry3d X_WO_then = world.X_WV() * X_VO;  // the vehicle has not moved since
+  j.grasped = inHand(world, target) &&
+              world.objectPose(target).translation().z() > X_WO_then.translation().z() + 0.03;
+  j.failure = rec.failure;
+  if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
+  if (j.failure == Failure::kNone && !j.grasped) j.failure = Failure::kExecute;
+  if (j.grasped && j.detected) j.failure = Failure::kNone;
+  return j;
+}
+
+PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec, const std::string& target,
+                          const twin::Surface& surface, const Eigen::Vector3d& spot_W, double tolerance_m) {
+  PlaceJudgement j;
+  const Eigen::Isometry3d X_WO = world.objectPose(target);
+  const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
+  double lowest = 1e9;
+  for (int c = 0; c < 8; ++c)
+    lowest = std::min(lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                                        (c & 4 ? 1 : -1) * half.z())).z());
+  const Eigen::Vector3d p_S = surface.X_WS.inverse() * X_WO.translation();
+  j.error_m = (X_WO.translation() - spot_W).head<2>().norm();
+  if (inHand(world, target)) j.detail = "still in the hand";
+  else if (std::abs(lowest - surface.X_WS.translation().z()) > 0.02 ||
+           std::abs(p_S.x()) > surface.half_extent_m.x() || std::abs(p_S.y()) > surface.half_extent_m.y())
+    j.detail = "not on " + surface.name;
+  else if (world.objectLinearVelocity(target).norm() > 0.02) j.detail = "not at rest";
+  else if (j.error_m > tolerance_m) j.detail = "on " + surface.name + " but " + std::to_string(j.error_m) + " m from the spot";
+  j.placed = j.detail.empty();
+  if (j.placed) return j;  // there, whatever the stack thinks of its last step
+  if (rec.failure != workflow::Failure::kNone) j.failure = rec.failure, j.detail = rec.detail;
+  else j.failure = workflow::Failure::kExecute;
   return j;
 }
 

@@ -23,7 +23,8 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   const int press = presses_++;
   auto key = [&](wire::Key k) { return wire::KeyEvent{k, world_.time_s()}; };
   if (press == 0) {
-    if (!operator_.aimAt(world_, target_, 1).on_target) return std::nullopt;
+    const twin::Aim aim = spot_ ? operator_.aimAtSpot(world_, *spot_, 0.02, 1) : operator_.aimAt(world_, target_, 1);
+    if (!aim.on_target) return std::nullopt;
     return key(wire::Key::kConfirm);
   }
   if (press == 1) {

@@ -313,6 +313,16 @@ wire::JointTrajectory MotionPlanner::timeParameterise(const JointPath& input) co
 
 TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
                                         const OrientedBox& target) const {
+  return planPick(ranked, q_now, target, false);
+}
+
+TaskPlan MotionPlanner::planPickAndHold(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                                        const OrientedBox& target) const {
+  return planPick(ranked, q_now, target, true);
+}
+
+TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                                 const OrientedBox& target, bool hold) const {
   const auto started = std::chrono::steady_clock::now();
   const std::size_t first_check = world_.checks();
   TaskPlan plan;
@@ -373,7 +383,17 @@ TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranke
       }
       if (carry.ok()) break;
     }
-    if (!carry.ok()) { reject("carry", carry); continue; }
+    if (!carry.ok()) { reject(hold ? "stow" : "carry", carry); continue; }
+    if (hold) {
+      // Held over the basket, inside the scooter's footprint, for the drive (and attached in the
+      // world).
+      arm("stow", carry);
+      plan.failure = PlanFailure::kNone;
+      plan.detail.clear();
+      plan.grasp = g;
+      plan.steps = std::move(steps);
+      break;
+    }
     arm("carry", carry);
     gripper("release", params_.release_width_m);
     world_.detachTarget();

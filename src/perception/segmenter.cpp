@@ -1,6 +1,7 @@
 #include "scooter/perception/segmenter.hpp"
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -95,7 +96,13 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
     sac.setInputCloud(toPcl(cloud, sample));
     pcl::PointIndices inliers;
     pcl::ModelCoefficients coefficients;
-    sac.segment(inliers, coefficients);
+    {
+      // No plane left is an outcome here (the loop ends), not an error for the console.
+      const pcl::console::VERBOSITY_LEVEL was = pcl::console::getVerbosityLevel();
+      pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+      sac.segment(inliers, coefficients);
+      pcl::console::setVerbosityLevel(was);
+    }
     if (inliers.indices.empty() || coefficients.values.size() != 4) break;
 
     Plane plane;

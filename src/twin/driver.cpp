@@ -80,15 +80,25 @@ Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m) 
   return {p.x(), p.y(), yawFacing(y_axis.x(), y_axis.y())};
 }
 
-double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m) {
+double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m,
+                     const std::string& carried) {
   const Pose2d was = world.basePose();
+  const Eigen::Isometry3d X_WO_was = carried.empty() ? Eigen::Isometry3d::Identity() : world.objectPose(carried);
+  const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * X_WO_was;
+  auto put = [&](const Pose2d& base) {
+    world.setBasePose(base);
+    if (carried.empty()) return;
+    world.placeObject(carried, world.X_WTcp() * X_TcpO);  // it rides in the hand
+    world.forward();
+  };
   double clear = 1.5;
   for (double s = 1.5; s > 0.3; s -= 0.01) {
-    world.setBasePose(parkingPose(surface, x_along_m, s));
-    if (world.scooterContact()) break;
+    put(parkingPose(surface, x_along_m, s));
+    if (world.scooterContact(carried)) break;
     clear = s;
   }
   world.setBasePose(was);
+  if (!carried.empty()) world.placeObject(carried, X_WO_was), world.forward();
   return clear + margin_m;
 }
 

@@ -172,15 +172,16 @@ RenderedView Renderer::renderFree(const World& world, const FreeCamera& free, in
 }
 
 FreeCamera Renderer::overviewCamera(const World& world) {
-  // From ahead and to the right of the scooter, looking back at it and its workspace.
+  // From behind and to the right of the scooter, high, looking over it at its workspace (inside
+  // a room too: the scooter parks facing the furniture, the room behind it).
   const Eigen::Isometry3d X_WV = world.X_WV();
   const Eigen::Vector3d forward = X_WV.linear().col(1);
   FreeCamera camera;
-  camera.lookat_W = X_WV * Eigen::Vector3d(0.0, 0.75, 0.6);
-  camera.distance_m = 3.3;
+  camera.lookat_W = X_WV * Eigen::Vector3d(0.0, 1.05, 0.5);
+  camera.distance_m = 3.4;
   const double heading_deg = std::atan2(forward.y(), forward.x()) * 180.0 / M_PI;
-  camera.azimuth_deg = heading_deg - 140;  // MuJoCo: the direction the camera looks along
-  camera.elevation_deg = -28;
+  camera.azimuth_deg = heading_deg + 30;  // MuJoCo: the direction the camera looks along
+  camera.elevation_deg = -50;
   return camera;
 }
 

@@ -73,17 +73,18 @@ void World::driveBase(double forward_mps, double yaw_rate_radps) {
   drive_yaw_rate_radps_ = yaw_rate_radps;
 }
 
-std::optional<std::string> World::scooterContact() const {
+std::optional<std::string> World::scooterContact(const std::string& carried) const {
   const mjModel* m = model();
   const int scooter = scene_->robot().scooter_body;
+  const int held = carried.empty() ? -2 : scene_->object(carried).body;
   auto name = [&](int g) {
     const char* n = mj_id2name(m, mjOBJ_GEOM, g);
     return n ? std::string(n) : "geom " + std::to_string(g) + " of " + mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
   };
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
-    const bool a = m->body_rootid[m->geom_bodyid[c.geom1]] == scooter;
-    const bool b = m->body_rootid[m->geom_bodyid[c.geom2]] == scooter;
+    auto ours = [&](int g) { return m->body_rootid[m->geom_bodyid[g]] == scooter || m->geom_bodyid[g] == held; };
+    const bool a = ours(c.geom1), b = ours(c.geom2);
     if (a != b) return a ? name(c.geom1) + " / " + name(c.geom2) : name(c.geom2) + " / " + name(c.geom1);
   }
   return std::nullopt;

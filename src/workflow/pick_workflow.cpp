@@ -1,5 +1,8 @@
 #include "scooter/workflow/pick_workflow.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace scooter::workflow {
@@ -19,67 +22,142 @@ PickWorkflow::PickWorkflow(wire::Robot& robot, const motion::Kinematics& kinemat
 
 PickWorkflow::~PickWorkflow() = default;
 
-AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed, Selection selection) {
-  AttemptRecord rec;
-  // One stage: its compute time, the robot's time, its outcome.
+/// One attempt's bookkeeping: its record, the monitor, the stage clocks, and the laser dialogue
+/// and execution both halves of a task share.
+class PickWorkflow::Attempt {
+ public:
   struct Clock {
     ComputeTimer compute;
     double robot_start;
   };
-  auto start = [&] { return Clock{ComputeTimer(), robot_.now_s()}; };
-  auto finish = [&](Stage stage, const Clock& c, bool ok, std::string detail = {}) {
+  explicit Attempt(PickWorkflow& flow) : flow_(flow), robot_(flow.robot_) {}
+
+  AttemptRecord rec;
+  wire::MonitorFrame monitor;
+
+  Clock start() const { return Clock{ComputeTimer(), robot_.now_s()}; }
+  bool finish(Stage stage, const Clock& c, bool ok, std::string detail = {}) {
     rec.stages.push_back({stage, ok, c.compute.elapsed_s(), robot_.now_s() - c.robot_start, std::move(detail)});
     return ok;
-  };
-  wire::MonitorFrame monitor;
-  auto show = [&](const std::string& status) {
+  }
+  void show(const std::string& status) {
     monitor.status = status;
     robot_.showMonitor(monitor);
-  };
-  auto fail = [&](Failure f, const std::string& detail) {
+  }
+  AttemptRecord fail(Failure f, const std::string& detail) {
     rec.failure = f;
     rec.detail = detail;
     monitor.clusters.clear();
     monitor.current = -1;
     show("failed: " + detail);
     return rec;
-  };
+  }
 
-  // The user aims one beam and presses; the sensors look, one by one, and find the spot; the
-  // user lights the second beam to confirm and presses again; the sensors look again.
-  show("point the laser at the object and press");
-  auto userPresses = [&] {
-    const auto key = robot_.waitForKey();
-    return key && key->key == wire::Key::kConfirm;
+  /// What the confirming capture saw.
+  struct Capture {
+    perception::PointCloud cloud;
+    wire::JointState joints;
   };
-  if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not aim");
+  /// The user aims one beam at `what` and presses; the sensors look, one by one, and find the
+  /// spot; the user lights the second beam to confirm and presses again; the sensors look again.
+  /// Sets rec.laser_V, or fails the attempt (nothing returned, rec is final).
+  std::optional<Capture> laserDialogue(const std::string& what) {
+    show("point the laser at " + what + " and press");
+    auto userPresses = [&] {
+      const auto key = robot_.waitForKey();
+      return key && key->key == wire::Key::kConfirm;
+    };
+    if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not aim"), std::nullopt;
+    Clock c = start();
+    const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
+    finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
+    c = start();
+    const perception::LaserDetection aiming = flow_.perception_.laser().compute(aim_frames);
+    finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: no laser spot");
+    show(aiming.detected() ? "light the second beam to confirm and press" : "no spot seen: confirm or aim again");
+    if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not confirm"), std::nullopt;
+    c = start();
+    const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
+    Capture capture;
+    capture.joints = robot_.jointState();
+    finish(Stage::kAcquire, c, !frames.empty(), "confirming");
+
+    c = start();
+    capture.cloud = flow_.perception_.fusion().compute(frames);
+    const perception::LaserDetection laser = flow_.perception_.laser().compute(frames);
+    rec.cloud_points = capture.cloud.size();
+    // The point of interest: the confirming capture's spot nearest the aiming one (or the aiming
+    // spot itself when the pair was not seen again).
+    std::optional<Eigen::Vector3d> previous;
+    if (aiming.detected()) previous = aiming.pointOfInterest();
+    if (laser.detected()) rec.laser_V = laser.pointOfInterest(previous ? &*previous : nullptr);
+    else rec.laser_V = previous;
+    if (!finish(Stage::kDetectLaser, c, rec.laser_V.has_value(),
+                laser.detected() ? "confirming" : (previous ? "confirming: pair not seen, aiming spot kept" : "no laser spot")))
+      return fail(Failure::kDetectLaser, "no laser point found"), std::nullopt;
+    monitor.laser_V = rec.laser_V;
+    return capture;
+  }
+
+  /// Runs a plan's steps on the robot and records the execute stage; false (rec failed) if a step
+  /// stopped short or the physics diverged.
+  bool execute(const motion::TaskPlan& task) {
+    show("executing");
+    const Clock c = start();
+    std::string trouble;
+    for (const auto& step : task.steps) {
+      const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm ? robot_.execute(step.trajectory)
+                                                                             : robot_.commandGripper(step.gripper);
+      if (m.status == wire::MotionStatus::kDiverged) {
+        finish(Stage::kExecute, c, false, step.name + ": " + m.reason);
+        fail(Failure::kSimulation, step.name + ": " + m.reason);
+        return false;
+      }
+      // The approach and the lowering end in contact by design; any other arm step that stops
+      // short is a failure.
+      if (m.status != wire::MotionStatus::kSucceeded && step.kind == motion::TaskStep::Kind::kArm &&
+          step.name != "approach" && step.name != "lower") {
+        trouble = step.name + ": " + m.reason;
+        break;
+      }
+    }
+    rec.executed = trouble.empty();
+    finish(Stage::kExecute, c, rec.executed, trouble);
+    if (!rec.executed) fail(Failure::kExecute, trouble);
+    return rec.executed;
+  }
+
+ private:
+  PickWorkflow& flow_;
+  wire::Robot& robot_;
+};
+
+AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed, Selection selection) {
+  return pick(seed, selection, false);
+}
+
+AttemptRecord PickWorkflow::pickAndHold(std::uint64_t seed, Selection selection) {
+  return pick(seed, selection, true);
+}
+
+AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool hold) {
+  held_.reset();
+  Attempt a(*this);
+  AttemptRecord& rec = a.rec;
+  wire::MonitorFrame& monitor = a.monitor;
+  using Clock = Attempt::Clock;
+  auto start = [&] { return a.start(); };
+  auto finish = [&](Stage stage, const Clock& c, bool ok, std::string detail = {}) {
+    return a.finish(stage, c, ok, std::move(detail));
+  };
+  auto show = [&](const std::string& status) { a.show(status); };
+  auto fail = [&](Failure f, const std::string& detail) { return a.fail(f, detail); };
+
+  std::optional<Attempt::Capture> capture = a.laserDialogue("the object");
+  if (!capture) return rec;
+  const perception::PointCloud& cloud = capture->cloud;
+  const wire::JointState& joints = capture->joints;
   Clock c = start();
-  const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
-  finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
-  c = start();
-  const perception::LaserDetection aiming = perception_.laser().compute(aim_frames);
-  finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: no laser spot");
-  show(aiming.detected() ? "light the second beam to confirm and press" : "no spot seen: confirm or aim again");
-  if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not confirm");
-  c = start();
-  const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
-  const wire::JointState joints = robot_.jointState();
-  finish(Stage::kAcquire, c, !frames.empty(), "confirming");
-
-  c = start();
-  const perception::PointCloud cloud = perception_.fusion().compute(frames);
-  const perception::LaserDetection laser = perception_.laser().compute(frames);
-  rec.cloud_points = cloud.size();
-  // The point of interest: the confirming capture's spot nearest the aiming one (or the aiming
-  // spot itself when the pair was not seen again).
-  std::optional<Eigen::Vector3d> previous;
-  if (aiming.detected()) previous = aiming.pointOfInterest();
-  if (laser.detected()) rec.laser_V = laser.pointOfInterest(previous ? &*previous : nullptr);
-  else rec.laser_V = previous;
-  if (!finish(Stage::kDetectLaser, c, rec.laser_V.has_value(),
-              laser.detected() ? "confirming" : (previous ? "confirming: pair not seen, aiming spot kept" : "no laser spot")))
-    return fail(Failure::kDetectLaser, "no laser point found");
-  monitor.laser_V = rec.laser_V;
   show("detecting grasps");
 
   c = start();
@@ -121,7 +199,8 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed, Selection selection)
   // Plans the whole task for `candidates` (best first) and records the stage.
   auto plan = [&](const std::vector<motion::ReachableGrasp>& candidates) {
     const Clock p = start();
-    motion::TaskPlan task = planner.planPickAndDrop(candidates, joints.q_rad, target);
+    motion::TaskPlan task = hold ? planner.planPickAndHold(candidates, joints.q_rad, target)
+                                 : planner.planPickAndDrop(candidates, joints.q_rad, target);
     rec.rejected.insert(rec.rejected.end(), task.rejected.begin(), task.rejected.end());
     finish(Stage::kPlan, p, task.ok(), task.detail);
     if (task.ok()) rec.selected = candidates[task.grasp].grasp;
@@ -176,28 +255,81 @@ AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed, Selection selection)
     }
   }
   if (!task.ok()) return fail(Failure::kIkOrPlanning, task.detail);
-  show("executing");
-
-  c = start();
-  std::string trouble;
-  for (const auto& step : task.steps) {
-    const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm ? robot_.execute(step.trajectory)
-                                                                           : robot_.commandGripper(step.gripper);
-    if (m.status == wire::MotionStatus::kDiverged) {
-      finish(Stage::kExecute, c, false, step.name + ": " + m.reason);
-      return fail(Failure::kSimulation, step.name + ": " + m.reason);
+  if (!a.execute(task)) return rec;
+  if (hold) {
+    // The hand's encoders: fingers shut on nothing mean the object was lost on the way.
+    const double width = robot_.jointState().gripper_width_m;
+    if (width < params_.empty_hand_width_m) {
+      rec.executed = false;
+      rec.stages.back().ok = false;
+      rec.stages.back().detail = "the hand is empty after the lift";
+      return fail(Failure::kExecute, "the hand is empty after the lift");
     }
-    // The approach ends in contact by design; any other step that stops short is a failure.
-    if (m.status != wire::MotionStatus::kSucceeded && step.kind == motion::TaskStep::Kind::kArm &&
-        step.name != "approach") {
-      trouble = step.name + ": " + m.reason;
-      break;
-    }
+    const grasping::Grasp& g = *rec.selected;
+    const Eigen::Isometry3d X_V_tcp_grasp = motion::tcpPose(g);
+    Held h;
+    h.X_V_tcp_grasp = X_V_tcp_grasp;
+    h.X_tcp_box = X_V_tcp_grasp.inverse() * target.X_VB;
+    h.half_extents = target.half_extents;
+    // The surface it stood on: the bottom of the object's box (the segment stops at the plane).
+    h.support_height_m = target.X_VB.translation().z() - target.half_extents.z();
+    h.opening_m = std::clamp(g.width_m / 2, 0.0, 0.0425);
+    held_ = h;
+    show("holding: drive to the place and point at the spot");
+    return rec;
   }
-  rec.executed = trouble.empty();
-  finish(Stage::kExecute, c, rec.executed, trouble);
-  if (!rec.executed) return fail(Failure::kExecute, trouble);
   show("done");
+  return rec;
+}
+
+void PickWorkflow::release() {
+  robot_.commandGripper(wire::GripperCommand{});
+  held_.reset();
+}
+
+AttemptRecord PickWorkflow::place(std::uint64_t seed) {
+  Attempt a(*this);
+  AttemptRecord& rec = a.rec;
+  if (!held_) throw std::logic_error("PickWorkflow::place: nothing is held (pickAndHold first)");
+  std::optional<Attempt::Capture> capture = a.laserDialogue("the place spot");
+  if (!capture) return rec;
+  const wire::ArmVector& q = capture->joints.q_rad;
+
+  // The held object where the hand is now (the vehicle has moved since the pick: the frame is
+  // new, the hand's hold is not).
+  Attempt::Clock c = a.start();
+  motion::CollisionWorld world(kinematics_, params_.motion.collision);
+  motion::OrientedBox box;
+  box.X_VB = kinematics_.linkPose("tcp", q) * held_->X_tcp_box;
+  box.half_extents = held_->half_extents;
+  world.setTarget(box);
+  world.setCloud(capture->cloud, q);
+  world.attachTarget(q);
+  // Place selection (DESIGN §3): the grasp's height above its old surface carried to the spot,
+  // the grasp's orientation kept (then turned about the vertical if that has no plan), the
+  // object let go a little above the surface.
+  const Eigen::Isometry3d X_place =
+      motion::placePose(held_->X_V_tcp_grasp, held_->support_height_m - params_.place_clearance_m, *rec.laser_V);
+  a.finish(Stage::kSelectGrasp, c, true, "place");
+
+  motion::PlannerParams planner_params = params_.motion.planner;
+  planner_params.seed = seed;
+  const motion::MotionPlanner planner(*ik_, world, planner_params);
+  a.show("planning the place");
+  c = a.start();
+  motion::TaskPlan task;
+  for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+    Eigen::Isometry3d X = X_place;
+    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_place.linear();
+    if (!world.holding()) world.attachTarget(q);
+    task = planner.planPlace(q, X, held_->opening_m, params_.home);
+    if (task.ok()) break;
+  }
+  a.finish(Stage::kPlan, c, task.ok(), task.detail);
+  if (!task.ok()) return a.fail(Failure::kIkOrPlanning, task.detail);
+  const bool done = a.execute(task);
+  held_.reset();  // let go, or lost track of: either way the next task starts empty-handed
+  if (done) a.show("placed");
   return rec;
 }
 

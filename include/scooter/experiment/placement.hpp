@@ -16,10 +16,12 @@ struct Placement {
 };
 
 /// Positions for `objects` on `surface`, each footprint's bounding circle at least gap_m from the
-/// others and inside the surface with a margin. Throws std::runtime_error if they do not fit.
+/// others and inside the surface with a margin; `front_band_m` > 0 keeps the centres within that
+/// depth of the surface's front edge (its -y side, where the scooter parks). Throws
+/// std::runtime_error if they do not fit.
 std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twin::Surface& surface,
                                         const std::vector<std::string>& objects, double gap_m,
-                                        std::mt19937_64& rng);
+                                        std::mt19937_64& rng, double front_band_m = 0);
 
 /// Two objects next to each other along the surface's x (left and right as seen from a scooter
 /// parked at its front), each yawed at random, their footprints' boxes a random gap in

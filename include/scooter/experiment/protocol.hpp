@@ -13,7 +13,7 @@
 //
 // In-situ (8.2): per trial ten random objects in the kitchen, 3 on the 73 cm table, 3 on the
 // 31 cm table, 2 on the bookshelf's top shelf and 2 on its middle shelf (none of the top-down-only
-// ones there); in random order, for each the user drives from Start Point 1 up to it, parking
+// ones there), each within 35 cm of its surface's front edge; in random order, for each the user drives from Start Point 1 up to it, parking
 // as a person does (seeded parking error, the drive in physics, its time on the twin's clock),
 // and triggers until it is retrieved or `attempts_per_task` attempts were made. Daylight (the
 // paper ran 8.2 by day; 8.3 at night). The stack perceives anew where it parked.

@@ -44,4 +44,23 @@ struct PickJudgement {
 PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& record,
                         const std::string& target, const Eigen::Isometry3d& X_VO);
 
+/// Pick-and-place, first half: as judgePick, but success is the target held in the hand (its
+/// centre within its own half diagonal plus 2 cm of the tcp, and off its surface).
+PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& record,
+                        const std::string& target, const Eigen::Isometry3d& X_VO);
+bool inHand(const twin::World& world, const std::string& target);
+
+struct PlaceJudgement {
+  bool placed = false;     // at rest on the target surface within the tolerance of the spot
+  double error_m = 0;      // horizontal distance of the object's centre from the spot
+  workflow::Failure failure = workflow::Failure::kNone;
+  std::string detail;      // why it is not placed, when the stack thought it was
+};
+
+/// Judges a finished place attempt (call after the world settled): the stack's own failure, else
+/// execute unless the object rests on `surface` (its lowest corner within 2 cm of the top, its
+/// centre over the top, moving under 2 cm/s, out of the hand) within `tolerance_m` of spot_W.
+PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& record, const std::string& target,
+                          const twin::Surface& surface, const Eigen::Vector3d& spot_W, double tolerance_m = 0.05);
+
 }  // namespace scooter::experiment

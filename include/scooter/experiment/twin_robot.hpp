@@ -68,6 +68,13 @@ class ExpertUser {
   /// The next object to point at (the next press is its first).
   void pointAt(const std::string& target) {
     target_ = target;
+    spot_.reset();
+    presses_ = 0;
+  }
+  /// The next spot to point at on a surface (a place tag; the beam within 2 cm of it).
+  void pointAtSpot(const Eigen::Vector3d& spot_W) {
+    target_.clear();
+    spot_ = spot_W;
     presses_ = 0;
   }
   /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
@@ -83,6 +90,7 @@ class ExpertUser {
   twin::World& world_;
   twin::Operator operator_;
   std::string target_;
+  std::optional<Eigen::Vector3d> spot_;
   int presses_ = 0;
 };
 

@@ -59,7 +59,8 @@ struct PathResult {
 
 /// One step of a task: an arm trajectory or a gripper command.
 struct TaskStep {
-  std::string name;  // "reach", "approach", "close", "lift", "carry", "release", "retreat"
+  std::string name;  // "reach", "approach", "close", "lift", "stow", "carry", "lower", "release",
+                     // "retreat", "home"
   enum class Kind { kArm, kGripper } kind = Kind::kArm;
   wire::JointTrajectory trajectory;
   wire::GripperCommand gripper;
@@ -105,6 +106,11 @@ class MotionPlanner {
   /// release, return to q_now ("home"). The world's target must be set (and the cloud given).
   TaskPlan planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
                            const OrientedBox& target) const;
+  /// Pick-and-place's first half: reach, approach, close, lift, and over the basket ("stow": as
+  /// the drop's carry, inside the scooter's footprint for the drive) with the object in the
+  /// hand. On success the world keeps the target attached.
+  TaskPlan planPickAndHold(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                           const OrientedBox& target) const;
 
   /// The placing task, the object held (the world's target attached at the grasp): carry to
   /// `place_approach_m` above the place pose, lower along a straight line, open, retreat
@@ -115,6 +121,8 @@ class MotionPlanner {
   const PlannerParams& params() const { return params_; }
 
  private:
+  TaskPlan planPick(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                    const OrientedBox& target, bool hold) const;
   /// A task step from a planned path (timed), charged the checks spent since *since.
   TaskStep armStep(const char* name, const PathResult& r, std::size_t* since) const;
   TaskStep gripperStep(const char* name, double width_m) const;

@@ -39,7 +39,9 @@ Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m =
 /// home, parked at `x_along_m`, touches nothing, plus `margin_m`: how close a person can roll up
 /// (the arm's pedestal does not fit under a coffee table or a shelf's lower board). The base is
 /// put back where it was.
-double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m = 0.03);
+/// `carried`: the object in the hand, which must clear the furniture too.
+double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m = 0.03,
+                     const std::string& carried = "");
 
 /// Drives from where the scooter stands to `goal` (turn, straight, turn, roll in, align).
 DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& params = {});

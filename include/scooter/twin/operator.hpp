@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "scooter/twin/world.hpp"
 
@@ -31,8 +32,15 @@ class Operator {
   /// confirming; the second beam lands where the device's geometry puts it). If the beam cannot
   /// be made to land on the object in max_tries, the last aim stays and on_target is false.
   Aim aimAt(World& world, const std::string& object, int beams);
+  /// Aims the first beam at a spot on a surface (a place tag); on target when it lands within
+  /// radius_m of it.
+  Aim aimAtSpot(World& world, const Eigen::Vector3d& spot_W, double radius_m, int beams);
 
  private:
+  /// Points the device from the hand at a point, with the hand's jitter; what the lit beam hits.
+  std::vector<LaserHit> point(World& world, const Eigen::Vector3d& aimed_W, std::normal_distribution<double>& jitter,
+                              Eigen::Vector3d* origin, Eigen::Vector3d* direction);
+
   OperatorParams params_;
   std::mt19937_64 rng_;
 };

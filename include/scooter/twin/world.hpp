@@ -53,9 +53,10 @@ class World {
   Eigen::Isometry3d X_WV() const;
   /// Drives with a forward speed and a yaw rate in the vehicle frame until changed.
   void driveBase(double forward_mps, double yaw_rate_radps);
-  /// The first contact (now, as last computed) between the scooter with its arm and anything
-  /// else, as "<scooter geom> / <other geom>", or nothing.
-  std::optional<std::string> scooterContact() const;
+  /// The first contact (now, as last computed) between the scooter with its arm (and the object
+  /// `carried` in its hand, if named) and anything else, as "<scooter geom> / <other geom>", or
+  /// nothing.
+  std::optional<std::string> scooterContact(const std::string& carried = "") const;
 
   // ---- objects ----
   /// Puts an object at a pose (its bounding-box centre) at rest.

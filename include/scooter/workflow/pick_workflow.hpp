@@ -6,6 +6,7 @@
 // (wall clock of this code) apart from the robot's time (its clock: sensor switching, motion).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,8 @@ struct WorkflowParams {
   grasping::DetectorParams detector;
   motion::MotionParams motion;
   wire::ArmVector home = (wire::ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
+  double empty_hand_width_m = 0.004;  // holding: pads closer than this hold nothing
+  double place_clearance_m = 0.01;    // placing: let go this far above the surface
 };
 
 struct StageRecord {
@@ -62,13 +65,39 @@ class PickWorkflow {
   /// failed stage: the failure is recorded (a detector that throws is a grasp detection failure).
   AttemptRecord pickAndDrop(std::uint64_t seed, Selection selection = Selection::kAutomatic);
 
+  /// Pick-and-place, first half: as pickAndDrop up to the carry over the basket, where the
+  /// object stays in the hand for the drive. On success holding() is true (the hand's encoders still feel it).
+  AttemptRecord pickAndHold(std::uint64_t seed, Selection selection = Selection::kAutomatic);
+  /// Second half, wherever the scooter now is: the user points the laser at the place spot;
+  /// place selection (the grasp's height above the surface it was taken from, carried to the
+  /// spot, the grasp's orientation kept, else turned about the vertical); plan carry -> lower ->
+  /// open -> retreat -> home with the held object in the collision world; execute. A failed plan
+  /// keeps the object held (the user may point again); after execution the hand is empty.
+  /// Throws std::logic_error if nothing is held.
+  AttemptRecord place(std::uint64_t seed);
+  bool holding() const { return held_.has_value(); }
+  /// The user gives up placing and takes the object: the hand opens, nothing is held.
+  void release();
+
  private:
+  class Attempt;
+  /// What the stack keeps of a held object between the two halves (its own estimates).
+  struct Held {
+    Eigen::Isometry3d X_V_tcp_grasp;  // the grasp, in the vehicle frame where it was taken
+    Eigen::Isometry3d X_tcp_box;      // the object's box in the hand
+    Eigen::Vector3d half_extents;
+    double support_height_m = 0;      // the surface it stood on, in that same frame
+    double opening_m = 0;             // per finger, while holding
+  };
+  AttemptRecord pick(std::uint64_t seed, Selection selection, bool hold);
+
   wire::Robot& robot_;
   const motion::Kinematics& kinematics_;
   WorkflowParams params_;
   std::shared_ptr<const grasping::GraspDetector> detector_;
   perception::Perception perception_;
   std::unique_ptr<motion::Ur5Ik> ik_;
+  std::optional<Held> held_;
 };
 
 }  // namespace scooter::workflow
