@@ -37,6 +37,7 @@ scooter_test(grasp_physics_test SOURCES experiment/grasp_physics_test.cpp LIBS e
              LABELS physics)
 scooter_test(task_plan_test SOURCES experiment/task_plan_test.cpp LIBS experiment motion LABELS physics)
 scooter_test(workflow_test SOURCES experiment/workflow_test.cpp LIBS experiment workflow LABELS physics)
+scooter_test(place_test SOURCES experiment/place_test.cpp LIBS experiment workflow LABELS physics)
 scooter_test(failure_types_test SOURCES experiment/failure_types_test.cpp LIBS experiment workflow mujoco::mujoco
   LABELS physics)
 scooter_test(report_test SOURCES experiment/report_test.cpp LIBS experiment LABELS quick)

@@ -274,7 +274,7 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
 }
 
 /// Where the user parks to reach p_W on `surface`: in front of it at p_W's place along the
-/// edge, as close as is comfortable (0.75 m: the arm's shoulder clear of the edge) but never
+/// edge, as close as is comfortable (twin::kComfortableStandoff_m) but never
 /// closer than the scooter, and what it carries, fit; with the person's parking error.
 twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
                          const ProtocolOptions& o, std::mt19937_64& rng, const std::string& carried = "") {
@@ -282,7 +282,7 @@ twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const
   const Eigen::Vector3d p_S = surface.X_WS.inverse() * p_W;
   const double along = std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x());
   const double x_along = along + o.parking_sigma_m * parking(rng);
-  const double comfortable = 0.75 + o.parking_sigma_m * parking(rng);
+  const double comfortable = twin::kComfortableStandoff_m + o.parking_sigma_m * parking(rng);
   const double standoff = std::max(twin::clearStandoff(world, surface, x_along, 0.03, carried), comfortable);
   twin::Pose2d goal = twin::parkingPose(surface, x_along, standoff);
   goal.yaw_rad += o.parking_sigma_rad * parking(rng);

@@ -44,7 +44,7 @@ TEST(Driver, ParksInFrontOfEverySurfaceFromStartPoint1) {
     world.setBasePose(start);
     ASSERT_TRUE(world.stepFor(0.2));
     const Surface& surface = scene->surface(name);
-    const double standoff = std::max(0.75, clearStandoff(world, surface, 0.05));
+    const double standoff = std::max(kComfortableStandoff_m, clearStandoff(world, surface, 0.05));
     const Pose2d goal = parkingPose(surface, 0.05, standoff);
     const double t0 = world.time_s();
     const DriveResult r = driveTo(world, goal);

@@ -31,9 +31,14 @@ struct DriveResult {
   std::string detail;     // which leg stopped short, when one did
 };
 
+/// Where a person stops in front of a surface that the scooter's front fits under (a 73 cm
+/// table): the arm's base (0.70 m ahead of the vehicle origin) 5 cm short of its front edge.
+/// Where it does not fit, clearStandoff decides.
+constexpr double kComfortableStandoff_m = 0.75;
+
 /// The parking pose in front of `surface`: facing it (the surface's yaw), the vehicle's origin
 /// `standoff_m` back from the front edge, `x_along_m` along the front edge from its centre.
-Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m = 0.75);
+Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m = kComfortableStandoff_m);
 
 /// The nearest standoff (in 1 cm steps, from 1.5 m in) at which the scooter with its arm at
 /// home, parked at `x_along_m`, touches nothing, plus `margin_m`: how close a person can roll up
