@@ -252,16 +252,18 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
       "repeat exactly for the same seed and build, whatever --jobs).");
   run->add_option("protocol", o.protocol, std::string("Protocol: ") + scooter::experiment::protocolNames())
       ->required();
-  run->add_option("--trials", o.trials, "Trials (default 8.1: 15, 8.2: 5, 8.4: 50)")->check(CLI::Range(1, 100000));
+  run->add_option("--trials", o.trials, "Trials (default 8.1: 15, 8.2: 5, 8.3: 3, 8.4: 50)")->check(CLI::Range(1, 100000));
   run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it");
   run->add_option("--jobs", o.jobs, "Trials run in parallel (each its own simulator and GL context)")
       ->check(CLI::Range(1, 64));
   run->add_option("--out", o.out, "Results directory (default results/PROTOCOL)");
   run->add_option("--scene", o.scene,
-                  "Scene MJCF (default the project's scenes/isolation.xml; 8.2: kitchen_insitu.xml)");
-  run->add_option("--retries", o.attempts_per_task, "8.2: attempts per object until it is retrieved (default 3)")
+                  "Scene MJCF (default the project's scenes/isolation.xml; 8.2: kitchen_insitu.xml, 8.3: kitchen_pnp.xml)");
+  run->add_option("--retries", o.attempts_per_task, "8.2, 8.3: attempts per object (and per place) until it succeeds (default 3)")
       ->check(CLI::Range(1, 20));
   run->add_flag("!--night", o.sunlight, "8.2: no sunlight in the IR images (the paper ran 8.2 by day)");
+  run->add_option("--tasks", o.tasks_per_trial, "8.2, 8.3: only the first N tasks of each trial (default all)")
+      ->check(CLI::Range(1, 1000));
   run->add_flag("--resume", o.resume, "Continue a killed run in OUT: finished trials are kept");
   run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
   run->add_option("--grasp-command", o.grasp_command,

@@ -326,6 +326,8 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   }
   settle(world, t);
   std::shuffle(objects.begin(), objects.end(), rng);
+  if (o.tasks_per_trial > 0 && static_cast<std::size_t>(o.tasks_per_trial) < objects.size())
+    objects.resize(o.tasks_per_trial);
 
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
@@ -517,6 +519,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   std::vector<std::size_t> order(items.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::shuffle(order.begin(), order.end(), rng);
+  if (o.tasks_per_trial > 0 && static_cast<std::size_t>(o.tasks_per_trial) < order.size()) order.resize(o.tasks_per_trial);
 
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
@@ -684,6 +687,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
     throw std::invalid_argument("unknown protocol '" + o.protocol + "' (this build runs: " + protocolNames() + ")");
   if (o.trials == 0) o.trials = isolation ? 15 : insitu ? 5 : pnp ? 3 : 50;
   if (o.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
+  if (o.tasks_per_trial < 0) throw std::invalid_argument("--tasks must be >= 0 (0: all)");
   if (o.trials < 1) throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
   if (o.jobs < 1 || o.jobs > 64) throw std::invalid_argument("--jobs must be in 1 .. 64 (got " + std::to_string(o.jobs) + ")");
   if (o.objects_per_trial < 1 || o.objects_per_trial > 30)
@@ -723,7 +727,10 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
   std::vector<int> pending;
   for (int t = 0; t < o.trials; ++t)
     if (!kept.count(t)) pending.push_back(t);
-  const int expected = static_cast<int>(pending.size()) * (isolation ? o.objects_per_trial * 6 / 5 : insitu ? 13 : pnp ? 70 : 2);
+  // Attempts a trial takes, roughly (for the time-to-go estimate).
+  const int tasks = o.tasks_per_trial > 0 ? o.tasks_per_trial : insitu ? 10 : 28;
+  const int per_trial = isolation ? o.objects_per_trial * 6 / 5 : insitu ? tasks * 13 / 10 : pnp ? tasks * 5 / 2 : 2;
+  const int expected = static_cast<int>(pending.size()) * std::max(1, per_trial);
   auto sink = std::make_unique<Sink>(file, progress, expected);
 
   std::atomic<std::size_t> next{0};

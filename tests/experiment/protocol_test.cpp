@@ -4,6 +4,7 @@
 // Label: physics.
 
 #include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/report.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -135,6 +136,86 @@ TEST(Protocol, SelectionPairsTheTwoModesOnOneScene) {
   b.trials = 3;
   runProtocol(b, quiet);
   EXPECT_EQ(repeatable(b.out / "attempts.jsonl"), repeatable(a.out / "attempts.jsonl"));
+}
+
+std::vector<nlohmann::json> readLines(const std::filesystem::path& file) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(file);
+  for (std::string l; std::getline(in, l);) lines.push_back(nlohmann::json::parse(l));
+  return lines;
+}
+
+/// 8.2, two tasks: the user drives to each object (the first attempt of a task carries the drive),
+/// re-triggers up to the limit, and the task's last line says how it ended.
+TEST(Protocol, InsituDrivesToEachObjectAndEndsEachTask) {
+  const auto quiet = [](const std::string&) {};
+  ProtocolOptions o = small("protocol_insitu");
+  o.protocol = "insitu";
+  o.trials = 1;
+  o.tasks_per_trial = 2;
+  o.attempts_per_task = 2;
+  runProtocol(o, quiet);
+  const auto lines = readLines(o.out / "attempts.jsonl");
+  ASSERT_GE(lines.size(), 2u);
+  ASSERT_LE(lines.size(), 4u);
+  int done = 0;
+  for (const auto& l : lines) {
+    EXPECT_EQ(l["protocol"], "insitu");
+    EXPECT_THAT(l["surface"].get<std::string>(), testing::AnyOf("table73", "table31", "shelf_top", "shelf_middle"));
+    if (l["retry"] == 0) {
+      EXPECT_GT(l["driving_twin_s"].get<double>(), 2.0);  // metres at half a metre per second
+      EXPECT_GT(l["driving_m"].get<double>(), 0.5);
+      EXPECT_FALSE(l.contains("driving_detail")) << l["driving_detail"];
+    } else {
+      EXPECT_EQ(l["driving_twin_s"].get<double>(), 0.0);
+    }
+    if (l.value("task_done", false)) {
+      ++done;
+      EXPECT_EQ(l["task_success"], l["grasp_success"]);
+    }
+  }
+  EXPECT_EQ(done, 2);
+  EXPECT_TRUE(lines.back().value("trial_done", false));
+  // The report has Tables 3 and 4, and a run regresses cleanly against itself.
+  EXPECT_THAT(writeReport(o.out), testing::HasSubstr("Table 3"));
+  EXPECT_TRUE(std::filesystem::exists(o.out / "table4.csv"));
+  for (const auto& row : regress(o.out, o.out)) EXPECT_FALSE(row.dropped) << row.rate;
+}
+
+/// 8.3, two tasks: each a pick (manual selection) that keeps the object, then, if it is held, a
+/// place on another surface judged by physics; neighbour moves are their own lines.
+TEST(Protocol, PickAndPlaceKeepsThenPlacesEachObject) {
+  const auto quiet = [](const std::string&) {};
+  ProtocolOptions o = small("protocol_pnp");
+  o.protocol = "pnp";
+  o.trials = 1;
+  o.tasks_per_trial = 2;
+  o.attempts_per_task = 2;
+  runProtocol(o, quiet);
+  const auto lines = readLines(o.out / "attempts.jsonl");
+  ASSERT_GE(lines.size(), 2u);
+  int done = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto& l = lines[i];
+    const std::string phase = l["phase"];
+    EXPECT_THAT(phase, testing::AnyOf("pick", "place", "move_pick", "move_place"));
+    EXPECT_NE(l["surface"], l["target_surface"]);
+    if (phase == "place") {
+      // A place follows a pick of the same object that held it, or another place.
+      ASSERT_GT(i, 0u);
+      EXPECT_EQ(lines[i - 1]["target"], l["target"]);
+      EXPECT_TRUE(lines[i - 1]["phase"] == "place" || lines[i - 1]["grasp_success"].get<bool>());
+      EXPECT_EQ(l["place_success"], l["grasp_success"]);
+    }
+    if (phase == "pick" || phase == "move_pick") EXPECT_GE(l["key_presses"].get<int>(), 0);
+    if (l.value("task_done", false)) {
+      ++done;
+      EXPECT_EQ(l["task_success"].get<bool>(), phase == "place" && l["place_success"].get<bool>());
+    }
+  }
+  EXPECT_EQ(done, 2);
+  EXPECT_THAT(writeReport(o.out), testing::HasSubstr("Table 5"));
+  EXPECT_TRUE(std::filesystem::exists(o.out / "table6.csv"));
 }
 
 // A detector that crashes, or writes garbage, fails that attempt's grasp detection with its

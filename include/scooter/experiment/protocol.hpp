@@ -49,6 +49,8 @@ struct ProtocolOptions {
   int objects_per_trial = 6;           // isolation
   int attempts_per_object = 2;         // isolation: the first try and one re-trigger
   int attempts_per_task = 3;           // in-situ: re-triggers until retrieved, at most this many
+  int tasks_per_trial = 0;             // in-situ, pick-and-place: the first N tasks of each trial
+                                       //   (0: all, 10 and 28)
   bool sunlight = true;                // in-situ: the paper's daylight in the IR images
   double parking_sigma_m = 0.04;       // in-situ: the person's parking error (along, depth)
   double parking_sigma_rad = 0.04;     //   and heading
