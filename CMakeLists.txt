@@ -80,8 +80,8 @@ scooter_library(motion
   PRIVATE PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES} yaml-cpp)
 target_include_directories(motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 scooter_library(interface
-  SOURCES src/interface/image_io.cpp
-  PUBLIC wire
+  SOURCES src/interface/image_io.cpp src/interface/projector.cpp
+  PUBLIC wire perception
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 scooter_library(workflow
   SOURCES src/workflow/stage.cpp src/workflow/pick_workflow.cpp
@@ -101,6 +101,7 @@ scooter_library(twin
     src/twin/arm_driver.cpp
     src/twin/operator.cpp
     src/twin/driver.cpp
+    src/twin/projector.cpp
   PUBLIC wire
   PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads)
 

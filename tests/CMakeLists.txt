@@ -13,6 +13,7 @@ function(scooter_test name)
 endfunction()
 
 scooter_test(wire_test SOURCES wire/camera_model_test.cpp LIBS wire LABELS quick)
+scooter_test(projector_test SOURCES interface/projector_test.cpp LIBS interface twin LABELS quick)
 scooter_test(motion_test SOURCES motion/kinematics_test.cpp motion/collision_world_test.cpp
   motion/selection_test.cpp motion/planner_test.cpp LIBS motion LABELS quick)
 scooter_test(grasping_test SOURCES grasping/grasp_test.cpp grasping/grasp_detector_test.cpp

@@ -212,7 +212,7 @@ void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   TwinRobot robot(world, w.renderer, rig);
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
   const std::vector<std::string> order = ExpertUser::order(world, names);
   int n = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -259,7 +259,7 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     TwinRobot robot(world, w.renderer, rig);
     ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
     robot.setUser([&] { return user.press(robot.monitor()); });
-    workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+    workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
     const Judged r = attempt(world, user, flow, target, wire::deriveSeed(trial_seed, 100), modes[m]);
     json j = attemptLine(o, t, m, target, r.record, r.judgement);
     j["mode"] = workflow::name(modes[m]);
@@ -335,7 +335,7 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   TwinRobot robot(world, w.renderer, rig);
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
   const twin::Pose2d start = s.scene->startPoint("start_point_1").value_or(s.scene->defaultStart());
   int n = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -477,8 +477,9 @@ std::string blockingNeighbour(const twin::World& world, const std::string& targe
 /// 8.3: 28 objects on the 28 tags (seven surfaces, four each), upright or lying by a coin flip,
 /// each with a random other surface as its target; in random order, for each the user drives from
 /// Start Point 2 to it, triggers a pick with manual selection (re-triggering up to the retry
-/// limit; after a failed pick with a neighbour closer than 3 cm, the user first moves that
-/// neighbour aside with a separate pick/place, counted), drives to the target surface and points
+/// limit; after a pick that failed in grasp detection, planning, on the wrong object or in
+/// execution with a neighbour closer than 3 cm, the user first moves that neighbour aside with
+/// a separate pick/place, counted), drives to the target surface and points
 /// at a free spot there; the stack places the object (re-pointing up to the retry limit).
 void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   const ProtocolOptions& o = s.o;
@@ -527,7 +528,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   TwinRobot robot(world, w.renderer, rig);
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, {}, s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
   const twin::Pose2d start = s.scene->startPoint("start_point_2").value_or(s.scene->defaultStart());
   constexpr double kBlockingGap_m = 0.03;
 
@@ -589,7 +590,12 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       emit(line("pick", k, rec, pj, k == 0 ? &to_object : nullptr), pj, what, "held");
       if (held || moved || k + 1 == o.attempts_per_task) continue;
       // The user sees what is in the way and clears it: a separate pick and place of the
-      // neighbour onto a free spot of the same surface, from where the scooter stands.
+      // neighbour onto a free spot of the same surface, from where the scooter stands. Only
+      // after a failure a neighbour can cause (not a laser the sensors missed).
+      const workflow::Failure f = pj.failure;
+      if (f != workflow::Failure::kDetectGrasp && f != workflow::Failure::kIkOrPlanning &&
+          f != workflow::Failure::kWrongObject && f != workflow::Failure::kExecute)
+        continue;
       const std::string neighbour = blockingNeighbour(world, object, names, kBlockingGap_m);
       if (neighbour.empty()) continue;
       moved = true;

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -91,7 +92,8 @@ std::string percent(const Rate& r) {
 double Rate::low() const {
   if (!trials) return 0;
   const double n = trials, p = value(), z2 = kZ * kZ;
-  return (p + z2 / (2 * n) - kZ * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n))) / (1 + z2 / n);
+  // Exactly 0 for no successes (rounding would leave a -0.0).
+  return std::max(0.0, (p + z2 / (2 * n) - kZ * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n))) / (1 + z2 / n));
 }
 
 double Rate::high() const {

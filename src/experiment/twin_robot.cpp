@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "scooter/interface/projector.hpp"
+#include "scooter/twin/projector.hpp"
+
 namespace scooter::experiment {
 
 TwinRobot::TwinRobot(twin::World& world, twin::Renderer& renderer, twin::SensorRigOptions rig,
@@ -63,6 +66,13 @@ std::vector<std::string> ExpertUser::order(const twin::World& world, std::vector
   auto distance = [&](const std::string& o) { return (world.objectPose(o).translation() - base_W).norm(); };
   std::sort(objects.begin(), objects.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
   return objects;
+}
+
+workflow::WorkflowParams calibratedParams(const twin::World& world, workflow::WorkflowParams params) {
+  wire::CameraModel projector = twin::projectorModel(world);
+  projector.intrinsics = interface::calibrateProjector(twin::measureOnWall(world, 2.0));
+  params.projector = projector;
+  return params;
 }
 
 }  // namespace scooter::experiment

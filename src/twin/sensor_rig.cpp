@@ -29,18 +29,21 @@ SensorRig::SensorRig(const SceneModel& scene, SensorRigOptions options)
                            0x5354525543ull + i);
 }
 
-wire::CameraModel SensorRig::cameraModel(const World& world, int sensor_index) const {
+wire::CameraModel cameraModelOf(const World& world, int cam, int width_px, int height_px) {
   const mjModel* m = world.model();
   const mjData* d = world.data();
-  const int cam = cameras_.at(sensor_index);
   wire::CameraModel model;
-  model.intrinsics = intrinsicsFromFovy(m->cam_fovy[cam], options_.width_px, options_.height_px);
+  model.intrinsics = intrinsicsFromFovy(m->cam_fovy[cam], width_px, height_px);
   // MuJoCo's camera frame looks along -z with y up; the optical frame S looks along +z, y down.
   Eigen::Isometry3d X_WC = mj::pose(d->cam_xpos + 3 * cam, d->cam_xmat + 9 * cam);
   Eigen::Isometry3d C_S = Eigen::Isometry3d::Identity();
   C_S.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
   model.X_VS = world.X_WV().inverse() * X_WC * C_S;
   return model;
+}
+
+wire::CameraModel SensorRig::cameraModel(const World& world, int sensor_index) const {
+  return cameraModelOf(world, cameras_.at(sensor_index), options_.width_px, options_.height_px);
 }
 
 namespace {

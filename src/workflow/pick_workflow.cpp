@@ -1,5 +1,7 @@
 #include "scooter/workflow/pick_workflow.hpp"
 
+#include "scooter/interface/projector.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -97,6 +99,16 @@ class PickWorkflow::Attempt {
       return fail(Failure::kDetectLaser, "no laser point found"), std::nullopt;
     monitor.laser_V = rec.laser_V;
     return capture;
+  }
+
+  /// The DSAR image on the projector: the segment, or a place spot, or dark (both null). Without
+  /// a projector calibration the projector stays dark.
+  void project(const perception::PointCloud* segment, const Eigen::Vector3d* spot) {
+    const auto& projector = flow_.params_.projector;
+    if (!projector) return;
+    if (segment) robot_.showProjectorImage(interface::dsarImage(*projector, *segment));
+    else if (spot) robot_.showProjectorImage(interface::dsarSpot(*projector, *spot));
+    else robot_.showProjectorImage(wire::ProjectorImage());
   }
 
   /// Runs a plan's steps on the robot and records the execute stage; false (rec failed) if a step
@@ -255,7 +267,11 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
     }
   }
   if (!task.ok()) return fail(Failure::kIkOrPlanning, task.detail);
-  if (!a.execute(task)) return rec;
+  // The projector lights what the robot is about to grasp (the user sees it on the object).
+  a.project(&segment_cloud, nullptr);
+  const bool executed = a.execute(task);
+  a.project(nullptr, nullptr);
+  if (!executed) return rec;
   if (hold) {
     // The hand's encoders: fingers shut on nothing mean the object was lost on the way.
     const double width = robot_.jointState().gripper_width_m;
@@ -327,7 +343,9 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   }
   a.finish(Stage::kPlan, c, task.ok(), task.detail);
   if (!task.ok()) return a.fail(Failure::kIkOrPlanning, task.detail);
+  a.project(nullptr, &*rec.laser_V);  // the spot it will put the object on
   const bool done = a.execute(task);
+  a.project(nullptr, nullptr);
   held_.reset();  // let go, or lost track of: either way the next task starts empty-handed
   if (done) a.show("placed");
   return rec;

@@ -65,7 +65,7 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   ExpertUser user(world, 3);
   robot.setUser([&] { return user.press(robot.monitor()); });
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
-  workflow::PickWorkflow flow(robot, kinematics);
+  workflow::PickWorkflow flow(robot, kinematics, calibratedParams(world));
 
   const twin::DriveResult to_table = parkAt(world, table, world.objectPose(object).translation());
   ASSERT_TRUE(to_table.arrived) << to_table.detail;
@@ -135,7 +135,7 @@ TEST(Place, ParkingErrorDoesNotBreakPerception) {
     TwinRobot robot(world, renderer, rig);
     ExpertUser user(world, seed);
     robot.setUser([&] { return user.press(robot.monitor()); });
-    workflow::PickWorkflow flow(robot, kinematics);
+    workflow::PickWorkflow flow(robot, kinematics, calibratedParams(world));
     user.pointAt(object);
     const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
     const workflow::AttemptRecord rec = flow.pickAndDrop(seed);

@@ -14,6 +14,7 @@
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/robot.hpp"
+#include "scooter/workflow/pick_workflow.hpp"
 
 namespace scooter::experiment {
 
@@ -93,5 +94,9 @@ class ExpertUser {
   std::optional<Eigen::Vector3d> spot_;
   int presses_ = 0;
 };
+
+/// The stack's parameters with this robot's calibration: the projector's intrinsics by the
+/// paper's wall procedure (simulated 2 m from a wall) and its pose on the scooter.
+workflow::WorkflowParams calibratedParams(const twin::World& world, workflow::WorkflowParams params = {});
 
 }  // namespace scooter::experiment

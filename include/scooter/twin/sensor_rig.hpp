@@ -59,5 +59,8 @@ class SensorRig {
 
 /// Intrinsics of a MuJoCo camera (fovy only, square pixels, centred principal point).
 wire::Intrinsics intrinsicsFromFovy(double fovy_deg, int width_px, int height_px);
+/// A MuJoCo camera (by id) as a calibrated camera at a resolution: intrinsics from its fovy, its
+/// optical frame's pose in the vehicle frame now.
+wire::CameraModel cameraModelOf(const World& world, int camera, int width_px, int height_px);
 
 }  // namespace scooter::twin

@@ -15,6 +15,7 @@
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/motion/params.hpp"
 #include "scooter/perception/perception.hpp"
+#include "scooter/wire/camera_model.hpp"
 #include "scooter/wire/robot.hpp"
 #include "scooter/workflow/stage.hpp"
 
@@ -27,6 +28,9 @@ struct WorkflowParams {
   wire::ArmVector home = (wire::ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
   double empty_hand_width_m = 0.004;  // holding: pads closer than this hold nothing
   double place_clearance_m = 0.01;    // placing: let go this far above the surface
+  /// The projector's calibration (intrinsics by the wall procedure, pose on the scooter); none:
+  /// the projector stays dark.
+  std::optional<wire::CameraModel> projector;
 };
 
 struct StageRecord {

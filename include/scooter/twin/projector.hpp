@@ -1,0 +1,24 @@
+#pragma once
+// The twin's projector (DESIGN §2 "Projector"): the MuJoCo camera "projector" of the robot's MJCF
+// at the EPSON's 1920 x 1080, and the paper's calibration measurement simulated on a wall.
+
+#include "scooter/interface/projector.hpp"
+#include "scooter/twin/world.hpp"
+
+namespace scooter::twin {
+
+constexpr int kProjectorWidth_px = 1920;
+constexpr int kProjectorHeight_px = 1080;
+
+/// The projector's true geometry: intrinsics (from the camera's fovy, square pixels, centred
+/// principal point) and its optical frame in the vehicle frame, now.
+wire::CameraModel projectorModel(const World& world);
+
+/// The paper's measurement (§5.1): the projector shows a full-frame test image on a wall
+/// `distance_m` in front of it, square to its axis; the image's corners and the axis' foot are
+/// traced through its lens (rays from its centre through the frustum's edges, as MuJoCo draws
+/// them: vertical field of view fovy, aspect w/h) onto the wall, and measured there as a person
+/// with a tape would: W, H, and the principal point's X, Y from the left and top edges.
+interface::WallMeasurement measureOnWall(const World& world, double distance_m);
+
+}  // namespace scooter::twin
