@@ -21,7 +21,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl octomap)
 find_package(ompl REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree octree search sample_consensus segmentation features)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -80,9 +80,10 @@ scooter_library(motion
   PRIVATE PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES} yaml-cpp)
 target_include_directories(motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 scooter_library(interface
-  SOURCES src/interface/image_io.cpp src/interface/projector.cpp
+  SOURCES src/interface/image_io.cpp src/interface/projector.cpp src/interface/monitor.cpp
+          src/interface/video.cpp
   PUBLIC wire perception
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 scooter_library(workflow
   SOURCES src/workflow/stage.cpp src/workflow/pick_workflow.cpp
   PUBLIC wire perception grasping motion interface)

@@ -104,8 +104,10 @@
       <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="0.29 0.43 1.11" rgba="0.6 0.6 0.65 1"/>
       <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.315 0.43 1.56" rgba="0.6 0.6 0.65 1"/>
 
-      <!-- Projector (EPSON H801A class, 1920x1080, throw ratio ~1.4: fovy 22.5 deg), 35 deg down. -->
-      <camera name="projector" pos="0 0.44 1.46" fovy="22.5" xyaxes="1 0 0 0 0.573576 0.819152"/>
+      <!-- Projector (EPSON H801A class, 1920x1080, throw ratio ~1.4: fovy 22.5 deg), 52.5 deg down:
+           its image spans 0.5 to 1.15 m ahead of the arm's base on a 46 cm table (35 deg, as
+           before, lit only the table's far edge and beyond). -->
+      <camera name="projector" pos="0 0.44 1.46" fovy="22.5" xyaxes="1 0 0 0 0.793353 0.608761"/>
       <geom class="robot_visual" type="box" size="0.15 0.11 0.045" pos="0 0.36 1.50" rgba="0.92 0.92 0.9 1"/>
 
       <!-- UR5, mounted on the pedestal with its base x axis pointing forward (vehicle +y). -->

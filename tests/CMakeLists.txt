@@ -14,6 +14,8 @@ endfunction()
 
 scooter_test(wire_test SOURCES wire/camera_model_test.cpp LIBS wire LABELS quick)
 scooter_test(projector_test SOURCES interface/projector_test.cpp LIBS interface twin LABELS quick)
+scooter_test(monitor_test SOURCES interface/monitor_test.cpp LIBS interface LABELS quick)
+scooter_test(video_test SOURCES interface/video_test.cpp LIBS interface opencv_core opencv_videoio LABELS quick)
 scooter_test(motion_test SOURCES motion/kinematics_test.cpp motion/collision_world_test.cpp
   motion/selection_test.cpp motion/planner_test.cpp LIBS motion LABELS quick)
 scooter_test(grasping_test SOURCES grasping/grasp_test.cpp grasping/grasp_detector_test.cpp
@@ -38,6 +40,7 @@ scooter_test(grasp_physics_test SOURCES experiment/grasp_physics_test.cpp LIBS e
              LABELS physics)
 scooter_test(task_plan_test SOURCES experiment/task_plan_test.cpp LIBS experiment motion LABELS physics)
 scooter_test(workflow_test SOURCES experiment/workflow_test.cpp LIBS experiment workflow LABELS physics)
+scooter_test(lit_scene_test SOURCES experiment/lit_scene_test.cpp LIBS experiment LABELS render)
 scooter_test(place_test SOURCES experiment/place_test.cpp LIBS experiment workflow LABELS physics)
 scooter_test(failure_types_test SOURCES experiment/failure_types_test.cpp LIBS experiment workflow mujoco::mujoco
   LABELS physics)

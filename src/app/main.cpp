@@ -108,6 +108,8 @@ void addPerceive(CLI::App& app, PerceiveCommand& command) {
   perceive->add_option("--params", command.params, "Stack parameter file (default params/stack.yaml)")
       ->check(CLI::ExistingFile);
   perceive->add_flag("--sun", command.trial.sunlight, "Sunlight in the IR images (the paper's day)");
+  perceive->add_flag("--dump-images", command.trial.dump_images,
+                     "Also each sensor's depth, the DSAR image, the lit scene and the monitor");
 }
 
 int runPerceiveCommand(PerceiveCommand command) {
@@ -265,6 +267,10 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
   run->add_option("--tasks", o.tasks_per_trial, "8.2, 8.3: only the first N tasks of each trial (default all)")
       ->check(CLI::Range(1, 1000));
   run->add_flag("--resume", o.resume, "Continue a killed run in OUT: finished trials are kept");
+  run->add_flag("--video", o.video, "An MP4 per attempt in OUT/videos, from the overview camera (10 frames per twin second)");
+  run->add_flag("--dump-images", o.dump_images,
+                "A folder per attempt in OUT/images: each sensor's depth and IR, the segment, the grasp candidates, "
+                "the DSAR image, the lit scene, the monitor");
   run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
   run->add_option("--grasp-command", o.grasp_command,
                   "The external detector: a command with {full}, {segment} (PCD in) and {out} (JSON)");

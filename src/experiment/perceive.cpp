@@ -4,6 +4,10 @@
 #include <stdexcept>
 
 #include "scooter/experiment/placement.hpp"
+#include "scooter/experiment/twin_robot.hpp"
+#include "scooter/interface/monitor.hpp"
+#include "scooter/interface/projector.hpp"
+#include "scooter/twin/projector.hpp"
 #include "scooter/interface/image_io.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/sensor_rig.hpp"
@@ -98,6 +102,31 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
       const fs::path png = trial.out_dir / ("ir_" + frames[s].sensor_name + ".png");
       interface::writePng(png, interface::markSpots(frames[s].ir, accepted, rejected));
       report.files.push_back(png);
+    }
+    if (trial.dump_images) {
+      for (const auto& f : frames) {
+        const fs::path png = trial.out_dir / ("depth_" + f.sensor_name + ".png");
+        interface::writePng(png, interface::colorizeDepth(f.depth));
+        report.files.push_back(png);
+      }
+      // What the user would see: the segment lit by the projector, and the monitor.
+      const wire::CameraModel projector = *calibratedParams(world).projector;
+      const wire::ProjectorImage dsar = result.segment_cloud.empty() ? wire::ProjectorImage()
+                                                                     : interface::dsarImage(projector, result.segment_cloud);
+      wire::MonitorFrame monitor;
+      monitor.status = report.laser_V ? "detecting grasps" : "no spot seen: confirm or aim again";
+      monitor.laser_V = report.laser_V;
+      const std::vector<std::pair<std::string, wire::RgbImage>> images = {
+          {"lit_scene.png", twin::renderLitScene(*renderer_, world, twin::Renderer::overviewCamera(world), dsar, 960, 540).rgb},
+          {"monitor.png", interface::drawMonitor(monitor, result.cloud, interface::monitorViewpoint())}};
+      for (const auto& [name, image] : images) {
+        interface::writePng(trial.out_dir / name, image);
+        report.files.push_back(trial.out_dir / name);
+      }
+      if (!dsar.data.empty()) {
+        interface::writePng(trial.out_dir / "dsar.png", dsar);
+        report.files.push_back(trial.out_dir / "dsar.png");
+      }
     }
     twin::RenderOptions overview;
     overview.shadows = true;

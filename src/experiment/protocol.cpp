@@ -17,6 +17,8 @@
 #include <thread>
 
 #include "scooter/experiment/placement.hpp"
+#include "scooter/grasping/grasp_io.hpp"
+#include "scooter/interface/image_io.hpp"
 #include "scooter/experiment/scoring.hpp"
 #include "scooter/experiment/twin_robot.hpp"
 #include "scooter/twin/driver.hpp"
@@ -194,6 +196,61 @@ Judged attempt(twin::World& world, ExpertUser& user, workflow::PickWorkflow& flo
   return r;
 }
 
+/// --video: records the attempt it lives through (and what follows in its scope) to
+/// OUT/videos/t<trial>_a<attempt>_<what>.mp4 from the overview camera.
+class VideoOfAttempt {
+ public:
+  VideoOfAttempt(const ProtocolOptions& o, TwinRobot& robot, int trial, int attempt, const std::string& what)
+      : robot_(robot), on_(o.video) {
+    if (!on_) return;
+    char name[160];
+    std::snprintf(name, sizeof name, "t%02d_a%03d_%s.mp4", trial, attempt, what.c_str());
+    std::filesystem::create_directories(o.out / "videos");
+    robot_.startVideo(o.out / "videos" / name);
+  }
+  ~VideoOfAttempt() {
+    if (on_) robot_.stopVideo();
+  }
+  VideoOfAttempt(const VideoOfAttempt&) = delete;
+  VideoOfAttempt& operator=(const VideoOfAttempt&) = delete;
+
+ private:
+  TwinRobot& robot_;
+  bool on_;
+};
+
+/// The stack's parameters for a protocol run: this robot's calibration, and what --dump-images
+/// needs the stack to keep.
+workflow::WorkflowParams stackParams(const twin::World& world, const ProtocolOptions& o) {
+  workflow::WorkflowParams p = calibratedParams(world);
+  p.draw_monitor = p.keep_artifacts = o.dump_images;
+  return p;
+}
+
+/// --dump-images: what the sensors, the stack and the user saw in one attempt, in
+/// OUT/images/t<trial>_a<attempt>_<what>/; the robot's recording is cleared for the next.
+void dumpAttempt(const ProtocolOptions& o, int trial, int attempt, const std::string& what, TwinRobot& robot,
+                 twin::Renderer& renderer, const twin::World& world, const workflow::AttemptRecord& rec) {
+  char name[160];
+  std::snprintf(name, sizeof name, "t%02d_a%03d_%s", trial, attempt, what.c_str());
+  const std::filesystem::path dir = o.out / "images" / name;
+  std::filesystem::create_directories(dir);
+  const Recording& r = robot.recording();
+  for (const auto& f : r.frames) {
+    interface::writePng(dir / ("depth_" + f.sensor_name + ".png"), interface::colorizeDepth(f.depth));
+    interface::writePng(dir / ("ir_" + f.sensor_name + ".png"), f.ir);
+  }
+  if (rec.segment_cloud && !rec.segment_cloud->empty()) perception::savePcd(dir / "segment.pcd", *rec.segment_cloud);
+  if (!rec.candidates.empty()) grasping::writeJson(dir / "grasps.json", rec.candidates);
+  if (!r.dsar.data.empty()) interface::writePng(dir / "dsar.png", r.dsar);
+  if (!r.lit_scene.data.empty()) interface::writePng(dir / "lit_scene.png", r.lit_scene);
+  if (!r.monitor_choice.image.data.empty()) interface::writePng(dir / "monitor_choice.png", r.monitor_choice.image);
+  if (!r.monitor_last.image.data.empty()) interface::writePng(dir / "monitor.png", r.monitor_last.image);
+  interface::writePng(dir / "overview_after.png",
+                      renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
+  robot.clearRecording();
+}
+
 void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   const ProtocolOptions& o = s.o;
   const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
@@ -209,17 +266,19 @@ void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
 
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
-  TwinRobot robot(world, w.renderer, rig);
+  TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
   const std::vector<std::string> order = ExpertUser::order(world, names);
   int n = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::string& object = order[i];
     for (int k = 0; k < o.attempts_per_object; ++k) {
+      VideoOfAttempt video(o, robot, t, n, object);
       const Judged r = attempt(world, user, flow, object, wire::deriveSeed(trial_seed, 100 + n),
                                workflow::Selection::kAutomatic);
+      if (o.dump_images) dumpAttempt(o, t, n, object, robot, w.renderer, world, r.record);
       json j = attemptLine(o, t, n++, object, r.record, r.judgement);
       j["retry"] = k;
       const bool grasped = r.judgement.grasped;
@@ -256,11 +315,13 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     settle(world, t);
     twin::SensorRigOptions rig;
     rig.seed = trial_seed;
-    TwinRobot robot(world, w.renderer, rig);
+    TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
     ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
     robot.setUser([&] { return user.press(robot.monitor()); });
-    workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
+    workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
+    VideoOfAttempt video(o, robot, t, m, target + "_" + workflow::name(modes[m]));
     const Judged r = attempt(world, user, flow, target, wire::deriveSeed(trial_seed, 100), modes[m]);
+    if (o.dump_images) dumpAttempt(o, t, m, target, robot, w.renderer, world, r.record);
     json j = attemptLine(o, t, m, target, r.record, r.judgement);
     j["mode"] = workflow::name(modes[m]);
     j["neighbour"] = names[0] == target ? names[1] : names[0];
@@ -332,10 +393,10 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
   rig.sunlight = o.sunlight;
-  TwinRobot robot(world, w.renderer, rig);
+  TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
   const twin::Pose2d start = s.scene->startPoint("start_point_1").value_or(s.scene->defaultStart());
   int n = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -348,8 +409,10 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(), o, rng);
     const twin::DriveResult drive = twin::driveTo(world, goal);
     for (int k = 0; k < o.attempts_per_task; ++k) {
+      VideoOfAttempt video(o, robot, t, n, object);
       const Judged r = attempt(world, user, flow, object, wire::deriveSeed(trial_seed, 100 + n),
                                workflow::Selection::kAutomatic);
+      if (o.dump_images) dumpAttempt(o, t, n, object, robot, w.renderer, world, r.record);
       json j = attemptLine(o, t, n++, object, r.record, r.judgement);
       j["task"] = static_cast<int>(i);
       j["retry"] = k;
@@ -525,10 +588,10 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
   rig.sunlight = false;  // the paper ran 8.3 at night
-  TwinRobot robot(world, w.renderer, rig);
+  TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, calibratedParams(world), s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
   const twin::Pose2d start = s.scene->startPoint("start_point_2").value_or(s.scene->defaultStart());
   constexpr double kBlockingGap_m = 0.03;
 
@@ -555,6 +618,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     char what[128];
     auto line = [&](const std::string& phase, int retry, const workflow::AttemptRecord& rec, const PickJudgement& pj,
                     const twin::DriveResult* driven) {
+      if (o.dump_images) dumpAttempt(o, t, n, object + "_" + phase, robot, w.renderer, world, rec);
       json j = attemptLine(o, t, n++, object, rec, pj);
       j["task"] = static_cast<int>(i);
       j["phase"] = phase;
@@ -577,6 +641,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     twin::DriveResult to_object = drive(from, world.objectPose(object).translation(), "");
     bool held = false, moved = false;
     for (int k = 0; k < o.attempts_per_task && !held; ++k) {
+      VideoOfAttempt video(o, robot, t, n, object + "_pick");
       user.pointAt(object);
       const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
       const workflow::AttemptRecord rec = flow.pickAndHold(wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kManual);
@@ -644,6 +709,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       const auto spot = freeSpot(world, to, object, names, rng);
       twin::DriveResult to_place = drive(to, spot ? *spot : to.X_WS.translation(), object);
       for (int k = 0; k < o.attempts_per_task && flow.holding(); ++k) {
+        VideoOfAttempt video(o, robot, t, n, object + "_place");
         workflow::AttemptRecord prec;
         PlaceJudgement place;
         if (spot) {

@@ -19,7 +19,36 @@ std::vector<wire::SensorFrame> TwinRobot::captureSensors() {
     world_.stepFor(params_.sensor_switch_s);
     frames.push_back(rig_.captureOne(world_, renderer_, i));
   }
+  if (params_.record) recording_.frames = frames;
   return frames;
+}
+
+void TwinRobot::showProjectorImage(const wire::ProjectorImage& image) {
+  projector_ = image;
+  if (!params_.record || image.data.empty()) return;
+  recording_.dsar = image;
+  recording_.lit_scene =
+      twin::renderLitScene(renderer_, world_, twin::Renderer::overviewCamera(world_), image, 960, 540).rgb;
+}
+
+void TwinRobot::startVideo(const std::filesystem::path& path) {
+  stopVideo();
+  video_ = std::make_unique<interface::VideoWriter>(path, 960, 540, 10);
+  world_.setObserver([this] {
+    video_->add(renderer_.renderFree(world_, twin::Renderer::overviewCamera(world_), 960, 540).rgb);
+  }, 0.1);
+}
+
+void TwinRobot::stopVideo() {
+  world_.setObserver(nullptr, 0);
+  video_.reset();
+}
+
+void TwinRobot::showMonitor(const wire::MonitorFrame& frame) {
+  monitor_ = frame;
+  if (!params_.record) return;
+  recording_.monitor_last = frame;
+  if (!frame.clusters.empty()) recording_.monitor_choice = frame;
 }
 
 std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monitor) {

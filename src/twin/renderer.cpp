@@ -74,6 +74,27 @@ RenderedView readView(const mjModel* m, mjrContext* con, const mjrRect& viewport
   return view;
 }
 
+/// The pinhole model of the scene's GL camera at a viewport's size (mono rendering draws the
+/// average of the two eyes' cameras, which sit half the inter-pupillary distance to each side).
+void setCamera(const mjvScene& scene, const mjrRect& viewport, RenderedView* view) {
+  const mjvGLCamera c = mjv_averageCamera(&scene.camera[0], &scene.camera[1]);
+  const Eigen::Vector3d forward(c.forward[0], c.forward[1], c.forward[2]), up(c.up[0], c.up[1], c.up[2]);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(2) = forward.normalized();
+  X.linear().col(1) = -up.normalized();
+  X.linear().col(0) = X.linear().col(1).cross(X.linear().col(2));
+  X.translation() = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
+  view->X_WC = X;
+  wire::Intrinsics& k = view->intrinsics;
+  k.width_px = viewport.width;
+  k.height_px = viewport.height;
+  // The near plane spans [bottom, top] vertically; the frustum is centred (frustum_center 0).
+  k.fy_px = viewport.height * c.frustum_near / (c.frustum_top - c.frustum_bottom);
+  k.fx_px = k.fy_px;
+  k.cx_px = viewport.width / 2.0 + c.frustum_center * k.fx_px / c.frustum_near;
+  k.cy_px = viewport.height * c.frustum_top / (c.frustum_top - c.frustum_bottom);
+}
+
 void configure(mjvScene* scene, mjvOption* option, const RenderOptions& options) {
   scene->flags[mjRND_SEGMENT] = 0;
   scene->flags[mjRND_IDCOLOR] = 0;
@@ -110,7 +131,9 @@ RenderedView Renderer::renderCamera(const World& world, int camera_id, int width
   mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL, &impl_->scene);
   const mjrRect viewport = {0, 0, width_px, height_px};
   mjr_render(viewport, &impl_->scene, &impl_->context);
-  return readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+  RenderedView view = readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+  setCamera(impl_->scene, viewport, &view);
+  return view;
 }
 
 wire::Image<int> Renderer::renderGeomIds(const World& world, int camera_id, int width_px,
@@ -168,7 +191,9 @@ RenderedView Renderer::renderFree(const World& world, const FreeCamera& free, in
   const mjrRect viewport = {0, 0, std::min(width_px, impl_->context.offWidth),
                             std::min(height_px, impl_->context.offHeight)};
   mjr_render(viewport, &impl_->scene, &impl_->context);
-  return readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+  RenderedView view = readView(m, &impl_->context, viewport, &impl_->depth_buffer);
+  setCamera(impl_->scene, viewport, &view);
+  return view;
 }
 
 FreeCamera Renderer::overviewCamera(const World& world) {

@@ -364,8 +364,19 @@ bool World::step(int n) {
       diverged_ = true;
       return false;
     }
+    if (observer_ && data_->time >= observer_next_s_) {
+      observer_next_s_ += observer_period_s_ * std::max(1.0, std::floor((data_->time - observer_next_s_) / observer_period_s_) + 1);
+      observer_();
+    }
   }
   return true;
+}
+
+void World::setObserver(std::function<void()> observer, double period_s) {
+  if (observer && !(period_s > 0)) throw std::invalid_argument("World::setObserver: period_s must be > 0");
+  observer_ = std::move(observer);
+  observer_period_s_ = period_s;
+  observer_next_s_ = data_->time;
 }
 
 bool World::stepFor(double duration_s) {

@@ -1,5 +1,6 @@
 #include "scooter/workflow/pick_workflow.hpp"
 
+#include "scooter/interface/monitor.hpp"
 #include "scooter/interface/projector.hpp"
 
 #include <algorithm>
@@ -44,6 +45,7 @@ class PickWorkflow::Attempt {
   }
   void show(const std::string& status) {
     monitor.status = status;
+    if (flow_.params_.draw_monitor) monitor.image = interface::drawMonitor(monitor, cloud_, interface::monitorViewpoint());
     robot_.showMonitor(monitor);
   }
   AttemptRecord fail(Failure f, const std::string& detail) {
@@ -86,6 +88,7 @@ class PickWorkflow::Attempt {
 
     c = start();
     capture.cloud = flow_.perception_.fusion().compute(frames);
+    if (flow_.params_.draw_monitor) cloud_ = capture.cloud;
     const perception::LaserDetection laser = flow_.perception_.laser().compute(frames);
     rec.cloud_points = capture.cloud.size();
     // The point of interest: the confirming capture's spot nearest the aiming one (or the aiming
@@ -142,6 +145,7 @@ class PickWorkflow::Attempt {
  private:
   PickWorkflow& flow_;
   wire::Robot& robot_;
+  perception::PointCloud cloud_;  // what the monitor draws, once captured
 };
 
 AttemptRecord PickWorkflow::pickAndDrop(std::uint64_t seed, Selection selection) {
@@ -176,6 +180,7 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   const perception::Segment segment = perception_.segmenter().compute(cloud, *rec.laser_V);
   const perception::PointCloud segment_cloud = perception::select(cloud, segment.indices);
   rec.segment_points = segment_cloud.size();
+  if (params_.keep_artifacts) rec.segment_cloud = std::make_shared<const perception::PointCloud>(segment_cloud);
   if (!finish(Stage::kSegment, c, !segment_cloud.empty()))
     return fail(Failure::kDetectGrasp, "the segment at the laser point is empty");
 
@@ -188,6 +193,7 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
     error = e.what();
   }
   rec.grasps = grasps.size();
+  if (params_.keep_artifacts) rec.candidates = grasps;
   if (!finish(Stage::kDetectGrasps, c, !grasps.empty(), error))
     return fail(Failure::kDetectGrasp, error.empty() ? "no grasp on the segment" : "grasp detector failed: " + error);
 

@@ -218,6 +218,36 @@ TEST(Protocol, PickAndPlaceKeepsThenPlacesEachObject) {
   EXPECT_TRUE(std::filesystem::exists(o.out / "table6.csv"));
 }
 
+/// --dump-images and --video write what the user saw, a folder and a video per attempt, and
+/// change nothing of the attempts.
+TEST(Protocol, DumpsAndVideosLeaveTheAttemptsAsTheyAre) {
+  const auto quiet = [](const std::string&) {};
+  ProtocolOptions plain = small("protocol_plain");
+  plain.trials = 1;
+  plain.objects_per_trial = 2;
+  plain.attempts_per_object = 1;
+  runProtocol(plain, quiet);
+  ProtocolOptions dumped = small("protocol_dumped");
+  dumped.trials = 1;
+  dumped.objects_per_trial = 2;
+  dumped.attempts_per_object = 1;
+  dumped.dump_images = dumped.video = true;
+  runProtocol(dumped, quiet);
+  EXPECT_EQ(repeatable(dumped.out / "attempts.jsonl"), repeatable(plain.out / "attempts.jsonl"));
+  int folders = 0, videos = 0;
+  for (const auto& d : std::filesystem::directory_iterator(dumped.out / "images")) {
+    ++folders;
+    for (const char* f : {"depth_sensor_high_44.png", "ir_sensor_left_25.png", "monitor.png", "overview_after.png"})
+      EXPECT_TRUE(std::filesystem::exists(d.path() / f)) << d.path() << " lacks " << f;
+  }
+  for (const auto& v : std::filesystem::directory_iterator(dumped.out / "videos")) {
+    ++videos;
+    EXPECT_GT(std::filesystem::file_size(v.path()), 10000u) << v.path();
+  }
+  EXPECT_EQ(folders, 2);
+  EXPECT_EQ(videos, 2);
+}
+
 // A detector that crashes, or writes garbage, fails that attempt's grasp detection with its
 // reason; the run goes on.
 TEST(Protocol, ACrashingOrGarbageDetectorFailsTheAttemptNotTheRun) {

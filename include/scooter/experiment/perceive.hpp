@@ -29,6 +29,8 @@ struct PerceiveTrial {
   bool noise = true;
   bool score = true;                 // render the object-id images and score the segment
   std::filesystem::path out_dir;     // empty: write nothing
+  bool dump_images = false;          // also each sensor's depth, the DSAR image, the lit scene
+                                     //   and the monitor
 };
 
 struct PerceiveReport {

@@ -54,6 +54,8 @@ struct ProtocolOptions {
   bool sunlight = true;                // in-situ: the paper's daylight in the IR images
   double parking_sigma_m = 0.04;       // in-situ: the person's parking error (along, depth)
   double parking_sigma_rad = 0.04;     //   and heading
+  bool dump_images = false;            // a folder per attempt under OUT/images (README)
+  bool video = false;                  // an MP4 per attempt under OUT/videos
   std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
   std::string grasp_command;            // template with {full}, {segment}, {out} (see README)
 };

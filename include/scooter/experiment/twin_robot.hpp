@@ -3,12 +3,15 @@
 // workflow talks to this as it would to the real robot; the simulated user (the operator) acts
 // when the workflow waits for a key.
 
+#include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include <string>
 #include <vector>
 
+#include "scooter/interface/video.hpp"
 #include "scooter/twin/operator.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/sensor_rig.hpp"
@@ -21,6 +24,16 @@ namespace scooter::experiment {
 struct TwinRobotParams {
   double sensor_switch_s = 0.3;  // the paper switches its sensors one at a time (IR
                                  //   interference): each sensor costs this much robot time
+  bool record = false;           // keep what the user saw, for --dump-images (see Recording)
+};
+
+/// What the robot showed and saw during an attempt, kept when TwinRobotParams::record is set.
+struct Recording {
+  std::vector<wire::SensorFrame> frames;   // the last capture
+  wire::ProjectorImage dsar;               // the last image the projector lit
+  wire::RgbImage lit_scene;                // the overview as the user saw it then
+  wire::MonitorFrame monitor_choice;       // the last frame that showed grasp clusters
+  wire::MonitorFrame monitor_last;         // the last frame shown
 };
 
 class TwinRobot : public wire::Robot {
@@ -36,8 +49,8 @@ class TwinRobot : public wire::Robot {
   wire::MotionResult commandGripper(const wire::GripperCommand& command) override {
     return world_.runGripper(command);
   }
-  void showProjectorImage(const wire::ProjectorImage& image) override { projector_ = image; }
-  void showMonitor(const wire::MonitorFrame& frame) override { monitor_ = frame; }
+  void showProjectorImage(const wire::ProjectorImage& image) override;
+  void showMonitor(const wire::MonitorFrame& frame) override;
   /// The user's next key: whatever the user callback does (aim, then confirm); nothing without one.
   std::optional<wire::KeyEvent> waitForKey() override { return user_ ? user_() : std::nullopt; }
   double now_s() override { return world_.time_s(); }
@@ -47,6 +60,12 @@ class TwinRobot : public wire::Robot {
   /// What the monitor shows now (the user looks at it to choose in manual selection).
   const wire::MonitorFrame& monitor() const { return monitor_; }
   twin::SensorRig& rig() { return rig_; }
+  /// What was recorded since the last clearRecording (empty unless params.record).
+  const Recording& recording() const { return recording_; }
+  void clearRecording() { recording_ = {}; }
+  /// Records the overview camera to an MP4 at 10 frames per simulated second until stopVideo.
+  void startVideo(const std::filesystem::path& path);
+  void stopVideo();
 
  private:
   twin::World& world_;
@@ -56,6 +75,8 @@ class TwinRobot : public wire::Robot {
   std::function<std::optional<wire::KeyEvent>()> user_;
   wire::ProjectorImage projector_;
   wire::MonitorFrame monitor_;
+  Recording recording_;
+  std::unique_ptr<interface::VideoWriter> video_;
 };
 
 /// The simulated expert at the keys (paper §5.1): for a target, the first press comes after

@@ -3,6 +3,7 @@
 // at the EPSON's 1920 x 1080, and the paper's calibration measurement simulated on a wall.
 
 #include "scooter/interface/projector.hpp"
+#include "scooter/twin/renderer.hpp"
 #include "scooter/twin/world.hpp"
 
 namespace scooter::twin {
@@ -20,5 +21,16 @@ wire::CameraModel projectorModel(const World& world);
 /// them: vertical field of view fovy, aspect w/h) onto the wall, and measured there as a person
 /// with a tape would: W, H, and the principal point's X, Y from the left and top edges.
 interface::WallMeasurement measureOnWall(const World& world, double distance_m);
+
+/// What the user sees: a free camera's view with the projector's light added where the
+/// projector's image is white and the surface there is in the projector's view (not in the
+/// shadow of something nearer to it).
+struct LitScene {
+  wire::RgbImage rgb;
+  wire::Image<std::uint8_t> lit;  // 1 where the projector's light falls
+  RenderedView view;              // the view without the light (rgb, depth, camera)
+};
+LitScene renderLitScene(Renderer& renderer, const World& world, const FreeCamera& camera,
+                        const wire::ProjectorImage& image, int width_px, int height_px);
 
 }  // namespace scooter::twin

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "scooter/twin/world.hpp"
+#include "scooter/wire/camera_model.hpp"
 #include "scooter/wire/image.hpp"
 
 namespace scooter::twin {
@@ -15,6 +16,10 @@ namespace scooter::twin {
 struct RenderedView {
   wire::RgbImage rgb;
   wire::DepthImage depth;
+  /// The camera that drew it, from MuJoCo's own GL camera: pinhole intrinsics and the optical
+  /// frame C (x right, y down, z forward) in the world.
+  wire::Intrinsics intrinsics;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
 };
 
 /// What to draw in a view.

@@ -4,6 +4,7 @@
 // only the twin's operator and judge may read it.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -114,6 +115,9 @@ class World {
   /// Steps for a duration of simulated time.
   bool stepFor(double duration_s);
   bool diverged() const { return diverged_; }
+  /// Calls `observer` after the step that reaches each multiple of period_s of simulated time
+  /// (a camera recording a video); null stops it. It must not step the world.
+  void setObserver(std::function<void()> observer, double period_s);
   /// Recomputes positions (after a teleport) without advancing time.
   void forward();
 
@@ -128,6 +132,8 @@ class World {
   double drive_yaw_rate_radps_ = 0;
   int beams_lit_ = 0;
   bool diverged_ = false;
+  std::function<void()> observer_;
+  double observer_period_s_ = 0, observer_next_s_ = 0;
 };
 
 }  // namespace scooter::twin

@@ -77,6 +77,7 @@ struct MonitorFrame {
   std::optional<Eigen::Vector3d> laser_V;
   std::vector<MonitorGrasp> clusters;
   int current = -1;  // the toggle's cluster; -1 when none is shown
+  RgbImage image;    // the screen as the stack drew it (empty when it does not draw)
 };
 
 /// The user's inputs: the key stick and the laser device's buttons.

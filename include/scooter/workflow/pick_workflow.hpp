@@ -31,6 +31,11 @@ struct WorkflowParams {
   /// The projector's calibration (intrinsics by the wall procedure, pose on the scooter); none:
   /// the projector stays dark.
   std::optional<wire::CameraModel> projector;
+  /// Draw the monitor's screen into each frame shown (the cloud from the user's viewpoint; costs
+  /// a projection of the cloud per frame).
+  bool draw_monitor = false;
+  /// Keep the segment and the grasp candidates in the attempt's record (for --dump-images).
+  bool keep_artifacts = false;
 };
 
 struct StageRecord {
@@ -53,6 +58,9 @@ struct AttemptRecord {
   bool executed = false;                         // every step ran to its end
   std::size_t clusters = 0;                      // manual selection: clusters shown
   int key_presses = 0;                           // manual selection: toggles and the confirm
+  // With WorkflowParams::keep_artifacts: what the stack worked on.
+  std::shared_ptr<const perception::PointCloud> segment_cloud;
+  std::vector<grasping::Grasp> candidates;
   const StageRecord* find(Stage s) const;
 };
 
