@@ -639,17 +639,50 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     world.setBasePose(start);
     world.stepFor(0.2);
     twin::DriveResult to_object = drive(from, world.objectPose(object).translation(), "");
+    // One pick-and-hold of `what` (manual selection), judged; a hand that holds the wrong thing
+    // is emptied.
+    auto holdAttempt = [&](const std::string& what) {
+      user.pointAt(what);
+      const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(what);
+      std::pair<workflow::AttemptRecord, PickJudgement> r;
+      r.first = flow.pickAndHold(wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kManual);
+      world.setLaserBeams(0);
+      world.stepFor(0.5);
+      r.second = judgeHold(world, r.first, what, X_VO);
+      if (!r.second.grasped && flow.holding()) flow.release(), world.stepFor(0.5);
+      return r;
+    };
+    // One place of the held `what` at `spot` on `surface`, judged (cancelled: no free spot).
+    auto placeAttempt = [&](const std::string& what, const twin::Surface& surface,
+                            const std::optional<Eigen::Vector3d>& spot) {
+      std::pair<workflow::AttemptRecord, PlaceJudgement> r;
+      if (spot) {
+        user.pointAtSpot(*spot);
+        r.first = flow.place(wire::deriveSeed(trial_seed, 100 + n));
+        world.setLaserBeams(0);
+        world.stepFor(1.0);
+        r.second = judgePlace(world, r.first, what, surface, *spot);
+      } else {
+        r.first.failure = r.second.failure = workflow::Failure::kCancelled;
+        r.first.detail = "no free spot on " + surface.name;
+      }
+      return r;
+    };
+    auto placeLine = [&](const char* phase, int retry, const workflow::AttemptRecord& rec, const PlaceJudgement& place,
+                         const twin::DriveResult* driven) {
+      const PickJudgement as_pick{place.placed, place.placed, place.failure};
+      json j = line(phase, retry, rec, as_pick, driven);
+      j["place_success"] = place.placed;
+      j["place_error_m"] = std::round(1e4 * place.error_m) / 1e4;
+      if (!place.detail.empty()) j["place_detail"] = place.detail;
+      return std::pair{j, as_pick};
+    };
+
     bool held = false, moved = false;
     for (int k = 0; k < o.attempts_per_task && !held; ++k) {
       VideoOfAttempt video(o, robot, t, n, object + "_pick");
-      user.pointAt(object);
-      const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
-      const workflow::AttemptRecord rec = flow.pickAndHold(wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kManual);
-      world.setLaserBeams(0);
-      world.stepFor(0.5);
-      const PickJudgement pj = judgeHold(world, rec, object, X_VO);
+      const auto [rec, pj] = holdAttempt(object);
       held = pj.grasped;
-      if (!held && flow.holding()) flow.release(), world.stepFor(0.5);  // it holds the wrong thing
       std::snprintf(what, sizeof what, "trial %d/%d  %s from %s%s", t + 1, o.trials, object.c_str(), item.surface.c_str(),
                     k ? " (again)" : "");
       emit(line("pick", k, rec, pj, k == 0 ? &to_object : nullptr), pj, what, "held");
@@ -664,43 +697,18 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       const std::string neighbour = blockingNeighbour(world, object, names, kBlockingGap_m);
       if (neighbour.empty()) continue;
       moved = true;
-      user.pointAt(neighbour);
-      const Eigen::Isometry3d X_VN = world.X_WV().inverse() * world.objectPose(neighbour);
-      const workflow::AttemptRecord mrec = flow.pickAndHold(wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kManual);
-      world.setLaserBeams(0);
-      world.stepFor(0.5);
-      PickJudgement mj = judgeHold(world, mrec, neighbour, X_VN);
+      const auto [mrec, mj] = holdAttempt(neighbour);
       json mline = line("move_pick", k, mrec, mj, nullptr);
       mline["target"] = neighbour;
       mline["moving_for"] = object;
       std::snprintf(what, sizeof what, "trial %d/%d  %s moved aside for %s", t + 1, o.trials, neighbour.c_str(), object.c_str());
       emit(mline, mj, what, "held");
-      if (!mj.grasped) {
-        if (flow.holding()) flow.release(), world.stepFor(0.5);
-        continue;
-      }
-      const auto spot = freeSpot(world, from, neighbour, names, rng);
-      workflow::AttemptRecord prec;
-      PlaceJudgement place;
-      if (spot) {
-        user.pointAtSpot(*spot);
-        prec = flow.place(wire::deriveSeed(trial_seed, 100 + n));
-        world.setLaserBeams(0);
-        world.stepFor(1.0);
-        place = judgePlace(world, prec, neighbour, from, *spot);
-      } else {
-        prec.failure = workflow::Failure::kCancelled;
-        prec.detail = "no free spot on " + from.name;
-        place.failure = workflow::Failure::kCancelled;
-      }
+      if (!mj.grasped) continue;
+      const auto [prec, place] = placeAttempt(neighbour, from, freeSpot(world, from, neighbour, names, rng));
       if (flow.holding()) flow.release(), world.stepFor(0.5);
-      PickJudgement as_pick{place.placed, place.placed, place.failure};
-      json pline = line("move_place", k, prec, as_pick, nullptr);
+      auto [pline, as_pick] = placeLine("move_place", k, prec, place, nullptr);
       pline["target"] = neighbour;
       pline["moving_for"] = object;
-      pline["place_success"] = place.placed;
-      pline["place_error_m"] = std::round(1e4 * place.error_m) / 1e4;
-      if (!place.detail.empty()) pline["place_detail"] = place.detail;
       emit(pline, as_pick, what, "placed");
     }
 
@@ -710,28 +718,12 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       twin::DriveResult to_place = drive(to, spot ? *spot : to.X_WS.translation(), object);
       for (int k = 0; k < o.attempts_per_task && flow.holding(); ++k) {
         VideoOfAttempt video(o, robot, t, n, object + "_place");
-        workflow::AttemptRecord prec;
-        PlaceJudgement place;
-        if (spot) {
-          user.pointAtSpot(*spot);
-          prec = flow.place(wire::deriveSeed(trial_seed, 100 + n));
-          world.setLaserBeams(0);
-          world.stepFor(1.0);
-          place = judgePlace(world, prec, object, to, *spot);
-        } else {
-          prec.failure = workflow::Failure::kCancelled;
-          prec.detail = "no free spot on " + to.name;
-          place.failure = workflow::Failure::kCancelled;
-          flow.release();
-        }
+        const auto [prec, place] = placeAttempt(object, to, spot);
+        if (!spot) flow.release();
         placed = place.placed;
-        PickJudgement as_pick{placed, placed, place.failure};
-        json pline = line("place", k, prec, as_pick, k == 0 ? &to_place : nullptr);
-        pline["place_success"] = placed;
-        pline["place_error_m"] = std::round(1e4 * place.error_m) / 1e4;
-        if (!place.detail.empty()) pline["place_detail"] = place.detail;
         std::snprintf(what, sizeof what, "trial %d/%d  %s onto %s%s", t + 1, o.trials, object.c_str(), to.name.c_str(),
                       k ? " (again)" : "");
+        const auto [pline, as_pick] = placeLine("place", k, prec, place, k == 0 ? &to_place : nullptr);
         emit(pline, as_pick, what, "placed");
         if (placed) break;
       }

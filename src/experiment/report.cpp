@@ -191,6 +191,39 @@ std::string isolationReport(const std::vector<json>& attempts, const std::filesy
   return md;
 }
 
+/// One row of a rate table: Markdown label, CSV key, the twin's rate, the paper's (as printed,
+/// and its value; none: n.a.), and its chart label (empty: not charted).
+struct RateRow {
+  const char* label;
+  const char* key;
+  Rate twin;
+  const char* paper_text;
+  std::optional<double> paper;
+  const char* chart;
+};
+
+/// A rate table's Markdown rows, its CSV (rate,count,trials,value,ci_low,ci_high,paper) and its
+/// chart bars.
+struct RateTable {
+  std::string md, csv;
+  std::vector<ChartBar> bars;
+};
+RateTable rateTable(const std::vector<RateRow>& rows) {
+  RateTable t;
+  t.csv = "rate,count,trials,value,ci_low,ci_high,paper\n";
+  char b[256];
+  for (const auto& r : rows) {
+    t.md += std::string("| ") + r.label + " | " + percent(r.twin) + " | " + r.paper_text + " |\n";
+    std::snprintf(b, sizeof b, "%s,%d,%d,%.4f,%.4f,%.4f,", r.key, r.twin.successes, r.twin.trials, r.twin.value(),
+                  r.twin.low(), r.twin.high());
+    t.csv += b;
+    if (r.paper) std::snprintf(b, sizeof b, "%.3f", *r.paper), t.csv += b;
+    t.csv += "\n";
+    if (*r.chart) t.bars.push_back({r.chart, r.twin, r.paper});
+  }
+  return t;
+}
+
 /// Tasks (one object each) of an in-situ run: their attempts, in order.
 std::vector<std::vector<const json*>> tasks(const std::vector<json>& attempts) {
   std::map<std::pair<int, int>, std::vector<const json*>> by;
@@ -227,23 +260,17 @@ std::string insituReport(const std::vector<json>& attempts, const std::filesyste
     if (st.contains("filter_grasps")) plan.trials++, plan.successes += f == "ik_planning";
     if (st.contains("execute") && f != "wrong_object") execute.trials++, execute.successes += f == "execute";
   }
+  const RateTable table3 = rateTable({
+      {"Task SR", "task_sr", task, "96.0% (48/50)", 0.96, "Task SR"},
+      {"Detect laser failure", "detect_laser", laser, "10.3% (7/68)", 0.103, "laser"},
+      {"Detect grasp failure", "detect_grasp", grasp, "n.a.", std::nullopt, ""},
+      {"Plan grasp failure", "plan_grasp", plan, "10.3% (6/58)", 0.103, "plan"},
+      {"Wrong object failure", "wrong_object", wrong, "4.4% (3/68)", 0.044, "wrong obj."},
+      {"Execute grasp failure", "execute_grasp", execute, "4.0% (2/50)", 0.04, "execute"}});
   std::string md = "## Table 3: grasping in situ (8.2), with 95% Wilson intervals\n\n"
-                   "| | twin | paper (real robot) |\n|---|---|---|\n";
-  md += "| Task SR | " + percent(task) + " | 96.0% (48/50) |\n";
-  md += "| Detect laser failure | " + percent(laser) + " | 10.3% (7/68) |\n";
-  md += "| Detect grasp failure | " + percent(grasp) + " | n.a. |\n";
-  md += "| Plan grasp failure | " + percent(plan) + " | 10.3% (6/58) |\n";
-  md += "| Wrong object failure | " + percent(wrong) + " | 4.4% (3/68) |\n";
-  md += "| Execute grasp failure | " + percent(execute) + " | 4.0% (2/50) |\n";
-  std::string csv3 = "rate,count,trials,value,ci_low,ci_high,paper\n";
+                   "| | twin | paper (real robot) |\n|---|---|---|\n" + table3.md;
+  const std::string csv3 = table3.csv;
   char b[256];
-  for (const auto& [name, r, paper] : {std::tuple{"task_sr", task, 0.96}, std::tuple{"detect_laser", laser, 0.103},
-                                       std::tuple{"detect_grasp", grasp, -1.0}, std::tuple{"plan_grasp", plan, 0.103},
-                                       std::tuple{"wrong_object", wrong, 0.044}, std::tuple{"execute_grasp", execute, 0.04}}) {
-    std::snprintf(b, sizeof b, "%s,%d,%d,%.4f,%.4f,%.4f,%s\n", name, r.successes, r.trials, r.value(), r.low(), r.high(),
-                  paper < 0 ? "" : std::to_string(paper).c_str());
-    csv3 += b;
-  }
 
   // Table 4: timing, with driving and the task totals.
   const Timing timing = timingTable(attempts, {8.6, 6.0, 4.7, 1.6, 2.9, 24.3, 50.7});
@@ -269,9 +296,7 @@ std::string insituReport(const std::vector<json>& attempts, const std::filesyste
         "the twin's user takes no time. Driving: from Start Point 1 to the parking spot, in physics.\n";
   std::ofstream(out / "table3.csv") << csv3;
   std::ofstream(out / "table4.csv") << csv4;
-  writeRateChart(out / "rates.png", "In situ (8.2): task success and failure rates, twin and paper",
-                 {{"Task SR", task, 0.96}, {"laser", laser, 0.103}, {"plan", plan, 0.103},
-                  {"wrong obj.", wrong, 0.044}, {"execute", execute, 0.04}});
+  writeRateChart(out / "rates.png", "In situ (8.2): task success and failure rates, twin and paper", table3.bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
   return md;
 }
@@ -327,31 +352,23 @@ std::string pnpReport(const std::vector<json>& attempts, const std::filesystem::
     for (const json* a : t) moved = moved || a->value("phase", "") == "move_pick";
     moved_tasks += moved;
   }
+  const RateTable table5 = rateTable({
+      {"Task SR", "task_sr", task, "96.4% (81/84)", 0.964, "Task SR"},
+      {"grasping: detect laser failure", "grasp_detect_laser", g_laser, "2.0% (3/150)", 0.02, "g: laser"},
+      {"grasping: detect grasp failure", "grasp_detect_grasp", g_grasp, "8.0% (12/150)", 0.08, "g: grasp"},
+      {"grasping: IK/planning failure", "grasp_ik_planning", g_plan, "20.0% (27/135)", 0.2, "g: plan"},
+      {"grasping: wrong object failure", "grasp_wrong_object", g_wrong, "0.0% (0/135)", 0.0, ""},
+      {"grasping: execute failure", "grasp_execute", g_execute, "12.0% (13/108)", 0.12, "g: execute"},
+      {"placing: detect laser failure", "place_detect_laser", p_laser, "1.0% (1/104)", 0.01, "p: laser"},
+      {"placing: IK/planning failure", "place_ik_planning", p_plan, "7.8% (8/103)", 0.078, "p: plan"},
+      {"placing: execute failure", "place_execute", p_execute, "3.2% (3/95)", 0.032, "p: execute"}});
   std::string md = "## Table 5: pick-and-place in situ (8.3), with 95% Wilson intervals\n\n"
-                   "| | twin | paper (real robot) |\n|---|---|---|\n";
-  md += "| Task SR | " + percent(task) + " | 96.4% (81/84) |\n";
-  md += "| grasping: detect laser failure | " + percent(g_laser) + " | 2.0% (3/150) |\n";
-  md += "| grasping: detect grasp failure | " + percent(g_grasp) + " | 8.0% (12/150) |\n";
-  md += "| grasping: IK/planning failure | " + percent(g_plan) + " | 20.0% (27/135) |\n";
-  md += "| grasping: wrong object failure | " + percent(g_wrong) + " | 0.0% (0/135) |\n";
-  md += "| grasping: execute failure | " + percent(g_execute) + " | 12.0% (13/108) |\n";
-  md += "| placing: detect laser failure | " + percent(p_laser) + " | 1.0% (1/104) |\n";
-  md += "| placing: IK/planning failure | " + percent(p_plan) + " | 7.8% (8/103) |\n";
-  md += "| placing: execute failure | " + percent(p_execute) + " | 3.2% (3/95) |\n";
+                   "| | twin | paper (real robot) |\n|---|---|---|\n" + table5.md;
   char b[256];
   std::snprintf(b, sizeof b, "\nTasks where the user first moved a neighbour aside: %d of %d (paper: 13 of 81 successful).\n",
                 moved_tasks, task.trials);
   md += b;
-  std::string csv5 = "rate,count,trials,value,ci_low,ci_high,paper\n";
-  for (const auto& [name, r, paper] :
-       {std::tuple{"task_sr", task, 0.964}, std::tuple{"grasp_detect_laser", g_laser, 0.02},
-        std::tuple{"grasp_detect_grasp", g_grasp, 0.08}, std::tuple{"grasp_ik_planning", g_plan, 0.2},
-        std::tuple{"grasp_wrong_object", g_wrong, 0.0}, std::tuple{"grasp_execute", g_execute, 0.12},
-        std::tuple{"place_detect_laser", p_laser, 0.01}, std::tuple{"place_ik_planning", p_plan, 0.078},
-        std::tuple{"place_execute", p_execute, 0.032}}) {
-    std::snprintf(b, sizeof b, "%s,%d,%d,%.4f,%.4f,%.4f,%.3f\n", name, r.successes, r.trials, r.value(), r.low(), r.high(), paper);
-    csv5 += b;
-  }
+  const std::string csv5 = table5.csv;
 
   // Table 6: timing, grasping and placing apart; the task total over successful tasks, every
   // attempt of the task counted (neighbour moves included), driving not.
@@ -377,9 +394,7 @@ std::string pnpReport(const std::vector<json>& attempts, const std::filesystem::
   std::ofstream(out / "table6.csv") << "phase," << grasping.csv.substr(0, grasping.csv.find('\n') + 1)
                                     << prefixRows("grasping", grasping.csv) << prefixRows("placing", placing.csv);
   writeRateChart(out / "rates.png", "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
-                 {{"Task SR", task, 0.964}, {"g: laser", g_laser, 0.02}, {"g: grasp", g_grasp, 0.08},
-                  {"g: plan", g_plan, 0.2}, {"g: execute", g_execute, 0.12}, {"p: laser", p_laser, 0.01},
-                  {"p: plan", p_plan, 0.078}, {"p: execute", p_execute, 0.032}});
+                 table5.bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
   return md;
 }

@@ -16,7 +16,13 @@ void positive(double value, const char* field) {
                                 "; must be > 0");
 }
 
-/// The image as OpenCV sees it (no copy), and the image back.
+/// A dark image at the projector's resolution.
+wire::ProjectorImage darkImage(const wire::CameraModel& projector) {
+  wire::validate(projector.intrinsics, "projector");
+  return wire::ProjectorImage(projector.intrinsics.width_px, projector.intrinsics.height_px, 0);
+}
+
+/// The image as OpenCV sees it (no copy).
 cv::Mat view(wire::ProjectorImage& image) {
   return cv::Mat(image.height_px, image.width_px, CV_8UC1, image.data.data());
 }
@@ -52,17 +58,14 @@ wire::Intrinsics calibrateProjector(const WallMeasurement& m) {
 }
 
 wire::ProjectorImage dsarImage(const wire::CameraModel& projector, const perception::PointCloud& points_V, int close_px) {
-  const wire::Intrinsics& k = projector.intrinsics;
-  wire::validate(k, "projector");
-  wire::ProjectorImage image(k.width_px, k.height_px);
+  wire::ProjectorImage image = darkImage(projector);
   cv::Mat mask = view(image);
-  mask.setTo(0);
   for (const auto& p : points_V.points_V) {
     if (!p.allFinite()) continue;
     const auto px = projector.projectFromVehicle(p.cast<double>());
     if (!px) continue;
     const int u = static_cast<int>(std::floor(px->x())), v = static_cast<int>(std::floor(px->y()));
-    if (u >= 0 && v >= 0 && u < k.width_px && v < k.height_px) mask.at<std::uint8_t>(v, u) = 255;
+    if (image.contains(u, v)) image.at(u, v) = 255;
   }
   if (close_px > 0) {
     const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(close_px, close_px));
@@ -73,11 +76,8 @@ wire::ProjectorImage dsarImage(const wire::CameraModel& projector, const percept
 }
 
 wire::ProjectorImage dsarSpot(const wire::CameraModel& projector, const Eigen::Vector3d& spot_V, double radius_m) {
-  const wire::Intrinsics& k = projector.intrinsics;
-  wire::validate(k, "projector");
-  wire::ProjectorImage image(k.width_px, k.height_px);
+  wire::ProjectorImage image = darkImage(projector);
   cv::Mat mask = view(image);
-  mask.setTo(0);
   std::vector<cv::Point> outline;
   for (int i = 0; i < 72; ++i) {
     const double a = 2 * M_PI * i / 72;

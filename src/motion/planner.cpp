@@ -388,19 +388,15 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       // Held over the basket, inside the scooter's footprint, for the drive (and attached in the
       // world).
       arm("stow", carry);
-      plan.failure = PlanFailure::kNone;
-      plan.detail.clear();
-      plan.grasp = g;
-      plan.steps = std::move(steps);
-      break;
+    } else {
+      arm("carry", carry);
+      gripper("release", params_.release_width_m);
+      world_.detachTarget();
+      // Nothing below the hand to back away from: straight home.
+      const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
+      if (!back.ok()) { reject("home", back); continue; }
+      arm("home", back);
     }
-    arm("carry", carry);
-    gripper("release", params_.release_width_m);
-    world_.detachTarget();
-    // Nothing below the hand to back away from: straight home.
-    const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
-    if (!back.ok()) { reject("home", back); continue; }
-    arm("home", back);
     plan.failure = PlanFailure::kNone;
     plan.detail.clear();
     plan.grasp = g;

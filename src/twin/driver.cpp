@@ -39,8 +39,8 @@ class Leg {
     }
     return false;
   }
-  /// Drives straight to (x, y), steering at it; false if blocked (timed out) or diverged.
-  bool straight(double x, double y, bool reverse_ok = false) {
+  /// Drives forward to (x, y), steering at it; false if blocked (timed out) or diverged.
+  bool straight(double x, double y) {
     const Pose2d start = world_.basePose();
     const double nominal = std::hypot(x - start.x_m, y - start.y_m) / p_.speed_mps + 2.0;
     for (double t = 0; t < p_.timeout_factor * nominal; t += p_.control_period_s) {
@@ -48,7 +48,8 @@ class Leg {
       const double fx = -std::sin(now.yaw_rad), fy = std::cos(now.yaw_rad);
       const double dx = x - now.x_m, dy = y - now.y_m;
       const double along = dx * fx + dy * fy;
-      if (std::hypot(dx, dy) < p_.position_tolerance_m || (along < 0 && !reverse_ok)) return stop();
+      // There, or past it (the scooter does not back up to it).
+      if (std::hypot(dx, dy) < p_.position_tolerance_m || along < 0) return stop();
       const double brake = std::sqrt(2 * p_.accel_mps2 * std::abs(along));
       const double v = std::copysign(std::min({p_.speed_mps, brake, 2 * std::abs(along) + 0.03}), along);
       // Steer at the point while it is ahead (a person looks where they drive).
