@@ -31,9 +31,13 @@ TEST(Physics, EveryObjectDroppedUprightOnTheTableRestsAndStays) {
   }
 }
 
-/// Top-down grasp of `object` on the table by joint commands; returns the slip (m) of the object
-/// relative to the hand between the start of the lift and 5 s of holding it 20 cm up.
-double liftAndHold(const std::string& object, double* lifted_m) {
+enum class Approach { kTopDown, kSide };
+
+/// Grasp of `object` on the table by joint commands, from above or from behind it (the hand
+/// horizontal, as the workflow grasps cans and bottles); returns the slip (m) of the object
+/// relative to the hand between the start of the lift and `hold_s` of holding it 20 cm up.
+double liftAndHold(const std::string& object, double* lifted_m, Approach approach = Approach::kTopDown,
+                   double hold_s = 5.0) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
   const auto scene = SceneModel::load(isolation(), {catalogue.get(object)});
   World world(scene);
@@ -45,15 +49,27 @@ double liftAndHold(const std::string& object, double* lifted_m) {
 
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
   const Eigen::Vector3d p_V = X_VW * world.objectPose(object).translation();
-  // Approach straight down (tcp z = -V z), closing along V x.
+  // Top down: tcp z = -V z, closing along V x. Side: tcp z = V y (forward), closing along V x,
+  // the hand axis up.
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
-  grasp.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // columns: x = V y, y = V x, z = -V z
   const double half_height = catalogue.get(object).size_m.z() / 2;
-  grasp.translation() = p_V + Eigen::Vector3d(0, 0, std::max(0.0, half_height - 0.02));
   Eigen::Isometry3d pre = grasp, lift = grasp;
-  pre.translation().z() += 0.15;
+  if (approach == Approach::kTopDown) {
+    grasp.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // columns: x = V y, y = V x, z = -V z
+    grasp.translation() = p_V + Eigen::Vector3d(0, 0, std::max(0.0, half_height - 0.02));
+    pre = grasp;
+    pre.translation().z() += 0.15;
+  } else {
+    grasp.linear() << 0, 1, 0, 0, 0, 1, 1, 0, 0;  // columns: x = V z, y = V x, z = V y
+    grasp.translation() = p_V;
+    pre = grasp;
+    pre.translation().y() -= 0.12;
+  }
+  lift = grasp;
   lift.translation().z() += 0.20;
-  const wire::ArmVector seed = (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished();
+  const wire::ArmVector seed = approach == Approach::kTopDown
+                                   ? (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished()
+                                   : (wire::ArmVector() << 0, -1.3, 1.9, -0.6, 1.5708, 0).finished();
   const wire::ArmVector q_pre = testing_ik::solveIk(k, pre, seed);
   const wire::ArmVector q_grasp = testing_ik::solveIk(k, grasp, q_pre);
   const wire::ArmVector q_lift = testing_ik::solveIk(k, lift, q_grasp);
@@ -72,7 +88,7 @@ double liftAndHold(const std::string& object, double* lifted_m) {
   const auto up = world.executeTrajectory(testing_ik::line(q_grasp, q_lift, 2.0));
   EXPECT_EQ(up.status, wire::MotionStatus::kSucceeded) << up.reason << "\nq_lift " << q_lift.transpose()
       << "\nq " << world.armPositions().transpose();
-  world.stepFor(5.0);
+  world.stepFor(hold_s);
   *lifted_m = world.objectPose(object).translation().z() - z0;
   const Eigen::Isometry3d end_rel = world.X_WTcp().inverse() * world.objectPose(object);
   return (end_rel.translation() - start_rel.translation()).norm();
@@ -92,6 +108,19 @@ TEST(Physics, GripperLiftsAndHoldsA66mmCan) {
   EXPECT_NEAR(lifted, 0.20, 0.01);
   EXPECT_LT(slip, 0.005);
   RecordProperty("slip_m", std::to_string(slip));
+}
+
+// Held from the side for as long as a drive to another surface takes: the pads must not creep
+// along the object (a can slid out of the hand within seconds with line-contact pads).
+TEST(Physics, GripperHoldsObjectsFromTheSideThroughADrive) {
+  for (const std::string object : {"soup_can", "soda_can", "mustard_bottle", "cracker_box"}) {
+    SCOPED_TRACE(object);
+    double lifted = 0;
+    const double slip = liftAndHold(object, &lifted, Approach::kSide, 15.0);
+    EXPECT_NEAR(lifted, 0.20, 0.01);
+    EXPECT_LT(slip, 0.005);
+    RecordProperty(object + "_slip_m", std::to_string(slip));
+  }
 }
 
 TEST(Physics, BaseDrivesOnTheFloor) {
