@@ -334,20 +334,16 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   }
 }
 
-/// Where the user parks to reach p_W on `surface`: in front of it at p_W's place along the
-/// edge, as close as is comfortable (twin::kComfortableStandoff_m) but never
-/// closer than the scooter, and what it carries, fit; with the person's parking error.
+/// Where the user parks to reach p_W on `surface` (twin::reachParking), with the person's
+/// parking error drawn from the trial's generator.
 twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
                          const ProtocolOptions& o, std::mt19937_64& rng, const std::string& carried = "") {
   std::normal_distribution<double> parking(0.0, 1.0);
-  const Eigen::Vector3d p_S = surface.X_WS.inverse() * p_W;
-  const double along = std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x());
-  const double x_along = along + o.parking_sigma_m * parking(rng);
-  const double comfortable = twin::kComfortableStandoff_m + o.parking_sigma_m * parking(rng);
-  const double standoff = std::max(twin::clearStandoff(world, surface, x_along, 0.03, carried), comfortable);
-  twin::Pose2d goal = twin::parkingPose(surface, x_along, standoff);
-  goal.yaw_rad += o.parking_sigma_rad * parking(rng);
-  return goal;
+  Eigen::Vector3d error;
+  error.x() = o.parking_sigma_m * parking(rng);
+  error.y() = o.parking_sigma_m * parking(rng);
+  error.z() = o.parking_sigma_rad * parking(rng);
+  return twin::reachParking(world, surface, p_W, error, carried);
 }
 
 /// 8.2: where the objects go on a surface, from its front edge: within the arm's reach of a

@@ -91,7 +91,7 @@ int ExpertUser::chooseCluster(const twin::World& world, const std::string& targe
 }
 
 std::vector<std::string> ExpertUser::order(const twin::World& world, std::vector<std::string> objects) {
-  const Eigen::Vector3d base_W = world.X_WV() * Eigen::Vector3d(0, 0.70, 0.45);
+  const Eigen::Vector3d base_W = world.armBase_W();
   auto distance = [&](const std::string& o) { return (world.objectPose(o).translation() - base_W).norm(); };
   std::sort(objects.begin(), objects.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
   return objects;

@@ -103,6 +103,19 @@ double clearStandoff(World& world, const Surface& surface, double x_along_m, dou
   return clear + margin_m;
 }
 
+Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d& p_W,
+                    const Eigen::Vector3d& error_m_rad, const std::string& carried) {
+  const Eigen::Vector3d p_S = surface.X_WS.inverse() * p_W;
+  const double x_along = std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x()) + error_m_rad.x();
+  const double base_ahead = (world.X_WV().inverse() * world.armBase_W()).y();
+  // The edge is at -half_y in the surface frame, the vehicle's origin standoff behind it.
+  const double reach = kComfortableReach_m + base_ahead - surface.half_extent_m.y() - p_S.y();
+  const double standoff = std::max(clearStandoff(world, surface, x_along, 0.03, carried), reach + error_m_rad.y());
+  Pose2d goal = parkingPose(surface, x_along, standoff);
+  goal.yaw_rad += error_m_rad.z();
+  return goal;
+}
+
 DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& p) {
   DriveResult result;
   const double t0 = world.time_s();

@@ -160,6 +160,7 @@ void SceneModel::index() {
   r.gripper_actuator = requireId(m, mjOBJ_ACTUATOR, "gripper_motor", scene);
   r.scooter_body = requireId(m, mjOBJ_BODY, "scooter", scene);
   r.gripper_body = requireId(m, mjOBJ_BODY, "gripper_base", scene);
+  r.arm_base_body = requireId(m, mjOBJ_BODY, "ur5_base", scene);
   r.laser_body = requireId(m, mjOBJ_BODY, "laser_pointer", scene);
   r.laser_mocap = m->body_mocapid[r.laser_body];
   r.tcp_site = requireId(m, mjOBJ_SITE, "tcp", scene);

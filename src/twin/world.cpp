@@ -240,6 +240,10 @@ Eigen::Isometry3d World::X_WTcp() const {
   return mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
 }
 
+Eigen::Vector3d World::armBase_W() const {
+  return mj::toVec(data_->xpos + 3 * scene_->robot().arm_base_body);
+}
+
 bool World::inBasket(const std::string& object) const {
   const int s = scene_->robot().basket_site;
   const Eigen::Isometry3d X_WB = mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);

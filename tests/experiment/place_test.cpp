@@ -31,11 +31,7 @@ const twin::Tag& tag(const twin::SceneModel& scene, const std::string& name) {
 /// across and in heading).
 twin::DriveResult parkAt(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
                          const std::string& carried = "", const Eigen::Vector3d& error = Eigen::Vector3d::Zero()) {
-  const double along = (surface.X_WS.inverse() * p_W).x() + error.x();
-  const double standoff = std::max(twin::kComfortableStandoff_m + error.y(), twin::clearStandoff(world, surface, along, 0.03, carried));
-  twin::Pose2d goal = twin::parkingPose(surface, along, standoff);
-  goal.yaw_rad += error.z();
-  return twin::driveTo(world, goal);
+  return twin::driveTo(world, twin::reachParking(world, surface, p_W, error, carried));
 }
 
 TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {

@@ -44,8 +44,18 @@ TEST(Driver, ParksInFrontOfEverySurfaceFromStartPoint1) {
     world.setBasePose(start);
     ASSERT_TRUE(world.stepFor(0.2));
     const Surface& surface = scene->surface(name);
-    const double standoff = std::max(kComfortableStandoff_m, clearStandoff(world, surface, 0.05));
-    const Pose2d goal = parkingPose(surface, 0.05, standoff);
+    // An object 15 cm behind the edge, 5 cm along: the user stops with it in comfortable reach
+    // of the arm's base, or as close as the scooter fits.
+    const Eigen::Vector3d p_W = surface.X_WS * Eigen::Vector3d(0.05, -surface.half_extent_m.y() + 0.15, 0);
+    const Pose2d goal = reachParking(world, surface, p_W);
+    {
+      World probe(scene);
+      probe.setBasePose(goal);
+      const Eigen::Vector3d ahead = probe.X_WV().inverse() * p_W - probe.X_WV().inverse() * probe.armBase_W();
+      EXPECT_NEAR(ahead.x(), 0.0, 1e-6);
+      EXPECT_GE(ahead.y(), kComfortableReach_m - 1e-6);
+      EXPECT_FALSE(probe.scooterContact());
+    }
     const double t0 = world.time_s();
     const DriveResult r = driveTo(world, goal);
     ASSERT_TRUE(r.arrived) << r.detail;

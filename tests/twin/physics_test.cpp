@@ -5,6 +5,7 @@
 
 #include "../common/test_ik.hpp"
 #include "scooter/motion/kinematics.hpp"
+#include "scooter/motion/ur5_ik.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -70,9 +71,15 @@ double liftAndHold(const std::string& object, double* lifted_m, Approach approac
   const wire::ArmVector seed = approach == Approach::kTopDown
                                    ? (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished()
                                    : (wire::ArmVector() << 0, -1.3, 1.9, -0.6, 1.5708, 0).finished();
-  const wire::ArmVector q_pre = testing_ik::solveIk(k, pre, seed);
-  const wire::ArmVector q_grasp = testing_ik::solveIk(k, grasp, q_pre);
-  const wire::ArmVector q_lift = testing_ik::solveIk(k, lift, q_grasp);
+  const motion::Ur5Ik ik(k);
+  auto nearest = [&](const Eigen::Isometry3d& X, const wire::ArmVector& near) {
+    const auto solutions = ik.solveNear(X, near);
+    EXPECT_FALSE(solutions.empty()) << "no IK at " << X.translation().transpose();
+    return solutions.empty() ? near : solutions.front();
+  };
+  const wire::ArmVector q_pre = nearest(pre, seed);
+  const wire::ArmVector q_grasp = nearest(grasp, q_pre);
+  const wire::ArmVector q_lift = nearest(lift, q_grasp);
   EXPECT_LT((k.linkPose("tcp", q_grasp).translation() - grasp.translation()).norm(), 1e-4);
 
   world.setGripperWidth(0.085);

@@ -31,14 +31,14 @@ struct DriveResult {
   std::string detail;     // which leg stopped short, when one did
 };
 
-/// Where a person stops in front of a surface that the scooter's front fits under (a 73 cm
-/// table): the arm's base (0.70 m ahead of the vehicle origin) 5 cm short of its front edge.
-/// Where it does not fit, clearStandoff decides.
-constexpr double kComfortableStandoff_m = 0.75;
+/// How far ahead of the arm's base a user who knows the robot stops with the object: the middle
+/// of a UR5's reach (0.85 m from the shoulder) where the gripper, 0.14 m past the wrist, can
+/// come at it from above or from the front.
+constexpr double kComfortableReach_m = 0.5;
 
 /// The parking pose in front of `surface`: facing it (the surface's yaw), the vehicle's origin
 /// `standoff_m` back from the front edge, `x_along_m` along the front edge from its centre.
-Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m = kComfortableStandoff_m);
+Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m);
 
 /// The nearest standoff (in 1 cm steps, from 1.5 m in) at which the scooter with its arm at
 /// home, parked at `x_along_m`, touches nothing, plus `margin_m`: how close a person can roll up
@@ -47,6 +47,14 @@ Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m =
 /// `carried`: the object in the hand, which must clear the furniture too.
 double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m = 0.03,
                      const std::string& carried = "");
+
+/// Where a person parks to reach p_W on `surface`: at p_W's place along the front edge, facing
+/// the surface, with p_W kComfortableReach_m ahead of the arm's base, but never closer than the
+/// scooter, and what it carries, fit (clearStandoff); then `error_m_rad` (along the edge, away
+/// from it, heading) added, the person's parking error.
+Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d& p_W,
+                    const Eigen::Vector3d& error_m_rad = Eigen::Vector3d::Zero(),
+                    const std::string& carried = "");
 
 /// Drives from where the scooter stands to `goal` (turn, straight, turn, roll in, align).
 DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& params = {});

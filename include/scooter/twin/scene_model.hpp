@@ -54,6 +54,7 @@ struct RobotIndex {
   int gripper_actuator = -1;
   int scooter_body = -1;
   int gripper_body = -1;
+  int arm_base_body = -1;                 // ur5_base: where the arm is mounted
   int laser_body = -1;
   int laser_mocap = -1;
   int tcp_site = -1;

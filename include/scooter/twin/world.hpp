@@ -87,6 +87,8 @@ class World {
   GripperDriver::State gripperState() const { return gripper_.state(); }
   /// The tool centre point (between the pads; z approach, y closing) in the world.
   Eigen::Isometry3d X_WTcp() const;
+  /// The origin of the arm's base (the UR5's mounting flange on the pedestal) in the world.
+  Eigen::Vector3d armBase_W() const;
   /// Whether the object's centre lies inside the handlebar basket (the MJCF's basket_volume
   /// site): the judge's "in the basket".
   bool inBasket(const std::string& object) const;
