@@ -160,9 +160,17 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
       supported.emplace_back(static_cast<int>(c.sensors.size()), c.sum / c.members);
   std::stable_sort(supported.begin(), supported.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
-  if (supported.empty() && params_.accept_single_if_unique && groups == 1)
-    supported.emplace_back(static_cast<int>(clusters[0].sensors.size()),
-                           clusters[0].sum / clusters[0].members);
+  if (supported.empty() && params_.accept_single_if_unique) {
+    auto position = [](const Cluster& c) { return Eigen::Vector3d(c.sum / c.members); };
+    if (groups == 1) {
+      supported.emplace_back(static_cast<int>(clusters[0].sensors.size()), position(clusters[0]));
+    } else if (groups == 2 && clusters[0].sensors.size() == 1 && clusters[0].sensors == clusters[1].sensors) {
+      // Both beams in the one image that sees them, at their spacing: the confirming pair.
+      const double d = (position(clusters[0]) - position(clusters[1])).norm();
+      if (d >= params_.pair_min_m && d <= params_.pair_max_m)
+        for (const Cluster& c : clusters) supported.emplace_back(1, position(c));
+    }
+  }
   if (supported.empty()) {
     result.reason = "no spot position seen by " + std::to_string(params_.min_sensors) +
                     " sensors (" + std::to_string(placed.size()) + " single-sensor candidates)";

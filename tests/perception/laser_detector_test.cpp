@@ -88,6 +88,24 @@ TEST(LaserDetector, AUniqueSpotOnlyOneSensorSeesIsAccepted) {
   EXPECT_EQ(LaserDetector(strict).compute({a, b}).state, LaserDetection::State::kNotDetected);
 }
 
+// At night on a surface only one sensor sees well (a low coffee table close in, a high table
+// seen edge-on by the lower sensors): both beams in that one image are the confirming pair.
+TEST(LaserDetector, BothBeamsOnlyOneSensorSeesAreConfirming) {
+  const Eigen::Vector3d s1(0.0, 0.0, 0), s2(0.03, 0.0, 0);
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.05, 0, 1}, "b");
+  drawSpots(a, {s1, s2});
+  const LaserDetection d = LaserDetector().compute({a, b});
+  ASSERT_EQ(d.state, LaserDetection::State::kConfirming) << d.reason;
+  EXPECT_EQ(d.support, (std::vector<int>{1, 1}));
+  // Two spots, each in a different image, are glints (above), and a third spot is a confusion.
+  auto c = floorFrame({0, 0, 1}, "c");
+  drawSpots(c, {s1, s2, {0.0, 0.08, 0}});
+  EXPECT_EQ(LaserDetector().compute({c, b}).state, LaserDetection::State::kNotDetected);
+  LaserDetectorParams strict;
+  strict.accept_single_if_unique = false;
+  EXPECT_EQ(LaserDetector(strict).compute({a, b}).state, LaserDetection::State::kNotDetected);
+}
+
 TEST(LaserDetector, BadInputsAreNotDetectedNeverACrash) {
   const Eigen::Vector3d spot(0.05, 0.02, 0);
   auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.04, 0.03, 1}, "b");

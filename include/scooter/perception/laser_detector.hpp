@@ -28,7 +28,8 @@ struct LaserDetectorParams {
   double agree_m = 0.02;              // spots closer than this in 3D are the same spot
   int min_sensors = 2;                // a position must be seen by this many sensors, except
   bool accept_single_if_unique = true;  // a spot only one sensor sees, when it is the only
-                                        //   candidate in every image (nothing to confuse it)
+                                        //   candidate in every image (nothing to confuse it),
+                                        //   or the two beams' spots both in that sensor's image
   double pair_min_m = 0.01;           // the two beams' spots: 3 cm apart on a surface facing
   double pair_max_m = 0.10;           //   the user, farther apart on slanted surfaces
 };
