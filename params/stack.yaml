@@ -88,7 +88,8 @@ motion:                      # arm motion (motion/*.hpp): collision world, grasp
     check_budget: 50000        # collision checks per OMPL query (never wall time)
     range_rad: 0.6
     max_grasps: 10
-    lift_m: 0.20
+    lift_m: 0.20               # straight up after closing, as far as the space above allows,
+    min_lift_m: 0.04           #   halved down to this (under a shelf's board)
     basket_rim_V: [0.0, 0.52, 0.88]
     drop_clearance_m: 0.06
     release_width_m: 0.085

@@ -68,6 +68,7 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
                                {"range_rad", field(&m.range_rad)},
                                {"max_grasps", field(&m.max_grasps)},
                                {"lift_m", field(&m.lift_m)},
+                               {"min_lift_m", field(&m.min_lift_m)},
                                {"basket_rim_V", field(&rim)},
                                {"drop_clearance_m", field(&m.drop_clearance_m)},
                                {"release_width_m", field(&m.release_width_m)},
@@ -76,6 +77,9 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
                     if (rim.size() != 3) yaml::failAt(path, n["basket_rim_V"], "motion.planner.basket_rim_V must be [x, y, z]");
                     m.basket_rim_V = Eigen::Vector3d(rim[0], rim[1], rim[2]);
                   }
+                  if (!(m.min_lift_m > 0 && m.min_lift_m <= m.lift_m))
+                    yaml::failAt(path, n["min_lift_m"] ? n["min_lift_m"] : n,
+                                 "motion.planner.min_lift_m must be > 0 and at most lift_m");
                 }}});
   try {  // the rules live in the constructors and validate()
     validate(s);

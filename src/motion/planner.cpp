@@ -352,20 +352,35 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
     gripper("close", 0.0);
     const wire::ArmVector q_grasp = approach.path.back();
     world_.attachTarget(q_grasp);
-    Eigen::Isometry3d X_lift = tcpPose(rg.grasp);
-    X_lift.translation().z() += params_.lift_m;
-    const PathResult lift = planCartesian(q_grasp, X_lift, holding_opening);
+    // Straight up by lift_m, or as far as the space above allows (halving, down to min_lift_m):
+    // under a shelf's board the object comes up a little and the carry takes it out.
+    PathResult lift;
+    for (double up = params_.lift_m, first = 1;; up = std::max(up / 2, params_.min_lift_m), first = 0) {
+      Eigen::Isometry3d X_lift = tcpPose(rg.grasp);
+      X_lift.translation().z() += up;
+      PathResult attempt = planCartesian(q_grasp, X_lift, holding_opening);
+      if (first || attempt.ok()) lift = std::move(attempt);  // if all fail: the full lift's reason
+      if (lift.ok() || up <= params_.min_lift_m) break;
+    }
     if (!lift.ok()) { reject("lift", lift); continue; }
     arm("lift", lift);
+    const Eigen::Isometry3d X_lift = ik_.forward(lift.path.back());
     // Above the basket: the object's box centred over the rim, its lowest corner clear of it,
-    // the hand turned about the vertical as needed.
+    // the hand turned about the vertical as needed, and if that does not fit, tilted about the
+    // closing axis too (a hand that took the object from the front cannot point forward or
+    // sideways over the basket, behind the arm, between the posts: it points down into it).
     const Eigen::Isometry3d X_tcp_obj = tcpPose(rg.grasp).inverse() * target.X_VB;
     PathResult carry;
     carry.failure = PlanFailure::kNoIk;
     carry.detail = "no IK above the basket";
-    for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+    std::vector<Eigen::Matrix3d> turns;
+    for (double tilt : {0.0, M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2})
+      for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI})
+        turns.push_back(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_lift.linear() *
+                        Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix());
+    for (const Eigen::Matrix3d& R : turns) {
       Eigen::Isometry3d X_drop = X_lift;
-      X_drop.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_lift.linear();
+      X_drop.linear() = R;
       const Eigen::Isometry3d X_obj = X_drop * X_tcp_obj;
       double lowest = 1e9;
       for (int c = 0; c < 8; ++c) {

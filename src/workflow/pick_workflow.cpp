@@ -5,10 +5,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <utility>
 
 namespace scooter::workflow {
+
+namespace {
+
+/// Why the filter turned the grasps down, most frequent first: "of 7: 4 no IK; 3 collision at
+/// the grasp: forearm_link / octree".
+std::string rejectionSummary(const std::vector<motion::RejectedGrasp>& rejected) {
+  std::map<std::string, int> count;
+  for (const auto& r : rejected) ++count[r.reason];
+  std::vector<std::pair<int, std::string>> sorted;
+  for (const auto& [reason, n] : count) sorted.emplace_back(-n, reason);
+  std::sort(sorted.begin(), sorted.end());
+  std::string out = "of " + std::to_string(rejected.size()) + ":";
+  for (std::size_t i = 0; i < sorted.size() && i < 3; ++i)
+    out += (i ? "; " : " ") + std::to_string(-sorted[i].first) + " " + sorted[i].second;
+  if (sorted.size() > 3) out += "; ...";
+  return out;
+}
+
+}  // namespace
 
 const StageRecord* AttemptRecord::find(Stage s) const {
   for (const auto& r : stages)
@@ -205,9 +225,8 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   std::vector<motion::RejectedGrasp> filtered_out;
   auto reachable = motion::filterGrasps(grasps, *ik_, world, joints.q_rad, params_.motion.selection, &filtered_out);
   rec.reachable = reachable.size();
-  if (!finish(Stage::kFilterGrasps, c, !reachable.empty(),
-              reachable.empty() && !filtered_out.empty() ? filtered_out.back().reason : ""))
-    return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution");
+  if (!finish(Stage::kFilterGrasps, c, !reachable.empty(), reachable.empty() ? rejectionSummary(filtered_out) : ""))
+    return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution (" + rejectionSummary(filtered_out) + ")");
 
   c = start();
   motion::rankGrasps(&reachable, joints.q_rad, segment_cloud, *rec.laser_V, params_.motion.selection);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace scooter::motion {
@@ -146,6 +147,52 @@ TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
   blocked.setCloud(table, home());
   MotionPlanner blocked_planner(f.ik, blocked);
   EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), 0.0425).failure, PlanFailure::kCollision);
+}
+
+// On a shelf (69 cm, the next board 31 cm above, as the kitchen's bookshelf): the full 20 cm
+// lift would put the hand into the board;
+// the planner lifts as far as it fits and carries the object out from there, the hand turned
+// to point down into the basket (pointing forward, as it took the object, it fits nowhere).
+TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
+  Fixture f;
+  perception::PointCloud shelf;
+  for (double x = -0.4; x <= 0.4; x += 0.01)
+    for (double y = 1.17; y <= 1.55; y += 0.01)
+      for (double z : {0.69, 1.00}) shelf.points_V.emplace_back(x, y, z);
+  OrientedBox box;
+  box.X_VB.translation() = Eigen::Vector3d(0.0, 1.25, 0.74);
+  box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
+  // From the front: approach along V y, closing along V x, the hand axis down.
+  grasping::Grasp g;
+  g.X_VG.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // columns: approach, closing, hand axis
+  g.X_VG.translation() = box.X_VB.translation();
+  g.width_m = 0.04;
+  for (double board : {1.00, 2.0}) {
+    SCOPED_TRACE(board);
+    perception::PointCloud cloud;
+    for (const auto& p : shelf.points_V)
+      if (p.z() < 0.9 || board < 1.5) cloud.points_V.push_back(p);
+    CollisionWorld world(f.k);
+    world.setTarget(box);
+    world.setCloud(cloud, home());
+    ReachableGrasp r;
+    r.grasp = g;
+    r.q_grasp = f.solve(world, tcpPose(g));
+    r.q_pre = f.solve(world, preGraspPose(g, 0.08), r.q_grasp);
+    const std::vector<ReachableGrasp> reachable = {r};
+    const MotionPlanner planner(f.ik, world);
+    const TaskPlan plan = planner.planPickAndDrop(reachable, home(), box);
+    ASSERT_TRUE(plan.ok()) << plan.detail;
+    const auto lift = std::find_if(plan.steps.begin(), plan.steps.end(), [](const auto& s) { return s.name == "lift"; });
+    ASSERT_NE(lift, plan.steps.end());
+    const double up = f.ik.forward(lift->trajectory.points.back().q_rad).translation().z() - 0.74;
+    if (board < 1.5) {
+      EXPECT_LT(up, 0.20);
+      EXPECT_GE(up, PlannerParams{}.min_lift_m - 1e-6);
+    } else {
+      EXPECT_NEAR(up, 0.20, 1e-6);  // nothing above: the full lift
+    }
+  }
 }
 
 TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {

@@ -33,7 +33,8 @@ struct PlannerParams {
   // sampling: "ready", the hand raised over the table's right side, reached from home in a line.
   std::vector<wire::ArmVector> via = {(wire::ArmVector() << -1.16, -1.75, 1.31, -1.13, -1.5708, -1.16).finished()};
   int max_grasps = 10;                   // the ranked grasps tried, at most, before giving up
-  double lift_m = 0.20;                  // straight up after closing
+  double lift_m = 0.20;                  // straight up after closing, as far as the space
+  double min_lift_m = 0.04;              //   above allows (a shelf's board), halved down to this
   double retreat_m = 0.10;               // straight back along the approach after opening
   double place_approach_m = 0.10;        // placing: lowered onto the spot from this high
   Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};  // the handlebar basket's opening, centre
