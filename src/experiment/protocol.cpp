@@ -645,6 +645,13 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       world.setLaserBeams(0);
       world.stepFor(0.5);
       r.second = judgeHold(world, r.first, what, X_VO);
+      if (r.second.grasped && !flow.holding()) {
+        // In the hand, but the stack reported a failure (an arm stopped on the way to the
+        // stow, say): it cannot place what it does not know it holds. The user opens the hand.
+        r.second.grasped = false;
+        r.second.failure = r.first.failure == workflow::Failure::kNone ? workflow::Failure::kExecute : r.first.failure;
+        flow.release(), world.stepFor(0.5);
+      }
       if (!r.second.grasped && flow.holding()) flow.release(), world.stepFor(0.5);
       return r;
     };
