@@ -355,11 +355,12 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
     // Straight up by lift_m, or as far as the space above allows (halving, down to min_lift_m):
     // under a shelf's board the object comes up a little and the carry takes it out.
     PathResult lift;
-    for (double up = params_.lift_m, first = 1;; up = std::max(up / 2, params_.min_lift_m), first = 0) {
+    for (double up = params_.lift_m;; up = std::max(up / 2, params_.min_lift_m)) {
       Eigen::Isometry3d X_lift = tcpPose(rg.grasp);
       X_lift.translation().z() += up;
       PathResult attempt = planCartesian(q_grasp, X_lift, holding_opening);
-      if (first || attempt.ok()) lift = std::move(attempt);  // if all fail: the full lift's reason
+      const bool full = up == params_.lift_m;
+      if (full || attempt.ok()) lift = std::move(attempt);  // if all fail: the full lift's reason
       if (lift.ok() || up <= params_.min_lift_m) break;
     }
     if (!lift.ok()) { reject("lift", lift); continue; }

@@ -225,8 +225,9 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   std::vector<motion::RejectedGrasp> filtered_out;
   auto reachable = motion::filterGrasps(grasps, *ik_, world, joints.q_rad, params_.motion.selection, &filtered_out);
   rec.reachable = reachable.size();
-  if (!finish(Stage::kFilterGrasps, c, !reachable.empty(), reachable.empty() ? rejectionSummary(filtered_out) : ""))
-    return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution (" + rejectionSummary(filtered_out) + ")");
+  const std::string why = reachable.empty() ? rejectionSummary(filtered_out) : "";
+  if (!finish(Stage::kFilterGrasps, c, !reachable.empty(), why))
+    return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution (" + why + ")");
 
   c = start();
   motion::rankGrasps(&reachable, joints.q_rad, segment_cloud, *rec.laser_V, params_.motion.selection);

@@ -54,19 +54,16 @@ double liftAndHold(const std::string& object, double* lifted_m, Approach approac
   // the hand axis up.
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
   const double half_height = catalogue.get(object).size_m.z() / 2;
-  Eigen::Isometry3d pre = grasp, lift = grasp;
   if (approach == Approach::kTopDown) {
     grasp.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // columns: x = V y, y = V x, z = -V z
     grasp.translation() = p_V + Eigen::Vector3d(0, 0, std::max(0.0, half_height - 0.02));
-    pre = grasp;
-    pre.translation().z() += 0.15;
   } else {
     grasp.linear() << 0, 1, 0, 0, 0, 1, 1, 0, 0;  // columns: x = V z, y = V x, z = V y
     grasp.translation() = p_V;
-    pre = grasp;
-    pre.translation().y() -= 0.12;
   }
-  lift = grasp;
+  // Back along the approach (15 cm from above, 12 cm from the side), 20 cm straight up.
+  Eigen::Isometry3d pre = grasp, lift = grasp;
+  pre.translation() -= (approach == Approach::kTopDown ? 0.15 : 0.12) * grasp.linear().col(2);
   lift.translation().z() += 0.20;
   const wire::ArmVector seed = approach == Approach::kTopDown
                                    ? (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished()
@@ -118,7 +115,7 @@ TEST(Physics, GripperLiftsAndHoldsA66mmCan) {
 }
 
 // Held from the side for as long as a drive to another surface takes: the pads must not creep
-// along the object (a can slid out of the hand within seconds with line-contact pads).
+// along the object (a can was once seen to slide out of the hand while held over the basket).
 TEST(Physics, GripperHoldsObjectsFromTheSideThroughADrive) {
   for (const std::string object : {"soup_can", "soda_can", "mustard_bottle", "cracker_box"}) {
     SCOPED_TRACE(object);
