@@ -102,9 +102,11 @@ scooter_library(twin
     src/twin/arm_driver.cpp
     src/twin/operator.cpp
     src/twin/driver.cpp
+    src/twin/route.cpp
     src/twin/projector.cpp
   PUBLIC wire
-  PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads)
+  PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads ${OMPL_LIBRARIES})
+target_include_directories(twin SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # ---- Experiments and the executable --------------------------------------------------------------
 scooter_library(experiment

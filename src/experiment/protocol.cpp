@@ -603,7 +603,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     held_back_word = word;
   };
   auto drive = [&](const twin::Surface& surface, const Eigen::Vector3d& p_W, const std::string& carried) {
-    return twin::driveTo(world, parkingGoal(world, surface, p_W, o, rng, carried));
+    return twin::driveTo(world, parkingGoal(world, surface, p_W, o, rng, carried), {}, carried);
   };
 
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -628,6 +628,8 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       j["driving_twin_s"] = driven ? std::round(1e6 * driven->duration_s) / 1e6 : 0.0;
       j["driving_m"] = driven ? std::round(1e4 * driven->path_m) / 1e4 : 0.0;
       if (driven && !driven->arrived) j["driving_detail"] = driven->detail;
+      if (driven && driven->route.found && !driven->route.straight_line) j["driving_waypoints"] = driven->route.waypoints.size();
+      if (driven && driven->parked_beside_m > 0) j["parked_beside_m"] = std::round(1e4 * driven->parked_beside_m) / 1e4;
       return j;
     };
 

@@ -11,6 +11,8 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include "../common/ompl_seeded_sampler.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,43 +28,12 @@ namespace {
 constexpr double kLever[6] = {1.15, 1.15, 0.75, 0.40, 0.35, 0.30};
 constexpr double kHeldLever = 0.15;
 
-
 wire::ArmVector toArm(const ob::State* s) {
   const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
   wire::ArmVector q;
   for (int i = 0; i < 6; ++i) q[i] = v->values[i];
   return q;
 }
-
-/// Uniform sampling from our own seeded generator (OMPL's samplers draw from a process-wide seed
-/// sequence, which would tie a path to what ran before it).
-class SeededSampler : public ob::StateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, std::uint64_t seed) : ob::StateSampler(space), gen_(seed) {}
-  void sampleUniform(ob::State* state) override {
-    const auto& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
-    auto* v = state->as<ob::RealVectorStateSpace::StateType>();
-    for (int i = 0; i < 6; ++i) v->values[i] = std::uniform_real_distribution<double>(b.low[i], b.high[i])(gen_);
-  }
-  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
-    const auto& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
-    auto* v = state->as<ob::RealVectorStateSpace::StateType>();
-    const auto* n = near->as<ob::RealVectorStateSpace::StateType>();
-    for (int i = 0; i < 6; ++i)
-      v->values[i] = std::uniform_real_distribution<double>(std::max(b.low[i], n->values[i] - distance),
-                                                            std::min(b.high[i], n->values[i] + distance))(gen_);
-  }
-  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
-    const auto& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
-    auto* v = state->as<ob::RealVectorStateSpace::StateType>();
-    const auto* m = mean->as<ob::RealVectorStateSpace::StateType>();
-    for (int i = 0; i < 6; ++i)
-      v->values[i] = std::clamp(std::normal_distribution<double>(m->values[i], stddev)(gen_), b.low[i], b.high[i]);
-  }
-
- private:
-  std::mt19937_64 gen_;
-};
 
 /// Motions checked at the planner's displacement resolution (the same rule as segmentFree).
 class LeverMotionValidator : public ob::MotionValidator {
@@ -182,7 +153,7 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
   const std::uint64_t seed = wire::deriveSeed(params_.seed, salt);
   auto allocations = std::make_shared<std::uint64_t>(0);
   space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
-    return std::make_shared<SeededSampler>(s, wire::deriveSeed(seed, (*allocations)++));
+    return std::make_shared<ompl_seeded::SeededSampler>(s, wire::deriveSeed(seed, (*allocations)++));
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([this, opening](const ob::State* s) { return !world_.collides(toArm(s), opening); });

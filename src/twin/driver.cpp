@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace scooter::twin {
 namespace {
@@ -58,6 +59,21 @@ class Leg {
     }
     return false;
   }
+  /// Backs straight up `distance_m` (slowly, as a person looking over their shoulder); false if
+  /// blocked or diverged.
+  bool back(double distance_m) {
+    const Pose2d start = world_.basePose();
+    const double speed = 0.5 * p_.speed_mps;
+    const double nominal = distance_m / speed + 2.0;
+    for (double t = 0; t < p_.timeout_factor * nominal; t += p_.control_period_s) {
+      const Pose2d now = world_.basePose();
+      const double left = distance_m - std::hypot(now.x_m - start.x_m, now.y_m - start.y_m);
+      if (left < p_.position_tolerance_m) return stop();
+      const double brake = std::sqrt(2 * p_.accel_mps2 * left);
+      if (!command(-std::min({speed, brake, 2 * left + 0.03}), 0)) return false;
+    }
+    return false;
+  }
   bool stop() {
     for (int k = 0; k < 100 && (std::abs(v_) > 1e-3 || std::abs(w_) > 1e-3); ++k)
       if (!command(0, 0)) return false;
@@ -92,12 +108,18 @@ double clearStandoff(World& world, const Surface& surface, double x_along_m, dou
     world.placeObject(carried, world.X_WTcp() * X_TcpO);  // it rides in the hand
     world.forward();
   };
-  double clear = 1.5;
+  // Rolling in from 1.5 m: the first free stretch (furniture behind the scooter may cover the
+  // far end) ends where the scooter meets something.
+  double clear = -1;
   for (double s = 1.5; s > 0.3; s -= 0.01) {
     put(parkingPose(surface, x_along_m, s));
-    if (world.scooterContact(carried)) break;
+    if (world.scooterContact(carried)) {
+      if (clear > 0) break;
+      continue;
+    }
     clear = s;
   }
+  if (clear < 0) clear = 1.5;
   world.setBasePose(was);
   if (!carried.empty()) world.placeObject(carried, X_WO_was), world.forward();
   return clear + margin_m;
@@ -116,26 +138,64 @@ Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d&
   return goal;
 }
 
-DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& p) {
+DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, const std::string& carried) {
   DriveResult result;
   const double t0 = world.time_s();
   Leg leg(world, p, &result);
-  // The staging point: `staging_m` straight back from the goal.
-  const double sx = goal.x_m + std::sin(goal.yaw_rad) * p.staging_m;
-  const double sy = goal.y_m - std::cos(goal.yaw_rad) * p.staging_m;
-  const Pose2d start = world.basePose();
+  Pose2d goal = asked;
   auto finish = [&](bool ok, const std::string& leg_name) {
     world.driveBase(0, 0);
     result.arrived = ok;
     result.duration_s = world.time_s() - t0;
     result.final_pose = world.basePose();
-    if (!ok) result.detail = (world.diverged() ? "physics diverged while " : "blocked while ") + leg_name;
+    if (!ok) {
+      char at[96];
+      std::snprintf(at, sizeof at, " at (%.2f, %.2f, %.0f deg)", result.final_pose.x_m, result.final_pose.y_m,
+                    result.final_pose.yaw_rad * 180 / M_PI);
+      const auto touching = world.scooterContact(carried);
+      result.detail = (world.diverged() ? "physics diverged while " : "blocked while ") + leg_name + at +
+                      (touching ? ": " + *touching : "");
+    }
     return result;
   };
-  if (std::hypot(sx - start.x_m, sy - start.y_m) > p.position_tolerance_m) {
-    if (!leg.turn(yawFacing(sx - start.x_m, sy - start.y_m))) return finish(false, "turning to the staging point");
-    if (!leg.straight(sx, sy)) return finish(false, "driving to the staging point");
+  // The staging point: `staging_m` straight back from the goal, or closer where that is taken.
+  Pose2d staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+  const Pose2d start = world.basePose();
+  if (std::hypot(staging.x_m - start.x_m, staging.y_m - start.y_m) > p.position_tolerance_m) {
+    // A way round the furniture; from a parking spot with no room to turn, the user first backs
+    // away; where the spot asked for cannot be got to, the user parks up to 0.3 m beside it.
+    // Without any way the user drives straight at the staging point (and may be stopped).
+    std::size_t spent = 0;
+    auto plan = [&] {
+      result.route = planRoute(world, world.basePose(), staging, carried, p.route);
+      result.route.checks += spent;
+      spent = result.route.checks;
+      return result.route.found;
+    };
+    if (!plan()) {
+      if (!leg.back(p.staging_m)) return finish(false, "backing away");
+      const Eigen::Vector2d beside(std::cos(asked.yaw_rad), std::sin(asked.yaw_rad));  // the vehicle's +x
+      for (const double shift : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
+        goal = asked;
+        goal.x_m += shift * beside.x();
+        goal.y_m += shift * beside.y();
+        staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+        if (plan()) break;
+      }
+      if (!result.route.found) goal = asked, staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+    }
+    const std::vector<Eigen::Vector2d> waypoints =
+        result.route.found ? result.route.waypoints : std::vector<Eigen::Vector2d>{{staging.x_m, staging.y_m}};
+    for (std::size_t k = 0; k < waypoints.size(); ++k) {
+      const Pose2d now = world.basePose();
+      const Eigen::Vector2d& w = waypoints[k];
+      if (std::hypot(w.x() - now.x_m, w.y() - now.y_m) <= p.position_tolerance_m) continue;
+      const std::string to = k + 1 == waypoints.size() ? "the staging point" : "waypoint " + std::to_string(k + 1);
+      if (!leg.turn(yawFacing(w.x() - now.x_m, w.y() - now.y_m))) return finish(false, "turning to " + to);
+      if (!leg.straight(w.x(), w.y())) return finish(false, "driving to " + to);
+    }
   }
+  result.parked_beside_m = (Eigen::Vector2d(goal.x_m - asked.x_m, goal.y_m - asked.y_m)).norm();
   if (!leg.turn(goal.yaw_rad)) return finish(false, "turning to face the surface");
   if (!leg.straight(goal.x_m, goal.y_m)) return finish(false, "rolling in");
   if (!leg.turn(goal.yaw_rad)) return finish(false, "aligning");

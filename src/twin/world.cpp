@@ -90,6 +90,21 @@ std::optional<std::string> World::scooterContact(const std::string& carried) con
   return std::nullopt;
 }
 
+std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::string& carried,
+                                                 const Eigen::Isometry3d& X_TcpO) {
+  const RobotIndex& r = scene_->robot();
+  data_->qpos[r.base_qpos[0]] = pose.x_m;
+  data_->qpos[r.base_qpos[1]] = pose.y_m;
+  data_->qpos[r.base_qpos[2]] = pose.yaw_rad;
+  mj_kinematics(model(), data_);
+  if (!carried.empty()) {
+    placeObject(carried, X_WTcp() * X_TcpO);
+    mj_kinematics(model(), data_);
+  }
+  mj_collision(model(), data_);
+  return scooterContact(carried);
+}
+
 // ---- objects ------------------------------------------------------------------------------------
 
 void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) {

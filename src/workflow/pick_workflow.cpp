@@ -97,7 +97,7 @@ class PickWorkflow::Attempt {
     finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
     c = start();
     const perception::LaserDetection aiming = flow_.perception_.laser().compute(aim_frames);
-    finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: no laser spot");
+    finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: " + aiming.reason);
     show(aiming.detected() ? "light the second beam to confirm and press" : "no spot seen: confirm or aim again");
     if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not confirm"), std::nullopt;
     c = start();
@@ -118,8 +118,9 @@ class PickWorkflow::Attempt {
     if (laser.detected()) rec.laser_V = laser.pointOfInterest(previous ? &*previous : nullptr);
     else rec.laser_V = previous;
     if (!finish(Stage::kDetectLaser, c, rec.laser_V.has_value(),
-                laser.detected() ? "confirming" : (previous ? "confirming: pair not seen, aiming spot kept" : "no laser spot")))
-      return fail(Failure::kDetectLaser, "no laser point found"), std::nullopt;
+                laser.detected() ? "confirming" : (previous ? "confirming: pair not seen, aiming spot kept" : "confirming: " + laser.reason)))
+      return fail(Failure::kDetectLaser, "no laser point found (aiming: " + aiming.reason + "; confirming: " + laser.reason + ")"),
+             std::nullopt;
     monitor.laser_V = rec.laser_V;
     return capture;
   }

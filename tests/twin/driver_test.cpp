@@ -93,6 +93,43 @@ TEST(Driver, TheClearStandoffTouchesNothingAndACloserOneDoes) {
   EXPECT_GT(clearStandoff(world, scene->surface("table31"), 0.0), 0.8);
 }
 
+TEST(Driver, DrivesRoundFurnitureInTheWayAndBacksAwayFromAParkingSpot) {
+  // 8.3's kitchen: parked at the coffee table, then to the counter's right end, by the east wall.
+  // The straight line to the counter runs through the coffee table (session 5's drives stopped
+  // at its leg); the user backs away, goes round it and parks beside the spot asked for if that
+  // cannot be got to.
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", {catalogue.get("soda_can")});
+  const Surface& table = scene->surface("table31");
+  const Surface& counter = scene->surface("counter87");
+  auto drive = [&](World& world) {
+    world.setBasePose(reachParking(world, table, table.X_WS * Eigen::Vector3d(0.3, 0.0, 0)));
+    EXPECT_FALSE(world.scooterContact());
+    EXPECT_TRUE(world.stepFor(0.2));
+    const Pose2d goal = reachParking(world, counter, counter.X_WS * Eigen::Vector3d(0.5, 0.0, 0));
+    return std::pair{goal, driveTo(world, goal)};
+  };
+  World world(scene);
+  const Pose2d start = world.basePose();
+  const auto [goal, r] = drive(world);
+  ASSERT_TRUE(r.arrived) << r.detail;
+  EXPECT_TRUE(r.route.found) << r.route.detail;
+  EXPECT_FALSE(r.route.straight_line);
+  EXPECT_GE(r.route.waypoints.size(), 2u);
+  EXPECT_LE(r.parked_beside_m, 0.3 + 1e-9);
+  const Pose2d end = world.basePose();
+  EXPECT_LT(std::hypot(end.x_m - goal.x_m, end.y_m - goal.y_m), r.parked_beside_m + 0.03);
+  EXPECT_LT(std::abs(std::remainder(end.yaw_rad - goal.yaw_rad, 2 * M_PI)), 0.03);
+  EXPECT_FALSE(world.scooterContact());
+  EXPECT_GT(r.path_m, std::hypot(goal.x_m - start.x_m, goal.y_m - start.y_m));
+  // The same drive in another world takes the same way (the planner's samples are seeded).
+  World again(scene);
+  const auto [goal2, r2] = drive(again);
+  ASSERT_EQ(r2.route.waypoints.size(), r.route.waypoints.size());
+  for (std::size_t k = 0; k < r.route.waypoints.size(); ++k) EXPECT_EQ(r2.route.waypoints[k], r.route.waypoints[k]);
+  EXPECT_EQ(r2.path_m, r.path_m);
+}
+
 TEST(Driver, ABlockedDriveStopsAndSaysWhere) {
   const auto scene = kitchen();
   World world(scene);
@@ -103,6 +140,10 @@ TEST(Driver, ABlockedDriveStopsAndSaysWhere) {
   const DriveResult r = driveTo(world, goal);
   EXPECT_FALSE(r.arrived);
   EXPECT_NE(r.detail.find("blocked"), std::string::npos) << r.detail;
+  EXPECT_FALSE(r.route.found);
+  // Where it stopped and what it touches.
+  EXPECT_NE(r.detail.find(" at ("), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find("/"), std::string::npos) << r.detail;
   EXPECT_FALSE(world.diverged());
 }
 

@@ -5,12 +5,24 @@
 // object feels the accelerations); a base that is blocked stops where it is. The twin's clock
 // charges the time the drive took.
 
+#include <Eigen/Core>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scooter/twin/scene_model.hpp"
 #include "scooter/twin/world.hpp"
 
 namespace scooter::twin {
+
+/// How the user finds a way across the room (planRoute).
+struct RouteParams {
+  double check_step_m = 0.08;    // footprint checks along a straight leg
+  double turn_step_rad = 0.14;   // ... and through a turn in place (8 deg)
+  double range_m = 0.8;          // the planner's longest leg between two samples
+  int check_budget = 5000;       // footprint checks before the user gives up looking
+  std::uint64_t seed = 0;        // the planner's samples (each route also salts it with its ends)
+};
 
 struct DriveParams {
   double speed_mps = 0.5;         // a mobility scooter indoors
@@ -21,6 +33,17 @@ struct DriveParams {
   double position_tolerance_m = 0.02;
   double yaw_tolerance_rad = 0.015;
   double timeout_factor = 3;      // a leg gives up after this times its nominal duration
+  RouteParams route;
+};
+
+/// Straight legs across the room: the scooter turns in place at each waypoint and drives
+/// straight to the next.
+struct Route {
+  bool found = false;
+  std::vector<Eigen::Vector2d> waypoints;  // after `from`; the last is `to`
+  bool straight_line = false;              // the direct leg was free, nothing was planned
+  std::size_t checks = 0;                  // footprint checks spent
+  std::string detail;                      // why none was found
 };
 
 struct DriveResult {
@@ -29,6 +52,8 @@ struct DriveResult {
   double path_m = 0;      // distance the base travelled
   Pose2d final_pose;
   std::string detail;     // which leg stopped short, when one did
+  Route route;            // the way to the staging point the user took
+  double parked_beside_m = 0;  // how far beside the goal asked for the user parked (no way there)
 };
 
 /// How far ahead of the arm's base a user who knows the robot stops with the object: the middle
@@ -40,8 +65,9 @@ constexpr double kComfortableReach_m = 0.5;
 /// `standoff_m` back from the front edge, `x_along_m` along the front edge from its centre.
 Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m);
 
-/// The nearest standoff (in 1 cm steps, from 1.5 m in) at which the scooter with its arm at
-/// home, parked at `x_along_m`, touches nothing, plus `margin_m`: how close a person can roll up
+/// The nearest standoff (in 1 cm steps, from 1.5 m in, past any furniture the scooter's rear
+/// meets at first) at which the scooter with its arm at home, parked at `x_along_m`, touches
+/// nothing, plus `margin_m`: how close a person can roll up
 /// (the arm's pedestal does not fit under a coffee table or a shelf's lower board). The base is
 /// put back where it was.
 /// `carried`: the object in the hand, which must clear the furniture too.
@@ -56,7 +82,26 @@ Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d&
                     const Eigen::Vector3d& error_m_rad = Eigen::Vector3d::Zero(),
                     const std::string& carried = "");
 
-/// Drives from where the scooter stands to `goal` (turn, straight, turn, roll in, align).
-DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& params = {});
+/// A way for the scooter (arm as it is, `carried` in the hand) from `from` to `to`'s position,
+/// then turning to `to`'s heading, that touches nothing: the direct leg if it is free, else an
+/// RRT-Connect search (OMPL) over the floor whose waypoints are places the scooter can turn
+/// around in, shortcut greedily. A person sees the room, so this is the twin's ground truth.
+/// The scooter is put back where it was.
+Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::string& carried = "",
+                const RouteParams& params = {});
+
+/// Where the roll-in to `goal` starts: `staging_m` straight back from it, or closer (down to
+/// 0.2 m, in 0.1 m steps) where furniture stands there; the scooter must fit there facing the
+/// goal and roll in touching nothing. The scooter is put back where it was.
+Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std::string& carried = "",
+                   const RouteParams& params = {});
+
+/// Drives from where the scooter stands to `goal` (turn, straight legs round the furniture
+/// (planRoute), turn, roll in, align). With no way to the goal's staging point, the user backs
+/// away (from a parking spot with no room to turn) and, if still none, parks up to 0.3 m beside
+/// the goal, along the surface's edge. A leg
+/// that stops short says where and, if the scooter (or `carried`, in its hand) touches
+/// something, what.
+DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& params = {}, const std::string& carried = "");
 
 }  // namespace scooter::twin

@@ -58,6 +58,11 @@ class World {
   /// `carried` in its hand, if named) and anything else, as "<scooter geom> / <other geom>", or
   /// nothing.
   std::optional<std::string> scooterContact(const std::string& carried = "") const;
+  /// A footprint probe: the base put at `pose` (and `carried`, if named, at X_TcpO from the
+  /// hand), positions and contacts computed, nothing else (cheaper than forward()); then
+  /// scooterContact. Call setBasePose or forward() afterwards to make the world whole again.
+  std::optional<std::string> probeScooterAt(const Pose2d& pose, const std::string& carried = "",
+                                            const Eigen::Isometry3d& X_TcpO = Eigen::Isometry3d::Identity());
 
   // ---- objects ----
   /// Puts an object at a pose (its bounding-box centre) at rest.

@@ -1,0 +1,221 @@
+// The user's way across the room (driver.hpp, planRoute): OMPL's RRT-Connect over the floor,
+// every state and leg checked with the scooter's own geometry in MuJoCo.
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "../common/ompl_seeded_sampler.hpp"
+#include "scooter/twin/driver.hpp"
+#include "scooter/wire/seed.hpp"
+
+namespace scooter::twin {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()) - M_PI / 2; }
+
+std::uint64_t bits(double x) {
+  std::uint64_t u = 0;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+/// The scooter put at poses to see whether it touches anything; puts it back on destruction.
+class Footprint {
+ public:
+  Footprint(World& world, const std::string& carried, const RouteParams& p)
+      : world_(world), carried_(carried), p_(p), was_(world.basePose()) {
+    if (!carried.empty()) {
+      X_WO_was_ = world.objectPose(carried);
+      X_TcpO_ = world.X_WTcp().inverse() * X_WO_was_;
+    }
+  }
+  ~Footprint() {
+    world_.setBasePose(was_);
+    if (!carried_.empty()) world_.placeObject(carried_, X_WO_was_), world_.forward();
+  }
+
+  bool free(const Eigen::Vector2d& xy, double yaw) {
+    ++checks_;
+    return !world_.probeScooterAt({xy.x(), xy.y(), yaw}, carried_, X_TcpO_);
+  }
+  /// Turning in place from yaw a to yaw b the short way (as the driver turns).
+  bool turnFree(const Eigen::Vector2d& xy, double a, double b) {
+    const double sweep = wrap(b - a);
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / p_.turn_step_rad)));
+    for (int k = 0; k <= n; ++k)
+      if (!free(xy, a + sweep * k / n)) return false;
+    return true;
+  }
+  /// The scooter fits here facing one of eight directions at least.
+  bool fitsSomeWay(const Eigen::Vector2d& xy) {
+    for (int k = 0; k < 8; ++k)
+      if (free(xy, M_PI / 4 * k)) return true;
+    return false;
+  }
+  /// Driving straight from a to b, facing b.
+  bool legFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double yaw = heading(a, b);
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / p_.check_step_m)));
+    for (int k = 0; k <= n; ++k)
+      if (!free(a + (b - a) * (static_cast<double>(k) / n), yaw)) return false;
+    return true;
+  }
+  std::size_t checks() const { return checks_; }
+
+ private:
+  World& world_;
+  const std::string& carried_;
+  const RouteParams& p_;
+  Pose2d was_;
+  Eigen::Isometry3d X_WO_was_ = Eigen::Isometry3d::Identity(), X_TcpO_ = Eigen::Isometry3d::Identity();
+  std::size_t checks_ = 0;
+};
+
+Eigen::Vector2d toXy(const ob::State* s) {
+  const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  return {v[0], v[1]};
+}
+
+}  // namespace
+
+Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std::string& carried,
+                   const RouteParams& p) {
+  Footprint footprint(world, carried, p);
+  const Eigen::Vector2d g(goal.x_m, goal.y_m), back(std::sin(goal.yaw_rad), -std::cos(goal.yaw_rad));
+  for (double d = staging_m; d >= 0.2 - 1e-9; d -= 0.1) {
+    const Eigen::Vector2d s = g + d * back;
+    if (footprint.free(s, goal.yaw_rad) && footprint.legFree(s, g)) return {s.x(), s.y(), goal.yaw_rad};
+  }
+  const Eigen::Vector2d s = g + staging_m * back;
+  return {s.x(), s.y(), goal.yaw_rad};
+}
+
+Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::string& carried, const RouteParams& p) {
+  Route route;
+  Footprint footprint(world, carried, p);
+  const Eigen::Vector2d start(from.x_m, from.y_m), goal(to.x_m, to.y_m);
+  auto isStart = [&](const Eigen::Vector2d& q) { return (q - start).norm() < 1e-9; };
+  auto isGoal = [&](const Eigen::Vector2d& q) { return (q - goal).norm() < 1e-9; };
+  // A leg a -> b as the driver drives it, arriving at a facing `yaw_in`: turn at a to face b,
+  // straight, and at the goal the turn to its heading.
+  auto legFrom = [&](const Eigen::Vector2d& a, double yaw_in, const Eigen::Vector2d& b) {
+    const double yaw = heading(a, b);
+    if (!footprint.turnFree(a, yaw_in, yaw) || !footprint.legFree(a, b)) return false;
+    return !isGoal(b) || footprint.turnFree(b, yaw, to.yaw_rad);
+  };
+  // For the search, where the heading on arrival is not known: the turns at the ends only.
+  auto legFree = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double yaw = heading(a, b);
+    if (isStart(a) && !footprint.turnFree(a, from.yaw_rad, yaw)) return false;
+    if (!footprint.legFree(a, b)) return false;
+    return !isGoal(b) || footprint.turnFree(b, yaw, to.yaw_rad);
+  };
+  auto finish = [&](bool found, const std::string& detail) {
+    route.found = found;
+    route.checks = footprint.checks();
+    route.detail = detail;
+    return route;
+  };
+  if ((goal - start).norm() < 1e-6) {
+    route.waypoints = {goal};
+    route.straight_line = true;
+    return finish(footprint.turnFree(goal, from.yaw_rad, to.yaw_rad), "no room to turn to the goal's heading");
+  }
+  if (legFree(start, goal)) {
+    route.waypoints = {goal};
+    route.straight_line = true;
+    return finish(true, "");
+  }
+  if (!footprint.free(goal, to.yaw_rad)) return finish(false, "the goal itself is not free");
+  // Parked close to furniture, the scooter may not turn at all (the search would spend its
+  // budget finding that out): a quarter turn either way, at least.
+  if (!footprint.turnFree(start, from.yaw_rad, from.yaw_rad + M_PI / 2) &&
+      !footprint.turnFree(start, from.yaw_rad, from.yaw_rad - M_PI / 2))
+    return finish(false, "no room to turn where it stands");
+
+  // RRT-Connect on the floor around both ends, within the footprint-check budget.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  for (int i = 0; i < 2; ++i) {
+    bounds.setLow(i, std::min(start[i], goal[i]) - 4.0);
+    bounds.setHigh(i, std::max(start[i], goal[i]) + 4.0);
+  }
+  space->setBounds(bounds);
+  const std::uint64_t seed = wire::deriveSeed(
+      wire::deriveSeed(wire::deriveSeed(p.seed, bits(start.x()) ^ bits(start.y())), bits(goal.x())), bits(goal.y()));
+  auto allocations = std::make_shared<std::uint64_t>(0);
+  space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
+    return std::make_shared<ompl_seeded::SeededSampler>(s, wire::deriveSeed(seed, (*allocations)++));
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&](const ob::State* s) {
+    const Eigen::Vector2d q = toXy(s);
+    return isStart(q) || isGoal(q) || footprint.fitsSomeWay(q);
+  });
+  class LegValidator : public ob::MotionValidator {
+   public:
+    LegValidator(const ob::SpaceInformationPtr& si, std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> f)
+        : ob::MotionValidator(si), free_(std::move(f)) {}
+    bool checkMotion(const ob::State* a, const ob::State* b) const override {
+      const bool ok = free_(toXy(a), toXy(b));
+      (ok ? valid_ : invalid_)++;
+      return ok;
+    }
+    bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last) const override {
+      const bool ok = checkMotion(a, b);  // RRTConnect uses only the answer
+      if (!ok) {
+        if (last.first) si_->copyState(last.first, a);
+        last.second = 0;
+      }
+      return ok;
+    }
+
+   private:
+    std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> free_;
+  };
+  si->setMotionValidator(std::make_shared<LegValidator>(si, legFree));
+  si->setup();
+  ob::ScopedState<> s0(space), s1(space);
+  s0[0] = start.x(), s0[1] = start.y(), s1[0] = goal.x(), s1[1] = goal.y();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(s0, s1);
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  planner->setRange(p.range_m);
+  planner->setProblemDefinition(pdef);
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  const std::size_t budget = static_cast<std::size_t>(p.check_budget);
+  const ob::PlannerTerminationCondition stop([&] { return footprint.checks() >= budget; });
+  if (planner->solve(stop) != ob::PlannerStatus::EXACT_SOLUTION)
+    return finish(false, "no way found within " + std::to_string(budget) + " footprint checks");
+
+  std::vector<Eigen::Vector2d> raw;
+  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) raw.push_back(toXy(s));
+  // Deterministic shortcut, with the turns as they will be driven: from each kept waypoint, on to
+  // the farthest one a free leg reaches.
+  double yaw_in = from.yaw_rad;
+  for (std::size_t i = 0; i + 1 < raw.size();) {
+    std::size_t j = raw.size() - 1;
+    while (j > i && !legFrom(raw[i], yaw_in, raw[j])) --j;
+    if (j == i) return finish(false, "no room to turn at waypoint " + std::to_string(route.waypoints.size()));
+    route.waypoints.push_back(raw[j]);
+    yaw_in = heading(raw[i], raw[j]);
+    i = j;
+  }
+  return finish(true, "");
+}
+
+}  // namespace scooter::twin
