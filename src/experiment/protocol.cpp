@@ -612,6 +612,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     const twin::Surface& from = s.scene->surface(item.surface);
     const twin::Surface& to = s.scene->surface(target_of[order[i]]);
     char what[128];
+    std::string home_detail;  // why the arm could not go home before a pick, if it could not
     auto line = [&](const std::string& phase, int retry, const workflow::AttemptRecord& rec, const PickJudgement& pj,
                     const twin::DriveResult* driven) {
       if (o.dump_images) dumpAttempt(o, t, n, object + "_" + phase, robot, w.renderer, world, rec);
@@ -629,6 +630,14 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       j["driving_m"] = driven ? std::round(1e4 * driven->path_m) / 1e4 : 0.0;
       if (driven && !driven->arrived) j["driving_detail"] = driven->detail;
       if (driven && driven->route.found && !driven->route.straight_line) j["driving_waypoints"] = driven->route.waypoints.size();
+      if (!home_detail.empty()) j["home_detail"] = home_detail, home_detail.clear();
+      if (rec.failure == workflow::Failure::kDetectLaser && !user.lastAim().on_target) {
+        const twin::Aim& a = user.lastAim();
+        char aim[200];
+        std::snprintf(aim, sizeof aim, "%d tries; the beam last landed on %s, %.2f m from the point meant", a.tries,
+                      a.hit_geom.empty() ? "nothing" : a.hit_geom.c_str(), (a.hit_W - a.aimed_W).norm());
+        j["aim_detail"] = aim;
+      }
       if (driven && driven->parked_beside_m > 0) j["parked_beside_m"] = std::round(1e4 * driven->parked_beside_m) / 1e4;
       return j;
     };
@@ -640,6 +649,10 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     // One pick-and-hold of `what` (manual selection), judged; a hand that holds the wrong thing
     // is emptied.
     auto holdAttempt = [&](const std::string& what) {
+      // An arm left out (a pick that lost its object, a place given up) stands in the user's
+      // line of sight: the user presses "home" first.
+      home_detail.clear();
+      flow.goHome(wire::deriveSeed(trial_seed, 50000 + n), &home_detail);
       user.pointAt(what);
       const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(what);
       std::pair<workflow::AttemptRecord, PickJudgement> r;

@@ -56,6 +56,7 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   auto key = [&](wire::Key k) { return wire::KeyEvent{k, world_.time_s()}; };
   if (press == 0) {
     const twin::Aim aim = spot_ ? operator_.aimAtSpot(world_, *spot_, 0.02, 1) : operator_.aimAt(world_, target_, 1);
+    last_aim_ = aim;
     if (!aim.on_target) return std::nullopt;
     return key(wire::Key::kConfirm);
   }

@@ -34,6 +34,7 @@ Aim Operator::aimAtSpot(World& world, const Eigen::Vector3d& spot_W, double radi
     const auto hits = point(world, spot_W, jitter, &origin, &direction);
     if (hits.empty()) continue;
     aim.hit_W = hits.front().p_W;
+    aim.hit_geom = world.geomName(hits.front().geom);
     if ((aim.hit_W - spot_W).norm() <= radius_m) {
       aim.on_target = true;
       break;
@@ -63,6 +64,7 @@ Aim Operator::aimAt(World& world, const std::string& object, int beams) {
     const auto hits = point(world, aim.aimed_W, jitter, &origin, &direction);
     if (hits.empty()) continue;
     aim.hit_W = hits.front().p_W;
+    aim.hit_geom = world.geomName(hits.front().geom);
     if (hits.front().body == target.body) {
       aim.on_target = true;
       break;

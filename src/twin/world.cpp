@@ -73,14 +73,19 @@ void World::driveBase(double forward_mps, double yaw_rate_radps) {
   drive_yaw_rate_radps_ = yaw_rate_radps;
 }
 
+std::string World::geomName(int g) const {
+  const mjModel* m = model();
+  if (g < 0 || g >= m->ngeom) return "nothing";
+  const char* n = mj_id2name(m, mjOBJ_GEOM, g);
+  const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
+  return n ? std::string(n) : "geom " + std::to_string(g) + " of " + (body ? body : "an unnamed body");
+}
+
 std::optional<std::string> World::scooterContact(const std::string& carried) const {
   const mjModel* m = model();
   const int scooter = scene_->robot().scooter_body;
   const int held = carried.empty() ? -2 : scene_->object(carried).body;
-  auto name = [&](int g) {
-    const char* n = mj_id2name(m, mjOBJ_GEOM, g);
-    return n ? std::string(n) : "geom " + std::to_string(g) + " of " + mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
-  };
+  auto name = [&](int g) { return geomName(g); };
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     auto ours = [&](int g) { return m->body_rootid[m->geom_bodyid[g]] == scooter || m->geom_bodyid[g] == held; };

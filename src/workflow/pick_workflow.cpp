@@ -330,6 +330,28 @@ void PickWorkflow::release() {
   held_.reset();
 }
 
+bool PickWorkflow::goHome(std::uint64_t seed, std::string* why) {
+  auto failed = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  const wire::JointState joints = robot_.jointState();
+  if ((joints.q_rad - params_.home).cwiseAbs().maxCoeff() < 1e-3) return true;
+  robot_.commandGripper(wire::GripperCommand{});
+  held_.reset();
+  const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
+  motion::CollisionWorld world(kinematics_, params_.motion.collision);
+  world.setCloud(perception_.fusion().compute(frames), joints.q_rad);
+  motion::PlannerParams planner_params = params_.motion.planner;
+  planner_params.seed = seed;
+  const motion::MotionPlanner planner(*ik_, world, planner_params);
+  const motion::PathResult path = planner.planJoint(joints.q_rad, params_.home, params_.motion.selection.max_width_m / 2, 1);
+  if (!path.ok()) return failed("home: " + std::string(motion::toString(path.failure)) + " (" + path.detail + ")");
+  const wire::MotionResult m = robot_.execute(planner.timeParameterise(path.path));
+  if (m.status != wire::MotionStatus::kSucceeded) return failed("home: " + m.reason);
+  return true;
+}
+
 AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   Attempt a(*this);
   AttemptRecord& rec = a.rec;

@@ -107,6 +107,8 @@ class ExpertUser {
   /// The order an expert takes objects in: nearest the arm's base first (nothing stands
   /// between the arm and it).
   static std::vector<std::string> order(const twin::World& world, std::vector<std::string> objects);
+  /// The last aim (the twin's ground truth, for the attempt's record).
+  const twin::Aim& lastAim() const { return last_aim_; }
 
  private:
   twin::World& world_;
@@ -114,6 +116,7 @@ class ExpertUser {
   std::string target_;
   std::optional<Eigen::Vector3d> spot_;
   int presses_ = 0;
+  twin::Aim last_aim_;
 };
 
 /// The stack's parameters with this robot's calibration: the projector's intrinsics by the

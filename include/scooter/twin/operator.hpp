@@ -22,6 +22,7 @@ struct Aim {
   bool on_target = false;
   Eigen::Vector3d aimed_W = Eigen::Vector3d::Zero();  // the point the user meant
   Eigen::Vector3d hit_W = Eigen::Vector3d::Zero();    // where the first beam landed
+  std::string hit_geom;                               // on what (nothing: into the void)
   int tries = 0;
 };
 

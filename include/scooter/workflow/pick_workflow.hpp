@@ -90,6 +90,11 @@ class PickWorkflow {
   bool holding() const { return held_.has_value(); }
   /// The user gives up placing and takes the object: the hand opens, nothing is held.
   void release();
+  /// The user presses "home" (after a pick that lost its object, or a release): the sensors
+  /// look, and the arm goes to its home pose along a collision-free joint path, hand open, out
+  /// of the user's line of sight and the sensors' view. False, with the arm where it was, if no
+  /// path is found or the motion stops short (the reason in *why).
+  bool goHome(std::uint64_t seed, std::string* why = nullptr);
 
  private:
   class Attempt;
