@@ -646,20 +646,20 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     world.setBasePose(start);
     world.stepFor(0.2);
     twin::DriveResult to_object = drive(from, world.objectPose(object).translation(), "");
-    // One pick-and-hold of `what` (manual selection), judged; a hand that holds the wrong thing
+    // One pick-and-hold of `thing` (manual selection), judged; a hand that holds the wrong thing
     // is emptied.
-    auto holdAttempt = [&](const std::string& what) {
+    auto holdAttempt = [&](const std::string& thing) {
       // An arm left out (a pick that lost its object, a place given up) stands in the user's
       // line of sight: the user presses "home" first.
       home_detail.clear();
       flow.goHome(wire::deriveSeed(trial_seed, 50000 + n), &home_detail);
-      user.pointAt(what);
-      const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(what);
+      user.pointAt(thing);
+      const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(thing);
       std::pair<workflow::AttemptRecord, PickJudgement> r;
       r.first = flow.pickAndHold(wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kManual);
       world.setLaserBeams(0);
       world.stepFor(0.5);
-      r.second = judgeHold(world, r.first, what, X_VO);
+      r.second = judgeHold(world, r.first, thing, X_VO);
       if (r.second.grasped && !flow.holding()) {
         // In the hand, but the stack reported a failure (an arm stopped on the way to the
         // stow, say): it cannot place what it does not know it holds. The user opens the hand.
@@ -670,8 +670,8 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       if (!r.second.grasped && flow.holding()) flow.release(), world.stepFor(0.5);
       return r;
     };
-    // One place of the held `what` at `spot` on `surface`, judged (cancelled: no free spot).
-    auto placeAttempt = [&](const std::string& what, const twin::Surface& surface,
+    // One place of the held `thing` at `spot` on `surface`, judged (cancelled: no free spot).
+    auto placeAttempt = [&](const std::string& thing, const twin::Surface& surface,
                             const std::optional<Eigen::Vector3d>& spot) {
       std::pair<workflow::AttemptRecord, PlaceJudgement> r;
       if (spot) {
@@ -679,7 +679,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
         r.first = flow.place(wire::deriveSeed(trial_seed, 100 + n));
         world.setLaserBeams(0);
         world.stepFor(1.0);
-        r.second = judgePlace(world, r.first, what, surface, *spot);
+        r.second = judgePlace(world, r.first, thing, surface, *spot);
       } else {
         r.first.failure = r.second.failure = workflow::Failure::kCancelled;
         r.first.detail = "no free spot on " + surface.name;

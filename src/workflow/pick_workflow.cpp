@@ -336,7 +336,7 @@ bool PickWorkflow::goHome(std::uint64_t seed, std::string* why) {
     return false;
   };
   const wire::JointState joints = robot_.jointState();
-  if ((joints.q_rad - params_.home).cwiseAbs().maxCoeff() < 1e-3) return true;
+  if ((joints.q_rad - params_.home).cwiseAbs().maxCoeff() < 0.02) return true;  // home, as the controller holds it
   robot_.commandGripper(wire::GripperCommand{});
   held_.reset();
   const std::vector<wire::SensorFrame> frames = robot_.captureSensors();

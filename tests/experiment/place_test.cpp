@@ -99,6 +99,44 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   EXPECT_TRUE(place.find(workflow::Stage::kExecute));
 }
 
+/// An arm left out (a pick that lost its object leaves it over the basket, where it stood in the
+/// user's beam in session 6's first 8.3 run) goes home along a collision-free path when the user
+/// presses "home", and the user aims at the object on the middle shelf.
+TEST(Place, HomeTakesAnArmLeftOutBack) {
+  const auto catalogue = twin::ObjectCatalogue::loadDefault();
+  const std::string object = "tea_box";
+  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", {catalogue.get(object)});
+  twin::World world(scene);
+  twin::Renderer renderer(scene->model());
+  const twin::Surface& shelf = scene->surface("shelf_middle");
+  world.placeOnSurface(object, shelf, 0.25, -shelf.half_extent_m.y() + 0.10, 0.0);
+  world.setBasePose(scene->startPoint("start_point_2").value());
+  ASSERT_TRUE(world.stepFor(0.5));
+  ASSERT_TRUE(parkAt(world, shelf, world.objectPose(object).translation()).arrived);
+  // The arm straight up.
+  const wire::ArmVector out = (wire::ArmVector() << -1.5708, -1.5708, 0.0, -1.5708, 0.0, 0.0).finished();
+  world.setArmConfiguration(out);
+  ASSERT_FALSE(world.scooterContact()) << *world.scooterContact();
+  ASSERT_TRUE(world.stepFor(0.5));
+  twin::Operator probe(5);
+
+  twin::SensorRigOptions rig;
+  rig.seed = 5;
+  TwinRobot robot(world, renderer, rig);
+  const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
+  const workflow::WorkflowParams params = calibratedParams(world);
+  workflow::PickWorkflow flow(robot, kinematics, params);
+  std::string why;
+  ASSERT_TRUE(flow.goHome(7, &why)) << why;
+  EXPECT_LT((world.armPositions() - params.home).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_FALSE(world.scooterContact());
+  EXPECT_TRUE(probe.aimAt(world, object, 1).on_target);
+  // At home already: nothing to do.
+  const double t = world.time_s();
+  EXPECT_TRUE(flow.goHome(8));
+  EXPECT_EQ(world.time_s(), t);
+}
+
 /// The stack knows nothing of where the scooter parked: from three seeded parking errors (σ 4 cm
 /// along and across, 0.04 rad in heading, as the protocols draw them) it perceives anew and
 /// picks the same object (a toy block on the coffee table, by day) each time.
