@@ -237,9 +237,13 @@ Rate taskRate(const std::vector<json>& attempts) {
   Rate r;
   for (const auto& task : tasks(attempts)) {
     r.trials++;
-    bool ok = false;
+    // The task's own verdict where a line carries it (8.3: a pick that held is not yet a task
+    // done); else (older 8.2 lines) any attempt that put the object in the basket.
+    bool ok = false, marked = false;
     for (const json* a : task)
-      ok = ok || (a->contains("task_success") ? a->value("task_success", false) : a->value("grasp_success", false));
+      if (a->contains("task_success")) marked = true, ok = ok || a->value("task_success", false);
+    if (!marked)
+      for (const json* a : task) ok = ok || a->value("grasp_success", false);
     r.successes += ok;
   }
   return r;

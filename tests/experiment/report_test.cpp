@@ -54,6 +54,25 @@ TEST(Regress, FlagsOnlyASignificantDrop) {
   for (const auto& row : regress(worse, base)) EXPECT_FALSE(row.dropped);
 }
 
+TEST(Report, APickThatHeldIsNotATaskDoneUntilThePlace) {
+  // 8.3: two tasks whose picks both held; one place failed. Task SR is 1 of 2, not 2 of 2.
+  const auto dir = std::filesystem::path(testing::TempDir()) / "report_pnp";
+  std::filesystem::create_directories(dir);
+  std::ofstream out(dir / "attempts.jsonl");
+  auto line = [&](int task, const char* phase, bool grasped, const char* tail) {
+    out << R"({"protocol":"pnp","trial":0,"task":)" << task << R"(,"phase":")" << phase << R"(","retry":0,"failure":")"
+        << (grasped ? "none" : "execute") << R"(","detection_success":)" << (grasped ? "true" : "false")
+        << R"(,"grasp_success":)" << (grasped ? "true" : "false") << R"(,"compute_s":1.0,"twin_s":10.0,"stages":{})"
+        << tail << "}\n";
+  };
+  line(0, "pick", true, "");
+  line(0, "place", false, R"(,"place_success":false,"task_done":true,"task_success":false)");
+  line(1, "pick", true, "");
+  line(1, "place", true, R"(,"place_success":true,"task_done":true,"task_success":true,"trial_done":true)");
+  out.close();
+  EXPECT_THAT(writeReport(dir), testing::HasSubstr("| Task SR | 50.0% (1/2)"));
+}
+
 TEST(Report, UnreadableResultsNameTheFileAndLine) {
   const auto dir = std::filesystem::path(testing::TempDir()) / "report_bad";
   std::filesystem::create_directories(dir);
