@@ -101,19 +101,12 @@ double clearStandoff(World& world, const Surface& surface, double x_along_m, dou
                      const std::string& carried) {
   const Pose2d was = world.basePose();
   const Eigen::Isometry3d X_WO_was = carried.empty() ? Eigen::Isometry3d::Identity() : world.objectPose(carried);
-  const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * X_WO_was;
-  auto put = [&](const Pose2d& base) {
-    world.setBasePose(base);
-    if (carried.empty()) return;
-    world.placeObject(carried, world.X_WTcp() * X_TcpO);  // it rides in the hand
-    world.forward();
-  };
+  const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * X_WO_was;  // it rides in the hand
   // Rolling in from 1.5 m: the first free stretch (furniture behind the scooter may cover the
   // far end) ends where the scooter meets something.
   double clear = -1;
   for (double s = 1.5; s > 0.3; s -= 0.01) {
-    put(parkingPose(surface, x_along_m, s));
-    if (world.scooterContact(carried)) {
+    if (world.probeScooterAt(parkingPose(surface, x_along_m, s), carried, X_TcpO)) {
       if (clear > 0) break;
       continue;
     }
@@ -159,7 +152,8 @@ DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, con
     return result;
   };
   // The staging point: `staging_m` straight back from the goal, or closer where that is taken.
-  Pose2d staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+  const Pose2d asked_staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+  Pose2d staging = asked_staging;
   const Pose2d start = world.basePose();
   if (std::hypot(staging.x_m - start.x_m, staging.y_m - start.y_m) > p.position_tolerance_m) {
     // A way round the furniture; from a parking spot with no room to turn, the user first backs
@@ -182,7 +176,7 @@ DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, con
         staging = stagingPose(world, goal, p.staging_m, carried, p.route);
         if (plan()) break;
       }
-      if (!result.route.found) goal = asked, staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+      if (!result.route.found) goal = asked, staging = asked_staging;
     }
     const std::vector<Eigen::Vector2d> waypoints =
         result.route.found ? result.route.waypoints : std::vector<Eigen::Vector2d>{{staging.x_m, staging.y_m}};
