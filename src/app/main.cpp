@@ -293,8 +293,9 @@ struct ReportCommand {
 
 void addReport(CLI::App& app, ReportCommand& c) {
   CLI::App* report = app.add_subcommand(
-      "report", "Regenerate the paper's Tables 1 and 2 from a results directory (Markdown and CSV\n"
-                "beside attempts.jsonl), the twin's numbers beside the paper's, 95% Wilson intervals.");
+      "report", "Regenerate the paper's tables for a results directory's protocol (8.1: Tables 1-2, 8.2: 3-4,\n"
+                "8.3: 5-6, 8.4: 7) as Markdown and CSV beside attempts.jsonl, the twin's numbers beside\n"
+                "the paper's, 95% Wilson intervals.");
   report->add_option("dir", c.dir, "Results directory")->required()->check(CLI::ExistingDirectory);
   CLI::App* regress = app.add_subcommand(
       "regress", "Exit 1 on a statistically significant drop (one-sided two-proportion test,\n"

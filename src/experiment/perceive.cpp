@@ -94,10 +94,7 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
       std::vector<Eigen::Vector2d> accepted, rejected;
       for (const auto& c : result.laser.candidates) {
         if (c.sensor != static_cast<int>(s)) continue;
-        bool agreed = false;
-        for (const auto& spot : result.laser.spots_V)
-          agreed |= c.has_depth && (c.p_V - spot).norm() <= perception_.laser().params().agree_m;
-        (agreed ? accepted : rejected).push_back(c.px);
+        (c.kept ? accepted : rejected).push_back(c.px);
       }
       const fs::path png = trial.out_dir / ("ir_" + frames[s].sensor_name + ".png");
       interface::writePng(png, interface::markSpots(frames[s].ir, accepted, rejected));

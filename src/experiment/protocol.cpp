@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <random>
@@ -236,9 +237,15 @@ void dumpAttempt(const ProtocolOptions& o, int trial, int attempt, const std::st
   const std::filesystem::path dir = o.out / "images" / name;
   std::filesystem::create_directories(dir);
   const Recording& r = robot.recording();
-  for (const auto& f : r.frames) {
+  // The IR images with the laser candidates of the last capture marked (green: part of a spot
+  // the stack found, red: rejected).
+  for (std::size_t s = 0; s < r.frames.size(); ++s) {
+    const auto& f = r.frames[s];
     interface::writePng(dir / ("depth_" + f.sensor_name + ".png"), interface::colorizeDepth(f.depth));
-    interface::writePng(dir / ("ir_" + f.sensor_name + ".png"), f.ir);
+    std::vector<Eigen::Vector2d> kept, rejected;
+    for (const auto& c : rec.laser.candidates)
+      if (c.sensor == static_cast<int>(s)) (c.kept ? kept : rejected).push_back(c.px);
+    interface::writePng(dir / ("ir_" + f.sensor_name + ".png"), interface::markSpots(f.ir, kept, rejected));
   }
   if (rec.segment_cloud && !rec.segment_cloud->empty()) perception::savePcd(dir / "segment.pcd", *rec.segment_cloud);
   if (!rec.candidates.empty()) grasping::writeJson(dir / "grasps.json", rec.candidates);
@@ -489,10 +496,12 @@ void spreadAlongLine(std::vector<OnTag*>& row, const twin::Surface& surface) {
 }
 
 /// A spot on `surface` a person would point at to put `object` down: in the front 25 cm, its
-/// footprint's circle at least 3 cm from every other object's there. Nothing if none is free.
+/// footprint's circle at least 3 cm from every other object's there (and, if `seen` is given,
+/// one it accepts). Nothing if none is free.
 std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Surface& surface,
                                         const std::string& object, const std::vector<std::string>& others,
-                                        std::mt19937_64& rng) {
+                                        std::mt19937_64& rng,
+                                        const std::function<bool(const Eigen::Vector3d&)>& seen = {}) {
   const auto& scene = world.scene();
   const double radius = 0.5 * scene.object(object).spec.size_m.head<2>().norm();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -509,9 +518,19 @@ std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Su
       const double r = 0.5 * scene.object(other).spec.size_m.norm();
       if ((q - p_W).head<2>().norm() < radius + r + 0.03 && std::abs(q.z() - p_W.z()) < 0.4) free = false;
     }
-    if (free) return p_W;
+    if (free && (!seen || seen(p_W))) return p_W;
   }
   return std::nullopt;
+}
+
+/// Whether the user's beam, pointed from the hand at p_W, lands there (nothing in the way).
+bool beamReaches(twin::World& world, const Eigen::Vector3d& p_W) {
+  const int lit = world.laserBeamsLit();
+  world.aimLaserAt(p_W, 1);
+  const auto hits = world.laserHits();
+  const bool reaches = !hits.empty() && (hits.front().p_W - p_W).norm() < 0.02;
+  world.setLaserBeams(lit);
+  return reaches;
 }
 
 /// The nearest other object on the same surface closer than `gap_m` to `target` (their boxes'
@@ -732,13 +751,18 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
 
     bool placed = false;
     if (held) {
-      const auto spot = freeSpot(world, to, object, names, rng);
+      auto spot = freeSpot(world, to, object, names, rng);
       twin::DriveResult to_place = drive(to, spot ? *spot : to.X_WS.translation(), object);
       for (int k = 0; k < o.attempts_per_task && flow.holding(); ++k) {
         VideoOfAttempt video(o, robot, t, n, object + "_place");
         const auto [prec, place] = placeAttempt(object, to, spot);
         if (!spot) flow.release();
         placed = place.placed;
+        // The beam could not be made to land on the spot from where the scooter stands (an
+        // object in the way): the user points at another free spot there, one the beam reaches.
+        if (!placed && spot && prec.failure == workflow::Failure::kDetectLaser && !user.lastAim().on_target)
+          if (auto other = freeSpot(world, to, object, names, rng, [&](const Eigen::Vector3d& p) { return beamReaches(world, p); }))
+            spot = other;
         std::snprintf(what, sizeof what, "trial %d/%d  %s onto %s%s", t + 1, o.trials, object.c_str(), to.name.c_str(),
                       k ? " (again)" : "");
         const auto [pline, as_pick] = placeLine("place", k, prec, place, k == 0 ? &to_place : nullptr);

@@ -204,6 +204,13 @@ struct CollisionWorld::Impl {
       }
   }
 
+  /// Whether p lies within pad of the robot's shapes (the arm at link poses X, the scooter, its user).
+  bool onRobot(const std::array<Eigen::Isometry3d, 10>& X, const Eigen::Vector3d& p, double pad) const {
+    for (const auto& s : shapes)
+      if (s.contains(s.arm_link < 0 ? Eigen::Isometry3d::Identity() : X[s.arm_link], p, pad)) return true;
+    return false;
+  }
+
   std::array<Eigen::Isometry3d, 10> linkPoses(const wire::ArmVector& q, double opening) const {
     std::array<Eigen::Isometry3d, 10> X;
     for (size_t l = 0; l < kArmLinks.size(); ++l) {
@@ -236,6 +243,10 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 void CollisionWorld::setTarget(const OrientedBox& target) { impl_->target = target; }
 
+bool CollisionWorld::onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q, double padding_m) const {
+  return impl_->onRobot(impl_->linkPoses(q, 0.0425), p_V, padding_m);
+}
+
 void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now) {
   Impl& w = *impl_;
   const double pad = w.params.self_filter_padding_m;
@@ -252,15 +263,7 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
     // The voxel's centre stands for all its points.
     const octomap::point3d c = octree->keyToCoord(key);
     const Eigen::Vector3d p(c.x(), c.y(), c.z());
-    bool robot = false;
-    for (const auto& s : w.shapes) {
-      const Eigen::Isometry3d X_VL = s.arm_link < 0 ? Eigen::Isometry3d::Identity() : X[s.arm_link];
-      if (s.contains(X_VL, p, pad)) {
-        robot = true;
-        break;
-      }
-    }
-    if (robot) continue;
+    if (w.onRobot(X, p, pad)) continue;
     if (w.target) {
       const Eigen::Vector3d q = w.target->X_VB.inverse() * p;
       if ((q.cwiseAbs().array() <= w.target->half_extents.array() + w.params.target_padding_m).all())

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -122,17 +124,23 @@ std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& fr
   return out;
 }
 
-LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& frames) const {
+LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& frames,
+                                      const std::function<bool(const Eigen::Vector3d&)>& on_robot) const {
   LaserDetection result;
-  // 1.-3. Candidates in every image, placed in 3D.
+  // 1.-3. Candidates in every image, placed in 3D (and not on the robot).
   for (size_t s = 0; s < frames.size(); ++s)
     for (const auto& c : candidates(frames[s], static_cast<int>(s))) result.candidates.push_back(c);
   std::vector<const SpotCandidate*> placed;
-  for (const auto& c : result.candidates)
-    if (c.has_depth && c.p_V.allFinite()) placed.push_back(&c);
+  int robot = 0;
+  for (const auto& c : result.candidates) {
+    if (!c.has_depth || !c.p_V.allFinite()) continue;
+    if (on_robot && on_robot(c.p_V)) ++robot;
+    else placed.push_back(&c);
+  }
   if (placed.empty()) {
     result.reason = result.candidates.empty() ? "no bright spot in any IR image"
-                                              : "bright spots, but no depth under any of them";
+                    : robot > 0 ? "bright spots, but only on the robot itself (" + std::to_string(robot) + ")"
+                                : "bright spots, but no depth under any of them";
     return result;
   }
 
@@ -172,8 +180,17 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
     }
   }
   if (supported.empty()) {
-    result.reason = "no spot position seen by " + std::to_string(params_.min_sensors) +
-                    " sensors (" + std::to_string(placed.size()) + " single-sensor candidates)";
+    // How far apart the closest two positions of different sensors are (the agreement missed).
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < placed.size(); ++i)
+      for (size_t j = i + 1; j < placed.size(); ++j)
+        if (placed[i]->sensor != placed[j]->sensor)
+          nearest = std::min(nearest, (placed[i]->p_V - placed[j]->p_V).norm());
+    char apart[64] = "";
+    if (std::isfinite(nearest)) std::snprintf(apart, sizeof apart, "; the nearest two of different sensors %.3f m apart", nearest);
+    result.reason = "no spot position seen by " + std::to_string(params_.min_sensors) + " sensors (" +
+                    std::to_string(placed.size()) + " single-sensor candidates" + apart +
+                    (robot ? "; " + std::to_string(robot) + " more on the robot itself" : std::string()) + ")";
     return result;
   }
 
@@ -198,6 +215,8 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
     result.spots_V = {supported.front().second};
     result.support = {supported.front().first};
   }
+  for (auto& c : result.candidates)
+    for (const auto& spot : result.spots_V) c.kept |= c.has_depth && (c.p_V - spot).norm() <= agree;
   return result;
 }
 

@@ -211,4 +211,14 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
   return segment;
 }
 
+double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V, double max_gap_m) {
+  double best = std::nan("");
+  for (const Plane& plane : planes) {
+    if (plane.normal.z() <= 0) continue;
+    const double z = -(plane.d + plane.normal.x() * p_V.x() + plane.normal.y() * p_V.y()) / plane.normal.z();
+    if (z <= p_V.z() && z >= p_V.z() - max_gap_m && !(z <= best)) best = z;
+  }
+  return best;
+}
+
 }  // namespace scooter::perception

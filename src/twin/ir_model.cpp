@@ -86,7 +86,9 @@ wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& de
     const double z_seen = depth.at(iu, iv);
     if (z_seen <= 0 || std::abs(z_seen - spot.p_S.z()) > p.laser_depth_tolerance_m) continue;
     const double sigma = std::hypot(p.laser_radius_m * k.fx_px / spot.p_S.z(), p.laser_bloom_px);
-    addSpot(&image, w, h, cu, cv, sigma, p.laser_peak);
+    const double red = rgb.data[3 * (static_cast<size_t>(iv) * w + iu)] / 255.0;
+    const double energy = p.laser_energy * red / (spot.p_S.z() * spot.p_S.z());
+    addSpot(&image, w, h, cu, cv, sigma, energy / (2 * M_PI * sigma * sigma));
     if (drawn_px) drawn_px->emplace_back(cu, cv);
   }
 

@@ -92,11 +92,17 @@ class PickWorkflow::Attempt {
       return key && key->key == wire::Key::kConfirm;
     };
     if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not aim"), std::nullopt;
+    // A bright area on the robot itself (its pale arm close to a sensor) is never the spot.
+    const motion::CollisionWorld self(flow_.kinematics_, flow_.params_.motion.collision);
+    const wire::ArmVector q_look = robot_.jointState().q_rad;
+    const auto on_robot = [&](const Eigen::Vector3d& p_V) {
+      return self.onRobot(p_V, q_look, flow_.params_.motion.collision.self_filter_padding_m);
+    };
     Clock c = start();
     const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
     finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
     c = start();
-    const perception::LaserDetection aiming = flow_.perception_.laser().compute(aim_frames);
+    const perception::LaserDetection aiming = flow_.perception_.laser().compute(aim_frames, on_robot);
     finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: " + aiming.reason);
     show(aiming.detected() ? "light the second beam to confirm and press" : "no spot seen: confirm or aim again");
     if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not confirm"), std::nullopt;
@@ -109,7 +115,8 @@ class PickWorkflow::Attempt {
     c = start();
     capture.cloud = flow_.perception_.fusion().compute(frames);
     if (flow_.params_.draw_monitor) cloud_ = capture.cloud;
-    const perception::LaserDetection laser = flow_.perception_.laser().compute(frames);
+    const perception::LaserDetection laser = flow_.perception_.laser().compute(frames, on_robot);
+    if (flow_.params_.keep_artifacts) rec.laser = laser;
     rec.cloud_points = capture.cloud.size();
     // The point of interest: the confirming capture's spot nearest the aiming one (or the aiming
     // spot itself when the pair was not seen again).
@@ -137,13 +144,22 @@ class PickWorkflow::Attempt {
 
   /// Runs a plan's steps on the robot and records the execute stage; false (rec failed) if a step
   /// stopped short or the physics diverged.
-  bool execute(const motion::TaskPlan& task) {
+  /// If holding, the hand's encoders are read after each arm step once the hand has closed, and
+  /// the run stops at the first step after which the fingers are shut on nothing (empty_after).
+  bool execute(const motion::TaskPlan& task, bool holding = false, std::string* empty_after = nullptr) {
     show("executing");
     const Clock c = start();
     std::string trouble;
+    bool closed = false;
     for (const auto& step : task.steps) {
+      if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after && !empty_after->empty())
+        break;
       const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm ? robot_.execute(step.trajectory)
                                                                              : robot_.commandGripper(step.gripper);
+      if (step.kind == motion::TaskStep::Kind::kGripper) closed = step.name == "close";
+      if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after && empty_after->empty() &&
+          robot_.jointState().gripper_width_m < flow_.params_.empty_hand_width_m)
+        *empty_after = step.name;
       if (m.status == wire::MotionStatus::kDiverged) {
         finish(Stage::kExecute, c, false, step.name + ": " + m.reason);
         fail(Failure::kSimulation, step.name + ": " + m.reason);
@@ -296,17 +312,19 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   if (!task.ok()) return fail(Failure::kIkOrPlanning, task.detail);
   // The projector lights what the robot is about to grasp (the user sees it on the object).
   a.project(&segment_cloud, nullptr);
-  const bool executed = a.execute(task);
+  std::string empty_after;
+  const bool executed = a.execute(task, hold, &empty_after);
   a.project(nullptr, nullptr);
   if (!executed) return rec;
   if (hold) {
     // The hand's encoders: fingers shut on nothing mean the object was lost on the way.
-    const double width = robot_.jointState().gripper_width_m;
-    if (width < params_.empty_hand_width_m) {
+    if (empty_after.empty() && robot_.jointState().gripper_width_m < params_.empty_hand_width_m)
+      empty_after = task.steps.back().name;
+    if (!empty_after.empty()) {
       rec.executed = false;
       rec.stages.back().ok = false;
-      rec.stages.back().detail = "the hand is empty after the lift";
-      return fail(Failure::kExecute, "the hand is empty after the lift");
+      rec.stages.back().detail = "the hand is empty after the " + empty_after;
+      return fail(Failure::kExecute, rec.stages.back().detail);
     }
     const grasping::Grasp& g = *rec.selected;
     const Eigen::Isometry3d X_V_tcp_grasp = motion::tcpPose(g);
@@ -314,8 +332,11 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
     h.X_V_tcp_grasp = X_V_tcp_grasp;
     h.X_tcp_box = X_V_tcp_grasp.inverse() * target.X_VB;
     h.half_extents = target.half_extents;
-    // The surface it stood on: the bottom of the object's box (the segment stops at the plane).
-    h.support_height_m = target.X_VB.translation().z() - target.half_extents.z();
+    // The surface it stood on: the removed plane under the object's box (the segment stops a
+    // plane's inlier distance above it), else the box's bottom.
+    const Eigen::Vector3d bottom = target.X_VB.translation() - Eigen::Vector3d(0, 0, target.half_extents.z());
+    const double plane_z = perception::supportHeightBelow(segment.planes, bottom, params_.support_gap_m);
+    h.support_height_m = std::isfinite(plane_z) ? plane_z : bottom.z();
     h.opening_m = std::clamp(g.width_m / 2, 0.0, 0.0425);
     held_ = h;
     show("holding: drive to the place and point at the spot");

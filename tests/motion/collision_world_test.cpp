@@ -114,6 +114,20 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
   EXPECT_TRUE(target_hits);
 }
 
+TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
+  const Kinematics k = Kinematics::loadDefault();
+  const CollisionWorld world(k);
+  const Eigen::Vector3d hand = k.linkPose("tcp", home()) * Eigen::Vector3d(0, 0, -0.08);  // the gripper's body
+  const Eigen::Vector3d wrist = k.linkPose("wrist_2_link", home()).translation();
+  EXPECT_TRUE(world.onRobot(wrist, home(), 0.03));
+  EXPECT_TRUE(world.onRobot(hand, home(), 0.03));
+  EXPECT_FALSE(world.onRobot(Eigen::Vector3d(0, 1.5, 0.8), home(), 0.03));  // over a table ahead
+  // The arm elsewhere: its old place is free.
+  wire::ArmVector turned = home();
+  turned[0] += 1.2;
+  EXPECT_FALSE(world.onRobot(wrist, turned, 0.03));
+}
+
 TEST(OrientedBox, FitsARotatedSegment) {
   perception::PointCloud seg;
   const double yaw = 0.4;

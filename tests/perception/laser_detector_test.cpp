@@ -1,5 +1,6 @@
 #include "scooter/perception/laser_detector.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,6 +105,26 @@ TEST(LaserDetector, BothBeamsOnlyOneSensorSeesAreConfirming) {
   LaserDetectorParams strict;
   strict.accept_single_if_unique = false;
   EXPECT_EQ(LaserDetector(strict).compute({a, b}).state, LaserDetection::State::kNotDetected);
+}
+
+// The arm's pale links close to a sensor saturate its IR image in bright patches: positions on
+// the robot itself are dropped before the sensors are compared, and the beams seen by one sensor
+// are again the only ones.
+TEST(LaserDetector, BrightAreasOnTheRobotItselfAreNotSpots) {
+  const Eigen::Vector3d s1(0.0, 0.0, 0), s2(0.03, 0.0, 0), on_arm(0.17, 0.09, 0);
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.05, 0, 1}, "b");
+  drawSpots(a, {s1, s2});
+  drawSpot(b, on_arm);
+  EXPECT_EQ(LaserDetector().compute({a, b}).state, LaserDetection::State::kNotDetected);
+  const auto arm = [&](const Eigen::Vector3d& p_V) { return (p_V - on_arm).norm() < 0.05; };
+  const LaserDetection d = LaserDetector().compute({a, b}, arm);
+  ASSERT_EQ(d.state, LaserDetection::State::kConfirming) << d.reason;
+  EXPECT_LT((d.spots_V[0] - s1).norm() * (d.spots_V[1] - s1).norm(), 0.005 * 0.03 + 1e-6);
+  for (const auto& c : d.candidates) EXPECT_EQ(c.kept, c.sensor == 0) << c.px.transpose();
+  // Only the robot lit: the reason says so.
+  auto c = floorFrame({0.1, 0, 1}, "c");
+  drawSpot(c, on_arm);
+  EXPECT_THAT(LaserDetector().compute({c}, arm).reason, testing::HasSubstr("only on the robot itself"));
 }
 
 TEST(LaserDetector, BadInputsAreNotDetectedNeverACrash) {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <random>
 
@@ -54,6 +55,25 @@ TEST(Segmenter, RemovesTheTableAndKeepsTheObjectUnderTheLaser) {
   }
   EXPECT_EQ(from_near, s.indices.size());
   EXPECT_GT(s.indices.size(), 0.8 * near.size());
+}
+
+TEST(Segmenter, TheSurfaceAnObjectStandsOnIsItsRemovedPlaneNotItsSegmentsBottom) {
+  std::mt19937_64 rng(5);
+  PointCloud cloud;
+  addTable(cloud, rng);
+  addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.06f, 0.96f, 0.60f}, 0.003f);
+  const Segment s = Segmenter().compute(cloud, Eigen::Vector3d(0.03, 0.9, 0.55));
+  const PointCloud segment = select(cloud, s.indices);
+  ASSERT_FALSE(segment.empty());
+  float lowest = 1e9f;
+  for (const auto& p : segment.points_V) lowest = std::min(lowest, p.z());
+  EXPECT_GT(lowest, 0.46f + 0.01f);  // the plane's inlier band is gone with the plane
+  const Eigen::Vector3d bottom(0.03, 0.93, lowest);
+  EXPECT_NEAR(supportHeightBelow(s.planes, bottom, 0.04), 0.46, 0.003);
+  // Nothing under an object floating 10 cm above the table, nor under one below it.
+  EXPECT_TRUE(std::isnan(supportHeightBelow(s.planes, Eigen::Vector3d(0.03, 0.93, 0.56), 0.04)));
+  EXPECT_TRUE(std::isnan(supportHeightBelow(s.planes, Eigen::Vector3d(0.03, 0.93, 0.40), 0.04)));
+  EXPECT_TRUE(std::isnan(supportHeightBelow({}, bottom, 0.04)));
 }
 
 TEST(Segmenter, ASmallClusterFallsBackToTheBall) {

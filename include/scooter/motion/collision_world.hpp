@@ -50,6 +50,9 @@ class CollisionWorld {
   /// scooter or its user (self filter) and inside the target's box (see setTarget) are dropped,
   /// the rest becomes an occupancy octree.
   void setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now);
+  /// Whether a point lies on the robot (within padding_m of the arm at q, its open hand, the
+  /// scooter or its user): the self filter's test.
+  bool onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q, double padding_m) const;
   /// The object to grasp: the hand may touch it; call before setCloud.
   void setTarget(const OrientedBox& target);
   /// After the grasp: the target's box rides with the tcp as it is at q (fingers closed on it);

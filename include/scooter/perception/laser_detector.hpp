@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <functional>
 #include <vector>
 
 #include "scooter/wire/types.hpp"
@@ -43,6 +44,7 @@ struct SpotCandidate {
   int area_px = 0;
   bool has_depth = false;
   Eigen::Vector3d p_V = Eigen::Vector3d::Zero();
+  bool kept = false;             // part of a spot the detection returned
 };
 
 struct LaserDetection {
@@ -66,7 +68,11 @@ class LaserDetector {
   explicit LaserDetector(LaserDetectorParams params = {});
   /// Never throws on bad data: missing depth, NaNs, empty or malformed frames give fewer
   /// candidates and, in the end, kNotDetected with a reason.
-  LaserDetection compute(const std::vector<wire::SensorFrame>& frames) const;
+  /// on_robot, if given, tells a position on the robot itself (its arm, the scooter): a bright
+  /// area there is the robot's own pale surface close to a sensor, or a beam the arm is in the way
+  /// of, never the target; such candidates are dropped before the sensors are compared.
+  LaserDetection compute(const std::vector<wire::SensorFrame>& frames,
+                         const std::function<bool(const Eigen::Vector3d&)>& on_robot = {}) const;
   /// The bright areas of one frame (step 1, exposed for tests and images).
   std::vector<SpotCandidate> candidates(const wire::SensorFrame& frame, int sensor) const;
   const LaserDetectorParams& params() const { return params_; }

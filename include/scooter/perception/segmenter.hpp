@@ -56,6 +56,11 @@ class Segmenter {
   SegmenterParams params_;
 };
 
+/// The height of the removed plane an object stands on: the highest plane under p_V (at its x, y)
+/// no higher than p_V and at most max_gap_m below it; NaN if there is none. The segment stops a
+/// plane's inlier distance above it, so its lowest point is not the surface.
+double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V, double max_gap_m);
+
 /// The points of a cloud at the given indices (viewpoints kept).
 PointCloud select(const PointCloud& cloud, const std::vector<int>& indices);
 

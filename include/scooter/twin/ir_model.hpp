@@ -19,7 +19,12 @@ struct IrParams {
   double dot_density = 0.10;      // fraction of pattern cells that hold a dot
   double read_noise = 1.5;        // grey levels, Gaussian
   double baseline_m = 0.065;
-  double laser_peak = 255;        // the spot saturates the sensor
+  // The laser spot gathers, like a dot, light falling off with the square of the distance (the
+  // camera's aperture seen from the spot), times the surface's reflectance at 650 nm (the red
+  // channel), spread over the spot's image; its core saturates. In grey levels x pixels^2 on a
+  // white surface at 1 m: about 130 projector dots' worth, a 5 mW beam behind the IR camera's
+  // band-pass filter.
+  double laser_energy = 40000;
   double laser_radius_m = 0.002;  // beam radius at the surface
   double laser_bloom_px = 1.3;    // optical blur and blooming
   double laser_depth_tolerance_m = 0.02;  // visible if the sensor's own depth is this close

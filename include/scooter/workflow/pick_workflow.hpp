@@ -28,6 +28,7 @@ struct WorkflowParams {
   wire::ArmVector home = (wire::ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
   double empty_hand_width_m = 0.004;  // holding: pads closer than this hold nothing
   double place_clearance_m = 0.01;    // placing: let go this far above the surface
+  double support_gap_m = 0.04;        // the plane an object stood on: at most this far below its segment
   /// The projector's calibration (intrinsics by the wall procedure, pose on the scooter); none:
   /// the projector stays dark.
   std::optional<wire::CameraModel> projector;
@@ -61,6 +62,7 @@ struct AttemptRecord {
   // With WorkflowParams::keep_artifacts: what the stack worked on.
   std::shared_ptr<const perception::PointCloud> segment_cloud;
   std::vector<grasping::Grasp> candidates;
+  perception::LaserDetection laser;  // the last capture's laser detection (its candidates)
   const StageRecord* find(Stage s) const;
 };
 
