@@ -18,6 +18,7 @@ perception:
     accept_single_if_unique: true
     pair_min_m: 0.01           # the two beams' spots
     pair_max_m: 0.10
+    robot_padding_m: 0.03      # a bright area this close to the robot itself is the robot
   segment:                     # paper §5.3
     plane_distance_m: 0.015
     plane_max_angle_deg: 5
@@ -65,6 +66,8 @@ motion:                      # arm motion (motion/*.hpp): collision world, grasp
     voxel_m: 0.01              # octree resolution of the fused cloud
     self_filter_padding_m: 0.03  # cloud points this close to the robot are the robot
     target_padding_m: 0.015    # ... this close to the target's box are the target
+    held_padding_m: 0.02       # the held object's box, larger at its sides and top
+    held_max_tilt_deg: 50      # held for a drive and a place: carried no more tilted than this
     min_height_m: 0.02
   selection:                   # DESIGN §3: C = Cw Cj Ca Cs Cp
     width_window_m: 0.015      # Wd

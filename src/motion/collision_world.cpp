@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "scooter/wire/validate.hpp"
+
 namespace scooter::motion {
 namespace {
 
@@ -138,6 +140,7 @@ struct CollisionWorld::Impl {
   std::optional<OrientedBox> target;
   std::unique_ptr<fcl::CollisionObjectd> held;  // the target's box, riding with the tcp
   Eigen::Isometry3d X_tcp_held = Eigen::Isometry3d::Identity();
+  bool held_upright = false;
   Eigen::Isometry3d X_gripper_tcp = Eigen::Isometry3d::Identity();  // tcp in gripper_base
   mutable std::size_t checks = 0;
 
@@ -235,8 +238,15 @@ struct CollisionWorld::Impl {
   }
 };
 
-CollisionWorld::CollisionWorld(const Kinematics& k, CollisionWorldParams params)
-    : impl_(std::make_unique<Impl>(k, params)) {}
+CollisionWorld::CollisionWorld(const Kinematics& k, CollisionWorldParams params) {
+  wire::requireInRange(params.voxel_m, 1e-3, 0.2, "motion.collision.voxel_m");
+  wire::requireInRange(params.self_filter_padding_m, 0, 0.2, "motion.collision.self_filter_padding_m");
+  wire::requireInRange(params.target_padding_m, 0, 0.2, "motion.collision.target_padding_m");
+  wire::requireInRange(params.held_padding_m, 0, 0.2, "motion.collision.held_padding_m");
+  wire::requireInRange(params.min_height_m, 0, 1, "motion.collision.min_height_m");
+  wire::requireInRange(params.held_max_tilt_deg, 0, 180, "motion.collision.held_max_tilt_deg");
+  impl_ = std::make_unique<Impl>(k, params);
+}
 CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
@@ -302,12 +312,18 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   w.octree_object->computeAABB();
 }
 
-void CollisionWorld::attachTarget(const wire::ArmVector& q) {
+void CollisionWorld::attachTarget(const wire::ArmVector& q, bool upright) {
   Impl& w = *impl_;
+  w.held_upright = upright;
   if (!w.target) throw std::logic_error("attachTarget: no target set");
   const Eigen::Isometry3d X_V_tcp = w.kinematics.linkPose("tcp", q);
-  w.X_tcp_held = X_V_tcp.inverse() * w.target->X_VB;
-  const Eigen::Vector3d size = 2 * w.target->half_extents;
+  // Padded at the sides and the top (the sensors saw its front only, and the arm tracks its path
+  // only so well); not at the bottom, which stands on its surface as the lift starts.
+  const double pad = w.params.held_padding_m;
+  Eigen::Isometry3d X_VB = w.target->X_VB;
+  X_VB.translation().z() += pad / 2;
+  w.X_tcp_held = X_V_tcp.inverse() * X_VB;
+  const Eigen::Vector3d size = 2 * w.target->half_extents + Eigen::Vector3d(2 * pad, 2 * pad, pad);
   w.held = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
 }
 
@@ -318,6 +334,10 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
   const Impl& w = *impl_;
   ++w.checks;
   const auto X = w.linkPoses(q, opening);
+  // Held upright: the object's vertical axis within the limit (before any geometry).
+  if (w.held && w.held_upright &&
+      (X[kGripper] * w.X_gripper_tcp * w.X_tcp_held).linear()(2, 2) < std::cos(w.params.held_max_tilt_deg * M_PI / 180))
+    return CollisionPair{"target", "tilted"};
   w.place(X);
   // Self: the pairs that can meet.
   for (const auto& [a, b] : w.self_pairs)

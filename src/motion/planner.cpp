@@ -322,7 +322,7 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
     arm("approach", approach);
     gripper("close", 0.0);
     const wire::ArmVector q_grasp = approach.path.back();
-    world_.attachTarget(q_grasp);
+    world_.attachTarget(q_grasp, hold);  // held for a drive: carried upright
     // Straight up by lift_m, or as far as the space above allows (halving, down to min_lift_m):
     // under a shelf's board the object comes up a little and the carry takes it out.
     PathResult lift;

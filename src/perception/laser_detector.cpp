@@ -42,6 +42,7 @@ LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
   wire::requireInRange(params_.min_contrast_fraction, 0, 1, "perception.laser.min_contrast_fraction");
   positive(params_.agree_m, "agree_m");
   positive(params_.pair_max_m, "pair_max_m");
+  wire::requireInRange(params_.robot_padding_m, 0, 0.2, "perception.laser.robot_padding_m");
   if (params_.min_area_px < 1 || params_.max_area_px < params_.min_area_px)
     throw std::invalid_argument("perception.laser.min_area_px/max_area_px = " +
                                 std::to_string(params_.min_area_px) + "/" +
@@ -125,16 +126,26 @@ std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& fr
 }
 
 LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& frames,
-                                      const std::function<bool(const Eigen::Vector3d&)>& on_robot) const {
+                                      const OnRobot& on_robot) const {
   LaserDetection result;
   // 1.-3. Candidates in every image, placed in 3D (and not on the robot).
   for (size_t s = 0; s < frames.size(); ++s)
     for (const auto& c : candidates(frames[s], static_cast<int>(s))) result.candidates.push_back(c);
+  // The sensor's ray through the area, from the camera out to the area's depth: if it meets the
+  // robot the bright area is the robot (its arm may be nearer than the sensor's range and give no
+  // depth: the median depth is then the scene behind it).
+  auto rayMeetsRobot = [&](const SpotCandidate& c) {
+    const wire::CameraModel& camera = frames[c.sensor].camera;
+    const double z_end = (camera.X_VS.inverse() * c.p_V).z();
+    for (double z = 0.05; z <= z_end; z += 0.01)
+      if (on_robot(camera.X_VS * camera.backProject(c.px.x(), c.px.y(), z), 0.0)) return true;
+    return on_robot(c.p_V, params_.robot_padding_m);
+  };
   std::vector<const SpotCandidate*> placed;
   int robot = 0;
   for (const auto& c : result.candidates) {
     if (!c.has_depth || !c.p_V.allFinite()) continue;
-    if (on_robot && on_robot(c.p_V)) ++robot;
+    if (on_robot && rayMeetsRobot(c)) ++robot;
     else placed.push_back(&c);
   }
   if (placed.empty()) {

@@ -46,7 +46,8 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
                    {"agree_m", field(&l.agree_m)},
                    {"min_sensors", field(&l.min_sensors)},
                    {"pair_min_m", field(&l.pair_min_m)},
-                   {"pair_max_m", field(&l.pair_max_m)}});
+                   {"pair_max_m", field(&l.pair_max_m)},
+                   {"robot_padding_m", field(&l.robot_padding_m)}});
           }},
          {"segment", [&](const YAML::Node& n) {
             auto& s = p.segment;

@@ -152,7 +152,8 @@ DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, con
     return result;
   };
   // The staging point: `staging_m` straight back from the goal, or closer where that is taken.
-  const Pose2d asked_staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+  bool rolls_in = true;
+  const Pose2d asked_staging = stagingPose(world, goal, p.staging_m, carried, p.route, &rolls_in);
   Pose2d staging = asked_staging;
   const Pose2d start = world.basePose();
   if (std::hypot(staging.x_m - start.x_m, staging.y_m - start.y_m) > p.position_tolerance_m) {
@@ -161,19 +162,21 @@ DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, con
     // Without any way the user drives straight at the staging point (and may be stopped).
     std::size_t spent = 0;
     auto plan = [&] {
+      // A spot the scooter cannot roll in to from any staging point is no way there.
+      if (!rolls_in) return result.route = Route{}, false;
       result.route = planRoute(world, world.basePose(), staging, carried, p.route);
       result.route.checks += spent;
       spent = result.route.checks;
       return result.route.found;
     };
     if (!plan()) {
-      if (!leg.back(p.staging_m)) return finish(false, "backing away");
+      if (rolls_in && !leg.back(p.staging_m)) return finish(false, "backing away");
       const Eigen::Vector2d beside(std::cos(asked.yaw_rad), std::sin(asked.yaw_rad));  // the vehicle's +x
       for (const double shift : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
         goal = asked;
         goal.x_m += shift * beside.x();
         goal.y_m += shift * beside.y();
-        staging = stagingPose(world, goal, p.staging_m, carried, p.route);
+        staging = stagingPose(world, goal, p.staging_m, carried, p.route, &rolls_in);
         if (plan()) break;
       }
       if (!result.route.found) goal = asked, staging = asked_staging;

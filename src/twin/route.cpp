@@ -92,13 +92,15 @@ Eigen::Vector2d toXy(const ob::State* s) {
 }  // namespace
 
 Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std::string& carried,
-                   const RouteParams& p) {
+                   const RouteParams& p, bool* rolls_in) {
   Footprint footprint(world, carried, p);
   const Eigen::Vector2d g(goal.x_m, goal.y_m), back(std::sin(goal.yaw_rad), -std::cos(goal.yaw_rad));
+  if (rolls_in) *rolls_in = true;
   for (double d = staging_m; d >= 0.2 - 1e-9; d -= 0.1) {
     const Eigen::Vector2d s = g + d * back;
     if (footprint.free(s, goal.yaw_rad) && footprint.legFree(s, g)) return {s.x(), s.y(), goal.yaw_rad};
   }
+  if (rolls_in) *rolls_in = false;
   const Eigen::Vector2d s = g + staging_m * back;
   return {s.x(), s.y(), goal.yaw_rad};
 }

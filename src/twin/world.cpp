@@ -95,6 +95,19 @@ std::optional<std::string> World::scooterContact(const std::string& carried) con
   return std::nullopt;
 }
 
+std::vector<std::string> World::objectContacts(const std::string& object) const {
+  const int body = scene_->object(object).body;
+  std::vector<std::string> out;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int b1 = model()->geom_bodyid[c.geom1], b2 = model()->geom_bodyid[c.geom2];
+    if (b1 != body && b2 != body) continue;
+    const std::string other = geomName(b1 == body ? c.geom2 : c.geom1);
+    if (std::find(out.begin(), out.end(), other) == out.end()) out.push_back(other);
+  }
+  return out;
+}
+
 std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::string& carried,
                                                  const Eigen::Isometry3d& X_TcpO) {
   const RobotIndex& r = scene_->robot();

@@ -95,8 +95,8 @@ class PickWorkflow::Attempt {
     // A bright area on the robot itself (its pale arm close to a sensor) is never the spot.
     const motion::CollisionWorld self(flow_.kinematics_, flow_.params_.motion.collision);
     const wire::ArmVector q_look = robot_.jointState().q_rad;
-    const auto on_robot = [&](const Eigen::Vector3d& p_V) {
-      return self.onRobot(p_V, q_look, flow_.params_.motion.collision.self_filter_padding_m);
+    const auto on_robot = [&](const Eigen::Vector3d& p_V, double padding_m) {
+      return self.onRobot(p_V, q_look, padding_m);
     };
     Clock c = start();
     const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
@@ -390,7 +390,7 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   box.half_extents = held_->half_extents;
   world.setTarget(box);
   world.setCloud(capture->cloud, q);
-  world.attachTarget(q);
+  world.attachTarget(q, true);
   // Place selection (DESIGN §3): the grasp's height above its old surface carried to the spot,
   // the grasp's orientation kept (then turned about the vertical if that has no plan), the
   // object let go a little above the surface.
@@ -407,7 +407,7 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
     Eigen::Isometry3d X = X_place;
     X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_place.linear();
-    if (!world.holding()) world.attachTarget(q);
+    if (!world.holding()) world.attachTarget(q, true);
     task = planner.planPlace(q, X, held_->opening_m, params_.home);
     if (task.ok()) break;
   }

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <set>
 
 #include "scooter/experiment/perceive.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
@@ -93,6 +95,96 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
   // others fail). Floors against regressions; issue 6 owns the execution's success rate.
   EXPECT_GE(planned, 24) << report;
   EXPECT_GE(in_basket, 14) << report;
+}
+
+// Pick and hold (8.3's pick): where along the plan the object leaves the hand, measured with
+// the twin's ground truth (the object's pose in the tcp frame after each step once closed).
+TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
+  PerceiveSession session(wire::projectRoot() / "scenes" / "isolation.xml");
+  const grasping::OurGraspDetector detector;
+  const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
+  const motion::Ur5Ik ik(kinematics);
+  const motion::SelectionParams selection;
+  const auto catalogue = twin::ObjectCatalogue::loadDefault();
+  std::string report;
+  const char* only = std::getenv("HOLD_OBJECTS");
+  const char* vel = std::getenv("HOLD_VEL");
+  for (const auto& object : catalogue.objects()) {
+    if (only && std::string(only).find(object.name) == std::string::npos) continue;
+    PerceiveTrial trial;
+    trial.target = object.name;
+    trial.seed = 77;
+    trial.score = false;
+    const PerceiveReport r = session.run(trial);
+    twin::World& world = session.world();
+    const wire::ArmVector q_now = world.jointState().q_rad;
+    const auto grasps = detector.detect(r.perception.cloud, r.perception.segment_cloud);
+    motion::CollisionWorld collision(kinematics);
+    const motion::OrientedBox target = motion::OrientedBox::aroundSegment(r.perception.segment_cloud);
+    collision.setTarget(target);
+    collision.setCloud(r.perception.cloud, q_now);
+    auto reachable = motion::filterGrasps(grasps, ik, collision, q_now, selection);
+    motion::rankGrasps(&reachable, q_now, r.perception.segment_cloud, r.laser_V.value_or(Eigen::Vector3d::Zero()),
+                       selection);
+    motion::PlannerParams params;
+    params.seed = 77;
+    if (vel) params.max_velocity_radps = std::atof(vel), params.max_acceleration_radps2 = 2 * std::atof(vel);
+    const motion::MotionPlanner planner(ik, collision, params);
+    const motion::TaskPlan plan = planner.planPickAndHold(reachable, q_now, target);
+    if (!plan.ok()) continue;
+    std::string line = "\n  " + object.name + ":";
+    bool closed = false;
+    Eigen::Isometry3d rel0 = Eigen::Isometry3d::Identity();
+    for (const auto& step : plan.steps) {
+      if (step.kind == motion::TaskStep::Kind::kArm) {
+        std::set<std::string> touched;
+        if (closed)
+          world.setObserver([&] { for (const auto& g : world.objectContacts(object.name)) touched.insert(g); }, 0.01);
+        const auto m = world.executeTrajectory(step.trajectory);
+        world.setObserver(nullptr, 0.01);
+        if (m.status != wire::MotionStatus::kSucceeded && step.name != "approach") line += " " + step.name + " stopped;";
+        if (closed) {  // how far the hand tilts from its grasp orientation along the step
+          const Eigen::Matrix3d R0 = kinematics.linkPose("tcp", step.trajectory.points.front().q_rad).linear();
+          double tilt = 0;
+          for (const auto& pt : step.trajectory.points) {
+            const Eigen::Matrix3d R = kinematics.linkPose("tcp", pt.q_rad).linear();
+            const Eigen::Vector3d g0 = R0.transpose() * Eigen::Vector3d::UnitZ(), g = R.transpose() * Eigen::Vector3d::UnitZ();
+            tilt = std::max(tilt, std::acos(std::clamp(g0.dot(g), -1.0, 1.0)) * 180 / M_PI);
+          }
+          char t[64];
+          std::snprintf(t, sizeof t, " %s tilts up to %.0f deg (%zu points);", step.name.c_str(), tilt, step.trajectory.points.size());
+          line += t;
+        }
+        if (!touched.empty()) {
+          line += " " + step.name + " touched";
+          for (const auto& g : touched) line += " " + g;
+          line += ";";
+        }
+      } else {
+        world.runGripper(step.gripper);
+        closed = step.name == "close";
+        rel0 = world.X_WTcp().inverse() * world.objectPose(object.name);
+      }
+      if (closed && step.kind == motion::TaskStep::Kind::kArm) {
+        const Eigen::Isometry3d rel = world.X_WTcp().inverse() * world.objectPose(object.name);
+        char b[128];
+        std::snprintf(b, sizeof b, " %s moved %.3f m turned %.0f deg, width %.3f;", step.name.c_str(),
+                      (rel.translation() - rel0.translation()).norm(),
+                      Eigen::AngleAxisd(rel0.linear().transpose() * rel.linear()).angle() * 180 / M_PI,
+                      world.jointState().gripper_width_m);
+        line += b;
+      }
+    }
+    world.stepFor(3.0);
+    const Eigen::Isometry3d rel = world.X_WTcp().inverse() * world.objectPose(object.name);
+    char b[96];
+    std::snprintf(b, sizeof b, " after 3 s %.3f m", (rel.translation() - rel0.translation()).norm());
+    report += line + b;
+    world.setGripperWidth(0.085);
+    world.stepFor(0.5);
+    world.setArmConfiguration(twin::homeConfiguration());
+  }
+  std::printf("%s\n", report.c_str());
 }
 
 }  // namespace

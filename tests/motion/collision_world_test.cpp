@@ -128,6 +128,33 @@ TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
   EXPECT_FALSE(world.onRobot(wrist, turned, 0.03));
 }
 
+// Held for a drive and a place, the object is carried upright: a configuration that tips it
+// more than held_max_tilt_deg is no better than one that collides.
+TEST(CollisionWorld, AnObjectHeldUprightMayNotBeTippedOver) {
+  const Kinematics k = Kinematics::loadDefault();
+  CollisionWorld world(k);
+  const wire::ArmVector q = home();
+  OrientedBox box;
+  box.X_VB.translation() = k.linkPose("tcp", q).translation();
+  box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
+  world.setTarget(box);
+  world.setCloud({}, q);
+  auto tilted = [&](const wire::ArmVector& at) {
+    const auto hit = world.collision(at, 0.02);
+    return hit && hit->b == "tilted";
+  };
+  wire::ArmVector tipped = q;
+  tipped[4] += 1.3;  // wrist 2: the hand swings the object over
+  const double tip = std::acos(std::abs((k.linkPose("tcp", q).linear().transpose() *
+                                         k.linkPose("tcp", tipped).linear())(2, 2)));
+  ASSERT_GT(tip, 0.9);  // the test's premise: wrist 2 tips the tool here
+  world.attachTarget(q, true);
+  EXPECT_FALSE(tilted(q));
+  EXPECT_TRUE(tilted(tipped));
+  world.attachTarget(q, false);  // dropped into the basket soon: it may tip
+  EXPECT_FALSE(tilted(tipped));
+}
+
 TEST(OrientedBox, FitsARotatedSegment) {
   perception::PointCloud seg;
   const double yaw = 0.4;

@@ -132,6 +132,9 @@ TEST(MotionParams, TheParameterFileLoadsAndBadValuesNameTheField) {
   std::ofstream(bad) << "motion:\n  planner:\n    no_such_key: 1\n";
   EXPECT_THAT([&] { loadMotionParams(bad); },
               ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(":3"), HasSubstr("motion.planner.no_such_key"))));
+  std::ofstream(bad) << "motion:\n  collision:\n    held_padding_m: -0.01\n";
+  EXPECT_THAT([&] { loadMotionParams(bad); },
+              ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("bad_motion.yaml"), HasSubstr("motion.collision.held_padding_m"))));
   std::ofstream(bad) << "motion:\n  planner:\n    basket_rim_V: [1, 2]\n";
   EXPECT_THAT([&] { loadMotionParams(bad); }, ThrowsMessage<std::runtime_error>(HasSubstr("basket_rim_V")));
 }

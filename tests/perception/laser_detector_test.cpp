@@ -116,11 +116,16 @@ TEST(LaserDetector, BrightAreasOnTheRobotItselfAreNotSpots) {
   drawSpots(a, {s1, s2});
   drawSpot(b, on_arm);
   EXPECT_EQ(LaserDetector().compute({a, b}).state, LaserDetection::State::kNotDetected);
-  const auto arm = [&](const Eigen::Vector3d& p_V) { return (p_V - on_arm).norm() < 0.05; };
+  const auto arm = [&](const Eigen::Vector3d& p_V, double pad) { return (p_V - on_arm).norm() < 0.02 + pad; };
   const LaserDetection d = LaserDetector().compute({a, b}, arm);
   ASSERT_EQ(d.state, LaserDetection::State::kConfirming) << d.reason;
   EXPECT_LT((d.spots_V[0] - s1).norm() * (d.spots_V[1] - s1).norm(), 0.005 * 0.03 + 1e-6);
   for (const auto& c : d.candidates) EXPECT_EQ(c.kept, c.sensor == 0) << c.px.transpose();
+  // The arm nearer than the sensor's range (no depth on it): the depth under the bright area is
+  // the floor behind, but the sensor's ray meets the arm on the way.
+  const Eigen::Vector3d arm_above = 0.5 * (Eigen::Vector3d(0.05, 0, 1) + on_arm);
+  const auto arm_in_front = [&](const Eigen::Vector3d& p_V, double pad) { return (p_V - arm_above).norm() < 0.05 + pad; };
+  EXPECT_EQ(LaserDetector().compute({a, b}, arm_in_front).state, LaserDetection::State::kConfirming);
   // Only the robot lit: the reason says so.
   auto c = floorFrame({0.1, 0, 1}, "c");
   drawSpot(c, on_arm);

@@ -21,6 +21,8 @@ struct CollisionWorldParams {
                                       //   state, scooter body, user) are the robot, not obstacles
   double target_padding_m = 0.015;    // cloud points this close to the target's box are the
                                       //   target: the hand may touch it
+  double held_padding_m = 0.02;       // the held object's box grows by this at its sides and top
+  double held_max_tilt_deg = 50;      // held upright: its vertical axis stays this close to vertical
   double min_height_m = 0.02;         // cloud points below this (the floor under the scooter's
                                       //   footprint, noise) are ignored
 };
@@ -57,7 +59,10 @@ class CollisionWorld {
   void setTarget(const OrientedBox& target);
   /// After the grasp: the target's box rides with the tcp as it is at q (fingers closed on it);
   /// it then collides with everything but the gripper.
-  void attachTarget(const wire::ArmVector& q);
+  /// Upright: the held object is to be carried without tipping (holding it for a drive and a
+  /// place): a configuration that tilts its vertical axis more than held_max_tilt_deg is invalid
+  /// ("target / tilted"), as a collision is. The box's z axis is taken as the object's vertical.
+  void attachTarget(const wire::ArmVector& q, bool upright = false);
   void detachTarget();
   bool holding() const;
 

@@ -32,7 +32,8 @@ struct LaserDetectorParams {
                                         //   candidate in every image (nothing to confuse it),
                                         //   or the two beams' spots both in that sensor's image
   double pair_min_m = 0.01;           // the two beams' spots: 3 cm apart on a surface facing
-  double pair_max_m = 0.10;           //   the user, farther apart on slanted surfaces
+  double pair_max_m = 0.10;
+  double robot_padding_m = 0.03;      // a bright area this close to the robot's shapes is the robot           //   the user, farther apart on slanted surfaces
 };
 
 /// A bright area in one IR image.
@@ -68,11 +69,13 @@ class LaserDetector {
   explicit LaserDetector(LaserDetectorParams params = {});
   /// Never throws on bad data: missing depth, NaNs, empty or malformed frames give fewer
   /// candidates and, in the end, kNotDetected with a reason.
-  /// on_robot, if given, tells a position on the robot itself (its arm, the scooter): a bright
-  /// area there is the robot's own pale surface close to a sensor, or a beam the arm is in the way
-  /// of, never the target; such candidates are dropped before the sensors are compared.
-  LaserDetection compute(const std::vector<wire::SensorFrame>& frames,
-                         const std::function<bool(const Eigen::Vector3d&)>& on_robot = {}) const;
+  /// Whether a point in the vehicle frame lies within padding_m of the robot itself.
+  using OnRobot = std::function<bool(const Eigen::Vector3d& p_V, double padding_m)>;
+  /// on_robot, if given, tells the robot's own shapes (its arm, the scooter): a bright area
+  /// whose sensor ray meets the robot before the area's depth, or that lies within
+  /// robot_padding_m of it, is the robot's own pale surface close to the sensor, never the target;
+  /// such candidates are dropped before the sensors are compared.
+  LaserDetection compute(const std::vector<wire::SensorFrame>& frames, const OnRobot& on_robot = {}) const;
   /// The bright areas of one frame (step 1, exposed for tests and images).
   std::vector<SpotCandidate> candidates(const wire::SensorFrame& frame, int sensor) const;
   const LaserDetectorParams& params() const { return params_; }

@@ -92,9 +92,10 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
 
 /// Where the roll-in to `goal` starts: `staging_m` straight back from it, or closer (down to
 /// 0.2 m, in 0.1 m steps) where furniture stands there; the scooter must fit there facing the
-/// goal and roll in touching nothing. The scooter is put back where it was.
+/// goal and roll in touching nothing. With no such point, `staging_m` back all the same and
+/// *rolls_in (if given) false. The scooter is put back where it was.
 Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std::string& carried = "",
-                   const RouteParams& params = {});
+                   const RouteParams& params = {}, bool* rolls_in = nullptr);
 
 /// Drives from where the scooter stands to `goal` (turn, straight legs round the furniture
 /// (planRoute), turn, roll in, align). With no way to the goal's staging point, the user backs

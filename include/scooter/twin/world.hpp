@@ -58,6 +58,8 @@ class World {
   /// `carried` in its hand, if named) and anything else, as "<scooter geom> / <other geom>", or
   /// nothing.
   std::optional<std::string> scooterContact(const std::string& carried = "") const;
+  /// The names of the geoms touching `object` now (as last computed), each once.
+  std::vector<std::string> objectContacts(const std::string& object) const;
   /// A geom's name, or "geom <id> of <body>" for an unnamed one.
   std::string geomName(int geom) const;
   /// A footprint probe: the base put at `pose` (and `carried`, if named, at X_TcpO from the
