@@ -242,7 +242,9 @@ CollisionWorld::CollisionWorld(const Kinematics& k, CollisionWorldParams params)
   wire::requireInRange(params.voxel_m, 1e-3, 0.2, "motion.collision.voxel_m");
   wire::requireInRange(params.self_filter_padding_m, 0, 0.2, "motion.collision.self_filter_padding_m");
   wire::requireInRange(params.target_padding_m, 0, 0.2, "motion.collision.target_padding_m");
-  wire::requireInRange(params.held_padding_m, 0, 0.2, "motion.collision.held_padding_m");
+  wire::requireInRange(params.held_padding_m, 0, std::max(0.0, params.target_padding_m - params.voxel_m / 2),
+                       "motion.collision.held_padding_m (at most target_padding_m - voxel_m / 2: the held box must "
+                       "not meet the cloud kept round its own object)");
   wire::requireInRange(params.min_height_m, 0, 1, "motion.collision.min_height_m");
   wire::requireInRange(params.held_max_tilt_deg, 0, 180, "motion.collision.held_max_tilt_deg");
   impl_ = std::make_unique<Impl>(k, params);

@@ -180,11 +180,12 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
     char b[96];
     std::snprintf(b, sizeof b, " after 3 s %.3f m", (rel.translation() - rel0.translation()).norm());
     report += line + b;
+    std::printf("%s%s\n", line.c_str(), b);
+    std::fflush(stdout);
     world.setGripperWidth(0.085);
     world.stepFor(0.5);
     world.setArmConfiguration(twin::homeConfiguration());
   }
-  std::printf("%s\n", report.c_str());
 }
 
 }  // namespace

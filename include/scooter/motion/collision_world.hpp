@@ -21,7 +21,9 @@ struct CollisionWorldParams {
                                       //   state, scooter body, user) are the robot, not obstacles
   double target_padding_m = 0.015;    // cloud points this close to the target's box are the
                                       //   target: the hand may touch it
-  double held_padding_m = 0.02;       // the held object's box grows by this at its sides and top
+  double held_padding_m = 0.0;        // the held object's box grows by this at its sides and top
+                                      //   (at most target_padding_m - voxel_m / 2: the cloud kept
+                                      //   round it must not touch it as the lift starts)
   double held_max_tilt_deg = 50;      // held upright: its vertical axis stays this close to vertical
   double min_height_m = 0.02;         // cloud points below this (the floor under the scooter's
                                       //   footprint, noise) are ignored
