@@ -247,6 +247,16 @@ void dumpAttempt(const ProtocolOptions& o, int trial, int attempt, const std::st
       if (c.sensor == static_cast<int>(s)) (c.kept ? kept : rejected).push_back(c.px);
     interface::writePng(dir / ("ir_" + f.sensor_name + ".png"), interface::markSpots(f.ir, kept, rejected));
   }
+  // The last capture's laser candidates, for a failed detection's post-mortem.
+  json laser = {{"state", rec.laser.detected() ? "detected" : "not detected"}, {"reason", rec.laser.reason},
+                {"candidates", json::array()}};
+  for (const auto& c : rec.laser.candidates)
+    laser["candidates"].push_back({{"sensor", c.sensor < static_cast<int>(r.frames.size()) ? r.frames[c.sensor].sensor_name : "?"},
+                                   {"px", {c.px.x(), c.px.y()}}, {"peak", c.peak}, {"contrast", c.contrast},
+                                   {"area_px", c.area_px}, {"has_depth", c.has_depth},
+                                   {"p_V", {c.p_V.x(), c.p_V.y(), c.p_V.z()}}, {"on_robot", c.on_robot},
+                                   {"kept", c.kept}});
+  std::ofstream(dir / "laser.json") << laser.dump(2) << "\n";
   if (rec.segment_cloud && !rec.segment_cloud->empty()) perception::savePcd(dir / "segment.pcd", *rec.segment_cloud);
   if (!rec.candidates.empty()) grasping::writeJson(dir / "grasps.json", rec.candidates);
   if (!r.dsar.data.empty()) interface::writePng(dir / "dsar.png", r.dsar);
@@ -342,15 +352,18 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
 }
 
 /// Where the user parks to reach p_W on `surface` (twin::reachParking), with the person's
-/// parking error drawn from the trial's generator.
+/// parking error drawn from the trial's generator, where they can also point at what they want
+/// (`object`, or the spot p_W; twin::reachParkingInSight).
 twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
-                         const ProtocolOptions& o, std::mt19937_64& rng, const std::string& carried = "") {
+                         const ProtocolOptions& o, std::mt19937_64& rng, const std::string& carried = "",
+                         const std::string& object = "") {
   std::normal_distribution<double> parking(0.0, 1.0);
   Eigen::Vector3d error;
   error.x() = o.parking_sigma_m * parking(rng);
   error.y() = o.parking_sigma_m * parking(rng);
   error.z() = o.parking_sigma_rad * parking(rng);
-  return twin::reachParking(world, surface, p_W, error, carried);
+  return twin::reachParkingInSight(world, surface, p_W, error, carried,
+                                   [&](twin::World& w) { return twin::canPoint(w, p_W, object); });
 }
 
 /// 8.2: where the objects go on a surface, from its front edge: within the arm's reach of a
@@ -409,7 +422,7 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     world.setBasePose(start);
     world.stepFor(0.2);
     const twin::Surface& surface = s.scene->surface(surface_of[object]);
-    const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(), o, rng);
+    const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(), o, rng, "", object);
     const twin::DriveResult drive = twin::driveTo(world, goal);
     for (int k = 0; k < o.attempts_per_task; ++k) {
       VideoOfAttempt video(o, robot, t, n, object);
@@ -523,16 +536,6 @@ std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Su
   return std::nullopt;
 }
 
-/// Whether the user's beam, pointed from the hand at p_W, lands there (nothing in the way).
-bool beamReaches(twin::World& world, const Eigen::Vector3d& p_W) {
-  const int lit = world.laserBeamsLit();
-  world.aimLaserAt(p_W, 1);
-  const auto hits = world.laserHits();
-  const bool reaches = !hits.empty() && (hits.front().p_W - p_W).norm() < 0.02;
-  world.setLaserBeams(lit);
-  return reaches;
-}
-
 /// The nearest other object on the same surface closer than `gap_m` to `target` (their boxes'
 /// centres' horizontal distance less the two half diagonals), or "".
 std::string blockingNeighbour(const twin::World& world, const std::string& target, const std::vector<std::string>& objects,
@@ -621,8 +624,9 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     held_back_what = what;
     held_back_word = word;
   };
-  auto drive = [&](const twin::Surface& surface, const Eigen::Vector3d& p_W, const std::string& carried) {
-    return twin::driveTo(world, parkingGoal(world, surface, p_W, o, rng, carried), {}, carried);
+  auto drive = [&](const twin::Surface& surface, const Eigen::Vector3d& p_W, const std::string& carried,
+                   const std::string& seen = "") {
+    return twin::driveTo(world, parkingGoal(world, surface, p_W, o, rng, carried, seen), {}, carried);
   };
 
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -664,7 +668,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     // To the object, from Start Point 2.
     world.setBasePose(start);
     world.stepFor(0.2);
-    twin::DriveResult to_object = drive(from, world.objectPose(object).translation(), "");
+    twin::DriveResult to_object = drive(from, world.objectPose(object).translation(), "", object);
     // One pick-and-hold of `thing` (manual selection), judged; a hand that holds the wrong thing
     // is emptied.
     auto holdAttempt = [&](const std::string& thing) {
@@ -761,7 +765,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
         // The beam could not be made to land on the spot from where the scooter stands (an
         // object in the way): the user points at another free spot there, one the beam reaches.
         if (!placed && spot && prec.failure == workflow::Failure::kDetectLaser && !user.lastAim().on_target)
-          if (auto other = freeSpot(world, to, object, names, rng, [&](const Eigen::Vector3d& p) { return beamReaches(world, p); }))
+          if (auto other = freeSpot(world, to, object, names, rng, [&](const Eigen::Vector3d& p) { return twin::canPoint(world, p); }))
             spot = other;
         std::snprintf(what, sizeof what, "trial %d/%d  %s onto %s%s", t + 1, o.trials, object.c_str(), to.name.c_str(),
                       k ? " (again)" : "");

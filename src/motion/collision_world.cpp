@@ -259,6 +259,12 @@ bool CollisionWorld::onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& 
   return impl_->onRobot(impl_->linkPoses(q, 0.0425), p_V, padding_m);
 }
 
+std::function<bool(const Eigen::Vector3d&, double)> CollisionWorld::onRobotAt(const wire::ArmVector& q) const {
+  return [w = impl_.get(), X = impl_->linkPoses(q, 0.0425)](const Eigen::Vector3d& p_V, double padding_m) {
+    return w->onRobot(X, p_V, padding_m);
+  };
+}
+
 void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now) {
   Impl& w = *impl_;
   const double pad = w.params.self_filter_padding_m;

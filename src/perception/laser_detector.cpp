@@ -143,9 +143,10 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
   };
   std::vector<const SpotCandidate*> placed;
   int robot = 0;
-  for (const auto& c : result.candidates) {
+  for (auto& c : result.candidates) {
     if (!c.has_depth || !c.p_V.allFinite()) continue;
-    if (on_robot && rayMeetsRobot(c)) ++robot;
+    c.on_robot = on_robot && rayMeetsRobot(c);
+    if (c.on_robot) ++robot;
     else placed.push_back(&c);
   }
   if (placed.empty()) {
@@ -183,11 +184,19 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
     auto position = [](const Cluster& c) { return Eigen::Vector3d(c.sum / c.members); };
     if (groups == 1) {
       supported.emplace_back(static_cast<int>(clusters[0].sensors.size()), position(clusters[0]));
-    } else if (groups == 2 && clusters[0].sensors.size() == 1 && clusters[0].sensors == clusters[1].sensors) {
-      // Both beams in the one image that sees them, at their spacing: the confirming pair.
-      const double d = (position(clusters[0]) - position(clusters[1])).norm();
-      if (d >= params_.pair_min_m && d <= params_.pair_max_m)
-        for (const Cluster& c : clusters) supported.emplace_back(1, position(c));
+    } else {
+      // Both beams in the one image that sees them, at their spacing: the confirming pair (the
+      // paper's potential location), when it is the only such pair. Lone bright areas in other
+      // images (a saturated dot on a pale floor close in) are no pair and do not confuse it.
+      std::vector<std::pair<int, int>> pairs;
+      for (int a = 0; a < groups; ++a)
+        for (int b = a + 1; b < groups; ++b) {
+          if (clusters[a].sensors.size() != 1 || clusters[a].sensors != clusters[b].sensors) continue;
+          const double d = (position(clusters[a]) - position(clusters[b])).norm();
+          if (d >= params_.pair_min_m && d <= params_.pair_max_m) pairs.emplace_back(a, b);
+        }
+      if (pairs.size() == 1)
+        for (int c : {pairs[0].first, pairs[0].second}) supported.emplace_back(1, position(clusters[c]));
     }
   }
   if (supported.empty()) {

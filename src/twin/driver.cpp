@@ -131,6 +131,22 @@ Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d&
   return goal;
 }
 
+Pose2d reachParkingInSight(World& world, const Surface& surface, const Eigen::Vector3d& p_W,
+                           const Eigen::Vector3d& error_m_rad, const std::string& carried,
+                           const std::function<bool(World&)>& sees, double max_shift_m) {
+  const Pose2d was = world.basePose();
+  const Pose2d unmoved = reachParking(world, surface, p_W, error_m_rad, carried);
+  for (int k = 0; 0.15 * ((k + 1) / 2) <= max_shift_m + 1e-9; ++k) {
+    const double shift = 0.15 * ((k + 1) / 2) * (k % 2 ? 1 : -1);  // 0, +0.15, -0.15, +0.3, ...
+    const Pose2d goal = k == 0 ? unmoved : reachParking(world, surface, p_W, error_m_rad + Eigen::Vector3d(shift, 0, 0), carried);
+    world.setBasePose(goal);
+    const bool seen = sees(world);
+    world.setBasePose(was);
+    if (seen) return goal;
+  }
+  return unmoved;
+}
+
 DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, const std::string& carried) {
   DriveResult result;
   const double t0 = world.time_s();

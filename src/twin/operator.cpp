@@ -4,6 +4,31 @@
 
 namespace scooter::twin {
 
+bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object) {
+  const int lit = world.laserBeamsLit();
+  std::vector<Eigen::Vector3d> aims{p_W};
+  int body = -1;
+  if (!object.empty()) {
+    const SceneObject& o = world.scene().object(object);
+    body = o.body;
+    const Eigen::Isometry3d X_WO = world.objectPose(object);
+    const Eigen::Vector3d half = 0.5 * o.spec.size_m;
+    aims = {X_WO.translation()};
+    for (const Eigen::Vector3d& d : {Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(-0.3, 0, 0), Eigen::Vector3d(0, 0.3, 0),
+                                     Eigen::Vector3d(0, -0.3, 0), Eigen::Vector3d(0, 0, 0.3)})
+      aims.push_back(X_WO * Eigen::Vector3d(d.cwiseProduct(half)));
+  }
+  bool reaches = false;
+  for (const auto& aim : aims) {
+    world.aimLaserAt(aim, 1);
+    const auto hits = world.laserHits();
+    reaches = !hits.empty() && (body >= 0 ? hits.front().body == body : (hits.front().p_W - aim).norm() < 0.02);
+    if (reaches) break;
+  }
+  world.setLaserBeams(lit);
+  return reaches;
+}
+
 Operator::Operator(std::uint64_t seed, OperatorParams params) : params_(params), rng_(seed) {}
 
 std::vector<LaserHit> Operator::point(World& world, const Eigen::Vector3d& aimed_W,

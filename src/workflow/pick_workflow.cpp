@@ -94,10 +94,7 @@ class PickWorkflow::Attempt {
     if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not aim"), std::nullopt;
     // A bright area on the robot itself (its pale arm close to a sensor) is never the spot.
     const motion::CollisionWorld self(flow_.kinematics_, flow_.params_.motion.collision);
-    const wire::ArmVector q_look = robot_.jointState().q_rad;
-    const auto on_robot = [&](const Eigen::Vector3d& p_V, double padding_m) {
-      return self.onRobot(p_V, q_look, padding_m);
-    };
+    const auto on_robot = self.onRobotAt(robot_.jointState().q_rad);
     Clock c = start();
     const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
     finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");

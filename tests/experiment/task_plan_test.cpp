@@ -21,47 +21,65 @@
 namespace scooter::experiment {
 namespace {
 
+// The stack's motion stage for one object alone on the isolation table, perceived with seed 77:
+// grasps detected, filtered (collision-free IK), ranked, and a pick planned (dropped in the
+// basket, or held when `hold`).
+struct PlannedPick {
+  std::vector<grasping::Grasp> grasps;
+  std::vector<motion::ReachableGrasp> reachable;
+  std::vector<motion::RejectedGrasp> rejected;
+  motion::TaskPlan plan;
+  double compute_ms = 0;  // filter + rank + plan
+};
+
+PlannedPick planPick(PerceiveSession& session, const std::string& object, bool hold,
+                     motion::PlannerParams params = {}) {
+  static const grasping::OurGraspDetector detector;
+  static const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
+  static const motion::Ur5Ik ik(kinematics);
+  const motion::SelectionParams selection;
+  PerceiveTrial trial;
+  trial.target = object;
+  trial.seed = 77;
+  trial.score = false;
+  const PerceiveReport r = session.run(trial);
+  const wire::ArmVector q_now = session.world().jointState().q_rad;
+  PlannedPick out;
+  out.grasps = detector.detect(r.perception.cloud, r.perception.segment_cloud);
+  const auto started = std::chrono::steady_clock::now();
+  motion::CollisionWorld collision(kinematics);
+  const motion::OrientedBox target = motion::OrientedBox::aroundSegment(r.perception.segment_cloud);
+  collision.setTarget(target);
+  collision.setCloud(r.perception.cloud, q_now);
+  out.reachable = motion::filterGrasps(out.grasps, ik, collision, q_now, selection, &out.rejected);
+  motion::rankGrasps(&out.reachable, q_now, r.perception.segment_cloud, r.laser_V.value_or(Eigen::Vector3d::Zero()),
+                     selection);
+  params.seed = 77;
+  const motion::MotionPlanner planner(ik, collision, params);
+  out.plan = hold ? planner.planPickAndHold(out.reachable, q_now, target)
+                  : planner.planPickAndDrop(out.reachable, q_now, target);
+  out.compute_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
 TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
   PerceiveSession session(wire::projectRoot() / "scenes" / "isolation.xml");
-  const grasping::OurGraspDetector detector;
-  const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
-  const motion::Ur5Ik ik(kinematics);
-  const motion::SelectionParams selection;
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
   int planned = 0, in_basket = 0;
   std::vector<double> compute_ms;
   std::string report;
   for (const auto& object : catalogue.objects()) {
-    PerceiveTrial trial;
-    trial.target = object.name;
-    trial.seed = 77;
-    trial.score = false;
-    const PerceiveReport r = session.run(trial);
+    const PlannedPick pick = planPick(session, object.name, false);
+    const motion::TaskPlan& plan = pick.plan;
+    const auto& reachable = pick.reachable;
     twin::World& world = session.world();
-    const wire::ArmVector q_now = world.jointState().q_rad;
-    const auto grasps = detector.detect(r.perception.cloud, r.perception.segment_cloud);
-
-    // The stack's motion stage: collision world, filter, rank, plan.
-    const auto started = std::chrono::steady_clock::now();
-    motion::CollisionWorld collision(kinematics);
-    const motion::OrientedBox target = motion::OrientedBox::aroundSegment(r.perception.segment_cloud);
-    collision.setTarget(target);
-    collision.setCloud(r.perception.cloud, q_now);
-    std::vector<motion::RejectedGrasp> rejected;
-    auto reachable = motion::filterGrasps(grasps, ik, collision, q_now, selection, &rejected);
-    motion::rankGrasps(&reachable, q_now, r.perception.segment_cloud, r.laser_V.value_or(Eigen::Vector3d::Zero()),
-                       selection);
-    motion::PlannerParams params;
-    params.seed = 77;
-    const motion::MotionPlanner planner(ik, collision, params);
-    const motion::TaskPlan plan = planner.planPickAndDrop(reachable, q_now, target);
-    compute_ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    compute_ms.push_back(pick.compute_ms);
     char line[256];
     if (!plan.ok()) {
       std::snprintf(line, sizeof line, "\n  %s: no plan (%zu grasps, %zu reachable; %s)", object.name.c_str(),
-                    grasps.size(), reachable.size(), plan.detail.c_str());
+                    pick.grasps.size(), reachable.size(), plan.detail.c_str());
       report += line;
-      if (!rejected.empty()) report += "; the filter's last: " + rejected.back().reason;
+      if (!pick.rejected.empty()) report += "; the filter's last: " + pick.rejected.back().reason;
       continue;
     }
     ++planned;
@@ -101,37 +119,19 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
 // the twin's ground truth (the object's pose in the tcp frame after each step once closed).
 TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
   PerceiveSession session(wire::projectRoot() / "scenes" / "isolation.xml");
-  const grasping::OurGraspDetector detector;
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
-  const motion::Ur5Ik ik(kinematics);
-  const motion::SelectionParams selection;
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
   std::string report;
+  int planned = 0, held = 0;  // held: within 3 cm of where it was grasped, 3 s after the stow
   const char* only = std::getenv("HOLD_OBJECTS");
   const char* vel = std::getenv("HOLD_VEL");
   for (const auto& object : catalogue.objects()) {
     if (only && std::string(only).find(object.name) == std::string::npos) continue;
-    PerceiveTrial trial;
-    trial.target = object.name;
-    trial.seed = 77;
-    trial.score = false;
-    const PerceiveReport r = session.run(trial);
-    twin::World& world = session.world();
-    const wire::ArmVector q_now = world.jointState().q_rad;
-    const auto grasps = detector.detect(r.perception.cloud, r.perception.segment_cloud);
-    motion::CollisionWorld collision(kinematics);
-    const motion::OrientedBox target = motion::OrientedBox::aroundSegment(r.perception.segment_cloud);
-    collision.setTarget(target);
-    collision.setCloud(r.perception.cloud, q_now);
-    auto reachable = motion::filterGrasps(grasps, ik, collision, q_now, selection);
-    motion::rankGrasps(&reachable, q_now, r.perception.segment_cloud, r.laser_V.value_or(Eigen::Vector3d::Zero()),
-                       selection);
     motion::PlannerParams params;
-    params.seed = 77;
     if (vel) params.max_velocity_radps = std::atof(vel), params.max_acceleration_radps2 = 2 * std::atof(vel);
-    const motion::MotionPlanner planner(ik, collision, params);
-    const motion::TaskPlan plan = planner.planPickAndHold(reachable, q_now, target);
+    const motion::TaskPlan plan = planPick(session, object.name, true, params).plan;
     if (!plan.ok()) continue;
+    twin::World& world = session.world();
     std::string line = "\n  " + object.name + ":";
     bool closed = false;
     Eigen::Isometry3d rel0 = Eigen::Isometry3d::Identity();
@@ -180,12 +180,15 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
     char b[96];
     std::snprintf(b, sizeof b, " after 3 s %.3f m", (rel.translation() - rel0.translation()).norm());
     report += line + b;
+    ++planned;
+    held += (rel.translation() - rel0.translation()).norm() < 0.03;
     std::printf("%s%s\n", line.c_str(), b);
     std::fflush(stdout);
     world.setGripperWidth(0.085);
     world.stepFor(0.5);
     world.setArmConfiguration(twin::homeConfiguration());
   }
+  std::printf("planned %d, held after the stow %d\n", planned, held);
 }
 
 }  // namespace

@@ -126,6 +126,12 @@ TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
   wire::ArmVector turned = home();
   turned[0] += 1.2;
   EXPECT_FALSE(world.onRobot(wrist, turned, 0.03));
+  // The many-point form (link poses computed once) answers alike.
+  const auto at_home = world.onRobotAt(home()), at_turned = world.onRobotAt(turned);
+  EXPECT_TRUE(at_home(wrist, 0.03));
+  EXPECT_TRUE(at_home(hand, 0.03));
+  EXPECT_FALSE(at_home(Eigen::Vector3d(0, 1.5, 0.8), 0.03));
+  EXPECT_FALSE(at_turned(wrist, 0.03));
 }
 
 // Held for a drive and a place, the object is carried upright: a configuration that tips it

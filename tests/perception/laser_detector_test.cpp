@@ -98,7 +98,12 @@ TEST(LaserDetector, BothBeamsOnlyOneSensorSeesAreConfirming) {
   const LaserDetection d = LaserDetector().compute({a, b});
   ASSERT_EQ(d.state, LaserDetection::State::kConfirming) << d.reason;
   EXPECT_EQ(d.support, (std::vector<int>{1, 1}));
-  // Two spots, each in a different image, are glints (above), and a third spot is a confusion.
+  // A lone bright area in another image is no pair: it does not confuse the one pair.
+  auto lone = b;
+  drawSpot(lone, {0.17, -0.08, 0});
+  EXPECT_EQ(LaserDetector().compute({a, lone}).state, LaserDetection::State::kConfirming);
+  // Two spots, each in a different image, are glints (above), and a third spot at the beams'
+  // spacing makes two pairs: a confusion.
   auto c = floorFrame({0, 0, 1}, "c");
   drawSpots(c, {s1, s2, {0.0, 0.08, 0}});
   EXPECT_EQ(LaserDetector().compute({c, b}).state, LaserDetection::State::kNotDetected);
@@ -113,10 +118,15 @@ TEST(LaserDetector, BothBeamsOnlyOneSensorSeesAreConfirming) {
 TEST(LaserDetector, BrightAreasOnTheRobotItselfAreNotSpots) {
   const Eigen::Vector3d s1(0.0, 0.0, 0), s2(0.03, 0.0, 0), on_arm(0.17, 0.09, 0);
   auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.05, 0, 1}, "b");
-  drawSpots(a, {s1, s2});
-  drawSpot(b, on_arm);
-  EXPECT_EQ(LaserDetector().compute({a, b}).state, LaserDetection::State::kNotDetected);
   const auto arm = [&](const Eigen::Vector3d& p_V, double pad) { return (p_V - on_arm).norm() < 0.02 + pad; };
+  // Aiming: the one beam in one image and the arm's patch in another disagree, unless the patch
+  // is known for the robot.
+  auto aiming = a;
+  drawSpot(aiming, s1);
+  drawSpot(b, on_arm);
+  EXPECT_EQ(LaserDetector().compute({aiming, b}).state, LaserDetection::State::kNotDetected);
+  EXPECT_EQ(LaserDetector().compute({aiming, b}, arm).state, LaserDetection::State::kAiming);
+  drawSpots(a, {s1, s2});
   const LaserDetection d = LaserDetector().compute({a, b}, arm);
   ASSERT_EQ(d.state, LaserDetection::State::kConfirming) << d.reason;
   EXPECT_LT((d.spots_V[0] - s1).norm() * (d.spots_V[1] - s1).norm(), 0.005 * 0.03 + 1e-6);

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "scooter/twin/driver.hpp"
 #include "scooter/twin/object_catalogue.hpp"
+#include "scooter/twin/operator.hpp"
 #include "scooter/wire/paths.hpp"
 
 namespace scooter::twin {
@@ -75,6 +77,48 @@ TEST(Driver, ParksInFrontOfEverySurfaceFromStartPoint1) {
     const Pose2d later = world.basePose();
     EXPECT_LT(std::hypot(later.x_m - end.x_m, later.y_m - end.y_m), 0.002);
   }
+}
+
+// A person parks where they can also point at the object: with a tall box between the user's
+// hand and a can, they stop further along the table's edge, from where the beam reaches it.
+TEST(Driver, TheUserParksWhereTheBeamReachesTheObject) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml",
+                                      {catalogue.get("soda_can"), catalogue.get("cracker_box")});
+  World world(scene);
+  const Surface& table = scene->surface("table73");
+  const double y_can = -table.half_extent_m.y() + 0.25;
+  world.placeOnSurface("soda_can", table, 0.0, y_can, 0.0);
+  world.forward();
+  const Eigen::Vector3d p_W = world.objectPose("soda_can").translation();
+  const Pose2d plain = reachParking(world, table, p_W);
+  world.setBasePose(plain);
+  ASSERT_TRUE(canPoint(world, p_W, "soda_can"));
+  // The box 17 cm before the can on the beam's line, edge-on to the user (6 cm wide): a person
+  // sees past it from a little further along.
+  const Eigen::Vector3d hand_S = table.X_WS.inverse() * world.laserHandPosition_W();
+  const Eigen::Vector2d towards = (hand_S.head<2>() - Eigen::Vector2d(0.0, y_can)).normalized();
+  const Eigen::Vector2d box = Eigen::Vector2d(0.0, y_can) + 0.17 * towards;
+  world.placeOnSurface("cracker_box", table, box.x(), box.y(), std::atan2(towards.y(), towards.x()) + M_PI / 2);
+  world.forward();
+  ASSERT_FALSE(canPoint(world, p_W, "soda_can"));
+
+  const Pose2d start = scene->startPoint("start_point_1").value();
+  world.setBasePose(start);
+  const auto sees = [&](World& w) { return canPoint(w, p_W, "soda_can"); };
+  const Pose2d goal = reachParkingInSight(world, table, p_W, Eigen::Vector3d::Zero(), "", sees);
+  const Pose2d after = world.basePose();
+  EXPECT_EQ(std::tie(after.x_m, after.y_m, after.yaw_rad), std::tie(start.x_m, start.y_m, start.yaw_rad));
+  EXPECT_GT(std::hypot(goal.x_m - plain.x_m, goal.y_m - plain.y_m), 0.1);
+  world.setBasePose(goal);
+  EXPECT_TRUE(canPoint(world, p_W, "soda_can"));
+  EXPECT_FALSE(world.scooterContact());
+  // Nothing in the way: the plain pose.
+  world.placeOnSurface("cracker_box", table, 0.6, y_can, 0.0);
+  world.forward();
+  world.setBasePose(start);
+  const Pose2d free = reachParkingInSight(world, table, p_W, Eigen::Vector3d::Zero(), "", sees);
+  EXPECT_NEAR(std::hypot(free.x_m - plain.x_m, free.y_m - plain.y_m), 0.0, 1e-9);
 }
 
 TEST(Driver, TheClearStandoffTouchesNothingAndACloserOneDoes) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +58,9 @@ class CollisionWorld {
   /// Whether a point lies on the robot (within padding_m of the arm at q, its open hand, the
   /// scooter or its user): the self filter's test.
   bool onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q, double padding_m) const;
+  /// The same test for many points with the arm fixed at q: the link poses are computed once.
+  /// The returned function refers to this world, which must outlive it.
+  std::function<bool(const Eigen::Vector3d& p_V, double padding_m)> onRobotAt(const wire::ArmVector& q) const;
   /// The object to grasp: the hand may touch it; call before setCloud.
   void setTarget(const OrientedBox& target);
   /// After the grasp: the target's box rides with the tcp as it is at q (fingers closed on it);

@@ -31,6 +31,7 @@ struct LaserDetectorParams {
   bool accept_single_if_unique = true;  // a spot only one sensor sees, when it is the only
                                         //   candidate in every image (nothing to confuse it),
                                         //   or the two beams' spots both in that sensor's image
+                                        //   the only pair at the beams' spacing in any image
   double pair_min_m = 0.01;           // the two beams' spots: 3 cm apart on a surface facing
   double pair_max_m = 0.10;
   double robot_padding_m = 0.03;      // a bright area this close to the robot's shapes is the robot           //   the user, farther apart on slanted surfaces
@@ -45,6 +46,7 @@ struct SpotCandidate {
   int area_px = 0;
   bool has_depth = false;
   Eigen::Vector3d p_V = Eigen::Vector3d::Zero();
+  bool on_robot = false;         // its sensor ray or its position meets the robot: dropped
   bool kept = false;             // part of a spot the detection returned
 };
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,15 @@ double clearStandoff(World& world, const Surface& surface, double x_along_m, dou
 Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& error_m_rad = Eigen::Vector3d::Zero(),
                     const std::string& carried = "");
+
+/// reachParking, moved along the surface's edge (0.15 m steps, nearest first, at most
+/// max_shift_m) to the first pose from where `sees` holds, evaluated with the scooter put there
+/// (a person parks where they can also point at what they want: the arm at home, the scooter's
+/// posts or another object may stand in the beam's way). The unmoved pose when none does; the
+/// base is put back where it was.
+Pose2d reachParkingInSight(World& world, const Surface& surface, const Eigen::Vector3d& p_W,
+                           const Eigen::Vector3d& error_m_rad, const std::string& carried,
+                           const std::function<bool(World&)>& sees, double max_shift_m = 0.45);
 
 /// A way for the scooter (arm as it is, `carried` in the hand) from `from` to `to`'s position,
 /// then turning to `to`'s heading, that touches nothing: the direct leg if it is free, else an

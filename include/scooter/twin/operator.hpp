@@ -26,6 +26,11 @@ struct Aim {
   int tries = 0;
 };
 
+/// Whether the user, from where the scooter stands, can point the beam at `p_W`: its first hit
+/// is on `object`'s body when one is named (the centre or one of a few points around it a person
+/// would aim at), else within 2 cm of p_W. No jitter; the lit beams are left as they were.
+bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object = "");
+
 class Operator {
  public:
   explicit Operator(std::uint64_t seed, OperatorParams params = {});
