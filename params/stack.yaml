@@ -9,6 +9,8 @@ perception:
     background_sigma_px: 8.0
     min_contrast: 40           # grey levels above the local background, at least, and
     min_contrast_fraction: 0.6 #   this fraction of the headroom to saturation
+    min_headroom: 80           # a background within this of saturation is washed out:
+    washed_out_min_area_px: 15 #   a spot there must be this large (saturated dots merge)
     min_peak: 250              # the spot saturates the IR camera
     min_area_px: 6
     max_area_px: 200

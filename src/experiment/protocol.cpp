@@ -105,8 +105,8 @@ struct Worker {
 class Sink {
  public:
   Sink(const std::filesystem::path& file, const std::function<void(const std::string&)>& progress,
-       int expected_attempts)
-      : out_(file, std::ios::app), progress_(progress), expected_(expected_attempts),
+       int expected_attempts, int expected_tasks = 0)
+      : out_(file, std::ios::app), progress_(progress), expected_(expected_attempts), expected_tasks_(expected_tasks),
         started_(std::chrono::steady_clock::now()) {}
 
   void write(const json& line, const PickJudgement& judged, const std::string& what,
@@ -118,7 +118,12 @@ class Sink {
     summary.detected += judged.detected;
     summary.grasped += judged.grasped;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    const double to_go = elapsed / summary.attempts * std::max(0, expected_ - summary.attempts);
+    // By tasks where the lines mark them (retries and moved neighbours make a task's attempts
+    // vary), else by attempts.
+    tasks_done_ += line.value("task_done", false);
+    const double to_go = expected_tasks_ > 0 && tasks_done_ > 0
+                             ? elapsed / tasks_done_ * std::max(0, expected_tasks_ - tasks_done_)
+                             : elapsed / summary.attempts * std::max(0, expected_ - summary.attempts);
     char text[320];
     std::snprintf(text, sizeof text, "%-44s %-13s grasp SR %d/%d  %.0f s elapsed, ~%.0f s to go", what.c_str(),
                   judged.grasped ? success : workflow::name(judged.failure), summary.grasped,
@@ -131,7 +136,7 @@ class Sink {
   std::mutex mutex_;
   std::ofstream out_;
   const std::function<void(const std::string&)>& progress_;
-  int expected_;
+  int expected_, expected_tasks_, tasks_done_ = 0;
   std::chrono::steady_clock::time_point started_;
 };
 
@@ -527,9 +532,12 @@ std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Su
     bool free = true;
     for (const auto& other : others) {
       if (other == object) continue;
+      // Objects standing on this surface (not on the shelf above or below it), by footprint.
       const Eigen::Vector3d q = world.objectPose(other).translation();
-      const double r = 0.5 * scene.object(other).spec.size_m.norm();
-      if ((q - p_W).head<2>().norm() < radius + r + 0.03 && std::abs(q.z() - p_W.z()) < 0.4) free = false;
+      const double dz = q.z() - p_W.z();
+      if (dz < -0.05 || dz > 0.25) continue;
+      const Eigen::Vector3d extent = world.objectPose(other).linear().cwiseAbs() * scene.object(other).spec.size_m;
+      if ((q - p_W).head<2>().norm() < radius + 0.5 * extent.head<2>().norm() + 0.03) free = false;
     }
     if (free && (!seen || seen(p_W))) return p_W;
   }
@@ -841,7 +849,8 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
   const int tasks = o.tasks_per_trial > 0 ? o.tasks_per_trial : insitu ? 10 : 28;
   const int per_trial = isolation ? o.objects_per_trial * 6 / 5 : insitu ? tasks * 13 / 10 : pnp ? tasks * 5 / 2 : 2;
   const int expected = static_cast<int>(pending.size()) * std::max(1, per_trial);
-  auto sink = std::make_unique<Sink>(file, progress, expected);
+  auto sink = std::make_unique<Sink>(file, progress, expected,
+                                     insitu || pnp ? static_cast<int>(pending.size()) * tasks : 0);
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};

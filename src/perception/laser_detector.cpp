@@ -40,6 +40,10 @@ LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
   positive(params_.background_sigma_px, "background_sigma_px");
   positive(params_.min_contrast, "min_contrast");
   wire::requireInRange(params_.min_contrast_fraction, 0, 1, "perception.laser.min_contrast_fraction");
+  wire::requireInRange(params_.min_headroom, 0, 255, "perception.laser.min_headroom");
+  if (params_.washed_out_min_area_px < 0)
+    throw std::invalid_argument("perception.laser.washed_out_min_area_px = " +
+                                std::to_string(params_.washed_out_min_area_px) + "; must be >= 0");
   positive(params_.agree_m, "agree_m");
   positive(params_.pair_max_m, "pair_max_m");
   wire::requireInRange(params_.robot_padding_m, 0, 0.2, "perception.laser.robot_padding_m");
@@ -97,6 +101,10 @@ std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& fr
     const int area = stats.at<int>(l, cv::CC_STAT_AREA);
     if (area < params_.min_area_px || area > params_.max_area_px || sw[l] <= 0) continue;
     if (raw_peak[l] < params_.min_peak) continue;
+    // Washed out around it: a few saturated dots merged, unless the area is a spot's size there.
+    const int cu = stats.at<int>(l, cv::CC_STAT_LEFT) + stats.at<int>(l, cv::CC_STAT_WIDTH) / 2;
+    const int cv_ = stats.at<int>(l, cv::CC_STAT_TOP) + stats.at<int>(l, cv::CC_STAT_HEIGHT) / 2;
+    if (255.0 - background.at<float>(cv_, cu) < params_.min_headroom && area < params_.washed_out_min_area_px) continue;
     SpotCandidate c;
     c.sensor = sensor;
     c.px = Eigen::Vector2d(su[l] / sw[l], sv[l] / sw[l]);

@@ -38,6 +38,8 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
                    {"background_sigma_px", field(&l.background_sigma_px)},
                    {"min_contrast", field(&l.min_contrast)},
                    {"min_contrast_fraction", field(&l.min_contrast_fraction)},
+                   {"min_headroom", field(&l.min_headroom)},
+                   {"washed_out_min_area_px", field(&l.washed_out_min_area_px)},
                    {"min_peak", field(&l.min_peak)},
                    {"accept_single_if_unique", field(&l.accept_single_if_unique)},
                    {"min_area_px", field(&l.min_area_px)},

@@ -142,6 +142,28 @@ TEST(LaserDetector, BrightAreasOnTheRobotItselfAreNotSpots) {
   EXPECT_THAT(LaserDetector().compute({c}, arm).reason, testing::HasSubstr("only on the robot itself"));
 }
 
+// A pale floor close to a sensor, lit by its own dot pattern, is nearly saturated: a few
+// saturated dots merge into a small bright area there, which is no candidate; a close spot's
+// large one is.
+TEST(LaserDetector, ASmallBrightAreaInAWashedOutRegionIsNoCandidate) {
+  auto a = floorFrame({0, 0, 1}, "a");  // the pale floor on the left, a dark one on the right
+  for (int v = 0; v < a.ir.height_px; ++v)
+    for (int u = 0; u < a.ir.width_px; ++u) a.ir.at(u, v) = u < 80 ? 215 : 40;
+  for (int u = 68; u < 72; ++u)  // four by three saturated pixels: merged dots
+    for (int v = 50; v < 53; ++v) a.ir.at(u, v) = 255;
+  LaserDetectorParams lenient;
+  lenient.min_headroom = 0;
+  const auto merged = LaserDetector(lenient).compute({a}).candidates;
+  ASSERT_EQ(merged.size(), 1u);
+  ASSERT_LT(merged[0].area_px, LaserDetectorParams().washed_out_min_area_px);
+  const LaserDetection d = LaserDetector().compute({a});
+  EXPECT_EQ(d.state, LaserDetection::State::kNotDetected);
+  EXPECT_TRUE(d.candidates.empty());
+  for (int u = 64; u < 72; ++u)  // a close spot: eight by six
+    for (int v = 48; v < 54; ++v) a.ir.at(u, v) = 255;
+  EXPECT_EQ(LaserDetector().compute({a}).state, LaserDetection::State::kAiming);
+}
+
 TEST(LaserDetector, BadInputsAreNotDetectedNeverACrash) {
   const Eigen::Vector3d spot(0.05, 0.02, 0);
   auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.04, 0.03, 1}, "b");

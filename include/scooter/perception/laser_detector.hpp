@@ -21,6 +21,11 @@ struct LaserDetectorParams {
   /// (b ~ 40) spots measured 0.6-0.8 of the headroom, edges and dot clusters under 0.58.
   double min_contrast = 40;
   double min_contrast_fraction = 0.6;
+  /// Where the local background leaves less headroom than this to saturation (a pale floor
+  /// close to a sensor, lit by its own dot pattern), a few saturated dots merge into a bright
+  /// area: there a candidate needs washed_out_min_area_px (a close spot is large).
+  double min_headroom = 80;
+  int washed_out_min_area_px = 15;
   int min_peak = 250;                 // a 5 mW spot saturates the IR camera: the area must
                                       //   hold a pixel this bright (edges and dots do not)
   int min_area_px = 6;                // smaller: a dot of the IR pattern, not a laser spot
