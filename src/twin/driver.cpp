@@ -136,9 +136,17 @@ Pose2d reachParkingInSight(World& world, const Surface& surface, const Eigen::Ve
                            const std::function<bool(World&)>& sees, double max_shift_m) {
   const Pose2d was = world.basePose();
   const Pose2d unmoved = reachParking(world, surface, p_W, error_m_rad, carried);
-  for (int k = 0; 0.15 * ((k + 1) / 2) <= max_shift_m + 1e-9; ++k) {
-    const double shift = 0.15 * ((k + 1) / 2) * (k % 2 ? 1 : -1);  // 0, +0.15, -0.15, +0.3, ...
-    const Pose2d goal = k == 0 ? unmoved : reachParking(world, surface, p_W, error_m_rad + Eigen::Vector3d(shift, 0, 0), carried);
+  // Along the edge in 0.15 m steps, and 0.15 m further back (the basket hides the floor just
+  // ahead), nearest first.
+  std::vector<Eigen::Vector2d> moves;
+  for (int i = -static_cast<int>(max_shift_m / 0.15 + 1e-9); 0.15 * i <= max_shift_m + 1e-9; ++i)
+    for (double back : {0.0, 0.15}) moves.emplace_back(0.15 * i, back);
+  std::stable_sort(moves.begin(), moves.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.norm() < b.norm() - 1e-9 || (std::abs(a.norm() - b.norm()) <= 1e-9 && a.x() > b.x());
+  });
+  for (const Eigen::Vector2d& m : moves) {
+    const Pose2d goal = m.isZero() ? unmoved
+                                   : reachParking(world, surface, p_W, error_m_rad + Eigen::Vector3d(m.x(), m.y(), 0), carried);
     world.setBasePose(goal);
     const bool seen = sees(world);
     world.setBasePose(was);

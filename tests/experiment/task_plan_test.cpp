@@ -33,7 +33,7 @@ struct PlannedPick {
 };
 
 PlannedPick planPick(PerceiveSession& session, const std::string& object, bool hold,
-                     motion::PlannerParams params = {}) {
+                     motion::PlannerParams params = {}, bool lying = false) {
   static const grasping::OurGraspDetector detector;
   static const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   static const motion::Ur5Ik ik(kinematics);
@@ -42,6 +42,7 @@ PlannedPick planPick(PerceiveSession& session, const std::string& object, bool h
   trial.target = object;
   trial.seed = 77;
   trial.score = false;
+  trial.lying = lying;
   const PerceiveReport r = session.run(trial);
   const wire::ArmVector q_now = session.world().jointState().q_rad;
   PlannedPick out;
@@ -117,6 +118,8 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
 
 // Pick and hold (8.3's pick): where along the plan the object leaves the hand, measured with
 // the twin's ground truth (the object's pose in the tcp frame after each step once closed).
+// A measurement, run by hand: HOLD_OBJECTS=a,b (only those), HOLD_LYING=1 (on their sides, as
+// half of 8.3's are), HOLD_VEL=rad/s (the planner's joint speed limit).
 TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
   PerceiveSession session(wire::projectRoot() / "scenes" / "isolation.xml");
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
@@ -129,17 +132,35 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
     if (only && std::string(only).find(object.name) == std::string::npos) continue;
     motion::PlannerParams params;
     if (vel) params.max_velocity_radps = std::atof(vel), params.max_acceleration_radps2 = 2 * std::atof(vel);
-    const motion::TaskPlan plan = planPick(session, object.name, true, params).plan;
+    const PlannedPick pick = planPick(session, object.name, true, params, std::getenv("HOLD_LYING") != nullptr);
+    const motion::TaskPlan& plan = pick.plan;
     if (!plan.ok()) continue;
     twin::World& world = session.world();
+    {  // the chosen grasp in the object's frame (ground truth)
+      const Eigen::Isometry3d X_OV = (world.X_WV().inverse() * world.objectPose(object.name)).inverse();
+      const grasping::Grasp& g = pick.reachable[plan.grasp].grasp;
+      const Eigen::Vector3d p = X_OV * g.position(), a = X_OV.linear() * g.approach();
+      std::printf("  %s: grasp at (%.3f %.3f %.3f) approach (%.2f %.2f %.2f) width %.3f in the object frame\n",
+                  object.name.c_str(), p.x(), p.y(), p.z(), a.x(), a.y(), a.z(), g.width_m);
+    }
     std::string line = "\n  " + object.name + ":";
     bool closed = false;
     Eigen::Isometry3d rel0 = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d X_WO_last = world.objectPose(object.name);
     for (const auto& step : plan.steps) {
+      if (!closed) {  // pushed before the hand closed on it
+        const Eigen::Isometry3d X_WO = world.objectPose(object.name);
+        const double pushed = (X_WO.translation() - X_WO_last.translation()).norm();
+        if (pushed > 0.005) {
+          char b[96];
+          std::snprintf(b, sizeof b, " pushed %.3f m before %s;", pushed, step.name.c_str());
+          line += b;
+        }
+        X_WO_last = X_WO;
+      }
       if (step.kind == motion::TaskStep::Kind::kArm) {
         std::set<std::string> touched;
-        if (closed)
-          world.setObserver([&] { for (const auto& g : world.objectContacts(object.name)) touched.insert(g); }, 0.01);
+        world.setObserver([&] { for (const auto& g : world.objectContacts(object.name)) touched.insert(g); }, 0.01);
         const auto m = world.executeTrajectory(step.trajectory);
         world.setObserver(nullptr, 0.01);
         if (m.status != wire::MotionStatus::kSucceeded && step.name != "approach") line += " " + step.name + " stopped;";

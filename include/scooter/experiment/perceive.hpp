@@ -24,6 +24,7 @@ namespace scooter::experiment {
 struct PerceiveTrial {
   std::string target;
   std::vector<std::string> others;   // placed around the target on the same surface
+  bool lying = false;                // the target on its side (turned a quarter about its x axis)
   std::uint64_t seed = 0;
   bool sunlight = false;
   bool noise = true;

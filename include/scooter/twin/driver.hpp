@@ -83,8 +83,9 @@ Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d&
                     const Eigen::Vector3d& error_m_rad = Eigen::Vector3d::Zero(),
                     const std::string& carried = "");
 
-/// reachParking, moved along the surface's edge (0.15 m steps, nearest first, at most
-/// max_shift_m) to the first pose from where `sees` holds, evaluated with the scooter put there
+/// reachParking, moved along the surface's edge (0.15 m steps, at most max_shift_m) or 0.15 m
+/// further back, nearest first, to the first pose from where `sees` holds, evaluated with the
+/// scooter put there
 /// (a person parks where they can also point at what they want: the arm at home, the scooter's
 /// posts or another object may stand in the beam's way). The unmoved pose when none does; the
 /// base is put back where it was.
