@@ -533,10 +533,11 @@ std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Su
     for (const auto& other : others) {
       if (other == object) continue;
       // Objects standing on this surface (not on the shelf above or below it), by footprint.
-      const Eigen::Vector3d q = world.objectPose(other).translation();
+      const Eigen::Isometry3d X_WQ = world.objectPose(other);
+      const Eigen::Vector3d q = X_WQ.translation();
       const double dz = q.z() - p_W.z();
       if (dz < -0.05 || dz > 0.25) continue;
-      const Eigen::Vector3d extent = world.objectPose(other).linear().cwiseAbs() * scene.object(other).spec.size_m;
+      const Eigen::Vector3d extent = X_WQ.linear().cwiseAbs() * scene.object(other).spec.size_m;
       if ((q - p_W).head<2>().norm() < radius + 0.5 * extent.head<2>().norm() + 0.03) free = false;
     }
     if (free && (!seen || seen(p_W))) return p_W;

@@ -101,10 +101,13 @@ std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& fr
     const int area = stats.at<int>(l, cv::CC_STAT_AREA);
     if (area < params_.min_area_px || area > params_.max_area_px || sw[l] <= 0) continue;
     if (raw_peak[l] < params_.min_peak) continue;
-    // Washed out around it: a few saturated dots merged, unless the area is a spot's size there.
-    const int cu = stats.at<int>(l, cv::CC_STAT_LEFT) + stats.at<int>(l, cv::CC_STAT_WIDTH) / 2;
-    const int cv_ = stats.at<int>(l, cv::CC_STAT_TOP) + stats.at<int>(l, cv::CC_STAT_HEIGHT) / 2;
-    if (255.0 - background.at<float>(cv_, cu) < params_.min_headroom && area < params_.washed_out_min_area_px) continue;
+    // Washed out around it (the background at the area's box centre): a few saturated dots
+    // merged, unless the area is a spot's size there.
+    if (area < params_.washed_out_min_area_px &&
+        255.0 - background.at<float>(stats.at<int>(l, cv::CC_STAT_TOP) + stats.at<int>(l, cv::CC_STAT_HEIGHT) / 2,
+                                     stats.at<int>(l, cv::CC_STAT_LEFT) + stats.at<int>(l, cv::CC_STAT_WIDTH) / 2) <
+            params_.min_headroom)
+      continue;
     SpotCandidate c;
     c.sensor = sensor;
     c.px = Eigen::Vector2d(su[l] / sw[l], sv[l] / sw[l]);

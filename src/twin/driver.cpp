@@ -138,12 +138,12 @@ Pose2d reachParkingInSight(World& world, const Surface& surface, const Eigen::Ve
   const Pose2d unmoved = reachParking(world, surface, p_W, error_m_rad, carried);
   // Along the edge in 0.15 m steps, and 0.15 m further back (the basket hides the floor just
   // ahead), nearest first.
+  const int steps = static_cast<int>(max_shift_m / 0.15 + 1e-9);
   std::vector<Eigen::Vector2d> moves;
-  for (int i = -static_cast<int>(max_shift_m / 0.15 + 1e-9); 0.15 * i <= max_shift_m + 1e-9; ++i)
+  for (int i = -steps; i <= steps; ++i)
     for (double back : {0.0, 0.15}) moves.emplace_back(0.15 * i, back);
-  std::stable_sort(moves.begin(), moves.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.norm() < b.norm() - 1e-9 || (std::abs(a.norm() - b.norm()) <= 1e-9 && a.x() > b.x());
-  });
+  const auto key = [](const Eigen::Vector2d& m) { return std::make_pair(std::lround(1e3 * m.norm()), -m.x()); };
+  std::sort(moves.begin(), moves.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
   for (const Eigen::Vector2d& m : moves) {
     const Pose2d goal = m.isZero() ? unmoved
                                    : reachParking(world, surface, p_W, error_m_rad + Eigen::Vector3d(m.x(), m.y(), 0), carried);

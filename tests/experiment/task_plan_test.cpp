@@ -124,7 +124,6 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
   PerceiveSession session(wire::projectRoot() / "scenes" / "isolation.xml");
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
-  std::string report;
   int planned = 0, held = 0;  // held: within 3 cm of where it was grasped, 3 s after the stow
   const char* only = std::getenv("HOLD_OBJECTS");
   const char* vel = std::getenv("HOLD_VEL");
@@ -200,7 +199,6 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
     const Eigen::Isometry3d rel = world.X_WTcp().inverse() * world.objectPose(object.name);
     char b[96];
     std::snprintf(b, sizeof b, " after 3 s %.3f m", (rel.translation() - rel0.translation()).norm());
-    report += line + b;
     ++planned;
     held += (rel.translation() - rel0.translation()).norm() < 0.03;
     std::printf("%s%s\n", line.c_str(), b);
