@@ -271,6 +271,9 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
   run->add_flag("--dump-images", o.dump_images,
                 "A folder per attempt in OUT/images: each sensor's depth and IR, the segment, the grasp candidates, "
                 "the DSAR image, the lit scene, the monitor");
+  run->add_option("--params", o.params, "Stack parameter file (default params/stack.yaml)")->check(CLI::ExistingFile);
+  run->add_flag("!--no-sleep", o.sleeping,
+                "Simulate every object all the time (by default objects at rest, away from the robot, sleep: README)");
   run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
   run->add_option("--grasp-command", o.grasp_command,
                   "The external detector: a command with {full}, {segment} (PCD in) and {out} (JSON)");

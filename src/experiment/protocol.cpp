@@ -92,13 +92,14 @@ struct Shared {
   std::shared_ptr<const twin::SceneModel> scene;
   const motion::Kinematics kinematics;
   std::shared_ptr<const grasping::GraspDetector> detector;  // null: ours
+  const workflow::WorkflowParams stack;                       // from the parameter file
 };
 
 /// One worker's simulator: its own mjData and GL context.
 struct Worker {
   twin::World world;
   twin::Renderer renderer;
-  explicit Worker(const Shared& s) : world(s.scene), renderer(s.scene->model()) {}
+  explicit Worker(const Shared& s) : world(s.scene), renderer(s.scene->model()) { world.setSleeping(s.o.sleeping); }
 };
 
 /// Where finished attempts go: the results file (a line each, flushed) and the progress lines.
@@ -225,11 +226,11 @@ class VideoOfAttempt {
   bool on_;
 };
 
-/// The stack's parameters for a protocol run: this robot's calibration, and what --dump-images
-/// needs the stack to keep.
-workflow::WorkflowParams stackParams(const twin::World& world, const ProtocolOptions& o) {
-  workflow::WorkflowParams p = calibratedParams(world);
-  p.draw_monitor = p.keep_artifacts = o.dump_images;
+/// The stack's parameters for a protocol run: the parameter file's, this robot's calibration,
+/// and what --dump-images needs the stack to keep.
+workflow::WorkflowParams stackParams(const twin::World& world, const Shared& s) {
+  workflow::WorkflowParams p = calibratedParams(world, s.stack);
+  p.draw_monitor = p.keep_artifacts = s.o.dump_images;
   return p;
 }
 
@@ -291,7 +292,7 @@ void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
   const std::vector<std::string> order = ExpertUser::order(world, names);
   int n = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -340,7 +341,7 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
     ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
     robot.setUser([&] { return user.press(robot.monitor()); });
-    workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
+    workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
     VideoOfAttempt video(o, robot, t, m, target + "_" + workflow::name(modes[m]));
     const Judged r = attempt(world, user, flow, target, wire::deriveSeed(trial_seed, 100), modes[m]);
     if (o.dump_images) dumpAttempt(o, t, m, target, robot, w.renderer, world, r.record);
@@ -417,7 +418,7 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
   const twin::Pose2d start = s.scene->startPoint("start_point_1").value_or(s.scene->defaultStart());
   int n = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -618,7 +619,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
-  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, o), s.detector);
+  workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
   const twin::Pose2d start = s.scene->startPoint("start_point_2").value_or(s.scene->defaultStart());
   constexpr double kBlockingGap_m = 0.03;
 
@@ -835,7 +836,12 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
 
   auto catalogue = twin::ObjectCatalogue::loadDefault();
   auto scene = twin::SceneModel::load(o.scene, catalogue.objects());  // names the file on error
-  Shared shared{o, std::move(catalogue), std::move(scene), motion::Kinematics::loadDefault(), detector};
+  const std::filesystem::path params = o.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : o.params;
+  workflow::WorkflowParams stack;  // each loader names the file, the line and the rule on error
+  stack.perception = perception::loadPerceptionParams(params);
+  stack.detector = grasping::loadDetectorParams(params);
+  stack.motion = motion::loadMotionParams(params);
+  Shared shared{o, std::move(catalogue), std::move(scene), motion::Kinematics::loadDefault(), detector, std::move(stack)};
 
   std::filesystem::create_directories(o.out);
   {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace scooter::twin {
 
@@ -17,12 +18,36 @@ wire::DepthImage applyRangeLimits(const wire::DepthImage& clean, const DepthNois
   return out;
 }
 
+namespace {
+
+/// The distribution of lround(sigma n) for n ~ N(0, 1), drawn by one uniform against its
+/// cumulative probabilities (a normal draw costs a logarithm; this is the same distribution).
+class RoundedNormal {
+ public:
+  explicit RoundedNormal(double sigma) {
+    const int reach = sigma > 0 ? static_cast<int>(std::ceil(8 * sigma)) : 0;
+    first_ = -reach;
+    for (int k = -reach; k < reach; ++k) cdf_.push_back(0.5 * std::erfc(-(k + 0.5) / (sigma * M_SQRT2)));
+    cdf_.push_back(1.0);
+  }
+  int draw(double u) const {
+    return first_ + static_cast<int>(std::upper_bound(cdf_.begin(), cdf_.end() - 1, u) - cdf_.begin());
+  }
+
+ private:
+  int first_ = 0;
+  std::vector<double> cdf_;
+};
+
+}  // namespace
+
 wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intrinsics& k,
                                  const DepthNoiseParams& p, std::mt19937_64& rng) {
   const int w = clean.width_px, h = clean.height_px;
   wire::DepthImage out(w, h, 0.0f);
   std::normal_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const RoundedNormal lateral(p.lateral_sigma_px);
   const double fb = k.fx_px * p.baseline_m;  // disparity (px) = fb / z
   const double cos_limit = std::cos(p.grazing_limit_deg * M_PI / 180.0);
 
@@ -32,10 +57,9 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       // 1. Lateral jitter: the pattern match lands on a neighbouring pixel.
-      const int su = u + static_cast<int>(std::lround(p.lateral_sigma_px * unit(rng)));
-      const int sv = v + static_cast<int>(std::lround(p.lateral_sigma_px * unit(rng)));
+      const int su = u + lateral.draw(uniform(rng));
+      const int sv = v + lateral.draw(uniform(rng));
       const double z = depthAt(su, sv);
-      const double n1 = unit(rng), drop = uniform(rng);
       if (!(z >= p.min_range_m && z <= p.max_range_m)) continue;
 
       // 2. Edges: a depth jump next to the pixel loses the pattern half the time.
@@ -47,7 +71,7 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
           zmin = std::min(zmin, zn);
           zmax = std::max(zmax, zn);
         }
-      if (zmax - zmin > p.edge_jump_m && drop < p.edge_dropout_probability) continue;
+      if (zmax - zmin > p.edge_jump_m && uniform(rng) < p.edge_dropout_probability) continue;
 
       // 3. Grazing angles: the normal from the depth gradient against the viewing ray.
       const double zr = depthAt(su + 1, sv), zd = depthAt(su, sv + 1);
@@ -67,7 +91,7 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
       const double q = z * z / fb * p.disparity_step_px;
       const double sigma = axialSigma(p, z);
       const double sigma_g = std::sqrt(std::max(0.0, sigma * sigma - q * q / 12.0));
-      const double zn = z + sigma_g * n1;
+      const double zn = z + sigma_g * unit(rng);
       const double disparity = fb / zn;
       const double quantised = std::round(disparity / p.disparity_step_px) * p.disparity_step_px;
       const double zq = fb / quantised;

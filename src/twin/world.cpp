@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "mj_convert.hpp"
@@ -11,6 +12,12 @@
 namespace scooter::twin {
 
 using wire::ArmVector;
+
+namespace {
+// Sleeping: checked every 10 steps (20 ms); still below 2 mm/s and 0.05 rad/s for 0.3 s.
+constexpr int kSleepCheckSteps = 10;
+constexpr double kStillSpeed_mps = 0.002, kStillRate_radps = 0.05, kSleepAfter_s = 0.3;
+}  // namespace
 
 ArmVector homeConfiguration() {
   // Panned to the right and back, elbow low, forearm folded down and the gripper pointing down
@@ -23,18 +30,43 @@ ArmVector homeConfiguration() {
 
 World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene)) {
   if (!scene_) throw std::invalid_argument("[twin::World] scene must not be null");
-  data_ = mj_makeData(scene_->model());
+  model_ = mj_copyModel(nullptr, scene_->model());
+  if (!model_) throw std::runtime_error("[twin::World] MuJoCo could not copy the model");
+  data_ = mj_makeData(model_);
   if (!data_) throw std::runtime_error("[twin::World] MuJoCo could not allocate mjData");
+  const mjModel* m = model_;
+  const auto& objects = scene_->objects();
+  object_radius_m_.assign(objects.size(), 0);
+  std::vector<char> is_object(m->nbody, 0);
+  for (std::size_t i = 0; i < objects.size(); ++i) is_object[objects[i].body] = 1;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    if (!m->geom_contype[g] && !m->geom_conaffinity[g]) continue;  // visual only
+    if (is_object[b]) {
+      const auto it = std::find_if(objects.begin(), objects.end(), [&](const SceneObject& o) { return o.body == b; });
+      double& r = object_radius_m_[it - objects.begin()];
+      r = std::max(r, mju_norm3(m->geom_pos + 3 * g) + m->geom_rbound[g]);
+    } else if (m->body_weldid[b] != 0) {
+      robot_geoms_.push_back(g);  // moves: the scooter, its arm and hand
+    }
+  }
   reset();
 }
 
 World::~World() {
   if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
 }
 
 void World::reset() {
   const mjModel* m = model();
   mj_resetData(m, data_);
+  still_s_.assign(scene_->objects().size(), 0);
+  asleep_.assign(scene_->objects().size(), 0);
+  stowed_.assign(scene_->objects().size(), 0);
+  island_.assign(scene_->objects().size(), -1);
+  steps_since_sleep_check_ = 0;  // the checks fall on the same steps of every trial
+  for (std::size_t i = 0; i < asleep_.size(); ++i) setContacts(i, true);
   diverged_ = false;
   drive_forward_mps_ = drive_yaw_rate_radps_ = 0;
   for (const auto& object : scene_->objects()) stowObject(object.spec.name);
@@ -119,7 +151,12 @@ std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::
     placeObject(carried, X_WTcp() * X_TcpO);
     mj_kinematics(model(), data_);
   }
+  // Sleeping objects are obstacles too: their contact bits back for the probe.
+  for (std::size_t i = 0; i < asleep_.size(); ++i)
+    if (asleep_[i]) setContacts(i, true);
   mj_collision(model(), data_);
+  for (std::size_t i = 0; i < asleep_.size(); ++i)
+    if (asleep_[i]) setContacts(i, false);
   return scooterContact(carried);
 }
 
@@ -131,6 +168,12 @@ void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) 
   mj::fromVec(X_WO.translation(), qpos);
   mj::fromQuat(Eigen::Quaterniond(X_WO.linear()).normalized(), qpos + 3);
   for (int i = 0; i < 6; ++i) data_->qvel[object.dof_adr + i] = 0;
+  const auto& objects = scene_->objects();
+  const std::size_t index = &object - objects.data();
+  stowed_[index] = 0;
+  if (asleep_[index]) wake(index);
+  still_s_[index] = 0;
+  for (int i = 0; i < 6; ++i) data_->xfrc_applied[6 * object.body + i] = 0;  // no longer held up
 }
 
 void World::placeOnSurface(const std::string& name, const Surface& surface, double x_m,
@@ -149,10 +192,14 @@ void World::stowObject(const std::string& name) {
                                [&](const SceneObject& o) { return o.spec.name == name; });
   if (it == objects.end()) throw std::out_of_range("[twin::World] no object '" + name + "'");
   const int index = static_cast<int>(it - objects.begin());
-  // A row on the floor 100 m away, 0.5 m apart: in no sensor's range, touching nothing else.
+  // A row 100 m away, 0.5 m apart and 1 m above the floor, its weight cancelled: in no sensor's
+  // range and touching nothing, so it adds no contact to the solver (resting on the floor, the
+  // row of 30 made 137 contacts and the kitchen's physics 5.5 times slower: BM_PhysicsIdleKitchen).
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(100 + 0.5 * index, 100, it->spec.size_m.z() / 2 + 0.001);
+  X.translation() = Eigen::Vector3d(100 + 0.5 * index, 100, 1.0);
   placeObject(name, X);
+  stowed_[index] = 1;
+  holdUp(index);
 }
 
 Eigen::Isometry3d World::objectPose(const std::string& name) const {
@@ -401,6 +448,10 @@ bool World::step(int n) {
       diverged_ = true;
       return false;
     }
+    if (sleeping_ && ++steps_since_sleep_check_ >= kSleepCheckSteps) {
+      steps_since_sleep_check_ = 0;
+      updateSleep();
+    }
     if (observer_ && data_->time >= observer_next_s_) {
       observer_next_s_ += observer_period_s_ * std::max(1.0, std::floor((data_->time - observer_next_s_) / observer_period_s_) + 1);
       observer_();
@@ -414,6 +465,112 @@ void World::setObserver(std::function<void()> observer, double period_s) {
   observer_ = std::move(observer);
   observer_period_s_ = period_s;
   observer_next_s_ = data_->time;
+}
+
+// ---- sleeping -----------------------------------------------------------------------------------
+
+void World::setSleeping(bool on) {
+  sleeping_ = on;
+  if (!on)
+    for (std::size_t i = 0; i < asleep_.size(); ++i)
+      if (asleep_[i]) wake(i);
+}
+
+bool World::asleep(const std::string& object) const {
+  return asleep_[&scene_->object(object) - scene_->objects().data()];
+}
+
+void World::setContacts(std::size_t i, bool on) {
+  const int body = scene_->objects()[i].body;
+  for (int g = 0; g < model_->ngeom; ++g)
+    if (model_->geom_bodyid[g] == body) {
+      model_->geom_contype[g] = on ? scene_->model()->geom_contype[g] : 0;
+      model_->geom_conaffinity[g] = on ? scene_->model()->geom_conaffinity[g] : 0;
+    }
+}
+
+void World::holdUp(std::size_t i) {
+  const int body = scene_->objects()[i].body;
+  for (int k = 0; k < 3; ++k) data_->xfrc_applied[6 * body + k] = -model_->body_mass[body] * model_->opt.gravity[k];
+  for (int k = 3; k < 6; ++k) data_->xfrc_applied[6 * body + k] = 0;
+}
+
+void World::sleep(std::size_t i) {
+  const SceneObject& o = scene_->objects()[i];
+  setContacts(i, false);
+  for (int k = 0; k < 6; ++k) data_->qvel[o.dof_adr + k] = 0;
+  holdUp(i);
+  asleep_[i] = 1;
+}
+
+void World::wake(std::size_t i) {
+  const SceneObject& o = scene_->objects()[i];
+  setContacts(i, true);
+  if (!stowed_[i])
+    for (int k = 0; k < 6; ++k) data_->xfrc_applied[6 * o.body + k] = 0;
+  asleep_[i] = 0;
+  still_s_[i] = 0;
+}
+
+void World::updateSleep() {
+  const mjModel* m = model_;
+  const auto& objects = scene_->objects();
+  const std::size_t n = objects.size();
+  const double dt = kSleepCheckSteps * m->opt.timestep;
+  // Islands: objects touching each other sleep and wake together; one touching the robot (a
+  // body that is neither furniture nor an object) stays awake.
+  std::vector<int> index_of_body(m->nbody, -1);
+  for (std::size_t i = 0; i < n; ++i) index_of_body[objects[i].body] = static_cast<int>(i);
+  std::vector<int> root(n);
+  std::iota(root.begin(), root.end(), 0);
+  const auto find = [&](int i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  std::vector<char> touches_robot(n, 0);
+  for (int c = 0; c < data_->ncon; ++c) {
+    const int b1 = m->geom_bodyid[data_->contact[c].geom1], b2 = m->geom_bodyid[data_->contact[c].geom2];
+    const int i1 = index_of_body[b1], i2 = index_of_body[b2];
+    if (i1 >= 0 && i2 >= 0) root[find(i1)] = find(i2);
+    else if (i1 >= 0 && m->body_weldid[b2] != 0) touches_robot[i1] = 1;
+    else if (i2 >= 0 && m->body_weldid[b1] != 0) touches_robot[i2] = 1;
+  }
+  std::vector<double> speed(n, 0);
+  for (std::size_t i = 0; i < n; ++i) speed[i] = asleep_[i] ? 0 : mju_norm3(data_->qvel + objects[i].dof_adr);
+  // Near: within the robot's reach in two checks' time (an arm link at 2.5 m/s), or that of an
+  // object falling or pushed at its present speed.
+  std::vector<char> near(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const mjtNum* p = data_->xpos + 3 * objects[i].body;
+    for (int g : robot_geoms_)
+      if (mju_dist3(p, data_->geom_xpos + 3 * g) < object_radius_m_[i] + m->geom_rbound[g] + 2.5 * 2 * dt) {
+        near[i] = 1;
+        break;
+      }
+    for (std::size_t j = 0; j < n && !near[i]; ++j)
+      near[i] = j != i && speed[j] > kStillSpeed_mps &&
+                mju_dist3(p, data_->xpos + 3 * objects[j].body) <
+                    object_radius_m_[i] + object_radius_m_[j] + 0.02 + 2 * dt * speed[j];
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (asleep_[i] && near[i]) {
+      const int island = island_[i];
+      for (std::size_t j = 0; j < n; ++j)
+        if (asleep_[j] && island_[j] == island) wake(j);
+    }
+  std::vector<char> ready(n, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (asleep_[i]) continue;
+    const bool still = !near[i] && !touches_robot[i] && speed[i] < kStillSpeed_mps &&
+                       mju_norm3(data_->qvel + objects[i].dof_adr + 3) < kStillRate_radps;
+    still_s_[i] = still ? still_s_[i] + dt : 0;
+    if (still_s_[i] < kSleepAfter_s) ready[find(static_cast<int>(i))] = 0;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!asleep_[i] && ready[find(static_cast<int>(i))]) {
+      sleep(i);
+      island_[i] = find(static_cast<int>(i));
+    }
 }
 
 bool World::stepFor(double duration_s) {

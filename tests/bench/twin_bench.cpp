@@ -1,8 +1,9 @@
 // Benchmarks of the twin: one capture of all five sensors, and the physics real-time factor with
-// the arm moving and six objects on the table. Run: build/tests/scooter_bench
+// the arm moving and six objects on the table, and idle in the kitchens. Run: build/tests/scooter_bench
 // (--benchmark_repetitions=5 --benchmark_report_aggregates_only=true for medians).
 
 #include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
 
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/motion/planner.hpp"
@@ -255,6 +256,55 @@ void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
       benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // simulated s per wall s
 }
 BENCHMARK(BM_PhysicsArmMovingSixObjects)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+/// The kitchen of 8.2 with the first N catalogue objects in the model (all stowed off-stage, as a
+/// trial starts) and the arm holding home: what a protocol's idle second of physics costs.
+void BM_PhysicsIdleKitchen(benchmark::State& state) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto n = std::min<std::size_t>(state.range(0), catalogue.objects().size());
+  const std::vector<ObjectSpec> specs(catalogue.objects().begin(), catalogue.objects().begin() + n);
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml", specs);
+  World world(scene);
+  double simulated = 0;
+  for (auto _ : state) {
+    world.stepFor(1.0);
+    simulated += 1.0;
+  }
+  state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["contacts"] = world.data()->ncon;
+}
+BENCHMARK(BM_PhysicsIdleKitchen)->Arg(0)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+/// 8.3's kitchen as a trial starts: 28 objects standing on the tags of its seven surfaces (some
+/// touching), the rest stowed, the arm holding home; one twin second of physics, with sleeping
+/// off (0) and on (1).
+void BM_PhysicsIdlePnpKitchen(benchmark::State& state) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", catalogue.objects());
+  World world(scene);
+  world.setSleeping(state.range(0) != 0);
+  const auto& tags = scene->tags();
+  for (std::size_t i = 0; i < tags.size() && i < scene->objects().size(); ++i) {
+    const auto& object = scene->objects()[i];
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = tags[i].p_W + Eigen::Vector3d(0, 0, object.spec.size_m.z() / 2 + 0.001);
+    world.placeObject(object.spec.name, X);
+  }
+  world.stepFor(1.0);
+  double simulated = 0;
+  int iterations = 0, steps = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < 500; ++k, ++steps) {
+      world.step(1);
+      iterations += world.data()->solver_iter;
+    }
+    simulated += 1.0;
+  }
+  state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["contacts"] = world.data()->ncon;
+  state.counters["solver_iterations"] = static_cast<double>(iterations) / steps;
+}
+BENCHMARK(BM_PhysicsIdlePnpKitchen)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
 }  // namespace scooter::twin

@@ -146,5 +146,53 @@ TEST(Physics, BaseDrivesOnTheFloor) {
   EXPECT_NEAR(world.basePose().yaw_rad - end.yaw_rad, 1.0, 0.05);
 }
 
+// Sleeping (World::setSleeping): still objects leave the solver and come back when needed.
+TEST(Physics, AnObjectAtRestSleepsWhereItCameToRestAndStowedOnesFloatStill) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(isolation(), {catalogue.get("cereal_box"), catalogue.get("soda_can")});
+  World world(scene);
+  // The table's far corner, beyond the reach of the robot's bounding spheres.
+  const Surface& table = scene->surface("table46");
+  world.placeOnSurface("cereal_box", table, -table.half_extent_m.x() + 0.1, table.half_extent_m.y() - 0.1);
+  ASSERT_TRUE(world.stepFor(1.0));
+  ASSERT_TRUE(world.asleep("cereal_box"));
+  const Eigen::Isometry3d rest = world.objectPose("cereal_box");
+  EXPECT_NEAR(rest.translation().z(), 0.46 + catalogue.get("cereal_box").size_m.z() / 2, 0.005);
+  const Eigen::Vector3d stowed = world.objectPose("soda_can").translation();
+  ASSERT_TRUE(world.stepFor(5.0));
+  EXPECT_TRUE(world.asleep("cereal_box"));
+  EXPECT_LT((world.objectPose("cereal_box").translation() - rest.translation()).norm(), 1e-9);
+  EXPECT_LT((world.objectPose("soda_can").translation() - stowed).norm(), 1e-6);  // weight cancelled
+  world.setSleeping(false);
+  EXPECT_FALSE(world.asleep("cereal_box"));
+  ASSERT_TRUE(world.stepFor(1.0));
+  EXPECT_LT((world.objectPose("cereal_box").translation() - rest.translation()).norm(), 0.002);  // still on the table
+}
+
+TEST(Physics, AFallingObjectWakesTheOneItLandsOnAndStopsOnIt) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(isolation(), {catalogue.get("cereal_box"), catalogue.get("tea_box")});
+  const Surface& table = scene->surface("table46");
+  const Eigen::Vector2d corner(-table.half_extent_m.x() + 0.1, table.half_extent_m.y() - 0.1);
+  double landed_on_sleeper = 0, landed_awake = 0;
+  for (const bool sleeping : {true, false}) {
+    World world(scene);
+    world.setSleeping(sleeping);
+    world.placeOnSurface("cereal_box", table, corner.x(), corner.y());
+    ASSERT_TRUE(world.stepFor(1.0));
+    ASSERT_EQ(world.asleep("cereal_box"), sleeping);
+    // The tea box let go 15 cm above the cereal box, lying flat.
+    Eigen::Isometry3d X = world.objectPose("cereal_box");
+    X.translation().z() += catalogue.get("cereal_box").size_m.z() / 2 + 0.15;
+    X.linear() = X.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    world.placeObject("tea_box", X);
+    ASSERT_TRUE(world.stepFor(2.0));
+    (sleeping ? landed_on_sleeper : landed_awake) = world.objectPose("tea_box").translation().z();
+  }
+  // On the cereal box (not through it to the table), as with sleeping off.
+  EXPECT_GT(landed_on_sleeper, 0.46 + catalogue.get("cereal_box").size_m.z());
+  EXPECT_NEAR(landed_on_sleeper, landed_awake, 0.01);
+}
+
 }  // namespace
 }  // namespace scooter::twin

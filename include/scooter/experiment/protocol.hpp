@@ -58,6 +58,8 @@ struct ProtocolOptions {
   bool video = false;                  // an MP4 per attempt under OUT/videos
   std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
   std::string grasp_command;            // template with {full}, {segment}, {out} (see README)
+  std::filesystem::path params;         // the stack's parameters (empty: params/stack.yaml)
+  bool sleeping = true;                 // objects at rest leave the solver (twin::World::setSleeping)
 };
 
 struct ProtocolSummary {

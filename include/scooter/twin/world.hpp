@@ -38,7 +38,9 @@ class World {
   World& operator=(const World&) = delete;
 
   const SceneModel& scene() const { return *scene_; }
-  const mjModel* model() const { return scene_->model(); }
+  /// This world's own copy of the scene's model (sleeping objects leave the contact solver by
+  /// their geoms' contact bits).
+  const mjModel* model() const { return model_; }
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
 
@@ -131,12 +133,33 @@ class World {
   void setObserver(std::function<void()> observer, double period_s);
   /// Recomputes positions (after a teleport) without advancing time.
   void forward();
+  /// Sleeping (on by default), as PhysX and Bullet do it (MuJoCo 2.2 has none): objects that have
+  /// stayed still for 0.3 s (below 2 mm/s and 0.05 rad/s), touching furniture or each other but
+  /// not the robot, with no part of the robot near, are taken out of the contact solver and held
+  /// where they are, their weight cancelled, until the robot or a moving object comes near one of
+  /// them (those it touched wake with it) or it is placed. Off: every object is simulated always.
+  void setSleeping(bool on);
+  bool asleep(const std::string& object) const;
 
  private:
   void stepOnce();
+  void updateSleep();
+  void setContacts(std::size_t object, bool on);
+  void holdUp(std::size_t object);  // its weight cancelled
+  void sleep(std::size_t object);
+  void wake(std::size_t object);
 
   std::shared_ptr<const SceneModel> scene_;
+  mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  // Sleeping, per object (the scene's order): bounding radius about the body's origin, how long
+  // it has been still, whether it sleeps or is stowed; the robot's colliding geoms.
+  bool sleeping_ = true;
+  int steps_since_sleep_check_ = 0;
+  std::vector<double> object_radius_m_, still_s_;
+  std::vector<char> asleep_, stowed_;
+  std::vector<int> island_;  // asleep: the island it fell asleep with
+  std::vector<int> robot_geoms_;
   ArmDriver arm_;
   GripperDriver gripper_;
   double drive_forward_mps_ = 0;
