@@ -105,7 +105,7 @@ scooter_library(twin
     src/twin/route.cpp
     src/twin/projector.cpp
   PUBLIC wire
-  PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads ${OMPL_LIBRARIES})
+  PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads ${OMPL_LIBRARIES} opencv_core opencv_imgproc)
 target_include_directories(twin SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # ---- Experiments and the executable --------------------------------------------------------------

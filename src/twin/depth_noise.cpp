@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 namespace scooter::twin {
@@ -54,6 +56,15 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
   auto depthAt = [&](int u, int v) -> double {
     return clean.contains(u, v) ? clean.at(u, v) : 0.0;
   };
+  // The nearest and farthest depth with data among each pixel and its 8 neighbours (the edge
+  // test below), by a 3 x 3 erosion and dilation; no data (0) counts for neither.
+  const cv::Mat depth(h, w, CV_32F, const_cast<float*>(clean.data.data()));
+  cv::Mat near_input = depth.clone();
+  near_input.setTo(std::numeric_limits<float>::max(), depth <= 0);
+  cv::Mat nearest, farthest;
+  const cv::Mat box = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::erode(near_input, nearest, box, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, std::numeric_limits<float>::max());
+  cv::dilate(depth, farthest, box, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0.0);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       // 1. Lateral jitter: the pattern match lands on a neighbouring pixel.
@@ -63,14 +74,7 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
       if (!(z >= p.min_range_m && z <= p.max_range_m)) continue;
 
       // 2. Edges: a depth jump next to the pixel loses the pattern half the time.
-      double zmin = z, zmax = z;
-      for (int dv = -1; dv <= 1; ++dv)
-        for (int du = -1; du <= 1; ++du) {
-          const double zn = depthAt(su + du, sv + dv);
-          if (zn <= 0) continue;
-          zmin = std::min(zmin, zn);
-          zmax = std::max(zmax, zn);
-        }
+      const double zmin = nearest.at<float>(sv, su), zmax = farthest.at<float>(sv, su);
       if (zmax - zmin > p.edge_jump_m && uniform(rng) < p.edge_dropout_probability) continue;
 
       // 3. Grazing angles: the normal from the depth gradient against the viewing ray.
