@@ -69,6 +69,23 @@ TEST(Cli, BadFlagsAreClearErrors) {
   EXPECT_THAT(no_out.output, HasSubstr("--out"));
 }
 
+// run --params: a parameter file with an unknown key stops the run before any trial, naming the
+// file and the line; nothing is written.
+TEST(Cli, RunWithABadParameterFileStopsBeforeAnyTrial) {
+  const fs::path params = fs::path(testing::TempDir()) / "bad_stack.yaml";
+  std::ofstream(params) << "perception:\n  lazer: {}\n";
+  const fs::path out = fs::path(testing::TempDir()) / "run_bad_params";
+  fs::remove_all(out);
+  const CommandResult r = run("run insitu --trials 1 --tasks 1 --params " + params.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr("bad_stack.yaml:2"));
+  EXPECT_THAT(r.output, HasSubstr("lazer"));
+  EXPECT_FALSE(fs::exists(out / "attempts.jsonl"));
+  const CommandResult missing = run("run insitu --params /no/such.yaml --out " + out.string());
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_THAT(missing.output, HasSubstr("--params"));
+}
+
 TEST(Cli, PreviewWritesEverySensorsImagesTheCloudAndTheOverview) {
   const fs::path out = fs::path(testing::TempDir()) / "preview";
   fs::remove_all(out);
