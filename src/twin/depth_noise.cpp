@@ -23,7 +23,8 @@ wire::DepthImage applyRangeLimits(const wire::DepthImage& clean, const DepthNois
 namespace {
 
 /// The distribution of lround(sigma n) for n ~ N(0, 1), drawn by one uniform against its
-/// cumulative probabilities (a normal draw costs a logarithm; this is the same distribution).
+/// cumulative probabilities (a normal draw costs a logarithm; this is the same distribution,
+/// its tails past 8 sigma, 1e-15 of the mass, folded onto the last offsets).
 class RoundedNormal {
  public:
   explicit RoundedNormal(double sigma) {
