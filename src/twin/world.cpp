@@ -171,7 +171,7 @@ void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) 
   const auto& objects = scene_->objects();
   const std::size_t index = &object - objects.data();
   stowed_[index] = 0;
-  if (asleep_[index]) wake(index);
+  if (asleep_[index]) wakeIsland(index);  // what leant on it must not hang in the air
   still_s_[index] = 0;
   for (int i = 0; i < 6; ++i) data_->xfrc_applied[6 * object.body + i] = 0;  // no longer held up
 }
@@ -512,6 +512,12 @@ void World::wake(std::size_t i) {
   still_s_[i] = 0;
 }
 
+void World::wakeIsland(std::size_t i) {
+  const int island = island_[i];
+  for (std::size_t j = 0; j < asleep_.size(); ++j)
+    if (asleep_[j] && island_[j] == island) wake(j);
+}
+
 void World::updateSleep() {
   const mjModel* m = model_;
   const auto& objects = scene_->objects();
@@ -553,11 +559,7 @@ void World::updateSleep() {
                     object_radius_m_[i] + object_radius_m_[j] + 0.02 + 2 * dt * speed[j];
   }
   for (std::size_t i = 0; i < n; ++i)
-    if (asleep_[i] && near[i]) {
-      const int island = island_[i];
-      for (std::size_t j = 0; j < n; ++j)
-        if (asleep_[j] && island_[j] == island) wake(j);
-    }
+    if (asleep_[i] && near[i]) wakeIsland(i);
   std::vector<char> ready(n, 1);
   for (std::size_t i = 0; i < n; ++i) {
     if (asleep_[i]) continue;

@@ -60,7 +60,8 @@ class World {
   /// `carried` in its hand, if named) and anything else, as "<scooter geom> / <other geom>", or
   /// nothing.
   std::optional<std::string> scooterContact(const std::string& carried = "") const;
-  /// The names of the geoms touching `object` now (as last computed), each once.
+  /// The names of the geoms touching `object` now (as last computed), each once. A sleeping
+  /// object has no contacts (see setSleeping); the robot near it wakes it first.
   std::vector<std::string> objectContacts(const std::string& object) const;
   /// A geom's name, or "geom <id> of <body>" for an unnamed one.
   std::string geomName(int geom) const;
@@ -148,6 +149,7 @@ class World {
   void holdUp(std::size_t object);  // its weight cancelled
   void sleep(std::size_t object);
   void wake(std::size_t object);
+  void wakeIsland(std::size_t object);  // with every object it fell asleep with
 
   std::shared_ptr<const SceneModel> scene_;
   mjModel* model_ = nullptr;
