@@ -207,7 +207,9 @@ TEST(Protocol, PickAndPlaceKeepsThenPlacesEachObject) {
       EXPECT_TRUE(lines[i - 1]["phase"] == "place" || lines[i - 1]["grasp_success"].get<bool>());
       EXPECT_EQ(l["place_success"], l["grasp_success"]);
     }
-    if (phase == "pick" || phase == "move_pick") EXPECT_GE(l["key_presses"].get<int>(), 0);
+    if (phase == "pick" || phase == "move_pick") {
+      EXPECT_GE(l["key_presses"].get<int>(), 0);
+    }
     if (l.value("task_done", false)) {
       ++done;
       EXPECT_EQ(l["task_success"].get<bool>(), phase == "place" && l["place_success"].get<bool>());
