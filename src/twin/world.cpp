@@ -37,14 +37,15 @@ World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene))
   const mjModel* m = model_;
   const auto& objects = scene_->objects();
   object_radius_m_.assign(objects.size(), 0);
-  std::vector<char> is_object(m->nbody, 0);
-  for (std::size_t i = 0; i < objects.size(); ++i) is_object[objects[i].body] = 1;
+  object_geoms_.assign(objects.size(), {});
+  object_of_body_.assign(m->nbody, -1);
+  for (std::size_t i = 0; i < objects.size(); ++i) object_of_body_[objects[i].body] = static_cast<int>(i);
   for (int g = 0; g < m->ngeom; ++g) {
     const int b = m->geom_bodyid[g];
+    if (object_of_body_[b] >= 0) object_geoms_[object_of_body_[b]].push_back(g);
     if (!m->geom_contype[g] && !m->geom_conaffinity[g]) continue;  // visual only
-    if (is_object[b]) {
-      const auto it = std::find_if(objects.begin(), objects.end(), [&](const SceneObject& o) { return o.body == b; });
-      double& r = object_radius_m_[it - objects.begin()];
+    if (object_of_body_[b] >= 0) {
+      double& r = object_radius_m_[object_of_body_[b]];
       r = std::max(r, mju_norm3(m->geom_pos + 3 * g) + m->geom_rbound[g]);
     } else if (m->body_weldid[b] != 0) {
       robot_geoms_.push_back(g);  // moves: the scooter, its arm and hand
@@ -481,12 +482,10 @@ bool World::asleep(const std::string& object) const {
 }
 
 void World::setContacts(std::size_t i, bool on) {
-  const int body = scene_->objects()[i].body;
-  for (int g = 0; g < model_->ngeom; ++g)
-    if (model_->geom_bodyid[g] == body) {
-      model_->geom_contype[g] = on ? scene_->model()->geom_contype[g] : 0;
-      model_->geom_conaffinity[g] = on ? scene_->model()->geom_conaffinity[g] : 0;
-    }
+  for (int g : object_geoms_[i]) {
+    model_->geom_contype[g] = on ? scene_->model()->geom_contype[g] : 0;
+    model_->geom_conaffinity[g] = on ? scene_->model()->geom_conaffinity[g] : 0;
+  }
 }
 
 void World::holdUp(std::size_t i) {
@@ -525,8 +524,6 @@ void World::updateSleep() {
   const double dt = kSleepCheckSteps * m->opt.timestep;
   // Islands: objects touching each other sleep and wake together; one touching the robot (a
   // body that is neither furniture nor an object) stays awake.
-  std::vector<int> index_of_body(m->nbody, -1);
-  for (std::size_t i = 0; i < n; ++i) index_of_body[objects[i].body] = static_cast<int>(i);
   std::vector<int> root(n);
   std::iota(root.begin(), root.end(), 0);
   const auto find = [&](int i) {
@@ -536,7 +533,7 @@ void World::updateSleep() {
   std::vector<char> touches_robot(n, 0);
   for (int c = 0; c < data_->ncon; ++c) {
     const int b1 = m->geom_bodyid[data_->contact[c].geom1], b2 = m->geom_bodyid[data_->contact[c].geom2];
-    const int i1 = index_of_body[b1], i2 = index_of_body[b2];
+    const int i1 = object_of_body_[b1], i2 = object_of_body_[b2];
     if (i1 >= 0 && i2 >= 0) root[find(i1)] = find(i2);
     else if (i1 >= 0 && m->body_weldid[b2] != 0) touches_robot[i1] = 1;
     else if (i2 >= 0 && m->body_weldid[b1] != 0) touches_robot[i2] = 1;
