@@ -94,6 +94,7 @@ scooter_library(twin
     src/twin/object_catalogue.cpp
     src/twin/scene_model.cpp
     src/twin/world.cpp
+    src/twin/midphase.cpp
     src/twin/gl_context.cpp
     src/twin/renderer.cpp
     src/twin/depth_noise.cpp

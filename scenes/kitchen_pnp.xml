@@ -9,8 +9,9 @@
        * tag_<id>_<k> (kitchen_pnp): k = 1..4 from the scooter's left to right, 7 cm apart along
          the site's local x, 4 cm behind the front edge; each has a 1 mm visual geom
          tag_<id>_<k>_geom (group 1, non-colliding) lying on the surface.
-       * Furniture: static boxes in joint-less bodies (group 0). Sites and tag geoms are in
-         the worldbody in WORLD coordinates: move them together with their furniture. -->
+       * Furniture: static boxes in joint-less bodies (group 0). Sites (in the worldbody)
+         and tag geoms (in the body tag_markers, at the origin) are in WORLD coordinates: move
+         them together with their furniture. -->
   <include file="../models/robot.xml"/>
 
   <asset>
@@ -56,13 +57,9 @@
     </body>
     <site name="surface_table73" type="box" group="5" rgba="0 0 0 0" pos="-2.4 -0.5 0.73" euler="0 0 90" size="0.45 0.3 0.001"/>
     <site name="tag_table73_1" type="box" group="3" rgba="0.9 0.1 0.1 1" pos="-2.14 -0.605 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table73_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-2.14 -0.605 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
     <site name="tag_table73_2" type="box" group="3" rgba="0.1 0.75 0.2 1" pos="-2.14 -0.535 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table73_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-2.14 -0.535 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
     <site name="tag_table73_3" type="box" group="3" rgba="0.1 0.3 0.95 1" pos="-2.14 -0.465 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table73_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-2.14 -0.465 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
     <site name="tag_table73_4" type="box" group="3" rgba="0.95 0.8 0.05 1" pos="-2.14 -0.395 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table73_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-2.14 -0.395 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
 
     <!-- 31 cm coffee table near the east wall, front (long side) facing -x: x in [2.2, 2.7], y in [-0.9, -0.1] -->
     <body name="table31" pos="2.45 -0.5 0" euler="0 0 -90">
@@ -74,13 +71,9 @@
     </body>
     <site name="surface_table31" type="box" group="5" rgba="0 0 0 0" pos="2.45 -0.5 0.31" euler="0 0 -90" size="0.4 0.25 0.001"/>
     <site name="tag_table31_1" type="box" group="3" rgba="0.9 0.1 0.1 1" pos="2.24 -0.395 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table31_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="2.24 -0.395 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
     <site name="tag_table31_2" type="box" group="3" rgba="0.1 0.75 0.2 1" pos="2.24 -0.465 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table31_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="2.24 -0.465 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
     <site name="tag_table31_3" type="box" group="3" rgba="0.1 0.3 0.95 1" pos="2.24 -0.535 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table31_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="2.24 -0.535 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
     <site name="tag_table31_4" type="box" group="3" rgba="0.95 0.8 0.05 1" pos="2.24 -0.605 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table31_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="2.24 -0.605 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
 
     <!-- bookshelf 0.80 x 0.32 x 1.00 against the north wall, open front facing -y; top board 0.98-1.00, middle board 0.67-0.69 (clear height 0.29), lower boards 0.36-0.38, 0.06-0.08 -->
     <body name="shelf" pos="-1.8 2.32 0" euler="0 0 0">
@@ -95,22 +88,14 @@
     </body>
     <site name="surface_shelf_top" type="box" group="5" rgba="0 0 0 0" pos="-1.8 2.32 1" euler="0 0 0" size="0.4 0.16 0.001"/>
     <site name="tag_shelf_top_1" type="box" group="3" rgba="0.9 0.1 0.1 1" pos="-1.905 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_top_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-1.905 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_shelf_top_2" type="box" group="3" rgba="0.1 0.75 0.2 1" pos="-1.835 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_top_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-1.835 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_shelf_top_3" type="box" group="3" rgba="0.1 0.3 0.95 1" pos="-1.765 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_top_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-1.765 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_shelf_top_4" type="box" group="3" rgba="0.95 0.8 0.05 1" pos="-1.695 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_top_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-1.695 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="surface_shelf_middle" type="box" group="5" rgba="0 0 0 0" pos="-1.8 2.316 0.69" euler="0 0 0" size="0.382 0.156 0.001"/>
     <site name="tag_shelf_middle_1" type="box" group="3" rgba="0.9 0.1 0.1 1" pos="-1.905 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_middle_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-1.905 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_shelf_middle_2" type="box" group="3" rgba="0.1 0.75 0.2 1" pos="-1.835 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_middle_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-1.835 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_shelf_middle_3" type="box" group="3" rgba="0.1 0.3 0.95 1" pos="-1.765 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_middle_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-1.765 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_shelf_middle_4" type="box" group="3" rgba="0.95 0.8 0.05 1" pos="-1.695 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_shelf_middle_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-1.695 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
 
     <!-- 108 cm high (bar) table near the south wall, front facing +y: x in [0.5, 1.3], y in [-2.45, -1.85] -->
     <body name="table108" pos="0.9 -2.15 0" euler="0 0 180">
@@ -122,13 +107,9 @@
     </body>
     <site name="surface_table108" type="box" group="5" rgba="0 0 0 0" pos="0.9 -2.15 1.08" euler="0 0 180" size="0.4 0.3 0.001"/>
     <site name="tag_table108_1" type="box" group="3" rgba="0.9 0.1 0.1 1" pos="1.005 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table108_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="1.005 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
     <site name="tag_table108_2" type="box" group="3" rgba="0.1 0.75 0.2 1" pos="0.935 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table108_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="0.935 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
     <site name="tag_table108_3" type="box" group="3" rgba="0.1 0.3 0.95 1" pos="0.865 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table108_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="0.865 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
     <site name="tag_table108_4" type="box" group="3" rgba="0.95 0.8 0.05 1" pos="0.795 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_table108_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="0.795 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
 
     <!-- 87 cm kitchen counter 1.2 x 0.6 against the north wall, front facing -y: x in [1.1, 2.3], y in [1.9, 2.5] -->
     <body name="counter87" pos="1.7 2.2 0" euler="0 0 0">
@@ -142,13 +123,9 @@
     </body>
     <site name="surface_counter87" type="box" group="5" rgba="0 0 0 0" pos="1.7 2.2 0.87" euler="0 0 0" size="0.6 0.3 0.001"/>
     <site name="tag_counter87_1" type="box" group="3" rgba="0.9 0.1 0.1 1" pos="1.595 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_counter87_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="1.595 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_counter87_2" type="box" group="3" rgba="0.1 0.75 0.2 1" pos="1.665 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_counter87_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="1.665 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_counter87_3" type="box" group="3" rgba="0.1 0.3 0.95 1" pos="1.735 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_counter87_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="1.735 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
     <site name="tag_counter87_4" type="box" group="3" rgba="0.95 0.8 0.05 1" pos="1.805 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
-    <geom name="tag_counter87_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="1.805 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
 
     <!-- ground area: 0.8 x 0.5 m of floor near the south wall, outlined by 3 cm tape (visual only) outside the usable area, front facing +y: x in [-1.4, -0.6], y in [-2.3, -1.8] -->
     <body name="ground" pos="-1 -2.05 0" euler="0 0 180">
@@ -159,13 +136,43 @@
     </body>
     <site name="surface_ground" type="box" group="5" rgba="0 0 0 0" pos="-1 -2.05 0" euler="0 0 180" size="0.4 0.25 0.001"/>
     <site name="tag_ground_1" type="box" group="3" rgba="0.9 0.1 0.1 1" pos="-0.895 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_ground_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-0.895 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
     <site name="tag_ground_2" type="box" group="3" rgba="0.1 0.75 0.2 1" pos="-0.965 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_ground_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-0.965 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
     <site name="tag_ground_3" type="box" group="3" rgba="0.1 0.3 0.95 1" pos="-1.035 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_ground_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-1.035 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
     <site name="tag_ground_4" type="box" group="3" rgba="0.95 0.8 0.05 1" pos="-1.105 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
-    <geom name="tag_ground_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-1.105 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
 
+    <!-- The tags' visual geoms, in WORLD coordinates (this body sits at the origin). Not in the
+         worldbody itself: MuJoCo 2.2 pairs every worldbody geom with every geom of every body
+         (28 tags x 250 geoms = 7,000 filter calls a step); a body whose geoms cannot collide
+         leaves the broadphase. -->
+    <body name="tag_markers">
+      <geom name="tag_table73_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-2.14 -0.605 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table73_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-2.14 -0.535 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table73_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-2.14 -0.465 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table73_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-2.14 -0.395 0.7305" euler="0 0 90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table31_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="2.24 -0.395 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table31_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="2.24 -0.465 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table31_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="2.24 -0.535 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table31_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="2.24 -0.605 0.3105" euler="0 0 -90" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_top_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-1.905 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_top_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-1.835 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_top_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-1.765 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_top_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-1.695 2.2 1.0005" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_middle_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-1.905 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_middle_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-1.835 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_middle_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-1.765 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_shelf_middle_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-1.695 2.2 0.6905" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table108_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="1.005 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table108_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="0.935 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table108_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="0.865 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
+      <geom name="tag_table108_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="0.795 -1.89 1.0805" euler="0 0 180" size="0.02 0.02 0.0005"/>
+      <geom name="tag_counter87_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="1.595 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_counter87_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="1.665 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_counter87_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="1.735 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_counter87_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="1.805 1.94 0.8705" euler="0 0 0" size="0.02 0.02 0.0005"/>
+      <geom name="tag_ground_1_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag1" pos="-0.895 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
+      <geom name="tag_ground_2_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag2" pos="-0.965 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
+      <geom name="tag_ground_3_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag3" pos="-1.035 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
+      <geom name="tag_ground_4_geom" type="box" contype="0" conaffinity="0" group="1" material="kitchen_pnp_tag4" pos="-1.105 -1.84 0.0005" euler="0 0 180" size="0.02 0.02 0.0005"/>
+    </body>
   </worldbody>
 </mujoco>

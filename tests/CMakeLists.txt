@@ -30,6 +30,7 @@ scooter_test(sensor_test SOURCES twin/sensor_rig_test.cpp LIBS twin perception m
              LABELS render)
 scooter_test(physics_test SOURCES twin/physics_test.cpp LIBS twin motion LABELS physics)
 scooter_test(driver_test SOURCES twin/driver_test.cpp LIBS twin LABELS physics)
+scooter_test(midphase_test SOURCES twin/midphase_test.cpp LIBS twin mujoco::mujoco LABELS physics)
 scooter_test(perception_test
              SOURCES perception/cloud_fusion_test.cpp perception/laser_detector_test.cpp
                      perception/segmenter_test.cpp

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "mj_convert.hpp"
+#include "scooter/twin/midphase.hpp"
 
 namespace scooter::twin {
 
@@ -30,6 +31,7 @@ ArmVector homeConfiguration() {
 
 World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene)) {
   if (!scene_) throw std::invalid_argument("[twin::World] scene must not be null");
+  installMidphase();  // the same contacts, found cheaper (midphase.hpp)
   model_ = mj_copyModel(nullptr, scene_->model());
   if (!model_) throw std::runtime_error("[twin::World] MuJoCo could not copy the model");
   data_ = mj_makeData(model_);

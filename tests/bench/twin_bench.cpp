@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include <chrono>
+
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/motion/planner.hpp"
 #include "scooter/perception/perception.hpp"
@@ -14,6 +16,22 @@
 
 namespace scooter::twin {
 namespace {
+
+/// MuJoCo's stage timers read this clock (microseconds) once mjcb_time points at it.
+mjtNum microseconds() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Where a step's time goes, by MuJoCo's own stage timers: microseconds per step.
+void stageCounters(benchmark::State& state, const mjData* d) {
+  const std::pair<const char*, int> stages[] = {
+      {"us_step", mjTIMER_STEP},         {"us_kinematics", mjTIMER_POS_KINEMATICS},
+      {"us_inertia", mjTIMER_POS_INERTIA}, {"us_collision", mjTIMER_POS_COLLISION},
+      {"us_make_constraint", mjTIMER_POS_MAKE}, {"us_velocity", mjTIMER_VELOCITY},
+      {"us_solver", mjTIMER_CONSTRAINT}};
+  for (const auto& [name, t] : stages)
+    if (d->timer[t].number > 0) state.counters[name] = d->timer[t].duration / d->timer[t].number;
+}
 
 const std::vector<std::string> kSix = {"soda_can", "mug", "cereal_box", "apple", "toy_block", "water_bottle"};
 
@@ -265,6 +283,7 @@ void BM_PhysicsIdleKitchen(benchmark::State& state) {
   const std::vector<ObjectSpec> specs(catalogue.objects().begin(), catalogue.objects().begin() + n);
   const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml", specs);
   World world(scene);
+  mjcb_time = microseconds;
   double simulated = 0;
   for (auto _ : state) {
     world.stepFor(1.0);
@@ -272,6 +291,8 @@ void BM_PhysicsIdleKitchen(benchmark::State& state) {
   }
   state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["contacts"] = world.data()->ncon;
+  stageCounters(state, world.data());
+  mjcb_time = nullptr;
 }
 BENCHMARK(BM_PhysicsIdleKitchen)->Arg(0)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(10);
 
@@ -291,6 +312,8 @@ void BM_PhysicsIdlePnpKitchen(benchmark::State& state) {
     world.placeObject(object.spec.name, X);
   }
   world.stepFor(1.0);
+  mjcb_time = microseconds;
+  for (auto& t : world.data()->timer) t = mjTimerStat{};
   double simulated = 0;
   int iterations = 0, steps = 0;
   for (auto _ : state) {
@@ -303,6 +326,8 @@ void BM_PhysicsIdlePnpKitchen(benchmark::State& state) {
   state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["contacts"] = world.data()->ncon;
   state.counters["solver_iterations"] = static_cast<double>(iterations) / steps;
+  stageCounters(state, world.data());
+  mjcb_time = nullptr;
 }
 BENCHMARK(BM_PhysicsIdlePnpKitchen)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
 
