@@ -89,17 +89,45 @@ void sortLines(const std::filesystem::path& file) {
 struct Shared {
   const ProtocolOptions& o;
   const twin::ObjectCatalogue catalogue;
+  /// The scene with the whole catalogue: the room's surfaces, tags and start points, and the
+  /// objects' sizes for placing them. Trials run on a scene compiled with their own objects.
   std::shared_ptr<const twin::SceneModel> scene;
   const motion::Kinematics kinematics;
   std::shared_ptr<const grasping::GraspDetector> detector;  // null: ours
   const workflow::WorkflowParams stack;                       // from the parameter file
 };
 
-/// One worker's simulator: its own mjData and GL context.
-struct Worker {
-  twin::World world;
-  twin::Renderer renderer;
-  explicit Worker(const Shared& s) : world(s.scene), renderer(s.scene->model()) { world.setSleeping(s.o.sleeping); }
+/// One worker's simulator for the trial it runs: the scene compiled with only that trial's
+/// objects (an object in the model costs every step, even asleep: its six dofs in the dynamics
+/// and the solver; 30 stowed objects made an idle step 2.8 times dearer), a World on it and a
+/// Renderer with its own GL context.
+class Worker {
+ public:
+  Worker(const Shared& s, std::mutex& mujoco_mutex) : s_(s), mutex_(mujoco_mutex) {}
+
+  /// A fresh world (all objects stowed, the robot at the scene's default start) holding exactly
+  /// `objects` (catalogue names), in catalogue order whatever the order given.
+  twin::World& load(const std::vector<std::string>& objects) {
+    std::vector<twin::ObjectSpec> specs;
+    for (const auto& spec : s_.catalogue.objects())
+      if (std::find(objects.begin(), objects.end(), spec.name) != objects.end()) specs.push_back(spec);
+    renderer_.reset();  // one GL context per worker at a time
+    world_.reset();
+    std::lock_guard<std::mutex> lock(mutex_);  // MuJoCo's XML loader and GL loader: one at a time
+    auto scene = twin::SceneModel::load(s_.o.scene, specs);
+    world_ = std::make_unique<twin::World>(scene);
+    world_->setSleeping(s_.o.sleeping);
+    renderer_ = std::make_unique<twin::Renderer>(scene->model());
+    return *world_;
+  }
+  twin::World& world() { return *world_; }
+  twin::Renderer& renderer() { return *renderer_; }
+
+ private:
+  const Shared& s_;
+  std::mutex& mutex_;
+  std::unique_ptr<twin::World> world_;
+  std::unique_ptr<twin::Renderer> renderer_;
 };
 
 /// Where finished attempts go: the results file (a line each, flushed) and the progress lines.
@@ -278,10 +306,9 @@ void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   const ProtocolOptions& o = s.o;
   const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
   std::mt19937_64 rng(trial_seed);
-  twin::World& world = w.world;
-  world.reset();
   std::vector<std::string> names = shuffledNames(s.catalogue, rng);
   names.resize(o.objects_per_trial);
+  twin::World& world = w.load(names);
   const twin::Surface& table = nearestSurface(world);
   for (const auto& p : randomPlacements(*s.scene, table, names, 0.02, rng))
     world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
@@ -289,7 +316,7 @@ void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
 
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
-  TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
+  TwinRobot robot(world, w.renderer(), rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
   workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
@@ -301,7 +328,7 @@ void isolationTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       VideoOfAttempt video(o, robot, t, n, object);
       const Judged r = attempt(world, user, flow, object, wire::deriveSeed(trial_seed, 100 + n),
                                workflow::Selection::kAutomatic);
-      if (o.dump_images) dumpAttempt(o, t, n, object, robot, w.renderer, world, r.record);
+      if (o.dump_images) dumpAttempt(o, t, n, object, robot, w.renderer(), world, r.record);
       json j = attemptLine(o, t, n++, object, r.record, r.judgement);
       j["retry"] = k;
       const bool grasped = r.judgement.grasped;
@@ -322,9 +349,9 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   const ProtocolOptions& o = s.o;
   const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
   std::mt19937_64 rng(trial_seed);
-  twin::World& world = w.world;
   std::vector<std::string> names = shuffledNames(s.catalogue, rng);
   names.resize(2);
+  twin::World& world = w.load(names);
   const std::string target = names[std::uniform_int_distribution<int>(0, 1)(rng)];
   world.reset();
   const twin::Surface& table = nearestSurface(world);
@@ -338,13 +365,13 @@ void selectionTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     settle(world, t);
     twin::SensorRigOptions rig;
     rig.seed = trial_seed;
-    TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
+    TwinRobot robot(world, w.renderer(), rig, {0.3, o.dump_images});
     ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
     robot.setUser([&] { return user.press(robot.monitor()); });
     workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
     VideoOfAttempt video(o, robot, t, m, target + "_" + workflow::name(modes[m]));
     const Judged r = attempt(world, user, flow, target, wire::deriveSeed(trial_seed, 100), modes[m]);
-    if (o.dump_images) dumpAttempt(o, t, m, target, robot, w.renderer, world, r.record);
+    if (o.dump_images) dumpAttempt(o, t, m, target, robot, w.renderer(), world, r.record);
     json j = attemptLine(o, t, m, target, r.record, r.judgement);
     j["mode"] = workflow::name(modes[m]);
     j["neighbour"] = names[0] == target ? names[1] : names[0];
@@ -383,8 +410,6 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   const ProtocolOptions& o = s.o;
   const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
   std::mt19937_64 rng(trial_seed);
-  twin::World& world = w.world;
-  world.reset();
   // Two objects that can be taken from the side go on the middle shelf (the arm does not fit
   // above them there), then three, three and two on the others.
   std::vector<std::string> pool = shuffledNames(s.catalogue, rng);
@@ -392,8 +417,9 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       {"shelf_middle", 2}, {"table73", 3}, {"table31", 3}, {"shelf_top", 2}};
   std::map<std::string, std::string> surface_of;
   std::vector<std::string> objects;
+  std::vector<std::vector<std::string>> on_surface;
   for (const auto& [surface, count] : layout) {
-    std::vector<std::string> here;
+    std::vector<std::string>& here = on_surface.emplace_back();
     for (auto it = pool.begin(); it != pool.end() && static_cast<int>(here.size()) < count;) {
       if (surface == "shelf_middle" && s.catalogue.get(*it).top_down_only) {
         ++it;
@@ -402,10 +428,13 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       here.push_back(*it);
       it = pool.erase(it);
     }
-    const twin::Surface& top = s.scene->surface(surface);
-    for (const auto& p : randomPlacements(*s.scene, top, here, 0.02, rng, kInsituFrontBand_m))
-      world.placeOnSurface(p.object, top, p.x_m, p.y_m, p.yaw_rad);
     for (const auto& name : here) surface_of[name] = surface, objects.push_back(name);
+  }
+  twin::World& world = w.load(objects);
+  for (std::size_t k = 0; k < layout.size(); ++k) {
+    const twin::Surface& top = s.scene->surface(layout[k].first);
+    for (const auto& p : randomPlacements(*s.scene, top, on_surface[k], 0.02, rng, kInsituFrontBand_m))
+      world.placeOnSurface(p.object, top, p.x_m, p.y_m, p.yaw_rad);
   }
   settle(world, t);
   std::shuffle(objects.begin(), objects.end(), rng);
@@ -415,7 +444,7 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
   rig.sunlight = o.sunlight;
-  TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
+  TwinRobot robot(world, w.renderer(), rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
   workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
@@ -434,7 +463,7 @@ void insituTrial(int t, const Shared& s, Worker& w, Sink& sink) {
       VideoOfAttempt video(o, robot, t, n, object);
       const Judged r = attempt(world, user, flow, object, wire::deriveSeed(trial_seed, 100 + n),
                                workflow::Selection::kAutomatic);
-      if (o.dump_images) dumpAttempt(o, t, n, object, robot, w.renderer, world, r.record);
+      if (o.dump_images) dumpAttempt(o, t, n, object, robot, w.renderer(), world, r.record);
       json j = attemptLine(o, t, n++, object, r.record, r.judgement);
       j["task"] = static_cast<int>(i);
       j["retry"] = k;
@@ -576,11 +605,10 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   const ProtocolOptions& o = s.o;
   const std::uint64_t trial_seed = wire::deriveSeed(o.seed, static_cast<std::uint64_t>(t));
   std::mt19937_64 rng(trial_seed);
-  twin::World& world = w.world;
-  world.reset();
   const std::vector<twin::Tag>& tags = s.scene->tags();
   std::vector<std::string> names = shuffledNames(s.catalogue, rng);
   names.resize(std::min(names.size(), tags.size()));
+  twin::World& world = w.load(names);
   std::vector<std::string> surfaces;
   for (const auto& tag : tags)
     if (std::find(surfaces.begin(), surfaces.end(), tag.surface) == surfaces.end()) surfaces.push_back(tag.surface);
@@ -616,7 +644,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
   twin::SensorRigOptions rig;
   rig.seed = trial_seed;
   rig.sunlight = false;  // the paper ran 8.3 at night
-  TwinRobot robot(world, w.renderer, rig, {0.3, o.dump_images});
+  TwinRobot robot(world, w.renderer(), rig, {0.3, o.dump_images});
   ExpertUser user(world, wire::deriveSeed(trial_seed, 1));
   robot.setUser([&] { return user.press(robot.monitor()); });
   workflow::PickWorkflow flow(robot, s.kinematics, stackParams(world, s), s.detector);
@@ -648,7 +676,7 @@ void pnpTrial(int t, const Shared& s, Worker& w, Sink& sink) {
     std::string home_detail;  // why the arm could not go home before a pick, if it could not
     auto line = [&](const std::string& phase, int retry, const workflow::AttemptRecord& rec, const PickJudgement& pj,
                     const twin::DriveResult* driven) {
-      if (o.dump_images) dumpAttempt(o, t, n, object + "_" + phase, robot, w.renderer, world, rec);
+      if (o.dump_images) dumpAttempt(o, t, n, object + "_" + phase, robot, w.renderer(), world, rec);
       json j = attemptLine(o, t, n++, object, rec, pj);
       j["task"] = static_cast<int>(i);
       j["phase"] = phase;
@@ -861,15 +889,11 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
 
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
-  std::mutex error_mutex, gl_mutex;
+  std::mutex error_mutex, mujoco_mutex;
   std::exception_ptr error;
   auto work = [&] {
     try {
-      std::unique_ptr<Worker> worker;
-      {
-        std::lock_guard<std::mutex> lock(gl_mutex);  // MuJoCo's GL loader: one context made at a time
-        worker = std::make_unique<Worker>(shared);
-      }
+      auto worker = std::make_unique<Worker>(shared, mujoco_mutex);
       for (std::size_t i; !stop && (i = next++) < pending.size();) {
         if (isolation) isolationTrial(pending[i], shared, *worker, *sink);
         else if (insitu) insituTrial(pending[i], shared, *worker, *sink);
