@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -48,11 +49,16 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
                                  const DepthNoiseParams& p, std::mt19937_64& rng) {
   const int w = clean.width_px, h = clean.height_px;
   wire::DepthImage out(w, h, 0.0f);
-  std::normal_distribution<double> unit(0.0, 1.0);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  // The per-pixel draws come from OpenCV's generator (multiply-with-carry, and a ziggurat for the
+  // normal: no logarithm per pixel), seeded from the caller's: a third of a capture's time went
+  // to mt19937_64 and std::normal_distribution before.
+  cv::RNG draws(rng());
+  constexpr double kUnit = 1.0 / 4294967296.0;  // a 32-bit draw to [0, 1)
   const RoundedNormal lateral(p.lateral_sigma_px);
   const double fb = k.fx_px * p.baseline_m;  // disparity (px) = fb / z
   const double cos_limit = std::cos(p.grazing_limit_deg * M_PI / 180.0);
+  const double cos2_limit = cos_limit * cos_limit;
+  const double inv_fx = 1.0 / k.fx_px, inv_fy = 1.0 / k.fy_px;
 
   auto depthAt = [&](int u, int v) -> double {
     return clean.contains(u, v) ? clean.at(u, v) : 0.0;
@@ -69,34 +75,35 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       // 1. Lateral jitter: the pattern match lands on a neighbouring pixel.
-      const int su = u + lateral.draw(uniform(rng));
-      const int sv = v + lateral.draw(uniform(rng));
+      const int su = u + lateral.draw(kUnit * static_cast<unsigned>(draws));
+      const int sv = v + lateral.draw(kUnit * static_cast<unsigned>(draws));
       const double z = depthAt(su, sv);
       if (!(z >= p.min_range_m && z <= p.max_range_m)) continue;
 
       // 2. Edges: a depth jump next to the pixel loses the pattern half the time.
       const double zmin = nearest.at<float>(sv, su), zmax = farthest.at<float>(sv, su);
-      if (zmax - zmin > p.edge_jump_m && uniform(rng) < p.edge_dropout_probability) continue;
+      if (zmax - zmin > p.edge_jump_m && kUnit * static_cast<unsigned>(draws) < p.edge_dropout_probability) continue;
 
-      // 3. Grazing angles: the normal from the depth gradient against the viewing ray.
+      // 3. Grazing angles: the normal from the depth gradient against the viewing ray (squared
+      // cosines: no square roots).
       const double zr = depthAt(su + 1, sv), zd = depthAt(su, sv + 1);
       if (zr > 0 && zd > 0 && std::abs(zr - z) < p.edge_jump_m && std::abs(zd - z) < p.edge_jump_m) {
-        const double x0 = (su + 0.5 - k.cx_px) * z / k.fx_px, y0 = (sv + 0.5 - k.cy_px) * z / k.fy_px;
-        const double x1 = (su + 1.5 - k.cx_px) * zr / k.fx_px, y1 = (sv + 0.5 - k.cy_px) * zr / k.fy_px;
-        const double x2 = (su + 0.5 - k.cx_px) * zd / k.fx_px, y2 = (sv + 1.5 - k.cy_px) * zd / k.fy_px;
+        const double x0 = (su + 0.5 - k.cx_px) * z * inv_fx, y0 = (sv + 0.5 - k.cy_px) * z * inv_fy;
+        const double x1 = (su + 1.5 - k.cx_px) * zr * inv_fx, y1 = (sv + 0.5 - k.cy_px) * zr * inv_fy;
+        const double x2 = (su + 0.5 - k.cx_px) * zd * inv_fx, y2 = (sv + 1.5 - k.cy_px) * zd * inv_fy;
         const double ax = x1 - x0, ay = y1 - y0, az = zr - z;
         const double bx = x2 - x0, by = y2 - y0, bz = zd - z;
         const double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
-        const double nn = std::sqrt(nx * nx + ny * ny + nz * nz);
-        const double rn = std::sqrt(x0 * x0 + y0 * y0 + z * z);
-        if (nn > 0 && std::abs(nx * x0 + ny * y0 + nz * z) / (nn * rn) < cos_limit) continue;
+        const double nn2 = nx * nx + ny * ny + nz * nz, rn2 = x0 * x0 + y0 * y0 + z * z;
+        const double dot = nx * x0 + ny * y0 + nz * z;
+        if (nn2 > 0 && dot * dot < cos2_limit * nn2 * rn2) continue;
       }
 
       // 4. Axial noise, then quantisation in disparity.
       const double q = z * z / fb * p.disparity_step_px;
       const double sigma = axialSigma(p, z);
       const double sigma_g = std::sqrt(std::max(0.0, sigma * sigma - q * q / 12.0));
-      const double zn = z + sigma_g * unit(rng);
+      const double zn = z + sigma_g * draws.gaussian(1.0);
       const double disparity = fb / zn;
       const double quantised = std::round(disparity / p.disparity_step_px) * p.disparity_step_px;
       const double zq = fb / quantised;

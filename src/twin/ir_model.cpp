@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
 
 namespace scooter::twin {
 namespace {
@@ -45,7 +46,6 @@ wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& de
   if (drawn_px) drawn_px->clear();
   const int w = depth.width_px, h = depth.height_px;
   std::vector<double> image(static_cast<size_t>(w) * h, p.ambient);
-  std::normal_distribution<double> noise(0.0, p.read_noise);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const double fb = k.fx_px * p.baseline_m;
 
@@ -57,7 +57,7 @@ wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& de
       if (z <= 0) continue;
       const unsigned char* c = rgb.data.data() + 3 * i;
       const double albedo = (0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2]) / 255.0;
-      const int pu = u + static_cast<int>(std::lround(fb / z));
+      const int pu = u + cvRound(fb / z);
       const double dot = pattern.at(pu, v);
       const double light = p.dot_gain / (z * z) * (p.between_dots + (1 - p.between_dots) * dot);
       image[i] += albedo * light + (sunlight ? p.sun_gain * albedo : 0.0);
@@ -92,10 +92,12 @@ wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& de
     if (drawn_px) drawn_px->emplace_back(cu, cv);
   }
 
-  // 4. Read noise and 8-bit quantisation.
+  // 4. Read noise and 8-bit quantisation (the per-pixel normal from OpenCV's ziggurat, seeded
+  // from the caller's generator).
+  cv::RNG noise(rng());
   wire::IrImage out(w, h);
   for (size_t i = 0; i < image.size(); ++i)
-    out.data[i] = static_cast<std::uint8_t>(std::clamp(std::lround(image[i] + noise(rng)), 0L, 255L));
+    out.data[i] = static_cast<std::uint8_t>(std::clamp(cvRound(image[i] + p.read_noise * noise.gaussian(1.0)), 0, 255));
   return out;
 }
 

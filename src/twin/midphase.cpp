@@ -65,11 +65,16 @@ int midphaseFilter(const mjModel* m, mjData* d, int g1, int g2) {
   if (w1 == w2) return 1;
   const int p1 = m->body_weldid[m->body_parentid[w1]], p2 = m->body_weldid[m->body_parentid[w2]];
   if (!(m->opt.disableflags & mjDSBL_FILTERPARENT) && w1 && w2 && (w1 == p2 || w2 == p1)) return 1;
-  // 2. The oriented boxes, grown by the larger margin MuJoCo could use for the pair.
-  double h1[3], h2[3];
-  if (!halfExtents(m, g1, h1) || !halfExtents(m, g2, h2)) return 0;
+  // 2. The bounding spheres (MuJoCo's own test, which it runs after the callback: most pairs
+  // end here, cheaply), then the oriented boxes, both grown by the larger margin MuJoCo could use.
   double margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
   if (m->opt.enableflags & mjENBL_OVERRIDE) margin = std::max(margin, static_cast<double>(m->opt.o_margin));
+  const mjtNum *c1 = d->geom_xpos + 3 * g1, *c2 = d->geom_xpos + 3 * g2;
+  const double r = m->geom_rbound[g1] + m->geom_rbound[g2] + margin + 1e-6;
+  const double dx = c1[0] - c2[0], dy = c1[1] - c2[1], dz = c1[2] - c2[2];
+  if (m->geom_rbound[g1] > 0 && m->geom_rbound[g2] > 0 && dx * dx + dy * dy + dz * dz > r * r) return 1;
+  double h1[3], h2[3];
+  if (!halfExtents(m, g1, h1) || !halfExtents(m, g2, h2)) return 0;
   return separated(d->geom_xpos + 3 * g1, d->geom_xmat + 9 * g1, h1, d->geom_xpos + 3 * g2, d->geom_xmat + 9 * g2,
                    h2, margin + 1e-6)
              ? 1
