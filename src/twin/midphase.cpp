@@ -7,6 +7,8 @@
 namespace scooter::twin {
 namespace {
 
+thread_local const char* t_marked = nullptr;  // OnlyPairsAcross's flags, per body
+
 /// Half extents of the geom's box in its own frame; false for planes and height fields (infinite
 /// or not boxed: never dropped).
 bool halfExtents(const mjModel* m, int g, double h[3]) {
@@ -65,6 +67,7 @@ int midphaseFilter(const mjModel* m, mjData* d, int g1, int g2) {
   if (w1 == w2) return 1;
   const int p1 = m->body_weldid[m->body_parentid[w1]], p2 = m->body_weldid[m->body_parentid[w2]];
   if (!(m->opt.disableflags & mjDSBL_FILTERPARENT) && w1 && w2 && (w1 == p2 || w2 == p1)) return 1;
+  if (t_marked && t_marked[m->geom_bodyid[g1]] == t_marked[m->geom_bodyid[g2]]) return 1;
   // 2. The bounding spheres (MuJoCo's own test, which it runs after the callback: most pairs
   // end here, cheaply), then the oriented boxes, both grown by the larger margin MuJoCo could use.
   double margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
@@ -82,6 +85,9 @@ int midphaseFilter(const mjModel* m, mjData* d, int g1, int g2) {
 }
 
 void useMidphase(bool on) { mjcb_contactfilter = on ? midphaseFilter : nullptr; }
+
+OnlyPairsAcross::OnlyPairsAcross(const std::vector<char>& marked) : previous_(t_marked) { t_marked = marked.data(); }
+OnlyPairsAcross::~OnlyPairsAcross() { t_marked = previous_; }
 
 void installMidphase() {
   static std::once_flag once;

@@ -41,6 +41,8 @@ World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene))
   object_radius_m_.assign(objects.size(), 0);
   object_geoms_.assign(objects.size(), {});
   object_of_body_.assign(m->nbody, -1);
+  ours_.assign(m->nbody, 0);
+  for (int b = 0; b < m->nbody; ++b) ours_[b] = m->body_rootid[b] == scene_->robot().scooter_body;
   for (std::size_t i = 0; i < objects.size(); ++i) object_of_body_[objects[i].body] = static_cast<int>(i);
   for (int g = 0; g < m->ngeom; ++g) {
     const int b = m->geom_bodyid[g];
@@ -154,10 +156,17 @@ std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::
     placeObject(carried, X_WTcp() * X_TcpO);
     mj_kinematics(model(), data_);
   }
-  // Sleeping objects are obstacles too: their contact bits back for the probe.
+  // Sleeping objects are obstacles too: their contact bits back for the probe. Only pairs of the
+  // robot (or what it carries) with the rest are collided: what rests on what is not asked.
   for (std::size_t i = 0; i < asleep_.size(); ++i)
     if (asleep_[i]) setContacts(i, true);
-  mj_collision(model(), data_);
+  const int held = carried.empty() ? -1 : scene_->object(carried).body;
+  if (held >= 0) ours_[held] = 1;
+  {
+    const OnlyPairsAcross robot_with_the_rest(ours_);
+    mj_collision(model(), data_);
+  }
+  if (held >= 0) ours_[held] = 0;
   for (std::size_t i = 0; i < asleep_.size(); ++i)
     if (asleep_[i]) setContacts(i, false);
   return scooterContact(carried);

@@ -108,5 +108,39 @@ TEST(Midphase, ASettlingTableWithTheArmInItStepsTheSameToTheBit) {
   EXPECT_EQ(std::memcmp(on.data(), off.data(), on.size() * sizeof(mjtNum)), 0);
 }
 
+TEST(Midphase, OnlyPairsAcrossKeepsExactlyTheContactsOfTheMarkedBodiesWithTheRest) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", catalogue.objects());
+  World world(scene);
+  world.setSleeping(false);
+  const Surface& table = scene->surface("table46");
+  const auto& objects = scene->objects();
+  for (std::size_t i = 0; i < 8; ++i)  // side by side, touching in pairs
+    world.placeOnSurface(objects[i].spec.name, table, -0.3 + 0.075 * i, 0.0, 0.0);
+  ASSERT_TRUE(world.stepFor(0.5));
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  auto contacts = [&] {
+    mj_collision(m, d);
+    std::vector<std::pair<int, int>> out;
+    for (int i = 0; i < d->ncon; ++i) out.emplace_back(d->contact[i].geom1, d->contact[i].geom2);
+    return out;
+  };
+  const auto all = contacts();
+  for (std::size_t i = 0; i < 8; ++i) {
+    SCOPED_TRACE(objects[i].spec.name);
+    std::vector<char> marked(m->nbody, 0);
+    marked[objects[i].body] = 1;
+    std::vector<std::pair<int, int>> expected;
+    for (const auto& c : all)
+      if ((m->geom_bodyid[c.first] == objects[i].body) != (m->geom_bodyid[c.second] == objects[i].body))
+        expected.push_back(c);
+    EXPECT_FALSE(expected.empty());  // it rests on the table
+    const OnlyPairsAcross across(marked);
+    EXPECT_EQ(contacts(), expected);
+  }
+  EXPECT_EQ(contacts(), all);  // and gone with its scope
+}
+
 }  // namespace
 }  // namespace scooter::twin

@@ -9,6 +9,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <vector>
+
 namespace scooter::twin {
 
 /// MuJoCo's contact filter callback (1 discards the pair): MuJoCo 2.2's own filter, which a
@@ -19,6 +21,20 @@ int midphaseFilter(const mjModel* m, mjData* d, int geom1, int geom2);
 /// Installs (or removes) midphaseFilter as mjcb_contactfilter, for every model in the process:
 /// for the tests that compare.
 void useMidphase(bool on);
+
+/// While alive, midphaseFilter on this thread also drops every pair that does not have exactly one
+/// geom on a marked body (`marked`: one flag per body): for a probe that asks only what the robot
+/// touches (World::probeScooterAt), not what rests on what.
+class OnlyPairsAcross {
+ public:
+  explicit OnlyPairsAcross(const std::vector<char>& marked);
+  ~OnlyPairsAcross();
+  OnlyPairsAcross(const OnlyPairsAcross&) = delete;
+  OnlyPairsAcross& operator=(const OnlyPairsAcross&) = delete;
+
+ private:
+  const char* previous_;
+};
 
 /// Installs it the first time it is called, and never again (so a test's useMidphase(false)
 /// holds): what twin::World's constructor calls.

@@ -162,6 +162,7 @@ class World {
   std::vector<char> asleep_, stowed_;
   std::vector<int> island_;  // asleep: the island it fell asleep with
   std::vector<int> robot_geoms_;
+  std::vector<char> ours_;  // per body: the scooter's tree (and, during a probe, what it carries)
   std::vector<int> object_of_body_;               // by body id: the object's index, or -1
   std::vector<std::vector<int>> object_geoms_;    // each object's geoms
   ArmDriver arm_;
