@@ -67,10 +67,6 @@
       <geom name="post_left" class="chassis" type="capsule" size="0.018" fromto="-0.315 0.42 0.24 -0.315 0.42 1.54" rgba="0.25 0.25 0.25 1"/>
       <geom name="post_right" class="chassis" type="capsule" size="0.018" fromto="0.315 0.42 0.24 0.315 0.42 1.49" rgba="0.25 0.25 0.25 1"/>
       <geom name="crossbar" class="chassis" type="capsule" size="0.015" fromto="-0.315 0.42 1.48 0.315 0.42 1.48" rgba="0.25 0.25 0.25 1"/>
-      <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="-0.27 0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
-      <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="0.27 0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
-      <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="-0.27 -0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
-      <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="0.27 -0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
 
       <!-- Handlebar basket: the drop target of pick-and-drop. Inner volume 0.32 x 0.20 x 0.18 m. -->
       <geom name="basket_bottom" class="chassis" type="box" size="0.165 0.105 0.004" pos="0 0.52 0.704" rgba="0.55 0.5 0.4 1"/>
@@ -81,14 +77,6 @@
       <site name="basket_volume" type="box" size="0.16 0.10 0.09" pos="0 0.52 0.79" group="5" rgba="0 0 0 0"/>
 
       <!-- The seated user (visual only). -->
-      <geom class="robot_visual" type="capsule" size="0.15" fromto="0 -0.36 0.75 0 -0.38 1.12" rgba="0.3 0.45 0.3 1"/>
-      <geom class="robot_visual" type="sphere" size="0.1" pos="0 -0.34 1.34" rgba="0.85 0.7 0.6 1"/>
-      <geom class="robot_visual" type="capsule" size="0.065" fromto="-0.1 -0.32 0.69 -0.1 0.0 0.69" rgba="0.2 0.2 0.35 1"/>
-      <geom class="robot_visual" type="capsule" size="0.065" fromto="0.1 -0.32 0.69 0.1 0.0 0.69" rgba="0.2 0.2 0.35 1"/>
-      <geom class="robot_visual" type="capsule" size="0.05" fromto="-0.1 0.02 0.66 -0.1 0.1 0.28" rgba="0.2 0.2 0.35 1"/>
-      <geom class="robot_visual" type="capsule" size="0.05" fromto="0.1 0.02 0.66 0.1 0.1 0.28" rgba="0.2 0.2 0.35 1"/>
-      <geom class="robot_visual" type="capsule" size="0.04" fromto="-0.19 -0.34 1.08 -0.44 0.46 1.10" rgba="0.3 0.45 0.3 1"/>
-      <geom class="robot_visual" type="capsule" size="0.04" fromto="0.19 -0.34 1.08 0.22 0.32 0.93" rgba="0.3 0.45 0.3 1"/>
 
       <!-- Five Structure sensors (DESIGN §2): two mirrored groups 0.63 m apart at 1.14 m, 25 and
            55 deg down; one at 1.56 m, 44 deg down; all turned 20 deg inward. fovy 45 deg at
@@ -98,17 +86,38 @@
       <camera name="sensor_right_25" pos="0.34 0.44 1.14" fovy="45" xyaxes="0.939693 0.342020 0 -0.144544 0.397131 0.906308"/>
       <camera name="sensor_right_55" pos="0.29 0.44 1.14" fovy="45" xyaxes="0.939693 0.342020 0 -0.280166 0.769751 0.573576"/>
       <camera name="sensor_high_44" pos="-0.315 0.44 1.56" fovy="45" xyaxes="0.939693 -0.342020 0 0.237587 0.652765 0.719340"/>
-      <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.34 0.43 1.14" rgba="0.6 0.6 0.65 1"/>
-      <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.29 0.43 1.11" rgba="0.6 0.6 0.65 1"/>
-      <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="0.34 0.43 1.14" rgba="0.6 0.6 0.65 1"/>
-      <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="0.29 0.43 1.11" rgba="0.6 0.6 0.65 1"/>
-      <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.315 0.43 1.56" rgba="0.6 0.6 0.65 1"/>
 
       <!-- Projector (EPSON H801A class, 1920x1080, throw ratio ~1.4: fovy 22.5 deg), 52.5 deg down:
            its image spans 0.5 to 1.15 m ahead of the arm's base on a 46 cm table (35 deg, as
            before, lit only the table's far edge and beyond). -->
       <camera name="projector" pos="0 0.44 1.46" fovy="22.5" xyaxes="1 0 0 0 0.793353 0.608761"/>
-      <geom class="robot_visual" type="box" size="0.15 0.11 0.045" pos="0 0.36 1.50" rgba="0.92 0.92 0.9 1"/>
+
+      <!-- What is only seen (wheels, the seated user, sensor and projector housings), in a body
+           of its own: MuJoCo 2.2 pairs every geom of a body whose box meets another's, so these
+           18 made the scooter's 32 geoms, and a body with no colliding geom leaves the
+           broadphase. At the scooter's origin; its geoms are massless, and MuJoCo wants a body
+           to weigh something: 1 g (the scooter is 110 kg). -->
+      <body name="scooter_shell">
+        <inertial pos="0 0 0" mass="0.001" diaginertia="1e-7 1e-7 1e-7"/>
+        <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="-0.27 0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
+        <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="0.27 0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
+        <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="-0.27 -0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
+        <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="0.27 -0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
+        <geom class="robot_visual" type="capsule" size="0.15" fromto="0 -0.36 0.75 0 -0.38 1.12" rgba="0.3 0.45 0.3 1"/>
+        <geom class="robot_visual" type="sphere" size="0.1" pos="0 -0.34 1.34" rgba="0.85 0.7 0.6 1"/>
+        <geom class="robot_visual" type="capsule" size="0.065" fromto="-0.1 -0.32 0.69 -0.1 0.0 0.69" rgba="0.2 0.2 0.35 1"/>
+        <geom class="robot_visual" type="capsule" size="0.065" fromto="0.1 -0.32 0.69 0.1 0.0 0.69" rgba="0.2 0.2 0.35 1"/>
+        <geom class="robot_visual" type="capsule" size="0.05" fromto="-0.1 0.02 0.66 -0.1 0.1 0.28" rgba="0.2 0.2 0.35 1"/>
+        <geom class="robot_visual" type="capsule" size="0.05" fromto="0.1 0.02 0.66 0.1 0.1 0.28" rgba="0.2 0.2 0.35 1"/>
+        <geom class="robot_visual" type="capsule" size="0.04" fromto="-0.19 -0.34 1.08 -0.44 0.46 1.10" rgba="0.3 0.45 0.3 1"/>
+        <geom class="robot_visual" type="capsule" size="0.04" fromto="0.19 -0.34 1.08 0.22 0.32 0.93" rgba="0.3 0.45 0.3 1"/>
+        <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.34 0.43 1.14" rgba="0.6 0.6 0.65 1"/>
+        <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.29 0.43 1.11" rgba="0.6 0.6 0.65 1"/>
+        <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="0.34 0.43 1.14" rgba="0.6 0.6 0.65 1"/>
+        <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="0.29 0.43 1.11" rgba="0.6 0.6 0.65 1"/>
+        <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.315 0.43 1.56" rgba="0.6 0.6 0.65 1"/>
+        <geom class="robot_visual" type="box" size="0.15 0.11 0.045" pos="0 0.36 1.50" rgba="0.92 0.92 0.9 1"/>
+      </body>
 
       <!-- UR5, mounted on the pedestal with its base x axis pointing forward (vehicle +y). -->
       <body name="ur5_base" pos="0 0.70 0.45" quat="0.7071068 0 0 0.7071068" childclass="robot">
