@@ -120,12 +120,11 @@ std::string World::geomName(int g) const {
 
 std::optional<std::string> World::scooterContact(const std::string& carried) const {
   const mjModel* m = model();
-  const int scooter = scene_->robot().scooter_body;
   const int held = carried.empty() ? -2 : scene_->object(carried).body;
   auto name = [&](int g) { return geomName(g); };
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
-    auto ours = [&](int g) { return m->body_rootid[m->geom_bodyid[g]] == scooter || m->geom_bodyid[g] == held; };
+    auto ours = [&](int g) { return ours_[m->geom_bodyid[g]] || m->geom_bodyid[g] == held; };
     const bool a = ours(c.geom1), b = ours(c.geom2);
     if (a != b) return a ? name(c.geom1) + " / " + name(c.geom2) : name(c.geom2) + " / " + name(c.geom1);
   }
