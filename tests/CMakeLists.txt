@@ -34,7 +34,7 @@ scooter_test(midphase_test SOURCES twin/midphase_test.cpp LIBS twin mujoco::mujo
 scooter_test(perception_test
              SOURCES perception/cloud_fusion_test.cpp perception/laser_detector_test.cpp
                      perception/segmenter_test.cpp
-             LIBS perception LABELS quick)
+             LIBS perception scooter_pcl LABELS quick)
 scooter_test(perception_eval_test SOURCES experiment/perception_eval_test.cpp LIBS experiment
              LABELS render)
 scooter_test(grasp_eval_test SOURCES experiment/grasp_eval_test.cpp LIBS experiment LABELS render)

@@ -7,7 +7,6 @@
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/search/octree.h>
-#include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <algorithm>
@@ -176,26 +175,30 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
     voxel_of[j] = grid.getCentroidIndexAt(grid.getGridCoordinates(p.x, p.y, p.z));
   }
 
-  // An octree answers these small-radius searches about 3x faster than a kd-tree here.
-  pcl::search::Octree<pcl::PointXYZ>::Ptr tree(
-      new pcl::search::Octree<pcl::PointXYZ>(2 * params_.cluster_tolerance_m));
-  tree->setInputCloud(voxels);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
-  extraction.setClusterTolerance(params_.cluster_tolerance_m);
-  extraction.setMinClusterSize(1);
-  extraction.setMaxClusterSize(std::numeric_limits<int>::max());
-  extraction.setSearchMethod(tree);
-  extraction.setInputCloud(voxels);
-  std::vector<pcl::PointIndices> clusters;
-  extraction.extract(clusters);
-  std::vector<int> cluster_of_voxel(voxels->size(), -1);
-  for (size_t k = 0; k < clusters.size(); ++k)
-    for (int v : clusters[k].indices) cluster_of_voxel[v] = static_cast<int>(k);
+  // The cluster is the connected component of the laser's voxel in the graph "within the
+  // tolerance": grown from that voxel alone by the octree's radius searches (about 3x faster than a
+  // kd-tree's here). pcl::EuclideanClusterExtraction finds the same component, but grows every
+  // other one in the crop too (the table's rim, the neighbours, the wall), most of the searches.
+  pcl::search::Octree<pcl::PointXYZ> tree(2 * params_.cluster_tolerance_m);
+  tree.setInputCloud(voxels);
   const int nearest_voxel = voxel_of[nearest];
-  const int chosen = nearest_voxel >= 0 ? cluster_of_voxel[nearest_voxel] : -1;
+  std::vector<char> in_cluster(voxels->size(), 0);
+  if (nearest_voxel >= 0) {
+    const float radius = static_cast<float>(params_.cluster_tolerance_m);  // as PCL's extraction passes it
+    std::vector<int> frontier{nearest_voxel}, found;
+    std::vector<float> distances;
+    in_cluster[nearest_voxel] = 1;
+    while (!frontier.empty()) {
+      const int v = frontier.back();
+      frontier.pop_back();
+      tree.radiusSearch((*voxels)[v], radius, found, distances);
+      for (int n : found)
+        if (!in_cluster[n]) in_cluster[n] = 1, frontier.push_back(n);
+    }
+  }
   std::vector<int> members;
   for (size_t j = 0; j < crop.size(); ++j)
-    if (chosen >= 0 && voxel_of[j] >= 0 && cluster_of_voxel[voxel_of[j]] == chosen)
+    if (voxel_of[j] >= 0 && in_cluster[voxel_of[j]])
       members.push_back(crop[j]);
   segment.cluster_points = members.size();
   if (static_cast<int>(members.size()) >= params_.min_cluster_points) segment.indices = members;

@@ -2,6 +2,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_types.h>
+#include <pcl/search/octree.h>
+#include <pcl/segmentation/extract_clusters.h>
 
 #include <cmath>
 #include <fstream>
@@ -92,6 +96,77 @@ TEST(Segmenter, ASmallClusterFallsBackToTheBall) {
                               }));
   EXPECT_NE(std::find(s.indices.begin(), s.indices.end(), static_cast<int>(cloud.size() - 1)),
             s.indices.end());
+}
+
+// The segmenter grows the laser's cluster alone; PCL's Euclidean extraction, run here on the same
+// voxels of the same crop, grows them all: the chosen one must be the same, point for point. The
+// cloud is clutter made to touch and nearly touch: random blobs, chains of them, and stray points.
+TEST(Segmenter, TheGrownClusterIsPclsEuclideanClusterOfTheLaserVoxel) {
+  const SegmenterParams p;
+  const Segmenter segmenter(p);
+  int grown = 0;  // seeds whose cluster was large enough to be the segment
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<float> at(-0.25f, 0.25f), radius(0.005f, 0.03f);
+    std::normal_distribution<float> spread(0, 1);
+    PointCloud cloud;
+    for (int blob = 0; blob < 20; ++blob) {
+      const Eigen::Vector3f c(at(rng), 0.8f + at(rng), 0.6f + at(rng));
+      const float r = radius(rng);
+      for (int k = 0; k < 1500; ++k)
+        cloud.points_V.push_back(c + r * Eigen::Vector3f(spread(rng), spread(rng), spread(rng)));
+    }
+    for (int k = 0; k < 3000; ++k) cloud.points_V.emplace_back(at(rng), 0.8f + at(rng), 0.6f + at(rng));
+    const Eigen::Vector3d laser = cloud.points_V[static_cast<size_t>(1500 * (seed % 20) + 7)].cast<double>();
+    const Segment s = segmenter.compute(cloud, laser);
+    ASSERT_TRUE(s.planes.empty());
+
+    // The reference: the crop, its voxels, every Euclidean cluster, the nearest point's.
+    const float h = static_cast<float>(p.crop_half_extent_m);
+    pcl::PointCloud<pcl::PointXYZ>::Ptr crop(new pcl::PointCloud<pcl::PointXYZ>);
+    std::vector<int> crop_index;
+    int nearest = -1;
+    float nearest_d2 = 1e30f;
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      const Eigen::Vector3f d = cloud.points_V[i] - laser.cast<float>();
+      if (std::abs(d.x()) > h || std::abs(d.y()) > h || std::abs(d.z()) > h) continue;
+      if (d.squaredNorm() < nearest_d2) nearest_d2 = d.squaredNorm(), nearest = static_cast<int>(crop->size());
+      crop->push_back({cloud.points_V[i].x(), cloud.points_V[i].y(), cloud.points_V[i].z()});
+      crop_index.push_back(static_cast<int>(i));
+    }
+    pcl::PointCloud<pcl::PointXYZ>::Ptr voxels(new pcl::PointCloud<pcl::PointXYZ>);
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    const float leaf = static_cast<float>(p.cluster_tolerance_m / 2);
+    grid.setInputCloud(crop);
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.setSaveLeafLayout(true);
+    grid.filter(*voxels);
+    pcl::search::Octree<pcl::PointXYZ>::Ptr tree(new pcl::search::Octree<pcl::PointXYZ>(2 * p.cluster_tolerance_m));
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
+    extraction.setClusterTolerance(p.cluster_tolerance_m);
+    extraction.setSearchMethod(tree);
+    extraction.setInputCloud(voxels);
+    std::vector<pcl::PointIndices> clusters;
+    extraction.extract(clusters);
+    std::vector<int> cluster_of(voxels->size(), -1);
+    for (size_t k = 0; k < clusters.size(); ++k)
+      for (int v : clusters[k].indices) cluster_of[v] = static_cast<int>(k);
+    auto voxelOf = [&](int j) {
+      const auto& q = (*crop)[j];
+      return grid.getCentroidIndexAt(grid.getGridCoordinates(q.x, q.y, q.z));
+    };
+    const int chosen = cluster_of[voxelOf(nearest)];
+    std::vector<int> expected;
+    for (size_t j = 0; j < crop->size(); ++j)
+      if (cluster_of[voxelOf(static_cast<int>(j))] == chosen) expected.push_back(crop_index[j]);
+    EXPECT_GT(clusters.size(), 3u) << "seed " << seed;  // clutter: other clusters in the crop
+    EXPECT_EQ(s.cluster_points, expected.size()) << "seed " << seed;
+    if (!s.ball_fallback) {
+      EXPECT_EQ(s.indices, expected) << "seed " << seed;
+      ++grown;
+    }
+  }
+  EXPECT_GE(grown, 3);
 }
 
 TEST(Segmenter, SmallPlanesStayAndBadInputGivesAnEmptySegment) {
