@@ -5,6 +5,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 namespace scooter::motion {
 namespace ob = ompl::base;
@@ -125,29 +127,41 @@ TaskStep MotionPlanner::gripperStep(const char* name, double width) const {
 
 PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double opening,
                                     std::uint64_t salt) const {
-  PathResult r;
   if (const auto hit = world_.collision(b, opening)) {
+    PathResult r;
     r.failure = PlanFailure::kCollision;
     r.detail = "goal in collision: " + hit->a + " / " + hit->b;
     return r;
   }
-  const auto blocked = firstCollision(a, b, opening);  // what the line meets, for the record
-  if (!blocked) {
-    r.path = {a, b};
-    return r;
-  }
-  for (const auto& via : params_.via)
-    if (!world_.collides(via, opening) && segmentFree(a, via, opening) && segmentFree(via, b, opening)) {
-      r.path = {a, via, b};
+  return planJointToAny(a, {b}, opening, salt);
+}
+
+PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a, const std::vector<wire::ArmVector>& goals,
+                                         double opening, std::uint64_t salt) const {
+  PathResult r;
+  if (goals.empty()) throw std::invalid_argument("planJointToAny: no goal");
+  std::optional<std::string> blocked;  // what the first goal's line meets, for the record
+  for (const auto& b : goals) {
+    const auto hit = firstCollision(a, b, opening);
+    if (!hit) {
+      r.path = {a, b};
       return r;
     }
-  // RRTConnect in joint space, within pi of the two ends on each joint (and the limits).
+    if (!blocked) blocked = hit;
+    for (const auto& via : params_.via)
+      if (!world_.collides(via, opening) && segmentFree(a, via, opening) && segmentFree(via, b, opening)) {
+        r.path = {a, via, b};
+        return r;
+      }
+  }
+  // RRTConnect in joint space, within pi of the ends on each joint (and the limits).
   auto space = std::make_shared<ob::RealVectorStateSpace>(6);
   ob::RealVectorBounds bounds(6);
-  const wire::ArmVector lo = a.cwiseMin(b).array() - M_PI, hi = a.cwiseMax(b).array() + M_PI;
+  wire::ArmVector lo = a, hi = a;
+  for (const auto& b : goals) lo = lo.cwiseMin(b), hi = hi.cwiseMax(b);
   for (int i = 0; i < 6; ++i) {
-    bounds.setLow(i, std::max(lo[i], -2 * M_PI));
-    bounds.setHigh(i, std::min(hi[i], 2 * M_PI));
+    bounds.setLow(i, std::max(lo[i] - M_PI, -2 * M_PI));
+    bounds.setHigh(i, std::min(hi[i] + M_PI, 2 * M_PI));
   }
   space->setBounds(bounds);
   const std::uint64_t seed = wire::deriveSeed(params_.seed, salt);
@@ -159,10 +173,23 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
   si->setStateValidityChecker([this, opening](const ob::State* s) { return !world_.collides(toArm(s), opening); });
   si->setMotionValidator(std::make_shared<LeverMotionValidator>(si, *this, opening));
   si->setup();
-  ob::ScopedState<> start(space), goal(space);
-  for (int i = 0; i < 6; ++i) start[i] = a[i], goal[i] = b[i];
+  ob::ScopedState<> start(space);
+  for (int i = 0; i < 6; ++i) start[i] = a[i];
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(start, goal);
+  pdef->addStartState(start);
+  if (goals.size() == 1) {
+    ob::ScopedState<> goal(space);
+    for (int i = 0; i < 6; ++i) goal[i] = goals[0][i];
+    pdef->setGoalState(goal);
+  } else {
+    auto targets = std::make_shared<ob::GoalStates>(si);
+    for (const auto& b : goals) {
+      ob::ScopedState<> goal(space);
+      for (int i = 0; i < 6; ++i) goal[i] = b[i];
+      targets->addState(goal);
+    }
+    pdef->setGoal(targets);
+  }
   auto planner = std::make_shared<og::RRTConnect>(si);
   planner->setRange(params_.range_rad);
   planner->setProblemDefinition(pdef);
@@ -171,9 +198,11 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
   const std::size_t budget = static_cast<std::size_t>(params_.check_budget);
   const ob::PlannerTerminationCondition stop([&] { return world_.checks() - first >= budget; });
   const ob::PlannerStatus status = planner->solve(stop);
+  const std::string goals_text = goals.size() == 1 ? "" : " (toward " + std::to_string(goals.size()) + " goals)";
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     r.failure = PlanFailure::kBudget;
-    r.detail = "no joint path within " + std::to_string(budget) + " collision checks; the line meets " + *blocked;
+    r.detail = "no joint path within " + std::to_string(budget) + " collision checks" + goals_text +
+               "; the line meets " + *blocked;
     return r;
   }
   JointPath raw;
@@ -187,7 +216,7 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
     i = j;
   }
   r.used_sampling = true;
-  r.detail = "the line meets " + *blocked;
+  r.detail = "the line meets " + *blocked + goals_text;
   return r;
 }
 
@@ -350,6 +379,7 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI})
         turns.push_back(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_lift.linear() *
                         Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix());
+    std::vector<wire::ArmVector> drops;  // every free IK solution of every turn, in that order
     for (const Eigen::Matrix3d& R : turns) {
       Eigen::Isometry3d X_drop = X_lift;
       X_drop.linear() = R;
@@ -363,13 +393,10 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       }
       X_drop.translation().head<2>() += params_.basket_rim_V.head<2>() - X_obj.translation().head<2>();
       X_drop.translation().z() += params_.basket_rim_V.z() + params_.drop_clearance_m - lowest;
-      for (const auto& q_drop : ik_.solveNear(X_drop, lift.path.back())) {
-        if (world_.collides(q_drop, holding_opening)) continue;
-        carry = planJoint(lift.path.back(), q_drop, holding_opening, 8 * g + 2);
-        if (carry.ok()) break;
-      }
-      if (carry.ok()) break;
+      for (const auto& q_drop : ik_.solveNear(X_drop, lift.path.back()))
+        if (!world_.collides(q_drop, holding_opening)) drops.push_back(q_drop);
     }
+    if (!drops.empty()) carry = planJointToAny(lift.path.back(), drops, holding_opening, 8 * g + 2);
     if (!carry.ok()) { reject(hold ? "stow" : "carry", carry); continue; }
     if (hold) {
       // Held over the basket, inside the scooter's footprint, for the drive (and attached in the
@@ -417,15 +444,16 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   PathResult carry;
   carry.failure = PlanFailure::kNoIk;
   carry.detail = "no IK above the place spot";
+  std::vector<wire::ArmVector> above;
   for (const auto& q : ik_.solveNear(X_above, q_now)) {
     if (world_.collides(q, holding_opening)) {
       carry.failure = PlanFailure::kCollision;
       carry.detail = "above the place spot in collision";
       continue;
     }
-    carry = planJoint(q_now, q, holding_opening, 101);
-    if (carry.ok()) break;
+    above.push_back(q);
   }
+  if (!above.empty()) carry = planJointToAny(q_now, above, holding_opening, 101);
   if (!carry.ok()) return fail("carry", carry);
   arm("carry", carry);
   const PathResult lower = planCartesian(carry.path.back(), X_place, holding_opening);

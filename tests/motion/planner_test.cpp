@@ -89,6 +89,48 @@ TEST(MotionPlanner, GoesAroundAWallAndTheSameSeedGivesTheSamePath) {
   }
 }
 
+TEST(MotionPlanner, ToAnyOfSeveralGoalsTheLineFirstThenOneQueryTowardAll) {
+  Fixture f;
+  perception::PointCloud wall;  // as above: across x = 0, 1.0 .. 1.3 m ahead, up to 0.8 m
+  for (double y = 1.0; y <= 1.3; y += 0.01)
+    for (double z = 0.30; z <= 0.80; z += 0.01) wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
+  CollisionWorld world(f.k);
+  world.setCloud(wall, home());
+  const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
+  const wire::ArmVector b = f.solve(world, down(0.25, 1.15, 0.6), a);
+  const wire::ArmVector b2 = f.solve(world, down(0.25, 1.05, 0.5), a);
+  const wire::ArmVector near = f.solve(world, down(-0.25, 1.05, 0.5), a);  // same side as a
+  PlannerParams params;
+  params.seed = 11;
+  MotionPlanner planner(f.ik, world, params);
+  ASSERT_FALSE(planner.segmentFree(a, b, 0.0425));
+  ASSERT_FALSE(planner.segmentFree(a, b2, 0.0425));
+  ASSERT_TRUE(planner.segmentFree(a, near, 0.0425));
+  // One goal: exactly planJoint's path.
+  const PathResult one = planner.planJointToAny(a, {b}, 0.0425, 1), joint = planner.planJoint(a, b, 0.0425, 1);
+  ASSERT_TRUE(one.ok()) << one.detail;
+  ASSERT_EQ(one.path.size(), joint.path.size());
+  for (std::size_t i = 0; i < one.path.size(); ++i) EXPECT_EQ(one.path[i], joint.path[i]);
+  // A free line to a later goal wins over sampling toward an earlier one.
+  const PathResult line = planner.planJointToAny(a, {b, near}, 0.0425, 1);
+  ASSERT_TRUE(line.ok()) << line.detail;
+  EXPECT_FALSE(line.used_sampling);
+  EXPECT_TRUE(line.path.back().isApprox(near));
+  // Both behind the wall: one query, within one budget, ends at one of them, free, reproducible.
+  const std::size_t before = world.checks();
+  const PathResult both = planner.planJointToAny(a, {b, b2}, 0.0425, 3);
+  ASSERT_TRUE(both.ok()) << both.detail;
+  EXPECT_TRUE(both.used_sampling);
+  EXPECT_LE(world.checks() - before, static_cast<std::size_t>(params.check_budget) + 2000u);
+  EXPECT_TRUE(both.path.back().isApprox(b) || both.path.back().isApprox(b2));
+  EXPECT_TRUE(both.path.front().isApprox(a));
+  EXPECT_FALSE(collidesDensely(world, both.path, 0.0425));
+  const PathResult again = planner.planJointToAny(a, {b, b2}, 0.0425, 3);
+  ASSERT_EQ(again.path.size(), both.path.size());
+  for (std::size_t i = 0; i < both.path.size(); ++i) EXPECT_EQ(again.path[i], both.path[i]);
+  EXPECT_THROW(planner.planJointToAny(a, {}, 0.0425, 3), std::invalid_argument);
+}
+
 TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   Fixture f;
   CollisionWorldParams tight;
@@ -123,6 +165,14 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   EXPECT_FALSE(r.ok());
   // Stops on the count (one motion check may overrun it by its own steps).
   EXPECT_LE(world.checks() - before, 3000u + 2000u);
+  // Toward the enclosed goal and a free one: the free one's line, at once.
+  wire::ArmVector open_goal = home();
+  open_goal[0] += 0.3;  // the base turned a little: away from the cage
+  ASSERT_FALSE(world.collides(open_goal));
+  ASSERT_TRUE(planner.segmentFree(home(), open_goal, 0.0425));
+  const PathResult either = planner.planJointToAny(home(), {goal, open_goal}, 0.0425, 7);
+  ASSERT_TRUE(either.ok()) << either.detail;
+  EXPECT_TRUE(either.path.back().isApprox(open_goal));
 }
 
 TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {

@@ -96,6 +96,13 @@ class MotionPlanner {
   /// seeded from `seed_salt` and the run's seed, shortcut.
   PathResult planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m,
                        std::uint64_t seed_salt) const;
+  /// a -> any of `goals` (collision-free ones; in order of preference): each goal's line, then its
+  /// `via`s, as planJoint; if none is free, one RRTConnect query toward all of them at once (its
+  /// goal tree rooted at each), within the one check budget. The path ends at the goal it reached.
+  /// What a hand pose with several IK solutions, or several hand poses, is planned with: one
+  /// query, not one failed query per unreachable solution.
+  PathResult planJointToAny(const wire::ArmVector& a, const std::vector<wire::ArmVector>& goals,
+                            double finger_opening_m, std::uint64_t seed_salt) const;
   /// A straight tcp line from the tcp at q_from to X_to, orientation slerped, IK continuous.
   PathResult planCartesian(const wire::ArmVector& q_from, const Eigen::Isometry3d& X_to,
                            double finger_opening_m) const;
