@@ -468,20 +468,63 @@ std::string writeReport(const std::filesystem::path& dir) {
 
 namespace {
 
-/// One-sided two-proportion z-test for a drop from `base` to `now`.
-RegressionRow compare(const std::string& rate, const Rate& base, const Rate& now) {
+/// Per task (8.2, 8.3): its attempts' successes and trials of one rate.
+using Clusters = std::vector<Rate>;
+
+/// The variance of a rate's estimate sum(y) / sum(n) over clusters of attempts: the
+/// cluster-robust (sandwich) form k / (k - 1) * sum (y_i - p n_i)^2 / N^2. Attempts of one task
+/// are chained (a retry follows a failure on the same object, in the same place; a neighbour's
+/// move changes the scene), so they are not independent draws; one attempt per cluster gives
+/// the binomial p (1 - p) / N back, up to k / (k - 1).
+double clusteredVariance(const Clusters& clusters) {
+  double y = 0, n = 0;
+  int k = 0;
+  for (const Rate& c : clusters)
+    if (c.trials) y += c.successes, n += c.trials, ++k;
+  if (k < 2) return 0;
+  const double p = y / n;
+  double ss = 0;
+  for (const Rate& c : clusters) ss += (c.successes - p * c.trials) * (c.successes - p * c.trials);
+  return k / (k - 1.0) * ss / (n * n);
+}
+
+/// One-sided test for a drop from `base` to `now`: the two-proportion z-test, or with clusters
+/// (both given) the z of the difference over the two clustered variances.
+RegressionRow compare(const std::string& rate, const Rate& base, const Rate& now, const Clusters* base_tasks = nullptr,
+                      const Clusters* now_tasks = nullptr) {
   RegressionRow row;
   row.rate = rate;
   row.base = base;
   row.now = now;
   if (base.trials && now.trials) {
-    const double pooled = static_cast<double>(base.successes + now.successes) / (base.trials + now.trials);
-    const double se = std::sqrt(pooled * (1 - pooled) * (1.0 / base.trials + 1.0 / now.trials));
+    double se = 0;
+    if (base_tasks && now_tasks) {
+      se = std::sqrt(clusteredVariance(*base_tasks) + clusteredVariance(*now_tasks));
+      row.clustered = true;
+    } else {
+      const double pooled = static_cast<double>(base.successes + now.successes) / (base.trials + now.trials);
+      se = std::sqrt(pooled * (1 - pooled) * (1.0 / base.trials + 1.0 / now.trials));
+    }
     const double z = se > 0 ? (base.value() - now.value()) / se : 0;  // > 0: a drop
-    row.p_value = 0.5 * std::erfc(z / std::sqrt(2.0));
+    row.p_value = se > 0 ? 0.5 * std::erfc(z / std::sqrt(2.0)) : (now.value() < base.value() ? 0.0 : 0.5);
     row.dropped = row.p_value < 0.05 && now.value() < base.value();
   }
   return row;
+}
+
+/// Detect SR's and Grasp SR's counts per task.
+std::pair<Clusters, Clusters> perTask(const std::vector<json>& attempts) {
+  Clusters detect, grasp;
+  for (const auto& task : tasks(attempts)) {
+    Rate d, g;
+    for (const json* a : task) {
+      const bool detected = (*a)["detection_success"].get<bool>();
+      d.trials++, d.successes += detected;
+      if (detected) g.trials++, g.successes += (*a)["grasp_success"].get<bool>();
+    }
+    detect.push_back(d), grasp.push_back(g);
+  }
+  return {detect, grasp};
 }
 
 }  // namespace
@@ -492,16 +535,25 @@ std::vector<RegressionRow> regress(const std::filesystem::path& base, const std:
   if (protocolOf(now_attempts, now) != protocol)
     throw std::runtime_error(now.string() + ": a " + protocolOf(now_attempts, now) + " run, but " + base.string() +
                              " is a " + protocol + " run: regress compares runs of one protocol");
+  std::vector<RegressionRow> rows;
+  if (protocol == "insitu" || protocol == "pnp") {
+    // Tasks are the independent units: Task SR is one per task; the attempt rates' variance is
+    // taken over tasks.
+    const Rates a = rates(base_attempts), b = rates(now_attempts);
+    const auto [base_detect, base_grasp] = perTask(base_attempts);
+    const auto [now_detect, now_grasp] = perTask(now_attempts);
+    rows.push_back(compare("Task SR", taskRate(base_attempts), taskRate(now_attempts)));
+    rows.push_back(compare("Detect SR", a.detect, b.detect, &base_detect, &now_detect));
+    rows.push_back(compare("Grasp SR", a.grasp, b.grasp, &base_grasp, &now_grasp));
+    return rows;
+  }
   std::vector<std::pair<std::string, std::string>> groups = {{"", ""}};
   if (protocol == "selection") groups = {{"auto", " (auto)"}, {"manual", " (manual)"}};
-  std::vector<RegressionRow> rows;
   for (const auto& [mode, suffix] : groups) {
     const Rates a = rates(base_attempts, mode), b = rates(now_attempts, mode);
     for (const auto& [name, ra, rb] : {std::tuple{"Detect SR", a.detect, b.detect}, std::tuple{"Grasp SR", a.grasp, b.grasp}})
       rows.push_back(compare(name + suffix, ra, rb));
   }
-  if (protocol == "insitu" || protocol == "pnp")
-    rows.insert(rows.begin(), compare("Task SR", taskRate(base_attempts), taskRate(now_attempts)));
   return rows;
 }
 
@@ -514,6 +566,12 @@ std::string formatRegression(const std::vector<RegressionRow>& rows) {
                   r.dropped ? "SIGNIFICANT DROP" : "ok");
     s += b;
   }
+  for (const auto& r : rows)
+    if (r.clustered) {
+      s += "\nDetect SR and Grasp SR: the variance over tasks (a task's attempts are chained, not "
+           "independent; cluster-robust z-test); Task SR: the two-proportion z-test.\n";
+      break;
+    }
   return s;
 }
 

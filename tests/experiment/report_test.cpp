@@ -54,6 +54,47 @@ TEST(Regress, FlagsOnlyASignificantDrop) {
   for (const auto& row : regress(worse, base)) EXPECT_FALSE(row.dropped);
 }
 
+/// An 8.3 results directory (or the same attempts as 8.1 lines, each its own unit): `tasks` tasks
+/// of 3 attempts, all detected; the first `held` tasks' attempts all grasped, the others' none.
+std::filesystem::path chainedResults(const std::string& name, const char* protocol, int tasks, int held) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::create_directories(dir);
+  std::ofstream out(dir / "attempts.jsonl");
+  int attempt = 0;
+  for (int t = 0; t < tasks; ++t)
+    for (int r = 0; r < 3; ++r, ++attempt)
+      out << R"({"protocol":")" << protocol << R"(","trial":0,"task":)" << t << R"(,"attempt":)" << attempt
+          << R"(,"phase":"pick","retry":)" << r << R"(,"detection_success":true,"grasp_success":)"
+          << (t < held ? "true" : "false") << R"(,"compute_s":1.0,"twin_s":10.0,"stages":{}})" << '\n';
+  return dir;
+}
+
+TEST(Regress, ChainedAttemptsCountByTaskNotByAttempt) {
+  // Grasp SR 70% -> 45% over 60 attempts each, but the attempts of a task go together: as 60
+  // independent attempts a drop at p 0.003, over 20 tasks not significant (p ~0.05 by hand).
+  const auto base = chainedResults("chained_base", "pnp", 20, 14), now = chainedResults("chained_now", "pnp", 20, 9);
+  const auto rows = regress(base, now);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[2].rate, "Grasp SR");
+  EXPECT_TRUE(rows[2].clustered);
+  EXPECT_NEAR(rows[2].now.value(), 0.45, 1e-12);
+  EXPECT_GT(rows[2].p_value, 0.05);
+  EXPECT_LT(rows[2].p_value, 0.08);
+  EXPECT_FALSE(rows[2].dropped);
+  EXPECT_THAT(formatRegression(rows), testing::HasSubstr("the variance over tasks"));
+  const auto iso_base = chainedResults("independent_base", "isolation", 20, 14),
+             iso_now = chainedResults("independent_now", "isolation", 20, 9);
+  const auto independent = regress(iso_base, iso_now);
+  ASSERT_EQ(independent.size(), 2u);
+  EXPECT_FALSE(independent[1].clustered);
+  EXPECT_LT(independent[1].p_value, 0.005);
+  EXPECT_TRUE(independent[1].dropped);
+  // A drop large enough over tasks is still one: 70% -> 15%.
+  const auto much = regress(base, chainedResults("chained_much", "pnp", 20, 3));
+  EXPECT_TRUE(much[2].dropped);
+  EXPECT_LT(much[2].p_value, 0.001);
+}
+
 TEST(Report, APickThatHeldIsNotATaskDoneUntilThePlace) {
   // 8.3: two tasks whose picks both held; one place failed. Task SR is 1 of 2, not 2 of 2.
   const auto dir = std::filesystem::path(testing::TempDir()) / "report_pnp";
