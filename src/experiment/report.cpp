@@ -44,18 +44,21 @@ struct Rates {
   Rate detect, grasp;
 };
 
+/// One attempt into Detect SR (over all attempts) and Grasp SR (over the detected ones).
+void tally(Rates& r, const json& a) {
+  const bool d = a["detection_success"].get<bool>(), g = a["grasp_success"].get<bool>();
+  r.detect.trials++;
+  r.detect.successes += d;
+  if (d) {
+    r.grasp.trials++;
+    r.grasp.successes += g;
+  }
+}
+
 Rates rates(const std::vector<json>& attempts, const std::string& mode = "") {
   Rates r;
-  for (const auto& a : attempts) {
-    if (!mode.empty() && a.value("mode", "") != mode) continue;
-    const bool d = a["detection_success"].get<bool>(), g = a["grasp_success"].get<bool>();
-    r.detect.trials++;
-    r.detect.successes += d;
-    if (d) {
-      r.grasp.trials++;
-      r.grasp.successes += g;
-    }
-  }
+  for (const auto& a : attempts)
+    if (mode.empty() || a.value("mode", "") == mode) tally(r, a);
   return r;
 }
 
@@ -516,13 +519,9 @@ RegressionRow compare(const std::string& rate, const Rate& base, const Rate& now
 std::pair<Clusters, Clusters> perTask(const std::vector<json>& attempts) {
   Clusters detect, grasp;
   for (const auto& task : tasks(attempts)) {
-    Rate d, g;
-    for (const json* a : task) {
-      const bool detected = (*a)["detection_success"].get<bool>();
-      d.trials++, d.successes += detected;
-      if (detected) g.trials++, g.successes += (*a)["grasp_success"].get<bool>();
-    }
-    detect.push_back(d), grasp.push_back(g);
+    Rates r;
+    for (const json* a : task) tally(r, *a);
+    detect.push_back(r.detect), grasp.push_back(r.grasp);
   }
   return {detect, grasp};
 }

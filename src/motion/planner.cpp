@@ -141,16 +141,23 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a, const std::ve
   PathResult r;
   if (goals.empty()) throw std::invalid_argument("planJointToAny: no goal");
   std::optional<std::string> blocked;  // what the first goal's line meets, for the record
+  // Whether a `via` is free and its line from a is: the same for every goal, checked once, when
+  // the first goal's line is blocked.
+  std::vector<char> via_reachable;
   for (const auto& b : goals) {
     const auto hit = firstCollision(a, b, opening);
     if (!hit) {
       r.path = {a, b};
       return r;
     }
-    if (!blocked) blocked = hit;
-    for (const auto& via : params_.via)
-      if (!world_.collides(via, opening) && segmentFree(a, via, opening) && segmentFree(via, b, opening)) {
-        r.path = {a, via, b};
+    if (!blocked) {
+      blocked = hit;
+      for (const auto& via : params_.via)
+        via_reachable.push_back(!world_.collides(via, opening) && segmentFree(a, via, opening));
+    }
+    for (std::size_t k = 0; k < params_.via.size(); ++k)
+      if (via_reachable[k] && segmentFree(params_.via[k], b, opening)) {
+        r.path = {a, params_.via[k], b};
         return r;
       }
   }
