@@ -34,17 +34,37 @@ add_compile_definitions(SCOOTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Warnings on for our code only.
 set(SCOOTER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-deprecated-copy)
 
-# One library per module; the link graph is the architecture (DESIGN.md §1): only `twin` links
-# MuJoCo and OSMesa, and no stack module (wire, perception, grasping, motion, interface,
-# workflow) links `twin`, so a stray MuJoCo include in the stack does not compile.
+# One library per module; the link graph is the architecture (DESIGN §1), and the include path
+# enforces it: a module's target sees its own headers and those of the modules it links, nothing
+# else. include/scooter/<module> is staged as build/include/<module>/scooter/<module> (a symlink to
+# the source folder, so editing a header needs no re-configure), and each target's include path
+# holds only its own staging folder; its PUBLIC links bring theirs. Only `twin` links MuJoCo and
+# OSMesa, and no stack module (wire, perception, grasping, motion, interface, workflow) links
+# `twin`, so a stack source that includes a twin header does not compile (tests/wall/ checks it,
+# and that no stack library references a MuJoCo or OSMesa symbol).
+function(scooter_stage_headers module)
+  set(dir ${CMAKE_BINARY_DIR}/include/${module})
+  file(MAKE_DIRECTORY ${dir}/scooter)
+  if(NOT EXISTS ${dir}/scooter/${module})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/scooter/${module} ${dir}/scooter/${module} SYMBOLIC)
+  endif()
+endfunction()
+
 function(scooter_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  scooter_stage_headers(${name})
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(${name} PUBLIC ${CMAKE_BINARY_DIR}/include/${name})
   target_compile_options(${name} PRIVATE ${SCOOTER_WARNINGS})
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
   set_target_properties(${name} PROPERTIES OUTPUT_NAME scooter_${name})
 endfunction()
+
+# Header-only helpers shared by modules that may not see each other (the twin and the stack): YAML
+# loading with file:line errors, OMPL sampling from our own seed. Included only by .cpp files.
+scooter_stage_headers(common)
+add_library(common INTERFACE)
+target_include_directories(common INTERFACE ${CMAKE_BINARY_DIR}/include/common)
 
 # PCL's imported include dirs, without letting PCL's flags leak into other targets.
 add_library(scooter_pcl INTERFACE)
@@ -67,17 +87,17 @@ scooter_library(perception
     src/perception/perception.cpp
     src/perception/params.cpp
   PUBLIC wire
-  PRIVATE scooter_pcl opencv_core opencv_imgproc yaml-cpp)
+  PRIVATE common scooter_pcl opencv_core opencv_imgproc yaml-cpp)
 scooter_library(grasping
   SOURCES src/grasping/grasp.cpp src/grasping/grasp_detector.cpp src/grasping/grasp_io.cpp
     src/grasping/external_detector.cpp src/grasping/params.cpp
   PUBLIC wire perception
-  PRIVATE scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
+  PRIVATE common scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
 scooter_library(motion
   SOURCES src/motion/kinematics.cpp src/motion/ur5_ik.cpp src/motion/collision_world.cpp
     src/motion/grasp_selection.cpp src/motion/planner.cpp src/motion/params.cpp
   PUBLIC wire perception grasping
-  PRIVATE PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES} yaml-cpp)
+  PRIVATE common PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES} yaml-cpp)
 target_include_directories(motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 scooter_library(interface
   SOURCES src/interface/image_io.cpp src/interface/projector.cpp src/interface/monitor.cpp
@@ -101,20 +121,25 @@ scooter_library(twin
     src/twin/ir_model.cpp
     src/twin/sensor_rig.cpp
     src/twin/arm_driver.cpp
-    src/twin/operator.cpp
+    src/twin/expert_user.cpp
     src/twin/driver.cpp
     src/twin/route.cpp
     src/twin/projector.cpp
   PUBLIC wire
-  PRIVATE mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads ${OMPL_LIBRARIES} opencv_core opencv_imgproc)
+  PRIVATE common mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads ${OMPL_LIBRARIES} opencv_core opencv_imgproc)
 target_include_directories(twin SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # ---- Experiments and the executable --------------------------------------------------------------
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
-    src/experiment/scoring.cpp src/experiment/twin_robot.cpp src/experiment/protocol.cpp
-    src/experiment/report.cpp src/experiment/chart.cpp
-  PUBLIC wire twin perception grasping interface workflow
+    src/experiment/scoring.cpp src/experiment/twin_robot.cpp
+    src/experiment/attempt_line.cpp src/experiment/trial_runner.cpp src/experiment/trial.cpp
+    src/experiment/artifacts.cpp src/experiment/protocol.cpp src/experiment/isolation.cpp
+    src/experiment/selection.cpp src/experiment/insitu.cpp src/experiment/pnp.cpp
+    src/experiment/pnp_layout.cpp
+    src/experiment/statistics.cpp src/experiment/paper_results.cpp src/experiment/report.cpp
+    src/experiment/regression.cpp src/experiment/chart.cpp
+  PUBLIC wire twin perception grasping motion interface workflow
   PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
 
 add_executable(scooter-twin src/app/main.cpp)

@@ -20,6 +20,9 @@ scooter_test(motion_test SOURCES motion/kinematics_test.cpp motion/collision_wor
   motion/selection_test.cpp motion/planner_test.cpp LIBS motion LABELS quick)
 scooter_test(grasping_test SOURCES grasping/grasp_test.cpp grasping/grasp_detector_test.cpp
              LIBS grasping LABELS quick)
+# The workflow on the wire alone: a scripted robot, no simulator (links `workflow` only).
+scooter_test(workflow_wire_test SOURCES workflow/pick_workflow_test.cpp workflow/scripted_robot.cpp
+             LIBS workflow LABELS quick)
 scooter_test(catalogue_test SOURCES twin/object_catalogue_test.cpp LIBS twin LABELS quick)
 scooter_test(scene_test SOURCES twin/scene_model_test.cpp LIBS twin LABELS quick)
 scooter_test(kinematics_twin_test SOURCES twin/kinematics_cross_test.cpp
@@ -46,7 +49,8 @@ scooter_test(lit_scene_test SOURCES experiment/lit_scene_test.cpp LIBS experimen
 scooter_test(place_test SOURCES experiment/place_test.cpp LIBS experiment workflow LABELS physics)
 scooter_test(failure_types_test SOURCES experiment/failure_types_test.cpp LIBS experiment workflow mujoco::mujoco
   LABELS physics)
-scooter_test(report_test SOURCES experiment/report_test.cpp LIBS experiment LABELS quick)
+scooter_test(report_test SOURCES experiment/report_test.cpp experiment/attempt_line_test.cpp LIBS experiment
+             LABELS quick)
 scooter_test(protocol_test SOURCES experiment/protocol_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)
 target_compile_definitions(cli_test PRIVATE SCOOTER_TWIN_BIN="$<TARGET_FILE:scooter-twin>")
@@ -54,3 +58,33 @@ add_dependencies(cli_test scooter-twin)
 
 add_executable(scooter_bench bench/twin_bench.cpp)
 target_link_libraries(scooter_bench PRIVATE twin perception grasping motion mujoco::mujoco benchmark::benchmark)
+
+# ---- The wall (DESIGN §1): the stack cannot see the simulator -----------------------------------
+# At link level: no stack library references a MuJoCo or OSMesa symbol (and, as a control, the
+# twin's does).
+set(SCOOTER_STACK_MODULES wire perception grasping motion interface workflow)
+set(stack_libs)
+foreach(m ${SCOOTER_STACK_MODULES})
+  list(APPEND stack_libs $<TARGET_FILE:${m}>)
+endforeach()
+add_test(NAME wall.stack_links_no_simulator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wall/check_no_simulator.sh ${stack_libs})
+add_test(NAME wall.control_twin_links_simulator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wall/check_no_simulator.sh --expect-some $<TARGET_FILE:twin>)
+# At compile level: a source that includes a twin header, compiled as part of each stack module,
+# fails for want of the header; compiled as part of `experiment`, it builds.
+foreach(m ${SCOOTER_STACK_MODULES} experiment)
+  add_library(wall_probe_${m} OBJECT EXCLUDE_FROM_ALL wall/includes_twin.cpp)
+  target_link_libraries(wall_probe_${m} PRIVATE ${m})
+  add_test(NAME wall.${m}_includes_twin
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target wall_probe_${m})
+  set_tests_properties(wall.${m}_includes_twin PROPERTIES RESOURCE_LOCK wall_build)
+  if(NOT m STREQUAL experiment)
+    set_tests_properties(wall.${m}_includes_twin PROPERTIES
+      PASS_REGULAR_EXPRESSION "scooter/twin/world.hpp: No such file or directory")
+  endif()
+endforeach()
+set_tests_properties(wall.stack_links_no_simulator wall.control_twin_links_simulator
+  wall.wire_includes_twin wall.perception_includes_twin wall.grasping_includes_twin
+  wall.motion_includes_twin wall.interface_includes_twin wall.workflow_includes_twin
+  wall.experiment_includes_twin PROPERTIES LABELS "quick;wall")

@@ -20,6 +20,7 @@
 #include "scooter/grasping/grasp_io.hpp"
 #include "scooter/perception/segmenter.hpp"
 #include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
 #include "scooter/experiment/preview.hpp"
 #include "scooter/twin/object_catalogue.hpp"

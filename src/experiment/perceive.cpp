@@ -53,8 +53,8 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
   rig_options.noise = trial.noise;
   rig_options.sunlight = trial.sunlight;
   twin::SensorRig rig(*scene_, rig_options);
-  twin::Operator user(trial.seed ^ 0x9e3779b97f4a7c15ull);
-  report.aim = user.aimAt(world, trial.target, 1);
+  twin::ExpertUser user(world, trial.seed ^ 0x9e3779b97f4a7c15ull);
+  report.aim = user.aimAt(trial.target, 1);
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
   report.truth_V = X_VW * report.aim.hit_W;
   const auto aim_frames = rig.capture(world, *renderer_);

@@ -36,7 +36,7 @@ void fillRegions(cv::Mat& mask) {
 
 }  // namespace
 
-wire::Intrinsics calibrateProjector(const WallMeasurement& m) {
+wire::Intrinsics calibrateProjector(const wire::WallMeasurement& m) {
   if (m.width_px < 1 || m.height_px < 1)
     throw std::invalid_argument("projector wall measurement: width_px, height_px = " + std::to_string(m.width_px) +
                                 ", " + std::to_string(m.height_px) + "; must be >= 1");

@@ -4,7 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "../common/yaml_errors.hpp"
+#include "scooter/common/yaml_errors.hpp"
 #include "scooter/wire/validate.hpp"
 
 namespace scooter::motion {

@@ -2,7 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "../common/yaml_errors.hpp"
+#include "scooter/common/yaml_errors.hpp"
 
 #include <algorithm>
 #include <regex>

@@ -15,7 +15,7 @@ wire::CameraModel projectorModel(const World& world) {
   return cameraModelOf(world, world.scene().robot().projector_camera, kProjectorWidth_px, kProjectorHeight_px);
 }
 
-interface::WallMeasurement measureOnWall(const World& world, double distance_m) {
+wire::WallMeasurement measureOnWall(const World& world, double distance_m) {
   if (!(distance_m > 0)) throw std::invalid_argument("measureOnWall: distance_m must be > 0");
   const mjModel* m = world.model();
   const mjData* d = world.data();
@@ -35,7 +35,7 @@ interface::WallMeasurement measureOnWall(const World& world, double distance_m) 
   };
   const Eigen::Vector3d top_left = onWall(-1, 1), top_right = onWall(1, 1), bottom_left = onWall(-1, -1);
   const Eigen::Vector3d foot = onWall(0, 0);  // where the optical axis meets the wall
-  interface::WallMeasurement w;
+  wire::WallMeasurement w;
   w.width_px = kProjectorWidth_px;
   w.height_px = kProjectorHeight_px;
   w.distance_m = distance_m;

@@ -14,7 +14,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "../common/ompl_seeded_sampler.hpp"
+#include "scooter/common/ompl_seeded_sampler.hpp"
 #include "scooter/twin/driver.hpp"
 #include "scooter/wire/seed.hpp"
 

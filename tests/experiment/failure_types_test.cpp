@@ -24,6 +24,7 @@
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/scoring.hpp"
 #include "scooter/experiment/twin_robot.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/wire/paths.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
 
@@ -108,7 +109,7 @@ class FailureTypes : public testing::Test {
     rig.seed = c.sensor_seed;
     TwinRobot twin_robot(world, *sc.renderer, rig);
     Tampered robot(twin_robot);
-    ExpertUser user(world, 3);
+    twin::ExpertUser user(world, 3);
     user.pointAt(c.bowl_on_middle_shelf ? target : c.aim_at);
     int presses = 0;
     robot.user = [&]() -> std::optional<wire::KeyEvent> {

@@ -13,6 +13,7 @@
 
 #include "scooter/experiment/scoring.hpp"
 #include "scooter/experiment/twin_robot.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/interface/image_io.hpp"
 #include "scooter/twin/driver.hpp"
 #include "scooter/wire/paths.hpp"
@@ -58,7 +59,7 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   // 0.8 m and the laser spot does not stand out (a sensor-model effect, see the issue notes).
   rig.sunlight = true;
   TwinRobot robot(world, renderer, rig);
-  ExpertUser user(world, 3);
+  twin::ExpertUser user(world, 3);
   robot.setUser([&] { return user.press(robot.monitor()); });
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   workflow::PickWorkflow flow(robot, kinematics, calibratedParams(world));
@@ -118,7 +119,7 @@ TEST(Place, HomeTakesAnArmLeftOutBack) {
   world.setArmConfiguration(out);
   ASSERT_FALSE(world.scooterContact()) << *world.scooterContact();
   ASSERT_TRUE(world.stepFor(0.5));
-  twin::Operator probe(5);
+  twin::ExpertUser probe(world, 5);
 
   twin::SensorRigOptions rig;
   rig.seed = 5;
@@ -130,7 +131,7 @@ TEST(Place, HomeTakesAnArmLeftOutBack) {
   ASSERT_TRUE(flow.goHome(7, &why)) << why;
   EXPECT_LT((world.armPositions() - params.home).cwiseAbs().maxCoeff(), 0.02);
   EXPECT_FALSE(world.scooterContact());
-  EXPECT_TRUE(probe.aimAt(world, object, 1).on_target);
+  EXPECT_TRUE(probe.aimAt(object, 1).on_target);
   // At home already: nothing to do.
   const double t = world.time_s();
   EXPECT_TRUE(flow.goHome(8));
@@ -167,7 +168,7 @@ TEST(Place, ParkingErrorDoesNotBreakPerception) {
     rig.seed = seed;
     rig.sunlight = true;  // 8.2's daylight
     TwinRobot robot(world, renderer, rig);
-    ExpertUser user(world, seed);
+    twin::ExpertUser user(world, seed);
     robot.setUser([&] { return user.press(robot.monitor()); });
     workflow::PickWorkflow flow(robot, kinematics, calibratedParams(world));
     user.pointAt(object);

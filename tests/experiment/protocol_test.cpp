@@ -4,6 +4,7 @@
 // Label: physics.
 
 #include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
 
 #include <gmock/gmock.h>

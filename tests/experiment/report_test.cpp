@@ -1,5 +1,7 @@
 #include "scooter/experiment/report.hpp"
 
+#include "scooter/experiment/regression.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,18 +10,29 @@
 namespace scooter::experiment {
 namespace {
 
+/// An attempt line with the fields every protocol writes.
+AttemptLine attemptOf(const char* protocol, int attempt, bool detected, bool grasped) {
+  AttemptLine a;
+  a.protocol = protocol;
+  a.seed = 1;
+  a.attempt = attempt;
+  a.target = "mug";
+  a.laser_detected = true;
+  a.detection_success = detected;
+  a.grasp_success = grasped;
+  a.failure = grasped ? "none" : detected ? "execute" : "wrong_object";
+  a.compute_s = 2.0;
+  a.twin_s = 30.0;
+  a.stages = {{"acquire", {true, 3.0, 1.0}}, {"execute", {detected, 20.0, 1.0}}};
+  return a;
+}
+
 /// A results directory with `detected` of `n` attempts on target and `grasped` of those in the basket.
 std::filesystem::path results(const std::string& name, int n, int detected, int grasped) {
   const auto dir = std::filesystem::path(testing::TempDir()) / name;
   std::filesystem::create_directories(dir);
   std::ofstream out(dir / "attempts.jsonl");
-  for (int i = 0; i < n; ++i) {
-    const bool d = i < detected, g = i < grasped;
-    out << R"({"protocol":"isolation","trial":0,"attempt":)" << i << R"(,"detection_success":)" << (d ? "true" : "false")
-        << R"(,"grasp_success":)" << (g ? "true" : "false")
-        << R"(,"compute_s":2.0,"twin_s":30.0,"stages":{"acquire":{"ok":true,"compute_s":1.0,"twin_s":3.0},"execute":{"ok":)"
-        << (d ? "true" : "false") << R"(,"compute_s":1.0,"twin_s":20.0}}})" << '\n';
-  }
+  for (int i = 0; i < n; ++i) out << formatLine(attemptOf("isolation", i, i < detected, i < grasped)) << '\n';
   return dir;
 }
 
@@ -62,10 +75,17 @@ std::filesystem::path chainedResults(const std::string& name, const char* protoc
   std::ofstream out(dir / "attempts.jsonl");
   int attempt = 0;
   for (int t = 0; t < tasks; ++t)
-    for (int r = 0; r < 3; ++r, ++attempt)
-      out << R"({"protocol":")" << protocol << R"(","trial":0,"task":)" << t << R"(,"attempt":)" << attempt
-          << R"(,"phase":"pick","retry":)" << r << R"(,"detection_success":true,"grasp_success":)"
-          << (t < held ? "true" : "false") << R"(,"compute_s":1.0,"twin_s":10.0,"stages":{}})" << '\n';
+    for (int r = 0; r < 3; ++r, ++attempt) {
+      AttemptLine a = attemptOf(protocol, attempt, true, t < held);
+      a.retry = r;
+      if (std::string(protocol) == "pnp") {
+        a.task = TaskPart{};
+        a.task->task = t;
+        a.pnp = PnpPart{};
+        a.pnp->phase = "pick";
+      }
+      out << formatLine(a) << '\n';
+    }
   return dir;
 }
 
@@ -100,16 +120,23 @@ TEST(Report, APickThatHeldIsNotATaskDoneUntilThePlace) {
   const auto dir = std::filesystem::path(testing::TempDir()) / "report_pnp";
   std::filesystem::create_directories(dir);
   std::ofstream out(dir / "attempts.jsonl");
-  auto line = [&](int task, const char* phase, bool grasped, const char* tail) {
-    out << R"({"protocol":"pnp","trial":0,"task":)" << task << R"(,"phase":")" << phase << R"(","retry":0,"failure":")"
-        << (grasped ? "none" : "execute") << R"(","detection_success":)" << (grasped ? "true" : "false")
-        << R"(,"grasp_success":)" << (grasped ? "true" : "false") << R"(,"compute_s":1.0,"twin_s":10.0,"stages":{})"
-        << tail << "}\n";
+  int attempt = 0;
+  auto line = [&](int task, const char* phase, bool grasped, std::optional<bool> task_success) {
+    AttemptLine a = attemptOf("pnp", attempt++, grasped, grasped);
+    a.retry = 0;
+    a.task = TaskPart{};
+    a.task->task = task;
+    a.task->task_success = task_success;
+    a.pnp = PnpPart{};
+    a.pnp->phase = phase;
+    if (std::string(phase) == "place") a.pnp->place_success = grasped, a.pnp->place_error_m = 0.01;
+    a.trial_done = task == 1 && task_success.has_value();
+    out << formatLine(a) << '\n';
   };
-  line(0, "pick", true, "");
-  line(0, "place", false, R"(,"place_success":false,"task_done":true,"task_success":false)");
-  line(1, "pick", true, "");
-  line(1, "place", true, R"(,"place_success":true,"task_done":true,"task_success":true,"trial_done":true)");
+  line(0, "pick", true, std::nullopt);
+  line(0, "place", false, false);
+  line(1, "pick", true, std::nullopt);
+  line(1, "place", true, true);
   out.close();
   EXPECT_THAT(writeReport(dir), testing::HasSubstr("| Task SR | 50.0% (1/2)"));
 }
@@ -117,9 +144,9 @@ TEST(Report, APickThatHeldIsNotATaskDoneUntilThePlace) {
 TEST(Report, UnreadableResultsNameTheFileAndLine) {
   const auto dir = std::filesystem::path(testing::TempDir()) / "report_bad";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "attempts.jsonl") << "{\"detection_success\":true,\"grasp_success\":true,\"stages\":{}}\n{oops\n";
+  std::ofstream(dir / "attempts.jsonl") << formatLine(attemptOf("isolation", 0, true, true)) << "\n{oops\n";
   EXPECT_THAT([&] { writeReport(dir); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:2: not an attempt line")));
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:2: not a JSON line")));
   EXPECT_THAT([&] { writeReport(std::filesystem::path(testing::TempDir()) / "nothing_here"); },
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("cannot read")));
 }

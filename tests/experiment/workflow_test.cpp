@@ -12,6 +12,7 @@
 
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/twin_robot.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/interface/image_io.hpp"
 #include "scooter/wire/paths.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
@@ -37,12 +38,12 @@ TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
   twin::SensorRigOptions rig;
   rig.seed = 5;
   TwinRobot robot(world, renderer, rig);
-  ExpertUser user(world, 5);
+  twin::ExpertUser user(world, 5);
   robot.setUser([&] { return user.press(); });
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   workflow::PickWorkflow flow(robot, kinematics);
 
-  const std::vector<std::string> order = ExpertUser::order(world, names);
+  const std::vector<std::string> order = twin::ExpertUser::order(world, names);
   const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "workflow_trial";
   std::filesystem::create_directories(out);
   int picked = 0;

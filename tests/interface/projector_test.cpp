@@ -18,7 +18,7 @@ namespace {
 TEST(Projector, TheFormulaOfThePaper) {
   // A 1920 x 1080 image 2 m away, 1.6 m x 0.9 m on the wall, its principal point 0.8 m from the
   // left and 0.72 m from the top (a projector throwing upwards, as an EPSON does).
-  WallMeasurement m;
+  wire::WallMeasurement m;
   m.distance_m = 2.0;
   m.width_m = 1.6;
   m.height_m = 0.9;
@@ -33,9 +33,9 @@ TEST(Projector, TheFormulaOfThePaper) {
 }
 
 TEST(Projector, BadMeasurementsNameTheField) {
-  WallMeasurement m;
+  wire::WallMeasurement m;
   m.distance_m = 2.0, m.width_m = 1.6, m.height_m = 0.9, m.principal_x_m = 0.8, m.principal_y_m = 0.45;
-  WallMeasurement zero = m;
+  wire::WallMeasurement zero = m;
   zero.width_m = 0;
   EXPECT_THROW(
       try { calibrateProjector(zero); } catch (const std::invalid_argument& e) {
@@ -43,10 +43,10 @@ TEST(Projector, BadMeasurementsNameTheField) {
         throw;
       },
       std::invalid_argument);
-  WallMeasurement outside = m;
+  wire::WallMeasurement outside = m;
   outside.principal_y_m = 1.2;
   EXPECT_THROW(calibrateProjector(outside), std::invalid_argument);
-  WallMeasurement no_distance = m;
+  wire::WallMeasurement no_distance = m;
   no_distance.distance_m = -1;
   EXPECT_THROW(calibrateProjector(no_distance), std::invalid_argument);
 }

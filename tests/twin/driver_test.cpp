@@ -10,7 +10,7 @@
 
 #include "scooter/twin/driver.hpp"
 #include "scooter/twin/object_catalogue.hpp"
-#include "scooter/twin/operator.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/wire/paths.hpp"
 
 namespace scooter::twin {

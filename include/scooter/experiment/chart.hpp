@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scooter/experiment/report.hpp"
+#include "scooter/experiment/statistics.hpp"
 
 namespace scooter::experiment {
 

@@ -12,7 +12,7 @@
 
 #include "scooter/experiment/scoring.hpp"
 #include "scooter/perception/perception.hpp"
-#include "scooter/twin/operator.hpp"
+#include "scooter/twin/expert_user.hpp"
 
 namespace scooter::twin {
 class Renderer;

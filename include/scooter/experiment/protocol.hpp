@@ -19,21 +19,16 @@
 // paper ran 8.2 by day; 8.3 at night). The stack perceives anew where it parked.
 //
 // The judge (ground truth, twin side) decides detection success (the selected grasp closes on the
-// target) and grasp success (the target ends in the basket).
-//
-// Output: <out>/attempts.jsonl, one JSON line per attempt as it finishes. Fields whose names end
-// in `compute_s` are wall-clock; every other field is the same for the same seed and build,
-// whatever --jobs. A trial's last line carries "trial_done": true. --resume keeps the finished
-// trials' lines and runs the rest from their start (a trial continues from the physical state its
-// earlier attempts left, so a partly written trial is run again from its start, its partial lines
-// replaced). With --jobs J, J trials run at once, each on its own mjData and GL context; lines
-// are written as attempts finish, and when the run ends the file is rewritten in (trial, attempt)
-// order, so it ends the same as a --jobs 1 run's.
+// target) and grasp success (the target ends in the basket). The results file and --resume:
+// trial_runner.hpp; its lines: attempt_line.hpp. One file per protocol in src/experiment/
+// (isolation.cpp, selection.cpp, insitu.cpp, pnp.cpp with pnp_layout.cpp).
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
+
+#include "scooter/experiment/trial_runner.hpp"
 
 namespace scooter::experiment {
 
@@ -62,12 +57,12 @@ struct ProtocolOptions {
   bool sleeping = true;                 // objects at rest leave the solver (twin::World::setSleeping)
 };
 
-struct ProtocolSummary {
-  int attempts = 0, detected = 0, grasped = 0, trials_run = 0, trials_kept = 0;
-};
-
 /// The protocols `run` knows.
 const char* protocolNames();
+
+/// Checks the options and fills in the protocol's defaults (trials, out, scene). Throws
+/// std::invalid_argument naming the flag and the rule.
+ProtocolOptions validated(ProtocolOptions options);
 
 /// Runs the protocol, writing and flushing each attempt's line; `progress` gets one line per
 /// attempt. Throws std::invalid_argument for bad options (naming the flag) and

@@ -1,7 +1,7 @@
 #pragma once
 // The twin behind the wire: wire::Robot implemented by the simulated scooter. The stack's
-// workflow talks to this as it would to the real robot; the simulated user (the operator) acts
-// when the workflow waits for a key.
+// workflow talks to this as it would to the real robot; the simulated user (twin::ExpertUser)
+// acts when the workflow waits for a key.
 
 #include <filesystem>
 #include <functional>
@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "scooter/interface/video.hpp"
-#include "scooter/twin/operator.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/twin/world.hpp"
@@ -77,46 +76,6 @@ class TwinRobot : public wire::Robot {
   wire::MonitorFrame monitor_;
   Recording recording_;
   std::unique_ptr<interface::VideoWriter> video_;
-};
-
-/// The simulated expert at the keys (paper §5.1): for a target, the first press comes after
-/// aiming one beam at it, the second after lighting the second beam to confirm. In manual
-/// selection the expert then looks at the monitor and at the scene: toggles to the first cluster
-/// (in the monitor's order) whose gripper outline is on the target, or the one nearest the target
-/// if none is, by the shorter way round, and confirms it.
-class ExpertUser {
- public:
-  ExpertUser(twin::World& world, std::uint64_t seed) : world_(world), operator_(seed) {}
-  /// The next object to point at (the next press is its first).
-  void pointAt(const std::string& target) {
-    target_ = target;
-    spot_.reset();
-    presses_ = 0;
-  }
-  /// The next spot to point at on a surface (a place tag; the beam within 2 cm of it).
-  void pointAtSpot(const Eigen::Vector3d& spot_W) {
-    target_.clear();
-    spot_ = spot_W;
-    presses_ = 0;
-  }
-  /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
-  /// cannot be made to land on the target.
-  std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
-  /// The cluster a person would choose for `target` on this monitor frame (-1 if none is shown).
-  static int chooseCluster(const twin::World& world, const std::string& target, const wire::MonitorFrame& monitor);
-  /// The order an expert takes objects in: nearest the arm's base first (nothing stands
-  /// between the arm and it).
-  static std::vector<std::string> order(const twin::World& world, std::vector<std::string> objects);
-  /// The last aim (the twin's ground truth, for the attempt's record).
-  const twin::Aim& lastAim() const { return last_aim_; }
-
- private:
-  twin::World& world_;
-  twin::Operator operator_;
-  std::string target_;
-  std::optional<Eigen::Vector3d> spot_;
-  int presses_ = 0;
-  twin::Aim last_aim_;
 };
 
 /// The stack's parameters with this robot's calibration: the projector's intrinsics by the

@@ -9,24 +9,13 @@
 #include "scooter/perception/point_cloud.hpp"
 #include "scooter/wire/camera_model.hpp"
 #include "scooter/wire/types.hpp"
+#include "scooter/wire/wall_measurement.hpp"
 
 namespace scooter::interface {
 
-/// What a person measures with a tape when the projector, a fixed distance from a wall, shows a
-/// test image of w x h pixels on it (paper §5.1).
-struct WallMeasurement {
-  int width_px = 1920;          // w
-  int height_px = 1080;         // h
-  double distance_m = 0;        // Z: from the projector's centre to the wall, along its axis
-  double width_m = 0;           // W: the projected image's width on the wall
-  double height_m = 0;          // H: and its height
-  double principal_x_m = 0;     // X: where the optical axis meets the wall, from the left edge
-  double principal_y_m = 0;     // Y: and from the top edge
-};
-
 /// f = w·Z/W (and h·Z/H), cx = w·X/W, cy = h·Y/H. Throws std::invalid_argument naming the field
 /// when a measurement is not positive or the principal point lies outside the image.
-wire::Intrinsics calibrateProjector(const WallMeasurement& m);
+wire::Intrinsics calibrateProjector(const wire::WallMeasurement& m);
 
 /// The DSAR image: the projector seen as a camera (its intrinsics and pose); white where a point
 /// of `points_V` lands, closed over gaps of `close_px` and its holes filled (a clean region),

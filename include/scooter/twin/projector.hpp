@@ -2,7 +2,8 @@
 // The twin's projector (DESIGN §2 "Projector"): the MuJoCo camera "projector" of the robot's MJCF
 // at the EPSON's 1920 x 1080, and the paper's calibration measurement simulated on a wall.
 
-#include "scooter/interface/projector.hpp"
+#include "scooter/wire/camera_model.hpp"
+#include "scooter/wire/wall_measurement.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/world.hpp"
 
@@ -20,7 +21,7 @@ wire::CameraModel projectorModel(const World& world);
 /// traced through its lens (rays from its centre through the frustum's edges, as MuJoCo draws
 /// them: vertical field of view fovy, aspect w/h) onto the wall, and measured there as a person
 /// with a tape would: W, H, and the principal point's X, Y from the left and top edges.
-interface::WallMeasurement measureOnWall(const World& world, double distance_m);
+wire::WallMeasurement measureOnWall(const World& world, double distance_m);
 
 /// What the user sees: a free camera's view with the projector's light added where the
 /// projector's image is white and the surface there is in the projector's view (not in the

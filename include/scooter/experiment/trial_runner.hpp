@@ -1,0 +1,79 @@
+#pragma once
+// What every protocol's run shares, whatever its trials do (DESIGN §5): the results file with
+// --resume, the sink that writes each finished attempt at once, and the pool that runs trials on
+// --jobs threads.
+//
+// Output: <out>/attempts.jsonl, one line per attempt (attempt_line.hpp) as it finishes. A trial's
+// last line carries "trial_done": true. --resume keeps the finished trials' lines and runs the
+// rest from their start (a trial continues from the physical state its earlier attempts left,
+// so a partly written trial is run again from its start, its partial lines replaced). With
+// --jobs J, J trials run at once; lines are written as attempts finish, and when the run ends
+// the file is rewritten in (trial, attempt) order, so it ends the same as a --jobs 1 run's.
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "scooter/experiment/attempt_line.hpp"
+
+namespace scooter::experiment {
+
+/// A run's results file.
+class ResultsFile {
+ public:
+  /// Reads what --resume keeps: the lines of the trials marked done, as they were written (a
+  /// line cut by a kill at the end is dropped, its trial run again). Throws std::runtime_error
+  /// naming the file and line for a line that is not an attempt line or is from another
+  /// protocol or seed, and std::invalid_argument for an existing file without `resume`.
+  ResultsFile(std::filesystem::path file, const std::string& protocol, std::uint64_t seed, bool resume);
+
+  const std::filesystem::path& path() const { return file_; }
+  /// Whether trial `t` was finished by an earlier run (--resume).
+  bool finished(int t) const { return kept_.count(t) > 0; }
+  int finishedCount() const { return static_cast<int>(kept_.size()); }
+  /// Starts the run: the file holds the kept trials' lines only.
+  void start() const;
+  /// Ends it: the file rewritten in (trial, attempt) order, atomically.
+  void sortByTrialAndAttempt() const;
+
+ private:
+  std::filesystem::path file_;
+  std::map<int, std::vector<std::string>> kept_;  // finished trials' lines, by trial
+};
+
+struct ProtocolSummary {
+  int attempts = 0, detected = 0, grasped = 0, trials_run = 0, trials_kept = 0;
+};
+
+/// Where finished attempts go: the results file (a line each, flushed at once) and one progress
+/// line each (what, outcome, running Grasp SR, time elapsed and to go). Thread-safe.
+class AttemptSink {
+ public:
+  /// `expected_attempts` (and `expected_tasks` where the lines mark tasks) for the time to go.
+  AttemptSink(const std::filesystem::path& file, std::function<void(const std::string&)> progress,
+              int expected_attempts, int expected_tasks = 0);
+  /// `success_word` names a success in the progress line ("in basket", "held", "placed").
+  void write(const AttemptLine& line, const std::string& what, const char* success_word = "in basket");
+  ProtocolSummary summary() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::ofstream out_;
+  std::function<void(const std::string&)> progress_;
+  int expected_, expected_tasks_, tasks_done_ = 0;
+  ProtocolSummary summary_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+/// Runs run(trials[i], thread) for every i on `jobs` threads (thread in [0, jobs)), each trial
+/// on one thread. The first exception stops the threads taking new trials and is rethrown once
+/// all have stopped.
+void runTrials(const std::vector<int>& trials, int jobs, const std::function<void(int trial, int thread)>& run);
+
+}  // namespace scooter::experiment

@@ -1,0 +1,83 @@
+#pragma once
+// The simulated expert user (DESIGN §1, paper §5.1): the one person of every protocol. A person
+// sees the object, so the user aims with ground truth: the laser from the hand at a visible point
+// of the target, with a seeded angular jitter of the hand, as a person holding a pointer would.
+// At the keys, the first press comes after aiming one beam at the target, the second after
+// lighting the second beam to confirm. In manual selection the user then looks at the monitor and
+// at the scene: toggles to the first cluster (in the monitor's order) whose gripper outline is on
+// the target, or the one nearest the target if none is, by the shorter way round, and confirms.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/types.hpp"
+
+namespace scooter::twin {
+
+struct ExpertUserParams {
+  double hand_jitter_deg = 0.4;  // standard deviation of the aiming direction
+  int max_tries = 40;            // re-aims until the lit beam lands on the target
+};
+
+struct Aim {
+  bool on_target = false;
+  Eigen::Vector3d aimed_W = Eigen::Vector3d::Zero();  // the point the user meant
+  Eigen::Vector3d hit_W = Eigen::Vector3d::Zero();    // where the first beam landed
+  std::string hit_geom;                               // on what (nothing: into the void)
+  int tries = 0;
+};
+
+/// Whether the user, from where the scooter stands, can point the beam at `p_W`: its first hit
+/// is on `object`'s body when one is named (the centre or one of a few points around it a person
+/// would aim at), else within 2 cm of p_W. No jitter; the lit beams are left as they were.
+bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object = "");
+
+class ExpertUser {
+ public:
+  ExpertUser(World& world, std::uint64_t seed, ExpertUserParams params = {});
+
+  // ---- The hand with the laser device --------------------------------------------------------
+  /// Aims the first beam at a visible point of `object` and lights `beams` (1 aiming, 2
+  /// confirming; the second beam lands where the device's geometry puts it). If the beam cannot
+  /// be made to land on the object in max_tries, the last aim stays and on_target is false.
+  Aim aimAt(const std::string& object, int beams);
+  /// Aims the first beam at a spot on a surface (a place tag); on target when it lands within
+  /// radius_m of it.
+  Aim aimAtSpot(const Eigen::Vector3d& spot_W, double radius_m, int beams);
+
+  // ---- At the keys ---------------------------------------------------------------------------
+  /// The next object to point at (the next press is its first).
+  void pointAt(const std::string& target);
+  /// The next spot to point at on a surface (a place tag; the beam within 2 cm of it).
+  void pointAtSpot(const Eigen::Vector3d& spot_W);
+  /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
+  /// cannot be made to land on the target.
+  std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
+  /// The cluster a person would choose for `target` on this monitor frame (-1 if none is shown).
+  static int chooseCluster(const World& world, const std::string& target, const wire::MonitorFrame& monitor);
+  /// The order an expert takes objects in: nearest the arm's base first (nothing stands
+  /// between the arm and it).
+  static std::vector<std::string> order(const World& world, std::vector<std::string> objects);
+  /// The last aim at the keys (the twin's ground truth, for the attempt's record).
+  const Aim& lastAim() const { return last_aim_; }
+
+ private:
+  /// Points the device from the hand at a point, with the hand's jitter; what the lit beam hits.
+  std::vector<LaserHit> point(const Eigen::Vector3d& aimed_W, std::normal_distribution<double>& jitter,
+                              Eigen::Vector3d* origin, Eigen::Vector3d* direction);
+
+  World& world_;
+  ExpertUserParams params_;
+  std::mt19937_64 rng_;
+  std::string target_;
+  std::optional<Eigen::Vector3d> spot_;
+  int presses_ = 0;
+  Aim last_aim_;
+};
+
+}  // namespace scooter::twin

@@ -1,0 +1,53 @@
+// Protocol 8.1, grasping in isolation (DESIGN §4): per trial six random objects of the 30 stand
+// upright on the 46 cm table, at least 2 cm apart; the expert user takes them nearest the arm
+// first, aims, confirms; automatic selection, pick-and-drop. An object that was not retrieved is
+// re-triggered once.
+#include <cstdio>
+
+#include "scooter/experiment/placement.hpp"
+#include "scooter/wire/seed.hpp"
+#include "trial.hpp"
+
+namespace scooter::experiment {
+
+void isolationTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink) {
+  const ProtocolOptions& options = run.options;
+  const std::uint64_t trial_seed = trialSeed(options, t);
+  std::mt19937_64 rng(trial_seed);
+  // 1. Six random objects, upright, at random places on the table.
+  std::vector<std::string> names = shuffledNames(run.catalogue, rng);
+  names.resize(options.objects_per_trial);
+  twin::World& world = worker.load(names);
+  const twin::Surface& table = nearestSurface(world);
+  for (const auto& p : randomPlacements(*run.scene, table, names, 0.02, rng))
+    world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
+  settle(world, t);
+
+  // 2. The expert takes them nearest the arm first, re-triggering one not retrieved.
+  TrialRig rig(run, worker, trial_seed);
+  const std::vector<std::string> order = twin::ExpertUser::order(world, names);
+  int n = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::string& object = order[i];
+    for (int k = 0; k < options.attempts_per_object; ++k) {
+      VideoOfAttempt video(options, rig.robot, t, n, object);
+      const JudgedAttempt r = pickAndDrop(world, rig, object, wire::deriveSeed(trial_seed, 100 + n),
+                                          workflow::Selection::kAutomatic);
+      if (options.dump_images) dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, r.record);
+      AttemptLine line = attemptLine(options, t, n++, object, r.record, r.judgement);
+      line.retry = k;
+      const bool grasped = r.judgement.grasped;
+      // The trial's last line is marked when it is known.
+      line.trial_done = (grasped || k + 1 == options.attempts_per_object) && i + 1 == order.size();
+      char what[96];
+      std::snprintf(what, sizeof what, "trial %d/%d  %s%s", t + 1, options.trials, object.c_str(), k ? " (again)" : "");
+      sink.write(line, what);
+      if (grasped) {
+        world.stowObject(object);  // the user empties the basket
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,49 @@
+// Protocol 8.4, automatic vs manual grasp selection (DESIGN §4): per trial two random objects
+// stand side by side on the table, one of them (a coin flip) the target; one pick-and-drop
+// attempt with automatic selection and one with manual selection, each from the same scene
+// (reset and placed again), with the same sensor noise, aim and planner seeds: the two modes are
+// paired.
+#include <cstdio>
+
+#include "scooter/experiment/placement.hpp"
+#include "scooter/wire/seed.hpp"
+#include "trial.hpp"
+
+namespace scooter::experiment {
+
+void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink) {
+  const ProtocolOptions& options = run.options;
+  const std::uint64_t trial_seed = trialSeed(options, t);
+  std::mt19937_64 rng(trial_seed);
+  // 1. Two random objects side by side, a coin flip for the target.
+  std::vector<std::string> names = shuffledNames(run.catalogue, rng);
+  names.resize(2);
+  twin::World& world = worker.load(names);
+  const std::string target = names[std::uniform_int_distribution<int>(0, 1)(rng)];
+  const std::string& neighbour = names[0] == target ? names[1] : names[0];
+  world.reset();
+  const twin::Surface& table = nearestSurface(world);
+  const std::vector<Placement> pair = sideBySidePlacements(*run.scene, table, names[0], names[1], 0.0, 0.02, rng);
+
+  // 2. Each mode from the same scene, with the same sensor noise, aim and planner seed.
+  const workflow::Selection modes[] = {workflow::Selection::kAutomatic, workflow::Selection::kManual};
+  for (int m = 0; m < 2; ++m) {
+    world.reset();
+    for (const auto& p : pair) world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
+    settle(world, t);
+    TrialRig rig(run, worker, trial_seed);
+    VideoOfAttempt video(options, rig.robot, t, m, target + "_" + workflow::name(modes[m]));
+    const JudgedAttempt r = pickAndDrop(world, rig, target, wire::deriveSeed(trial_seed, 100), modes[m]);
+    if (options.dump_images) dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, r.record);
+    AttemptLine line = attemptLine(options, t, m, target, r.record, r.judgement);
+    line.pair = PairPart{workflow::name(modes[m]), neighbour};
+    line.manual = ManualPart{static_cast<int>(r.record.clusters), r.record.key_presses};
+    line.trial_done = m == 1;
+    char what[96];
+    std::snprintf(what, sizeof what, "trial %d/%d  %s %s", t + 1, options.trials, target.c_str(),
+                  workflow::name(modes[m]));
+    sink.write(line, what);
+  }
+}
+
+}  // namespace scooter::experiment

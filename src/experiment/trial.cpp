@@ -1,0 +1,130 @@
+#include "trial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "scooter/twin/scene_model.hpp"
+#include "scooter/twin/sensor_rig.hpp"
+#include "scooter/wire/seed.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+twin::SensorRigOptions rigOptions(std::uint64_t trial_seed, std::optional<bool> sunlight) {
+  twin::SensorRigOptions rig;
+  rig.seed = trial_seed;
+  if (sunlight) rig.sunlight = *sunlight;
+  return rig;
+}
+
+TwinRobotParams robotParams(const ProtocolOptions& options) {
+  TwinRobotParams params;
+  params.record = options.dump_images;
+  return params;
+}
+
+/// The stack's parameters for a protocol run: the parameter file's, this robot's calibration,
+/// and what --dump-images needs the stack to keep.
+workflow::WorkflowParams stackParams(const twin::World& world, const RunContext& run) {
+  workflow::WorkflowParams p = calibratedParams(world, run.stack);
+  p.draw_monitor = p.keep_artifacts = run.options.dump_images;
+  return p;
+}
+
+}  // namespace
+
+twin::World& Worker::load(const std::vector<std::string>& objects) {
+  std::vector<twin::ObjectSpec> specs;
+  for (const auto& spec : run_.catalogue.objects())
+    if (std::find(objects.begin(), objects.end(), spec.name) != objects.end()) specs.push_back(spec);
+  renderer_.reset();  // one GL context per worker at a time
+  world_.reset();
+  std::lock_guard<std::mutex> lock(mutex_);  // MuJoCo's XML loader and GL loader: one at a time
+  auto scene = twin::SceneModel::load(run_.options.scene, specs);
+  world_ = std::make_unique<twin::World>(scene);
+  world_->setSleeping(run_.options.sleeping);
+  renderer_ = std::make_unique<twin::Renderer>(scene->model());
+  return *world_;
+}
+
+TrialRig::TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_seed, std::optional<bool> sunlight)
+    : robot(worker.world(), worker.renderer(), rigOptions(trial_seed, sunlight), robotParams(run.options)),
+      user(worker.world(), wire::deriveSeed(trial_seed, 1)),
+      flow(robot, run.kinematics, stackParams(worker.world(), run), run.detector) {
+  robot.setUser([this] { return user.press(robot.monitor()); });
+}
+
+std::uint64_t trialSeed(const ProtocolOptions& options, int trial) {
+  return wire::deriveSeed(options.seed, static_cast<std::uint64_t>(trial));
+}
+
+void settle(twin::World& world, int trial) {
+  if (!world.stepFor(1.0))
+    throw std::runtime_error("physics diverged while trial " + std::to_string(trial) + "'s objects settled");
+}
+
+std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue, std::mt19937_64& rng) {
+  std::vector<std::string> names;
+  for (const auto& spec : catalogue.objects()) names.push_back(spec.name);
+  std::shuffle(names.begin(), names.end(), rng);
+  return names;
+}
+
+twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
+                         const ProtocolOptions& options, std::mt19937_64& rng, const std::string& carried,
+                         const std::string& object) {
+  std::normal_distribution<double> parking(0.0, 1.0);
+  Eigen::Vector3d error;
+  error.x() = options.parking_sigma_m * parking(rng);
+  error.y() = options.parking_sigma_m * parking(rng);
+  error.z() = options.parking_sigma_rad * parking(rng);
+  return twin::reachParkingInSight(world, surface, p_W, error, carried,
+                                   [&](twin::World& w) { return twin::canPoint(w, p_W, object); });
+}
+
+double roundedDriveTime_s(double duration_s) { return std::round(1e6 * duration_s) / 1e6; }
+double roundedLength_m(double path_m) { return std::round(1e4 * path_m) / 1e4; }
+
+JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target, std::uint64_t seed,
+                          workflow::Selection selection) {
+  rig.user.pointAt(target);
+  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
+  JudgedAttempt judged;
+  judged.record = rig.flow.pickAndDrop(seed, selection);
+  world.setLaserBeams(0);
+  world.stepFor(1.0);  // whatever was dropped comes to rest
+  judged.judgement = judgePick(world, judged.record, target, X_VO);
+  return judged;
+}
+
+AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt, const std::string& target,
+                        const workflow::AttemptRecord& record, const PickJudgement& judged) {
+  AttemptLine line;
+  line.protocol = options.protocol;
+  line.seed = options.seed;
+  line.trial = trial;
+  line.attempt = attempt;
+  line.target = target;
+  line.laser_detected = record.laser_V.has_value();
+  line.detection_success = judged.detected;
+  line.grasp_success = judged.grasped;
+  line.failure = workflow::name(judged.failure);
+  line.detail = record.detail;
+  line.grasps = static_cast<int>(record.grasps);
+  line.reachable = static_cast<int>(record.reachable);
+  double twin_total = 0, compute_total = 0;
+  for (const auto& stage : record.stages) {
+    StageLine& st = line.stages[workflow::name(stage.stage)];
+    st.ok = stage.ok;
+    st.twin_s = std::round(1e6 * (st.twin_s + stage.robot_s)) / 1e6;  // to the microsecond
+    st.compute_s += stage.compute_s;
+    twin_total += stage.robot_s;
+    compute_total += stage.compute_s;
+  }
+  line.twin_s = std::round(1e6 * twin_total) / 1e6;
+  line.compute_s = compute_total;
+  return line;
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,135 @@
+#pragma once
+// What the four protocols' trials share (private to src/experiment): the run's read-only context,
+// a worker's simulator, the robot, user and stack of a trial wired together, one judged
+// pick-and-drop attempt, its line, and the attempt's artifacts (--dump-images, --video).
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scooter/experiment/attempt_line.hpp"
+#include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/scoring.hpp"
+#include "scooter/experiment/trial_runner.hpp"
+#include "scooter/experiment/twin_robot.hpp"
+#include "scooter/grasping/grasp_detector.hpp"
+#include "scooter/motion/kinematics.hpp"
+#include "scooter/twin/expert_user.hpp"
+#include "scooter/twin/object_catalogue.hpp"
+#include "scooter/twin/driver.hpp"
+#include "scooter/twin/renderer.hpp"
+#include "scooter/twin/world.hpp"
+#include "scooter/workflow/pick_workflow.hpp"
+
+namespace scooter::experiment {
+
+/// What every worker reads and nothing writes.
+struct RunContext {
+  const ProtocolOptions& options;
+  const twin::ObjectCatalogue catalogue;
+  /// The scene with the whole catalogue: the room's surfaces, tags and start points, and the
+  /// objects' sizes for placing them. Trials run on a scene compiled with their own objects.
+  std::shared_ptr<const twin::SceneModel> scene;
+  const motion::Kinematics kinematics;
+  std::shared_ptr<const grasping::GraspDetector> detector;  // null: ours
+  const workflow::WorkflowParams stack;                       // from the parameter file
+};
+
+/// One worker's simulator for the trial it runs: the scene compiled with only that trial's
+/// objects (an object in the model costs every step, even asleep: its six dofs in the dynamics
+/// and the solver), a World on it and a Renderer with its own GL context.
+class Worker {
+ public:
+  Worker(const RunContext& run, std::mutex& mujoco_mutex) : run_(run), mutex_(mujoco_mutex) {}
+  /// A fresh world (all objects stowed, the robot at the scene's default start) holding exactly
+  /// `objects` (catalogue names), in catalogue order whatever the order given.
+  twin::World& load(const std::vector<std::string>& objects);
+  twin::World& world() { return *world_; }
+  twin::Renderer& renderer() { return *renderer_; }
+
+ private:
+  const RunContext& run_;
+  std::mutex& mutex_;
+  std::unique_ptr<twin::World> world_;
+  std::unique_ptr<twin::Renderer> renderer_;
+};
+
+/// The robot behind the wire, the simulated user at its keys and the stack's workflow on it, as
+/// every protocol's trial sets them up: sensor noise from the trial's seed, the user's own
+/// stream from it, the stack's parameters with this robot's calibration.
+struct TrialRig {
+  /// `sunlight`: the IR images' daylight (nullopt: the sensor rig's default, night).
+  TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_seed, std::optional<bool> sunlight = {});
+  TrialRig(const TrialRig&) = delete;
+  TrialRig& operator=(const TrialRig&) = delete;
+
+  TwinRobot robot;
+  twin::ExpertUser user;
+  workflow::PickWorkflow flow;
+};
+
+/// The trial's seed, from the run's seed and the trial's index.
+std::uint64_t trialSeed(const ProtocolOptions& options, int trial);
+
+/// Settles freshly placed objects; a diverging settle is the scene's fault, named.
+void settle(twin::World& world, int trial);
+
+/// The catalogue's names, shuffled.
+std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue, std::mt19937_64& rng);
+
+/// Where the user parks to reach p_W on `surface` (twin::reachParking), with the person's
+/// parking error drawn from the trial's generator, where they can also point at what they want
+/// (`object`, or the spot p_W; twin::reachParkingInSight). `carried`: the object in the hand.
+twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
+                         const ProtocolOptions& options, std::mt19937_64& rng, const std::string& carried = "",
+                         const std::string& object = "");
+
+/// Times and lengths as the lines carry them: to the microsecond, to the 0.1 mm.
+double roundedDriveTime_s(double duration_s);
+double roundedLength_m(double path_m);
+
+/// One pick-and-drop attempt at `target` (the user points at it, the stack picks, whatever was
+/// dropped comes to rest), judged.
+struct JudgedAttempt {
+  workflow::AttemptRecord record;
+  PickJudgement judgement;
+};
+JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target, std::uint64_t seed,
+                          workflow::Selection selection);
+
+/// The line's fields every protocol writes: outcome, judge, stages with both clocks.
+AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt, const std::string& target,
+                        const workflow::AttemptRecord& record, const PickJudgement& judged);
+
+/// --video: records the attempt it lives through (and what follows in its scope) to
+/// OUT/videos/t<trial>_a<attempt>_<what>.mp4 from the overview camera.
+class VideoOfAttempt {
+ public:
+  VideoOfAttempt(const ProtocolOptions& options, TwinRobot& robot, int trial, int attempt, const std::string& what);
+  ~VideoOfAttempt();
+  VideoOfAttempt(const VideoOfAttempt&) = delete;
+  VideoOfAttempt& operator=(const VideoOfAttempt&) = delete;
+
+ private:
+  TwinRobot& robot_;
+  bool on_;
+};
+
+/// --dump-images: what the sensors, the stack and the user saw in one attempt, in
+/// OUT/images/t<trial>_a<attempt>_<what>/; the robot's recording is cleared for the next.
+void dumpAttempt(const ProtocolOptions& options, int trial, int attempt, const std::string& what, TwinRobot& robot,
+                 twin::Renderer& renderer, const twin::World& world, const workflow::AttemptRecord& record);
+
+// The protocols' trials, one file each. Each runs trial `t` on the worker's simulator and writes
+// its attempts to the sink as they finish.
+void isolationTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink);  // 8.1
+void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink);     // 8.2
+void pnpTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink);        // 8.3
+void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink);  // 8.4
+
+}  // namespace scooter::experiment

@@ -1,0 +1,130 @@
+#include "scooter/experiment/trial_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "scooter/workflow/stage.hpp"
+
+namespace scooter::experiment {
+
+ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol, std::uint64_t seed, bool resume)
+    : file_(std::move(file)) {
+  if (!std::filesystem::exists(file_)) return;
+  if (!resume) {
+    if (std::filesystem::file_size(file_) > 0)
+      throw std::invalid_argument(file_.string() + " exists: pass --resume to continue it, or another --out");
+    return;
+  }
+  std::set<int> done;
+  std::ifstream in(file_);
+  int number = 0;
+  for (std::string text; std::getline(in, text);) {
+    ++number;
+    if (text.empty()) continue;
+    AttemptLine line;
+    try {
+      line = parseLine(text, file_, number);
+    } catch (const std::runtime_error&) {
+      if (in.peek() == EOF) break;  // a line cut by the kill: the attempt is run again
+      throw;
+    }
+    if (line.protocol != protocol || line.seed != seed)
+      throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": a " + line.protocol +
+                               " run with seed " + std::to_string(line.seed) +
+                               "; --resume continues only the same protocol and --seed");
+    kept_[line.trial].push_back(text);
+    if (line.trial_done) done.insert(line.trial);
+  }
+  for (auto it = kept_.begin(); it != kept_.end();) it = done.count(it->first) ? std::next(it) : kept_.erase(it);
+}
+
+void ResultsFile::start() const {
+  std::filesystem::create_directories(file_.parent_path().empty() ? "." : file_.parent_path());
+  std::ofstream rewrite(file_, std::ios::trunc);
+  for (const auto& [trial, lines] : kept_)
+    for (const auto& text : lines) rewrite << text << '\n';
+}
+
+void ResultsFile::sortByTrialAndAttempt() const {
+  std::vector<std::pair<std::pair<int, int>, std::string>> lines;
+  {
+    std::ifstream in(file_);
+    int number = 0;
+    for (std::string text; std::getline(in, text);) {
+      ++number;
+      if (text.empty()) continue;
+      const AttemptLine line = parseLine(text, file_, number);
+      lines.push_back({{line.trial, line.attempt}, text});
+    }
+  }
+  std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::filesystem::path tmp = file_.string() + ".sorting";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    for (const auto& l : lines) out << l.second << '\n';
+  }
+  std::filesystem::rename(tmp, file_);
+}
+
+AttemptSink::AttemptSink(const std::filesystem::path& file, std::function<void(const std::string&)> progress,
+                         int expected_attempts, int expected_tasks)
+    : out_(file, std::ios::app), progress_(std::move(progress)), expected_(expected_attempts),
+      expected_tasks_(expected_tasks), started_(std::chrono::steady_clock::now()) {}
+
+void AttemptSink::write(const AttemptLine& line, const std::string& what, const char* success_word) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  out_ << formatLine(line) << '\n';
+  out_.flush();
+  ++summary_.attempts;
+  summary_.detected += line.detection_success;
+  summary_.grasped += line.grasp_success;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  // By tasks where the lines mark them (retries and moved neighbours make a task's attempts
+  // vary), else by attempts.
+  tasks_done_ += line.taskDone();
+  const double to_go = expected_tasks_ > 0 && tasks_done_ > 0
+                           ? elapsed / tasks_done_ * std::max(0, expected_tasks_ - tasks_done_)
+                           : elapsed / summary_.attempts * std::max(0, expected_ - summary_.attempts);
+  char text[320];
+  std::snprintf(text, sizeof text, "%-44s %-13s grasp SR %d/%d  %.0f s elapsed, ~%.0f s to go", what.c_str(),
+                line.grasp_success ? success_word : line.failure.c_str(), summary_.grasped, summary_.attempts,
+                elapsed, to_go);
+  progress_(text);
+}
+
+ProtocolSummary AttemptSink::summary() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return summary_;
+}
+
+void runTrials(const std::vector<int>& trials, int jobs, const std::function<void(int trial, int thread)>& run) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  auto work = [&](int thread) {
+    try {
+      for (std::size_t i; !stop && (i = next++) < trials.size();) run(trials[i], thread);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  };
+  const int threads = std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, trials.size())));
+  if (threads == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k) pool.emplace_back(work, k);
+    for (auto& th : pool) th.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,164 @@
+#include "scooter/twin/expert_user.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace scooter::twin {
+
+bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object) {
+  const int lit = world.laserBeamsLit();
+  std::vector<Eigen::Vector3d> aims{p_W};
+  int body = -1;
+  if (!object.empty()) {
+    const SceneObject& o = world.scene().object(object);
+    body = o.body;
+    const Eigen::Isometry3d X_WO = world.objectPose(object);
+    const Eigen::Vector3d half = 0.5 * o.spec.size_m;
+    aims = {X_WO.translation()};
+    for (const Eigen::Vector3d& d : {Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(-0.3, 0, 0), Eigen::Vector3d(0, 0.3, 0),
+                                     Eigen::Vector3d(0, -0.3, 0), Eigen::Vector3d(0, 0, 0.3)})
+      aims.push_back(X_WO * Eigen::Vector3d(d.cwiseProduct(half)));
+  }
+  bool reaches = false;
+  for (const auto& aim : aims) {
+    world.aimLaserAt(aim, 1);
+    const auto hits = world.laserHits();
+    reaches = !hits.empty() && (body >= 0 ? hits.front().body == body : (hits.front().p_W - aim).norm() < 0.02);
+    if (reaches) break;
+  }
+  world.setLaserBeams(lit);
+  return reaches;
+}
+
+ExpertUser::ExpertUser(World& world, std::uint64_t seed, ExpertUserParams params)
+    : world_(world), params_(params), rng_(seed) {}
+
+std::vector<LaserHit> ExpertUser::point(const Eigen::Vector3d& aimed_W, std::normal_distribution<double>& jitter,
+                                        Eigen::Vector3d* origin, Eigen::Vector3d* direction) {
+  const Eigen::Vector3d hand = world_.laserHandPosition_W();
+  // The hand's tremor tilts the device a little.
+  Eigen::Vector3d d = (aimed_W - hand).normalized();
+  const Eigen::Vector3d a = d.unitOrthogonal(), b = d.cross(a);
+  d = (d + jitter(rng_) * a + jitter(rng_) * b).normalized();
+  // The lit beam leaves the device beside its centre: shift the device so that beam runs from
+  // the hand towards the chosen point, as a person correcting by eye does.
+  world_.setLaser(hand, d, 1);
+  Eigen::Vector3d offset = world_.laserBeamOrigin_W(0) - hand;
+  offset -= d.dot(offset) * d;
+  *origin = hand - offset;
+  *direction = d;
+  world_.setLaser(*origin, d, 1);
+  return world_.laserHits();
+}
+
+Aim ExpertUser::aimAtSpot(const Eigen::Vector3d& spot_W, double radius_m, int beams) {
+  std::normal_distribution<double> jitter(0.0, params_.hand_jitter_deg * M_PI / 180.0);
+  Aim aim;
+  aim.aimed_W = spot_W;
+  Eigen::Vector3d origin = world_.laserHandPosition_W(), direction = Eigen::Vector3d::UnitY();
+  for (aim.tries = 1; aim.tries <= params_.max_tries; ++aim.tries) {
+    const auto hits = point(spot_W, jitter, &origin, &direction);
+    if (hits.empty()) continue;
+    aim.hit_W = hits.front().p_W;
+    aim.hit_geom = world_.geomName(hits.front().geom);
+    if ((aim.hit_W - spot_W).norm() <= radius_m) {
+      aim.on_target = true;
+      break;
+    }
+  }
+  aim.tries = std::min(aim.tries, params_.max_tries);
+  world_.setLaser(origin, direction, beams);
+  return aim;
+}
+
+Aim ExpertUser::aimAt(const std::string& object, int beams) {
+  const SceneObject& target = world_.scene().object(object);
+  const Eigen::Isometry3d X_WO = world_.objectPose(object);
+  const Eigen::Vector3d half = target.spec.size_m / 2;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::normal_distribution<double> jitter(0.0, params_.hand_jitter_deg * M_PI / 180.0);
+
+  Aim aim;
+  Eigen::Vector3d origin = world_.laserHandPosition_W(), direction = Eigen::Vector3d::UnitY();
+  for (aim.tries = 1; aim.tries <= params_.max_tries; ++aim.tries) {
+    // A point a person would pick: near the middle of the object, wider on later tries.
+    const double spread = std::min(1.0, 0.3 + 0.05 * aim.tries);
+    const Eigen::Vector3d p_O(spread * 0.6 * half.x() * unit(rng_),
+                              spread * 0.6 * half.y() * unit(rng_),
+                              spread * 0.6 * half.z() * unit(rng_));
+    aim.aimed_W = X_WO * p_O;
+    const auto hits = point(aim.aimed_W, jitter, &origin, &direction);
+    if (hits.empty()) continue;
+    aim.hit_W = hits.front().p_W;
+    aim.hit_geom = world_.geomName(hits.front().geom);
+    if (hits.front().body == target.body) {
+      aim.on_target = true;
+      break;
+    }
+  }
+  aim.tries = std::min(aim.tries, params_.max_tries);
+  world_.setLaser(origin, direction, beams);
+  return aim;
+}
+
+void ExpertUser::pointAt(const std::string& target) {
+  target_ = target;
+  spot_.reset();
+  presses_ = 0;
+}
+
+void ExpertUser::pointAtSpot(const Eigen::Vector3d& spot_W) {
+  target_.clear();
+  spot_ = spot_W;
+  presses_ = 0;
+}
+
+std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monitor) {
+  const int press = presses_++;
+  auto key = [&](wire::Key k) { return wire::KeyEvent{k, world_.time_s()}; };
+  if (press == 0) {
+    const Aim aim = spot_ ? aimAtSpot(*spot_, 0.02, 1) : aimAt(target_, 1);
+    last_aim_ = aim;
+    if (!aim.on_target) return std::nullopt;
+    return key(wire::Key::kConfirm);
+  }
+  if (press == 1) {
+    world_.setLaserBeams(2);
+    return key(wire::Key::kConfirm);
+  }
+  // Manual selection: the toggle is on monitor.current.
+  const int n = static_cast<int>(monitor.clusters.size());
+  if (n == 0 || monitor.current < 0) return key(wire::Key::kConfirm);
+  const int choice = chooseCluster(world_, target_, monitor);
+  if (monitor.current == choice) return key(wire::Key::kConfirm);
+  const int ahead = (choice - monitor.current + n) % n;
+  return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
+}
+
+int ExpertUser::chooseCluster(const World& world, const std::string& target, const wire::MonitorFrame& monitor) {
+  if (monitor.clusters.empty()) return -1;
+  // The person sees the object and the outline's fingers: the grip point between the pads on the
+  // object (its box, grown 5 mm, where it stands now) reads as "on it".
+  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
+  const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
+  int nearest = 0;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(monitor.clusters.size());
+  for (int i = 0; i < n; ++i) {  // in the monitor's order (the stack's best first)
+    const Eigen::Vector3d q = X_VO.inverse() * monitor.clusters[i].X_V_tcp.translation();
+    const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
+    if (outside_m <= 0.005) return i;
+    if (outside_m < nearest_m) nearest_m = outside_m, nearest = i;
+  }
+  return nearest;
+}
+
+std::vector<std::string> ExpertUser::order(const World& world, std::vector<std::string> objects) {
+  const Eigen::Vector3d base_W = world.armBase_W();
+  auto distance = [&](const std::string& o) { return (world.objectPose(o).translation() - base_W).norm(); };
+  std::sort(objects.begin(), objects.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+  return objects;
+}
+
+}  // namespace scooter::twin
