@@ -12,7 +12,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
-#include "../common/ompl_seeded_sampler.hpp"
+#include "scooter/common/ompl_seeded_sampler.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -106,9 +106,28 @@ std::optional<std::string> MotionPlanner::firstCollision(const wire::ArmVector& 
   return std::nullopt;
 }
 
-TaskStep MotionPlanner::armStep(const char* name, const PathResult& r, std::size_t* since) const {
+const char* name(TaskStep::Step step) {
+  using Step = TaskStep::Step;
+  switch (step) {
+    case Step::kReach: return "reach";
+    case Step::kApproach: return "approach";
+    case Step::kClose: return "close";
+    case Step::kLift: return "lift";
+    case Step::kStow: return "stow";
+    case Step::kCarry: return "carry";
+    case Step::kLower: return "lower";
+    case Step::kRelease: return "release";
+    case Step::kRetreat: return "retreat";
+    case Step::kHome: return "home";
+  }
+  return "?";
+}
+
+bool endsInContact(TaskStep::Step step) { return step == TaskStep::Step::kApproach || step == TaskStep::Step::kLower; }
+
+TaskStep MotionPlanner::armStep(TaskStep::Step kind, const PathResult& r, std::size_t* since) const {
   TaskStep step;
-  step.name = name;
+  step.step = kind;
   step.trajectory = timeParameterise(r.path);
   step.sampled = r.used_sampling;
   step.detail = r.detail;
@@ -117,9 +136,9 @@ TaskStep MotionPlanner::armStep(const char* name, const PathResult& r, std::size
   return step;
 }
 
-TaskStep MotionPlanner::gripperStep(const char* name, double width) const {
+TaskStep MotionPlanner::gripperStep(TaskStep::Step kind, double width) const {
   TaskStep step;
-  step.name = name;
+  step.step = kind;
   step.kind = TaskStep::Kind::kGripper;
   step.gripper = {width, 0.05, params_.grasp_force_n};
   return step;
@@ -348,15 +367,15 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       world_.detachTarget();
     };
     std::size_t step_start = world_.checks();
-    auto arm = [&](const char* name, const PathResult& r) { steps.push_back(armStep(name, r, &step_start)); };
-    auto gripper = [&](const char* name, double width) { steps.push_back(gripperStep(name, width)); };
+    auto arm = [&](TaskStep::Step step, const PathResult& r) { steps.push_back(armStep(step, r, &step_start)); };
+    auto gripper = [&](TaskStep::Step step, double width) { steps.push_back(gripperStep(step, width)); };
     const PathResult reach = planJoint(q_now, rg.q_pre, open, 8 * g + 1);
     if (!reach.ok()) { reject("reach", reach); continue; }
-    arm("reach", reach);
+    arm(TaskStep::Step::kReach, reach);
     const PathResult approach = planCartesian(rg.q_pre, tcpPose(rg.grasp), open);
     if (!approach.ok()) { reject("approach", approach); continue; }
-    arm("approach", approach);
-    gripper("close", 0.0);
+    arm(TaskStep::Step::kApproach, approach);
+    gripper(TaskStep::Step::kClose, 0.0);
     const wire::ArmVector q_grasp = approach.path.back();
     world_.attachTarget(q_grasp, hold);  // held for a drive: carried upright
     // Straight up by lift_m, or as far as the space above allows (halving, down to min_lift_m):
@@ -371,7 +390,7 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       if (lift.ok() || up <= params_.min_lift_m) break;
     }
     if (!lift.ok()) { reject("lift", lift); continue; }
-    arm("lift", lift);
+    arm(TaskStep::Step::kLift, lift);
     const Eigen::Isometry3d X_lift = ik_.forward(lift.path.back());
     // Above the basket: the object's box centred over the rim, its lowest corner clear of it,
     // the hand turned about the vertical as needed, and if that does not fit, tilted about the
@@ -408,15 +427,15 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
     if (hold) {
       // Held over the basket, inside the scooter's footprint, for the drive (and attached in the
       // world).
-      arm("stow", carry);
+      arm(TaskStep::Step::kStow, carry);
     } else {
-      arm("carry", carry);
-      gripper("release", params_.release_width_m);
+      arm(TaskStep::Step::kCarry, carry);
+      gripper(TaskStep::Step::kRelease, params_.release_width_m);
       world_.detachTarget();
       // Nothing below the hand to back away from: straight home.
       const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
       if (!back.ok()) { reject("home", back); continue; }
-      arm("home", back);
+      arm(TaskStep::Step::kHome, back);
     }
     plan.failure = PlanFailure::kNone;
     plan.detail.clear();
@@ -444,7 +463,7 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
     plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return plan;
   };
-  auto arm = [&](const char* name, const PathResult& r) { plan.steps.push_back(armStep(name, r, &step_start)); };
+  auto arm = [&](TaskStep::Step step, const PathResult& r) { plan.steps.push_back(armStep(step, r, &step_start)); };
   if (!world_.holding()) throw std::logic_error("planPlace: the world holds no object");
   Eigen::Isometry3d X_above = X_place;
   X_above.translation().z() += params_.place_approach_m;
@@ -462,20 +481,20 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   }
   if (!above.empty()) carry = planJointToAny(q_now, above, holding_opening, 101);
   if (!carry.ok()) return fail("carry", carry);
-  arm("carry", carry);
+  arm(TaskStep::Step::kCarry, carry);
   const PathResult lower = planCartesian(carry.path.back(), X_place, holding_opening);
   if (!lower.ok()) return fail("lower", lower);
-  arm("lower", lower);
-  plan.steps.push_back(gripperStep("release", params_.release_width_m));
+  arm(TaskStep::Step::kLower, lower);
+  plan.steps.push_back(gripperStep(TaskStep::Step::kRelease, params_.release_width_m));
   world_.detachTarget();
   Eigen::Isometry3d X_back = X_place;
   X_back.translation() -= params_.retreat_m * X_place.linear().col(2);  // tcp z is the approach
   const PathResult retreat = planCartesian(lower.path.back(), X_back, open);
   if (!retreat.ok()) return fail("retreat", retreat);
-  arm("retreat", retreat);
+  arm(TaskStep::Step::kRetreat, retreat);
   const PathResult back = planJoint(retreat.path.back(), q_home, open, 102);
   if (!back.ok()) return fail("home", back);
-  arm("home", back);
+  arm(TaskStep::Step::kHome, back);
   plan.collision_checks = world_.checks() - first_check;
   plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return plan;

@@ -153,20 +153,20 @@ class PickWorkflow::Attempt {
         break;
       const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm ? robot_.execute(step.trajectory)
                                                                              : robot_.commandGripper(step.gripper);
-      if (step.kind == motion::TaskStep::Kind::kGripper) closed = step.name == "close";
+      if (step.kind == motion::TaskStep::Kind::kGripper) closed = step.step == motion::TaskStep::Step::kClose;
       if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after && empty_after->empty() &&
           robot_.jointState().gripper_width_m < flow_.params_.empty_hand_width_m)
-        *empty_after = step.name;
+        *empty_after = motion::name(step.step);
       if (m.status == wire::MotionStatus::kDiverged) {
-        finish(Stage::kExecute, c, false, step.name + ": " + m.reason);
-        fail(Failure::kSimulation, step.name + ": " + m.reason);
+        finish(Stage::kExecute, c, false, std::string(motion::name(step.step)) + ": " + m.reason);
+        fail(Failure::kSimulation, std::string(motion::name(step.step)) + ": " + m.reason);
         return false;
       }
       // The approach and the lowering end in contact by design; any other arm step that stops
       // short is a failure.
       if (m.status != wire::MotionStatus::kSucceeded && step.kind == motion::TaskStep::Kind::kArm &&
-          step.name != "approach" && step.name != "lower") {
-        trouble = step.name + ": " + m.reason;
+          !motion::endsInContact(step.step)) {
+        trouble = std::string(motion::name(step.step)) + ": " + m.reason;
         break;
       }
     }
@@ -316,7 +316,7 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   if (hold) {
     // The hand's encoders: fingers shut on nothing mean the object was lost on the way.
     if (empty_after.empty() && robot_.jointState().gripper_width_m < params_.empty_hand_width_m)
-      empty_after = task.steps.back().name;
+      empty_after = motion::name(task.steps.back().step);
     if (!empty_after.empty()) {
       rec.executed = false;
       rec.stages.back().ok = false;

@@ -10,7 +10,7 @@
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/motion/planner.hpp"
 #include "scooter/perception/perception.hpp"
-#include "scooter/twin/operator.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -100,8 +100,8 @@ const LaserCapture& laserCapture() {
     const auto scene = sixObjects();
     World world(scene);
     placeSix(world);
-    Operator user(1);
-    user.aimAt(world, "soda_can", 2);
+    ExpertUser user(world, 1);
+    user.aimAt("soda_can", 2);
     SensorRig rig(*scene, {});
     Renderer renderer(scene->model());
     c.frames = rig.capture(world, renderer);
@@ -249,7 +249,7 @@ void BM_FilterSelectPlan(benchmark::State& state) {
   std::string steps;
   for (const auto& step : plan.steps)
     if (step.kind == motion::TaskStep::Kind::kArm)
-      steps += step.name + (step.sampled ? "(sampled: " + step.detail + ")" : "") + ":" + std::to_string(step.checks) + " ";
+      steps += std::string(motion::name(step.step)) + (step.sampled ? "(sampled: " + step.detail + ")" : "") + ":" + std::to_string(step.checks) + " ";
   state.SetLabel(steps);
 }
 BENCHMARK(BM_FilterSelectPlan)->Unit(benchmark::kMillisecond);

@@ -89,9 +89,9 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
     for (const auto& step : plan.steps) {
       if (step.kind == motion::TaskStep::Kind::kArm) {
         const auto m = world.executeTrajectory(step.trajectory);
-        if (m.status == wire::MotionStatus::kDiverged) { outcome = "diverged in " + step.name; break; }
-        if (m.status != wire::MotionStatus::kSucceeded && step.name != "approach") {
-          outcome = step.name + ": " + m.reason;
+        if (m.status == wire::MotionStatus::kDiverged) { outcome = std::string("diverged in ") + motion::name(step.step); break; }
+        if (m.status != wire::MotionStatus::kSucceeded && step.step != motion::TaskStep::Step::kApproach) {
+          outcome = std::string(motion::name(step.step)) + ": " + m.reason;
           break;
         }
       } else {
@@ -152,7 +152,7 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
         const double pushed = (X_WO.translation() - X_WO_last.translation()).norm();
         if (pushed > 0.005) {
           char b[96];
-          std::snprintf(b, sizeof b, " pushed %.3f m before %s;", pushed, step.name.c_str());
+          std::snprintf(b, sizeof b, " pushed %.3f m before %s;", pushed, motion::name(step.step));
           line += b;
         }
         X_WO_last = X_WO;
@@ -162,7 +162,7 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
         world.setObserver([&] { for (const auto& g : world.objectContacts(object.name)) touched.insert(g); }, 0.01);
         const auto m = world.executeTrajectory(step.trajectory);
         world.setObserver(nullptr, 0.01);
-        if (m.status != wire::MotionStatus::kSucceeded && step.name != "approach") line += " " + step.name + " stopped;";
+        if (m.status != wire::MotionStatus::kSucceeded && step.step != motion::TaskStep::Step::kApproach) line += " " + std::string(motion::name(step.step)) + " stopped;";
         if (closed) {  // how far the hand tilts from its grasp orientation along the step
           const Eigen::Matrix3d R0 = kinematics.linkPose("tcp", step.trajectory.points.front().q_rad).linear();
           double tilt = 0;
@@ -172,23 +172,23 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
             tilt = std::max(tilt, std::acos(std::clamp(g0.dot(g), -1.0, 1.0)) * 180 / M_PI);
           }
           char t[64];
-          std::snprintf(t, sizeof t, " %s tilts up to %.0f deg (%zu points);", step.name.c_str(), tilt, step.trajectory.points.size());
+          std::snprintf(t, sizeof t, " %s tilts up to %.0f deg (%zu points);", motion::name(step.step), tilt, step.trajectory.points.size());
           line += t;
         }
         if (!touched.empty()) {
-          line += " " + step.name + " touched";
+          line += " " + std::string(motion::name(step.step)) + " touched";
           for (const auto& g : touched) line += " " + g;
           line += ";";
         }
       } else {
         world.runGripper(step.gripper);
-        closed = step.name == "close";
+        closed = step.step == motion::TaskStep::Step::kClose;
         rel0 = world.X_WTcp().inverse() * world.objectPose(object.name);
       }
       if (closed && step.kind == motion::TaskStep::Kind::kArm) {
         const Eigen::Isometry3d rel = world.X_WTcp().inverse() * world.objectPose(object.name);
         char b[128];
-        std::snprintf(b, sizeof b, " %s moved %.3f m turned %.0f deg, width %.3f;", step.name.c_str(),
+        std::snprintf(b, sizeof b, " %s moved %.3f m turned %.0f deg, width %.3f;", motion::name(step.step),
                       (rel.translation() - rel0.translation()).norm(),
                       Eigen::AngleAxisd(rel0.linear().transpose() * rel.linear()).angle() * 180 / M_PI,
                       world.jointState().gripper_width_m);

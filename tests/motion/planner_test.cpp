@@ -233,7 +233,7 @@ TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
     const MotionPlanner planner(f.ik, world);
     const TaskPlan plan = planner.planPickAndDrop(reachable, home(), box);
     ASSERT_TRUE(plan.ok()) << plan.detail;
-    const auto lift = std::find_if(plan.steps.begin(), plan.steps.end(), [](const auto& s) { return s.name == "lift"; });
+    const auto lift = std::find_if(plan.steps.begin(), plan.steps.end(), [](const auto& s) { return s.step == TaskStep::Step::kLift; });
     ASSERT_NE(lift, plan.steps.end());
     const double up = f.ik.forward(lift->trajectory.points.back().q_rad).translation().z() - 0.74;
     if (board < 1.5) {
@@ -266,7 +266,7 @@ TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {
   const TaskPlan plan = planner.planPlace(q_grasp, X_place, 0.02, home());
   ASSERT_TRUE(plan.ok()) << plan.detail;
   std::vector<std::string> names;
-  for (const auto& s : plan.steps) names.push_back(s.name);
+  for (const auto& s : plan.steps) names.push_back(name(s.step));
   EXPECT_EQ(names, (std::vector<std::string>{"carry", "lower", "release", "retreat", "home"}));
   EXPECT_FALSE(world.holding());
   // The lowered tcp is at the place pose; the retreat backs 10 cm up.

@@ -60,8 +60,9 @@ struct PathResult {
 
 /// One step of a task: an arm trajectory or a gripper command.
 struct TaskStep {
-  std::string name;  // "reach", "approach", "close", "lift", "stow", "carry", "lower", "release",
-                     // "retreat", "home"
+  /// What the step does in the task. The approach and the lowering end in contact by design.
+  enum class Step { kReach, kApproach, kClose, kLift, kStow, kCarry, kLower, kRelease, kRetreat, kHome };
+  Step step = Step::kReach;
   enum class Kind { kArm, kGripper } kind = Kind::kArm;
   wire::JointTrajectory trajectory;
   wire::GripperCommand gripper;
@@ -69,6 +70,12 @@ struct TaskStep {
   std::size_t checks = 0;     // collision checks its planning spent
   std::string detail;         // when sampled: what the line met
 };
+
+/// "reach", "approach", "close", "lift", "stow", "carry", "lower", "release", "retreat", "home".
+const char* name(TaskStep::Step step);
+/// The steps that end in contact by design (the approach, the lowering): stopping short is their
+/// normal end, not a failure.
+bool endsInContact(TaskStep::Step step);
 
 struct TaskPlan {
   PlanFailure failure = PlanFailure::kNone;
@@ -132,8 +139,8 @@ class MotionPlanner {
   TaskPlan planPick(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
                     const OrientedBox& target, bool hold) const;
   /// A task step from a planned path (timed), charged the checks spent since *since.
-  TaskStep armStep(const char* name, const PathResult& r, std::size_t* since) const;
-  TaskStep gripperStep(const char* name, double width_m) const;
+  TaskStep armStep(TaskStep::Step step, const PathResult& r, std::size_t* since) const;
+  TaskStep gripperStep(TaskStep::Step step, double width_m) const;
 
   const Ur5Ik& ik_;
   CollisionWorld& world_;
