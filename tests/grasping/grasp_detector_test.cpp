@@ -5,11 +5,46 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "scooter/grasping/grasp_io.hpp"
 
 namespace scooter::grasping {
 namespace {
+
+/// The test's own reading of the hand's volume, from HandGeometry's documented fields and the hand
+/// frame of grasp.hpp (x approach, y closing, z hand axis; the tcp at the pads' centre, the
+/// fingertips pad_center_m ahead of it), not the detector's handCollides: the points of `cloud_V`
+/// that lie more than `tolerance_m` inside a finger (open at `opening_m`) or the palm.
+int pointsInsideHand(const HandGeometry& hand, const Eigen::Isometry3d& X_VG, double opening_m,
+                     const std::vector<Eigen::Vector3f>& cloud_V, double tolerance_m) {
+  using Box = Eigen::AlignedBox3d;
+  const double tips = hand.pad_center_m, knuckles = hand.pad_center_m - hand.hand_depth_m;
+  const double inner = opening_m / 2, outer = inner + hand.finger_width_m;
+  const Box left(Eigen::Vector3d(knuckles, -outer, -hand.finger_height_m / 2),
+                 Eigen::Vector3d(tips, -inner, hand.finger_height_m / 2));
+  const Box right(Eigen::Vector3d(knuckles, inner, -hand.finger_height_m / 2),
+                  Eigen::Vector3d(tips, outer, hand.finger_height_m / 2));
+  // The gripper's body behind the fingers: as wide as the palm, or the open fingers if wider.
+  const double body_y = std::max(hand.palm_width_m / 2, outer);
+  const Box palm(Eigen::Vector3d(knuckles - hand.palm_depth_m, -body_y, -hand.palm_height_m / 2),
+                 Eigen::Vector3d(knuckles, body_y, hand.palm_height_m / 2));
+  const Eigen::Isometry3d X_GV = X_VG.inverse();
+  int inside = 0;
+  for (const auto& p : cloud_V) {
+    const Eigen::Vector3d q = X_GV * p.cast<double>();
+    for (const Box& box : {left, right, palm}) {
+      // Depth inside the box: the distance to its nearest face, for a point within it.
+      if (!box.contains(q)) continue;
+      const double depth = std::min((q - box.min()).minCoeff(), (box.max() - q).minCoeff());
+      if (depth > tolerance_m) {
+        ++inside;
+        break;
+      }
+    }
+  }
+  return inside;
+}
 
 /// A complete scan of an upright cylinder (radius r, height h) standing on a table at z = 0,
 /// with the table's surface around it.
@@ -31,6 +66,28 @@ perception::PointCloud cylinderOnTable(double r, double h, perception::PointClou
   return c;
 }
 
+TEST(HandGeometry, TheDetectorsCollisionCheckAgreesWithTheTestsOwnReading) {
+  // Random hand poses and points around them (seeded): handCollides and pointsInsideHand agree on
+  // every pose, so the detector tests below check against the hand as documented.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const HandGeometry hand;
+  int collide = 0, poses = 0;
+  for (int k = 0; k < 300; ++k, ++poses) {
+    const Eigen::Vector3d approach(unit(rng), unit(rng), unit(rng)), closing(unit(rng), unit(rng), unit(rng));
+    const Eigen::Isometry3d X_VG = handFrame(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.05, approach, closing);
+    std::vector<Eigen::Vector3f> points;
+    for (int j = 0; j < 20; ++j) points.emplace_back((Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.12).cast<float>());
+    const double opening = 0.085 * (0.5 + 0.5 * std::abs(unit(rng)));
+    const bool ours = pointsInsideHand(hand, X_VG, opening, points, 0.003) > 0;
+    EXPECT_EQ(handCollides(hand, X_VG, opening, points, 0.003), ours) << "pose " << k;
+    collide += ours;
+  }
+  // Both outcomes occur (the check is not vacuous).
+  EXPECT_GT(collide, poses / 10);
+  EXPECT_LT(collide, poses - poses / 10);
+}
+
 TEST(OurGraspDetector, GraspsACanWithoutTouchingTheTableOrTheCan) {
   perception::PointCloud full;
   const perception::PointCloud can = cylinderOnTable(0.033, 0.122, &full);
@@ -45,7 +102,7 @@ TEST(OurGraspDetector, GraspsACanWithoutTouchingTheTableOrTheCan) {
     EXPECT_LE(g.score, 1.0);
     EXPECT_LE(g.width_m, 0.085);
     EXPECT_GT(g.width_m, 0.06);  // across the can's 66 mm, not a chord of its rim
-    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004));
+    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
   }
 }
 
@@ -58,7 +115,7 @@ TEST(OurGraspDetector, TooWideObjectsGetNoGrasp) {
   // (Known weakness, issue 4 note: the one-side-unseen credit admits grasps across the top edge.)
   for (const auto& g : OurGraspDetector(params).detect(full, drum)) {
     EXPECT_LE(g.width_m, 0.085);
-    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004));
+    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
   }
   EXPECT_TRUE(OurGraspDetector().detect(full, perception::PointCloud{}).empty());
 }
@@ -123,7 +180,7 @@ TEST(OurGraspDetector, KeepsTheFingersOutOfSpaceNoSensorSaw) {
   ASSERT_FALSE(grasps.empty());
   for (const auto& g : grasps) {
     // No open finger inside the real box; every grasp closes across its 40 mm (x).
-    EXPECT_FALSE(handCollides(hand, g.X_VG, hand.max_opening_m, solid, 0.002))
+    EXPECT_EQ(pointsInsideHand(hand, g.X_VG, hand.max_opening_m, solid, 0.002), 0)
         << "grasp at " << g.position().transpose() << " closing " << g.closing().transpose()
         << " approach " << g.approach().transpose() << " width " << g.width_m << " score " << g.score;
     EXPECT_GT(std::abs(g.closing().x()), 0.9) << g.closing().transpose();
@@ -132,7 +189,7 @@ TEST(OurGraspDetector, KeepsTheFingersOutOfSpaceNoSensorSaw) {
   params.occlusion_check = false;
   int inside = 0;
   for (const auto& g : OurGraspDetector(params).detect(full, box))
-    inside += handCollides(hand, g.X_VG, hand.max_opening_m, solid, 0.002);
+    inside += pointsInsideHand(hand, g.X_VG, hand.max_opening_m, solid, 0.002) > 0;
   EXPECT_GT(inside, 0);
 }
 
@@ -172,7 +229,7 @@ TEST(OurGraspDetector, GraspsTheKrylonCanScan) {
   const auto grasps = OurGraspDetector(params).detect(cloud, cloud);
   ASSERT_FALSE(grasps.empty());
   for (const auto& g : grasps)
-    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, cloud.points_V, 0.004));
+    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, cloud.points_V, 0.004), 0);
 }
 
 TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
@@ -197,7 +254,7 @@ TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
   for (const auto& g : grasps) {
     const Eigen::Vector3f p = g.position().cast<float>();
     EXPECT_TRUE((p.array() >= lo.array() - 0.03f).all() && (p.array() <= hi.array() + 0.03f).all());
-    EXPECT_FALSE(handCollides(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004));
+    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
   }
 }
 
