@@ -1,5 +1,7 @@
 #include "scooter/experiment/trial_runner.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -26,13 +28,10 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
   for (std::string text; std::getline(in, text);) {
     ++number;
     if (text.empty()) continue;
-    AttemptLine line;
-    try {
-      line = parseLine(text, file_, number);
-    } catch (const std::runtime_error&) {
-      if (in.peek() == EOF) break;  // a line cut by the kill: the attempt is run again
-      throw;
-    }
+    // A last line that is not JSON at all was cut by a kill: its attempt is run again. Any other
+    // line must be a whole attempt line.
+    if (!nlohmann::json::accept(text) && in.peek() == EOF) break;
+    const AttemptLine line = parseLine(text, file_, number);
     if (line.protocol != protocol || line.seed != seed)
       throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": a " + line.protocol +
                                " run with seed " + std::to_string(line.seed) +

@@ -256,11 +256,11 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 void CollisionWorld::setTarget(const OrientedBox& target) { impl_->target = target; }
 
 bool CollisionWorld::onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q, double padding_m) const {
-  return impl_->onRobot(impl_->linkPoses(q, 0.0425), p_V, padding_m);
+  return impl_->onRobot(impl_->linkPoses(q, kinematics().maxFingerOpening_m()), p_V, padding_m);
 }
 
 std::function<bool(const Eigen::Vector3d&, double)> CollisionWorld::onRobotAt(const wire::ArmVector& q) const {
-  return [w = impl_.get(), X = impl_->linkPoses(q, 0.0425)](const Eigen::Vector3d& p_V, double padding_m) {
+  return [w = impl_.get(), X = impl_->linkPoses(q, kinematics().maxFingerOpening_m())](const Eigen::Vector3d& p_V, double padding_m) {
     return w->onRobot(X, p_V, padding_m);
   };
 }
@@ -268,7 +268,7 @@ std::function<bool(const Eigen::Vector3d&, double)> CollisionWorld::onRobotAt(co
 void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now) {
   Impl& w = *impl_;
   const double pad = w.params.self_filter_padding_m;
-  const auto X = w.linkPoses(q_now, 0.0425);
+  const auto X = w.linkPoses(q_now, kinematics().maxFingerOpening_m());
   auto octree = std::make_shared<octomap::OcTree>(w.params.voxel_m);
   std::unordered_set<std::uint64_t> seen;
   seen.reserve(1 << 16);

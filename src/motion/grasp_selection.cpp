@@ -47,7 +47,7 @@ std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& gra
                                          const CollisionWorld& world, const wire::ArmVector& q_now,
                                          const SelectionParams& p, std::vector<RejectedGrasp>* rejected) {
   std::vector<ReachableGrasp> out;
-  const double open = 0.0425;
+  const double open = world.kinematics().maxFingerOpening_m();
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     std::optional<ReachableGrasp> best;
     std::string reason = "no IK";

@@ -354,7 +354,7 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
   TaskPlan plan;
   plan.failure = PlanFailure::kNoIk;
   plan.detail = "no grasp to plan for";
-  const double open = 0.0425;
+  const double open = world_.kinematics().maxFingerOpening_m();
   const std::size_t tries = std::min<std::size_t>(ranked.size(), std::max(0, params_.max_grasps));
   for (std::size_t g = 0; g < tries; ++g) {
     const ReachableGrasp& rg = ranked[g];
@@ -453,7 +453,7 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   const auto started = std::chrono::steady_clock::now();
   const std::size_t first_check = world_.checks();
   TaskPlan plan;
-  const double open = 0.0425;
+  const double open = world_.kinematics().maxFingerOpening_m();
   std::size_t step_start = world_.checks();
   auto fail = [&](const std::string& stage, const PathResult& r) {
     plan.failure = r.failure;

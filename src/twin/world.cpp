@@ -20,14 +20,7 @@ constexpr int kSleepCheckSteps = 10;
 constexpr double kStillSpeed_mps = 0.002, kStillRate_radps = 0.05, kSleepAfter_s = 0.3;
 }  // namespace
 
-ArmVector homeConfiguration() {
-  // Panned to the right and back, elbow low, forearm folded down and the gripper pointing down
-  // beside the scooter's front right corner, clear of the post. Chosen by the table points the
-  // five sensors fuse with the arm there (isolation scene): 551 k, against 489 k for the first
-  // tuck tried and 467 k with the arm upright; the right 55-degree sensor still loses ~11% of
-  // its table view to the elbow.
-  return (ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
-}
+ArmVector homeConfiguration() { return wire::armHome_rad(); }
 
 World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene)) {
   if (!scene_) throw std::invalid_argument("[twin::World] scene must not be null");
@@ -77,7 +70,7 @@ void World::reset() {
   for (const auto& object : scene_->objects()) stowObject(object.spec.name);
   setBasePose(scene_->defaultStart());
   setArmConfiguration(homeConfiguration());
-  setGripperWidth(0.085);
+  setGripperWidth(wire::kGripperStroke_m);
   setLaser(laserHandPosition_W(), X_WV().linear().col(1), 0);
   forward();
 }

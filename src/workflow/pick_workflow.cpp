@@ -334,7 +334,7 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
     const Eigen::Vector3d bottom = target.X_VB.translation() - Eigen::Vector3d(0, 0, target.half_extents.z());
     const double plane_z = perception::supportHeightBelow(segment.planes, bottom, params_.support_gap_m);
     h.support_height_m = std::isfinite(plane_z) ? plane_z : bottom.z();
-    h.opening_m = std::clamp(g.width_m / 2, 0.0, 0.0425);
+    h.opening_m = std::clamp(g.width_m / 2, 0.0, kinematics_.maxFingerOpening_m());
     held_ = h;
     show("holding: drive to the place and point at the spot");
     return rec;

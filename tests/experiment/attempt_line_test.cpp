@@ -108,6 +108,10 @@ TEST(ResultsFile, ResumeRefusesAnotherProtocolOrSeedAndAFileWithoutResume) {
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("--resume continues only the same protocol")));
   EXPECT_THAT([&] { ResultsFile(file, "isolation", 1, false); },
               testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("exists: pass --resume")));
+  // A last line that is JSON but not a whole attempt line was not cut by a kill: an error too.
+  const auto partial = fileWith("partial", {isolationLine(0, 0, true), R"({"protocol":"isolation","seed":1,"trial":1})"});
+  EXPECT_THAT([&] { ResultsFile(partial, "isolation", 1, true); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:2: not an attempt line")));
   const auto garbage = fileWith("garbage", {"{not json", isolationLine(0, 0, true)});
   EXPECT_THAT([&] { ResultsFile(garbage, "isolation", 1, true); },
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:1: not a JSON line")));

@@ -82,11 +82,13 @@ TEST_F(PerceptionEval, LaserWithin1cmAndSegmentsOnTheTargetAtNight) {
               "(%zu scored)\n",
               t.runs, t.on_target, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m),
               median(t.precision), median(t.recall), t.precision.size());
-  EXPECT_GE(t.detected, 40);
-  EXPECT_LE(median(t.errors_m), 0.01);
-  ASSERT_GE(t.precision.size(), 30u);
-  EXPECT_GE(median(t.precision), 0.9);
-  EXPECT_GE(median(t.recall), 0.9);
+  // Measured: the laser point found in 50 of 50 (median error 1.0 mm, precision 0.988, recall
+  // 0.924). Bounds: two misses of margin, and the medians with room for one more mm and 0.02.
+  EXPECT_GE(t.detected, 48);
+  EXPECT_LE(median(t.errors_m), 0.002);
+  ASSERT_GE(t.precision.size(), 48u);
+  EXPECT_GE(median(t.precision), 0.97);
+  EXPECT_GE(median(t.recall), 0.90);
 }
 
 TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
@@ -94,9 +96,10 @@ TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
   std::printf("sunlight: %d aims, aiming detected %d, confirming detected %d, laser point found "
               "%d; median error %.1f mm\n",
               t.runs, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m));
-  // By day the detector may fail more often, but what it finds must still be the laser.
-  EXPECT_GE(t.detected, 1);
-  EXPECT_LE(median(t.errors_m), 0.01);
+  // Measured: the laser point found in 50 of 50 by day too (median error 1.1 mm). Bounds: two
+  // misses of margin, and the median with room for one more mm.
+  EXPECT_GE(t.detected, 48);
+  EXPECT_LE(median(t.errors_m), 0.002);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // Label: physics.
 
 #include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/attempt_line.hpp"
 #include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
 
@@ -209,7 +210,16 @@ TEST(Protocol, PickAndPlaceKeepsThenPlacesEachObject) {
       EXPECT_EQ(l["place_success"], l["grasp_success"]);
     }
     if (phase == "pick" || phase == "move_pick") {
-      EXPECT_GE(l["key_presses"].get<int>(), 0);
+      // Manual selection: with clusters shown, the expert toggles the shorter way round to the
+      // one on the target and confirms: 1 .. n / 2 + 1 presses a round, a round more for each
+      // chosen cluster without a plan (at most n rounds); with none shown, no press.
+      const int clusters = l["clusters"].get<int>(), presses = l["key_presses"].get<int>();
+      if (clusters == 0) {
+        EXPECT_EQ(presses, 0) << l.dump();
+      } else {
+        EXPECT_GE(presses, 1) << l.dump();
+        EXPECT_LE(presses, clusters * (clusters / 2 + 1)) << l.dump();
+      }
     }
     if (l.value("task_done", false)) {
       ++done;
@@ -301,7 +311,12 @@ TEST(Protocol, BadOptionsAreClearErrors) {
   // Resuming a different seed's file is refused, naming the file and line.
   o = small("protocol_bad");
   std::filesystem::create_directories(o.out);
-  std::ofstream(o.out / "attempts.jsonl") << R"({"protocol":"isolation","seed":1,"trial":0,"trial_done":true})" << '\n';
+  AttemptLine foreign;
+  foreign.protocol = "isolation";
+  foreign.seed = 1;
+  foreign.trial_done = true;
+  foreign.failure = "none";
+  std::ofstream(o.out / "attempts.jsonl") << formatLine(foreign) << '\n';
   o.resume = true;
   EXPECT_THAT([&] { runProtocol(o, quiet); },
               ThrowsMessage<std::runtime_error>(HasSubstr("attempts.jsonl:1: a isolation run with seed 1")));

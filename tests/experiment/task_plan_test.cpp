@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <set>
 
 #include "scooter/experiment/perceive.hpp"
@@ -116,22 +115,20 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
   EXPECT_GE(in_basket, 14) << report;
 }
 
-// Pick and hold (8.3's pick): where along the plan the object leaves the hand, measured with
-// the twin's ground truth (the object's pose in the tcp frame after each step once closed).
-// A measurement, run by hand: HOLD_OBJECTS=a,b (only those), HOLD_LYING=1 (on their sides, as
-// half of 8.3's are), HOLD_VEL=rad/s (the planner's joint speed limit).
-TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
+// Pick and hold (8.3's pick) of eight objects of different shapes: the plan run in the twin's
+// physics, and where along it the object leaves the hand, measured with the twin's ground truth
+// (the object's pose in the tcp frame after each step once closed; printed per object).
+TEST(TaskPlan, PickAndHoldWhereTheObjectIsLost) {
   PerceiveSession session(wire::projectRoot() / "scenes" / "isolation.xml");
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
+  const std::set<std::string> chosen = {"soda_can", "mug", "tea_box", "apple", "tennis_ball",
+                                        "cracker_box", "banana", "marker"};
   int planned = 0, held = 0;  // held: within 3 cm of where it was grasped, 3 s after the stow
-  const char* only = std::getenv("HOLD_OBJECTS");
-  const char* vel = std::getenv("HOLD_VEL");
   for (const auto& object : catalogue.objects()) {
-    if (only && std::string(only).find(object.name) == std::string::npos) continue;
-    motion::PlannerParams params;
-    if (vel) params.max_velocity_radps = std::atof(vel), params.max_acceleration_radps2 = 2 * std::atof(vel);
-    const PlannedPick pick = planPick(session, object.name, true, params, std::getenv("HOLD_LYING") != nullptr);
+    if (!chosen.count(object.name)) continue;
+    const motion::PlannerParams params;
+    const PlannedPick pick = planPick(session, object.name, true, params);
     const motion::TaskPlan& plan = pick.plan;
     if (!plan.ok()) continue;
     twin::World& world = session.world();
@@ -207,7 +204,12 @@ TEST(TaskPlan, DISABLED_PickAndHoldWhereTheObjectIsLost) {
     world.stepFor(0.5);
     world.setArmConfiguration(twin::homeConfiguration());
   }
-  std::printf("planned %d, held after the stow %d\n", planned, held);
+  std::printf("planned %d of %zu, held after the stow %d\n", planned, chosen.size(), held);
+  // Measured (deterministic, perception seed 77): 5 of the 8 planned, 2 held after the stow (the
+  // lines above say where each of the others left the hand: issue 21's grip). The bounds are the
+  // measurement: a change that loses one fails here; one meant to move it updates them.
+  EXPECT_GE(planned, 5);
+  EXPECT_GE(held, 2);
 }
 
 }  // namespace

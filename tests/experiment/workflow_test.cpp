@@ -13,7 +13,6 @@
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/twin_robot.hpp"
 #include "scooter/twin/expert_user.hpp"
-#include "scooter/interface/image_io.hpp"
 #include "scooter/wire/paths.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
 
@@ -44,8 +43,6 @@ TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
   workflow::PickWorkflow flow(robot, kinematics);
 
   const std::vector<std::string> order = twin::ExpertUser::order(world, names);
-  const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "workflow_trial";
-  std::filesystem::create_directories(out);
   int picked = 0;
   std::string report;
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -77,17 +74,14 @@ TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
     if (!rec.find(workflow::Stage::kExecute)) {
       EXPECT_FALSE(basket) << target;
     }
-    interface::writePng(out / (std::to_string(i) + "_" + target + ".png"),
-                        renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
     // The user empties the basket; what was not retrieved stays where it is.
     if (basket) world.stowObject(target);
   }
-  std::printf("picked %d of 6 (renders in %s):%s\n", picked, out.c_str(), report.c_str());
-  // This build, seed 5: 2 of 6 in the basket (tea box, toy block: the overview renders show
-  // them in the basket and gone from the table). The tape roll and the soda can stand at the
-  // table's near edge below the arm, where too few sensors see the spot (detect laser); the mug
-  // and the apple were dropped (execute). A floor against regressions; issue 6 measures rates.
-  EXPECT_GE(picked, 2) << report;
+  std::printf("picked %d of 6:%s\n", picked, report.c_str());
+  // Measured with seed 5: 3 of 6 in the basket. The trial is deterministic, so the bound is the
+  // measurement: a change that loses one of them fails here (one meant to move it updates it,
+  // and says why in its commit); the protocols measure the rates.
+  EXPECT_GE(picked, 3) << report;
 }
 
 }  // namespace

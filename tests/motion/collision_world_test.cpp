@@ -8,11 +8,7 @@ namespace scooter::motion {
 namespace {
 
 // The home pose the twin starts in (twin::homeConfiguration; the stack knows it as a number).
-wire::ArmVector home() {
-  wire::ArmVector q;
-  q << -2.15, -0.45, 1.7, -2.82, -1.5708, 0;
-  return q;
-}
+wire::ArmVector home() { return wire::armHome_rad(); }
 
 /// A wall of points (a 1 cm grid) across x in [x0, x1], z in [z0, z1] at y.
 perception::PointCloud wall(double x0, double x1, double y, double z0, double z1) {

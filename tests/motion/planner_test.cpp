@@ -8,11 +8,7 @@
 namespace scooter::motion {
 namespace {
 
-wire::ArmVector home() {
-  wire::ArmVector q;
-  q << -2.15, -0.45, 1.7, -2.82, -1.5708, 0;
-  return q;
-}
+wire::ArmVector home() { return wire::armHome_rad(); }
 
 /// A top-down tcp pose at (x, y, z).
 Eigen::Isometry3d down(double x, double y, double z) {

@@ -74,8 +74,13 @@ class CollisionWorld {
 
   /// The first collision of the robot at q with the fingers open by `finger_opening_m` each
   /// (0 .. 0.0425), or nothing: environment, scooter body, self-collision pairs, held object.
-  std::optional<CollisionPair> collision(const wire::ArmVector& q, double finger_opening_m = 0.0425) const;
-  bool collides(const wire::ArmVector& q, double finger_opening_m = 0.0425) const {
+  std::optional<CollisionPair> collision(const wire::ArmVector& q, double finger_opening_m) const;
+  /// The same with the fingers fully open (Kinematics::maxFingerOpening_m).
+  std::optional<CollisionPair> collision(const wire::ArmVector& q) const {
+    return collision(q, kinematics().maxFingerOpening_m());
+  }
+  bool collides(const wire::ArmVector& q) const { return collision(q).has_value(); }
+  bool collides(const wire::ArmVector& q, double finger_opening_m) const {
     return collision(q, finger_opening_m).has_value();
   }
 

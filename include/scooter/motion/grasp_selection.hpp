@@ -11,13 +11,14 @@
 #include "scooter/grasping/grasp.hpp"
 #include "scooter/motion/collision_world.hpp"
 #include "scooter/motion/ur5_ik.hpp"
+#include "scooter/wire/types.hpp"
 
 namespace scooter::motion {
 
 struct SelectionParams {
   double width_window_m = 0.015;  // Wd: widths this close to a limit are penalised
   double min_width_m = 0.0;       // Wmin: the 2F-85 closed
-  double max_width_m = 0.085;     // Wmax: the 2F-85 open
+  double max_width_m = wire::kGripperStroke_m;  // Wmax: the 2F-85 open
   double joint_range_rad = 2 * M_PI;  // Jm: a grasp this far (joint-space norm) from the
                                       //   current configuration gets Cj = 0
   double side_axis_z = 0.8;       // |Gx[2]| above this: a side grasp (hand axis vertical)

@@ -43,11 +43,14 @@ class Kinematics {
   /// Names of the six arm joints in order.
   static const std::array<std::string, 6>& armJointNames();
   const JointLimits& limits(const std::string& joint) const;
+  /// The fingers' full opening, each (the URDF's finger_left upper limit: 0.0425 m for the 2F-85,
+  /// half its 85 mm stroke).
+  double maxFingerOpening_m() const { return limits("finger_left").upper; }
   /// Every link's collision primitives (meshes are not modelled: the URDF's are primitives).
   const std::vector<CollisionShape>& collisionShapes() const { return shapes_; }
 
   /// Pose of `link` in the root frame for arm configuration q and finger opening (per finger,
-  /// 0 .. 0.0425 m; the right finger mimics the left). Throws std::out_of_range on an unknown link.
+  /// 0 .. maxFingerOpening_m(); the right finger mimics the left). Throws std::out_of_range on an unknown link.
   Eigen::Isometry3d linkPose(const std::string& link, const wire::ArmVector& q_rad,
                              double finger_opening_m = 0) const;
 

@@ -15,6 +15,7 @@
 #include "scooter/motion/collision_world.hpp"
 #include "scooter/motion/grasp_selection.hpp"
 #include "scooter/motion/ur5_ik.hpp"
+#include "scooter/wire/types.hpp"
 
 namespace scooter::motion {
 
@@ -39,7 +40,7 @@ struct PlannerParams {
   double place_approach_m = 0.10;        // placing: lowered onto the spot from this high
   Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};  // the handlebar basket's opening, centre
   double drop_clearance_m = 0.06;        // the held object's lowest point above the rim
-  double release_width_m = 0.085;        // open this wide to drop or place
+  double release_width_m = wire::kGripperStroke_m;  // open this wide to drop or place
   double grasp_force_n = 100;            // the 2F-85's closing force limit
   std::uint64_t seed = 0;                // the run's seed (OMPL draws from it)
 };

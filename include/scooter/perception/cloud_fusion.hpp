@@ -10,12 +10,11 @@
 namespace scooter::perception {
 
 struct CloudFusionParams {
-  /// Voxel filter leaf size in metres; 0 keeps every point. Measured on the isolation scene
-  /// (tests/bench, BM_FuseCloud): 1.12 M points unfiltered in 8 ms; a 3 mm leaf keeps 842 k, a
-  /// 5 mm leaf 570 k (where the sensors' views overlap), but the filter itself costs ~210 ms,
+  /// Voxel filter leaf size in metres; 0 keeps every point. Off by default: the filter costs
   /// more than it saves downstream (plane removal fits on a subsample, clustering on its own
-  /// voxel grid), and it loses each point's pixel. Hence off by default. Note that the paper's
-  /// point-count thresholds (13,000 plane inliers, 500 cluster points) assume a dense cloud.
+  /// voxel grid; BM_FuseCloud times it), and it loses each point's pixel, which the occlusion
+  /// reasoning needs. The paper's point-count thresholds (13,000 plane inliers, 500 cluster
+  /// points) assume a dense cloud.
   double voxel_leaf_m = 0;
   /// Use every stride_px-th pixel in u and v (1 = all).
   int stride_px = 1;

@@ -47,7 +47,7 @@ class GripperDriver {
  public:
   enum class State { kMoving, kHolding, kReached };
 
-  /// Starts a new command (the width is clamped to 0 .. 0.085 m).
+  /// Starts a new command (the width is clamped to 0 .. wire::kGripperStroke_m).
   void command(const wire::GripperCommand& cmd, double finger_q_m);
   /// Actuator force on the left finger joint (the grip force is half of it: the equality that
   /// mirrors the right finger carries the other half). finger_q_m is the opening of one finger.
@@ -55,7 +55,7 @@ class GripperDriver {
   State state() const { return state_; }
   const wire::GripperCommand& current() const { return cmd_; }
 
-  static constexpr double kMaxFingerTravel_m = 0.0425;
+  static constexpr double kMaxFingerTravel_m = wire::kGripperStroke_m / 2;
 
  private:
   wire::GripperCommand cmd_;

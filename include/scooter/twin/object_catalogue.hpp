@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "scooter/wire/types.hpp"
+
 namespace scooter::twin {
 
 /// One catalogue entry. The object's MJCF body frame is at the centre of its bounding box, +z up
@@ -19,8 +21,8 @@ struct ObjectSpec {
   bool top_down_only = false;             // graspable from above only (not on a middle shelf)
 };
 
-/// The gripper's maximum opening (Robotiq 2F-85 stroke): an object must fit in some direction.
-constexpr double kGripperStroke_m = 0.085;
+/// The gripper's maximum opening (wire::kGripperStroke_m): an object must fit in some direction.
+using wire::kGripperStroke_m;
 
 class ObjectCatalogue {
  public:

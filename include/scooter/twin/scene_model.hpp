@@ -49,7 +49,7 @@ struct RobotIndex {
   std::array<int, 6> arm_qpos{};
   std::array<int, 6> arm_dof{};
   std::array<int, 6> arm_actuator{};
-  std::array<int, 2> finger_qpos{};       // left, right (opening of each, 0 .. 0.0425 m)
+  std::array<int, 2> finger_qpos{};       // left, right (opening of each, 0 .. half wire::kGripperStroke_m)
   std::array<int, 2> finger_dof{};
   int gripper_actuator = -1;
   int scooter_body = -1;

@@ -25,7 +25,7 @@ struct WorkflowParams {
   perception::PerceptionParams perception;
   grasping::DetectorParams detector;
   motion::MotionParams motion;
-  wire::ArmVector home = (wire::ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
+  wire::ArmVector home = wire::armHome_rad();
   double empty_hand_width_m = 0.004;  // holding: pads closer than this hold nothing
   double place_clearance_m = 0.01;    // placing: let go this far above the surface
   double support_gap_m = 0.04;        // the plane an object stood on: at most this far below its segment
