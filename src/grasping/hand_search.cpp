@@ -1,0 +1,158 @@
+#include "hand_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace scooter::grasping {
+namespace {
+constexpr float kInf = std::numeric_limits<float>::infinity();
+}  // namespace
+
+HandSearch::HandSearch(const DetectorParams& params, const FreeSpace& free_space, bool occlusion,
+                       const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
+                       const std::vector<Eigen::Vector3f>& obstacles, const std::vector<Eigen::Vector3f>& object,
+                       const std::vector<Eigen::Vector3f>& object_normals)
+    : params_(params),
+      free_space_(free_space),
+      occlusion_(occlusion),
+      seed_(seed),
+      R_VH_(R_VH),
+      R_HV_(R_VH.transpose()),
+      half_open_(static_cast<float>(params.hand.max_opening_m / 2)),
+      fw_(static_cast<float>(params.hand.finger_width_m)),
+      fz_(static_cast<float>(params.hand.finger_height_m / 2)),
+      hd_(static_cast<float>(params.hand.hand_depth_m)),
+      tip_ahead_(static_cast<float>(params.hand.pad_center_m)),
+      py_(std::max(static_cast<float>(params.hand.palm_width_m / 2), half_open_ + fw_)),
+      object_H_(object.size()),
+      object_normals_(object_normals) {
+  std::vector<Eigen::Vector3f> obstacles_H(obstacles.size());
+  for (size_t j = 0; j < obstacles_H.size(); ++j) obstacles_H[j] = R_HV_ * obstacles[j];
+  for (size_t j = 0; j < object_H_.size(); ++j) object_H_[j] = R_HV_ * object[j];
+  // The nearest obstacle along the approach in 1 mm bins across the closing direction: for the
+  // fingers' height band and for the palm's. Queries then cost a few hundred bins.
+  y_extent_ = 2 * half_open_ + fw_ + py_ + kBin;
+  bins_ = static_cast<int>(std::ceil(2 * y_extent_ / kBin)) + 1;
+  finger_min_.assign(bins_, kInf);
+  palm_min_.assign(bins_, kInf);
+  for (const auto& q : obstacles_H) {
+    const int bin = static_cast<int>(std::floor((q.y() + y_extent_) / kBin));
+    if (bin < 0 || bin >= bins_) continue;
+    palm_min_[bin] = std::min(palm_min_[bin], q.x());
+    if (std::abs(q.z()) <= fz_) finger_min_[bin] = std::min(finger_min_[bin], q.x());
+  }
+}
+
+float HandSearch::rangeMin(const std::vector<float>& table, float y0, float y1) const {
+  const int b0 = std::max(0, static_cast<int>(std::floor((y0 + y_extent_) / kBin)));
+  const int b1 = std::min(bins_ - 1, static_cast<int>(std::floor((y1 + y_extent_) / kBin)));
+  float m = kInf;
+  for (int b = b0; b <= b1; ++b) m = std::min(m, table[b]);
+  return m;
+}
+
+float HandSearch::deepest(float c, float* start) const {
+  *start = rangeMin(finger_min_, c - half_open_ - fw_, c + half_open_ + fw_);
+  const float finger_limit = std::min(rangeMin(finger_min_, c - half_open_ - fw_, c - half_open_),
+                                      rangeMin(finger_min_, c + half_open_, c + half_open_ + fw_));
+  const float palm_limit = rangeMin(palm_min_, c - py_, c + py_) + hd_;  // palm front: hd behind the tips
+  return std::min(finger_limit, palm_limit) - 1e-4f;
+}
+
+int HandSearch::closingRegion(float c, float tip, float* ymin, float* ymax) const {
+  *ymin = kInf;
+  *ymax = -kInf;
+  int count = 0;
+  for (const auto& q : object_H_)
+    if (q.x() <= tip && q.x() >= tip - hd_ && std::abs(q.y() - c) < half_open_) {
+      *ymin = std::min(*ymin, q.y());
+      *ymax = std::max(*ymax, q.y());
+      ++count;
+    }
+  return count;
+}
+
+bool HandSearch::fingersSeenFree(float c, float tip) const {
+  constexpr float kStep = 0.006f;
+  const float sweep = static_cast<float>(params_.approach_sweep_m);
+  for (float side : {1.0f, -1.0f}) {
+    for (float x = tip; x >= tip - hd_ - sweep; x -= kStep)
+      for (float dy : {0.0f, fw_})
+        for (float z : {-fz_, 0.0f, fz_}) {
+          const Eigen::Vector3f q_H(x, c + side * (half_open_ + dy), z);
+          if (!free_space_.seen(seed_ + R_VH_ * q_H)) return false;
+        }
+  }
+  return true;
+}
+
+float HandSearch::hiddenFraction(float y_contact, float toward, float tip) const {
+  int hidden = 0, total = 0;
+  for (float dy : {0.001f, 0.004f, 0.008f})
+    for (float x = tip; x >= tip - hd_; x -= 0.004f)
+      for (float z : {-fz_, 0.0f, fz_}) {
+        ++total;
+        hidden += !free_space_.seen(seed_ + R_VH_ * Eigen::Vector3f(x, y_contact + toward * dy, z));
+      }
+  return static_cast<float>(hidden) / static_cast<float>(total);
+}
+
+std::optional<Candidate> HandSearch::at(int l) const {
+  float centre = -half_open_ + (l + 0.5f) * 2 * half_open_ / params_.lateral_steps;
+  float tip = 0, ymin = 0, ymax = 0;
+  int count = 0;
+  bool ok = false;
+  // 5. Push deeper in steps while the hand stays free; 6. centre the hand on what lies between
+  // the fingers, and push again from there (twice: centring frees the fingers).
+  for (int pass = 0; pass < 3; ++pass) {
+    float start = 0;
+    const float limit = deepest(centre, &start);
+    if (!std::isfinite(start) || limit < start) {
+      ok = false;
+      break;
+    }
+    const int steps = static_cast<int>(std::floor((limit - start) / params_.push_step_m));
+    tip = start + steps * static_cast<float>(params_.push_step_m);
+    count = closingRegion(centre, tip, &ymin, &ymax);
+    if (count < params_.min_closing_points) {
+      ok = false;
+      break;
+    }
+    ok = true;
+    const float next = 0.5f * (ymin + ymax);
+    if (std::abs(next - centre) < 1e-4f) break;
+    if (pass < 2) centre = next;
+  }
+  // The seed must lie between the fingers (tips at most a hand depth past it).
+  if (!ok || tip < 0 || tip - hd_ > 0) return std::nullopt;
+  // 7. The hand, centred, must still be free at that depth; the width must fit.
+  float start2 = 0;
+  if (deepest(centre, &start2) < tip) return std::nullopt;
+  count = closingRegion(centre, tip, &ymin, &ymax);
+  if (count < params_.min_closing_points) return std::nullopt;
+  const double width = (ymax - ymin) + 2 * params_.width_margin_m;
+  if (width > params_.hand.max_opening_m) return std::nullopt;
+  // 8. Both fingers, open, and their way in must lie in space a sensor saw free.
+  if (occlusion_ && !fingersSeenFree(centre, tip)) return std::nullopt;
+
+  Candidate cand;
+  if (occlusion_) {
+    cand.jaw_hidden[0] = hiddenFraction(ymin, 1, tip);
+    cand.jaw_hidden[1] = hiddenFraction(ymax, -1, tip);
+  }
+  const Eigen::Vector3f tcp_H(tip - tip_ahead_, centre, 0);
+  cand.X_VG.linear() = R_VH_.cast<double>();
+  cand.X_VG.translation() = (seed_ + R_VH_ * tcp_H).cast<double>();
+  cand.width_m = width;
+  for (size_t j = 0; j < object_H_.size(); ++j) {
+    const auto& q = object_H_[j];
+    if (q.x() <= tip && q.x() >= tip - hd_ && std::abs(q.y() - centre) < half_open_) {
+      cand.closing_points_G.push_back(q - tcp_H);
+      cand.closing_normals_G.push_back(R_HV_ * object_normals_[j]);
+    }
+  }
+  return cand;
+}
+
+}  // namespace scooter::grasping

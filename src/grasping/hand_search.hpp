@@ -1,0 +1,63 @@
+#pragma once
+// Steps 5-8 of the detector for one seed and one hand orientation (private to src/grasping):
+// the hand placed at each lateral step across the closing direction, pushed in along the
+// approach while it stays free, centred on what lies between the fingers, checked for width and
+// (with calibration) for fingers in space a sensor saw free.
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "free_space.hpp"
+#include "scooter/grasping/grasp_detector.hpp"
+
+namespace scooter::grasping {
+
+class HandSearch {
+ public:
+  /// `seed`: the seed point (V); R_VH: the hand's orientation (columns approach, closing, axis);
+  /// `obstacles` and `object`: the full cloud's and the segment's points near the seed, relative
+  /// to it (V axes), `object_normals` the latter's normals; `occlusion`: reason with `free_space`.
+  HandSearch(const DetectorParams& params, const FreeSpace& free_space, bool occlusion,
+             const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
+             const std::vector<Eigen::Vector3f>& obstacles, const std::vector<Eigen::Vector3f>& object,
+             const std::vector<Eigen::Vector3f>& object_normals);
+
+  /// The candidate with the hand at lateral step `l` (of params.lateral_steps across the
+  /// opening), or nothing when the hand does not fit there.
+  std::optional<Candidate> at(int l) const;
+
+ private:
+  /// The nearest obstacle along the approach over the bins overlapping [y0, y1] (a bin counts if
+  /// any part of it does: conservative by at most one bin).
+  float rangeMin(const std::vector<float>& table, float y0, float y1) const;
+  /// The deepest collision-free fingertip position for a hand centred at y = c, open fully;
+  /// `start` is where the fingertips first meet a point.
+  float deepest(float c, float* start) const;
+  /// The object points between the fingers for a hand at y = c with its tips at `tip`.
+  int closingRegion(float c, float tip, float* ymin, float* ymax) const;
+  /// Samples over each finger's cross-section (inner and outer face by three heights) from its
+  /// tip back through its final place and the approach sweep, all seen free.
+  bool fingersSeenFree(float c, float tip) const;
+  /// The fraction of the slab just inside a jaw's contact (8 mm from the outermost point between
+  /// the fingers towards the other jaw), over the fingers' depth and height, that no sensor saw:
+  /// high where the jaw's surface lies hidden under a seen face (a box's far face below its
+  /// top), low where the jaw closes through seen free space onto an edge.
+  float hiddenFraction(float y_contact, float toward, float tip) const;
+
+  static constexpr float kBin = 0.001f;  // the obstacle tables' bins across the closing direction
+
+  const DetectorParams& params_;
+  const FreeSpace& free_space_;
+  const bool occlusion_;
+  const Eigen::Vector3f seed_;
+  const Eigen::Matrix3f R_VH_, R_HV_;
+  const float half_open_, fw_, fz_, hd_, tip_ahead_, py_;
+  std::vector<Eigen::Vector3f> object_H_;             // the object's points, hand axes
+  const std::vector<Eigen::Vector3f>& object_normals_;  // their normals, V axes
+  float y_extent_;
+  int bins_;
+  std::vector<float> finger_min_, palm_min_;  // nearest obstacle along the approach, per bin
+};
+
+}  // namespace scooter::grasping
