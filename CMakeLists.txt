@@ -97,7 +97,8 @@ scooter_library(grasping
   PRIVATE common scooter_pcl opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
 scooter_library(motion
   SOURCES src/motion/kinematics.cpp src/motion/ur5_ik.cpp src/motion/collision_world.cpp
-    src/motion/grasp_selection.cpp src/motion/planner.cpp src/motion/params.cpp
+    src/motion/grasp_selection.cpp src/motion/planner.cpp src/motion/cartesian_path.cpp
+    src/motion/time_parameterisation.cpp src/motion/task_plans.cpp src/motion/params.cpp
   PUBLIC wire perception grasping
   PRIVATE common PkgConfig::URDFDOM PkgConfig::FCL ${OMPL_LIBRARIES} yaml-cpp)
 target_include_directories(motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
@@ -116,6 +117,9 @@ scooter_library(twin
     src/twin/object_catalogue.cpp
     src/twin/scene_model.cpp
     src/twin/world.cpp
+    src/twin/world_arm.cpp
+    src/twin/world_laser.cpp
+    src/twin/world_physics.cpp
     src/twin/midphase.cpp
     src/twin/gl_context.cpp
     src/twin/renderer.cpp

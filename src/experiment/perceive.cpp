@@ -17,6 +17,68 @@ namespace scooter::experiment {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// The perceive command's files: the clouds, the IR images with the spots found (green: agreed,
+/// red: rejected), with --dump-images each depth image, the DSAR image, the lit scene and the
+/// monitor, and the overview. Returns the files written.
+std::vector<fs::path> writeFiles(const PerceiveTrial& trial, const PerceiveReport& report,
+                                 const std::vector<wire::SensorFrame>& frames, twin::World& world,
+                                 twin::Renderer& renderer) {
+  const perception::PerceptionResult& result = report.perception;
+  fs::create_directories(trial.out_dir);
+  const fs::path cloud_pcd = trial.out_dir / "cloud.pcd";
+  const fs::path segment_pcd = trial.out_dir / "segment.pcd";
+  perception::savePcd(cloud_pcd, result.cloud);
+  perception::savePcd(segment_pcd, result.segment_cloud);
+  std::vector<fs::path> files = {cloud_pcd, segment_pcd};
+  for (size_t s = 0; s < frames.size(); ++s) {
+    std::vector<Eigen::Vector2d> accepted, rejected;
+    for (const auto& c : result.laser.candidates) {
+      if (c.sensor != static_cast<int>(s)) continue;
+      (c.kept ? accepted : rejected).push_back(c.px);
+    }
+    const fs::path png = trial.out_dir / ("ir_" + frames[s].sensor_name + ".png");
+    interface::writePng(png, interface::markSpots(frames[s].ir, accepted, rejected));
+    files.push_back(png);
+  }
+  if (trial.dump_images) {
+    for (const auto& f : frames) {
+      const fs::path png = trial.out_dir / ("depth_" + f.sensor_name + ".png");
+      interface::writePng(png, interface::colorizeDepth(f.depth));
+      files.push_back(png);
+    }
+    // What the user would see: the segment lit by the projector, and the monitor.
+    const wire::CameraModel projector = *calibratedParams(world).projector;
+    const wire::ProjectorImage dsar = result.segment_cloud.empty() ? wire::ProjectorImage()
+                                                                   : interface::dsarImage(projector, result.segment_cloud);
+    wire::MonitorFrame monitor;
+    monitor.status = report.laser_V ? "detecting grasps" : "no spot seen: confirm or aim again";
+    monitor.laser_V = report.laser_V;
+    const std::vector<std::pair<std::string, wire::RgbImage>> images = {
+        {"lit_scene.png", twin::renderLitScene(renderer, world, twin::Renderer::overviewCamera(world), dsar, 960, 540).rgb},
+        {"monitor.png", interface::drawMonitor(monitor, result.cloud, interface::monitorViewpoint())}};
+    for (const auto& [name, image] : images) {
+      interface::writePng(trial.out_dir / name, image);
+      files.push_back(trial.out_dir / name);
+    }
+    if (!dsar.data.empty()) {
+      interface::writePng(trial.out_dir / "dsar.png", dsar);
+      files.push_back(trial.out_dir / "dsar.png");
+    }
+  }
+  twin::RenderOptions overview;
+  overview.shadows = true;
+  overview.show_laser_device = true;
+  const fs::path overview_png = trial.out_dir / "overview.png";
+  interface::writePng(overview_png,
+                      renderer.renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960, overview).rgb);
+  files.push_back(overview_png);
+  return files;
+}
+
+}  // namespace
+
 PerceiveSession::PerceiveSession(const fs::path& scene, perception::PerceptionParams params)
     : scene_(twin::SceneModel::load(scene, twin::ObjectCatalogue::loadDefault().objects())),
       world_(std::make_unique<twin::World>(scene_)),
@@ -88,57 +150,8 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
     report.score = scoreSegment(result.cloud, result.segment.indices, ids, target);
   }
 
-  // 5. Files: clouds, IR images with the spots found (green: agreed, red: rejected), overview.
-  if (!trial.out_dir.empty()) {
-    fs::create_directories(trial.out_dir);
-    const fs::path cloud_pcd = trial.out_dir / "cloud.pcd";
-    const fs::path segment_pcd = trial.out_dir / "segment.pcd";
-    perception::savePcd(cloud_pcd, result.cloud);
-    perception::savePcd(segment_pcd, result.segment_cloud);
-    report.files = {cloud_pcd, segment_pcd};
-    for (size_t s = 0; s < frames.size(); ++s) {
-      std::vector<Eigen::Vector2d> accepted, rejected;
-      for (const auto& c : result.laser.candidates) {
-        if (c.sensor != static_cast<int>(s)) continue;
-        (c.kept ? accepted : rejected).push_back(c.px);
-      }
-      const fs::path png = trial.out_dir / ("ir_" + frames[s].sensor_name + ".png");
-      interface::writePng(png, interface::markSpots(frames[s].ir, accepted, rejected));
-      report.files.push_back(png);
-    }
-    if (trial.dump_images) {
-      for (const auto& f : frames) {
-        const fs::path png = trial.out_dir / ("depth_" + f.sensor_name + ".png");
-        interface::writePng(png, interface::colorizeDepth(f.depth));
-        report.files.push_back(png);
-      }
-      // What the user would see: the segment lit by the projector, and the monitor.
-      const wire::CameraModel projector = *calibratedParams(world).projector;
-      const wire::ProjectorImage dsar = result.segment_cloud.empty() ? wire::ProjectorImage()
-                                                                     : interface::dsarImage(projector, result.segment_cloud);
-      wire::MonitorFrame monitor;
-      monitor.status = report.laser_V ? "detecting grasps" : "no spot seen: confirm or aim again";
-      monitor.laser_V = report.laser_V;
-      const std::vector<std::pair<std::string, wire::RgbImage>> images = {
-          {"lit_scene.png", twin::renderLitScene(*renderer_, world, twin::Renderer::overviewCamera(world), dsar, 960, 540).rgb},
-          {"monitor.png", interface::drawMonitor(monitor, result.cloud, interface::monitorViewpoint())}};
-      for (const auto& [name, image] : images) {
-        interface::writePng(trial.out_dir / name, image);
-        report.files.push_back(trial.out_dir / name);
-      }
-      if (!dsar.data.empty()) {
-        interface::writePng(trial.out_dir / "dsar.png", dsar);
-        report.files.push_back(trial.out_dir / "dsar.png");
-      }
-    }
-    twin::RenderOptions overview;
-    overview.shadows = true;
-    overview.show_laser_device = true;
-    const fs::path overview_png = trial.out_dir / "overview.png";
-    interface::writePng(overview_png,
-                        renderer_->renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960, overview).rgb);
-    report.files.push_back(overview_png);
-  }
+  // 5. Files: clouds, IR images with the spots found, overview.
+  if (!trial.out_dir.empty()) report.files = writeFiles(trial, report, frames, world, *renderer_);
   return report;
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -176,7 +177,154 @@ class PickWorkflow::Attempt {
     return rec.executed;
   }
 
+  /// What the laser pointed at: the segment, its points and the box around them.
+  struct Target {
+    perception::Segment segment;
+    perception::PointCloud cloud;
+    motion::OrientedBox box;
+  };
+  /// The segment at the laser point; nothing (the attempt failed) when it is empty.
+  std::optional<Target> segment(const Capture& capture) {
+    const Clock c = start();
+    Target target;
+    target.segment = flow_.perception_.segmenter().compute(capture.cloud, *rec.laser_V);
+    target.cloud = perception::select(capture.cloud, target.segment.indices);
+    rec.segment_points = target.cloud.size();
+    if (flow_.params_.keep_artifacts) rec.segment_cloud = std::make_shared<const perception::PointCloud>(target.cloud);
+    if (!finish(Stage::kSegment, c, !target.cloud.empty()))
+      return fail(Failure::kDetectGrasp, "the segment at the laser point is empty"), std::nullopt;
+    target.box = motion::OrientedBox::aroundSegment(target.cloud);
+    return target;
+  }
+
+  /// The detector's grasps on the target; nothing (the attempt failed) when there are none or
+  /// the detector failed.
+  std::optional<std::vector<grasping::Grasp>> detectGrasps(const Capture& capture, const Target& target) {
+    const Clock c = start();
+    std::vector<grasping::Grasp> grasps;
+    std::string error;
+    try {
+      grasps = flow_.detector_->detect(capture.cloud, target.cloud);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    rec.grasps = grasps.size();
+    if (flow_.params_.keep_artifacts) rec.candidates = grasps;
+    if (!finish(Stage::kDetectGrasps, c, !grasps.empty(), error))
+      return fail(Failure::kDetectGrasp, error.empty() ? "no grasp on the segment" : "grasp detector failed: " + error),
+             std::nullopt;
+    return grasps;
+  }
+
+  /// The grasps with a collision-free IK solution for the grasp and its pre-grasp; nothing (the
+  /// attempt failed, the rejections counted by reason) when none is. `c`: the stage's clock.
+  std::optional<std::vector<motion::ReachableGrasp>> filterGrasps(const std::vector<grasping::Grasp>& grasps,
+                                                                  const motion::CollisionWorld& world,
+                                                                  const wire::JointState& joints, const Clock& c) {
+    std::vector<motion::RejectedGrasp> filtered_out;
+    auto reachable =
+        motion::filterGrasps(grasps, *flow_.ik_, world, joints.q_rad, flow_.params_.motion.selection, &filtered_out);
+    rec.reachable = reachable.size();
+    const std::string why = reachable.empty() ? rejectionSummary(filtered_out) : "";
+    if (!finish(Stage::kFilterGrasps, c, !reachable.empty(), why))
+      return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution (" + why + ")"), std::nullopt;
+    return reachable;
+  }
+
+  /// What the stack keeps of the object it now holds, taken with `grasp`.
+  Held heldObject(const grasping::Grasp& grasp, const Target& target) const {
+    const Eigen::Isometry3d X_V_tcp_grasp = motion::tcpPose(grasp);
+    Held h;
+    h.X_V_tcp_grasp = X_V_tcp_grasp;
+    h.X_tcp_box = X_V_tcp_grasp.inverse() * target.box.X_VB;
+    h.half_extents = target.box.half_extents;
+    // The surface it stood on: the removed plane under the object's box (the segment stops a
+    // plane's inlier distance above it), else the box's bottom.
+    const Eigen::Vector3d bottom = target.box.X_VB.translation() - Eigen::Vector3d(0, 0, target.box.half_extents.z());
+    const double plane_z = perception::supportHeightBelow(target.segment.planes, bottom, flow_.params_.support_gap_m);
+    h.support_height_m = std::isfinite(plane_z) ? plane_z : bottom.z();
+    h.opening_m = std::clamp(grasp.width_m / 2, 0.0, flow_.kinematics_.maxFingerOpening_m());
+    return h;
+  }
+
+  /// Plans the whole task for grasps given best first.
+  using Planner = std::function<motion::TaskPlan(const std::vector<motion::ReachableGrasp>&)>;
+
+  /// Automatic selection: the ranked grasps planned best first. `c`: the selection's clock.
+  std::optional<motion::TaskPlan> selectAutomatically(const std::vector<motion::ReachableGrasp>& ranked,
+                                                      const Planner& plan, const Clock& c) {
+    finish(Stage::kSelectGrasp, c, true, "auto");
+    show("planning");
+    motion::TaskPlan task = planAndRecord(ranked, plan);
+    if (!task.ok()) return fail(Failure::kIkOrPlanning, task.detail), std::nullopt;
+    return task;
+  }
+
+  /// Manual selection: the clusters of the reachable grasps, best-ranked first, on the monitor;
+  /// the user toggles and confirms one; the plan is for its grasps. When the chosen cluster has
+  /// no plan, the monitor says so and the user chooses again among the rest.
+  std::optional<motion::TaskPlan> selectManually(const std::vector<motion::ReachableGrasp>& ranked,
+                                                 const Planner& plan, Clock c) {
+    std::vector<Eigen::Vector3d> positions;
+    for (const auto& r : ranked) positions.push_back(r.grasp.position());
+    auto clusters = motion::clusterCompleteLinkage(positions, flow_.params_.motion.selection.cluster_distance_m);
+    rec.clusters = clusters.size();
+    std::string note;
+    motion::TaskPlan task;
+    for (int round = 0; round == 0 || !task.ok(); ++round) {
+      if (clusters.empty()) return fail(Failure::kIkOrPlanning, "no chosen grasp has a plan: " + task.detail), std::nullopt;
+      if (round > 0) c = start();
+      monitor.clusters.clear();
+      for (const auto& members : clusters)
+        monitor.clusters.push_back({motion::tcpPose(ranked[members.front()].grasp),
+                                    ranked[members.front()].grasp.width_m, static_cast<int>(members.size())});
+      const std::optional<std::size_t> choice = userChoice(clusters.size(), note, c);
+      if (!choice) return fail(Failure::kCancelled, "the user did not confirm a grasp"), std::nullopt;
+      std::vector<motion::ReachableGrasp> chosen;
+      for (std::size_t i : clusters[*choice]) chosen.push_back(ranked[i]);
+      show("planning the chosen grasp");
+      task = planAndRecord(chosen, plan);
+      clusters.erase(clusters.begin() + static_cast<std::ptrdiff_t>(*choice));
+      note = "no plan for that grasp, choose another: ";
+    }
+    return task;
+  }
+
  private:
+  /// The toggle over `clusters` on the monitor until the user confirms one (its index) or gives
+  /// up (nothing); records the selection stage, whose compute time is the clustering's (the
+  /// user's own time is not the stack's).
+  std::optional<std::size_t> userChoice(std::size_t clusters, const std::string& note, const Clock& c) {
+    motion::ClusterCursor cursor(clusters);
+    const double compute_s = c.compute.elapsed_s();
+    const int max_presses = rec.key_presses + 3 * static_cast<int>(clusters) + 10;
+    while (!cursor.confirmed() && rec.key_presses < max_presses) {
+      monitor.current = static_cast<int>(cursor.current());
+      show(note + "grasp " + std::to_string(cursor.current() + 1) + " of " + std::to_string(cursor.size()) +
+           ": next / previous, confirm");
+      const auto key = robot_.waitForKey();
+      ++rec.key_presses;
+      if (!key || key->key == wire::Key::kCancel) break;
+      if (key->key == wire::Key::kNext) cursor.next();
+      else if (key->key == wire::Key::kPrevious) cursor.previous();
+      else cursor.confirm();
+    }
+    rec.stages.push_back({Stage::kSelectGrasp, cursor.confirmed(), compute_s, robot_.now_s() - c.robot_start,
+                          "manual: " + std::to_string(clusters) + " clusters"});
+    if (!cursor.confirmed()) return std::nullopt;
+    return cursor.current();
+  }
+
+  /// Plans the task for `candidates`, records the plan stage, the rejections and the grasp chosen.
+  motion::TaskPlan planAndRecord(const std::vector<motion::ReachableGrasp>& candidates, const Planner& plan) {
+    const Clock p = start();
+    motion::TaskPlan task = plan(candidates);
+    rec.rejected.insert(rec.rejected.end(), task.rejected.begin(), task.rejected.end());
+    finish(Stage::kPlan, p, task.ok(), task.detail);
+    if (task.ok()) rec.selected = candidates[task.grasp].grasp;
+    return task;
+  }
+
   PickWorkflow& flow_;
   wire::Robot& robot_;
   perception::PointCloud cloud_;  // what the monitor draws, once captured
@@ -193,154 +341,62 @@ AttemptRecord PickWorkflow::pickAndHold(std::uint64_t seed, Selection selection)
 AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool hold) {
   held_.reset();
   Attempt a(*this);
-  AttemptRecord& rec = a.rec;
-  wire::MonitorFrame& monitor = a.monitor;
-  using Clock = Attempt::Clock;
-  auto start = [&] { return a.start(); };
-  auto finish = [&](Stage stage, const Clock& c, bool ok, std::string detail = {}) {
-    return a.finish(stage, c, ok, std::move(detail));
-  };
-  auto show = [&](const std::string& status) { a.show(status); };
-  auto fail = [&](Failure f, const std::string& detail) { return a.fail(f, detail); };
-
-  std::optional<Attempt::Capture> capture = a.laserDialogue("the object");
-  if (!capture) return rec;
-  const perception::PointCloud& cloud = capture->cloud;
-  const wire::JointState& joints = capture->joints;
-  Clock c = start();
-  show("detecting grasps");
-
-  c = start();
-  const perception::Segment segment = perception_.segmenter().compute(cloud, *rec.laser_V);
-  const perception::PointCloud segment_cloud = perception::select(cloud, segment.indices);
-  rec.segment_points = segment_cloud.size();
-  if (params_.keep_artifacts) rec.segment_cloud = std::make_shared<const perception::PointCloud>(segment_cloud);
-  if (!finish(Stage::kSegment, c, !segment_cloud.empty()))
-    return fail(Failure::kDetectGrasp, "the segment at the laser point is empty");
-
-  c = start();
-  std::vector<grasping::Grasp> grasps;
-  std::string error;
-  try {
-    grasps = detector_->detect(cloud, segment_cloud);
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  rec.grasps = grasps.size();
-  if (params_.keep_artifacts) rec.candidates = grasps;
-  if (!finish(Stage::kDetectGrasps, c, !grasps.empty(), error))
-    return fail(Failure::kDetectGrasp, error.empty() ? "no grasp on the segment" : "grasp detector failed: " + error);
-
-  c = start();
+  // 1. The laser dialogue: aim, capture, confirm, capture; the point of interest.
+  const std::optional<Attempt::Capture> capture = a.laserDialogue("the object");
+  if (!capture) return a.rec;
+  a.show("detecting grasps");
+  // 2. The segment at the laser point; 3. grasps on it.
+  const std::optional<Attempt::Target> target = a.segment(*capture);
+  if (!target) return a.rec;
+  const std::optional<std::vector<grasping::Grasp>> grasps = a.detectGrasps(*capture, *target);
+  if (!grasps) return a.rec;
+  // 4. The grasps with a collision-free IK solution, in the collision world of what was seen
+  // (its making is the filter stage's too).
+  const Attempt::Clock filter_clock = a.start();
   motion::CollisionWorld world(kinematics_, params_.motion.collision);
-  const motion::OrientedBox target = motion::OrientedBox::aroundSegment(segment_cloud);
-  world.setTarget(target);
-  world.setCloud(cloud, joints.q_rad);
-  std::vector<motion::RejectedGrasp> filtered_out;
-  auto reachable = motion::filterGrasps(grasps, *ik_, world, joints.q_rad, params_.motion.selection, &filtered_out);
-  rec.reachable = reachable.size();
-  const std::string why = reachable.empty() ? rejectionSummary(filtered_out) : "";
-  if (!finish(Stage::kFilterGrasps, c, !reachable.empty(), why))
-    return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution (" + why + ")");
-
-  c = start();
-  motion::rankGrasps(&reachable, joints.q_rad, segment_cloud, *rec.laser_V, params_.motion.selection);
+  world.setTarget(target->box);
+  world.setCloud(capture->cloud, capture->joints.q_rad);
+  std::optional<std::vector<motion::ReachableGrasp>> reachable =
+      a.filterGrasps(*grasps, world, capture->joints, filter_clock);
+  if (!reachable) return a.rec;
+  // 5. Ranked and selected (automatically or by the user), the whole task planned.
+  const Attempt::Clock c = a.start();
+  motion::rankGrasps(&*reachable, capture->joints.q_rad, target->cloud, *a.rec.laser_V, params_.motion.selection);
   motion::PlannerParams planner_params = params_.motion.planner;
   planner_params.seed = seed;
   const motion::MotionPlanner planner(*ik_, world, planner_params);
-  // Plans the whole task for `candidates` (best first) and records the stage.
-  auto plan = [&](const std::vector<motion::ReachableGrasp>& candidates) {
-    const Clock p = start();
-    motion::TaskPlan task = hold ? planner.planPickAndHold(candidates, joints.q_rad, target)
-                                 : planner.planPickAndDrop(candidates, joints.q_rad, target);
-    rec.rejected.insert(rec.rejected.end(), task.rejected.begin(), task.rejected.end());
-    finish(Stage::kPlan, p, task.ok(), task.detail);
-    if (task.ok()) rec.selected = candidates[task.grasp].grasp;
-    return task;
+  const Attempt::Planner plan = [&](const std::vector<motion::ReachableGrasp>& candidates) {
+    return hold ? planner.planPickAndHold(candidates, capture->joints.q_rad, target->box)
+                : planner.planPickAndDrop(candidates, capture->joints.q_rad, target->box);
   };
-
-  motion::TaskPlan task;
-  if (selection == Selection::kAutomatic) {
-    finish(Stage::kSelectGrasp, c, true, "auto");
-    show("planning");
-    task = plan(reachable);
-  } else {
-    // The clusters of the reachable grasps, best-ranked first, on the monitor; the user toggles
-    // and confirms one; the plan is for its grasps. When the chosen cluster has no plan, the
-    // monitor says so and the user chooses again among the rest.
-    std::vector<Eigen::Vector3d> positions;
-    for (const auto& r : reachable) positions.push_back(r.grasp.position());
-    auto clusters = motion::clusterCompleteLinkage(positions, params_.motion.selection.cluster_distance_m);
-    rec.clusters = clusters.size();
-    std::string note;
-    for (int round = 0; round == 0 || !task.ok(); ++round) {
-      if (clusters.empty()) return fail(Failure::kIkOrPlanning, "no chosen grasp has a plan: " + task.detail);
-      if (round > 0) c = start();
-      monitor.clusters.clear();
-      for (const auto& members : clusters)
-        monitor.clusters.push_back({motion::tcpPose(reachable[members.front()].grasp),
-                                    reachable[members.front()].grasp.width_m, static_cast<int>(members.size())});
-      motion::ClusterCursor cursor(clusters.size());
-      const double compute_s = c.compute.elapsed_s();
-      const int max_presses = rec.key_presses + 3 * static_cast<int>(clusters.size()) + 10;
-      while (!cursor.confirmed() && rec.key_presses < max_presses) {
-        monitor.current = static_cast<int>(cursor.current());
-        show(note + "grasp " + std::to_string(cursor.current() + 1) + " of " + std::to_string(cursor.size()) +
-             ": next / previous, confirm");
-        const auto key = robot_.waitForKey();
-        ++rec.key_presses;
-        if (!key || key->key == wire::Key::kCancel) break;
-        if (key->key == wire::Key::kNext) cursor.next();
-        else if (key->key == wire::Key::kPrevious) cursor.previous();
-        else cursor.confirm();
-      }
-      // The user's own time is not the stack's: the stage's compute time is the clustering.
-      rec.stages.push_back({Stage::kSelectGrasp, cursor.confirmed(), compute_s, robot_.now_s() - c.robot_start,
-                            "manual: " + std::to_string(clusters.size()) + " clusters"});
-      if (!cursor.confirmed()) return fail(Failure::kCancelled, "the user did not confirm a grasp");
-      std::vector<motion::ReachableGrasp> chosen;
-      for (std::size_t i : clusters[cursor.current()]) chosen.push_back(reachable[i]);
-      show("planning the chosen grasp");
-      task = plan(chosen);
-      clusters.erase(clusters.begin() + static_cast<std::ptrdiff_t>(cursor.current()));
-      note = "no plan for that grasp, choose another: ";
-    }
-  }
-  if (!task.ok()) return fail(Failure::kIkOrPlanning, task.detail);
-  // The projector lights what the robot is about to grasp (the user sees it on the object).
-  a.project(&segment_cloud, nullptr);
+  const std::optional<motion::TaskPlan> task = selection == Selection::kAutomatic
+                                                   ? a.selectAutomatically(*reachable, plan, c)
+                                                   : a.selectManually(*reachable, plan, c);
+  if (!task) return a.rec;
+  // 6. Executed, the projector lighting what the robot is about to grasp (the user sees it on
+  // the object).
+  a.project(&target->cloud, nullptr);
   std::string empty_after;
-  const bool executed = a.execute(task, hold, &empty_after);
+  const bool executed = a.execute(*task, hold, &empty_after);
   a.project(nullptr, nullptr);
-  if (!executed) return rec;
+  if (!executed) return a.rec;
+  // 7. Holding: the hand's encoders still feel the object, and the stack keeps what the place
+  // needs.
   if (hold) {
-    // The hand's encoders: fingers shut on nothing mean the object was lost on the way.
     if (empty_after.empty() && robot_.jointState().gripper_width_m < params_.empty_hand_width_m)
-      empty_after = motion::name(task.steps.back().step);
+      empty_after = motion::name(task->steps.back().step);
     if (!empty_after.empty()) {
-      rec.executed = false;
-      rec.stages.back().ok = false;
-      rec.stages.back().detail = "the hand is empty after the " + empty_after;
-      return fail(Failure::kExecute, rec.stages.back().detail);
+      a.rec.executed = false;
+      a.rec.stages.back().ok = false;
+      a.rec.stages.back().detail = "the hand is empty after the " + empty_after;
+      return a.fail(Failure::kExecute, a.rec.stages.back().detail);
     }
-    const grasping::Grasp& g = *rec.selected;
-    const Eigen::Isometry3d X_V_tcp_grasp = motion::tcpPose(g);
-    Held h;
-    h.X_V_tcp_grasp = X_V_tcp_grasp;
-    h.X_tcp_box = X_V_tcp_grasp.inverse() * target.X_VB;
-    h.half_extents = target.half_extents;
-    // The surface it stood on: the removed plane under the object's box (the segment stops a
-    // plane's inlier distance above it), else the box's bottom.
-    const Eigen::Vector3d bottom = target.X_VB.translation() - Eigen::Vector3d(0, 0, target.half_extents.z());
-    const double plane_z = perception::supportHeightBelow(segment.planes, bottom, params_.support_gap_m);
-    h.support_height_m = std::isfinite(plane_z) ? plane_z : bottom.z();
-    h.opening_m = std::clamp(g.width_m / 2, 0.0, kinematics_.maxFingerOpening_m());
-    held_ = h;
-    show("holding: drive to the place and point at the spot");
-    return rec;
+    held_ = a.heldObject(*a.rec.selected, *target);
+    a.show("holding: drive to the place and point at the spot");
+    return a.rec;
   }
-  show("done");
-  return rec;
+  a.show("done");
+  return a.rec;
 }
 
 void PickWorkflow::release() {

@@ -1,0 +1,221 @@
+// The task-level plans: pick-and-drop, pick-and-hold and place, each a sequence of arm and
+// gripper steps built from joint moves and Cartesian lines (MotionPlanner::planPick, planPlace).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "scooter/motion/planner.hpp"
+
+
+namespace scooter::motion {
+namespace {
+
+/// "<stage>: <failure> (<detail>)", the reason a task plan records.
+std::string describe(const std::string& stage, const PathResult& r) {
+  return stage + ": " + toString(r.failure) + (r.detail.empty() ? "" : " (" + r.detail + ")");
+}
+
+}  // namespace
+
+const char* name(TaskStep::Step step) {
+  using Step = TaskStep::Step;
+  switch (step) {
+    case Step::kReach: return "reach";
+    case Step::kApproach: return "approach";
+    case Step::kClose: return "close";
+    case Step::kLift: return "lift";
+    case Step::kStow: return "stow";
+    case Step::kCarry: return "carry";
+    case Step::kLower: return "lower";
+    case Step::kRelease: return "release";
+    case Step::kRetreat: return "retreat";
+    case Step::kHome: return "home";
+  }
+  return "?";
+}
+
+bool endsInContact(TaskStep::Step step) { return step == TaskStep::Step::kApproach || step == TaskStep::Step::kLower; }
+
+TaskStep MotionPlanner::armStep(TaskStep::Step kind, const PathResult& r, std::size_t* since) const {
+  TaskStep step;
+  step.step = kind;
+  step.trajectory = timeParameterise(r.path);
+  step.sampled = r.used_sampling;
+  step.detail = r.detail;
+  step.checks = world_.checks() - *since;
+  *since = world_.checks();
+  return step;
+}
+
+TaskStep MotionPlanner::gripperStep(TaskStep::Step kind, double width) const {
+  TaskStep step;
+  step.step = kind;
+  step.kind = TaskStep::Kind::kGripper;
+  step.gripper = {width, 0.05, params_.grasp_force_n};
+  return step;
+}
+
+TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                                        const OrientedBox& target) const {
+  return planPick(ranked, q_now, target, false);
+}
+
+TaskPlan MotionPlanner::planPickAndHold(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                                        const OrientedBox& target) const {
+  return planPick(ranked, q_now, target, true);
+}
+
+TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+                                 const OrientedBox& target, bool hold) const {
+  const auto started = std::chrono::steady_clock::now();
+  const std::size_t first_check = world_.checks();
+  TaskPlan plan;
+  plan.failure = PlanFailure::kNoIk;
+  plan.detail = "no grasp to plan for";
+  const double open = world_.kinematics().maxFingerOpening_m();
+  const std::size_t tries = std::min<std::size_t>(ranked.size(), std::max(0, params_.max_grasps));
+  for (std::size_t g = 0; g < tries; ++g) {
+    const ReachableGrasp& rg = ranked[g];
+    const double holding_opening = std::clamp(rg.grasp.width_m / 2, 0.0, open);
+    std::vector<TaskStep> steps;
+    auto reject = [&](const std::string& stage, const PathResult& r) {
+      plan.rejected.push_back({rg.index, describe(stage, r)});
+      plan.failure = r.failure;
+      plan.detail = plan.rejected.back().reason;
+      world_.detachTarget();
+    };
+    std::size_t step_start = world_.checks();
+    auto arm = [&](TaskStep::Step step, const PathResult& r) { steps.push_back(armStep(step, r, &step_start)); };
+    auto gripper = [&](TaskStep::Step step, double width) { steps.push_back(gripperStep(step, width)); };
+    const PathResult reach = planJoint(q_now, rg.q_pre, open, 8 * g + 1);
+    if (!reach.ok()) { reject("reach", reach); continue; }
+    arm(TaskStep::Step::kReach, reach);
+    const PathResult approach = planCartesian(rg.q_pre, tcpPose(rg.grasp), open);
+    if (!approach.ok()) { reject("approach", approach); continue; }
+    arm(TaskStep::Step::kApproach, approach);
+    gripper(TaskStep::Step::kClose, 0.0);
+    const wire::ArmVector q_grasp = approach.path.back();
+    world_.attachTarget(q_grasp, hold);  // held for a drive: carried upright
+    // Straight up by lift_m, or as far as the space above allows (halving, down to min_lift_m):
+    // under a shelf's board the object comes up a little and the carry takes it out.
+    PathResult lift;
+    for (double up = params_.lift_m;; up = std::max(up / 2, params_.min_lift_m)) {
+      Eigen::Isometry3d X_lift = tcpPose(rg.grasp);
+      X_lift.translation().z() += up;
+      PathResult attempt = planCartesian(q_grasp, X_lift, holding_opening);
+      const bool full = up == params_.lift_m;
+      if (full || attempt.ok()) lift = std::move(attempt);  // if all fail: the full lift's reason
+      if (lift.ok() || up <= params_.min_lift_m) break;
+    }
+    if (!lift.ok()) { reject("lift", lift); continue; }
+    arm(TaskStep::Step::kLift, lift);
+    const Eigen::Isometry3d X_lift = ik_.forward(lift.path.back());
+    // Above the basket: the object's box centred over the rim, its lowest corner clear of it,
+    // the hand turned about the vertical as needed, and if that does not fit, tilted about the
+    // closing axis too (a hand that took the object from the front cannot point forward or
+    // sideways over the basket, behind the arm, between the posts: it points down into it).
+    const Eigen::Isometry3d X_tcp_obj = tcpPose(rg.grasp).inverse() * target.X_VB;
+    PathResult carry;
+    carry.failure = PlanFailure::kNoIk;
+    carry.detail = "no IK above the basket";
+    std::vector<Eigen::Matrix3d> turns;
+    for (double tilt : {0.0, M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2})
+      for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI})
+        turns.push_back(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_lift.linear() *
+                        Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix());
+    std::vector<wire::ArmVector> drops;  // every free IK solution of every turn, in that order
+    for (const Eigen::Matrix3d& R : turns) {
+      Eigen::Isometry3d X_drop = X_lift;
+      X_drop.linear() = R;
+      const Eigen::Isometry3d X_obj = X_drop * X_tcp_obj;
+      double lowest = 1e9;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1 ? 1 : -1) * target.half_extents.x(),
+                                     (c & 2 ? 1 : -1) * target.half_extents.y(),
+                                     (c & 4 ? 1 : -1) * target.half_extents.z());
+        lowest = std::min(lowest, (X_obj * corner).z());
+      }
+      X_drop.translation().head<2>() += params_.basket_rim_V.head<2>() - X_obj.translation().head<2>();
+      X_drop.translation().z() += params_.basket_rim_V.z() + params_.drop_clearance_m - lowest;
+      for (const auto& q_drop : ik_.solveNear(X_drop, lift.path.back()))
+        if (!world_.collides(q_drop, holding_opening)) drops.push_back(q_drop);
+    }
+    if (!drops.empty()) carry = planJointToAny(lift.path.back(), drops, holding_opening, 8 * g + 2);
+    if (!carry.ok()) { reject(hold ? "stow" : "carry", carry); continue; }
+    if (hold) {
+      // Held over the basket, inside the scooter's footprint, for the drive (and attached in the
+      // world).
+      arm(TaskStep::Step::kStow, carry);
+    } else {
+      arm(TaskStep::Step::kCarry, carry);
+      gripper(TaskStep::Step::kRelease, params_.release_width_m);
+      world_.detachTarget();
+      // Nothing below the hand to back away from: straight home.
+      const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
+      if (!back.ok()) { reject("home", back); continue; }
+      arm(TaskStep::Step::kHome, back);
+    }
+    plan.failure = PlanFailure::kNone;
+    plan.detail.clear();
+    plan.grasp = g;
+    plan.steps = std::move(steps);
+    break;
+  }
+  plan.collision_checks = world_.checks() - first_check;
+  plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return plan;
+}
+
+TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_place,
+                                  double holding_opening, const wire::ArmVector& q_home) const {
+  const auto started = std::chrono::steady_clock::now();
+  const std::size_t first_check = world_.checks();
+  TaskPlan plan;
+  const double open = world_.kinematics().maxFingerOpening_m();
+  std::size_t step_start = world_.checks();
+  auto fail = [&](const std::string& stage, const PathResult& r) {
+    plan.failure = r.failure;
+    plan.detail = describe(stage, r);
+    plan.steps.clear();
+    plan.collision_checks = world_.checks() - first_check;
+    plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return plan;
+  };
+  auto arm = [&](TaskStep::Step step, const PathResult& r) { plan.steps.push_back(armStep(step, r, &step_start)); };
+  if (!world_.holding()) throw std::logic_error("planPlace: the world holds no object");
+  Eigen::Isometry3d X_above = X_place;
+  X_above.translation().z() += params_.place_approach_m;
+  PathResult carry;
+  carry.failure = PlanFailure::kNoIk;
+  carry.detail = "no IK above the place spot";
+  std::vector<wire::ArmVector> above;
+  for (const auto& q : ik_.solveNear(X_above, q_now)) {
+    if (world_.collides(q, holding_opening)) {
+      carry.failure = PlanFailure::kCollision;
+      carry.detail = "above the place spot in collision";
+      continue;
+    }
+    above.push_back(q);
+  }
+  if (!above.empty()) carry = planJointToAny(q_now, above, holding_opening, 101);
+  if (!carry.ok()) return fail("carry", carry);
+  arm(TaskStep::Step::kCarry, carry);
+  const PathResult lower = planCartesian(carry.path.back(), X_place, holding_opening);
+  if (!lower.ok()) return fail("lower", lower);
+  arm(TaskStep::Step::kLower, lower);
+  plan.steps.push_back(gripperStep(TaskStep::Step::kRelease, params_.release_width_m));
+  world_.detachTarget();
+  Eigen::Isometry3d X_back = X_place;
+  X_back.translation() -= params_.retreat_m * X_place.linear().col(2);  // tcp z is the approach
+  const PathResult retreat = planCartesian(lower.path.back(), X_back, open);
+  if (!retreat.ok()) return fail("retreat", retreat);
+  arm(TaskStep::Step::kRetreat, retreat);
+  const PathResult back = planJoint(retreat.path.back(), q_home, open, 102);
+  if (!back.ok()) return fail("home", back);
+  arm(TaskStep::Step::kHome, back);
+  plan.collision_checks = world_.checks() - first_check;
+  plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return plan;
+}
+
+}  // namespace scooter::motion

@@ -1,0 +1,143 @@
+// twin::World: the arm and gripper (their drivers, the hand's encoders, the basket).
+#include "scooter/twin/world.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "mj_convert.hpp"
+#include "scooter/twin/midphase.hpp"
+
+namespace scooter::twin {
+
+using wire::ArmVector;
+
+// ---- arm and gripper ----------------------------------------------------------------------------
+
+ArmVector World::armPositions() const {
+  ArmVector q;
+  for (int i = 0; i < 6; ++i) q[i] = data_->qpos[scene_->robot().arm_qpos[i]];
+  return q;
+}
+
+ArmVector World::armVelocities() const {
+  ArmVector qd;
+  for (int i = 0; i < 6; ++i) qd[i] = data_->qvel[scene_->robot().arm_dof[i]];
+  return qd;
+}
+
+void World::setArmConfiguration(const ArmVector& q) {
+  const RobotIndex& r = scene_->robot();
+  for (int i = 0; i < 6; ++i) {
+    data_->qpos[r.arm_qpos[i]] = q[i];
+    data_->qvel[r.arm_dof[i]] = 0;
+  }
+  arm_.hold(q);
+  forward();
+}
+
+void World::holdArm(const ArmVector& q) { arm_.hold(q); }
+
+wire::MotionResult World::executeTrajectory(const wire::JointTrajectory& trajectory) {
+  wire::MotionResult result;
+  if (trajectory.points.empty()) return result;
+  const double start = time_s();
+  arm_.follow(trajectory, start);
+  if (!stepFor(trajectory.duration_s())) {
+    result.status = wire::MotionStatus::kDiverged;
+    result.reason = "physics diverged while the arm moved";
+    return result;
+  }
+  // Settle: at most 1 s for the tracking error to fall under 2 mrad.
+  const ArmVector goal = trajectory.points.back().q_rad;
+  const double settle_end = time_s() + 1.0;
+  while ((armPositions() - goal).cwiseAbs().maxCoeff() > 2e-3 && time_s() < settle_end)
+    if (!step(5)) {
+      result.status = wire::MotionStatus::kDiverged;
+      result.reason = "physics diverged while the arm settled";
+      return result;
+    }
+  const double error = (armPositions() - goal).cwiseAbs().maxCoeff();
+  if (error > 0.02) {
+    result.status = wire::MotionStatus::kTimeout;
+    result.reason = "arm did not reach the trajectory's end (error " + std::to_string(error) +
+                    " rad): blocked by contact or torque limits";
+  }
+  result.duration_s = time_s() - start;
+  return result;
+}
+
+void World::setGripperWidth(double width_m) {
+  const RobotIndex& r = scene_->robot();
+  const double q = std::clamp(width_m / 2, 0.0, GripperDriver::kMaxFingerTravel_m);
+  for (int i = 0; i < 2; ++i) {
+    data_->qpos[r.finger_qpos[i]] = q;
+    data_->qvel[r.finger_dof[i]] = 0;
+  }
+  gripper_.command({2 * q, 0.15, 20}, q);
+  forward();
+}
+
+wire::MotionResult World::runGripper(const wire::GripperCommand& command, double timeout_s) {
+  wire::MotionResult result;
+  const RobotIndex& r = scene_->robot();
+  const double start = time_s();
+  gripper_.command(command, data_->qpos[r.finger_qpos[0]]);
+  double still_since = -1;
+  while (time_s() - start < timeout_s) {
+    if (!step(5)) {
+      result.status = wire::MotionStatus::kDiverged;
+      result.reason = "physics diverged while the gripper moved";
+      return result;
+    }
+    if (gripper_.state() == GripperDriver::State::kReached) break;
+    if (gripper_.state() == GripperDriver::State::kHolding) {
+      // Holding: done once the fingers have been still for 0.2 s.
+      const bool still = std::abs(data_->qvel[r.finger_dof[0]]) < 1e-3;
+      if (!still) still_since = -1;
+      else if (still_since < 0) still_since = time_s();
+      else if (time_s() - still_since > 0.2) break;
+    }
+  }
+  if (time_s() - start >= timeout_s) {
+    result.status = wire::MotionStatus::kTimeout;
+    result.reason = "gripper did not settle";
+  }
+  result.duration_s = time_s() - start;
+  return result;
+}
+
+double World::gripperWidth() const {
+  const RobotIndex& r = scene_->robot();
+  return data_->qpos[r.finger_qpos[0]] + data_->qpos[r.finger_qpos[1]];
+}
+
+Eigen::Isometry3d World::X_WTcp() const {
+  const int s = scene_->robot().tcp_site;
+  return mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
+}
+
+Eigen::Vector3d World::armBase_W() const {
+  return mj::toVec(data_->xpos + 3 * scene_->robot().arm_base_body);
+}
+
+bool World::inBasket(const std::string& object) const {
+  const int s = scene_->robot().basket_site;
+  const Eigen::Isometry3d X_WB = mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
+  const Eigen::Vector3d p = X_WB.inverse() * objectPose(object).translation();
+  return (p.cwiseAbs().array() <= mj::toVec(model()->site_size + 3 * s).array()).all();
+}
+
+wire::JointState World::jointState() const {
+  wire::JointState state;
+  state.q_rad = armPositions();
+  state.qd_radps = armVelocities();
+  state.gripper_width_m = gripperWidth();
+  state.stamp_s = time_s();
+  return state;
+}
+
+}  // namespace scooter::twin
