@@ -89,19 +89,15 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
     const twin::DriveResult drive = twin::driveTo(world, goal);
     // 4. Triggers until it is in the basket or the retries are spent.
     for (int k = 0; k < options.attempts_per_task; ++k) {
-      VideoOfAttempt video(options, rig.robot, t, n, object);
-      const JudgedAttempt r = pickAndDrop(world, rig, object, wire::deriveSeed(trial_seed, 100 + n),
-                                          workflow::Selection::kAutomatic);
-      if (options.dump_images) dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, r.record);
-      AttemptLine line = attemptLine(options, t, n++, object, r.record, r.judgement);
-      line.retry = k;
+      NumberedAttempt attempt = automaticAttempt(run, worker, rig, t, n++, trial_seed, object, k);
+      AttemptLine& line = attempt.line;
       TaskPart& task = line.task.emplace();
       task.task = static_cast<int>(i);
       task.surface = surface_name;
       task.driving_twin_s = k == 0 ? roundedDriveTime_s(drive.duration_s) : 0.0;
       task.driving_m = k == 0 ? roundedLength_m(drive.path_m) : 0.0;
       if (k == 0 && !drive.arrived) task.driving_detail = drive.detail;
-      const bool grasped = r.judgement.grasped;
+      const bool grasped = attempt.judged.judgement.grasped;
       const bool last = grasped || k + 1 == options.attempts_per_task;
       if (last) task.task_success = grasped;
       line.trial_done = last && i + 1 == objects.size();

@@ -30,13 +30,9 @@ void isolationTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::string& object = order[i];
     for (int k = 0; k < options.attempts_per_object; ++k) {
-      VideoOfAttempt video(options, rig.robot, t, n, object);
-      const JudgedAttempt r = pickAndDrop(world, rig, object, wire::deriveSeed(trial_seed, 100 + n),
-                                          workflow::Selection::kAutomatic);
-      if (options.dump_images) dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, r.record);
-      AttemptLine line = attemptLine(options, t, n++, object, r.record, r.judgement);
-      line.retry = k;
-      const bool grasped = r.judgement.grasped;
+      NumberedAttempt attempt = automaticAttempt(run, worker, rig, t, n++, trial_seed, object, k);
+      AttemptLine& line = attempt.line;
+      const bool grasped = attempt.judged.judgement.grasped;
       // The trial's last line is marked when it is known.
       line.trial_done = (grasped || k + 1 == options.attempts_per_object) && i + 1 == order.size();
       char what[96];

@@ -98,6 +98,19 @@ JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& 
   return judged;
 }
 
+NumberedAttempt automaticAttempt(const RunContext& run, Worker& worker, TrialRig& rig, int t, int n,
+                                 std::uint64_t trial_seed, const std::string& object, int retry) {
+  const ProtocolOptions& options = run.options;
+  twin::World& world = worker.world();
+  VideoOfAttempt video(options, rig.robot, t, n, object);
+  NumberedAttempt out;
+  out.judged = pickAndDrop(world, rig, object, wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kAutomatic);
+  if (options.dump_images) dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, out.judged.record);
+  out.line = attemptLine(options, t, n, object, out.judged.record, out.judged.judgement);
+  out.line.retry = retry;
+  return out;
+}
+
 AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt, const std::string& target,
                         const workflow::AttemptRecord& record, const PickJudgement& judged) {
   AttemptLine line;

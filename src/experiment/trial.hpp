@@ -102,6 +102,16 @@ struct JudgedAttempt {
 JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target, std::uint64_t seed,
                           workflow::Selection selection);
 
+/// 8.1's and 8.2's attempt number `n` at `object`: automatic selection, the planner seeded from
+/// the trial's seed and n, recorded with --video, its artifacts dumped with --dump-images; its
+/// line has the fields every protocol writes and `retry`.
+struct NumberedAttempt {
+  JudgedAttempt judged;
+  AttemptLine line;
+};
+NumberedAttempt automaticAttempt(const RunContext& run, Worker& worker, TrialRig& rig, int t, int n,
+                                 std::uint64_t trial_seed, const std::string& object, int retry);
+
 /// The line's fields every protocol writes: outcome, judge, stages with both clocks.
 AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt, const std::string& target,
                         const workflow::AttemptRecord& record, const PickJudgement& judged);
