@@ -4,25 +4,25 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
-#include <string>
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "scooter/experiment/perceive.hpp"
-#include "scooter/grasping/grasp_detector.hpp"
-#include "scooter/grasping/grasp_io.hpp"
-#include "scooter/perception/segmenter.hpp"
+#include "scooter/experiment/preview.hpp"
 #include "scooter/experiment/protocol.hpp"
 #include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
-#include "scooter/experiment/preview.hpp"
+#include "scooter/grasping/grasp_detector.hpp"
+#include "scooter/grasping/grasp_io.hpp"
+#include "scooter/perception/segmenter.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -98,17 +98,21 @@ void addPerceive(CLI::App& app, PerceiveCommand& command) {
       "Writes cloud.pcd, segment.pcd (vehicle frame), the IR images with the spots found\n"
       "(green: positions the sensors agree on, red: rejected) and overview.png into --out; prints\n"
       "the laser point and the segment with the twin's ground-truth scores.");
-  perceive->add_option("scene", command.scene, "Scene MJCF file (e.g. scenes/isolation.xml)")->required();
+  perceive->add_option("scene", command.scene, "Scene MJCF file (e.g. scenes/isolation.xml)")
+      ->required();
   perceive->add_option("--target", command.trial.target, "Catalogue object to aim at")->required();
-  perceive->add_option("--out", command.trial.out_dir, "Output folder (created if missing)")->required();
+  perceive->add_option("--out", command.trial.out_dir, "Output folder (created if missing)")
+      ->required();
   perceive->add_option("--others", command.others,
                        "Other objects beside the target: a number of random catalogue objects "
                        "(default 5) or a comma-separated list of names");
   perceive->add_option("--seed", command.trial.seed, "Seed of placement, aim and sensor noise")
       ->check(CLI::NonNegativeNumber);
-  perceive->add_option("--params", command.params, "Stack parameter file (default params/stack.yaml)")
+  perceive
+      ->add_option("--params", command.params, "Stack parameter file (default params/stack.yaml)")
       ->check(CLI::ExistingFile);
-  perceive->add_flag("--sun", command.trial.sunlight, "Sunlight in the IR images (the paper's day)");
+  perceive->add_flag("--sun", command.trial.sunlight,
+                     "Sunlight in the IR images (the paper's day)");
   perceive->add_flag("--dump-images", command.trial.dump_images,
                      "Also each sensor's depth, the DSAR image, the lit scene and the monitor");
 }
@@ -117,7 +121,8 @@ int runPerceiveCommand(PerceiveCommand command) {
   namespace ex = scooter::experiment;
   const auto catalogue = scooter::twin::ObjectCatalogue::loadDefault();
   catalogue.get(command.trial.target);  // a clear error for an unknown target
-  if (std::all_of(command.others.begin(), command.others.end(), [](unsigned char c) { return std::isdigit(c); })) {
+  if (std::all_of(command.others.begin(), command.others.end(),
+                  [](unsigned char c) { return std::isdigit(c); })) {
     std::vector<std::string> pool;
     for (const auto& o : catalogue.objects())
       if (o.name != command.trial.target) pool.push_back(o.name);
@@ -142,8 +147,8 @@ int runPerceiveCommand(PerceiveCommand command) {
   std::printf("\nuser aimed at %s: %s after %d tries\n", command.trial.target.c_str(),
               r.aim.on_target ? "on target" : "MISSED", r.aim.tries);
   std::printf("aiming capture: %s; confirming capture: %s (%zu spots, support",
-              scooter::perception::name(r.aiming.state), scooter::perception::name(r.confirming.state),
-              r.confirming.spots_V.size());
+              scooter::perception::name(r.aiming.state),
+              scooter::perception::name(r.confirming.state), r.confirming.spots_V.size());
   for (int s : r.confirming.support) std::printf(" %d", s);
   std::printf(")\n");
   if (!r.laser_V) {
@@ -152,9 +157,10 @@ int runPerceiveCommand(PerceiveCommand command) {
     std::printf("laser point (vehicle frame) %.3f %.3f %.3f; truth %.3f %.3f %.3f; error %.1f mm\n",
                 r.laser_V->x(), r.laser_V->y(), r.laser_V->z(), r.truth_V.x(), r.truth_V.y(),
                 r.truth_V.z(), 1000 * r.laser_error_m);
-    std::printf("planes removed: %zu (%zu points); segment: %zu points%s; precision %.3f recall %.3f\n",
-                r.segment.planes.size(), r.segment.plane_points_removed, r.segment.indices.size(),
-                r.segment.ball_fallback ? " (ball fallback)" : "", r.score.precision, r.score.recall);
+    std::printf(
+        "planes removed: %zu (%zu points); segment: %zu points%s; precision %.3f recall %.3f\n",
+        r.segment.planes.size(), r.segment.plane_points_removed, r.segment.indices.size(),
+        r.segment.ball_fallback ? " (ball fallback)" : "", r.score.precision, r.score.recall);
   }
   std::printf("fused cloud: %zu points\nwrote %zu files to %s\n", r.cloud_points, r.files.size(),
               command.trial.out_dir.c_str());
@@ -177,13 +183,16 @@ void addDetect(CLI::App& app, DetectCommand& command) {
       "Without --segment: the cluster at --laser (planes removed, z up) or, with no --laser, the\n"
       "whole cloud. Writes the grasps as JSON (schema in the README), best first.");
   detect->add_option("full", command.full, "Full cloud (PCD), the environment included")
-      ->required()->check(CLI::ExistingFile);
-  detect->add_option("--segment", command.segment, "The object's cloud (PCD)")->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
+  detect->add_option("--segment", command.segment, "The object's cloud (PCD)")
+      ->check(CLI::ExistingFile);
   detect->add_option("--laser", command.laser, "Segment the cluster at X,Y,Z (the cloud's frame)");
   auto* vp = detect->add_option("--viewpoint", command.viewpoint,
                                 "Turn normals towards X,Y,Z (default: the PCD's VIEWPOINT)");
-  detect->add_flag("--normals-outward", command.outward,
-                   "Normals away from the segment's centroid (a complete object scan)")
+  detect
+      ->add_flag("--normals-outward", command.outward,
+                 "Normals away from the segment's centroid (a complete object scan)")
       ->excludes(vp);
   detect->add_option("--out", command.out, "Output JSON file")->required();
   detect->add_option("--seeds", command.seeds, "Points sampled from the segment (default: params)")
@@ -216,13 +225,15 @@ int runDetectCommand(const DetectCommand& command) {
     }
   }
   g::DetectorParams params = g::loadDetectorParams(
-      command.params.empty() ? scooter::wire::projectRoot() / "params" / "stack.yaml" : command.params);
+      command.params.empty() ? scooter::wire::projectRoot() / "params" / "stack.yaml"
+                             : command.params);
   if (command.seeds) params.seeds = *command.seeds;
   if (command.seed) params.seed = *command.seed;
   if (command.outward) params.normals = g::DetectorParams::Normals::kOutwardFromCentroid;
   const auto start = std::chrono::steady_clock::now();
   const auto grasps = g::OurGraspDetector(params).detect(full, segment);
-  const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double compute_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   g::writeJson(command.out, grasps, "pcd");
   std::printf("%zu grasps (best score %.3f) from %zu segment points in %.0f ms; wrote %s\n",
               grasps.size(), grasps.empty() ? 0.0 : grasps.front().score, segment.size(),
@@ -253,31 +264,44 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
       "Run one of the paper's protocols in the twin, seeded, writing one JSON line per attempt to\n"
       "OUT/attempts.jsonl as it finishes (fields ending in compute_s are wall clock; the rest\n"
       "repeat exactly for the same seed and build, whatever --jobs).");
-  run->add_option("protocol", o.protocol, std::string("Protocol: ") + scooter::experiment::protocolNames())
+  run->add_option("protocol", o.protocol,
+                  std::string("Protocol: ") + scooter::experiment::protocolNames())
       ->required();
-  run->add_option("--trials", o.trials, "Trials (default 8.1: 15, 8.2: 5, 8.3: 3, 8.4: 50)")->check(CLI::Range(1, 100000));
+  run->add_option("--trials", o.trials, "Trials (default 8.1: 15, 8.2: 5, 8.3: 3, 8.4: 50)")
+      ->check(CLI::Range(1, 100000));
   run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it");
-  run->add_option("--jobs", o.jobs, "Trials run in parallel (each its own simulator and GL context)")
+  run->add_option("--jobs", o.jobs,
+                  "Trials run in parallel (each its own simulator and GL context)")
       ->check(CLI::Range(1, 64));
   run->add_option("--out", o.out, "Results directory (default results/PROTOCOL)");
   run->add_option("--scene", o.scene,
-                  "Scene MJCF (default the project's scenes/isolation.xml; 8.2: kitchen_insitu.xml, 8.3: kitchen_pnp.xml)");
-  run->add_option("--retries", o.attempts_per_task, "8.2, 8.3: attempts per object (and per place) until it succeeds (default 3)")
+                  "Scene MJCF (default the project's scenes/isolation.xml; 8.2: "
+                  "kitchen_insitu.xml, 8.3: kitchen_pnp.xml)");
+  run->add_option("--retries", o.attempts_per_task,
+                  "8.2, 8.3: attempts per object (and per place) until it succeeds (default 3)")
       ->check(CLI::Range(1, 20));
-  run->add_flag("!--night", o.sunlight, "8.2: no sunlight in the IR images (the paper ran 8.2 by day)");
-  run->add_option("--tasks", o.tasks_per_trial, "8.2, 8.3: only the first N tasks of each trial (default all)")
+  run->add_flag("!--night", o.sunlight,
+                "8.2: no sunlight in the IR images (the paper ran 8.2 by day)");
+  run->add_option("--tasks", o.tasks_per_trial,
+                  "8.2, 8.3: only the first N tasks of each trial (default all)")
       ->check(CLI::Range(1, 1000));
   run->add_flag("--resume", o.resume, "Continue a killed run in OUT: finished trials are kept");
-  run->add_flag("--video", o.video, "An MP4 per attempt in OUT/videos, from the overview camera (10 frames per twin second)");
+  run->add_flag(
+      "--video", o.video,
+      "An MP4 per attempt in OUT/videos, from the overview camera (10 frames per twin second)");
   run->add_flag("--dump-images", o.dump_images,
-                "A folder per attempt in OUT/images: each sensor's depth and IR, the segment, the grasp candidates, "
+                "A folder per attempt in OUT/images: each sensor's depth and IR, the segment, the "
+                "grasp candidates, "
                 "the DSAR image, the lit scene, the monitor");
-  run->add_option("--params", o.params, "Stack parameter file (default params/stack.yaml)")->check(CLI::ExistingFile);
+  run->add_option("--params", o.params, "Stack parameter file (default params/stack.yaml)")
+      ->check(CLI::ExistingFile);
   run->add_flag("!--no-sleep", o.sleeping,
-                "Simulate every object all the time (by default objects at rest, away from the robot, sleep: README)");
+                "Simulate every object all the time (by default objects at rest, away from the "
+                "robot, sleep: README)");
   run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
-  run->add_option("--grasp-command", o.grasp_command,
-                  "The external detector: a command with {full}, {segment} (PCD in) and {out} (JSON)");
+  run->add_option(
+      "--grasp-command", o.grasp_command,
+      "The external detector: a command with {full}, {segment} (PCD in) and {out} (JSON)");
 }
 
 int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
@@ -285,9 +309,10 @@ int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
     std::printf("%s\n", line.c_str());
     std::fflush(stdout);
   });
-  std::printf("%d attempts: detection %d, in the basket %d (%d trials run, %d kept from before); %s\n",
-              s.attempts, s.detected, s.grasped, s.trials_run, s.trials_kept,
-              (o.out / "attempts.jsonl").c_str());
+  std::printf(
+      "%d attempts: detection %d, in the basket %d (%d trials run, %d kept from before); %s\n",
+      s.attempts, s.detected, s.grasped, s.trials_run, s.trials_kept,
+      (o.out / "attempts.jsonl").c_str());
   return 0;
 }
 
@@ -297,15 +322,22 @@ struct ReportCommand {
 
 void addReport(CLI::App& app, ReportCommand& c) {
   CLI::App* report = app.add_subcommand(
-      "report", "Regenerate the paper's tables for a results directory's protocol (8.1: Tables 1-2, 8.2: 3-4,\n"
-                "8.3: 5-6, 8.4: 7) as Markdown and CSV beside attempts.jsonl, the twin's numbers beside\n"
-                "the paper's, 95% Wilson intervals.");
+      "report",
+      "Regenerate the paper's tables for a results directory's protocol (8.1: Tables 1-2, 8.2: "
+      "3-4,\n"
+      "8.3: 5-6, 8.4: 7) as Markdown and CSV beside attempts.jsonl, the twin's numbers beside\n"
+      "the paper's, 95% Wilson intervals.");
   report->add_option("dir", c.dir, "Results directory")->required()->check(CLI::ExistingDirectory);
   CLI::App* regress = app.add_subcommand(
-      "regress", "Exit 1 on a statistically significant drop (one-sided two-proportion test,\n"
-                 "p < 0.05) of any success rate from BASE to NEW; prints the differences.");
-  regress->add_option("base", c.base, "Reference results directory")->required()->check(CLI::ExistingDirectory);
-  regress->add_option("new", c.now, "New results directory")->required()->check(CLI::ExistingDirectory);
+      "regress",
+      "Exit 1 on a statistically significant drop (one-sided two-proportion test,\n"
+      "p < 0.05) of any success rate from BASE to NEW; prints the differences.");
+  regress->add_option("base", c.base, "Reference results directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  regress->add_option("new", c.now, "New results directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
 }
 
 int main(int argc, char** argv) {
@@ -316,8 +348,8 @@ int main(int argc, char** argv) {
       "scooter-twin"};
   app.set_version_flag("--version", std::string(SCOOTER_VERSION));
   app.require_subcommand(1);
-  app.footer("Project data (models/, scenes/) is found in " + scooter::wire::projectRoot().string() +
-             " (override with SCOOTER_ROOT).");
+  app.footer("Project data (models/, scenes/) is found in " +
+             scooter::wire::projectRoot().string() + " (override with SCOOTER_ROOT).");
 
   PreviewOptions preview;
   std::string laser, objects;

@@ -32,7 +32,8 @@ class Fields {
   bool has(const char* key) const { return j_.contains(key); }
   void checkAllTaken() const {
     for (const auto& item : j_.items())
-      if (!taken_.count(item.key())) throw std::invalid_argument("unknown field \"" + item.key() + "\"");
+      if (!taken_.count(item.key()))
+        throw std::invalid_argument("unknown field \"" + item.key() + "\"");
   }
 
  private:
@@ -72,7 +73,8 @@ void to_json(json& j, const AttemptLine& a) {
   j["grasps"] = a.grasps;
   j["reachable"] = a.reachable;
   json stages = json::object();
-  for (const auto& [name, s] : a.stages) stages[name] = {{"ok", s.ok}, {"twin_s", s.twin_s}, {"compute_s", s.compute_s}};
+  for (const auto& [name, s] : a.stages)
+    stages[name] = {{"ok", s.ok}, {"twin_s", s.twin_s}, {"compute_s", s.compute_s}};
   j["stages"] = stages;
   j["twin_s"] = a.twin_s;
   j["compute_s"] = a.compute_s;
@@ -122,7 +124,8 @@ void from_json(const json& j, AttemptLine& a) {
   f.take("stages", stages);
   a.stages.clear();
   for (const auto& [name, s] : stages.items())
-    a.stages[name] = {s.at("ok").get<bool>(), s.at("twin_s").get<double>(), s.at("compute_s").get<double>()};
+    a.stages[name] = {s.at("ok").get<bool>(), s.at("twin_s").get<double>(),
+                      s.at("compute_s").get<double>()};
   f.take("twin_s", a.twin_s);
   f.take("compute_s", a.compute_s);
   f.takeIf("retry", a.retry);
@@ -193,7 +196,8 @@ AttemptLine parseLine(const std::string& text, const std::filesystem::path& file
 
 std::vector<AttemptLine> readAttempts(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read (expected a run's attempts.jsonl)");
+  if (!in)
+    throw std::runtime_error(file.string() + ": cannot read (expected a run's attempts.jsonl)");
   std::vector<AttemptLine> lines;
   std::map<std::pair<int, int>, int> seen;  // (trial, attempt) -> line number
   int number = 0;
@@ -203,8 +207,9 @@ std::vector<AttemptLine> readAttempts(const std::filesystem::path& file) {
     AttemptLine line = parseLine(text, file, number);
     const auto [it, fresh] = seen.insert({{line.trial, line.attempt}, number});
     if (!fresh)
-      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": trial " + std::to_string(line.trial) +
-                               " attempt " + std::to_string(line.attempt) + " again (first on line " +
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": trial " +
+                               std::to_string(line.trial) + " attempt " +
+                               std::to_string(line.attempt) + " again (first on line " +
                                std::to_string(it->second) + ")");
     lines.push_back(std::move(line));
   }

@@ -9,13 +9,16 @@
 
 namespace scooter::experiment {
 
-void writeRateChart(const std::filesystem::path& png, const std::string& title, const std::vector<ChartBar>& bars) {
+void writeRateChart(const std::filesystem::path& png, const std::string& title,
+                    const std::vector<ChartBar>& bars) {
   const int slot = 150, left = 70, right = 20, top = 60, bottom = 90, plot_h = 360;
   const int width = std::max(560, left + right + slot * static_cast<int>(bars.size()));
   const int height = top + plot_h + bottom;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto font = cv::FONT_HERSHEY_SIMPLEX;
-  auto yOf = [&](double v) { return top + static_cast<int>(std::lround((1.0 - std::clamp(v, 0.0, 1.0)) * plot_h)); };
+  auto yOf = [&](double v) {
+    return top + static_cast<int>(std::lround((1.0 - std::clamp(v, 0.0, 1.0)) * plot_h));
+  };
   const cv::Scalar ink(40, 40, 40), grid(225, 225, 225), bar(180, 119, 31), paper(14, 127, 255);
 
   cv::putText(img, title, {left, 30}, font, 0.6, ink, 1, cv::LINE_AA);
@@ -42,8 +45,8 @@ void writeRateChart(const std::filesystem::path& png, const std::string& title, 
       cv::line(img, {x0 - 8, y}, {x1 + 8, y}, paper, 3);
     }
     cv::putText(img, b.label, {x0 - 20, top + plot_h + 24}, font, 0.45, ink, 1, cv::LINE_AA);
-    cv::putText(img, "n = " + std::to_string(b.twin.trials), {x0 - 20, top + plot_h + 44}, font, 0.4, ink, 1,
-                cv::LINE_AA);
+    cv::putText(img, "n = " + std::to_string(b.twin.trials), {x0 - 20, top + plot_h + 44}, font,
+                0.4, ink, 1, cv::LINE_AA);
   }
   // Legend.
   const int ly = height - 18;
@@ -51,7 +54,8 @@ void writeRateChart(const std::filesystem::path& png, const std::string& title, 
   cv::putText(img, "twin (95% Wilson interval)", {left + 28, ly}, font, 0.45, ink, 1, cv::LINE_AA);
   cv::line(img, {left + 260, ly - 5}, {left + 290, ly - 5}, paper, 3);
   cv::putText(img, "paper (real robot)", {left + 298, ly}, font, 0.45, ink, 1, cv::LINE_AA);
-  if (!cv::imwrite(png.string(), img)) throw std::runtime_error(png.string() + ": cannot write the chart");
+  if (!cv::imwrite(png.string(), img))
+    throw std::runtime_error(png.string() + ": cannot write the chart");
 }
 
 }  // namespace scooter::experiment

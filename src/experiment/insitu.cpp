@@ -29,8 +29,8 @@ const std::vector<std::pair<std::string, int>>& layout() {
 }
 
 struct Kitchen {
-  std::vector<std::string> objects;                // in the trial's task order
-  std::map<std::string, std::string> surface_of;   // object -> surface
+  std::vector<std::string> objects;               // in the trial's task order
+  std::map<std::string, std::string> surface_of;  // object -> surface
 };
 
 /// 1. Draws the ten objects and places them on their surfaces; the world loaded with them.
@@ -48,7 +48,8 @@ Kitchen setUpKitchen(int t, const RunContext& run, Worker& worker, std::mt19937_
       here.push_back(*it);
       it = pool.erase(it);
     }
-    for (const auto& name : here) kitchen.surface_of[name] = surface, kitchen.objects.push_back(name);
+    for (const auto& name : here)
+      kitchen.surface_of[name] = surface, kitchen.objects.push_back(name);
   }
   twin::World& world = worker.load(kitchen.objects);
   for (std::size_t k = 0; k < layout().size(); ++k) {
@@ -71,11 +72,13 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
   // 2. The tasks in a random order (the first --tasks of them).
   std::vector<std::string>& objects = kitchen.objects;
   std::shuffle(objects.begin(), objects.end(), rng);
-  if (options.tasks_per_trial > 0 && static_cast<std::size_t>(options.tasks_per_trial) < objects.size())
+  if (options.tasks_per_trial > 0 &&
+      static_cast<std::size_t>(options.tasks_per_trial) < objects.size())
     objects.resize(options.tasks_per_trial);
 
   TrialRig rig(run, worker, trial_seed, options.sunlight);
-  const twin::Pose2d start = run.scene->startPoint("start_point_1").value_or(run.scene->defaultStart());
+  const twin::Pose2d start =
+      run.scene->startPoint("start_point_1").value_or(run.scene->defaultStart());
   int n = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const std::string& object = objects[i];
@@ -85,7 +88,8 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
     world.setBasePose(start);
     world.stepFor(0.2);
     const twin::Surface& surface = run.scene->surface(surface_name);
-    const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(), options, rng, "", object);
+    const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(),
+                                          options, rng, "", object);
     const twin::DriveResult drive = twin::driveTo(world, goal);
     // 4. Triggers until it is in the basket or the retries are spent.
     for (int k = 0; k < options.attempts_per_task; ++k) {
@@ -102,8 +106,8 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
       if (last) task.task_success = grasped;
       line.trial_done = last && i + 1 == objects.size();
       char what[96];
-      std::snprintf(what, sizeof what, "trial %d/%d  %s on %s%s", t + 1, options.trials, object.c_str(),
-                    surface_name.c_str(), k ? " (again)" : "");
+      std::snprintf(what, sizeof what, "trial %d/%d  %s on %s%s", t + 1, options.trials,
+                    object.c_str(), surface_name.c_str(), k ? " (again)" : "");
       sink.write(line, what);
       if (grasped) {
         world.stowObject(object);  // the user empties the basket

@@ -36,7 +36,8 @@ void isolationTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
       // The trial's last line is marked when it is known.
       line.trial_done = (grasped || k + 1 == options.attempts_per_object) && i + 1 == order.size();
       char what[96];
-      std::snprintf(what, sizeof what, "trial %d/%d  %s%s", t + 1, options.trials, object.c_str(), k ? " (again)" : "");
+      std::snprintf(what, sizeof what, "trial %d/%d  %s%s", t + 1, options.trials, object.c_str(),
+                    k ? " (again)" : "");
       sink.write(line, what);
       if (grasped) {
         world.stowObject(object);  // the user empties the basket

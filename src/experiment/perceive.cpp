@@ -5,10 +5,10 @@
 
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/twin_robot.hpp"
+#include "scooter/interface/image_io.hpp"
 #include "scooter/interface/monitor.hpp"
 #include "scooter/interface/projector.hpp"
 #include "scooter/twin/projector.hpp"
-#include "scooter/interface/image_io.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/twin/world.hpp"
@@ -50,14 +50,19 @@ std::vector<fs::path> writeFiles(const PerceiveTrial& trial, const PerceiveRepor
     }
     // What the user would see: the segment lit by the projector, and the monitor.
     const wire::CameraModel projector = *calibratedParams(world).projector;
-    const wire::ProjectorImage dsar = result.segment_cloud.empty() ? wire::ProjectorImage()
-                                                                   : interface::dsarImage(projector, result.segment_cloud);
+    const wire::ProjectorImage dsar = result.segment_cloud.empty()
+                                          ? wire::ProjectorImage()
+                                          : interface::dsarImage(projector, result.segment_cloud);
     wire::MonitorFrame monitor;
     monitor.status = report.laser_V ? "detecting grasps" : "no spot seen: confirm or aim again";
     monitor.laser_V = report.laser_V;
     const std::vector<std::pair<std::string, wire::RgbImage>> images = {
-        {"lit_scene.png", twin::renderLitScene(renderer, world, twin::Renderer::overviewCamera(world), dsar, 960, 540).rgb},
-        {"monitor.png", interface::drawMonitor(monitor, result.cloud, interface::monitorViewpoint())}};
+        {"lit_scene.png",
+         twin::renderLitScene(renderer, world, twin::Renderer::overviewCamera(world), dsar, 960,
+                              540)
+             .rgb},
+        {"monitor.png",
+         interface::drawMonitor(monitor, result.cloud, interface::monitorViewpoint())}};
     for (const auto& [name, image] : images) {
       interface::writePng(trial.out_dir / name, image);
       files.push_back(trial.out_dir / name);
@@ -71,8 +76,9 @@ std::vector<fs::path> writeFiles(const PerceiveTrial& trial, const PerceiveRepor
   overview.shadows = true;
   overview.show_laser_device = true;
   const fs::path overview_png = trial.out_dir / "overview.png";
-  interface::writePng(overview_png,
-                      renderer.renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960, overview).rgb);
+  interface::writePng(
+      overview_png,
+      renderer.renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960, overview).rgb);
   files.push_back(overview_png);
   return files;
 }
@@ -103,8 +109,10 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
   }
   if (trial.lying) {  // on its side where it stood, its y axis now up
     Eigen::Isometry3d X_WO = world.objectPose(trial.target);
-    X_WO.linear() = X_WO.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    X_WO.translation().z() = surface.X_WS.translation().z() + 0.5 * scene_->object(trial.target).spec.size_m.y() + 0.002;
+    X_WO.linear() =
+        X_WO.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    X_WO.translation().z() =
+        surface.X_WS.translation().z() + 0.5 * scene_->object(trial.target).spec.size_m.y() + 0.002;
     world.placeObject(trial.target, X_WO);
   }
   if (!world.stepFor(1.0)) throw std::runtime_error("physics diverged while the objects settled");

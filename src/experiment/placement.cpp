@@ -21,13 +21,16 @@ std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twi
     const double hx = surface.half_extent_m.x() - radius - kEdgeMargin_m;
     const double hy = surface.half_extent_m.y() - radius - kEdgeMargin_m;
     if (hx <= 0 || hy <= 0)
-      throw std::runtime_error("object '" + name + "' does not fit on surface '" + surface.name + "'");
+      throw std::runtime_error("object '" + name + "' does not fit on surface '" + surface.name +
+                               "'");
     bool ok = false;
     for (int attempt = 0; attempt < 2000 && !ok; ++attempt) {
       Placement p{name, (2 * unit(rng) - 1) * hx, (2 * unit(rng) - 1) * hy,
                   (2 * unit(rng) - 1) * M_PI};
       // In the front band: the same draw mapped onto [-hy, front edge + band].
-      if (front_band_m > 0) p.y_m = -hy + 0.5 * (p.y_m / hy + 1) * (std::min(hy, front_band_m - surface.half_extent_m.y()) + hy);
+      if (front_band_m > 0)
+        p.y_m = -hy + 0.5 * (p.y_m / hy + 1) *
+                          (std::min(hy, front_band_m - surface.half_extent_m.y()) + hy);
       ok = true;
       for (size_t i = 0; i < placed.size() && ok; ++i)
         ok = std::hypot(p.x_m - placed[i].x_m, p.y_m - placed[i].y_m) >= radius + radii[i] + gap_m;
@@ -43,9 +46,10 @@ std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twi
   return placed;
 }
 
-std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene, const twin::Surface& surface,
-                                            const std::string& left, const std::string& right,
-                                            double min_gap_m, double max_gap_m, std::mt19937_64& rng) {
+std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene,
+                                            const twin::Surface& surface, const std::string& left,
+                                            const std::string& right, double min_gap_m,
+                                            double max_gap_m, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   constexpr double kEdgeMargin_m = 0.03;
   Placement a{left, 0, 0, (2 * unit(rng) - 1) * M_PI}, b{right, 0, 0, (2 * unit(rng) - 1) * M_PI};
@@ -53,7 +57,8 @@ std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene, const
   auto half = [&](const Placement& p) {
     const auto& size = scene.object(p.object).spec.size_m;
     const double c = std::abs(std::cos(p.yaw_rad)), s = std::abs(std::sin(p.yaw_rad));
-    return Eigen::Vector2d(0.5 * (c * size.x() + s * size.y()), 0.5 * (s * size.x() + c * size.y()));
+    return Eigen::Vector2d(0.5 * (c * size.x() + s * size.y()),
+                           0.5 * (s * size.x() + c * size.y()));
   };
   const Eigen::Vector2d ha = half(a), hb = half(b);
   const double gap = min_gap_m + (max_gap_m - min_gap_m) * unit(rng);
@@ -61,8 +66,8 @@ std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene, const
   const double span_x = surface.half_extent_m.x() - kEdgeMargin_m - 0.5 * pair;
   const double span_y = surface.half_extent_m.y() - kEdgeMargin_m - std::max(ha.y(), hb.y());
   if (span_x <= 0 || span_y <= 0)
-    throw std::runtime_error("objects '" + left + "' and '" + right + "' do not fit side by side on surface '" +
-                             surface.name + "'");
+    throw std::runtime_error("objects '" + left + "' and '" + right +
+                             "' do not fit side by side on surface '" + surface.name + "'");
   const double cx = (2 * unit(rng) - 1) * span_x, cy = (2 * unit(rng) - 1) * span_y;
   a.x_m = cx - 0.5 * pair + ha.x();
   b.x_m = cx + 0.5 * pair - hb.x();

@@ -20,10 +20,10 @@ constexpr double kBlockingGap_m = 0.03;
 
 /// The trial's objects on their tags, where each goes, and the order of the tasks.
 struct PnpLayout {
-  std::vector<std::string> names;       // the objects, in the tags' order
-  std::vector<OnTag> items;             // each on its tag
-  std::vector<std::string> target_of;   // each one's target surface
-  std::vector<std::size_t> order;       // the tasks (indices into items), the first --tasks
+  std::vector<std::string> names;      // the objects, in the tags' order
+  std::vector<OnTag> items;            // each on its tag
+  std::vector<std::string> target_of;  // each one's target surface
+  std::vector<std::size_t> order;      // the tasks (indices into items), the first --tasks
 };
 
 /// 1. Draws the objects, poses each on its tag, draws its target surface, spreads the rows and
@@ -36,14 +36,16 @@ PnpLayout layOut(int t, const RunContext& run, Worker& worker, std::mt19937_64& 
   twin::World& world = worker.load(layout.names);
   std::vector<std::string> surfaces;
   for (const auto& tag : tags)
-    if (std::find(surfaces.begin(), surfaces.end(), tag.surface) == surfaces.end()) surfaces.push_back(tag.surface);
+    if (std::find(surfaces.begin(), surfaces.end(), tag.surface) == surfaces.end())
+      surfaces.push_back(tag.surface);
   std::bernoulli_distribution coin(0.5);
   for (std::size_t k = 0; k < layout.names.size(); ++k) {
     layout.items.push_back(poseOnTag(*run.scene, tags[k], layout.names[k], coin(rng)));
     std::vector<std::string> elsewhere;
     for (const auto& surface : surfaces)
       if (surface != tags[k].surface) elsewhere.push_back(surface);
-    layout.target_of.push_back(elsewhere[std::uniform_int_distribution<std::size_t>(0, elsewhere.size() - 1)(rng)]);
+    layout.target_of.push_back(
+        elsewhere[std::uniform_int_distribution<std::size_t>(0, elsewhere.size() - 1)(rng)]);
   }
   for (const auto& surface : surfaces) {
     std::vector<OnTag*> row;
@@ -63,7 +65,8 @@ PnpLayout layOut(int t, const RunContext& run, Worker& worker, std::mt19937_64& 
   for (std::size_t k = 0; k < layout.order.size(); ++k) layout.order[k] = k;
   std::shuffle(layout.order.begin(), layout.order.end(), rng);
   const int tasks = run.options.tasks_per_trial;
-  if (tasks > 0 && static_cast<std::size_t>(tasks) < layout.order.size()) layout.order.resize(tasks);
+  if (tasks > 0 && static_cast<std::size_t>(tasks) < layout.order.size())
+    layout.order.resize(tasks);
   return layout;
 }
 
@@ -72,8 +75,15 @@ PnpLayout layOut(int t, const RunContext& run, Worker& worker, std::mt19937_64& 
 class PnpTrial {
  public:
   PnpTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink)
-      : t_(t), run_(run), options_(run.options), worker_(worker), sink_(sink), trial_seed_(trialSeed(options_, t)),
-        rng_(trial_seed_), layout_(layOut(t, run, worker, rng_)), world_(worker.world()),
+      : t_(t),
+        run_(run),
+        options_(run.options),
+        worker_(worker),
+        sink_(sink),
+        trial_seed_(trialSeed(options_, t)),
+        rng_(trial_seed_),
+        layout_(layOut(t, run, worker, rng_)),
+        world_(worker.world()),
         rig_(run, worker, trial_seed_, false),
         start_(run.scene->startPoint("start_point_2").value_or(run.scene->defaultStart())) {}
 
@@ -133,7 +143,8 @@ class PnpTrial {
       if (f != workflow::Failure::kDetectGrasp && f != workflow::Failure::kIkOrPlanning &&
           f != workflow::Failure::kWrongObject && f != workflow::Failure::kExecute)
         continue;
-      const std::string neighbour = blockingNeighbour(world_, object, layout_.names, kBlockingGap_m);
+      const std::string neighbour =
+          blockingNeighbour(world_, object, layout_.names, kBlockingGap_m);
       if (neighbour.empty()) continue;
       moved = true;
       moveAside(task, neighbour, k);
@@ -151,8 +162,8 @@ class PnpTrial {
     picked.pnp->moving_for = task.item.object;
     emit(std::move(picked), what, "held");
     if (!r.judgement.grasped) return;
-    const JudgedPlace p =
-        placeAttempt(neighbour, task.from, freeSpot(world_, task.from, neighbour, layout_.names, rng_));
+    const JudgedPlace p = placeAttempt(neighbour, task.from,
+                                       freeSpot(world_, task.from, neighbour, layout_.names, rng_));
     if (rig_.flow.holding()) rig_.flow.release(), world_.stepFor(0.5);
     AttemptLine placed = placeLine(task, "move_place", retry, p, nullptr);
     placed.target = neighbour;
@@ -165,7 +176,8 @@ class PnpTrial {
   bool place(const Task& task) {
     const std::string& object = task.item.object;
     std::optional<Eigen::Vector3d> spot = freeSpot(world_, task.to, object, layout_.names, rng_);
-    const twin::DriveResult to_place = drive(task.to, spot ? *spot : task.to.X_WS.translation(), object);
+    const twin::DriveResult to_place =
+        drive(task.to, spot ? *spot : task.to.X_WS.translation(), object);
     bool placed = false;
     for (int k = 0; k < options_.attempts_per_task && rig_.flow.holding(); ++k) {
       VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_place");
@@ -174,9 +186,11 @@ class PnpTrial {
       placed = p.judgement.placed;
       // The beam could not be made to land on the spot from where the scooter stands (an
       // object in the way): the user points at another free spot there, one the beam reaches.
-      if (!placed && spot && p.record.failure == workflow::Failure::kDetectLaser && !rig_.user.lastAim().on_target)
-        if (auto other = freeSpot(world_, task.to, object, layout_.names, rng_,
-                                  [&](const Eigen::Vector3d& p_W) { return twin::canPoint(world_, p_W); }))
+      if (!placed && spot && p.record.failure == workflow::Failure::kDetectLaser &&
+          !rig_.user.lastAim().on_target)
+        if (auto other =
+                freeSpot(world_, task.to, object, layout_.names, rng_,
+                         [&](const Eigen::Vector3d& p_W) { return twin::canPoint(world_, p_W); }))
           spot = other;
       emit(placeLine(task, "place", k, p, k == 0 ? &to_place : nullptr),
            describe("%s onto %s%s", object, task.to.name, k ? " (again)" : ""), "placed");
@@ -199,7 +213,8 @@ class PnpTrial {
     rig_.user.pointAt(thing);
     const Eigen::Isometry3d X_VO = world_.X_WV().inverse() * world_.objectPose(thing);
     JudgedAttempt r;
-    r.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_), workflow::Selection::kManual);
+    r.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),
+                                     workflow::Selection::kManual);
     world_.setLaserBeams(0);
     world_.stepFor(0.5);
     r.judgement = judgeHold(world_, r.record, thing, X_VO);
@@ -207,8 +222,9 @@ class PnpTrial {
       // In the hand, but the stack reported a failure (an arm stopped on the way to the stow,
       // say): it cannot place what it does not know it holds. The user opens the hand.
       r.judgement.grasped = false;
-      r.judgement.failure =
-          r.record.failure == workflow::Failure::kNone ? workflow::Failure::kExecute : r.record.failure;
+      r.judgement.failure = r.record.failure == workflow::Failure::kNone
+                                ? workflow::Failure::kExecute
+                                : r.record.failure;
       rig_.flow.release(), world_.stepFor(0.5);
     }
     if (!r.judgement.grasped && rig_.flow.holding()) rig_.flow.release(), world_.stepFor(0.5);
@@ -233,11 +249,13 @@ class PnpTrial {
   }
 
   /// The attempt's line (and its artifacts), numbered; `driven`: the drive just before it.
-  AttemptLine line(const Task& task, const std::string& phase, int retry, const workflow::AttemptRecord& record,
-                   const PickJudgement& judged, const twin::DriveResult* driven) {
+  AttemptLine line(const Task& task, const std::string& phase, int retry,
+                   const workflow::AttemptRecord& record, const PickJudgement& judged,
+                   const twin::DriveResult* driven) {
     const std::string& object = task.item.object;
     if (options_.dump_images)
-      dumpAttempt(options_, t_, n_, object + "_" + phase, rig_.robot, worker_.renderer(), world_, record);
+      dumpAttempt(options_, t_, n_, object + "_" + phase, rig_.robot, worker_.renderer(), world_,
+                  record);
     AttemptLine out = attemptLine(options_, t_, n_++, object, record, judged);
     out.retry = retry;
     out.manual = ManualPart{static_cast<int>(record.clusters), record.key_presses};
@@ -249,7 +267,8 @@ class PnpTrial {
     if (driven && !driven->arrived) part.driving_detail = driven->detail;
     if (driven && driven->route.found && !driven->route.straight_line)
       part.driving_waypoints = driven->route.waypoints.size();
-    if (driven && driven->parked_beside_m > 0) part.parked_beside_m = roundedLength_m(driven->parked_beside_m);
+    if (driven && driven->parked_beside_m > 0)
+      part.parked_beside_m = roundedLength_m(driven->parked_beside_m);
     PnpPart& pnp = out.pnp.emplace();
     pnp.phase = phase;
     pnp.target_surface = task.to.name;
@@ -259,8 +278,10 @@ class PnpTrial {
     const twin::Aim& aim = rig_.user.lastAim();
     if (record.failure == workflow::Failure::kDetectLaser && !aim.on_target) {
       char text[200];
-      std::snprintf(text, sizeof text, "%d tries; the beam last landed on %s, %.2f m from the point meant", aim.tries,
-                    aim.hit_geom.empty() ? "nothing" : aim.hit_geom.c_str(), (aim.hit_W - aim.aimed_W).norm());
+      std::snprintf(text, sizeof text,
+                    "%d tries; the beam last landed on %s, %.2f m from the point meant", aim.tries,
+                    aim.hit_geom.empty() ? "nothing" : aim.hit_geom.c_str(),
+                    (aim.hit_W - aim.aimed_W).norm());
       pnp.aim_detail = text;
     }
     return out;
@@ -283,13 +304,15 @@ class PnpTrial {
     held_back_ = HeldBack{std::move(line), std::move(what), word};
   }
 
-  twin::DriveResult drive(const twin::Surface& surface, const Eigen::Vector3d& p_W, const std::string& carried,
-                          const std::string& seen = "") {
-    return twin::driveTo(world_, parkingGoal(world_, surface, p_W, options_, rng_, carried, seen), {}, carried);
+  twin::DriveResult drive(const twin::Surface& surface, const Eigen::Vector3d& p_W,
+                          const std::string& carried, const std::string& seen = "") {
+    return twin::driveTo(world_, parkingGoal(world_, surface, p_W, options_, rng_, carried, seen),
+                         {}, carried);
   }
 
   /// "trial 3/3  <what>" for the progress line.
-  std::string describe(const char* format, const std::string& a, const std::string& b, const char* c) const {
+  std::string describe(const char* format, const std::string& a, const std::string& b,
+                       const char* c) const {
     char what[128];
     const int head = std::snprintf(what, sizeof what, "trial %d/%d  ", t_ + 1, options_.trials);
     std::snprintf(what + head, sizeof what - head, format, a.c_str(), b.c_str(), c);
@@ -314,6 +337,8 @@ class PnpTrial {
 
 }  // namespace
 
-void pnpTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink) { PnpTrial(t, run, worker, sink).run(); }
+void pnpTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink) {
+  PnpTrial(t, run, worker, sink).run();
+}
 
 }  // namespace scooter::experiment

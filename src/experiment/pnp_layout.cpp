@@ -5,12 +5,14 @@
 
 namespace scooter::experiment {
 
-OnTag poseOnTag(const twin::SceneModel& scene, const twin::Tag& tag, const std::string& object, bool upright) {
+OnTag poseOnTag(const twin::SceneModel& scene, const twin::Tag& tag, const std::string& object,
+                bool upright) {
   OnTag p{object, tag.name, tag.surface, upright};
   const twin::Surface& surface = scene.surface(tag.surface);
   const Eigen::Vector3d size = scene.object(object).spec.size_m;
-  const Eigen::Matrix3d lie = upright ? Eigen::Matrix3d::Identity()
-                                      : Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d lie =
+      upright ? Eigen::Matrix3d::Identity()
+              : Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (double yaw : {0.0, M_PI / 2}) {
     const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * lie;
     const Eigen::Vector3d half = 0.5 * (R.cwiseAbs() * size);
@@ -54,13 +56,15 @@ void spreadAlongLine(std::vector<OnTag*>& row, const twin::Surface& surface) {
 /// footprint's circle at least 3 cm from every other object's there (and, if `seen` is given,
 /// one it accepts). Nothing if none is free.
 std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Surface& surface,
-                                        const std::string& object, const std::vector<std::string>& others,
+                                        const std::string& object,
+                                        const std::vector<std::string>& others,
                                         std::mt19937_64& rng,
                                         const std::function<bool(const Eigen::Vector3d&)>& seen) {
   const auto& scene = world.scene();
   const double radius = 0.5 * scene.object(object).spec.size_m.head<2>().norm();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double hx = surface.half_extent_m.x() - radius - 0.02, hy = surface.half_extent_m.y() - radius - 0.02;
+  const double hx = surface.half_extent_m.x() - radius - 0.02,
+               hy = surface.half_extent_m.y() - radius - 0.02;
   if (hx <= 0 || hy <= 0) return std::nullopt;
   const double y_hi = std::min(hy, -surface.half_extent_m.y() + 0.25);
   for (int k = 0; k < 400; ++k) {
@@ -84,8 +88,8 @@ std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Su
 
 /// The nearest other object on the same surface closer than `gap_m` to `target` (their boxes'
 /// centres' horizontal distance less the two half diagonals), or "".
-std::string blockingNeighbour(const twin::World& world, const std::string& target, const std::vector<std::string>& objects,
-                              double gap_m) {
+std::string blockingNeighbour(const twin::World& world, const std::string& target,
+                              const std::vector<std::string>& objects, double gap_m) {
   const auto& scene = world.scene();
   const Eigen::Vector3d p = world.objectPose(target).translation();
   const double r = 0.5 * scene.object(target).spec.size_m.head<2>().norm();
@@ -95,7 +99,8 @@ std::string blockingNeighbour(const twin::World& world, const std::string& targe
     if (other == target) continue;
     const Eigen::Vector3d q = world.objectPose(other).translation();
     if (std::abs(q.z() - p.z()) > 0.15) continue;  // not on the same surface
-    const double gap = (q - p).head<2>().norm() - r - 0.5 * scene.object(other).spec.size_m.head<2>().norm();
+    const double gap =
+        (q - p).head<2>().norm() - r - 0.5 * scene.object(other).spec.size_m.head<2>().norm();
     if (gap < best_gap) best_gap = gap, best = other;
   }
   return best;

@@ -26,10 +26,10 @@ nlohmann::json cameraJson(const wire::SensorFrame& frame) {
   const Eigen::Matrix4d X = frame.camera.X_VS.matrix();
   nlohmann::json pose = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) pose.push_back({X(r, 0), X(r, 1), X(r, 2), X(r, 3)});
-  return {{"name", frame.sensor_name},
-          {"width_px", k.width_px}, {"height_px", k.height_px},
-          {"fx_px", k.fx_px}, {"fy_px", k.fy_px}, {"cx_px", k.cx_px}, {"cy_px", k.cy_px},
-          {"X_VS", pose}};
+  return {{"name", frame.sensor_name}, {"width_px", k.width_px},
+          {"height_px", k.height_px},  {"fx_px", k.fx_px},
+          {"fy_px", k.fy_px},          {"cx_px", k.cx_px},
+          {"cy_px", k.cy_px},          {"X_VS", pose}};
 }
 
 }  // namespace
@@ -64,7 +64,8 @@ PreviewReport runPreview(const PreviewOptions& options) {
 
   // 3. The laser, aimed by the user at a vehicle-frame point.
   if (options.laser_V) world.aimLaserAt(world.X_WV() * *options.laser_V, 2);
-  for (const auto& hit : world.laserHits()) report.laser_hits_V.push_back(world.X_WV().inverse() * hit.p_W);
+  for (const auto& hit : world.laserHits())
+    report.laser_hits_V.push_back(world.X_WV().inverse() * hit.p_W);
 
   // 4. Capture.
   twin::SensorRigOptions rig_options;

@@ -22,17 +22,22 @@ Protocol protocolOf(const std::string& name) {
   if (name == "selection") return Protocol::kSelection;
   if (name == "insitu") return Protocol::kInsitu;
   if (name == "pnp") return Protocol::kPnp;
-  throw std::invalid_argument("unknown protocol '" + name + "' (this build runs: " + protocolNames() + ")");
+  throw std::invalid_argument("unknown protocol '" + name +
+                              "' (this build runs: " + protocolNames() + ")");
 }
 
 /// The protocol's trial function.
 using TrialFunction = void (*)(int, const RunContext&, Worker&, AttemptSink&);
 TrialFunction trialOf(Protocol protocol) {
   switch (protocol) {
-    case Protocol::kIsolation: return isolationTrial;
-    case Protocol::kSelection: return selectionTrial;
-    case Protocol::kInsitu: return insituTrial;
-    case Protocol::kPnp: return pnpTrial;
+    case Protocol::kIsolation:
+      return isolationTrial;
+    case Protocol::kSelection:
+      return selectionTrial;
+    case Protocol::kInsitu:
+      return insituTrial;
+    case Protocol::kPnp:
+      return pnpTrial;
   }
   return isolationTrial;
 }
@@ -41,19 +46,23 @@ TrialFunction trialOf(Protocol protocol) {
 std::shared_ptr<const grasping::GraspDetector> graspDetector(const ProtocolOptions& o) {
   if (o.grasp_detector == "external") {
     if (o.grasp_command.empty())
-      throw std::invalid_argument("--grasp-detector external needs --grasp-command 'CMD {full} {segment} {out}'");
+      throw std::invalid_argument(
+          "--grasp-detector external needs --grasp-command 'CMD {full} {segment} {out}'");
     return std::make_shared<grasping::ExternalGraspDetector>(o.grasp_command);  // checks {out}
   }
   if (o.grasp_detector != "ours")
-    throw std::invalid_argument("--grasp-detector must be ours or external (got '" + o.grasp_detector + "')");
-  if (!o.grasp_command.empty()) throw std::invalid_argument("--grasp-command is for --grasp-detector external");
+    throw std::invalid_argument("--grasp-detector must be ours or external (got '" +
+                                o.grasp_detector + "')");
+  if (!o.grasp_command.empty())
+    throw std::invalid_argument("--grasp-command is for --grasp-detector external");
   return nullptr;
 }
 
 /// The stack's parameters from the parameter file (each loader names the file, the line and the
 /// rule on error).
 workflow::WorkflowParams stackParams(const ProtocolOptions& o) {
-  const std::filesystem::path file = o.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : o.params;
+  const std::filesystem::path file =
+      o.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : o.params;
   workflow::WorkflowParams stack;
   stack.perception = perception::loadPerceptionParams(file);
   stack.detector = grasping::loadDetectorParams(file);
@@ -79,11 +88,15 @@ const char* protocolNames() { return "isolation (8.1), insitu (8.2), pnp (8.3), 
 ProtocolOptions validated(ProtocolOptions o) {
   const Protocol protocol = protocolOf(o.protocol);
   if (o.trials == 0) {
-    o.trials = protocol == Protocol::kIsolation ? 15 : protocol == Protocol::kInsitu ? 5 : protocol == Protocol::kPnp ? 3 : 50;
+    o.trials = protocol == Protocol::kIsolation ? 15
+               : protocol == Protocol::kInsitu  ? 5
+               : protocol == Protocol::kPnp     ? 3
+                                                : 50;
   }
   if (o.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
   if (o.tasks_per_trial < 0) throw std::invalid_argument("--tasks must be >= 0 (0: all)");
-  if (o.trials < 1) throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
+  if (o.trials < 1)
+    throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
   if (o.jobs < 1 || o.jobs > 64)
     throw std::invalid_argument("--jobs must be in 1 .. 64 (got " + std::to_string(o.jobs) + ")");
   if (o.objects_per_trial < 1 || o.objects_per_trial > 30)
@@ -102,7 +115,8 @@ ProtocolOptions validated(ProtocolOptions o) {
   return o;
 }
 
-ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<void(const std::string&)>& progress) {
+ProtocolSummary runProtocol(const ProtocolOptions& options,
+                            const std::function<void(const std::string&)>& progress) {
   // 1. The options, the detector and the results file checked before anything is loaded.
   const ProtocolOptions o = validated(options);
   const Protocol protocol = protocolOf(o.protocol);
@@ -113,8 +127,12 @@ ProtocolSummary runProtocol(const ProtocolOptions& options, const std::function<
   // parameters.
   auto catalogue = twin::ObjectCatalogue::loadDefault();
   auto scene = twin::SceneModel::load(o.scene, catalogue.objects());  // names the file on error
-  const RunContext run{o, std::move(catalogue), std::move(scene), motion::Kinematics::loadDefault(),
-                       std::move(detector), stackParams(o)};
+  const RunContext run{o,
+                       std::move(catalogue),
+                       std::move(scene),
+                       motion::Kinematics::loadDefault(),
+                       std::move(detector),
+                       stackParams(o)};
 
   // 3. The trials not finished yet, on --jobs workers, each attempt's line written as it ends.
   results.start();

@@ -17,14 +17,17 @@
 namespace scooter::experiment {
 
 std::vector<AttemptLine> readRun(const std::filesystem::path& dir) {
-  const std::filesystem::path file = std::filesystem::is_directory(dir) ? dir / "attempts.jsonl" : dir;
+  const std::filesystem::path file =
+      std::filesystem::is_directory(dir) ? dir / "attempts.jsonl" : dir;
   if (!std::filesystem::exists(file))
-    throw std::runtime_error(file.string() + ": cannot read (expected a results directory with attempts.jsonl)");
+    throw std::runtime_error(file.string() +
+                             ": cannot read (expected a results directory with attempts.jsonl)");
   std::vector<AttemptLine> attempts = readAttempts(file);
   if (attempts.empty()) throw std::runtime_error(file.string() + ": no attempts");
   const std::string& p = attempts.front().protocol;
   for (const auto& a : attempts)
-    if (a.protocol != p) throw std::runtime_error(file.string() + ": mixes protocols " + p + " and " + a.protocol);
+    if (a.protocol != p)
+      throw std::runtime_error(file.string() + ": mixes protocols " + p + " and " + a.protocol);
   if (p != "isolation" && p != "selection" && p != "insitu" && p != "pnp")
     throw std::runtime_error(file.string() + ": unknown protocol '" + p + "'");
   return attempts;
@@ -80,7 +83,8 @@ Timing timingTable(const std::vector<AttemptLine>& attempts, const paper::StageS
       if (!n) continue;  // a stage this kind of attempt does not have
       std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | n.a. |\n", rows[k].label, compute, twin);
     } else {
-      std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | %.1f |\n", rows[k].label, compute, twin, paper[k]);
+      std::snprintf(b, sizeof b, "| %s | %.2f | %.1f | %.1f |\n", rows[k].label, compute, twin,
+                    paper[k]);
     }
     out.md += b;
     std::snprintf(b, sizeof b, "%s,%.4f,%.4f,%d,%.1f\n", rows[k].label, compute, twin, n, paper[k]);
@@ -91,38 +95,44 @@ Timing timingTable(const std::vector<AttemptLine>& attempts, const paper::StageS
   for (const auto& a : attempts)
     if (a.grasp_success) compute += a.compute_s, twin += a.twin_s, ++n;
   if (n) compute /= n, twin /= n;
-  std::snprintf(b, sizeof b, "| attempt (successful) | %.2f | %.1f | %.1f |\n", compute, twin, paper[6]);
+  std::snprintf(b, sizeof b, "| attempt (successful) | %.2f | %.1f | %.1f |\n", compute, twin,
+                paper[6]);
   out.md += b;
   std::snprintf(b, sizeof b, "attempt,%.4f,%.4f,%d,%.1f\n", compute, twin, n, paper[6]);
   out.csv += b;
   return out;
 }
 
-std::string isolationReport(const std::vector<AttemptLine>& attempts, const std::filesystem::path& out) {
+std::string isolationReport(const std::vector<AttemptLine>& attempts,
+                            const std::filesystem::path& out) {
   const Rates r = rates(attempts);
-  std::string md = "## Table 1: isolation (8.1), success rates with 95% Wilson intervals\n\n"
-                   "| rate | twin | paper (real robot) |\n|---|---|---|\n";
+  std::string md =
+      "## Table 1: isolation (8.1), success rates with 95% Wilson intervals\n\n"
+      "| rate | twin | paper (real robot) |\n|---|---|---|\n";
   md += "| Detect SR | " + percent(r.detect) + " | " + paper::kIsolationDetect.text() + " |\n";
   md += "| Grasp SR | " + percent(r.grasp) + " | " + paper::kIsolationGrasp.text() + " |\n";
   std::string csv1 = "rate,successes,trials,value,ci_low,ci_high,paper\n";
   char b[256];
-  std::snprintf(b, sizeof b, "detect_sr,%d,%d,%.4f,%.4f,%.4f,%.3f\ngrasp_sr,%d,%d,%.4f,%.4f,%.4f,%.3f\n",
-                r.detect.successes, r.detect.trials, r.detect.value(), r.detect.low(), r.detect.high(),
-                paper::kIsolationDetect.value(), r.grasp.successes, r.grasp.trials, r.grasp.value(), r.grasp.low(),
-                r.grasp.high(), paper::kIsolationGrasp.value());
+  std::snprintf(b, sizeof b,
+                "detect_sr,%d,%d,%.4f,%.4f,%.4f,%.3f\ngrasp_sr,%d,%d,%.4f,%.4f,%.4f,%.3f\n",
+                r.detect.successes, r.detect.trials, r.detect.value(), r.detect.low(),
+                r.detect.high(), paper::kIsolationDetect.value(), r.grasp.successes, r.grasp.trials,
+                r.grasp.value(), r.grasp.low(), r.grasp.high(), paper::kIsolationGrasp.value());
   csv1 += b;
 
   const Timing timing = timingTable(attempts, paper::kIsolationTiming);
   md += "\n## Table 2: timing per stage (s), mean over successful stages\n\n" + timing.md;
   const std::string csv2 = timing.csv;
-  md += "\nThe twin's user takes no time for the aim and the key presses (the paper excludes the "
-        "user's time too). Twin physical time: sensor switching (0.3 s per sensor, two captures), "
-        "arm and gripper motion.\n";
+  md +=
+      "\nThe twin's user takes no time for the aim and the key presses (the paper excludes the "
+      "user's time too). Twin physical time: sensor switching (0.3 s per sensor, two captures), "
+      "arm and gripper motion.\n";
 
   std::ofstream(out / "table1.csv") << csv1;
   std::ofstream(out / "table2.csv") << csv2;
   writeRateChart(out / "rates.png", "Isolation (8.1): success rates, twin and paper",
-                 {{"Detect SR", r.detect, paper::kIsolationDetect.value()}, {"Grasp SR", r.grasp, paper::kIsolationGrasp.value()}});
+                 {{"Detect SR", r.detect, paper::kIsolationDetect.value()},
+                  {"Grasp SR", r.grasp, paper::kIsolationGrasp.value()}});
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
   return md;
 }
@@ -148,19 +158,22 @@ RateTable rateTable(const std::vector<RateRow>& rows) {
   t.csv = "rate,count,trials,value,ci_low,ci_high,paper\n";
   char b[256];
   for (const auto& r : rows) {
-    t.md += std::string("| ") + r.label + " | " + percent(r.twin) + " | " + (r.paper ? r.paper->text() : "n.a.") + " |\n";
-    std::snprintf(b, sizeof b, "%s,%d,%d,%.4f,%.4f,%.4f,", r.key, r.twin.successes, r.twin.trials, r.twin.value(),
-                  r.twin.low(), r.twin.high());
+    t.md += std::string("| ") + r.label + " | " + percent(r.twin) + " | " +
+            (r.paper ? r.paper->text() : "n.a.") + " |\n";
+    std::snprintf(b, sizeof b, "%s,%d,%d,%.4f,%.4f,%.4f,", r.key, r.twin.successes, r.twin.trials,
+                  r.twin.value(), r.twin.low(), r.twin.high());
     t.csv += b;
     if (r.paper) std::snprintf(b, sizeof b, "%.3f", r.paper->value()), t.csv += b;
     t.csv += "\n";
     if (*r.chart)
-      t.bars.push_back({r.chart, r.twin, r.paper ? std::optional<double>(r.paper->value()) : std::nullopt});
+      t.bars.push_back(
+          {r.chart, r.twin, r.paper ? std::optional<double>(r.paper->value()) : std::nullopt});
   }
   return t;
 }
 
-std::string insituReport(const std::vector<AttemptLine>& attempts, const std::filesystem::path& out) {
+std::string insituReport(const std::vector<AttemptLine>& attempts,
+                         const std::filesystem::path& out) {
   // Table 3: the task success rate and each failure type over the attempts that could meet it
   // (the paper's denominators: laser and wrong object over all attempts, planning over those
   // with grasps, execution over those executed on the target).
@@ -172,17 +185,20 @@ std::string insituReport(const std::vector<AttemptLine>& attempts, const std::fi
     wrong.trials++, wrong.successes += f == "wrong_object";
     if (a.stages.count("segment")) grasp.trials++, grasp.successes += f == "detect_grasp";
     if (a.stages.count("filter_grasps")) plan.trials++, plan.successes += f == "ik_planning";
-    if (a.stages.count("execute") && f != "wrong_object") execute.trials++, execute.successes += f == "execute";
+    if (a.stages.count("execute") && f != "wrong_object")
+      execute.trials++, execute.successes += f == "execute";
   }
-  const RateTable table3 = rateTable({
-      {"Task SR", "task_sr", task, paper::kInsituTask, "Task SR"},
-      {"Detect laser failure", "detect_laser", laser, paper::kInsituLaser, "laser"},
-      {"Detect grasp failure", "detect_grasp", grasp, std::nullopt, ""},
-      {"Plan grasp failure", "plan_grasp", plan, paper::kInsituPlan, "plan"},
-      {"Wrong object failure", "wrong_object", wrong, paper::kInsituWrongObject, "wrong obj."},
-      {"Execute grasp failure", "execute_grasp", execute, paper::kInsituExecute, "execute"}});
-  std::string md = "## Table 3: grasping in situ (8.2), with 95% Wilson intervals\n\n"
-                   "| | twin | paper (real robot) |\n|---|---|---|\n" + table3.md;
+  const RateTable table3 = rateTable(
+      {{"Task SR", "task_sr", task, paper::kInsituTask, "Task SR"},
+       {"Detect laser failure", "detect_laser", laser, paper::kInsituLaser, "laser"},
+       {"Detect grasp failure", "detect_grasp", grasp, std::nullopt, ""},
+       {"Plan grasp failure", "plan_grasp", plan, paper::kInsituPlan, "plan"},
+       {"Wrong object failure", "wrong_object", wrong, paper::kInsituWrongObject, "wrong obj."},
+       {"Execute grasp failure", "execute_grasp", execute, paper::kInsituExecute, "execute"}});
+  std::string md =
+      "## Table 3: grasping in situ (8.2), with 95% Wilson intervals\n\n"
+      "| | twin | paper (real robot) |\n|---|---|---|\n" +
+      table3.md;
   const std::string csv3 = table3.csv;
   char b[256];
 
@@ -193,14 +209,17 @@ std::string insituReport(const std::vector<AttemptLine>& attempts, const std::fi
   for (const auto& t : tasks(attempts)) {
     double d = 0, sum = 0;
     bool ok = false;
-    for (const AttemptLine* a : t) d += drivingSeconds(*a), sum += a->twin_s, ok = ok || a->grasp_success;
+    for (const AttemptLine* a : t)
+      d += drivingSeconds(*a), sum += a->twin_s, ok = ok || a->grasp_success;
     driving += d, ++driven;
     if (ok) system_total += sum + d, ++done;
   }
   if (driven) driving /= driven;
   if (done) system_total /= done;
   md += "\n## Table 4: timing in situ (s), mean over successful stages\n\n" + timing.md;
-  std::snprintf(b, sizeof b, "| driving (per task) | | %.1f | %.1f |\n| task total (successful: attempts + driving) | | %.1f | %.1f |\n",
+  std::snprintf(b, sizeof b,
+                "| driving (per task) | | %.1f | %.1f |\n| task total (successful: attempts + "
+                "driving) | | %.1f | %.1f |\n",
                 driving, paper::kInsituDriving_s, system_total, paper::kInsituTaskTotal_s);
   md += b;
   std::string csv4 = timing.csv;
@@ -208,17 +227,19 @@ std::string insituReport(const std::vector<AttemptLine>& attempts, const std::fi
                 paper::kInsituDriving_s, system_total, done, paper::kInsituTaskTotal_s);
   csv4 += b;
   std::snprintf(b, sizeof b,
-                "\nThe paper's task total of %.1f s is its system task total (69.0 s with the user's own time); "
-                "the twin's user takes no time. Driving: from Start Point 1 to the parking spot, in physics.\n",
+                "\nThe paper's task total of %.1f s is its system task total (69.0 s with the "
+                "user's own time); "
+                "the twin's user takes no time. Driving: from Start Point 1 to the parking spot, "
+                "in physics.\n",
                 paper::kInsituTaskTotal_s);
   md += b;
   std::ofstream(out / "table3.csv") << csv3;
   std::ofstream(out / "table4.csv") << csv4;
-  writeRateChart(out / "rates.png", "In situ (8.2): task success and failure rates, twin and paper", table3.bars);
+  writeRateChart(out / "rates.png", "In situ (8.2): task success and failure rates, twin and paper",
+                 table3.bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
   return md;
 }
-
 
 /// A CSV's rows (its header dropped), each prefixed with a first column.
 std::string prefixRows(const std::string& first, const std::string& csv) {
@@ -254,7 +275,8 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
       g_plan.trials++, g_plan.successes += f == "ik_planning";
       g_wrong.trials++, g_wrong.successes += f == "wrong_object";
     }
-    if (a.stages.count("execute") && f != "wrong_object") g_execute.trials++, g_execute.successes += f == "execute";
+    if (a.stages.count("execute") && f != "wrong_object")
+      g_execute.trials++, g_execute.successes += f == "execute";
   }
   for (const auto& a : places) {
     const std::string& f = a.failure;
@@ -269,21 +291,33 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
     for (const AttemptLine* a : t) moved = moved || a->phase() == "move_pick";
     moved_tasks += moved;
   }
-  const RateTable table5 = rateTable({
-      {"Task SR", "task_sr", task, paper::kPnpTask, "Task SR"},
-      {"grasping: detect laser failure", "grasp_detect_laser", g_laser, paper::kPnpGraspLaser, "g: laser"},
-      {"grasping: detect grasp failure", "grasp_detect_grasp", g_grasp, paper::kPnpGraspDetect, "g: grasp"},
-      {"grasping: IK/planning failure", "grasp_ik_planning", g_plan, paper::kPnpGraspPlan, "g: plan"},
-      {"grasping: wrong object failure", "grasp_wrong_object", g_wrong, paper::kPnpGraspWrongObject, ""},
-      {"grasping: execute failure", "grasp_execute", g_execute, paper::kPnpGraspExecute, "g: execute"},
-      {"placing: detect laser failure", "place_detect_laser", p_laser, paper::kPnpPlaceLaser, "p: laser"},
-      {"placing: IK/planning failure", "place_ik_planning", p_plan, paper::kPnpPlacePlan, "p: plan"},
-      {"placing: execute failure", "place_execute", p_execute, paper::kPnpPlaceExecute, "p: execute"}});
-  std::string md = "## Table 5: pick-and-place in situ (8.3), with 95% Wilson intervals\n\n"
-                   "| | twin | paper (real robot) |\n|---|---|---|\n" + table5.md;
+  const RateTable table5 = rateTable({{"Task SR", "task_sr", task, paper::kPnpTask, "Task SR"},
+                                      {"grasping: detect laser failure", "grasp_detect_laser",
+                                       g_laser, paper::kPnpGraspLaser, "g: laser"},
+                                      {"grasping: detect grasp failure", "grasp_detect_grasp",
+                                       g_grasp, paper::kPnpGraspDetect, "g: grasp"},
+                                      {"grasping: IK/planning failure", "grasp_ik_planning", g_plan,
+                                       paper::kPnpGraspPlan, "g: plan"},
+                                      {"grasping: wrong object failure", "grasp_wrong_object",
+                                       g_wrong, paper::kPnpGraspWrongObject, ""},
+                                      {"grasping: execute failure", "grasp_execute", g_execute,
+                                       paper::kPnpGraspExecute, "g: execute"},
+                                      {"placing: detect laser failure", "place_detect_laser",
+                                       p_laser, paper::kPnpPlaceLaser, "p: laser"},
+                                      {"placing: IK/planning failure", "place_ik_planning", p_plan,
+                                       paper::kPnpPlacePlan, "p: plan"},
+                                      {"placing: execute failure", "place_execute", p_execute,
+                                       paper::kPnpPlaceExecute, "p: execute"}});
+  std::string md =
+      "## Table 5: pick-and-place in situ (8.3), with 95% Wilson intervals\n\n"
+      "| | twin | paper (real robot) |\n|---|---|---|\n" +
+      table5.md;
   char b[256];
-  std::snprintf(b, sizeof b, "\nTasks where the user first moved a neighbour aside: %d of %d (paper: %d of %d successful).\n",
-                moved_tasks, task.trials, paper::kPnpMovedNeighbour.successes, paper::kPnpMovedNeighbour.trials);
+  std::snprintf(b, sizeof b,
+                "\nTasks where the user first moved a neighbour aside: %d of %d (paper: %d of %d "
+                "successful).\n",
+                moved_tasks, task.trials, paper::kPnpMovedNeighbour.successes,
+                paper::kPnpMovedNeighbour.trials);
   md += b;
   const std::string csv5 = table5.csv;
 
@@ -297,27 +331,37 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
     double sum = 0, d = 0;
     bool ok = false;
     for (const AttemptLine* a : t)
-      sum += a->twin_s, d += drivingSeconds(*a), ok = ok || (a->taskDone() && *a->task->task_success);
+      sum += a->twin_s, d += drivingSeconds(*a),
+          ok = ok || (a->taskDone() && *a->task->task_success);
     driving += d, ++driven;
     if (ok) task_total += sum, ++done;
   }
   if (done) task_total /= done;
   if (driven) driving /= driven;
-  md += "\n## Table 6: timing of pick-and-place in situ (s), mean over successful stages\n\n### grasping\n\n" + grasping.md;
-  md += "\n(paper: selection 2.5 s + planning 7.5 s in the planning row)\n\n### placing\n\n" + placing.md;
-  std::snprintf(b, sizeof b, "\n| task total (successful, driving excluded) | %.1f s | paper %.1f s |\n| driving per task (to the object and to the target) | %.1f s | |\n",
+  md +=
+      "\n## Table 6: timing of pick-and-place in situ (s), mean over successful stages\n\n### "
+      "grasping\n\n" +
+      grasping.md;
+  md += "\n(paper: selection 2.5 s + planning 7.5 s in the planning row)\n\n### placing\n\n" +
+        placing.md;
+  std::snprintf(b, sizeof b,
+                "\n| task total (successful, driving excluded) | %.1f s | paper %.1f s |\n| "
+                "driving per task (to the object and to the target) | %.1f s | |\n",
                 task_total, paper::kPnpTaskTotal_s, driving);
   md += b;
   std::ofstream(out / "table5.csv") << csv5;
-  std::ofstream(out / "table6.csv") << "phase," << grasping.csv.substr(0, grasping.csv.find('\n') + 1)
-                                    << prefixRows("grasping", grasping.csv) << prefixRows("placing", placing.csv);
-  writeRateChart(out / "rates.png", "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
+  std::ofstream(out / "table6.csv")
+      << "phase," << grasping.csv.substr(0, grasping.csv.find('\n') + 1)
+      << prefixRows("grasping", grasping.csv) << prefixRows("placing", placing.csv);
+  writeRateChart(out / "rates.png",
+                 "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
                  table5.bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
   return md;
 }
 
-std::string selectionReport(const std::vector<AttemptLine>& attempts, const std::filesystem::path& out) {
+std::string selectionReport(const std::vector<AttemptLine>& attempts,
+                            const std::filesystem::path& out) {
   // Table 7: failure rates per mode over that mode's attempts (one per trial).
   struct Row {
     const char* label;
@@ -325,22 +369,27 @@ std::string selectionReport(const std::vector<AttemptLine>& attempts, const std:
     paper::Count paper_auto, paper_manual;
   };
   const std::vector<Row> rows = {
-      {"Wrong object failure", "wrong_object", paper::kSelectionWrongObjectAuto, paper::kSelectionWrongObjectManual},
-      {"Grasp execution failure", "execute", paper::kSelectionExecuteAuto, paper::kSelectionExecuteManual}};
-  std::string md = "## Table 7: automatic vs manual grasp selection (8.4), failure rates with 95% Wilson intervals\n\n"
-                   "| failure | automatic (twin) | automatic (paper) | manual (twin) | manual (paper) |\n"
-                   "|---|---|---|---|---|\n";
+      {"Wrong object failure", "wrong_object", paper::kSelectionWrongObjectAuto,
+       paper::kSelectionWrongObjectManual},
+      {"Grasp execution failure", "execute", paper::kSelectionExecuteAuto,
+       paper::kSelectionExecuteManual}};
+  std::string md =
+      "## Table 7: automatic vs manual grasp selection (8.4), failure rates with 95% Wilson "
+      "intervals\n\n"
+      "| failure | automatic (twin) | automatic (paper) | manual (twin) | manual (paper) |\n"
+      "|---|---|---|---|---|\n";
   std::string csv = "failure,mode,count,attempts,value,ci_low,ci_high,paper\n";
   char b[256];
   std::vector<ChartBar> bars;
   for (const auto& row : rows) {
-    const Rate a = failureRate(attempts, "auto", row.failure), m = failureRate(attempts, "manual", row.failure);
-    md += std::string("| ") + row.label + " | " + percent(a) + " | " + row.paper_auto.text() + " | " + percent(m) +
-          " | " + row.paper_manual.text() + " |\n";
-    for (const auto& [mode, r, published] :
-         {std::tuple{"auto", a, row.paper_auto.value()}, std::tuple{"manual", m, row.paper_manual.value()}}) {
-      std::snprintf(b, sizeof b, "%s,%s,%d,%d,%.4f,%.4f,%.4f,%.2f\n", row.failure, mode, r.successes, r.trials,
-                    r.value(), r.low(), r.high(), published);
+    const Rate a = failureRate(attempts, "auto", row.failure),
+               m = failureRate(attempts, "manual", row.failure);
+    md += std::string("| ") + row.label + " | " + percent(a) + " | " + row.paper_auto.text() +
+          " | " + percent(m) + " | " + row.paper_manual.text() + " |\n";
+    for (const auto& [mode, r, published] : {std::tuple{"auto", a, row.paper_auto.value()},
+                                             std::tuple{"manual", m, row.paper_manual.value()}}) {
+      std::snprintf(b, sizeof b, "%s,%s,%d,%d,%.4f,%.4f,%.4f,%.2f\n", row.failure, mode,
+                    r.successes, r.trials, r.value(), r.low(), r.high(), published);
       csv += b;
     }
     const std::string shortname = std::string(row.failure) == "execute" ? "execute" : "wrong obj.";
@@ -348,20 +397,22 @@ std::string selectionReport(const std::vector<AttemptLine>& attempts, const std:
     bars.push_back({shortname + " manual", m, row.paper_manual.value()});
   }
   // What else happened, twin only (the paper reports the two rows above).
-  md += "\nEvery outcome in the twin (the paper reports only the two failures above):\n\n"
-        "| outcome | automatic | manual |\n|---|---|---|\n";
-  for (const char* f : {"none", "detect_laser", "detect_grasp", "ik_planning", "wrong_object", "execute",
-                        "simulation", "cancelled"}) {
+  md +=
+      "\nEvery outcome in the twin (the paper reports only the two failures above):\n\n"
+      "| outcome | automatic | manual |\n|---|---|---|\n";
+  for (const char* f : {"none", "detect_laser", "detect_grasp", "ik_planning", "wrong_object",
+                        "execute", "simulation", "cancelled"}) {
     const Rate a = failureRate(attempts, "auto", f), m = failureRate(attempts, "manual", f);
     if (!a.successes && !m.successes) continue;
-    md += std::string("| ") + (std::string(f) == "none" ? "in the basket" : f) + " | " + percent(a) + " | " +
-          percent(m) + " |\n";
+    md += std::string("| ") + (std::string(f) == "none" ? "in the basket" : f) + " | " +
+          percent(a) + " | " + percent(m) + " |\n";
   }
   const Rates ra = rates(attempts, "auto"), rm = rates(attempts, "manual");
   md += "| Detect SR | " + percent(ra.detect) + " | " + percent(rm.detect) + " |\n";
   md += "| Grasp SR | " + percent(ra.grasp) + " | " + percent(rm.grasp) + " |\n";
   std::ofstream(out / "table7.csv") << csv;
-  writeRateChart(out / "rates.png", "Auto vs manual selection (8.4): failure rates, twin and paper", bars);
+  writeRateChart(out / "rates.png", "Auto vs manual selection (8.4): failure rates, twin and paper",
+                 bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
   return md;
 }

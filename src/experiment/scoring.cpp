@@ -25,7 +25,8 @@ SegmentScore scoreSegment(const perception::PointCloud& cloud, const std::vector
   return score;
 }
 
-bool graspOnTarget(const grasping::Grasp& g, const Eigen::Isometry3d& X_VO, const Eigen::Vector3d& size) {
+bool graspOnTarget(const grasping::Grasp& g, const Eigen::Isometry3d& X_VO,
+                   const Eigen::Vector3d& size) {
   if (g.closing_points_V.empty()) return false;
   int inside = 0;
   const Eigen::Isometry3d X_OV = X_VO.inverse();
@@ -36,11 +37,12 @@ bool graspOnTarget(const grasping::Grasp& g, const Eigen::Isometry3d& X_VO, cons
   return 2 * inside >= static_cast<int>(g.closing_points_V.size());
 }
 
-PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& rec, const std::string& target,
-                        const Eigen::Isometry3d& X_VO) {
+PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& rec,
+                        const std::string& target, const Eigen::Isometry3d& X_VO) {
   using workflow::Failure;
   PickJudgement j;
-  j.detected = rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
+  j.detected =
+      rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
   j.grasped = world.inBasket(target);
   j.failure = rec.failure;
   if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
@@ -55,11 +57,12 @@ bool inHand(const twin::World& world, const std::string& target) {
   return (p - world.X_WTcp().translation()).norm() <= reach;
 }
 
-PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& rec, const std::string& target,
-                        const Eigen::Isometry3d& X_VO) {
+PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& rec,
+                        const std::string& target, const Eigen::Isometry3d& X_VO) {
   using workflow::Failure;
   PickJudgement j;
-  j.detected = rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
+  j.detected =
+      rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
   const Eigen::Isometry3d X_WO_then = world.X_WV() * X_VO;  // the vehicle has not moved since
   j.grasped = inHand(world, target) &&
               world.objectPose(target).translation().z() > X_WO_then.translation().z() + 0.03;
@@ -70,27 +73,36 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
   return j;
 }
 
-PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec, const std::string& target,
-                          const twin::Surface& surface, const Eigen::Vector3d& spot_W, double tolerance_m) {
+PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec,
+                          const std::string& target, const twin::Surface& surface,
+                          const Eigen::Vector3d& spot_W, double tolerance_m) {
   PlaceJudgement j;
   const Eigen::Isometry3d X_WO = world.objectPose(target);
   const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
   double lowest = 1e9;
   for (int c = 0; c < 8; ++c)
-    lowest = std::min(lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
-                                                        (c & 4 ? 1 : -1) * half.z())).z());
+    lowest = std::min(
+        lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                        (c & 4 ? 1 : -1) * half.z()))
+                    .z());
   const Eigen::Vector3d p_S = surface.X_WS.inverse() * X_WO.translation();
   j.error_m = (X_WO.translation() - spot_W).head<2>().norm();
-  if (inHand(world, target)) j.detail = "still in the hand";
+  if (inHand(world, target))
+    j.detail = "still in the hand";
   else if (std::abs(lowest - surface.X_WS.translation().z()) > 0.02 ||
-           std::abs(p_S.x()) > surface.half_extent_m.x() || std::abs(p_S.y()) > surface.half_extent_m.y())
+           std::abs(p_S.x()) > surface.half_extent_m.x() ||
+           std::abs(p_S.y()) > surface.half_extent_m.y())
     j.detail = "not on " + surface.name;
-  else if (world.objectLinearVelocity(target).norm() > 0.02) j.detail = "not at rest";
-  else if (j.error_m > tolerance_m) j.detail = "on " + surface.name + " but " + std::to_string(j.error_m) + " m from the spot";
+  else if (world.objectLinearVelocity(target).norm() > 0.02)
+    j.detail = "not at rest";
+  else if (j.error_m > tolerance_m)
+    j.detail = "on " + surface.name + " but " + std::to_string(j.error_m) + " m from the spot";
   j.placed = j.detail.empty();
   if (j.placed) return j;  // there, whatever the stack thinks of its last step
-  if (rec.failure != workflow::Failure::kNone) j.failure = rec.failure, j.detail = rec.detail;
-  else j.failure = workflow::Failure::kExecute;
+  if (rec.failure != workflow::Failure::kNone)
+    j.failure = rec.failure, j.detail = rec.detail;
+  else
+    j.failure = workflow::Failure::kExecute;
   return j;
 }
 

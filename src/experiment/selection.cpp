@@ -23,18 +23,22 @@ void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
   const std::string& neighbour = names[0] == target ? names[1] : names[0];
   world.reset();
   const twin::Surface& table = nearestSurface(world);
-  const std::vector<Placement> pair = sideBySidePlacements(*run.scene, table, names[0], names[1], 0.0, 0.02, rng);
+  const std::vector<Placement> pair =
+      sideBySidePlacements(*run.scene, table, names[0], names[1], 0.0, 0.02, rng);
 
   // 2. Each mode from the same scene, with the same sensor noise, aim and planner seed.
-  const workflow::Selection modes[] = {workflow::Selection::kAutomatic, workflow::Selection::kManual};
+  const workflow::Selection modes[] = {workflow::Selection::kAutomatic,
+                                       workflow::Selection::kManual};
   for (int m = 0; m < 2; ++m) {
     world.reset();
     for (const auto& p : pair) world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
     settle(world, t);
     TrialRig rig(run, worker, trial_seed);
     VideoOfAttempt video(options, rig.robot, t, m, target + "_" + workflow::name(modes[m]));
-    const JudgedAttempt r = pickAndDrop(world, rig, target, wire::deriveSeed(trial_seed, 100), modes[m]);
-    if (options.dump_images) dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, r.record);
+    const JudgedAttempt r =
+        pickAndDrop(world, rig, target, wire::deriveSeed(trial_seed, 100), modes[m]);
+    if (options.dump_images)
+      dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, r.record);
     AttemptLine line = attemptLine(options, t, m, target, r.record, r.judgement);
     line.pair = PairPart{workflow::name(modes[m]), neighbour};
     line.manual = ManualPart{static_cast<int>(r.record.clusters), r.record.key_presses};

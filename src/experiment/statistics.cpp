@@ -15,7 +15,8 @@ double Rate::low() const {
   if (!trials) return 0;
   const double n = trials, p = value(), z2 = kZ * kZ;
   // Exactly 0 for no successes (rounding would leave a -0.0).
-  return std::max(0.0, (p + z2 / (2 * n) - kZ * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n))) / (1 + z2 / n));
+  return std::max(
+      0.0, (p + z2 / (2 * n) - kZ * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n))) / (1 + z2 / n));
 }
 
 double Rate::high() const {
@@ -47,7 +48,8 @@ Rates rates(const std::vector<AttemptLine>& attempts, const std::string& mode) {
   return r;
 }
 
-Rate failureRate(const std::vector<AttemptLine>& attempts, const std::string& mode, const std::string& failure) {
+Rate failureRate(const std::vector<AttemptLine>& attempts, const std::string& mode,
+                 const std::string& failure) {
   Rate r;
   for (const auto& a : attempts)
     if (a.mode() == mode) {

@@ -37,7 +37,8 @@ workflow::WorkflowParams stackParams(const twin::World& world, const RunContext&
 twin::World& Worker::load(const std::vector<std::string>& objects) {
   std::vector<twin::ObjectSpec> specs;
   for (const auto& spec : run_.catalogue.objects())
-    if (std::find(objects.begin(), objects.end(), spec.name) != objects.end()) specs.push_back(spec);
+    if (std::find(objects.begin(), objects.end(), spec.name) != objects.end())
+      specs.push_back(spec);
   renderer_.reset();  // one GL context per worker at a time
   world_.reset();
   std::lock_guard<std::mutex> lock(mutex_);  // MuJoCo's XML loader and GL loader: one at a time
@@ -48,8 +49,10 @@ twin::World& Worker::load(const std::vector<std::string>& objects) {
   return *world_;
 }
 
-TrialRig::TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_seed, std::optional<bool> sunlight)
-    : robot(worker.world(), worker.renderer(), rigOptions(trial_seed, sunlight), robotParams(run.options)),
+TrialRig::TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_seed,
+                   std::optional<bool> sunlight)
+    : robot(worker.world(), worker.renderer(), rigOptions(trial_seed, sunlight),
+            robotParams(run.options)),
       user(worker.world(), wire::deriveSeed(trial_seed, 1)),
       flow(robot, run.kinematics, stackParams(worker.world(), run), run.detector) {
   robot.setUser([this] { return user.press(robot.monitor()); });
@@ -61,18 +64,21 @@ std::uint64_t trialSeed(const ProtocolOptions& options, int trial) {
 
 void settle(twin::World& world, int trial) {
   if (!world.stepFor(1.0))
-    throw std::runtime_error("physics diverged while trial " + std::to_string(trial) + "'s objects settled");
+    throw std::runtime_error("physics diverged while trial " + std::to_string(trial) +
+                             "'s objects settled");
 }
 
-std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue, std::mt19937_64& rng) {
+std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
+                                       std::mt19937_64& rng) {
   std::vector<std::string> names;
   for (const auto& spec : catalogue.objects()) names.push_back(spec.name);
   std::shuffle(names.begin(), names.end(), rng);
   return names;
 }
 
-twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
-                         const ProtocolOptions& options, std::mt19937_64& rng, const std::string& carried,
+twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
+                         const Eigen::Vector3d& p_W, const ProtocolOptions& options,
+                         std::mt19937_64& rng, const std::string& carried,
                          const std::string& object) {
   std::normal_distribution<double> parking(0.0, 1.0);
   Eigen::Vector3d error;
@@ -86,8 +92,8 @@ twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const
 double roundedDriveTime_s(double duration_s) { return std::round(1e6 * duration_s) / 1e6; }
 double roundedLength_m(double path_m) { return std::round(1e4 * path_m) / 1e4; }
 
-JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target, std::uint64_t seed,
-                          workflow::Selection selection) {
+JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target,
+                          std::uint64_t seed, workflow::Selection selection) {
   rig.user.pointAt(target);
   const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
   JudgedAttempt judged;
@@ -104,15 +110,18 @@ NumberedAttempt automaticAttempt(const RunContext& run, Worker& worker, TrialRig
   twin::World& world = worker.world();
   VideoOfAttempt video(options, rig.robot, t, n, object);
   NumberedAttempt out;
-  out.judged = pickAndDrop(world, rig, object, wire::deriveSeed(trial_seed, 100 + n), workflow::Selection::kAutomatic);
-  if (options.dump_images) dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, out.judged.record);
+  out.judged = pickAndDrop(world, rig, object, wire::deriveSeed(trial_seed, 100 + n),
+                           workflow::Selection::kAutomatic);
+  if (options.dump_images)
+    dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, out.judged.record);
   out.line = attemptLine(options, t, n, object, out.judged.record, out.judged.judgement);
   out.line.retry = retry;
   return out;
 }
 
-AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt, const std::string& target,
-                        const workflow::AttemptRecord& record, const PickJudgement& judged) {
+AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt,
+                        const std::string& target, const workflow::AttemptRecord& record,
+                        const PickJudgement& judged) {
   AttemptLine line;
   line.protocol = options.protocol;
   line.seed = options.seed;

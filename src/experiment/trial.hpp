@@ -19,9 +19,9 @@
 #include "scooter/experiment/twin_robot.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/motion/kinematics.hpp"
+#include "scooter/twin/driver.hpp"
 #include "scooter/twin/expert_user.hpp"
 #include "scooter/twin/object_catalogue.hpp"
-#include "scooter/twin/driver.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
@@ -37,7 +37,7 @@ struct RunContext {
   std::shared_ptr<const twin::SceneModel> scene;
   const motion::Kinematics kinematics;
   std::shared_ptr<const grasping::GraspDetector> detector;  // null: ours
-  const workflow::WorkflowParams stack;                       // from the parameter file
+  const workflow::WorkflowParams stack;                     // from the parameter file
 };
 
 /// One worker's simulator for the trial it runs: the scene compiled with only that trial's
@@ -64,7 +64,8 @@ class Worker {
 /// stream from it, the stack's parameters with this robot's calibration.
 struct TrialRig {
   /// `sunlight`: the IR images' daylight (nullopt: the sensor rig's default, night).
-  TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_seed, std::optional<bool> sunlight = {});
+  TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_seed,
+           std::optional<bool> sunlight = {});
   TrialRig(const TrialRig&) = delete;
   TrialRig& operator=(const TrialRig&) = delete;
 
@@ -80,13 +81,15 @@ std::uint64_t trialSeed(const ProtocolOptions& options, int trial);
 void settle(twin::World& world, int trial);
 
 /// The catalogue's names, shuffled.
-std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue, std::mt19937_64& rng);
+std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
+                                       std::mt19937_64& rng);
 
 /// Where the user parks to reach p_W on `surface` (twin::reachParking), with the person's
 /// parking error drawn from the trial's generator, where they can also point at what they want
 /// (`object`, or the spot p_W; twin::reachParkingInSight). `carried`: the object in the hand.
-twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
-                         const ProtocolOptions& options, std::mt19937_64& rng, const std::string& carried = "",
+twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
+                         const Eigen::Vector3d& p_W, const ProtocolOptions& options,
+                         std::mt19937_64& rng, const std::string& carried = "",
                          const std::string& object = "");
 
 /// Times and lengths as the lines carry them: to the microsecond, to the 0.1 mm.
@@ -99,8 +102,8 @@ struct JudgedAttempt {
   workflow::AttemptRecord record;
   PickJudgement judgement;
 };
-JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target, std::uint64_t seed,
-                          workflow::Selection selection);
+JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target,
+                          std::uint64_t seed, workflow::Selection selection);
 
 /// 8.1's and 8.2's attempt number `n` at `object`: automatic selection, the planner seeded from
 /// the trial's seed and n, recorded with --video, its artifacts dumped with --dump-images; its
@@ -113,14 +116,16 @@ NumberedAttempt automaticAttempt(const RunContext& run, Worker& worker, TrialRig
                                  std::uint64_t trial_seed, const std::string& object, int retry);
 
 /// The line's fields every protocol writes: outcome, judge, stages with both clocks.
-AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt, const std::string& target,
-                        const workflow::AttemptRecord& record, const PickJudgement& judged);
+AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt,
+                        const std::string& target, const workflow::AttemptRecord& record,
+                        const PickJudgement& judged);
 
 /// --video: records the attempt it lives through (and what follows in its scope) to
 /// OUT/videos/t<trial>_a<attempt>_<what>.mp4 from the overview camera.
 class VideoOfAttempt {
  public:
-  VideoOfAttempt(const ProtocolOptions& options, TwinRobot& robot, int trial, int attempt, const std::string& what);
+  VideoOfAttempt(const ProtocolOptions& options, TwinRobot& robot, int trial, int attempt,
+                 const std::string& what);
   ~VideoOfAttempt();
   VideoOfAttempt(const VideoOfAttempt&) = delete;
   VideoOfAttempt& operator=(const VideoOfAttempt&) = delete;
@@ -132,8 +137,9 @@ class VideoOfAttempt {
 
 /// --dump-images: what the sensors, the stack and the user saw in one attempt, in
 /// OUT/images/t<trial>_a<attempt>_<what>/; the robot's recording is cleared for the next.
-void dumpAttempt(const ProtocolOptions& options, int trial, int attempt, const std::string& what, TwinRobot& robot,
-                 twin::Renderer& renderer, const twin::World& world, const workflow::AttemptRecord& record);
+void dumpAttempt(const ProtocolOptions& options, int trial, int attempt, const std::string& what,
+                 TwinRobot& robot, twin::Renderer& renderer, const twin::World& world,
+                 const workflow::AttemptRecord& record);
 
 // The protocols' trials, one file each. Each runs trial `t` on the worker's simulator and writes
 // its attempts to the sink as they finish.

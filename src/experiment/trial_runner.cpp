@@ -14,12 +14,14 @@
 
 namespace scooter::experiment {
 
-ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol, std::uint64_t seed, bool resume)
+ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol,
+                         std::uint64_t seed, bool resume)
     : file_(std::move(file)) {
   if (!std::filesystem::exists(file_)) return;
   if (!resume) {
     if (std::filesystem::file_size(file_) > 0)
-      throw std::invalid_argument(file_.string() + " exists: pass --resume to continue it, or another --out");
+      throw std::invalid_argument(file_.string() +
+                                  " exists: pass --resume to continue it, or another --out");
     return;
   }
   std::set<int> done;
@@ -33,13 +35,14 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
     if (!nlohmann::json::accept(text) && in.peek() == EOF) break;
     const AttemptLine line = parseLine(text, file_, number);
     if (line.protocol != protocol || line.seed != seed)
-      throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": a " + line.protocol +
-                               " run with seed " + std::to_string(line.seed) +
+      throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": a " +
+                               line.protocol + " run with seed " + std::to_string(line.seed) +
                                "; --resume continues only the same protocol and --seed");
     kept_[line.trial].push_back(text);
     if (line.trial_done) done.insert(line.trial);
   }
-  for (auto it = kept_.begin(); it != kept_.end();) it = done.count(it->first) ? std::next(it) : kept_.erase(it);
+  for (auto it = kept_.begin(); it != kept_.end();)
+    it = done.count(it->first) ? std::next(it) : kept_.erase(it);
 }
 
 void ResultsFile::start() const {
@@ -61,7 +64,8 @@ void ResultsFile::sortByTrialAndAttempt() const {
       lines.push_back({{line.trial, line.attempt}, text});
     }
   }
-  std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   const std::filesystem::path tmp = file_.string() + ".sorting";
   {
     std::ofstream out(tmp, std::ios::trunc);
@@ -70,29 +74,36 @@ void ResultsFile::sortByTrialAndAttempt() const {
   std::filesystem::rename(tmp, file_);
 }
 
-AttemptSink::AttemptSink(const std::filesystem::path& file, std::function<void(const std::string&)> progress,
-                         int expected_attempts, int expected_tasks)
-    : out_(file, std::ios::app), progress_(std::move(progress)), expected_(expected_attempts),
-      expected_tasks_(expected_tasks), started_(std::chrono::steady_clock::now()) {}
+AttemptSink::AttemptSink(const std::filesystem::path& file,
+                         std::function<void(const std::string&)> progress, int expected_attempts,
+                         int expected_tasks)
+    : out_(file, std::ios::app),
+      progress_(std::move(progress)),
+      expected_(expected_attempts),
+      expected_tasks_(expected_tasks),
+      started_(std::chrono::steady_clock::now()) {}
 
-void AttemptSink::write(const AttemptLine& line, const std::string& what, const char* success_word) {
+void AttemptSink::write(const AttemptLine& line, const std::string& what,
+                        const char* success_word) {
   std::lock_guard<std::mutex> lock(mutex_);
   out_ << formatLine(line) << '\n';
   out_.flush();
   ++summary_.attempts;
   summary_.detected += line.detection_success;
   summary_.grasped += line.grasp_success;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   // By tasks where the lines mark them (retries and moved neighbours make a task's attempts
   // vary), else by attempts.
   tasks_done_ += line.taskDone();
-  const double to_go = expected_tasks_ > 0 && tasks_done_ > 0
-                           ? elapsed / tasks_done_ * std::max(0, expected_tasks_ - tasks_done_)
-                           : elapsed / summary_.attempts * std::max(0, expected_ - summary_.attempts);
+  const double to_go =
+      expected_tasks_ > 0 && tasks_done_ > 0
+          ? elapsed / tasks_done_ * std::max(0, expected_tasks_ - tasks_done_)
+          : elapsed / summary_.attempts * std::max(0, expected_ - summary_.attempts);
   char text[320];
-  std::snprintf(text, sizeof text, "%-44s %-13s grasp SR %d/%d  %.0f s elapsed, ~%.0f s to go", what.c_str(),
-                line.grasp_success ? success_word : line.failure.c_str(), summary_.grasped, summary_.attempts,
-                elapsed, to_go);
+  std::snprintf(text, sizeof text, "%-44s %-13s grasp SR %d/%d  %.0f s elapsed, ~%.0f s to go",
+                what.c_str(), line.grasp_success ? success_word : line.failure.c_str(),
+                summary_.grasped, summary_.attempts, elapsed, to_go);
   progress_(text);
 }
 
@@ -101,7 +112,8 @@ ProtocolSummary AttemptSink::summary() const {
   return summary_;
 }
 
-void runTrials(const std::vector<int>& trials, int jobs, const std::function<void(int trial, int thread)>& run) {
+void runTrials(const std::vector<int>& trials, int jobs,
+               const std::function<void(int trial, int thread)>& run) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex error_mutex;
@@ -115,7 +127,8 @@ void runTrials(const std::vector<int>& trials, int jobs, const std::function<voi
       stop = true;
     }
   };
-  const int threads = std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, trials.size())));
+  const int threads =
+      std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(1, trials.size())));
   if (threads == 1) {
     work(0);
   } else {

@@ -28,15 +28,20 @@ void TwinRobot::showProjectorImage(const wire::ProjectorImage& image) {
   if (!params_.record || image.data.empty()) return;
   recording_.dsar = image;
   recording_.lit_scene =
-      twin::renderLitScene(renderer_, world_, twin::Renderer::overviewCamera(world_), image, 960, 540).rgb;
+      twin::renderLitScene(renderer_, world_, twin::Renderer::overviewCamera(world_), image, 960,
+                           540)
+          .rgb;
 }
 
 void TwinRobot::startVideo(const std::filesystem::path& path) {
   stopVideo();
   video_ = std::make_unique<interface::VideoWriter>(path, 960, 540, 10);
-  world_.setObserver([this] {
-    video_->add(renderer_.renderFree(world_, twin::Renderer::overviewCamera(world_), 960, 540).rgb);
-  }, 0.1);
+  world_.setObserver(
+      [this] {
+        video_->add(
+            renderer_.renderFree(world_, twin::Renderer::overviewCamera(world_), 960, 540).rgb);
+      },
+      0.1);
 }
 
 void TwinRobot::stopVideo() {
@@ -51,7 +56,8 @@ void TwinRobot::showMonitor(const wire::MonitorFrame& frame) {
   if (!frame.clusters.empty()) recording_.monitor_choice = frame;
 }
 
-workflow::WorkflowParams calibratedParams(const twin::World& world, workflow::WorkflowParams params) {
+workflow::WorkflowParams calibratedParams(const twin::World& world,
+                                          workflow::WorkflowParams params) {
   wire::CameraModel projector = twin::projectorModel(world);
   projector.intrinsics = interface::calibrateProjector(twin::measureOnWall(world, 2.0));
   params.projector = projector;

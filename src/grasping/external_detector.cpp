@@ -37,10 +37,11 @@ ExternalGraspDetector::ExternalGraspDetector(std::string command_template, doubl
 std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& full,
                                                  const perception::PointCloud& segment) const {
   static std::atomic<int> counter{0};
-  const fs::path dir = fs::temp_directory_path() /
-                       ("scooter-grasps-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  const fs::path dir = fs::temp_directory_path() / ("scooter-grasps-" + std::to_string(::getpid()) +
+                                                    "-" + std::to_string(counter++));
   fs::create_directories(dir);
-  const fs::path full_pcd = dir / "full.pcd", segment_pcd = dir / "segment.pcd", out = dir / "grasps.json";
+  const fs::path full_pcd = dir / "full.pcd", segment_pcd = dir / "segment.pcd",
+                 out = dir / "grasps.json";
   perception::savePcd(full_pcd, full);
   perception::savePcd(segment_pcd, segment);
   std::string command = replaceAll(command_, "{full}", quoted(full_pcd));
@@ -48,8 +49,8 @@ std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& f
   command = replaceAll(command, "{out}", quoted(out));
   // coreutils' timeout ends a hung detector; its output goes to a log beside the files.
   std::ostringstream shell;
-  shell << "timeout " << timeout_s_ << " sh -c " << quoted(command) << " > " << quoted(dir / "log.txt")
-        << " 2>&1";
+  shell << "timeout " << timeout_s_ << " sh -c " << quoted(command) << " > "
+        << quoted(dir / "log.txt") << " 2>&1";
   const int status = std::system(shell.str().c_str());
   auto fail = [&](const std::string& why) {
     std::ifstream log(dir / "log.txt");
@@ -60,9 +61,11 @@ std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& f
                              (tail.empty() ? "" : "; its output: " + tail));
   };
   if (status == -1) fail("could not be started");
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 124) fail("timed out after " + std::to_string(timeout_s_) + " s");
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 124)
+    fail("timed out after " + std::to_string(timeout_s_) + " s");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    fail("failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+    fail("failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+         ")");
   std::ifstream in(out);
   if (!in) fail("wrote no " + out.filename().string());
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

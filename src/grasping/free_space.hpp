@@ -31,7 +31,7 @@ class FreeSpace {
     wire::Intrinsics k;
     Eigen::Matrix3f R_SV;
     Eigen::Vector3f t_V;
-    cv::Mat far;  // the depth seen at each pixel, holes filled (0: nothing)
+    cv::Mat far;         // the depth seen at each pixel, holes filled (0: nothing)
     int u0, v0, u1, v1;  // the part of the image that is filled
     float fx, fy, cx, cy;
   };

@@ -42,8 +42,9 @@ ObjectPoints objectPoints(const perception::PointCloud& segment, int max_points)
 
 /// The full cloud within `reach` of the object's box (and the object), thinned to a voxel grid:
 /// what a hand holding any seed can touch. [lo, hi]: that box.
-Cloud::Ptr obstaclesNear(const perception::PointCloud& full, const std::vector<Eigen::Vector3f>& object,
-                         float reach, double voxel_m, Eigen::Vector3f* lo, Eigen::Vector3f* hi) {
+Cloud::Ptr obstaclesNear(const perception::PointCloud& full,
+                         const std::vector<Eigen::Vector3f>& object, float reach, double voxel_m,
+                         Eigen::Vector3f* lo, Eigen::Vector3f* hi) {
   *lo = Eigen::Vector3f::Constant(kInf), *hi = -*lo;
   for (const auto& p : object) {
     *lo = lo->cwiseMin(p);
@@ -68,8 +69,9 @@ Cloud::Ptr obstaclesNear(const perception::PointCloud& full, const std::vector<E
 }  // namespace
 
 OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const GraspScorer> scorer)
-    : params_(params), scorer_(scorer ? std::move(scorer)
-                                      : std::make_shared<AntipodalScorer>(params.friction, params.hidden_contact)) {
+    : params_(params),
+      scorer_(scorer ? std::move(scorer)
+                     : std::make_shared<AntipodalScorer>(params.friction, params.hidden_contact)) {
   auto positive = [](double v, const char* field) {
     wire::requirePositive(v, std::string("grasping.") + field);
   };
@@ -102,13 +104,14 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   // Everything a hand holding the seed between its fingers can touch: laterally the hand may sit
   // up to half an opening off the seed; along the approach the palm reaches a hand depth plus a
   // palm depth behind the fingertips, which are at most a hand depth past the seed.
-  const float reach = static_cast<float>(
-      std::sqrt(std::pow(h.max_opening_m + h.finger_width_m, 2) +
-                std::pow(h.hand_depth_m + h.palm_depth_m, 2) + std::pow(h.palm_height_m / 2, 2)));
+  const float reach = static_cast<float>(std::sqrt(std::pow(h.max_opening_m + h.finger_width_m, 2) +
+                                                   std::pow(h.hand_depth_m + h.palm_depth_m, 2) +
+                                                   std::pow(h.palm_height_m / 2, 2)));
 
   // 1. The full cloud near the segment, thinned, for collision checks; what the sensors saw free.
   Eigen::Vector3f lo, hi;
-  const Cloud::Ptr obstacles = obstaclesNear(full, points.all, reach, params_.collision_voxel_m, &lo, &hi);
+  const Cloud::Ptr obstacles =
+      obstaclesNear(full, points.all, reach, params_.collision_voxel_m, &lo, &hi);
   pcl::KdTreeFLANN<pcl::PointXYZ> obstacle_tree(false);
   obstacle_tree.setInputCloud(obstacles);
   const FreeSpace free_space(full, params_.occlusion_margin_m, lo, hi);
@@ -116,7 +119,8 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
 
   // 2. Normals and a kd-tree of the segment.
   const Cloud::Ptr object_pcl = toPcl(object);
-  const std::vector<Eigen::Vector3f> n = normals(points.thinned, object_pcl, toPcl(points.all), params_);
+  const std::vector<Eigen::Vector3f> n =
+      normals(points.thinned, object_pcl, toPcl(points.all), params_);
   pcl::KdTreeFLANN<pcl::PointXYZ> object_tree(false);
   object_tree.setInputCloud(object_pcl);
 
@@ -127,13 +131,15 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   std::shuffle(order.begin(), order.end(), rng);
   order.resize(std::min<size_t>(order.size(), params_.seeds));
 
-  const float fz = static_cast<float>(h.finger_height_m / 2), pz = static_cast<float>(h.palm_height_m / 2);
+  const float fz = static_cast<float>(h.finger_height_m / 2),
+              pz = static_cast<float>(h.palm_height_m / 2);
   std::vector<int> idx;
   std::vector<float> d2;
   for (int s : order) {
     const Eigen::Vector3f seed = object[s];
     // 4. Local frame: the curvature axis is the direction the neighbours' normals vary least.
-    if (object_tree.radiusSearch(object_pcl->points[s], params_.normal_radius_m, idx, d2) < 5) continue;
+    if (object_tree.radiusSearch(object_pcl->points[s], params_.normal_radius_m, idx, d2) < 5)
+      continue;
     const std::optional<LocalFrame> frame = localFrame(n, idx);
     if (!frame) continue;
 
@@ -156,12 +162,13 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
     // 5.-8. The hand at each rotation about the curvature axis and each lateral step.
     for (int k = 0; k < params_.orientations; ++k) {
       const float theta = static_cast<float>(-M_PI / 2 + M_PI * k / params_.orientations);
-      const Eigen::Vector3f approach = -(std::cos(theta) * frame->normal + std::sin(theta) * frame->binormal);
+      const Eigen::Vector3f approach =
+          -(std::cos(theta) * frame->normal + std::sin(theta) * frame->binormal);
       const Eigen::Vector3f closing = frame->axis.cross(approach);
       Eigen::Matrix3f R_VH;
       R_VH << approach, closing, frame->axis;
-      const HandSearch search(params_, free_space, occlusion, seed, R_VH, obstacle_local, object_local,
-                              object_normals);
+      const HandSearch search(params_, free_space, occlusion, seed, R_VH, obstacle_local,
+                              object_local, object_normals);
       for (int l = 0; l < params_.lateral_steps; ++l)
         if (std::optional<Candidate> candidate = search.at(l)) out.push_back(std::move(*candidate));
     }
@@ -186,7 +193,8 @@ std::vector<Grasp> OurGraspDetector::detect(const perception::PointCloud& full,
     const Candidate& c = cands[i];
     bool duplicate = false;
     for (const auto& g : grasps) {
-      if ((g.X_VG.translation() - c.X_VG.translation()).norm() > params_.dedupe_distance_m) continue;
+      if ((g.X_VG.translation() - c.X_VG.translation()).norm() > params_.dedupe_distance_m)
+        continue;
       const Eigen::Matrix3d& a = g.X_VG.linear();
       const Eigen::Matrix3d& b = c.X_VG.linear();
       // The hand is symmetric about its approach: axis and -axis are the same grasp.
@@ -202,7 +210,8 @@ std::vector<Grasp> OurGraspDetector::detect(const perception::PointCloud& full,
     g.score = score;
     for (const auto& p : c.closing_points_G)
       g.closing_points_V.push_back((c.X_VG * p.cast<double>()).cast<float>());
-    g.bottom_V = c.X_VG * Eigen::Vector3d(params_.hand.pad_center_m - params_.hand.hand_depth_m, 0, 0);
+    g.bottom_V =
+        c.X_VG * Eigen::Vector3d(params_.hand.pad_center_m - params_.hand.hand_depth_m, 0, 0);
     grasps.push_back(std::move(g));
     if (static_cast<int>(grasps.size()) >= params_.max_grasps) break;
   }

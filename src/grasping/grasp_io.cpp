@@ -16,7 +16,8 @@ Eigen::Vector3d readVec(const nlohmann::json& g, const char* field, const std::s
     throw std::runtime_error(where + "." + field + " must be a list of 3 numbers");
   Eigen::Vector3d v;
   for (int i = 0; i < 3; ++i) {
-    if (!g[field][i].is_number()) throw std::runtime_error(where + "." + field + " must hold numbers");
+    if (!g[field][i].is_number())
+      throw std::runtime_error(where + "." + field + " must hold numbers");
     v[i] = g[field][i].get<double>();
   }
   if (!v.allFinite()) throw std::runtime_error(where + "." + field + " must be finite");
@@ -28,9 +29,13 @@ Eigen::Vector3d readVec(const nlohmann::json& g, const char* field, const std::s
 std::string toJson(const std::vector<Grasp>& grasps, const std::string& frame) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& g : grasps)
-    list.push_back({{"position", vec(g.position())}, {"approach", vec(g.approach())},
-                    {"closing", vec(g.closing())}, {"axis", vec(g.handAxis())},
-                    {"width_m", g.width_m}, {"score", g.score}, {"bottom", vec(g.bottom_V)},
+    list.push_back({{"position", vec(g.position())},
+                    {"approach", vec(g.approach())},
+                    {"closing", vec(g.closing())},
+                    {"axis", vec(g.handAxis())},
+                    {"width_m", g.width_m},
+                    {"score", g.score},
+                    {"bottom", vec(g.bottom_V)},
                     {"closing_points", g.closing_points_V.size()}});
   return nlohmann::json{{"frame", frame}, {"grasps", list}}.dump(2);
 }
@@ -65,10 +70,12 @@ std::vector<Grasp> fromJson(const std::string& text, const std::string& source) 
       throw std::runtime_error(where + ".width_m must be a number");
     grasp.width_m = g["width_m"].get<double>();
     if (!(grasp.width_m >= 0 && grasp.width_m <= 0.2))
-      throw std::runtime_error(where + ".width_m = " + std::to_string(grasp.width_m) + "; must be in [0, 0.2]");
+      throw std::runtime_error(where + ".width_m = " + std::to_string(grasp.width_m) +
+                               "; must be in [0, 0.2]");
     grasp.score = g.contains("score") && g["score"].is_number() ? g["score"].get<double>() : 0.0;
     if (!(grasp.score >= 0 && grasp.score <= 1))
-      throw std::runtime_error(where + ".score = " + std::to_string(grasp.score) + "; must be in [0, 1]");
+      throw std::runtime_error(where + ".score = " + std::to_string(grasp.score) +
+                               "; must be in [0, 1]");
     grasp.bottom_V = g.contains("bottom") ? readVec(g, "bottom", where) : grasp.position();
     grasps.push_back(grasp);
   }

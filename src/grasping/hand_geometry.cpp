@@ -15,7 +15,8 @@ struct HandBox {
 
 /// The hand's three boxes in the tcp frame, fingers open at `opening`.
 std::array<HandBox, 3> handBoxes(const HandGeometry& h, double opening, float tol) {
-  const float tip = static_cast<float>(h.pad_center_m), base = static_cast<float>(h.pad_center_m - h.hand_depth_m);
+  const float tip = static_cast<float>(h.pad_center_m),
+              base = static_cast<float>(h.pad_center_m - h.hand_depth_m);
   const float half = static_cast<float>(opening / 2), fw = static_cast<float>(h.finger_width_m);
   const float fz = static_cast<float>(h.finger_height_m / 2);
   const float py = std::max(static_cast<float>(h.palm_width_m / 2), half + fw);

@@ -11,7 +11,8 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 HandSearch::HandSearch(const DetectorParams& params, const FreeSpace& free_space, bool occlusion,
                        const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
-                       const std::vector<Eigen::Vector3f>& obstacles, const std::vector<Eigen::Vector3f>& object,
+                       const std::vector<Eigen::Vector3f>& obstacles,
+                       const std::vector<Eigen::Vector3f>& object,
                        const std::vector<Eigen::Vector3f>& object_normals)
     : params_(params),
       free_space_(free_space),
@@ -56,7 +57,8 @@ float HandSearch::deepest(float c, float* start) const {
   *start = rangeMin(finger_min_, c - half_open_ - fw_, c + half_open_ + fw_);
   const float finger_limit = std::min(rangeMin(finger_min_, c - half_open_ - fw_, c - half_open_),
                                       rangeMin(finger_min_, c + half_open_, c + half_open_ + fw_));
-  const float palm_limit = rangeMin(palm_min_, c - py_, c + py_) + hd_;  // palm front: hd behind the tips
+  const float palm_limit =
+      rangeMin(palm_min_, c - py_, c + py_) + hd_;  // palm front: hd behind the tips
   return std::min(finger_limit, palm_limit) - 1e-4f;
 }
 

@@ -20,7 +20,8 @@ class HandSearch {
   /// to it (V axes), `object_normals` the latter's normals; `occlusion`: reason with `free_space`.
   HandSearch(const DetectorParams& params, const FreeSpace& free_space, bool occlusion,
              const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
-             const std::vector<Eigen::Vector3f>& obstacles, const std::vector<Eigen::Vector3f>& object,
+             const std::vector<Eigen::Vector3f>& obstacles,
+             const std::vector<Eigen::Vector3f>& object,
              const std::vector<Eigen::Vector3f>& object_normals);
 
   /// The candidate with the hand at lateral step `l` (of params.lateral_steps across the
@@ -53,7 +54,7 @@ class HandSearch {
   const Eigen::Vector3f seed_;
   const Eigen::Matrix3f R_VH_, R_HV_;
   const float half_open_, fw_, fz_, hd_, tip_ahead_, py_;
-  std::vector<Eigen::Vector3f> object_H_;             // the object's points, hand axes
+  std::vector<Eigen::Vector3f> object_H_;               // the object's points, hand axes
   const std::vector<Eigen::Vector3f>& object_normals_;  // their normals, V axes
   float y_extent_;
   int bins_;

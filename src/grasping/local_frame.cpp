@@ -39,8 +39,8 @@ std::vector<Eigen::Vector3f> normals(const perception::PointCloud& segment, Clou
       toward = p - centroid;
     } else {
       const size_t s = segment.sensor.empty() ? 0 : segment.sensor[i];
-      const Eigen::Vector3f view = s < segment.viewpoints_V.size() ? segment.viewpoints_V[s]
-                                                                   : Eigen::Vector3f::Zero();
+      const Eigen::Vector3f view =
+          s < segment.viewpoints_V.size() ? segment.viewpoints_V[s] : Eigen::Vector3f::Zero();
       toward = view - p;
     }
     n[i] = v.dot(toward) < 0 ? -v : v;
@@ -48,7 +48,8 @@ std::vector<Eigen::Vector3f> normals(const perception::PointCloud& segment, Clou
   return n;
 }
 
-std::optional<LocalFrame> localFrame(const std::vector<Eigen::Vector3f>& n, const std::vector<int>& neighbours) {
+std::optional<LocalFrame> localFrame(const std::vector<Eigen::Vector3f>& n,
+                                     const std::vector<int>& neighbours) {
   Eigen::Matrix3f M = Eigen::Matrix3f::Zero();
   Eigen::Vector3f mean_normal = Eigen::Vector3f::Zero();
   for (int j : neighbours) {

@@ -30,6 +30,7 @@ struct LocalFrame {
   Eigen::Vector3f axis, normal, binormal;
 };
 /// From the neighbours' normals (indices into `n`); nothing when they cancel out.
-std::optional<LocalFrame> localFrame(const std::vector<Eigen::Vector3f>& n, const std::vector<int>& neighbours);
+std::optional<LocalFrame> localFrame(const std::vector<Eigen::Vector3f>& n,
+                                     const std::vector<int>& neighbours);
 
 }  // namespace scooter::grasping

@@ -16,7 +16,8 @@ DetectorParams loadDetectorParams(const std::filesystem::path& path) {
   using yaml::field;
   std::string normals = "toward_viewpoint";
   yaml::apply(path, section, "grasping",
-              {{"hand", [&](const YAML::Node& n) {
+              {{"hand",
+                [&](const YAML::Node& n) {
                   auto& h = p.hand;
                   yaml::apply(path, n, "grasping.hand",
                               {{"max_opening_m", field(&h.max_opening_m)},
@@ -48,10 +49,12 @@ DetectorParams loadDetectorParams(const std::filesystem::path& path) {
                {"dedupe_angle_deg", field(&p.dedupe_angle_deg)},
                {"max_grasps", field(&p.max_grasps)},
                {"normals", field(&normals)}});
-  if (normals == "outward_from_centroid") p.normals = DetectorParams::Normals::kOutwardFromCentroid;
+  if (normals == "outward_from_centroid")
+    p.normals = DetectorParams::Normals::kOutwardFromCentroid;
   else if (normals != "toward_viewpoint")
-    yaml::failAt(path, section["normals"], "grasping.normals = '" + normals +
-                                               "'; must be toward_viewpoint or outward_from_centroid");
+    yaml::failAt(
+        path, section["normals"],
+        "grasping.normals = '" + normals + "'; must be toward_viewpoint or outward_from_centroid");
   try {
     OurGraspDetector check(p);  // the rules live in the detector's constructor
   } catch (const std::invalid_argument& e) {

@@ -23,12 +23,14 @@ void write(const std::filesystem::path& path, const cv::Mat& mat) {
 }  // namespace
 
 void writePng(const std::filesystem::path& path, const wire::GrayImage& image) {
-  cv::Mat mat(image.height_px, image.width_px, CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
+  cv::Mat mat(image.height_px, image.width_px, CV_8UC1,
+              const_cast<std::uint8_t*>(image.data.data()));
   write(path, mat);
 }
 
 void writePng(const std::filesystem::path& path, const wire::RgbImage& image) {
-  cv::Mat rgb(image.height_px, image.width_px, CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
+  cv::Mat rgb(image.height_px, image.width_px, CV_8UC3,
+              const_cast<std::uint8_t*>(image.data.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   write(path, bgr);

@@ -53,7 +53,8 @@ wire::RgbImage drawMonitor(const wire::MonitorFrame& frame, const perception::Po
   wire::validate(k, "monitor viewpoint");
   cv::Mat image(k.height_px, k.width_px, CV_8UC3, cv::Scalar(30, 30, 30));
   // The cloud: nearest point per pixel, grey by height (0.3 m dark .. 1.3 m light).
-  std::vector<float> nearest(static_cast<std::size_t>(k.width_px) * k.height_px, std::numeric_limits<float>::infinity());
+  std::vector<float> nearest(static_cast<std::size_t>(k.width_px) * k.height_px,
+                             std::numeric_limits<float>::infinity());
   const Eigen::Isometry3d X_SV = viewpoint.X_VS.inverse();
   for (const auto& p : cloud.points_V) {
     if (!p.allFinite()) continue;
@@ -80,15 +81,17 @@ wire::RgbImage drawMonitor(const wire::MonitorFrame& frame, const perception::Po
     }
     if (current)
       if (const auto label = pixel(viewpoint, g.X_V_tcp * Eigen::Vector3d(0, 0, -0.16)))
-        cv::putText(image, std::to_string(i + 1) + "/" + std::to_string(n), *label + cv::Point(6, 0),
-                    cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2, cv::LINE_AA);
+        cv::putText(image, std::to_string(i + 1) + "/" + std::to_string(n),
+                    *label + cv::Point(6, 0), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2,
+                    cv::LINE_AA);
   }
   if (frame.laser_V)
-    if (const auto p = pixel(viewpoint, *frame.laser_V)) cv::circle(image, *p, 7, cv::Scalar(40, 40, 255), 2, cv::LINE_AA);
+    if (const auto p = pixel(viewpoint, *frame.laser_V))
+      cv::circle(image, *p, 7, cv::Scalar(40, 40, 255), 2, cv::LINE_AA);
   // The status line.
   cv::rectangle(image, cv::Rect(0, 0, k.width_px, 30), cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(image, frame.status, cv::Point(10, 21), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
-              cv::LINE_AA);
+  cv::putText(image, frame.status, cv::Point(10, 21), cv::FONT_HERSHEY_SIMPLEX, 0.6,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   wire::RgbImage out;
   out.width_px = k.width_px;
   out.height_px = k.height_px;

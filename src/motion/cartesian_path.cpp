@@ -12,9 +12,11 @@ PathResult MotionPlanner::planCartesian(const wire::ArmVector& q_from, const Eig
   PathResult r;
   const Eigen::Isometry3d from = ik_.forward(q_from);
   const double angle = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
-  const int n = std::max({1, static_cast<int>(std::ceil((to.translation() - from.translation()).norm() /
-                                                        params_.cartesian_step_m)),
-                          static_cast<int>(std::ceil(angle / 0.05))});
+  const int n =
+      std::max({1,
+                static_cast<int>(std::ceil((to.translation() - from.translation()).norm() /
+                                           params_.cartesian_step_m)),
+                static_cast<int>(std::ceil(angle / 0.05))});
   const Eigen::Quaterniond qa(from.linear()), qb(to.linear());
   r.path = {q_from};
   for (int k = 1; k <= n; ++k) {
@@ -26,7 +28,8 @@ PathResult MotionPlanner::planCartesian(const wire::ArmVector& q_from, const Eig
     if (solutions.empty() ||
         (solutions.front() - r.path.back()).cwiseAbs().maxCoeff() > params_.max_joint_step_rad) {
       r.failure = PlanFailure::kNoIk;
-      r.detail = "no continuous IK along the line at " + std::to_string(static_cast<int>(100 * s)) + "%";
+      r.detail =
+          "no continuous IK along the line at " + std::to_string(static_cast<int>(100 * s)) + "%";
       return r;
     }
     if (const auto hit = firstCollision(r.path.back(), solutions.front(), opening)) {

@@ -23,11 +23,21 @@ namespace scooter::motion {
 namespace {
 
 // The arm's links from the base out; shapes on other links belong to the vehicle.
-const std::array<std::string, 10> kArmLinks = {"base_link",   "shoulder_link", "upper_arm_link",
-                                               "forearm_link", "wrist_1_link", "wrist_2_link",
-                                               "wrist_3_link", "gripper_base", "finger_left",
-                                               "finger_right"};
-enum Link { kBase, kShoulder, kUpperArm, kForearm, kWrist1, kWrist2, kWrist3, kGripper, kFingerL, kFingerR };
+const std::array<std::string, 10> kArmLinks = {
+    "base_link",    "shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link",
+    "wrist_2_link", "wrist_3_link",  "gripper_base",   "finger_left",  "finger_right"};
+enum Link {
+  kBase,
+  kShoulder,
+  kUpperArm,
+  kForearm,
+  kWrist1,
+  kWrist2,
+  kWrist3,
+  kGripper,
+  kFingerL,
+  kFingerR
+};
 
 /// Link pairs that can touch without being neighbours in the chain.
 std::vector<std::pair<int, int>> selfPairs() {
@@ -60,7 +70,8 @@ struct Shape {
       case CollisionShape::Type::kBox:
         return (q.cwiseAbs().array() <= (0.5 * spec.size).array() + pad).all();
       case CollisionShape::Type::kCylinder:
-        return std::hypot(q.x(), q.y()) <= spec.size[0] + pad && std::abs(q.z()) <= 0.5 * spec.size[1] + pad;
+        return std::hypot(q.x(), q.y()) <= spec.size[0] + pad &&
+               std::abs(q.z()) <= 0.5 * spec.size[1] + pad;
       case CollisionShape::Type::kSphere:
         return q.norm() <= spec.size[0] + pad;
     }
@@ -169,7 +180,8 @@ struct CollisionWorld::Impl {
       const int index = static_cast<int>(shapes.size());
       if (s.arm_link < 0) {
         // The vehicle's shapes do not move: in the root frame once.
-        s.object->setTransform(toFcl(kinematics.linkPose(spec.link, wire::ArmVector::Zero()) * spec.X_LS));
+        s.object->setTransform(
+            toFcl(kinematics.linkPose(spec.link, wire::ArmVector::Zero()) * spec.X_LS));
         s.object->computeAABB();
         vehicle.push_back(index);
       } else {
@@ -207,10 +219,13 @@ struct CollisionWorld::Impl {
       }
   }
 
-  /// Whether p lies within pad of the robot's shapes (the arm at link poses X, the scooter, its user).
-  bool onRobot(const std::array<Eigen::Isometry3d, 10>& X, const Eigen::Vector3d& p, double pad) const {
+  /// Whether p lies within pad of the robot's shapes (the arm at link poses X, the scooter, its
+  /// user).
+  bool onRobot(const std::array<Eigen::Isometry3d, 10>& X, const Eigen::Vector3d& p,
+               double pad) const {
     for (const auto& s : shapes)
-      if (s.contains(s.arm_link < 0 ? Eigen::Isometry3d::Identity() : X[s.arm_link], p, pad)) return true;
+      if (s.contains(s.arm_link < 0 ? Eigen::Isometry3d::Identity() : X[s.arm_link], p, pad))
+        return true;
     return false;
   }
 
@@ -221,8 +236,10 @@ struct CollisionWorld::Impl {
       for (const auto& j : chains[l]) {
         T = T * j.X_PJ;
         const double value = j.arm_joint >= 0 ? q[j.arm_joint] : opening;
-        if (j.type == Kinematics::Joint::Type::kRevolute) T.rotate(Eigen::AngleAxisd(value, j.axis));
-        else if (j.type == Kinematics::Joint::Type::kPrismatic) T.translate(value * j.axis);
+        if (j.type == Kinematics::Joint::Type::kRevolute)
+          T.rotate(Eigen::AngleAxisd(value, j.axis));
+        else if (j.type == Kinematics::Joint::Type::kPrismatic)
+          T.translate(value * j.axis);
       }
       X[l] = T;
     }
@@ -240,11 +257,13 @@ struct CollisionWorld::Impl {
 
 CollisionWorld::CollisionWorld(const Kinematics& k, CollisionWorldParams params) {
   wire::requireInRange(params.voxel_m, 1e-3, 0.2, "motion.collision.voxel_m");
-  wire::requireInRange(params.self_filter_padding_m, 0, 0.2, "motion.collision.self_filter_padding_m");
+  wire::requireInRange(params.self_filter_padding_m, 0, 0.2,
+                       "motion.collision.self_filter_padding_m");
   wire::requireInRange(params.target_padding_m, 0, 0.2, "motion.collision.target_padding_m");
-  wire::requireInRange(params.held_padding_m, 0, std::max(0.0, params.target_padding_m - params.voxel_m / 2),
-                       "motion.collision.held_padding_m (at most target_padding_m - voxel_m / 2: the held box must "
-                       "not meet the cloud kept round its own object)");
+  wire::requireInRange(
+      params.held_padding_m, 0, std::max(0.0, params.target_padding_m - params.voxel_m / 2),
+      "motion.collision.held_padding_m (at most target_padding_m - voxel_m / 2: the held box must "
+      "not meet the cloud kept round its own object)");
   wire::requireInRange(params.min_height_m, 0, 1, "motion.collision.min_height_m");
   wire::requireInRange(params.held_max_tilt_deg, 0, 180, "motion.collision.held_max_tilt_deg");
   impl_ = std::make_unique<Impl>(k, params);
@@ -255,14 +274,16 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 void CollisionWorld::setTarget(const OrientedBox& target) { impl_->target = target; }
 
-bool CollisionWorld::onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q, double padding_m) const {
+bool CollisionWorld::onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q,
+                             double padding_m) const {
   return impl_->onRobot(impl_->linkPoses(q, kinematics().maxFingerOpening_m()), p_V, padding_m);
 }
 
-std::function<bool(const Eigen::Vector3d&, double)> CollisionWorld::onRobotAt(const wire::ArmVector& q) const {
-  return [w = impl_.get(), X = impl_->linkPoses(q, kinematics().maxFingerOpening_m())](const Eigen::Vector3d& p_V, double padding_m) {
-    return w->onRobot(X, p_V, padding_m);
-  };
+std::function<bool(const Eigen::Vector3d&, double)> CollisionWorld::onRobotAt(
+    const wire::ArmVector& q) const {
+  return
+      [w = impl_.get(), X = impl_->linkPoses(q, kinematics().maxFingerOpening_m())](
+          const Eigen::Vector3d& p_V, double padding_m) { return w->onRobot(X, p_V, padding_m); };
 }
 
 void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now) {
@@ -276,7 +297,8 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
     if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
     octomap::OcTreeKey key;
     if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
-    const std::uint64_t packed = (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
+    const std::uint64_t packed =
+        (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
     if (!seen.insert(packed).second) continue;
     // The voxel's centre stands for all its points.
     const octomap::point3d c = octree->keyToCoord(key);
@@ -284,7 +306,8 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
     if (w.onRobot(X, p, pad)) continue;
     if (w.target) {
       const Eigen::Vector3d q = w.target->X_VB.inverse() * p;
-      if ((q.cwiseAbs().array() <= w.target->half_extents.array() + w.params.target_padding_m).all())
+      if ((q.cwiseAbs().array() <= w.target->half_extents.array() + w.params.target_padding_m)
+              .all())
         continue;
     }
     octree->updateNode(key, true, true);
@@ -302,16 +325,28 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
     }
   if (!centres.empty()) {
     coarse.origin = lo.array() - w.params.voxel_m;
-    coarse.size = (((hi - coarse.origin).array() + w.params.voxel_m) / coarse.cell).ceil().cast<int>().max(1).matrix();
+    coarse.size = (((hi - coarse.origin).array() + w.params.voxel_m) / coarse.cell)
+                      .ceil()
+                      .cast<int>()
+                      .max(1)
+                      .matrix();
     coarse.occupied.assign(static_cast<std::size_t>(coarse.size.prod()), 0);
     const double half = 0.5 * w.params.voxel_m;
     for (const auto& c : centres)  // each voxel marks every cell its cube touches
       for (int dx : {-1, 1})
         for (int dy : {-1, 1})
           for (int dz : {-1, 1}) {
-            const Eigen::Vector3i k = ((c + half * Eigen::Vector3d(dx, dy, dz) - coarse.origin) / coarse.cell)
-                                          .array().floor().cast<int>().max(0).min(coarse.size.array() - 1).matrix();
-            coarse.occupied[(static_cast<std::size_t>(k.x()) * coarse.size.y() + k.y()) * coarse.size.z() + k.z()] = 1;
+            const Eigen::Vector3i k =
+                ((c + half * Eigen::Vector3d(dx, dy, dz) - coarse.origin) / coarse.cell)
+                    .array()
+                    .floor()
+                    .cast<int>()
+                    .max(0)
+                    .min(coarse.size.array() - 1)
+                    .matrix();
+            coarse.occupied[(static_cast<std::size_t>(k.x()) * coarse.size.y() + k.y()) *
+                                coarse.size.z() +
+                            k.z()] = 1;
           }
   }
   w.coarse = std::move(coarse);
@@ -332,26 +367,30 @@ void CollisionWorld::attachTarget(const wire::ArmVector& q, bool upright) {
   X_VB.translation().z() += pad / 2;
   w.X_tcp_held = X_V_tcp.inverse() * X_VB;
   const Eigen::Vector3d size = 2 * w.target->half_extents + Eigen::Vector3d(2 * pad, 2 * pad, pad);
-  w.held = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
+  w.held = std::make_unique<fcl::CollisionObjectd>(
+      std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
 }
 
 void CollisionWorld::detachTarget() { impl_->held.reset(); }
 bool CollisionWorld::holding() const { return impl_->held != nullptr; }
 
-std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q, double opening) const {
+std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
+                                                       double opening) const {
   const Impl& w = *impl_;
   ++w.checks;
   const auto X = w.linkPoses(q, opening);
   // Held upright: the object's vertical axis within the limit (before any geometry).
   if (w.held && w.held_upright &&
-      (X[kGripper] * w.X_gripper_tcp * w.X_tcp_held).linear()(2, 2) < std::cos(w.params.held_max_tilt_deg * M_PI / 180))
+      (X[kGripper] * w.X_gripper_tcp * w.X_tcp_held).linear()(2, 2) <
+          std::cos(w.params.held_max_tilt_deg * M_PI / 180))
     return CollisionPair{"target", "tilted"};
   w.place(X);
   // Self: the pairs that can meet.
   for (const auto& [a, b] : w.self_pairs)
     for (int i : w.by_link[a])
       for (int j : w.by_link[b])
-        if (touch(*w.shapes[i].object, *w.shapes[j].object)) return CollisionPair{kArmLinks[a], kArmLinks[b]};
+        if (touch(*w.shapes[i].object, *w.shapes[j].object))
+          return CollisionPair{kArmLinks[a], kArmLinks[b]};
   // The scooter's body and the floor (the base sits on its pedestal).
   for (size_t l = kShoulder; l < kArmLinks.size(); ++l)
     for (int i : w.by_link[l]) {
@@ -368,7 +407,8 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
     w.held->setTransform(toFcl(X[kGripper] * w.X_gripper_tcp * w.X_tcp_held));
     w.held->computeAABB();
     for (int v : w.vehicle)
-      if (touch(*w.held, *w.shapes[v].object)) return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.name};
+      if (touch(*w.held, *w.shapes[v].object))
+        return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.name};
     if (touch(*w.held, *w.floor)) return CollisionPair{"target", "floor"};
     if (w.octree_object && w.coarse.any(w.held->getAABB()) && touch(*w.held, *w.octree_object))
       return CollisionPair{"target", "octree"};

@@ -25,27 +25,33 @@ double widthFactor(double w, const SelectionParams& p) {
   return 1 - std::max(0.0, p.width_window_m - to_limit) / p.width_window_m;
 }
 
-double jointFactor(const wire::ArmVector& q_now, const wire::ArmVector& q_grasp, const SelectionParams& p) {
+double jointFactor(const wire::ArmVector& q_now, const wire::ArmVector& q_grasp,
+                   const SelectionParams& p) {
   return std::max(0.0, 1 - (q_now - q_grasp).norm() / p.joint_range_rad);
 }
 
-double approachFactor(const Eigen::Vector3d& a, const Eigen::Vector3d& x, const SelectionParams& p) {
+double approachFactor(const Eigen::Vector3d& a, const Eigen::Vector3d& x,
+                      const SelectionParams& p) {
   return std::abs(x.z()) > p.side_axis_z ? 0.5 + 0.5 * std::abs(a.y()) : 1.0;
 }
 
-double surfaceFactor(const Eigen::Vector3d& b, const perception::PointCloud& sample, const SelectionParams& p) {
+double surfaceFactor(const Eigen::Vector3d& b, const perception::PointCloud& sample,
+                     const SelectionParams& p) {
   double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& q : sample.points_V) nearest = std::min(nearest, (q.cast<double>() - b).squaredNorm());
+  for (const auto& q : sample.points_V)
+    nearest = std::min(nearest, (q.cast<double>() - b).squaredNorm());
   return 1 - std::min(p.gripper_length_m, std::sqrt(nearest)) / p.gripper_length_m;
 }
 
-double laserFactor(const Eigen::Vector3d& b, const Eigen::Vector3d& laser, const SelectionParams& p) {
+double laserFactor(const Eigen::Vector3d& b, const Eigen::Vector3d& laser,
+                   const SelectionParams& p) {
   return std::exp(-p.laser_gain * std::max(0.0, (laser - b).norm() - p.laser_threshold_m));
 }
 
-std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& grasps, const Ur5Ik& ik,
-                                         const CollisionWorld& world, const wire::ArmVector& q_now,
-                                         const SelectionParams& p, std::vector<RejectedGrasp>* rejected) {
+std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& grasps,
+                                         const Ur5Ik& ik, const CollisionWorld& world,
+                                         const wire::ArmVector& q_now, const SelectionParams& p,
+                                         std::vector<RejectedGrasp>* rejected) {
   std::vector<ReachableGrasp> out;
   const double open = world.kinematics().maxFingerOpening_m();
   for (std::size_t i = 0; i < grasps.size(); ++i) {
@@ -53,7 +59,8 @@ std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& gra
     std::string reason = "no IK";
     for (int flip = 0; flip < 2; ++flip) {
       grasping::Grasp g = grasps[i];
-      if (flip) g.X_VG.linear().col(1) *= -1, g.X_VG.linear().col(2) *= -1;  // turned about the approach
+      if (flip)
+        g.X_VG.linear().col(1) *= -1, g.X_VG.linear().col(2) *= -1;  // turned about the approach
       for (const auto& q_grasp : ik.solveNear(tcpPose(g), q_now)) {
         if (best && (q_grasp - q_now).norm() >= (best->q_grasp - q_now).norm()) break;
         if (const auto hit = world.collision(q_grasp, open)) {
@@ -78,8 +85,10 @@ std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& gra
         break;  // the nearest collision-free solution of this flip
       }
     }
-    if (best) out.push_back(*best);
-    else if (rejected) rejected->push_back({i, reason});
+    if (best)
+      out.push_back(*best);
+    else if (rejected)
+      rejected->push_back({i, reason});
   }
   return out;
 }
@@ -131,14 +140,16 @@ std::vector<std::vector<std::size_t>> clusterCompleteLinkage(const std::vector<E
       std::sort(clusters[a].begin(), clusters[a].end());
       out.push_back(clusters[a]);
     }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.front() < b.front(); });
   return out;
 }
 
 Eigen::Isometry3d placePose(const Eigen::Isometry3d& X_V_tcp_grasp, double surface_height_m,
                             const Eigen::Vector3d& place_laser_V) {
   Eigen::Isometry3d X = X_V_tcp_grasp;
-  X.translation() = place_laser_V + Eigen::Vector3d(0, 0, X_V_tcp_grasp.translation().z() - surface_height_m);
+  X.translation() =
+      place_laser_V + Eigen::Vector3d(0, 0, X_V_tcp_grasp.translation().z() - surface_height_m);
   return X;
 }
 

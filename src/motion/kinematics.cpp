@@ -14,9 +14,10 @@ namespace {
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return X;
 }
 
@@ -80,9 +81,15 @@ Kinematics Kinematics::loadUrdf(const std::filesystem::path& path) {
     j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
     switch (joint->type) {
       case urdf::Joint::REVOLUTE:
-      case urdf::Joint::CONTINUOUS: j.type = Joint::Type::kRevolute; break;
-      case urdf::Joint::PRISMATIC: j.type = Joint::Type::kPrismatic; break;
-      case urdf::Joint::FIXED: j.type = Joint::Type::kFixed; break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = Joint::Type::kRevolute;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = Joint::Type::kPrismatic;
+        break;
+      case urdf::Joint::FIXED:
+        j.type = Joint::Type::kFixed;
+        break;
       default:
         throw std::runtime_error(path.string() + ": joint '" + name +
                                  "' has a type the stack does not model (fixed, revolute, "
@@ -114,7 +121,8 @@ const JointLimits& Kinematics::limits(const std::string& joint) const {
 }
 
 std::vector<Kinematics::Joint> Kinematics::chain(const std::string& link) const {
-  if (link != root_ && !parent_joint_.count(link)) throw std::out_of_range("unknown link '" + link + "'");
+  if (link != root_ && !parent_joint_.count(link))
+    throw std::out_of_range("unknown link '" + link + "'");
   std::vector<Joint> joints;
   for (std::string current = link; current != root_;) {
     joints.push_back(parent_joint_.at(current));

@@ -35,7 +35,8 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
   auto& m = p.planner;
   std::vector<double> rim;
   yaml::apply(path, section, "motion",
-              {{"collision", [&](const YAML::Node& n) {
+              {{"collision",
+                [&](const YAML::Node& n) {
                   yaml::apply(path, n, "motion.collision",
                               {{"voxel_m", field(&c.voxel_m)},
                                {"self_filter_padding_m", field(&c.self_filter_padding_m)},
@@ -44,7 +45,8 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
                                {"held_max_tilt_deg", field(&c.held_max_tilt_deg)},
                                {"min_height_m", field(&c.min_height_m)}});
                 }},
-               {"selection", [&](const YAML::Node& n) {
+               {"selection",
+                [&](const YAML::Node& n) {
                   yaml::apply(path, n, "motion.selection",
                               {{"width_window_m", field(&s.width_window_m)},
                                {"min_width_m", field(&s.min_width_m)},
@@ -76,7 +78,9 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
                                {"release_width_m", field(&m.release_width_m)},
                                {"grasp_force_n", field(&m.grasp_force_n)}});
                   if (n["basket_rim_V"]) {
-                    if (rim.size() != 3) yaml::failAt(path, n["basket_rim_V"], "motion.planner.basket_rim_V must be [x, y, z]");
+                    if (rim.size() != 3)
+                      yaml::failAt(path, n["basket_rim_V"],
+                                   "motion.planner.basket_rim_V must be [x, y, z]");
                     m.basket_rim_V = Eigen::Vector3d(rim[0], rim[1], rim[2]);
                   }
                   if (!(m.min_lift_m > 0 && m.min_lift_m <= m.lift_m))

@@ -1,5 +1,5 @@
-#include "scooter/wire/seed.hpp"
 #include "scooter/motion/planner.hpp"
+#include "scooter/wire/seed.hpp"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -40,14 +40,16 @@ wire::ArmVector toArm(const ob::State* s) {
 /// Motions checked at the planner's displacement resolution (the same rule as segmentFree).
 class LeverMotionValidator : public ob::MotionValidator {
  public:
-  LeverMotionValidator(const ob::SpaceInformationPtr& si, const MotionPlanner& planner, double opening)
+  LeverMotionValidator(const ob::SpaceInformationPtr& si, const MotionPlanner& planner,
+                       double opening)
       : ob::MotionValidator(si), planner_(planner), opening_(opening) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const bool ok = planner_.segmentFree(toArm(s1), toArm(s2), opening_);
     (ok ? valid_ : invalid_)++;
     return ok;
   }
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last) const override {
     // Only the answer is used by RRTConnect; the last valid state is the start (conservative).
     const bool ok = checkMotion(s1, s2);
     if (!ok) {
@@ -72,10 +74,14 @@ double leverDisplacement(const wire::ArmVector& d, bool holding) {
 
 const char* toString(PlanFailure f) {
   switch (f) {
-    case PlanFailure::kNone: return "none";
-    case PlanFailure::kNoIk: return "no IK";
-    case PlanFailure::kCollision: return "collision";
-    case PlanFailure::kBudget: return "planner budget spent";
+    case PlanFailure::kNone:
+      return "none";
+    case PlanFailure::kNoIk:
+      return "no IK";
+    case PlanFailure::kCollision:
+      return "collision";
+    case PlanFailure::kBudget:
+      return "planner budget spent";
   }
   return "?";
 }
@@ -83,13 +89,14 @@ const char* toString(PlanFailure f) {
 MotionPlanner::MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerParams params)
     : ik_(ik), world_(world), params_(params) {
   if (!(params_.max_velocity_radps > 0 && params_.max_acceleration_radps2 > 0 &&
-        params_.sample_period_s > 0 && params_.check_displacement_m > 0 && params_.cartesian_step_m > 0 &&
-        params_.check_budget > 0 && params_.range_rad > 0))
+        params_.sample_period_s > 0 && params_.check_displacement_m > 0 &&
+        params_.cartesian_step_m > 0 && params_.check_budget > 0 && params_.range_rad > 0))
     throw std::invalid_argument("motion planner: speeds, steps, budget and range must be > 0");
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }
 
-std::optional<std::string> MotionPlanner::firstCollision(const wire::ArmVector& a, const wire::ArmVector& b,
+std::optional<std::string> MotionPlanner::firstCollision(const wire::ArmVector& a,
+                                                         const wire::ArmVector& b,
                                                          double opening) const {
   const int n = std::max(1, static_cast<int>(std::ceil(leverDisplacement(b - a, world_.holding()) /
                                                        params_.check_displacement_m)));
@@ -99,8 +106,8 @@ std::optional<std::string> MotionPlanner::firstCollision(const wire::ArmVector& 
   return std::nullopt;
 }
 
-PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double opening,
-                                    std::uint64_t salt) const {
+PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVector& b,
+                                    double opening, std::uint64_t salt) const {
   if (const auto hit = world_.collision(b, opening)) {
     PathResult r;
     r.failure = PlanFailure::kCollision;
@@ -110,8 +117,9 @@ PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVec
   return planJointToAny(a, {b}, opening, salt);
 }
 
-PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a, const std::vector<wire::ArmVector>& goals,
-                                         double opening, std::uint64_t salt) const {
+PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a,
+                                         const std::vector<wire::ArmVector>& goals, double opening,
+                                         std::uint64_t salt) const {
   PathResult r;
   if (goals.empty()) throw std::invalid_argument("planJointToAny: no goal");
   std::optional<std::string> blocked;  // what the first goal's line meets, for the record
@@ -148,10 +156,12 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a, const std::ve
   const std::uint64_t seed = wire::deriveSeed(params_.seed, salt);
   auto allocations = std::make_shared<std::uint64_t>(0);
   space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
-    return std::make_shared<ompl_seeded::SeededSampler>(s, wire::deriveSeed(seed, (*allocations)++));
+    return std::make_shared<ompl_seeded::SeededSampler>(s,
+                                                        wire::deriveSeed(seed, (*allocations)++));
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([this, opening](const ob::State* s) { return !world_.collides(toArm(s), opening); });
+  si->setStateValidityChecker(
+      [this, opening](const ob::State* s) { return !world_.collides(toArm(s), opening); });
   si->setMotionValidator(std::make_shared<LeverMotionValidator>(si, *this, opening));
   si->setup();
   ob::ScopedState<> start(space);
@@ -179,7 +189,8 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a, const std::ve
   const std::size_t budget = static_cast<std::size_t>(params_.check_budget);
   const ob::PlannerTerminationCondition stop([&] { return world_.checks() - first >= budget; });
   const ob::PlannerStatus status = planner->solve(stop);
-  const std::string goals_text = goals.size() == 1 ? "" : " (toward " + std::to_string(goals.size()) + " goals)";
+  const std::string goals_text =
+      goals.size() == 1 ? "" : " (toward " + std::to_string(goals.size()) + " goals)";
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     r.failure = PlanFailure::kBudget;
     r.detail = "no joint path within " + std::to_string(budget) + " collision checks" + goals_text +
@@ -187,7 +198,8 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a, const std::ve
     return r;
   }
   JointPath raw;
-  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) raw.push_back(toArm(s));
+  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates())
+    raw.push_back(toArm(s));
   // Deterministic shortcut: from each kept waypoint, jump to the farthest one in free line.
   r.path = {raw.front()};
   for (std::size_t i = 0; i + 1 < raw.size();) {

@@ -6,7 +6,6 @@
 
 #include "scooter/motion/planner.hpp"
 
-
 namespace scooter::motion {
 namespace {
 
@@ -20,23 +19,36 @@ std::string describe(const std::string& stage, const PathResult& r) {
 const char* name(TaskStep::Step step) {
   using Step = TaskStep::Step;
   switch (step) {
-    case Step::kReach: return "reach";
-    case Step::kApproach: return "approach";
-    case Step::kClose: return "close";
-    case Step::kLift: return "lift";
-    case Step::kStow: return "stow";
-    case Step::kCarry: return "carry";
-    case Step::kLower: return "lower";
-    case Step::kRelease: return "release";
-    case Step::kRetreat: return "retreat";
-    case Step::kHome: return "home";
+    case Step::kReach:
+      return "reach";
+    case Step::kApproach:
+      return "approach";
+    case Step::kClose:
+      return "close";
+    case Step::kLift:
+      return "lift";
+    case Step::kStow:
+      return "stow";
+    case Step::kCarry:
+      return "carry";
+    case Step::kLower:
+      return "lower";
+    case Step::kRelease:
+      return "release";
+    case Step::kRetreat:
+      return "retreat";
+    case Step::kHome:
+      return "home";
   }
   return "?";
 }
 
-bool endsInContact(TaskStep::Step step) { return step == TaskStep::Step::kApproach || step == TaskStep::Step::kLower; }
+bool endsInContact(TaskStep::Step step) {
+  return step == TaskStep::Step::kApproach || step == TaskStep::Step::kLower;
+}
 
-TaskStep MotionPlanner::armStep(TaskStep::Step kind, const PathResult& r, std::size_t* since) const {
+TaskStep MotionPlanner::armStep(TaskStep::Step kind, const PathResult& r,
+                                std::size_t* since) const {
   TaskStep step;
   step.step = kind;
   step.trajectory = timeParameterise(r.path);
@@ -55,18 +67,21 @@ TaskStep MotionPlanner::gripperStep(TaskStep::Step kind, double width) const {
   return step;
 }
 
-TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+TaskPlan MotionPlanner::planPickAndDrop(const std::vector<ReachableGrasp>& ranked,
+                                        const wire::ArmVector& q_now,
                                         const OrientedBox& target) const {
   return planPick(ranked, q_now, target, false);
 }
 
-TaskPlan MotionPlanner::planPickAndHold(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
+TaskPlan MotionPlanner::planPickAndHold(const std::vector<ReachableGrasp>& ranked,
+                                        const wire::ArmVector& q_now,
                                         const OrientedBox& target) const {
   return planPick(ranked, q_now, target, true);
 }
 
-TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
-                                 const OrientedBox& target, bool hold) const {
+TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
+                                 const wire::ArmVector& q_now, const OrientedBox& target,
+                                 bool hold) const {
   const auto started = std::chrono::steady_clock::now();
   const std::size_t first_check = world_.checks();
   TaskPlan plan;
@@ -85,13 +100,23 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       world_.detachTarget();
     };
     std::size_t step_start = world_.checks();
-    auto arm = [&](TaskStep::Step step, const PathResult& r) { steps.push_back(armStep(step, r, &step_start)); };
-    auto gripper = [&](TaskStep::Step step, double width) { steps.push_back(gripperStep(step, width)); };
+    auto arm = [&](TaskStep::Step step, const PathResult& r) {
+      steps.push_back(armStep(step, r, &step_start));
+    };
+    auto gripper = [&](TaskStep::Step step, double width) {
+      steps.push_back(gripperStep(step, width));
+    };
     const PathResult reach = planJoint(q_now, rg.q_pre, open, 8 * g + 1);
-    if (!reach.ok()) { reject("reach", reach); continue; }
+    if (!reach.ok()) {
+      reject("reach", reach);
+      continue;
+    }
     arm(TaskStep::Step::kReach, reach);
     const PathResult approach = planCartesian(rg.q_pre, tcpPose(rg.grasp), open);
-    if (!approach.ok()) { reject("approach", approach); continue; }
+    if (!approach.ok()) {
+      reject("approach", approach);
+      continue;
+    }
     arm(TaskStep::Step::kApproach, approach);
     gripper(TaskStep::Step::kClose, 0.0);
     const wire::ArmVector q_grasp = approach.path.back();
@@ -107,7 +132,10 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       if (full || attempt.ok()) lift = std::move(attempt);  // if all fail: the full lift's reason
       if (lift.ok() || up <= params_.min_lift_m) break;
     }
-    if (!lift.ok()) { reject("lift", lift); continue; }
+    if (!lift.ok()) {
+      reject("lift", lift);
+      continue;
+    }
     arm(TaskStep::Step::kLift, lift);
     const Eigen::Isometry3d X_lift = ik_.forward(lift.path.back());
     // Above the basket: the object's box centred over the rim, its lowest corner clear of it,
@@ -135,13 +163,17 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
                                      (c & 4 ? 1 : -1) * target.half_extents.z());
         lowest = std::min(lowest, (X_obj * corner).z());
       }
-      X_drop.translation().head<2>() += params_.basket_rim_V.head<2>() - X_obj.translation().head<2>();
+      X_drop.translation().head<2>() +=
+          params_.basket_rim_V.head<2>() - X_obj.translation().head<2>();
       X_drop.translation().z() += params_.basket_rim_V.z() + params_.drop_clearance_m - lowest;
       for (const auto& q_drop : ik_.solveNear(X_drop, lift.path.back()))
         if (!world_.collides(q_drop, holding_opening)) drops.push_back(q_drop);
     }
     if (!drops.empty()) carry = planJointToAny(lift.path.back(), drops, holding_opening, 8 * g + 2);
-    if (!carry.ok()) { reject(hold ? "stow" : "carry", carry); continue; }
+    if (!carry.ok()) {
+      reject(hold ? "stow" : "carry", carry);
+      continue;
+    }
     if (hold) {
       // Held over the basket, inside the scooter's footprint, for the drive (and attached in the
       // world).
@@ -152,7 +184,10 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked, cons
       world_.detachTarget();
       // Nothing below the hand to back away from: straight home.
       const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
-      if (!back.ok()) { reject("home", back); continue; }
+      if (!back.ok()) {
+        reject("home", back);
+        continue;
+      }
       arm(TaskStep::Step::kHome, back);
     }
     plan.failure = PlanFailure::kNone;
@@ -181,7 +216,9 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
     plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return plan;
   };
-  auto arm = [&](TaskStep::Step step, const PathResult& r) { plan.steps.push_back(armStep(step, r, &step_start)); };
+  auto arm = [&](TaskStep::Step step, const PathResult& r) {
+    plan.steps.push_back(armStep(step, r, &step_start));
+  };
   if (!world_.holding()) throw std::logic_error("planPlace: the world holds no object");
   Eigen::Isometry3d X_above = X_place;
   X_above.translation().z() += params_.place_approach_m;

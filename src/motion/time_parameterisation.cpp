@@ -34,14 +34,21 @@ wire::JointTrajectory MotionPlanner::timeParameterise(const JointPath& input) co
       worst = std::max(worst, d.cwiseAbs().maxCoeff() / d.norm());
     }
     const double L = s.back();
-    const double v = params_.max_velocity_radps / worst, a = params_.max_acceleration_radps2 / worst;
+    const double v = params_.max_velocity_radps / worst,
+                 a = params_.max_acceleration_radps2 / worst;
     const double t_acc = std::min(v / a, std::sqrt(L / a));
     const double v_peak = a * t_acc;
     const double t_cruise = std::max(0.0, (L - a * t_acc * t_acc) / v_peak);
     const double T = 2 * t_acc + t_cruise;
     auto at = [&](double t, double* speed) {
-      if (t < t_acc) { *speed = a * t; return 0.5 * a * t * t; }
-      if (t < t_acc + t_cruise) { *speed = v_peak; return 0.5 * a * t_acc * t_acc + v_peak * (t - t_acc); }
+      if (t < t_acc) {
+        *speed = a * t;
+        return 0.5 * a * t * t;
+      }
+      if (t < t_acc + t_cruise) {
+        *speed = v_peak;
+        return 0.5 * a * t_acc * t_acc + v_peak * (t - t_acc);
+      }
       const double r = std::max(0.0, T - t);
       *speed = a * r;
       return L - 0.5 * a * r * r;
@@ -57,7 +64,8 @@ wire::JointTrajectory MotionPlanner::timeParameterise(const JointPath& input) co
       const double f = len > 0 ? std::clamp((here - s[k]) / len, 0.0, 1.0) : 1.0;
       const wire::ArmVector d = path[begin + k + 1] - path[begin + k];
       const wire::ArmVector q = path[begin + k] + f * d;
-      const wire::ArmVector qd = i == samples ? wire::ArmVector::Zero() : wire::ArmVector(d.normalized() * speed);
+      const wire::ArmVector qd =
+          i == samples ? wire::ArmVector::Zero() : wire::ArmVector(d.normalized() * speed);
       out.points.push_back({t0 + t, q, qd});
     }
     t0 += T;

@@ -59,7 +59,8 @@ Ur5Ik::Ur5Ik(const Kinematics& k) {
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   for (double yaw : {M_PI, 0.0}) {
     X_BD_ = Eigen::Isometry3d(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-    const Eigen::Isometry3d X_F_tool0 = (X_BD_ * dhForward(zero)).inverse() * (X_VB_.inverse() * k.linkPose("tool0", zero));
+    const Eigen::Isometry3d X_F_tool0 =
+        (X_BD_ * dhForward(zero)).inverse() * (X_VB_.inverse() * k.linkPose("tool0", zero));
     double worst = 0;
     for (int n = 0; n < 20; ++n) {
       wire::ArmVector q;
@@ -124,9 +125,12 @@ std::vector<wire::ArmVector> Ur5Ik::solve(const Eigen::Isometry3d& X_V_tcp) cons
       if (std::abs(c3) > 1 + 1e-9) continue;
       for (double s3 : {1.0, -1.0}) {
         const double q3 = s3 * std::acos(std::clamp(c3, -1.0, 1.0));
-        const double q2 = std::atan2(py, px) - std::atan2(a3 * std::sin(q3), a2 + a3 * std::cos(q3));
+        const double q2 =
+            std::atan2(py, px) - std::atan2(a3 * std::sin(q3), a2 + a3 * std::cos(q3));
         // R14 = Rz(q2 + q3 + q4) Rx(pi/2).
-        const Eigen::Matrix3d M = T14.linear() * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        const Eigen::Matrix3d M =
+            T14.linear() *
+            Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
         const double q234 = std::atan2(M(1, 0), M(0, 0));
         wire::ArmVector q;
         q << q1, q2, q3, q234 - q2 - q3, q5, q6;
@@ -138,7 +142,8 @@ std::vector<wire::ArmVector> Ur5Ik::solve(const Eigen::Isometry3d& X_V_tcp) cons
   return out;
 }
 
-wire::ArmVector Ur5Ik::nearestEquivalent(const wire::ArmVector& q, const wire::ArmVector& reference) const {
+wire::ArmVector Ur5Ik::nearestEquivalent(const wire::ArmVector& q,
+                                         const wire::ArmVector& reference) const {
   wire::ArmVector out = q;
   for (int i = 0; i < 6; ++i) {
     double v = reference[i] + std::remainder(q[i] - reference[i], 2 * M_PI);

@@ -11,8 +11,8 @@ namespace scooter::perception {
 
 CloudFusion::CloudFusion(CloudFusionParams params) : params_(params) {
   if (!(params_.voxel_leaf_m >= 0) || !std::isfinite(params_.voxel_leaf_m))
-    throw std::invalid_argument("perception.voxel_leaf_m = " + std::to_string(params_.voxel_leaf_m) +
-                                "; must be >= 0 (0 = off)");
+    throw std::invalid_argument("perception.voxel_leaf_m = " +
+                                std::to_string(params_.voxel_leaf_m) + "; must be >= 0 (0 = off)");
   if (params_.stride_px < 1)
     throw std::invalid_argument("perception.stride_px = " + std::to_string(params_.stride_px) +
                                 "; must be >= 1");

@@ -17,9 +17,12 @@ namespace scooter::perception {
 
 const char* name(LaserDetection::State state) {
   switch (state) {
-    case LaserDetection::State::kNotDetected: return "not_detected";
-    case LaserDetection::State::kAiming: return "aiming";
-    case LaserDetection::State::kConfirming: return "confirming";
+    case LaserDetection::State::kNotDetected:
+      return "not_detected";
+    case LaserDetection::State::kAiming:
+      return "aiming";
+    case LaserDetection::State::kConfirming:
+      return "confirming";
   }
   return "unknown";
 }
@@ -28,7 +31,7 @@ Eigen::Vector3d LaserDetection::pointOfInterest(const Eigen::Vector3d* previous_
   if (spots_V.empty()) return Eigen::Vector3d::Constant(std::nan(""));
   if (state != State::kConfirming || !previous_V || spots_V.size() < 2) return spots_V.front();
   return (spots_V[0] - *previous_V).norm() <= (spots_V[1] - *previous_V).norm() ? spots_V[0]
-                                                                               : spots_V[1];
+                                                                                : spots_V[1];
 }
 
 LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
@@ -39,7 +42,8 @@ LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
   positive(params_.blur_sigma_px, "blur_sigma_px");
   positive(params_.background_sigma_px, "background_sigma_px");
   positive(params_.min_contrast, "min_contrast");
-  wire::requireInRange(params_.min_contrast_fraction, 0, 1, "perception.laser.min_contrast_fraction");
+  wire::requireInRange(params_.min_contrast_fraction, 0, 1,
+                       "perception.laser.min_contrast_fraction");
   wire::requireInRange(params_.min_headroom, 0, 255, "perception.laser.min_headroom");
   if (params_.washed_out_min_area_px < 0)
     throw std::invalid_argument("perception.laser.washed_out_min_area_px = " +
@@ -48,13 +52,12 @@ LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
   positive(params_.pair_max_m, "pair_max_m");
   wire::requireInRange(params_.robot_padding_m, 0, 0.2, "perception.laser.robot_padding_m");
   if (params_.min_area_px < 1 || params_.max_area_px < params_.min_area_px)
-    throw std::invalid_argument("perception.laser.min_area_px/max_area_px = " +
-                                std::to_string(params_.min_area_px) + "/" +
-                                std::to_string(params_.max_area_px) +
-                                "; need 1 <= min_area_px <= max_area_px");
+    throw std::invalid_argument(
+        "perception.laser.min_area_px/max_area_px = " + std::to_string(params_.min_area_px) + "/" +
+        std::to_string(params_.max_area_px) + "; need 1 <= min_area_px <= max_area_px");
   if (params_.min_sensors < 1)
-    throw std::invalid_argument("perception.laser.min_sensors = " +
-                                std::to_string(params_.min_sensors) + "; must be >= 1");
+    throw std::invalid_argument(
+        "perception.laser.min_sensors = " + std::to_string(params_.min_sensors) + "; must be >= 1");
 }
 
 std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& frame,
@@ -94,9 +97,10 @@ std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& fr
     }
 
   const wire::CameraModel& camera = frame.camera;
-  const bool depth_ok = frame.depth.width_px == ir.width_px && frame.depth.height_px == ir.height_px &&
-                        frame.depth.data.size() == ir.data.size() &&
-                        camera.intrinsics.fx_px > 0 && camera.intrinsics.fy_px > 0;
+  const bool depth_ok = frame.depth.width_px == ir.width_px &&
+                        frame.depth.height_px == ir.height_px &&
+                        frame.depth.data.size() == ir.data.size() && camera.intrinsics.fx_px > 0 &&
+                        camera.intrinsics.fy_px > 0;
   for (int l = 1; l < n; ++l) {
     const int area = stats.at<int>(l, cv::CC_STAT_AREA);
     if (area < params_.min_area_px || area > params_.max_area_px || sw[l] <= 0) continue;
@@ -104,8 +108,9 @@ std::vector<SpotCandidate> LaserDetector::candidates(const wire::SensorFrame& fr
     // Washed out around it (the background at the area's box centre): a few saturated dots
     // merged, unless the area is a spot's size there.
     if (area < params_.washed_out_min_area_px &&
-        255.0 - background.at<float>(stats.at<int>(l, cv::CC_STAT_TOP) + stats.at<int>(l, cv::CC_STAT_HEIGHT) / 2,
-                                     stats.at<int>(l, cv::CC_STAT_LEFT) + stats.at<int>(l, cv::CC_STAT_WIDTH) / 2) <
+        255.0 - background.at<float>(
+                    stats.at<int>(l, cv::CC_STAT_TOP) + stats.at<int>(l, cv::CC_STAT_HEIGHT) / 2,
+                    stats.at<int>(l, cv::CC_STAT_LEFT) + stats.at<int>(l, cv::CC_STAT_WIDTH) / 2) <
             params_.min_headroom)
       continue;
     SpotCandidate c;
@@ -157,22 +162,26 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
   for (auto& c : result.candidates) {
     if (!c.has_depth || !c.p_V.allFinite()) continue;
     c.on_robot = on_robot && rayMeetsRobot(c);
-    if (c.on_robot) ++robot;
-    else placed.push_back(&c);
+    if (c.on_robot)
+      ++robot;
+    else
+      placed.push_back(&c);
   }
   if (placed.empty()) {
-    result.reason = result.candidates.empty() ? "no bright spot in any IR image"
-                    : robot > 0 ? "bright spots, but only on the robot itself (" + std::to_string(robot) + ")"
-                                : "bright spots, but no depth under any of them";
+    result.reason =
+        result.candidates.empty() ? "no bright spot in any IR image"
+        : robot > 0 ? "bright spots, but only on the robot itself (" + std::to_string(robot) + ")"
+                    : "bright spots, but no depth under any of them";
     return result;
   }
 
   // 4. Positions that agree across sensors: single-linkage groups within agree_m.
   std::vector<int> group;
   const double agree = params_.agree_m;
-  const int groups = cv::partition(placed, group, [agree](const SpotCandidate* a, const SpotCandidate* b) {
-    return (a->p_V - b->p_V).norm() <= agree;
-  });
+  const int groups =
+      cv::partition(placed, group, [agree](const SpotCandidate* a, const SpotCandidate* b) {
+        return (a->p_V - b->p_V).norm() <= agree;
+      });
   struct Cluster {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int members = 0;
@@ -202,12 +211,14 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
       std::vector<std::pair<int, int>> pairs;
       for (int a = 0; a < groups; ++a)
         for (int b = a + 1; b < groups; ++b) {
-          if (clusters[a].sensors.size() != 1 || clusters[a].sensors != clusters[b].sensors) continue;
+          if (clusters[a].sensors.size() != 1 || clusters[a].sensors != clusters[b].sensors)
+            continue;
           const double d = (position(clusters[a]) - position(clusters[b])).norm();
           if (d >= params_.pair_min_m && d <= params_.pair_max_m) pairs.emplace_back(a, b);
         }
       if (pairs.size() == 1)
-        for (int c : {pairs[0].first, pairs[0].second}) supported.emplace_back(1, position(clusters[c]));
+        for (int c : {pairs[0].first, pairs[0].second})
+          supported.emplace_back(1, position(clusters[c]));
     }
   }
   if (supported.empty()) {
@@ -218,10 +229,13 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
         if (placed[i]->sensor != placed[j]->sensor)
           nearest = std::min(nearest, (placed[i]->p_V - placed[j]->p_V).norm());
     char apart[64] = "";
-    if (std::isfinite(nearest)) std::snprintf(apart, sizeof apart, "; the nearest two of different sensors %.3f m apart", nearest);
-    result.reason = "no spot position seen by " + std::to_string(params_.min_sensors) + " sensors (" +
-                    std::to_string(placed.size()) + " single-sensor candidates" + apart +
-                    (robot ? "; " + std::to_string(robot) + " more on the robot itself" : std::string()) + ")";
+    if (std::isfinite(nearest))
+      std::snprintf(apart, sizeof apart, "; the nearest two of different sensors %.3f m apart",
+                    nearest);
+    result.reason =
+        "no spot position seen by " + std::to_string(params_.min_sensors) + " sensors (" +
+        std::to_string(placed.size()) + " single-sensor candidates" + apart +
+        (robot ? "; " + std::to_string(robot) + " more on the robot itself" : std::string()) + ")";
     return result;
   }
 

@@ -26,12 +26,14 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
   const YAML::Node section = root["perception"];
   if (!section) return p;
   apply(path, section, "perception",
-        {{"fusion", [&](const YAML::Node& n) {
+        {{"fusion",
+          [&](const YAML::Node& n) {
             apply(path, n, "perception.fusion",
                   {{"voxel_leaf_m", field(&p.fusion.voxel_leaf_m)},
                    {"stride_px", field(&p.fusion.stride_px)}});
           }},
-         {"laser", [&](const YAML::Node& n) {
+         {"laser",
+          [&](const YAML::Node& n) {
             auto& l = p.laser;
             apply(path, n, "perception.laser",
                   {{"blur_sigma_px", field(&l.blur_sigma_px)},

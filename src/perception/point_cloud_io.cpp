@@ -60,7 +60,8 @@ void checkHeader(const std::filesystem::path& path) {
   }
   for (const char* k : {"FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "POINTS", "DATA"})
     if (!keys.count(k))
-      throw std::runtime_error(path.string() + ": not a PCD file (its header has no " + k + " line)");
+      throw std::runtime_error(path.string() + ": not a PCD file (its header has no " + k +
+                               " line)");
   if (!(xyz[0] && xyz[1] && xyz[2]))
     throw std::runtime_error(path.string() + ": PCD has no x, y, z fields");
 }

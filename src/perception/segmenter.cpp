@@ -19,7 +19,8 @@
 namespace scooter::perception {
 namespace {
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const PointCloud& cloud, const std::vector<int>& indices) {
+pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const PointCloud& cloud,
+                                          const std::vector<int>& indices) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr out(new pcl::PointCloud<pcl::PointXYZ>);
   out->reserve(indices.size());
   for (int i : indices) {
@@ -55,25 +56,30 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
   positive(params_.crop_half_extent_m, "crop_half_extent_m");
   positive(params_.ransac_sample_points, "ransac_sample_points");
   positive(params_.ransac_iterations, "ransac_iterations");
-  wire::requireInRange(params_.max_removed_fraction, 0, 1, "perception.segment.max_removed_fraction");
+  wire::requireInRange(params_.max_removed_fraction, 0, 1,
+                       "perception.segment.max_removed_fraction");
   // The clustering grid (leaf = tolerance / 2) over the crop box must fit PCL's 32-bit indices.
   const double cells = std::pow(4 * params_.crop_half_extent_m / params_.cluster_tolerance_m, 3);
   if (cells > 1e9)
-    throw std::invalid_argument("perception.segment.crop_half_extent_m / cluster_tolerance_m = " +
-                                std::to_string(params_.crop_half_extent_m / params_.cluster_tolerance_m) +
-                                "; must stay under 250 (the clustering grid would overflow)");
+    throw std::invalid_argument(
+        "perception.segment.crop_half_extent_m / cluster_tolerance_m = " +
+        std::to_string(params_.crop_half_extent_m / params_.cluster_tolerance_m) +
+        "; must stay under 250 (the clustering grid would overflow)");
   if (params_.plane_min_inliers < 3 || params_.min_cluster_points < 1 || params_.max_planes < 0)
     throw std::invalid_argument(
         "perception.segment: plane_min_inliers must be >= 3, min_cluster_points >= 1, "
         "max_planes >= 0");
 }
 
-std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<Plane>* planes) const {
+std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud,
+                                          std::vector<Plane>* planes) const {
   std::vector<bool> keep(cloud.size(), true);
   std::vector<int> remaining;
   for (size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.points_V[i].allFinite()) remaining.push_back(static_cast<int>(i));
-      else keep[i] = false;
+    if (cloud.points_V[i].allFinite())
+      remaining.push_back(static_cast<int>(i));
+    else
+      keep[i] = false;
   // "We eliminate at most 70% of the points this way" (paper §6.1), read as PCL's plane
   // extraction loop does it: look for another plane while more than 30% of the cloud remains.
   const double keep_at_least = (1.0 - params_.max_removed_fraction) * cloud.size();
@@ -84,7 +90,8 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
     const size_t stride = std::max<size_t>(1, remaining.size() / params_.ransac_sample_points);
     std::vector<int> sample;
     for (size_t i = 0; i < remaining.size(); i += stride) sample.push_back(remaining[i]);
-    pcl::SACSegmentation<pcl::PointXYZ> sac;  // deterministic: PCL seeds its sampler with a constant
+    pcl::SACSegmentation<pcl::PointXYZ>
+        sac;  // deterministic: PCL seeds its sampler with a constant
     sac.setOptimizeCoefficients(true);
     sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
     sac.setMethodType(pcl::SAC_RANSAC);
@@ -105,7 +112,8 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
     if (inliers.indices.empty() || coefficients.values.size() != 4) break;
 
     Plane plane;
-    plane.normal = Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+    plane.normal =
+        Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
     const double norm = plane.normal.norm();
     if (!(norm > 0)) break;
     plane.d = coefficients.values[3] / norm;
@@ -115,12 +123,14 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
       plane.d = -plane.d;
     }
     // The optimised fit may tilt; hold it to the rule.
-    if (std::acos(std::min(1.0, plane.normal.z())) > params_.plane_max_angle_deg * M_PI / 180.0) break;
+    if (std::acos(std::min(1.0, plane.normal.z())) > params_.plane_max_angle_deg * M_PI / 180.0)
+      break;
 
     // Inliers on the whole remaining cloud.
     std::vector<int> on_plane, off_plane;
     for (int i : remaining) {
-      const double distance = std::abs(plane.normal.dot(cloud.points_V[i].cast<double>()) + plane.d);
+      const double distance =
+          std::abs(plane.normal.dot(cloud.points_V[i].cast<double>()) + plane.d);
       (distance <= params_.plane_distance_m ? on_plane : off_plane).push_back(i);
     }
     plane.inliers = on_plane.size();
@@ -184,7 +194,8 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
   const int nearest_voxel = voxel_of[nearest];
   std::vector<char> in_cluster(voxels->size(), 0);
   if (nearest_voxel >= 0) {
-    const float radius = static_cast<float>(params_.cluster_tolerance_m);  // as PCL's extraction passes it
+    const float radius =
+        static_cast<float>(params_.cluster_tolerance_m);  // as PCL's extraction passes it
     std::vector<int> frontier{nearest_voxel}, found;
     std::vector<float> distances;
     in_cluster[nearest_voxel] = 1;
@@ -198,8 +209,7 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
   }
   std::vector<int> members;
   for (size_t j = 0; j < crop.size(); ++j)
-    if (voxel_of[j] >= 0 && in_cluster[voxel_of[j]])
-      members.push_back(crop[j]);
+    if (voxel_of[j] >= 0 && in_cluster[voxel_of[j]]) members.push_back(crop[j]);
   segment.cluster_points = members.size();
   if (static_cast<int>(members.size()) >= params_.min_cluster_points) segment.indices = members;
 
@@ -214,11 +224,13 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
   return segment;
 }
 
-double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V, double max_gap_m) {
+double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V,
+                          double max_gap_m) {
   double best = std::nan("");
   for (const Plane& plane : planes) {
     if (plane.normal.z() <= 0) continue;
-    const double z = -(plane.d + plane.normal.x() * p_V.x() + plane.normal.y() * p_V.y()) / plane.normal.z();
+    const double z =
+        -(plane.d + plane.normal.x() * p_V.x() + plane.normal.y() * p_V.y()) / plane.normal.z();
     if (z <= p_V.z() && z >= p_V.z() - max_gap_m && !(z <= best)) best = z;
   }
   return best;

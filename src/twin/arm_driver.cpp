@@ -77,7 +77,8 @@ double GripperDriver::force(double dt_s, double q, double qd) {
     const double step = cmd_.speed_mps / 2 * dt_s;
     target_q_m_ += std::clamp(goal - target_q_m_, -step, step);
     const bool closing = goal < q;
-    if (closing && q - target_q_m_ > kBlockedLag_m) state_ = State::kHolding;
+    if (closing && q - target_q_m_ > kBlockedLag_m)
+      state_ = State::kHolding;
     else if (std::abs(target_q_m_ - goal) < 1e-9 && std::abs(q - goal) < 5e-4)
       state_ = State::kReached;
   }

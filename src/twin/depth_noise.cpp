@@ -31,11 +31,13 @@ class RoundedNormal {
   explicit RoundedNormal(double sigma) {
     const int reach = sigma > 0 ? static_cast<int>(std::ceil(8 * sigma)) : 0;
     first_ = -reach;
-    for (int k = -reach; k < reach; ++k) cdf_.push_back(0.5 * std::erfc(-(k + 0.5) / (sigma * M_SQRT2)));
+    for (int k = -reach; k < reach; ++k)
+      cdf_.push_back(0.5 * std::erfc(-(k + 0.5) / (sigma * M_SQRT2)));
     cdf_.push_back(1.0);
   }
   int draw(double u) const {
-    return first_ + static_cast<int>(std::upper_bound(cdf_.begin(), cdf_.end() - 1, u) - cdf_.begin());
+    return first_ +
+           static_cast<int>(std::upper_bound(cdf_.begin(), cdf_.end() - 1, u) - cdf_.begin());
   }
 
  private:
@@ -70,7 +72,8 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
   near_input.setTo(std::numeric_limits<float>::max(), depth <= 0);
   cv::Mat nearest, farthest;
   const cv::Mat box = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  cv::erode(near_input, nearest, box, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, std::numeric_limits<float>::max());
+  cv::erode(near_input, nearest, box, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
+            std::numeric_limits<float>::max());
   cv::dilate(depth, farthest, box, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0.0);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
@@ -82,15 +85,20 @@ wire::DepthImage applyDepthNoise(const wire::DepthImage& clean, const wire::Intr
 
       // 2. Edges: a depth jump next to the pixel loses the pattern half the time.
       const double zmin = nearest.at<float>(sv, su), zmax = farthest.at<float>(sv, su);
-      if (zmax - zmin > p.edge_jump_m && kUnit * static_cast<unsigned>(draws) < p.edge_dropout_probability) continue;
+      if (zmax - zmin > p.edge_jump_m &&
+          kUnit * static_cast<unsigned>(draws) < p.edge_dropout_probability)
+        continue;
 
       // 3. Grazing angles: the normal from the depth gradient against the viewing ray (squared
       // cosines: no square roots).
       const double zr = depthAt(su + 1, sv), zd = depthAt(su, sv + 1);
-      if (zr > 0 && zd > 0 && std::abs(zr - z) < p.edge_jump_m && std::abs(zd - z) < p.edge_jump_m) {
+      if (zr > 0 && zd > 0 && std::abs(zr - z) < p.edge_jump_m &&
+          std::abs(zd - z) < p.edge_jump_m) {
         const double x0 = (su + 0.5 - k.cx_px) * z * inv_fx, y0 = (sv + 0.5 - k.cy_px) * z * inv_fy;
-        const double x1 = (su + 1.5 - k.cx_px) * zr * inv_fx, y1 = (sv + 0.5 - k.cy_px) * zr * inv_fy;
-        const double x2 = (su + 0.5 - k.cx_px) * zd * inv_fx, y2 = (sv + 1.5 - k.cy_px) * zd * inv_fy;
+        const double x1 = (su + 1.5 - k.cx_px) * zr * inv_fx,
+                     y1 = (sv + 0.5 - k.cy_px) * zr * inv_fy;
+        const double x2 = (su + 0.5 - k.cx_px) * zd * inv_fx,
+                     y2 = (sv + 1.5 - k.cy_px) * zd * inv_fy;
         const double ax = x1 - x0, ay = y1 - y0, az = zr - z;
         const double bx = x2 - x0, by = y2 - y0, bz = zd - z;
         const double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;

@@ -14,7 +14,8 @@ double yawFacing(double dx, double dy) { return std::atan2(dy, dx) - M_PI / 2; }
 
 class Leg {
  public:
-  Leg(World& world, const DriveParams& p, DriveResult* result) : world_(world), p_(p), result_(result) {}
+  Leg(World& world, const DriveParams& p, DriveResult* result)
+      : world_(world), p_(p), result_(result) {}
 
   /// Steps physics one control period at a commanded (forward, yaw rate), ramped.
   bool command(double forward, double yaw_rate) {
@@ -30,13 +31,16 @@ class Leg {
   }
   /// Turns in place to `yaw`; false if it timed out or diverged.
   bool turn(double yaw) {
-    const double nominal = std::abs(wrap(yaw - world_.basePose().yaw_rad)) / p_.yaw_rate_radps + 1.0;
+    const double nominal =
+        std::abs(wrap(yaw - world_.basePose().yaw_rad)) / p_.yaw_rate_radps + 1.0;
     for (double t = 0; t < p_.timeout_factor * nominal; t += p_.control_period_s) {
       const double err = wrap(yaw - world_.basePose().yaw_rad);
       if (std::abs(err) < p_.yaw_tolerance_rad && std::abs(w_) < 0.05) return stop();
       // Slow down into the goal: at most the rate that can still brake in the remaining angle.
       const double brake = std::sqrt(2 * 2 * p_.accel_mps2 * std::abs(err));
-      if (!command(0, std::copysign(std::min({p_.yaw_rate_radps, brake, 3 * std::abs(err) + 0.05}), err))) return false;
+      if (!command(0, std::copysign(std::min({p_.yaw_rate_radps, brake, 3 * std::abs(err) + 0.05}),
+                                    err)))
+        return false;
     }
     return false;
   }
@@ -52,10 +56,12 @@ class Leg {
       // There, or past it (the scooter does not back up to it).
       if (std::hypot(dx, dy) < p_.position_tolerance_m || along < 0) return stop();
       const double brake = std::sqrt(2 * p_.accel_mps2 * std::abs(along));
-      const double v = std::copysign(std::min({p_.speed_mps, brake, 2 * std::abs(along) + 0.03}), along);
+      const double v =
+          std::copysign(std::min({p_.speed_mps, brake, 2 * std::abs(along) + 0.03}), along);
       // Steer at the point while it is ahead (a person looks where they drive).
       const double heading = std::hypot(dx, dy) > 0.1 ? wrap(yawFacing(dx, dy) - now.yaw_rad) : 0.0;
-      if (!command(v, std::clamp(2.0 * heading, -p_.yaw_rate_radps, p_.yaw_rate_radps))) return false;
+      if (!command(v, std::clamp(2.0 * heading, -p_.yaw_rate_radps, p_.yaw_rate_radps)))
+        return false;
     }
     return false;
   }
@@ -92,7 +98,8 @@ class Leg {
 }  // namespace
 
 Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m) {
-  const Eigen::Vector3d p = surface.X_WS * Eigen::Vector3d(x_along_m, -surface.half_extent_m.y() - standoff_m, 0);
+  const Eigen::Vector3d p =
+      surface.X_WS * Eigen::Vector3d(x_along_m, -surface.half_extent_m.y() - standoff_m, 0);
   const Eigen::Vector3d y_axis = surface.X_WS.linear().col(1);
   return {p.x(), p.y(), yawFacing(y_axis.x(), y_axis.y())};
 }
@@ -100,7 +107,8 @@ Pose2d parkingPose(const Surface& surface, double x_along_m, double standoff_m) 
 double clearStandoff(World& world, const Surface& surface, double x_along_m, double margin_m,
                      const std::string& carried) {
   const Pose2d was = world.basePose();
-  const Eigen::Isometry3d X_WO_was = carried.empty() ? Eigen::Isometry3d::Identity() : world.objectPose(carried);
+  const Eigen::Isometry3d X_WO_was =
+      carried.empty() ? Eigen::Isometry3d::Identity() : world.objectPose(carried);
   const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * X_WO_was;  // it rides in the hand
   // Rolling in from 1.5 m: the first free stretch (furniture behind the scooter may cover the
   // far end) ends where the scooter meets something.
@@ -121,11 +129,13 @@ double clearStandoff(World& world, const Surface& surface, double x_along_m, dou
 Pose2d reachParking(World& world, const Surface& surface, const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& error_m_rad, const std::string& carried) {
   const Eigen::Vector3d p_S = surface.X_WS.inverse() * p_W;
-  const double x_along = std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x()) + error_m_rad.x();
+  const double x_along =
+      std::clamp(p_S.x(), -surface.half_extent_m.x(), surface.half_extent_m.x()) + error_m_rad.x();
   const double base_ahead = (world.X_WV().inverse() * world.armBase_W()).y();
   // The edge is at -half_y in the surface frame, the vehicle's origin standoff behind it.
   const double reach = kComfortableReach_m + base_ahead - surface.half_extent_m.y() - p_S.y();
-  const double standoff = std::max(clearStandoff(world, surface, x_along, 0.03, carried), reach + error_m_rad.y());
+  const double standoff =
+      std::max(clearStandoff(world, surface, x_along, 0.03, carried), reach + error_m_rad.y());
   Pose2d goal = parkingPose(surface, x_along, standoff);
   goal.yaw_rad += error_m_rad.z();
   return goal;
@@ -142,11 +152,16 @@ Pose2d reachParkingInSight(World& world, const Surface& surface, const Eigen::Ve
   std::vector<Eigen::Vector2d> moves;
   for (int i = -steps; i <= steps; ++i)
     for (double back : {0.0, 0.15}) moves.emplace_back(0.15 * i, back);
-  const auto key = [](const Eigen::Vector2d& m) { return std::make_pair(std::lround(1e3 * m.norm()), -m.x()); };
-  std::sort(moves.begin(), moves.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  const auto key = [](const Eigen::Vector2d& m) {
+    return std::make_pair(std::lround(1e3 * m.norm()), -m.x());
+  };
+  std::sort(moves.begin(), moves.end(),
+            [&](const auto& a, const auto& b) { return key(a) < key(b); });
   for (const Eigen::Vector2d& m : moves) {
-    const Pose2d goal = m.isZero() ? unmoved
-                                   : reachParking(world, surface, p_W, error_m_rad + Eigen::Vector3d(m.x(), m.y(), 0), carried);
+    const Pose2d goal = m.isZero()
+                            ? unmoved
+                            : reachParking(world, surface, p_W,
+                                           error_m_rad + Eigen::Vector3d(m.x(), m.y(), 0), carried);
     world.setBasePose(goal);
     const bool seen = sees(world);
     world.setBasePose(was);
@@ -155,7 +170,8 @@ Pose2d reachParkingInSight(World& world, const Surface& surface, const Eigen::Ve
   return unmoved;
 }
 
-DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, const std::string& carried) {
+DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p,
+                    const std::string& carried) {
   DriveResult result;
   const double t0 = world.time_s();
   Leg leg(world, p, &result);
@@ -167,11 +183,11 @@ DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, con
     result.final_pose = world.basePose();
     if (!ok) {
       char at[96];
-      std::snprintf(at, sizeof at, " at (%.2f, %.2f, %.0f deg)", result.final_pose.x_m, result.final_pose.y_m,
-                    result.final_pose.yaw_rad * 180 / M_PI);
+      std::snprintf(at, sizeof at, " at (%.2f, %.2f, %.0f deg)", result.final_pose.x_m,
+                    result.final_pose.y_m, result.final_pose.yaw_rad * 180 / M_PI);
       const auto touching = world.scooterContact(carried);
-      result.detail = (world.diverged() ? "physics diverged while " : "blocked while ") + leg_name + at +
-                      (touching ? ": " + *touching : "");
+      result.detail = (world.diverged() ? "physics diverged while " : "blocked while ") + leg_name +
+                      at + (touching ? ": " + *touching : "");
     }
     return result;
   };
@@ -195,7 +211,8 @@ DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, con
     };
     if (!plan()) {
       if (rolls_in && !leg.back(p.staging_m)) return finish(false, "backing away");
-      const Eigen::Vector2d beside(std::cos(asked.yaw_rad), std::sin(asked.yaw_rad));  // the vehicle's +x
+      const Eigen::Vector2d beside(std::cos(asked.yaw_rad),
+                                   std::sin(asked.yaw_rad));  // the vehicle's +x
       for (const double shift : {0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3}) {
         goal = asked;
         goal.x_m += shift * beside.x();
@@ -206,13 +223,16 @@ DriveResult driveTo(World& world, const Pose2d& asked, const DriveParams& p, con
       if (!result.route.found) goal = asked, staging = asked_staging;
     }
     const std::vector<Eigen::Vector2d> waypoints =
-        result.route.found ? result.route.waypoints : std::vector<Eigen::Vector2d>{{staging.x_m, staging.y_m}};
+        result.route.found ? result.route.waypoints
+                           : std::vector<Eigen::Vector2d>{{staging.x_m, staging.y_m}};
     for (std::size_t k = 0; k < waypoints.size(); ++k) {
       const Pose2d now = world.basePose();
       const Eigen::Vector2d& w = waypoints[k];
       if (std::hypot(w.x() - now.x_m, w.y() - now.y_m) <= p.position_tolerance_m) continue;
-      const std::string to = k + 1 == waypoints.size() ? "the staging point" : "waypoint " + std::to_string(k + 1);
-      if (!leg.turn(yawFacing(w.x() - now.x_m, w.y() - now.y_m))) return finish(false, "turning to " + to);
+      const std::string to =
+          k + 1 == waypoints.size() ? "the staging point" : "waypoint " + std::to_string(k + 1);
+      if (!leg.turn(yawFacing(w.x() - now.x_m, w.y() - now.y_m)))
+        return finish(false, "turning to " + to);
       if (!leg.straight(w.x(), w.y())) return finish(false, "driving to " + to);
     }
   }

@@ -16,15 +16,17 @@ bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& objec
     const Eigen::Isometry3d X_WO = world.objectPose(object);
     const Eigen::Vector3d half = 0.5 * o.spec.size_m;
     aims = {X_WO.translation()};
-    for (const Eigen::Vector3d& d : {Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(-0.3, 0, 0), Eigen::Vector3d(0, 0.3, 0),
-                                     Eigen::Vector3d(0, -0.3, 0), Eigen::Vector3d(0, 0, 0.3)})
+    for (const Eigen::Vector3d& d :
+         {Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(-0.3, 0, 0), Eigen::Vector3d(0, 0.3, 0),
+          Eigen::Vector3d(0, -0.3, 0), Eigen::Vector3d(0, 0, 0.3)})
       aims.push_back(X_WO * Eigen::Vector3d(d.cwiseProduct(half)));
   }
   bool reaches = false;
   for (const auto& aim : aims) {
     world.aimLaserAt(aim, 1);
     const auto hits = world.laserHits();
-    reaches = !hits.empty() && (body >= 0 ? hits.front().body == body : (hits.front().p_W - aim).norm() < 0.02);
+    reaches = !hits.empty() &&
+              (body >= 0 ? hits.front().body == body : (hits.front().p_W - aim).norm() < 0.02);
     if (reaches) break;
   }
   world.setLaserBeams(lit);
@@ -34,7 +36,8 @@ bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& objec
 ExpertUser::ExpertUser(World& world, std::uint64_t seed, ExpertUserParams params)
     : world_(world), params_(params), rng_(seed) {}
 
-std::vector<LaserHit> ExpertUser::point(const Eigen::Vector3d& aimed_W, std::normal_distribution<double>& jitter,
+std::vector<LaserHit> ExpertUser::point(const Eigen::Vector3d& aimed_W,
+                                        std::normal_distribution<double>& jitter,
                                         Eigen::Vector3d* origin, Eigen::Vector3d* direction) {
   const Eigen::Vector3d hand = world_.laserHandPosition_W();
   // The hand's tremor tilts the device a little.
@@ -136,7 +139,8 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
 }
 
-int ExpertUser::chooseCluster(const World& world, const std::string& target, const wire::MonitorFrame& monitor) {
+int ExpertUser::chooseCluster(const World& world, const std::string& target,
+                              const wire::MonitorFrame& monitor) {
   if (monitor.clusters.empty()) return -1;
   // The person sees the object and the outline's fingers: the grip point between the pads on the
   // object (its box, grown 5 mm, where it stands now) reads as "on it".
@@ -156,8 +160,11 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target, con
 
 std::vector<std::string> ExpertUser::order(const World& world, std::vector<std::string> objects) {
   const Eigen::Vector3d base_W = world.armBase_W();
-  auto distance = [&](const std::string& o) { return (world.objectPose(o).translation() - base_W).norm(); };
-  std::sort(objects.begin(), objects.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+  auto distance = [&](const std::string& o) {
+    return (world.objectPose(o).translation() - base_W).norm();
+  };
+  std::sort(objects.begin(), objects.end(),
+            [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
   return objects;
 }
 

@@ -14,8 +14,8 @@ class GlContext {
   void makeCurrent();
 
  private:
-  void* context_ = nullptr;   // OSMesaContext
-  void* buffer_ = nullptr;    // the (tiny) default framebuffer; rendering goes off-screen
+  void* context_ = nullptr;  // OSMesaContext
+  void* buffer_ = nullptr;   // the (tiny) default framebuffer; rendering goes off-screen
 };
 
 }  // namespace scooter::twin

@@ -10,7 +10,8 @@ constexpr int kPatternMargin_px = 160;  // room for the disparity shift at the n
 }
 
 DotPattern::DotPattern(int width_px, int height_px, double density, std::uint64_t seed)
-    : width_px_(width_px + kPatternMargin_px), height_px_(height_px),
+    : width_px_(width_px + kPatternMargin_px),
+      height_px_(height_px),
       cells_(static_cast<size_t>(width_px_) * height_px_, 0.0f) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
@@ -97,7 +98,8 @@ wire::IrImage synthesiseIr(const wire::RgbImage& rgb, const wire::DepthImage& de
   cv::RNG noise(rng());
   wire::IrImage out(w, h);
   for (size_t i = 0; i < image.size(); ++i)
-    out.data[i] = static_cast<std::uint8_t>(std::clamp(cvRound(image[i] + p.read_noise * noise.gaussian(1.0)), 0, 255));
+    out.data[i] = static_cast<std::uint8_t>(
+        std::clamp(cvRound(image[i] + p.read_noise * noise.gaussian(1.0)), 0, 255));
   return out;
 }
 

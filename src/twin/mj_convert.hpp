@@ -12,11 +12,16 @@ inline Eigen::Quaterniond toQuat(const mjtNum* wxyz) {
   return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
 }
 inline void fromQuat(const Eigen::Quaterniond& q, mjtNum* wxyz) {
-  wxyz[0] = q.w(); wxyz[1] = q.x(); wxyz[2] = q.y(); wxyz[3] = q.z();
+  wxyz[0] = q.w();
+  wxyz[1] = q.x();
+  wxyz[2] = q.y();
+  wxyz[3] = q.z();
 }
 inline Eigen::Vector3d toVec(const mjtNum* v) { return {v[0], v[1], v[2]}; }
 inline void fromVec(const Eigen::Vector3d& v, mjtNum* out) {
-  out[0] = v.x(); out[1] = v.y(); out[2] = v.z();
+  out[0] = v.x();
+  out[1] = v.y();
+  out[2] = v.z();
 }
 /// A row-major 3x3 MuJoCo matrix (xmat, cam_xmat, site_xmat).
 inline Eigen::Matrix3d toMat(const mjtNum* m9) {

@@ -40,7 +40,8 @@ ObjectSpec parseEntry(const fs::path& file, const YAML::Node& entry, size_t inde
     const auto key = kv.first.as<std::string>();
     if (!kKeys.count(key))
       fail(file, kv.first,
-           where + ": unknown key '" + key + "' (expected name, file, size_m, mass_kg, top_down_only)");
+           where + ": unknown key '" + key +
+               "' (expected name, file, size_m, mass_kg, top_down_only)");
   }
   for (const auto& key : kKeys)
     if (!entry[key]) fail(file, entry, where + ": missing key '" + key + "'");
@@ -63,8 +64,8 @@ ObjectSpec parseEntry(const fs::path& file, const YAML::Node& entry, size_t inde
     spec.size_m[i] = positiveNumber(file, size[i], label + ": size_m[" + std::to_string(i) + "]");
   if (spec.size_m.minCoeff() > kGripperStroke_m) {
     std::ostringstream msg;
-    msg << label << ": size_m = [" << spec.size_m.transpose()
-        << "] is wider than the gripper's " << kGripperStroke_m * 1000
+    msg << label << ": size_m = [" << spec.size_m.transpose() << "] is wider than the gripper's "
+        << kGripperStroke_m * 1000
         << " mm stroke in every direction; no parallel grasp can hold it";
     fail(file, size, msg.str());
   }
@@ -98,7 +99,8 @@ ObjectCatalogue ObjectCatalogue::load(const fs::path& yaml_path) {
       fail(yaml_path, entry["name"], "duplicate object name '" + spec.name + "'");
     catalogue.objects_.push_back(std::move(spec));
   }
-  if (catalogue.objects_.empty()) fail(yaml_path, root["objects"], "the catalogue lists no objects");
+  if (catalogue.objects_.empty())
+    fail(yaml_path, root["objects"], "the catalogue lists no objects");
   return catalogue;
 }
 

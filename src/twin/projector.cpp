@@ -12,7 +12,8 @@
 namespace scooter::twin {
 
 wire::CameraModel projectorModel(const World& world) {
-  return cameraModelOf(world, world.scene().robot().projector_camera, kProjectorWidth_px, kProjectorHeight_px);
+  return cameraModelOf(world, world.scene().robot().projector_camera, kProjectorWidth_px,
+                       kProjectorHeight_px);
 }
 
 wire::WallMeasurement measureOnWall(const World& world, double distance_m) {
@@ -33,7 +34,8 @@ wire::WallMeasurement measureOnWall(const World& world, double distance_m) {
     const double t = (wall_point - centre).dot(axis) / ray.dot(axis);
     return Eigen::Vector3d(centre + t * ray);
   };
-  const Eigen::Vector3d top_left = onWall(-1, 1), top_right = onWall(1, 1), bottom_left = onWall(-1, -1);
+  const Eigen::Vector3d top_left = onWall(-1, 1), top_right = onWall(1, 1),
+                        bottom_left = onWall(-1, -1);
   const Eigen::Vector3d foot = onWall(0, 0);  // where the optical axis meets the wall
   wire::WallMeasurement w;
   w.width_px = kProjectorWidth_px;
@@ -62,17 +64,20 @@ LitScene renderLitScene(Renderer& renderer, const World& world, const FreeCamera
   const Eigen::Isometry3d X_PW = (world.X_WV() * projector.X_VS).inverse();
   const wire::Intrinsics& kp = projector.intrinsics;
   constexpr int kShadowScale = 4;
-  const RenderedView from_projector = renderer.renderCamera(world, world.scene().robot().projector_camera,
-                                                            kp.width_px / kShadowScale, kp.height_px / kShadowScale);
+  const RenderedView from_projector =
+      renderer.renderCamera(world, world.scene().robot().projector_camera,
+                            kp.width_px / kShadowScale, kp.height_px / kShadowScale);
   const wire::Intrinsics& k = out.view.intrinsics;
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const double z = out.view.depth.at(u, v);
       if (z <= 0) continue;
-      const Eigen::Vector3d p_C((u + 0.5 - k.cx_px) / k.fx_px * z, (v + 0.5 - k.cy_px) / k.fy_px * z, z);
+      const Eigen::Vector3d p_C((u + 0.5 - k.cx_px) / k.fx_px * z,
+                                (v + 0.5 - k.cy_px) / k.fy_px * z, z);
       const Eigen::Vector3d p_P = X_PW * (out.view.X_WC * p_C);
       if (p_P.z() <= 0) continue;
-      const double up = kp.fx_px * p_P.x() / p_P.z() + kp.cx_px, vp = kp.fy_px * p_P.y() / p_P.z() + kp.cy_px;
+      const double up = kp.fx_px * p_P.x() / p_P.z() + kp.cx_px,
+                   vp = kp.fy_px * p_P.y() / p_P.z() + kp.cy_px;
       const int iu = static_cast<int>(std::floor(up)), iv = static_cast<int>(std::floor(vp));
       if (!image.contains(iu, iv) || image.at(iu, iv) == 0) continue;
       const int su = iu / kShadowScale, sv = iv / kShadowScale;
@@ -81,7 +86,8 @@ LitScene renderLitScene(Renderer& renderer, const World& world, const FreeCamera
       if (seen <= 0 || p_P.z() > seen + 0.02 + 0.01 * seen) continue;  // in the shadow
       out.lit.at(u, v) = 1;
       std::uint8_t* c = out.rgb.data.data() + 3 * (static_cast<std::size_t>(v) * w + u);
-      for (int i = 0; i < 3; ++i) c[i] = static_cast<std::uint8_t>(std::min(255.0, 1.35 * c[i] + 70));
+      for (int i = 0; i < 3; ++i)
+        c[i] = static_cast<std::uint8_t>(std::min(255.0, 1.35 * c[i] + 70));
     }
   return out;
 }

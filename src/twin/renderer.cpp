@@ -78,7 +78,8 @@ RenderedView readView(const mjModel* m, mjrContext* con, const mjrRect& viewport
 /// average of the two eyes' cameras, which sit half the inter-pupillary distance to each side).
 void setCamera(const mjvScene& scene, const mjrRect& viewport, RenderedView* view) {
   const mjvGLCamera c = mjv_averageCamera(&scene.camera[0], &scene.camera[1]);
-  const Eigen::Vector3d forward(c.forward[0], c.forward[1], c.forward[2]), up(c.up[0], c.up[1], c.up[2]);
+  const Eigen::Vector3d forward(c.forward[0], c.forward[1], c.forward[2]),
+      up(c.up[0], c.up[1], c.up[2]);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear().col(2) = forward.normalized();
   X.linear().col(1) = -up.normalized();
@@ -110,8 +111,8 @@ void configure(mjvScene* scene, mjvOption* option, const RenderOptions& options)
 
 }  // namespace
 
-RenderedView Renderer::renderCamera(const World& world, int camera_id, int width_px,
-                                    int height_px, const RenderOptions& options) {
+RenderedView Renderer::renderCamera(const World& world, int camera_id, int width_px, int height_px,
+                                    const RenderOptions& options) {
   const mjModel* m = impl_->model;
   if (camera_id < 0 || camera_id >= m->ncam)
     throw std::out_of_range("[twin::Renderer::renderCamera] camera id " +
@@ -128,7 +129,8 @@ RenderedView Renderer::renderCamera(const World& world, int camera_id, int width
   camera.fixedcamid = camera_id;
   configure(&impl_->scene, &impl_->option, options);
   // mjv_updateScene takes a mutable mjData in 2.2 but only reads the state for drawing.
-  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL, &impl_->scene);
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL,
+                  &impl_->scene);
   const mjrRect viewport = {0, 0, width_px, height_px};
   mjr_render(viewport, &impl_->scene, &impl_->context);
   RenderedView view = readView(m, &impl_->context, viewport, &impl_->depth_buffer);
@@ -148,8 +150,8 @@ wire::Image<int> Renderer::renderGeomIds(const World& world, int camera_id, int 
   camera.type = mjCAMERA_FIXED;
   camera.fixedcamid = camera_id;
   configure(&impl_->scene, &impl_->option, {});
-  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera,
-                  mjCAT_ALL, &impl_->scene);
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL,
+                  &impl_->scene);
   // Each drawn geom in its segmentation colour: (segid + 1) as 24-bit RGB.
   impl_->scene.flags[mjRND_SEGMENT] = 1;
   impl_->scene.flags[mjRND_IDCOLOR] = 1;
@@ -169,7 +171,8 @@ wire::Image<int> Renderer::renderGeomIds(const World& world, int camera_id, int 
   for (size_t i = 0; i < ids.data.size(); ++i) {
     const unsigned char* c = view.rgb.data.data() + 3 * i;
     const int segid = (c[0] | (c[1] << 8) | (c[2] << 16)) - 1;
-    if (segid >= 0 && segid < static_cast<int>(geom_of_segid.size())) ids.data[i] = geom_of_segid[segid];
+    if (segid >= 0 && segid < static_cast<int>(geom_of_segid.size()))
+      ids.data[i] = geom_of_segid[segid];
   }
   return ids;
 }
@@ -187,7 +190,8 @@ RenderedView Renderer::renderFree(const World& world, const FreeCamera& free, in
   camera.elevation = free.elevation_deg;
   configure(&impl_->scene, &impl_->option, options);
   // mjv_updateScene takes a mutable mjData in 2.2 but only reads the state for drawing.
-  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL, &impl_->scene);
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &impl_->option, nullptr, &camera, mjCAT_ALL,
+                  &impl_->scene);
   const mjrRect viewport = {0, 0, std::min(width_px, impl_->context.offWidth),
                             std::min(height_px, impl_->context.offHeight)};
   mjr_render(viewport, &impl_->scene, &impl_->context);

@@ -24,7 +24,9 @@ namespace og = ompl::geometric;
 namespace {
 
 double wrap(double a) { return std::remainder(a, 2 * M_PI); }
-double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()) - M_PI / 2; }
+double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::atan2(b.y() - a.y(), b.x() - a.x()) - M_PI / 2;
+}
 
 std::uint64_t bits(double x) {
   std::uint64_t u = 0;
@@ -80,7 +82,8 @@ class Footprint {
   const std::string& carried_;
   const RouteParams& p_;
   Pose2d was_;
-  Eigen::Isometry3d X_WO_was_ = Eigen::Isometry3d::Identity(), X_TcpO_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WO_was_ = Eigen::Isometry3d::Identity(),
+                    X_TcpO_ = Eigen::Isometry3d::Identity();
   std::size_t checks_ = 0;
 };
 
@@ -94,18 +97,21 @@ Eigen::Vector2d toXy(const ob::State* s) {
 Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std::string& carried,
                    const RouteParams& p, bool* rolls_in) {
   Footprint footprint(world, carried, p);
-  const Eigen::Vector2d g(goal.x_m, goal.y_m), back(std::sin(goal.yaw_rad), -std::cos(goal.yaw_rad));
+  const Eigen::Vector2d g(goal.x_m, goal.y_m),
+      back(std::sin(goal.yaw_rad), -std::cos(goal.yaw_rad));
   if (rolls_in) *rolls_in = true;
   for (double d = staging_m; d >= 0.2 - 1e-9; d -= 0.1) {
     const Eigen::Vector2d s = g + d * back;
-    if (footprint.free(s, goal.yaw_rad) && footprint.legFree(s, g)) return {s.x(), s.y(), goal.yaw_rad};
+    if (footprint.free(s, goal.yaw_rad) && footprint.legFree(s, g))
+      return {s.x(), s.y(), goal.yaw_rad};
   }
   if (rolls_in) *rolls_in = false;
   const Eigen::Vector2d s = g + staging_m * back;
   return {s.x(), s.y(), goal.yaw_rad};
 }
 
-Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::string& carried, const RouteParams& p) {
+Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::string& carried,
+                const RouteParams& p) {
   Route route;
   Footprint footprint(world, carried, p);
   const Eigen::Vector2d start(from.x_m, from.y_m), goal(to.x_m, to.y_m);
@@ -134,7 +140,8 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
   if ((goal - start).norm() < 1e-6) {
     route.waypoints = {goal};
     route.straight_line = true;
-    return finish(footprint.turnFree(goal, from.yaw_rad, to.yaw_rad), "no room to turn to the goal's heading");
+    return finish(footprint.turnFree(goal, from.yaw_rad, to.yaw_rad),
+                  "no room to turn to the goal's heading");
   }
   if (legFree(start, goal)) {
     route.waypoints = {goal};
@@ -158,10 +165,12 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
   }
   space->setBounds(bounds);
   const std::uint64_t seed = wire::deriveSeed(
-      wire::deriveSeed(wire::deriveSeed(p.seed, bits(start.x()) ^ bits(start.y())), bits(goal.x())), bits(goal.y()));
+      wire::deriveSeed(wire::deriveSeed(p.seed, bits(start.x()) ^ bits(start.y())), bits(goal.x())),
+      bits(goal.y()));
   auto allocations = std::make_shared<std::uint64_t>(0);
   space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
-    return std::make_shared<ompl_seeded::SeededSampler>(s, wire::deriveSeed(seed, (*allocations)++));
+    return std::make_shared<ompl_seeded::SeededSampler>(s,
+                                                        wire::deriveSeed(seed, (*allocations)++));
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([&](const ob::State* s) {
@@ -170,14 +179,16 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
   });
   class LegValidator : public ob::MotionValidator {
    public:
-    LegValidator(const ob::SpaceInformationPtr& si, std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> f)
+    LegValidator(const ob::SpaceInformationPtr& si,
+                 std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> f)
         : ob::MotionValidator(si), free_(std::move(f)) {}
     bool checkMotion(const ob::State* a, const ob::State* b) const override {
       const bool ok = free_(toXy(a), toXy(b));
       (ok ? valid_ : invalid_)++;
       return ok;
     }
-    bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last) const override {
+    bool checkMotion(const ob::State* a, const ob::State* b,
+                     std::pair<ob::State*, double>& last) const override {
       const bool ok = checkMotion(a, b);  // RRTConnect uses only the answer
       if (!ok) {
         if (last.first) si_->copyState(last.first, a);
@@ -205,14 +216,16 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
     return finish(false, "no way found within " + std::to_string(budget) + " footprint checks");
 
   std::vector<Eigen::Vector2d> raw;
-  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) raw.push_back(toXy(s));
+  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates())
+    raw.push_back(toXy(s));
   // Deterministic shortcut, with the turns as they will be driven: from each kept waypoint, on to
   // the farthest one a free leg reaches.
   double yaw_in = from.yaw_rad;
   for (std::size_t i = 0; i + 1 < raw.size();) {
     std::size_t j = raw.size() - 1;
     while (j > i && !legFrom(raw[i], yaw_in, raw[j])) --j;
-    if (j == i) return finish(false, "no room to turn at waypoint " + std::to_string(route.waypoints.size()));
+    if (j == i)
+      return finish(false, "no room to turn at waypoint " + std::to_string(route.waypoints.size()));
     route.waypoints.push_back(raw[j]);
     yaw_in = heading(raw[i], raw[j]);
     i = j;

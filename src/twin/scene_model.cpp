@@ -93,8 +93,8 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
     std::ostringstream xml;
     xml << "<mujoco>\n  <include file=\"" << scene.filename().string() << "\"/>\n";
     for (const auto& spec : objects)
-      xml << "  <include file=\""
-          << fs::relative(spec.file, scene.parent_path()).generic_string() << "\"/>\n";
+      xml << "  <include file=\"" << fs::relative(spec.file, scene.parent_path()).generic_string()
+          << "\"/>\n";
     xml << "</mujoco>\n";
     const fs::path wrapper = scene.parent_path() / ("__scooter_trial_" + scene.filename().string());
     model = compileVirtual(wrapper, xml.str(), &error);
@@ -113,8 +113,8 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
                                    spec.name + "': " + part_error);
         mj_deleteModel(alone);
       }
-      throw std::runtime_error(scene.string() + ": MuJoCo cannot add the objects to the scene: " +
-                               error);
+      throw std::runtime_error(scene.string() +
+                               ": MuJoCo cannot add the objects to the scene: " + error);
     }
   }
 
@@ -184,7 +184,8 @@ void SceneModel::index() {
     object.body = mj_name2id(m, mjOBJ_BODY, object.spec.name.c_str());
     if (object.body < 0)
       throw std::runtime_error(object.spec.file.string() + ": defines no body named '" +
-                               object.spec.name + "' (the body name must equal the catalogue name)");
+                               object.spec.name +
+                               "' (the body name must equal the catalogue name)");
     const int joint = m->body_jntadr[object.body];
     if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE || m->body_jntnum[object.body] != 1)
       throw std::runtime_error(object.spec.file.string() + ": body '" + object.spec.name +
@@ -209,8 +210,8 @@ void SceneModel::index() {
       surfaces_.push_back(surface);
     } else if (startsWith(name, "start_point")) {
       const Eigen::Vector3d y = X_WS.linear().col(1);
-      starts_.emplace_back(name, Pose2d{X_WS.translation().x(), X_WS.translation().y(),
-                                        std::atan2(-y.x(), y.y())});
+      starts_.emplace_back(
+          name, Pose2d{X_WS.translation().x(), X_WS.translation().y(), std::atan2(-y.x(), y.y())});
     } else if (startsWith(name, "tag_")) {
       const auto last = name.rfind('_');
       Tag tag;
@@ -247,6 +248,8 @@ std::optional<Pose2d> SceneModel::startPoint(const std::string& name) const {
   return std::nullopt;
 }
 
-Pose2d SceneModel::defaultStart() const { return starts_.empty() ? Pose2d{} : starts_.front().second; }
+Pose2d SceneModel::defaultStart() const {
+  return starts_.empty() ? Pose2d{} : starts_.front().second;
+}
 
 }  // namespace scooter::twin

@@ -30,7 +30,8 @@ World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene))
   object_of_body_.assign(m->nbody, -1);
   ours_.assign(m->nbody, 0);
   for (int b = 0; b < m->nbody; ++b) ours_[b] = m->body_rootid[b] == scene_->robot().scooter_body;
-  for (std::size_t i = 0; i < objects.size(); ++i) object_of_body_[objects[i].body] = static_cast<int>(i);
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    object_of_body_[objects[i].body] = static_cast<int>(i);
   for (int g = 0; g < m->ngeom; ++g) {
     const int b = m->geom_bodyid[g];
     if (object_of_body_[b] >= 0) object_geoms_[object_of_body_[b]].push_back(g);
@@ -102,7 +103,8 @@ std::string World::geomName(int g) const {
   if (g < 0 || g >= m->ngeom) return "nothing";
   const char* n = mj_id2name(m, mjOBJ_GEOM, g);
   const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
-  return n ? std::string(n) : "geom " + std::to_string(g) + " of " + (body ? body : "an unnamed body");
+  return n ? std::string(n)
+           : "geom " + std::to_string(g) + " of " + (body ? body : "an unnamed body");
 }
 
 std::optional<std::string> World::scooterContact(const std::string& carried) const {
@@ -113,7 +115,8 @@ std::optional<std::string> World::scooterContact(const std::string& carried) con
     const mjContact& c = data_->contact[i];
     auto ours = [&](int g) { return ours_[m->geom_bodyid[g]] || m->geom_bodyid[g] == held; };
     const bool a = ours(c.geom1), b = ours(c.geom2);
-    if (a != b) return a ? name(c.geom1) + " / " + name(c.geom2) : name(c.geom2) + " / " + name(c.geom1);
+    if (a != b)
+      return a ? name(c.geom1) + " / " + name(c.geom2) : name(c.geom2) + " / " + name(c.geom1);
   }
   return std::nullopt;
 }
@@ -174,8 +177,8 @@ void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) 
   for (int i = 0; i < 6; ++i) data_->xfrc_applied[6 * object.body + i] = 0;  // no longer held up
 }
 
-void World::placeOnSurface(const std::string& name, const Surface& surface, double x_m,
-                           double y_m, double yaw_rad) {
+void World::placeOnSurface(const std::string& name, const Surface& surface, double x_m, double y_m,
+                           double yaw_rad) {
   const SceneObject& object = scene_->object(name);
   Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();
   X_SO.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -97,9 +97,12 @@ wire::MotionResult World::runGripper(const wire::GripperCommand& command, double
     if (gripper_.state() == GripperDriver::State::kHolding) {
       // Holding: done once the fingers have been still for 0.2 s.
       const bool still = std::abs(data_->qvel[r.finger_dof[0]]) < 1e-3;
-      if (!still) still_since = -1;
-      else if (still_since < 0) still_since = time_s();
-      else if (time_s() - still_since > 0.2) break;
+      if (!still)
+        still_since = -1;
+      else if (still_since < 0)
+        still_since = time_s();
+      else if (time_s() - still_since > 0.2)
+        break;
     }
   }
   if (time_s() - start >= timeout_s) {

@@ -40,7 +40,8 @@ void World::stepOnce() {
   const ArmVector tau = arm_.torque(data_->time, q, qd, bias);
   for (int i = 0; i < 6; ++i) {
     const int a = r.arm_actuator[i];
-    data_->ctrl[a] = std::clamp(tau[i], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    data_->ctrl[a] =
+        std::clamp(tau[i], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
   }
   data_->ctrl[r.gripper_actuator] =
       gripper_.force(m->opt.timestep, data_->qpos[r.finger_qpos[0]], data_->qvel[r.finger_dof[0]]);
@@ -58,11 +59,13 @@ bool World::step(int n) {
   for (int i = 0; i < n; ++i) {
     // MuJoCo resets the state when it finds a bad position, velocity or acceleration; any of the
     // three is a divergence.
-    const int before = data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number +
+    const int before = data_->warning[mjWARN_BADQPOS].number +
+                       data_->warning[mjWARN_BADQVEL].number +
                        data_->warning[mjWARN_BADQACC].number;
     stepOnce();
     bool bad = data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number +
-                   data_->warning[mjWARN_BADQACC].number != before;
+                   data_->warning[mjWARN_BADQACC].number !=
+               before;
     for (int k = 0; k < model()->nq && !bad; ++k) bad = !std::isfinite(data_->qpos[k]);
     if (bad) {
       diverged_ = true;
@@ -73,7 +76,9 @@ bool World::step(int n) {
       updateSleep();
     }
     if (observer_ && data_->time >= observer_next_s_) {
-      observer_next_s_ += observer_period_s_ * std::max(1.0, std::floor((data_->time - observer_next_s_) / observer_period_s_) + 1);
+      observer_next_s_ +=
+          observer_period_s_ *
+          std::max(1.0, std::floor((data_->time - observer_next_s_) / observer_period_s_) + 1);
       observer_();
     }
   }
@@ -81,7 +86,8 @@ bool World::step(int n) {
 }
 
 void World::setObserver(std::function<void()> observer, double period_s) {
-  if (observer && !(period_s > 0)) throw std::invalid_argument("World::setObserver: period_s must be > 0");
+  if (observer && !(period_s > 0))
+    throw std::invalid_argument("World::setObserver: period_s must be > 0");
   observer_ = std::move(observer);
   observer_period_s_ = period_s;
   observer_next_s_ = data_->time;
@@ -109,7 +115,8 @@ void World::setContacts(std::size_t i, bool on) {
 
 void World::holdUp(std::size_t i) {
   const int body = scene_->objects()[i].body;
-  for (int k = 0; k < 3; ++k) data_->xfrc_applied[6 * body + k] = -model_->body_mass[body] * model_->opt.gravity[k];
+  for (int k = 0; k < 3; ++k)
+    data_->xfrc_applied[6 * body + k] = -model_->body_mass[body] * model_->opt.gravity[k];
   for (int k = 3; k < 6; ++k) data_->xfrc_applied[6 * body + k] = 0;
 }
 
@@ -151,21 +158,27 @@ void World::updateSleep() {
   };
   std::vector<char> touches_robot(n, 0);
   for (int c = 0; c < data_->ncon; ++c) {
-    const int b1 = m->geom_bodyid[data_->contact[c].geom1], b2 = m->geom_bodyid[data_->contact[c].geom2];
+    const int b1 = m->geom_bodyid[data_->contact[c].geom1],
+              b2 = m->geom_bodyid[data_->contact[c].geom2];
     const int i1 = object_of_body_[b1], i2 = object_of_body_[b2];
-    if (i1 >= 0 && i2 >= 0) root[find(i1)] = find(i2);
-    else if (i1 >= 0 && m->body_weldid[b2] != 0) touches_robot[i1] = 1;
-    else if (i2 >= 0 && m->body_weldid[b1] != 0) touches_robot[i2] = 1;
+    if (i1 >= 0 && i2 >= 0)
+      root[find(i1)] = find(i2);
+    else if (i1 >= 0 && m->body_weldid[b2] != 0)
+      touches_robot[i1] = 1;
+    else if (i2 >= 0 && m->body_weldid[b1] != 0)
+      touches_robot[i2] = 1;
   }
   std::vector<double> speed(n, 0);
-  for (std::size_t i = 0; i < n; ++i) speed[i] = asleep_[i] ? 0 : mju_norm3(data_->qvel + objects[i].dof_adr);
+  for (std::size_t i = 0; i < n; ++i)
+    speed[i] = asleep_[i] ? 0 : mju_norm3(data_->qvel + objects[i].dof_adr);
   // Near: within the robot's reach in two checks' time (an arm link at 2.5 m/s), or that of an
   // object falling or pushed at its present speed.
   std::vector<char> near(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const mjtNum* p = data_->xpos + 3 * objects[i].body;
     for (int g : robot_geoms_)
-      if (mju_dist3(p, data_->geom_xpos + 3 * g) < object_radius_m_[i] + m->geom_rbound[g] + 2.5 * 2 * dt) {
+      if (mju_dist3(p, data_->geom_xpos + 3 * g) <
+          object_radius_m_[i] + m->geom_rbound[g] + 2.5 * 2 * dt) {
         near[i] = 1;
         break;
       }

@@ -37,12 +37,16 @@ const StageRecord* AttemptRecord::find(Stage s) const {
   return nullptr;
 }
 
-PickWorkflow::PickWorkflow(wire::Robot& robot, const motion::Kinematics& kinematics, WorkflowParams params,
+PickWorkflow::PickWorkflow(wire::Robot& robot, const motion::Kinematics& kinematics,
+                           WorkflowParams params,
                            std::shared_ptr<const grasping::GraspDetector> detector)
-    : robot_(robot), kinematics_(kinematics), params_(std::move(params)),
+    : robot_(robot),
+      kinematics_(kinematics),
+      params_(std::move(params)),
       detector_(detector ? std::move(detector)
                          : std::make_shared<grasping::OurGraspDetector>(params_.detector)),
-      perception_(params_.perception), ik_(std::make_unique<motion::Ur5Ik>(kinematics)) {}
+      perception_(params_.perception),
+      ik_(std::make_unique<motion::Ur5Ik>(kinematics)) {}
 
 PickWorkflow::~PickWorkflow() = default;
 
@@ -61,12 +65,14 @@ class PickWorkflow::Attempt {
 
   Clock start() const { return Clock{ComputeTimer(), robot_.now_s()}; }
   bool finish(Stage stage, const Clock& c, bool ok, std::string detail = {}) {
-    rec.stages.push_back({stage, ok, c.compute.elapsed_s(), robot_.now_s() - c.robot_start, std::move(detail)});
+    rec.stages.push_back(
+        {stage, ok, c.compute.elapsed_s(), robot_.now_s() - c.robot_start, std::move(detail)});
     return ok;
   }
   void show(const std::string& status) {
     monitor.status = status;
-    if (flow_.params_.draw_monitor) monitor.image = interface::drawMonitor(monitor, cloud_, interface::monitorViewpoint());
+    if (flow_.params_.draw_monitor)
+      monitor.image = interface::drawMonitor(monitor, cloud_, interface::monitorViewpoint());
     robot_.showMonitor(monitor);
   }
   AttemptRecord fail(Failure f, const std::string& detail) {
@@ -100,10 +106,14 @@ class PickWorkflow::Attempt {
     const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
     finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
     c = start();
-    const perception::LaserDetection aiming = flow_.perception_.laser().compute(aim_frames, on_robot);
-    finish(Stage::kDetectLaser, c, aiming.detected(), aiming.detected() ? "aiming" : "aiming: " + aiming.reason);
-    show(aiming.detected() ? "light the second beam to confirm and press" : "no spot seen: confirm or aim again");
-    if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not confirm"), std::nullopt;
+    const perception::LaserDetection aiming =
+        flow_.perception_.laser().compute(aim_frames, on_robot);
+    finish(Stage::kDetectLaser, c, aiming.detected(),
+           aiming.detected() ? "aiming" : "aiming: " + aiming.reason);
+    show(aiming.detected() ? "light the second beam to confirm and press"
+                           : "no spot seen: confirm or aim again");
+    if (!userPresses())
+      return fail(Failure::kDetectLaser, "the user did not confirm"), std::nullopt;
     c = start();
     const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
     Capture capture;
@@ -120,11 +130,16 @@ class PickWorkflow::Attempt {
     // spot itself when the pair was not seen again).
     std::optional<Eigen::Vector3d> previous;
     if (aiming.detected()) previous = aiming.pointOfInterest();
-    if (laser.detected()) rec.laser_V = laser.pointOfInterest(previous ? &*previous : nullptr);
-    else rec.laser_V = previous;
+    if (laser.detected())
+      rec.laser_V = laser.pointOfInterest(previous ? &*previous : nullptr);
+    else
+      rec.laser_V = previous;
     if (!finish(Stage::kDetectLaser, c, rec.laser_V.has_value(),
-                laser.detected() ? "confirming" : (previous ? "confirming: pair not seen, aiming spot kept" : "confirming: " + laser.reason)))
-      return fail(Failure::kDetectLaser, "no laser point found (aiming: " + aiming.reason + "; confirming: " + laser.reason + ")"),
+                laser.detected() ? "confirming"
+                                 : (previous ? "confirming: pair not seen, aiming spot kept"
+                                             : "confirming: " + laser.reason)))
+      return fail(Failure::kDetectLaser, "no laser point found (aiming: " + aiming.reason +
+                                             "; confirming: " + laser.reason + ")"),
              std::nullopt;
     monitor.laser_V = rec.laser_V;
     return capture;
@@ -135,27 +150,35 @@ class PickWorkflow::Attempt {
   void project(const perception::PointCloud* segment, const Eigen::Vector3d* spot) {
     const auto& projector = flow_.params_.projector;
     if (!projector) return;
-    if (segment) robot_.showProjectorImage(interface::dsarImage(*projector, *segment));
-    else if (spot) robot_.showProjectorImage(interface::dsarSpot(*projector, *spot));
-    else robot_.showProjectorImage(wire::ProjectorImage());
+    if (segment)
+      robot_.showProjectorImage(interface::dsarImage(*projector, *segment));
+    else if (spot)
+      robot_.showProjectorImage(interface::dsarSpot(*projector, *spot));
+    else
+      robot_.showProjectorImage(wire::ProjectorImage());
   }
 
   /// Runs a plan's steps on the robot and records the execute stage; false (rec failed) if a step
   /// stopped short or the physics diverged.
   /// If holding, the hand's encoders are read after each arm step once the hand has closed, and
   /// the run stops at the first step after which the fingers are shut on nothing (empty_after).
-  bool execute(const motion::TaskPlan& task, bool holding = false, std::string* empty_after = nullptr) {
+  bool execute(const motion::TaskPlan& task, bool holding = false,
+               std::string* empty_after = nullptr) {
     show("executing");
     const Clock c = start();
     std::string trouble;
     bool closed = false;
     for (const auto& step : task.steps) {
-      if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after && !empty_after->empty())
+      if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after &&
+          !empty_after->empty())
         break;
-      const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm ? robot_.execute(step.trajectory)
-                                                                             : robot_.commandGripper(step.gripper);
-      if (step.kind == motion::TaskStep::Kind::kGripper) closed = step.step == motion::TaskStep::Step::kClose;
-      if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after && empty_after->empty() &&
+      const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm
+                                       ? robot_.execute(step.trajectory)
+                                       : robot_.commandGripper(step.gripper);
+      if (step.kind == motion::TaskStep::Kind::kGripper)
+        closed = step.step == motion::TaskStep::Step::kClose;
+      if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after &&
+          empty_after->empty() &&
           robot_.jointState().gripper_width_m < flow_.params_.empty_hand_width_m)
         *empty_after = motion::name(step.step);
       if (m.status == wire::MotionStatus::kDiverged) {
@@ -190,7 +213,8 @@ class PickWorkflow::Attempt {
     target.segment = flow_.perception_.segmenter().compute(capture.cloud, *rec.laser_V);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
-    if (flow_.params_.keep_artifacts) rec.segment_cloud = std::make_shared<const perception::PointCloud>(target.cloud);
+    if (flow_.params_.keep_artifacts)
+      rec.segment_cloud = std::make_shared<const perception::PointCloud>(target.cloud);
     if (!finish(Stage::kSegment, c, !target.cloud.empty()))
       return fail(Failure::kDetectGrasp, "the segment at the laser point is empty"), std::nullopt;
     target.box = motion::OrientedBox::aroundSegment(target.cloud);
@@ -199,7 +223,8 @@ class PickWorkflow::Attempt {
 
   /// The detector's grasps on the target; nothing (the attempt failed) when there are none or
   /// the detector failed.
-  std::optional<std::vector<grasping::Grasp>> detectGrasps(const Capture& capture, const Target& target) {
+  std::optional<std::vector<grasping::Grasp>> detectGrasps(const Capture& capture,
+                                                           const Target& target) {
     const Clock c = start();
     std::vector<grasping::Grasp> grasps;
     std::string error;
@@ -211,23 +236,26 @@ class PickWorkflow::Attempt {
     rec.grasps = grasps.size();
     if (flow_.params_.keep_artifacts) rec.candidates = grasps;
     if (!finish(Stage::kDetectGrasps, c, !grasps.empty(), error))
-      return fail(Failure::kDetectGrasp, error.empty() ? "no grasp on the segment" : "grasp detector failed: " + error),
+      return fail(Failure::kDetectGrasp,
+                  error.empty() ? "no grasp on the segment" : "grasp detector failed: " + error),
              std::nullopt;
     return grasps;
   }
 
   /// The grasps with a collision-free IK solution for the grasp and its pre-grasp; nothing (the
   /// attempt failed, the rejections counted by reason) when none is. `c`: the stage's clock.
-  std::optional<std::vector<motion::ReachableGrasp>> filterGrasps(const std::vector<grasping::Grasp>& grasps,
-                                                                  const motion::CollisionWorld& world,
-                                                                  const wire::JointState& joints, const Clock& c) {
+  std::optional<std::vector<motion::ReachableGrasp>> filterGrasps(
+      const std::vector<grasping::Grasp>& grasps, const motion::CollisionWorld& world,
+      const wire::JointState& joints, const Clock& c) {
     std::vector<motion::RejectedGrasp> filtered_out;
-    auto reachable =
-        motion::filterGrasps(grasps, *flow_.ik_, world, joints.q_rad, flow_.params_.motion.selection, &filtered_out);
+    auto reachable = motion::filterGrasps(grasps, *flow_.ik_, world, joints.q_rad,
+                                          flow_.params_.motion.selection, &filtered_out);
     rec.reachable = reachable.size();
     const std::string why = reachable.empty() ? rejectionSummary(filtered_out) : "";
     if (!finish(Stage::kFilterGrasps, c, !reachable.empty(), why))
-      return fail(Failure::kIkOrPlanning, "no grasp with a collision-free IK solution (" + why + ")"), std::nullopt;
+      return fail(Failure::kIkOrPlanning,
+                  "no grasp with a collision-free IK solution (" + why + ")"),
+             std::nullopt;
     return reachable;
   }
 
@@ -240,8 +268,10 @@ class PickWorkflow::Attempt {
     h.half_extents = target.box.half_extents;
     // The surface it stood on: the removed plane under the object's box (the segment stops a
     // plane's inlier distance above it), else the box's bottom.
-    const Eigen::Vector3d bottom = target.box.X_VB.translation() - Eigen::Vector3d(0, 0, target.box.half_extents.z());
-    const double plane_z = perception::supportHeightBelow(target.segment.planes, bottom, flow_.params_.support_gap_m);
+    const Eigen::Vector3d bottom =
+        target.box.X_VB.translation() - Eigen::Vector3d(0, 0, target.box.half_extents.z());
+    const double plane_z =
+        perception::supportHeightBelow(target.segment.planes, bottom, flow_.params_.support_gap_m);
     h.support_height_m = std::isfinite(plane_z) ? plane_z : bottom.z();
     h.opening_m = std::clamp(grasp.width_m / 2, 0.0, flow_.kinematics_.maxFingerOpening_m());
     return h;
@@ -251,8 +281,8 @@ class PickWorkflow::Attempt {
   using Planner = std::function<motion::TaskPlan(const std::vector<motion::ReachableGrasp>&)>;
 
   /// Automatic selection: the ranked grasps planned best first. `c`: the selection's clock.
-  std::optional<motion::TaskPlan> selectAutomatically(const std::vector<motion::ReachableGrasp>& ranked,
-                                                      const Planner& plan, const Clock& c) {
+  std::optional<motion::TaskPlan> selectAutomatically(
+      const std::vector<motion::ReachableGrasp>& ranked, const Planner& plan, const Clock& c) {
     finish(Stage::kSelectGrasp, c, true, "auto");
     show("planning");
     motion::TaskPlan task = planAndRecord(ranked, plan);
@@ -267,19 +297,24 @@ class PickWorkflow::Attempt {
                                                  const Planner& plan, Clock c) {
     std::vector<Eigen::Vector3d> positions;
     for (const auto& r : ranked) positions.push_back(r.grasp.position());
-    auto clusters = motion::clusterCompleteLinkage(positions, flow_.params_.motion.selection.cluster_distance_m);
+    auto clusters = motion::clusterCompleteLinkage(
+        positions, flow_.params_.motion.selection.cluster_distance_m);
     rec.clusters = clusters.size();
     std::string note;
     motion::TaskPlan task;
     for (int round = 0; round == 0 || !task.ok(); ++round) {
-      if (clusters.empty()) return fail(Failure::kIkOrPlanning, "no chosen grasp has a plan: " + task.detail), std::nullopt;
+      if (clusters.empty())
+        return fail(Failure::kIkOrPlanning, "no chosen grasp has a plan: " + task.detail),
+               std::nullopt;
       if (round > 0) c = start();
       monitor.clusters.clear();
       for (const auto& members : clusters)
         monitor.clusters.push_back({motion::tcpPose(ranked[members.front()].grasp),
-                                    ranked[members.front()].grasp.width_m, static_cast<int>(members.size())});
+                                    ranked[members.front()].grasp.width_m,
+                                    static_cast<int>(members.size())});
       const std::optional<std::size_t> choice = userChoice(clusters.size(), note, c);
-      if (!choice) return fail(Failure::kCancelled, "the user did not confirm a grasp"), std::nullopt;
+      if (!choice)
+        return fail(Failure::kCancelled, "the user did not confirm a grasp"), std::nullopt;
       std::vector<motion::ReachableGrasp> chosen;
       for (std::size_t i : clusters[*choice]) chosen.push_back(ranked[i]);
       show("planning the chosen grasp");
@@ -294,29 +329,35 @@ class PickWorkflow::Attempt {
   /// The toggle over `clusters` on the monitor until the user confirms one (its index) or gives
   /// up (nothing); records the selection stage, whose compute time is the clustering's (the
   /// user's own time is not the stack's).
-  std::optional<std::size_t> userChoice(std::size_t clusters, const std::string& note, const Clock& c) {
+  std::optional<std::size_t> userChoice(std::size_t clusters, const std::string& note,
+                                        const Clock& c) {
     motion::ClusterCursor cursor(clusters);
     const double compute_s = c.compute.elapsed_s();
     const int max_presses = rec.key_presses + 3 * static_cast<int>(clusters) + 10;
     while (!cursor.confirmed() && rec.key_presses < max_presses) {
       monitor.current = static_cast<int>(cursor.current());
-      show(note + "grasp " + std::to_string(cursor.current() + 1) + " of " + std::to_string(cursor.size()) +
-           ": next / previous, confirm");
+      show(note + "grasp " + std::to_string(cursor.current() + 1) + " of " +
+           std::to_string(cursor.size()) + ": next / previous, confirm");
       const auto key = robot_.waitForKey();
       ++rec.key_presses;
       if (!key || key->key == wire::Key::kCancel) break;
-      if (key->key == wire::Key::kNext) cursor.next();
-      else if (key->key == wire::Key::kPrevious) cursor.previous();
-      else cursor.confirm();
+      if (key->key == wire::Key::kNext)
+        cursor.next();
+      else if (key->key == wire::Key::kPrevious)
+        cursor.previous();
+      else
+        cursor.confirm();
     }
-    rec.stages.push_back({Stage::kSelectGrasp, cursor.confirmed(), compute_s, robot_.now_s() - c.robot_start,
+    rec.stages.push_back({Stage::kSelectGrasp, cursor.confirmed(), compute_s,
+                          robot_.now_s() - c.robot_start,
                           "manual: " + std::to_string(clusters) + " clusters"});
     if (!cursor.confirmed()) return std::nullopt;
     return cursor.current();
   }
 
   /// Plans the task for `candidates`, records the plan stage, the rejections and the grasp chosen.
-  motion::TaskPlan planAndRecord(const std::vector<motion::ReachableGrasp>& candidates, const Planner& plan) {
+  motion::TaskPlan planAndRecord(const std::vector<motion::ReachableGrasp>& candidates,
+                                 const Planner& plan) {
     const Clock p = start();
     motion::TaskPlan task = plan(candidates);
     rec.rejected.insert(rec.rejected.end(), task.rejected.begin(), task.rejected.end());
@@ -361,7 +402,8 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   if (!reachable) return a.rec;
   // 5. Ranked and selected (automatically or by the user), the whole task planned.
   const Attempt::Clock c = a.start();
-  motion::rankGrasps(&*reachable, capture->joints.q_rad, target->cloud, *a.rec.laser_V, params_.motion.selection);
+  motion::rankGrasps(&*reachable, capture->joints.q_rad, target->cloud, *a.rec.laser_V,
+                     params_.motion.selection);
   motion::PlannerParams planner_params = params_.motion.planner;
   planner_params.seed = seed;
   const motion::MotionPlanner planner(*ik_, world, planner_params);
@@ -410,7 +452,8 @@ bool PickWorkflow::goHome(std::uint64_t seed, std::string* why) {
     return false;
   };
   const wire::JointState joints = robot_.jointState();
-  if ((joints.q_rad - params_.home).cwiseAbs().maxCoeff() < 0.02) return true;  // home, as the controller holds it
+  if ((joints.q_rad - params_.home).cwiseAbs().maxCoeff() < 0.02)
+    return true;  // home, as the controller holds it
   robot_.commandGripper(wire::GripperCommand{});
   held_.reset();
   const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
@@ -419,8 +462,11 @@ bool PickWorkflow::goHome(std::uint64_t seed, std::string* why) {
   motion::PlannerParams planner_params = params_.motion.planner;
   planner_params.seed = seed;
   const motion::MotionPlanner planner(*ik_, world, planner_params);
-  const motion::PathResult path = planner.planJoint(joints.q_rad, params_.home, params_.motion.selection.max_width_m / 2, 1);
-  if (!path.ok()) return failed("home: " + std::string(motion::toString(path.failure)) + " (" + path.detail + ")");
+  const motion::PathResult path =
+      planner.planJoint(joints.q_rad, params_.home, params_.motion.selection.max_width_m / 2, 1);
+  if (!path.ok())
+    return failed("home: " + std::string(motion::toString(path.failure)) + " (" + path.detail +
+                  ")");
   const wire::MotionResult m = robot_.execute(planner.timeParameterise(path.path));
   if (m.status != wire::MotionStatus::kSucceeded) return failed("home: " + m.reason);
   return true;
@@ -447,8 +493,8 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   // Place selection (DESIGN §3): the grasp's height above its old surface carried to the spot,
   // the grasp's orientation kept (then turned about the vertical if that has no plan), the
   // object let go a little above the surface.
-  const Eigen::Isometry3d X_place =
-      motion::placePose(held_->X_V_tcp_grasp, held_->support_height_m - params_.place_clearance_m, *rec.laser_V);
+  const Eigen::Isometry3d X_place = motion::placePose(
+      held_->X_V_tcp_grasp, held_->support_height_m - params_.place_clearance_m, *rec.laser_V);
   a.finish(Stage::kSelectGrasp, c, true, "place");
 
   motion::PlannerParams planner_params = params_.motion.planner;

@@ -44,7 +44,8 @@ TEST(Cli, HelpIsUseful) {
 
 TEST(Cli, MalformedSceneIsNamedWithItsLine) {
   const fs::path bad = fs::path(testing::TempDir()) / "malformed.xml";
-  std::ofstream(bad) << "<mujoco>\n<worldbody>\n<body>\n<geom type=\"sphere\" size=\"abc\"/>\n</body>\n</worldbody>\n</mujoco>\n";
+  std::ofstream(bad) << "<mujoco>\n<worldbody>\n<body>\n<geom type=\"sphere\" "
+                        "size=\"abc\"/>\n</body>\n</worldbody>\n</mujoco>\n";
   const CommandResult r = run("preview " + bad.string() + " --out " + testing::TempDir() + "/x");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_THAT(r.output, HasSubstr("malformed.xml"));
@@ -76,7 +77,8 @@ TEST(Cli, RunWithABadParameterFileStopsBeforeAnyTrial) {
   std::ofstream(params) << "perception:\n  lazer: {}\n";
   const fs::path out = fs::path(testing::TempDir()) / "run_bad_params";
   fs::remove_all(out);
-  const CommandResult r = run("run insitu --trials 1 --tasks 1 --params " + params.string() + " --out " + out.string());
+  const CommandResult r =
+      run("run insitu --trials 1 --tasks 1 --params " + params.string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.output, HasSubstr("bad_stack.yaml:2"));
   EXPECT_THAT(r.output, HasSubstr("lazer"));
@@ -89,8 +91,9 @@ TEST(Cli, RunWithABadParameterFileStopsBeforeAnyTrial) {
 TEST(Cli, PreviewWritesEverySensorsImagesTheCloudAndTheOverview) {
   const fs::path out = fs::path(testing::TempDir()) / "preview";
   fs::remove_all(out);
-  const CommandResult r = run("preview scenes/isolation.xml --objects soda_can,mug --laser 0,1.1,0.46 --out " +
-                    out.string());
+  const CommandResult r =
+      run("preview scenes/isolation.xml --objects soda_can,mug --laser 0,1.1,0.46 --out " +
+          out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("fused cloud"));
   for (const char* sensor : {"sensor_left_25", "sensor_left_55", "sensor_right_25",
@@ -106,7 +109,9 @@ TEST(Cli, PreviewWritesEverySensorsImagesTheCloudAndTheOverview) {
 TEST(Cli, PerceiveFindsTheLaserAndWritesTheSegment) {
   const fs::path out = fs::path(testing::TempDir()) / "perceive";
   fs::remove_all(out);
-  const CommandResult r = run("perceive scenes/isolation.xml --target soda_can --others mug,apple --seed 2 --out " + out.string());
+  const CommandResult r =
+      run("perceive scenes/isolation.xml --target soda_can --others mug,apple --seed 2 --out " +
+          out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("laser point (vehicle frame)"));
   EXPECT_THAT(r.output, HasSubstr("precision"));
@@ -119,7 +124,8 @@ TEST(Cli, PerceiveFindsTheLaserAndWritesTheSegment) {
   const CommandResult no_target = run("perceive scenes/isolation.xml --out /tmp/x");
   EXPECT_NE(no_target.exit_code, 0);
   EXPECT_THAT(no_target.output, HasSubstr("--target"));
-  const CommandResult bad_params = run("perceive scenes/isolation.xml --target mug --out /tmp/x --params /no/such.yaml");
+  const CommandResult bad_params =
+      run("perceive scenes/isolation.xml --target mug --out /tmp/x --params /no/such.yaml");
   EXPECT_NE(bad_params.exit_code, 0);
   EXPECT_THAT(bad_params.output, HasSubstr("--params"));
 }
@@ -129,7 +135,10 @@ TEST(Cli, DetectGraspsOnAPcdWritesJson) {
   fs::create_directories(dir);
   // A cloud the CLI can read: the fused cloud perceive wrote, if that test ran; else make one.
   const fs::path out = dir / "perceive";
-  ASSERT_EQ(run("perceive scenes/isolation.xml --target soda_can --others 0 --seed 3 --out " + out.string()).exit_code, 0);
+  ASSERT_EQ(run("perceive scenes/isolation.xml --target soda_can --others 0 --seed 3 --out " +
+                out.string())
+                .exit_code,
+            0);
   const fs::path json = dir / "grasps.json";
   const CommandResult r = run("detect-grasps " + (out / "cloud.pcd").string() + " --segment " +
                               (out / "segment.pcd").string() + " --out " + json.string());

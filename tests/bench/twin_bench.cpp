@@ -1,5 +1,6 @@
 // Benchmarks of the twin: one capture of all five sensors, and the physics real-time factor with
-// the arm moving and six objects on the table, and idle in the kitchens. Run: build/tests/scooter_bench
+// the arm moving and six objects on the table, and idle in the kitchens. Run:
+// build/tests/scooter_bench
 // (--benchmark_repetitions=5 --benchmark_report_aggregates_only=true for medians).
 
 #include <benchmark/benchmark.h>
@@ -19,21 +20,26 @@ namespace {
 
 /// MuJoCo's stage timers read this clock (microseconds) once mjcb_time points at it.
 mjtNum microseconds() {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration<double, std::micro>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 /// Where a step's time goes, by MuJoCo's own stage timers: microseconds per step.
 void stageCounters(benchmark::State& state, const mjData* d) {
-  const std::pair<const char*, int> stages[] = {
-      {"us_step", mjTIMER_STEP},         {"us_kinematics", mjTIMER_POS_KINEMATICS},
-      {"us_inertia", mjTIMER_POS_INERTIA}, {"us_collision", mjTIMER_POS_COLLISION},
-      {"us_make_constraint", mjTIMER_POS_MAKE}, {"us_velocity", mjTIMER_VELOCITY},
-      {"us_solver", mjTIMER_CONSTRAINT}};
+  const std::pair<const char*, int> stages[] = {{"us_step", mjTIMER_STEP},
+                                                {"us_kinematics", mjTIMER_POS_KINEMATICS},
+                                                {"us_inertia", mjTIMER_POS_INERTIA},
+                                                {"us_collision", mjTIMER_POS_COLLISION},
+                                                {"us_make_constraint", mjTIMER_POS_MAKE},
+                                                {"us_velocity", mjTIMER_VELOCITY},
+                                                {"us_solver", mjTIMER_CONSTRAINT}};
   for (const auto& [name, t] : stages)
     if (d->timer[t].number > 0) state.counters[name] = d->timer[t].duration / d->timer[t].number;
 }
 
-const std::vector<std::string> kSix = {"soda_can", "mug", "cereal_box", "apple", "toy_block", "water_bottle"};
+const std::vector<std::string> kSix = {"soda_can", "mug",       "cereal_box",
+                                       "apple",    "toy_block", "water_bottle"};
 
 std::shared_ptr<const SceneModel> sixObjects() {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
@@ -55,7 +61,8 @@ void BM_CompileScene(benchmark::State& state) {
   std::vector<ObjectSpec> specs(catalogue.objects().begin(),
                                 catalogue.objects().begin() + state.range(0));
   for (auto _ : state)
-    benchmark::DoNotOptimize(SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", specs));
+    benchmark::DoNotOptimize(
+        SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", specs));
   state.SetLabel(std::to_string(state.range(0)) + " objects");
 }
 BENCHMARK(BM_CompileScene)->Arg(6)->Arg(30)->Unit(benchmark::kMillisecond);
@@ -146,13 +153,14 @@ BENCHMARK(BM_PerceptionFuseLaserSegment)->Unit(benchmark::kMillisecond);
 /// Grasp detection on the soda can's segment (full isolation cloud for collisions).
 void BM_DetectGraspsSegment(benchmark::State& state) {
   const auto& c = laserCapture();
-  const auto segment = perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
+  const auto segment =
+      perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
   const grasping::OurGraspDetector detector;
   size_t grasps = 0, candidates = detector.candidates(c.cloud, segment).size();
   for (auto _ : state) grasps = detector.detect(c.cloud, segment).size();
   state.counters["seeds"] = detector.params().seeds;
-  state.counters["evaluated"] = detector.params().seeds * detector.params().orientations *
-                                detector.params().lateral_steps;
+  state.counters["evaluated"] =
+      detector.params().seeds * detector.params().orientations * detector.params().lateral_steps;
   state.counters["candidates"] = static_cast<double>(candidates);
   state.counters["grasps"] = static_cast<double>(grasps);
   state.counters["segment_points"] = static_cast<double>(segment.size());
@@ -185,7 +193,8 @@ const MotionInput& motionInput() {
   static const MotionInput input = [] {
     MotionInput in;
     const auto& c = laserCapture();
-    in.segment = perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
+    in.segment =
+        perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
     grasping::DetectorParams p;
     p.seeds = 1200;
     p.max_grasps = 200;
@@ -223,7 +232,8 @@ void BM_FilterGrasps(benchmark::State& state) {
   for (auto _ : state) kept = motion::filterGrasps(in.grasps, ik, world, in.q_now, {}).size();
   state.counters["grasps"] = static_cast<double>(in.grasps.size());
   state.counters["reachable"] = static_cast<double>(kept);
-  state.counters["checks"] = static_cast<double>(world.checks() - first) / static_cast<double>(state.iterations());
+  state.counters["checks"] =
+      static_cast<double>(world.checks() - first) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_FilterGrasps)->Unit(benchmark::kMillisecond);
 
@@ -236,7 +246,8 @@ void BM_FilterSelectPlan(benchmark::State& state) {
   world.setCloud(laserCapture().cloud, in.q_now);
   motion::TaskPlan plan;
   // The detector's default output: its best 100.
-  std::vector<grasping::Grasp> grasps(in.grasps.begin(), in.grasps.begin() + std::min<std::size_t>(100, in.grasps.size()));
+  std::vector<grasping::Grasp> grasps(
+      in.grasps.begin(), in.grasps.begin() + std::min<std::size_t>(100, in.grasps.size()));
   for (auto _ : state) {
     auto reachable = motion::filterGrasps(grasps, ik, world, in.q_now, {});
     motion::rankGrasps(&reachable, in.q_now, in.segment, laserCapture().laser_V, {});
@@ -249,7 +260,9 @@ void BM_FilterSelectPlan(benchmark::State& state) {
   std::string steps;
   for (const auto& step : plan.steps)
     if (step.kind == motion::TaskStep::Kind::kArm)
-      steps += std::string(motion::name(step.step)) + (step.sampled ? "(sampled: " + step.detail + ")" : "") + ":" + std::to_string(step.checks) + " ";
+      steps += std::string(motion::name(step.step)) +
+               (step.sampled ? "(sampled: " + step.detail + ")" : "") + ":" +
+               std::to_string(step.checks) + " ";
   state.SetLabel(steps);
 }
 BENCHMARK(BM_FilterSelectPlan)->Unit(benchmark::kMillisecond);
@@ -262,7 +275,8 @@ void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   wire::JointTrajectory sweep;
   const wire::ArmVector home = homeConfiguration();
   const wire::ArmVector reach = (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished();
-  sweep.points = {{0.0, home, wire::ArmVector::Zero()}, {1.0, reach, wire::ArmVector::Zero()},
+  sweep.points = {{0.0, home, wire::ArmVector::Zero()},
+                  {1.0, reach, wire::ArmVector::Zero()},
                   {2.0, home, wire::ArmVector::Zero()}};
   double simulated = 0;
   for (auto _ : state) {
@@ -301,7 +315,8 @@ BENCHMARK(BM_PhysicsIdleKitchen)->Arg(0)->Arg(100)->Unit(benchmark::kMillisecond
 /// off (0) and on (1).
 void BM_PhysicsIdlePnpKitchen(benchmark::State& state) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", catalogue.objects());
+  const auto scene =
+      SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", catalogue.objects());
   World world(scene);
   world.setSleeping(state.range(0) != 0);
   const auto& tags = scene->tags();

@@ -15,7 +15,7 @@ namespace scooter::testing_ik {
 /// Damped least squares on the URDF's forward kinematics: the tcp at X_V_target (test utility,
 /// the stack's analytic IK comes with the motion module).
 inline wire::ArmVector solveIk(const motion::Kinematics& k, const Eigen::Isometry3d& target,
-                        wire::ArmVector q) {
+                               wire::ArmVector q) {
   for (int it = 0; it < 200; ++it) {
     const Eigen::Isometry3d X = k.linkPose("tcp", q);
     Eigen::Matrix<double, 6, 1> e;
@@ -32,7 +32,8 @@ inline wire::ArmVector solveIk(const motion::Kinematics& k, const Eigen::Isometr
       const Eigen::AngleAxisd dr(Xd.linear() * X.linear().transpose());
       J.block<3, 1>(3, j) = dr.angle() * dr.axis() / 1e-6;
     }
-    q += J.transpose() * (J * J.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
+    q += J.transpose() *
+         (J * J.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
   }
   // Into (-pi, pi]: the same pose, and inside the joints' +-2 pi range.
   for (int i = 0; i < 6; ++i) q[i] = std::remainder(q[i], 2 * M_PI);
@@ -40,13 +41,15 @@ inline wire::ArmVector solveIk(const motion::Kinematics& k, const Eigen::Isometr
 }
 
 /// Whether solveIk reached the target.
-inline bool reaches(const motion::Kinematics& k, const wire::ArmVector& q, const Eigen::Isometry3d& target) {
+inline bool reaches(const motion::Kinematics& k, const wire::ArmVector& q,
+                    const Eigen::Isometry3d& target) {
   const Eigen::Isometry3d X = k.linkPose("tcp", q);
   return (X.translation() - target.translation()).norm() < 1e-4 &&
          Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle() < 1e-3;
 }
 
-inline wire::JointTrajectory line(const wire::ArmVector& a, const wire::ArmVector& b, double duration_s) {
+inline wire::JointTrajectory line(const wire::ArmVector& a, const wire::ArmVector& b,
+                                  double duration_s) {
   wire::JointTrajectory t;
   t.points.push_back({0.0, a, wire::ArmVector::Zero()});
   t.points.push_back({duration_s, b, wire::ArmVector::Zero()});
@@ -61,7 +64,8 @@ inline std::optional<wire::JointTrajectory> cartesianLine(const motion::Kinemati
                                                           const Eigen::Isometry3d& to,
                                                           double duration_s) {
   const Eigen::Isometry3d from = k.linkPose("tcp", q_from);
-  const int n = std::max(2, static_cast<int>(std::ceil((to.translation() - from.translation()).norm() / 0.01)));
+  const int n = std::max(
+      2, static_cast<int>(std::ceil((to.translation() - from.translation()).norm() / 0.01)));
   const Eigen::Quaterniond qa(from.linear()), qb(to.linear());
   wire::JointTrajectory t;
   t.points.push_back({0.0, q_from, wire::ArmVector::Zero()});

@@ -12,15 +12,17 @@ namespace {
 
 // Lines as the four protocols wrote them (seed 1, session 11), one of each kind with the most
 // optional fields: every key must parse into its field and print back byte for byte.
-const char* const kLines[] = {
-    R"line({"attempt":0,"compute_s":9.537261928,"detail":"","detection_success":true,"failure":"execute","grasp_success":false,"grasps":25,"laser_detected":true,"protocol":"isolation","reachable":20,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":3.116766715,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.546674999,"ok":true,"twin_s":0.0},"detect_laser":{"compute_s":0.411321363,"ok":true,"twin_s":0.0},"execute":{"compute_s":4.356030123,"ok":true,"twin_s":23.158},"filter_grasps":{"compute_s":0.188928101,"ok":true,"twin_s":0.0},"plan":{"compute_s":0.510901415,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.401638764,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":0.005000448,"ok":true,"twin_s":0.0}},"target":"cracker_box","trial":0,"twin_s":26.158})line",
-    R"line({"attempt":1,"clusters":2,"compute_s":6.9192592489999996,"detail":"","detection_success":false,"failure":"wrong_object","grasp_success":false,"grasps":18,"key_presses":1,"laser_detected":true,"mode":"manual","neighbour":"medicine_bottle","protocol":"selection","reachable":7,"seed":1,"stages":{"acquire":{"compute_s":2.223799758,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.752350501,"ok":true,"twin_s":0.0},"detect_laser":{"compute_s":0.33207602199999997,"ok":true,"twin_s":0.0},"execute":{"compute_s":2.970575499,"ok":true,"twin_s":17.086},"filter_grasps":{"compute_s":0.214675994,"ok":true,"twin_s":0.0},"plan":{"compute_s":0.205372423,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.220282014,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":0.000127038,"ok":true,"twin_s":0.0}},"target":"puzzle_cube","trial":0,"trial_done":true,"twin_s":20.086})line",
-    R"line({"attempt":2,"compute_s":10.040940312,"detail":"lift: collision (line collides at 2%: finger_left / octree at 33%)","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"ik_planning","grasp_success":false,"grasps":36,"laser_detected":true,"protocol":"insitu","reachable":3,"retry":2,"seed":1,"stages":{"acquire":{"compute_s":2.772511896,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.573892032,"ok":true,"twin_s":0.0},"detect_laser":{"compute_s":0.393823456,"ok":true,"twin_s":0.0},"filter_grasps":{"compute_s":0.641556381,"ok":true,"twin_s":0.0},"plan":{"compute_s":5.43491794,"ok":false,"twin_s":0.0},"segment":{"compute_s":0.224202154,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":3.6453e-05,"ok":true,"twin_s":0.0}},"surface":"table73","target":"cracker_box","task":0,"task_done":true,"task_success":false,"trial":0,"twin_s":3.0})line",
-    R"line({"attempt":17,"compute_s":0.0,"detail":"the user did not aim","detection_success":false,"driving_detail":"physics diverged while driving to the staging point at (1.40, -0.28, -90 deg): arm_pedestal / table31_top","driving_m":1.2465,"driving_twin_s":19.72,"failure":"detect_laser","grasp_success":false,"grasps":0,"laser_detected":false,"protocol":"insitu","reachable":0,"retry":0,"seed":1,"stages":{},"surface":"table73","target":"shampoo_bottle","task":7,"trial":2,"twin_s":0.0})line",
-    R"line({"attempt":74,"clusters":0,"compute_s":2.371763829,"detail":"the segment at the laser point is empty","detection_success":false,"driving_detail":"blocked while driving to the staging point at (-1.34, 0.16, 113 deg): geom 35 of shoulder_link / table73_leg_fr","driving_m":1.4777,"driving_twin_s":29.08,"failure":"detect_grasp","grasp_success":false,"grasps":0,"home_detail":"home: planner budget spent (no joint path within 50000 collision checks; the line meets forearm_link / vehicle:post_right at 10%)","key_presses":0,"laser_detected":true,"phase":"pick","protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.10612978,"ok":true,"twin_s":3.0},"detect_laser":{"compute_s":0.148312476,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.117321573,"ok":false,"twin_s":0.0}},"surface":"table31","tag":"tag_table31_4","target":"orange","target_surface":"counter87","task":20,"trial":0,"twin_s":3.0,"upright":true})line",
-    R"line({"attempt":33,"clusters":0,"compute_s":6.976408523,"detail":"","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"execute","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":true,"moving_for":"mug","phase":"move_place","place_detail":"not on table31","place_error_m":0.8694,"place_success":false,"protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.4867863449999996,"ok":true,"twin_s":3.0},"detect_laser":{"compute_s":0.204022285,"ok":true,"twin_s":0.0},"execute":{"compute_s":2.917257841,"ok":true,"twin_s":16.042},"plan":{"compute_s":0.918809329,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":0.449532723,"ok":true,"twin_s":0.0}},"surface":"table31","tag":"tag_table31_3","target":"orange","target_surface":"ground","task":8,"trial":0,"twin_s":19.042,"upright":false})line",
-    R"line({"attempt":9,"clusters":0,"compute_s":3.7238482410000007,"detail":"no grasp on the segment","detection_success":false,"driving_m":2.6144,"driving_twin_s":20.38,"driving_waypoints":2,"failure":"detect_grasp","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":true,"parked_beside_m":0.2,"phase":"pick","protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.787057592,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.565630874,"ok":false,"twin_s":0.0},"detect_laser":{"compute_s":0.223876428,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.147283347,"ok":true,"twin_s":0.0}},"surface":"counter87","tag":"tag_counter87_4","target":"toothpaste_box","target_surface":"table108","task":2,"trial":0,"twin_s":3.0,"upright":true})line",
-    R"line({"aim_detail":"40 tries; the beam last landed on basket_left, 0.95 m from the point meant","attempt":21,"clusters":0,"compute_s":0.0,"detail":"the user did not aim","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"detect_laser","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":false,"phase":"pick","protocol":"pnp","reachable":0,"retry":1,"seed":1,"stages":{},"surface":"table73","tag":"tag_table73_4","target":"tea_box","target_surface":"shelf_middle","task":5,"trial":0,"twin_s":0.0,"upright":true})line",
+const char* const
+    kLines[] =
+        {
+            R"line({"attempt":0,"compute_s":9.537261928,"detail":"","detection_success":true,"failure":"execute","grasp_success":false,"grasps":25,"laser_detected":true,"protocol":"isolation","reachable":20,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":3.116766715,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.546674999,"ok":true,"twin_s":0.0},"detect_laser":{"compute_s":0.411321363,"ok":true,"twin_s":0.0},"execute":{"compute_s":4.356030123,"ok":true,"twin_s":23.158},"filter_grasps":{"compute_s":0.188928101,"ok":true,"twin_s":0.0},"plan":{"compute_s":0.510901415,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.401638764,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":0.005000448,"ok":true,"twin_s":0.0}},"target":"cracker_box","trial":0,"twin_s":26.158})line",
+            R"line({"attempt":1,"clusters":2,"compute_s":6.9192592489999996,"detail":"","detection_success":false,"failure":"wrong_object","grasp_success":false,"grasps":18,"key_presses":1,"laser_detected":true,"mode":"manual","neighbour":"medicine_bottle","protocol":"selection","reachable":7,"seed":1,"stages":{"acquire":{"compute_s":2.223799758,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.752350501,"ok":true,"twin_s":0.0},"detect_laser":{"compute_s":0.33207602199999997,"ok":true,"twin_s":0.0},"execute":{"compute_s":2.970575499,"ok":true,"twin_s":17.086},"filter_grasps":{"compute_s":0.214675994,"ok":true,"twin_s":0.0},"plan":{"compute_s":0.205372423,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.220282014,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":0.000127038,"ok":true,"twin_s":0.0}},"target":"puzzle_cube","trial":0,"trial_done":true,"twin_s":20.086})line",
+            R"line({"attempt":2,"compute_s":10.040940312,"detail":"lift: collision (line collides at 2%: finger_left / octree at 33%)","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"ik_planning","grasp_success":false,"grasps":36,"laser_detected":true,"protocol":"insitu","reachable":3,"retry":2,"seed":1,"stages":{"acquire":{"compute_s":2.772511896,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.573892032,"ok":true,"twin_s":0.0},"detect_laser":{"compute_s":0.393823456,"ok":true,"twin_s":0.0},"filter_grasps":{"compute_s":0.641556381,"ok":true,"twin_s":0.0},"plan":{"compute_s":5.43491794,"ok":false,"twin_s":0.0},"segment":{"compute_s":0.224202154,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":3.6453e-05,"ok":true,"twin_s":0.0}},"surface":"table73","target":"cracker_box","task":0,"task_done":true,"task_success":false,"trial":0,"twin_s":3.0})line",
+            R"line({"attempt":17,"compute_s":0.0,"detail":"the user did not aim","detection_success":false,"driving_detail":"physics diverged while driving to the staging point at (1.40, -0.28, -90 deg): arm_pedestal / table31_top","driving_m":1.2465,"driving_twin_s":19.72,"failure":"detect_laser","grasp_success":false,"grasps":0,"laser_detected":false,"protocol":"insitu","reachable":0,"retry":0,"seed":1,"stages":{},"surface":"table73","target":"shampoo_bottle","task":7,"trial":2,"twin_s":0.0})line",
+            R"line({"attempt":74,"clusters":0,"compute_s":2.371763829,"detail":"the segment at the laser point is empty","detection_success":false,"driving_detail":"blocked while driving to the staging point at (-1.34, 0.16, 113 deg): geom 35 of shoulder_link / table73_leg_fr","driving_m":1.4777,"driving_twin_s":29.08,"failure":"detect_grasp","grasp_success":false,"grasps":0,"home_detail":"home: planner budget spent (no joint path within 50000 collision checks; the line meets forearm_link / vehicle:post_right at 10%)","key_presses":0,"laser_detected":true,"phase":"pick","protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.10612978,"ok":true,"twin_s":3.0},"detect_laser":{"compute_s":0.148312476,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.117321573,"ok":false,"twin_s":0.0}},"surface":"table31","tag":"tag_table31_4","target":"orange","target_surface":"counter87","task":20,"trial":0,"twin_s":3.0,"upright":true})line",
+            R"line({"attempt":33,"clusters":0,"compute_s":6.976408523,"detail":"","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"execute","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":true,"moving_for":"mug","phase":"move_place","place_detail":"not on table31","place_error_m":0.8694,"place_success":false,"protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.4867863449999996,"ok":true,"twin_s":3.0},"detect_laser":{"compute_s":0.204022285,"ok":true,"twin_s":0.0},"execute":{"compute_s":2.917257841,"ok":true,"twin_s":16.042},"plan":{"compute_s":0.918809329,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":0.449532723,"ok":true,"twin_s":0.0}},"surface":"table31","tag":"tag_table31_3","target":"orange","target_surface":"ground","task":8,"trial":0,"twin_s":19.042,"upright":false})line",
+            R"line({"attempt":9,"clusters":0,"compute_s":3.7238482410000007,"detail":"no grasp on the segment","detection_success":false,"driving_m":2.6144,"driving_twin_s":20.38,"driving_waypoints":2,"failure":"detect_grasp","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":true,"parked_beside_m":0.2,"phase":"pick","protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.787057592,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.565630874,"ok":false,"twin_s":0.0},"detect_laser":{"compute_s":0.223876428,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.147283347,"ok":true,"twin_s":0.0}},"surface":"counter87","tag":"tag_counter87_4","target":"toothpaste_box","target_surface":"table108","task":2,"trial":0,"twin_s":3.0,"upright":true})line",
+            R"line({"aim_detail":"40 tries; the beam last landed on basket_left, 0.95 m from the point meant","attempt":21,"clusters":0,"compute_s":0.0,"detail":"the user did not aim","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"detect_laser","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":false,"phase":"pick","protocol":"pnp","reachable":0,"retry":1,"seed":1,"stages":{},"surface":"table73","tag":"tag_table73_4","target":"tea_box","target_surface":"shelf_middle","task":5,"trial":0,"twin_s":0.0,"upright":true})line",
 };
 
 TEST(AttemptLine, EveryKindOfLineReadsAndPrintsBackTheSame) {
@@ -52,16 +54,17 @@ TEST(AttemptLine, UnknownMissingAndMistypedFieldsAreErrorsNamingThem) {
   std::string unknown = kLines[0];
   unknown.insert(1, R"("colour":"red",)");
   EXPECT_THAT([&] { parseLine(unknown, "run/attempts.jsonl", 7); },
-              testing::ThrowsMessage<std::runtime_error>(
-                  testing::AllOf(testing::HasSubstr("run/attempts.jsonl:7"), testing::HasSubstr("\"colour\""))));
+              testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  testing::HasSubstr("run/attempts.jsonl:7"), testing::HasSubstr("\"colour\""))));
   std::string missing = kLines[0];
   missing.replace(missing.find(R"("target":)"), std::string(R"("target":)").size(), R"("tarjet":)");
   EXPECT_THAT([&] { parseLine(missing, "f", 2); },
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("target")));
   std::string mistyped = kLines[0];
   mistyped.replace(mistyped.find(R"("trial":0)"), 9, R"("trial":"zero")");
-  EXPECT_THAT([&] { parseLine(mistyped, "f", 3); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("f:3: not an attempt line")));
+  EXPECT_THAT(
+      [&] { parseLine(mistyped, "f", 3); },
+      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("f:3: not an attempt line")));
 }
 
 std::filesystem::path fileWith(const std::string& name, const std::vector<std::string>& lines) {
@@ -75,7 +78,8 @@ std::filesystem::path fileWith(const std::string& name, const std::vector<std::s
 TEST(AttemptLine, AFileWithAnAttemptTwiceIsAnError) {
   const auto file = fileWith("twice", {kLines[0], kLines[0]});
   EXPECT_THAT([&] { readAttempts(file); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:2: trial 0 attempt 0 again")));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("attempts.jsonl:2: trial 0 attempt 0 again")));
 }
 
 /// An isolation line of trial `t`, attempt `a`, marked as the trial's last if `done`.
@@ -89,8 +93,9 @@ std::string isolationLine(int t, int a, bool done) {
 
 TEST(ResultsFile, ResumeKeepsTheFinishedTrialsOnlyAndDropsACutLastLine) {
   const std::string cut = isolationLine(2, 0, false).substr(0, 40);
-  const auto file = fileWith("resume", {isolationLine(0, 0, false), isolationLine(0, 1, true), isolationLine(1, 0, false),
-                                        isolationLine(2, 0, true), cut});
+  const auto file =
+      fileWith("resume", {isolationLine(0, 0, false), isolationLine(0, 1, true),
+                          isolationLine(1, 0, false), isolationLine(2, 0, true), cut});
   const ResultsFile results(file, "isolation", 1, true);
   EXPECT_TRUE(results.finished(0));
   EXPECT_FALSE(results.finished(1));  // not marked done: run again from its start
@@ -103,22 +108,29 @@ TEST(ResultsFile, ResumeKeepsTheFinishedTrialsOnlyAndDropsACutLastLine) {
 TEST(ResultsFile, ResumeRefusesAnotherProtocolOrSeedAndAFileWithoutResume) {
   const auto file = fileWith("foreign", {isolationLine(0, 0, true)});
   EXPECT_THAT([&] { ResultsFile(file, "isolation", 2, true); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:1: a isolation run with seed 1")));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("attempts.jsonl:1: a isolation run with seed 1")));
   EXPECT_THAT([&] { ResultsFile(file, "pnp", 1, true); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("--resume continues only the same protocol")));
-  EXPECT_THAT([&] { ResultsFile(file, "isolation", 1, false); },
-              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("exists: pass --resume")));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("--resume continues only the same protocol")));
+  EXPECT_THAT(
+      [&] { ResultsFile(file, "isolation", 1, false); },
+      testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("exists: pass --resume")));
   // A last line that is JSON but not a whole attempt line was not cut by a kill: an error too.
-  const auto partial = fileWith("partial", {isolationLine(0, 0, true), R"({"protocol":"isolation","seed":1,"trial":1})"});
+  const auto partial = fileWith(
+      "partial", {isolationLine(0, 0, true), R"({"protocol":"isolation","seed":1,"trial":1})"});
   EXPECT_THAT([&] { ResultsFile(partial, "isolation", 1, true); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:2: not an attempt line")));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("attempts.jsonl:2: not an attempt line")));
   const auto garbage = fileWith("garbage", {"{not json", isolationLine(0, 0, true)});
   EXPECT_THAT([&] { ResultsFile(garbage, "isolation", 1, true); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:1: not a JSON line")));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("attempts.jsonl:1: not a JSON line")));
 }
 
 TEST(ResultsFile, EndsInTrialAndAttemptOrder) {
-  const auto file = fileWith("order", {isolationLine(1, 0, true), isolationLine(0, 1, true), isolationLine(0, 0, false)});
+  const auto file = fileWith(
+      "order", {isolationLine(1, 0, true), isolationLine(0, 1, true), isolationLine(0, 0, false)});
   ResultsFile(file, "isolation", 1, true).sortByTrialAndAttempt();
   const auto lines = readAttempts(file);
   ASSERT_EQ(lines.size(), 3u);
@@ -139,8 +151,13 @@ TEST(RunTrials, EveryTrialOnceAndTheFirstErrorRethrown) {
   });
   std::sort(ran.begin(), ran.end());
   EXPECT_EQ(ran, trials);
-  EXPECT_THAT([&] { runTrials(trials, 2, [](int t, int) { if (t == 3) throw std::runtime_error("trial 3 broke"); }); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("trial 3 broke")));
+  EXPECT_THAT(
+      [&] {
+        runTrials(trials, 2, [](int t, int) {
+          if (t == 3) throw std::runtime_error("trial 3 broke");
+        });
+      },
+      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("trial 3 broke")));
 }
 
 }  // namespace

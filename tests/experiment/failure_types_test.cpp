@@ -4,7 +4,8 @@
 //   detect_laser  the user presses without lighting the laser;
 //   detect_grasp  the (external) detector finds no grasp;
 //   ik_planning   a bowl (top-down grasps only) on the kitchen bookshelf's middle shelf: the
-//                 shelf above leaves no room for the hand (why the paper keeps such objects off it);
+//                 shelf above leaves no room for the hand (why the paper keeps such objects off
+//                 it);
 //   wrong_object  the user aims at the mug while the can is wanted;
 //   execute       someone takes the can away once the arm starts moving;
 //   simulation    the physics blows up while the arm moves;
@@ -43,8 +44,12 @@ class Tampered : public wire::Robot {
     if (before_motion) before_motion();
     return robot_.execute(t);
   }
-  wire::MotionResult commandGripper(const wire::GripperCommand& c) override { return robot_.commandGripper(c); }
-  void showProjectorImage(const wire::ProjectorImage& image) override { robot_.showProjectorImage(image); }
+  wire::MotionResult commandGripper(const wire::GripperCommand& c) override {
+    return robot_.commandGripper(c);
+  }
+  void showProjectorImage(const wire::ProjectorImage& image) override {
+    robot_.showProjectorImage(image);
+  }
   void showMonitor(const wire::MonitorFrame& frame) override { robot_.showMonitor(frame); }
   std::optional<wire::KeyEvent> waitForKey() override { return user(); }
   double now_s() override { return robot_.now_s(); }
@@ -68,8 +73,9 @@ class FailureTypes : public testing::Test {
     Scene& s = scenes_[name];
     if (!s.model) {
       const auto catalogue = twin::ObjectCatalogue::loadDefault();
-      s.model = twin::SceneModel::load(wire::projectRoot() / "scenes" / (name + ".xml"),
-                                       {catalogue.get("soda_can"), catalogue.get("mug"), catalogue.get("bowl")});
+      s.model = twin::SceneModel::load(
+          wire::projectRoot() / "scenes" / (name + ".xml"),
+          {catalogue.get("soda_can"), catalogue.get("mug"), catalogue.get("bowl")});
       s.world = std::make_unique<twin::World>(s.model);
       s.renderer = std::make_unique<twin::Renderer>(s.model->model());
     }
@@ -97,7 +103,8 @@ class FailureTypes : public testing::Test {
     if (c.bowl_on_middle_shelf) {
       target = "bowl";
       const twin::Surface& shelf = sc.model->surface("shelf_middle");
-      world.setBasePose({shelf.X_WS.translation().x(), shelf.X_WS.translation().y() - shelf.half_extent_m.y() - 0.8, 0});
+      world.setBasePose({shelf.X_WS.translation().x(),
+                         shelf.X_WS.translation().y() - shelf.half_extent_m.y() - 0.8, 0});
       world.placeOnSurface("bowl", shelf, 0, 0, 0);
     } else {
       const twin::Surface& table = nearestSurface(world);
@@ -115,7 +122,8 @@ class FailureTypes : public testing::Test {
     robot.user = [&]() -> std::optional<wire::KeyEvent> {
       ++presses;
       if (!c.light_laser) return wire::KeyEvent{wire::Key::kConfirm, world.time_s()};
-      if (c.cancel_selection && presses > 2) return wire::KeyEvent{wire::Key::kCancel, world.time_s()};
+      if (c.cancel_selection && presses > 2)
+        return wire::KeyEvent{wire::Key::kCancel, world.time_s()};
       return user.press(robot.monitor());
     };
     if (c.before_motion) robot.before_motion = [&] { c.before_motion(world); };
@@ -153,7 +161,8 @@ TEST_F(FailureTypes, EachIsProvokedAndRecordedAsItself) {
     const PickJudgement j = run(untouched, &rec);
     if (!j.grasped) continue;
     ++in_basket;
-    EXPECT_EQ(workflow::name(j.failure), std::string("none")) << "untouched, seed " << seed << ": " << rec.detail;
+    EXPECT_EQ(workflow::name(j.failure), std::string("none"))
+        << "untouched, seed " << seed << ": " << rec.detail;
   }
   EXPECT_GE(in_basket, 1) << "no untouched pick of the can ended in the basket";
 
@@ -216,9 +225,11 @@ TEST_F(FailureTypes, ManualSelectionConfirmsAClusterOnTheTarget) {
   workflow::AttemptRecord rec;
   const PickJudgement j = run(manual, &rec);
   std::string stages;
-  for (const auto& st : rec.stages) stages += std::string(" ") + workflow::name(st.stage) + (st.ok ? "" : "(failed)");
+  for (const auto& st : rec.stages)
+    stages += std::string(" ") + workflow::name(st.stage) + (st.ok ? "" : "(failed)");
   EXPECT_GT(rec.clusters, 0u) << workflow::name(rec.failure) << " " << rec.detail << ";" << stages;
-  EXPECT_GE(rec.key_presses, 1) << workflow::name(rec.failure) << " " << rec.detail << ";" << stages;
+  EXPECT_GE(rec.key_presses, 1) << workflow::name(rec.failure) << " " << rec.detail << ";"
+                                << stages;
   EXPECT_TRUE(j.detected) << rec.detail;
   const auto* select = rec.find(workflow::Stage::kSelectGrasp);
   ASSERT_NE(select, nullptr);

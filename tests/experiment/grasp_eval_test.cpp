@@ -39,12 +39,15 @@ TEST(GraspEval, EveryObjectAloneGetsAGraspOnItAndNoHandTouchesTheCloud) {
     int inside = 0;
     for (const auto& p : grasps.front().closing_points_V)
       inside += ((X_OV * p.cast<double>()).cwiseAbs().array() <= half.array()).all();
-    if (inside >= 0.95 * grasps.front().closing_points_V.size()) ++best_on_object;
-    else failures += " " + object.name + "(off)";
+    if (inside >= 0.95 * grasps.front().closing_points_V.size())
+      ++best_on_object;
+    else
+      failures += " " + object.name + "(off)";
     // No finger or palm intersects the full cloud (thinned as the detector checks it: 3 mm).
     for (const auto& g : grasps)
-      EXPECT_FALSE(grasping::handCollides(detector.params().hand, g.X_VG, detector.params().hand.max_opening_m,
-                                          full.points_V, 0.004))
+      EXPECT_FALSE(grasping::handCollides(detector.params().hand, g.X_VG,
+                                          detector.params().hand.max_opening_m, full.points_V,
+                                          0.004))
           << object.name;
   }
   std::printf("grasps found for %d of 30 objects, best grasp on the object for %d;%s\n",

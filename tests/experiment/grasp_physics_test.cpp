@@ -21,7 +21,6 @@
 namespace scooter::experiment {
 namespace {
 
-
 /// Whether the arm or gripper at q penetrates anything but `allowed` (a body) by over 3 mm.
 bool armCollides(twin::World& world, const wire::ArmVector& q, int allowed = -1) {
   world.setArmConfiguration(q);
@@ -39,7 +38,8 @@ bool armCollides(twin::World& world, const wire::ArmVector& q, int allowed = -1)
 
 /// A collision-free IK solution near one of several seeds (elbow-up and elbow-down, wrist flips).
 std::optional<wire::ArmVector> ik(const motion::Kinematics& k, const Eigen::Isometry3d& target,
-                                  const wire::ArmVector& near, twin::World& world, int allowed = -1) {
+                                  const wire::ArmVector& near, twin::World& world,
+                                  int allowed = -1) {
   std::vector<wire::ArmVector> seeds = {near};
   for (double pan : {0.0, 0.5, -0.5})
     for (double wrist : {-1.5708, 1.5708}) {
@@ -77,11 +77,15 @@ TEST(GraspPhysics, TheBestGraspHoldsMostObjectsThroughALift) {
       twin::World& world = session.world();
       const int target_body = world.scene().object(object.name).body;
       const auto q_pre = ik(kinematics, pre, twin::homeConfiguration(), world);
-      if (!q_pre) { outcome = "no IK"; continue; }
+      if (!q_pre) {
+        outcome = "no IK";
+        continue;
+      }
       // Approach and lift as straight tcp lines (a joint-space line would swing the fingers
       // through the object on the way in).
       const auto q_grasp = ik(kinematics, grasp, *q_pre, world, target_body);
-      const auto in = q_grasp ? testing_ik::cartesianLine(kinematics, *q_pre, grasp, 3.0) : std::nullopt;
+      const auto in =
+          q_grasp ? testing_ik::cartesianLine(kinematics, *q_pre, grasp, 3.0) : std::nullopt;
       if (!in || armCollides(world, in->points.back().q_rad, target_body)) {
         outcome = "no IK";
         continue;
@@ -90,15 +94,20 @@ TEST(GraspPhysics, TheBestGraspHoldsMostObjectsThroughALift) {
       world.setGripperWidth(0.085);
       world.setArmConfiguration(*q_pre);
       const auto approach = world.executeTrajectory(*in);
-      if (approach.status == wire::MotionStatus::kDiverged) { outcome = "diverged"; break; }
+      if (approach.status == wire::MotionStatus::kDiverged) {
+        outcome = "diverged";
+        break;
+      }
       // Why a grasp fails, in the order it would: pushed or tipped on the way in, closed on
       // nothing, dropped in the lift.
       const Eigen::Isometry3d X_in = world.objectPose(object.name);
       const double pushed = (X_in.translation() - X_start.translation()).norm();
-      const double tipped = std::acos(std::clamp(X_in.linear().col(2).dot(X_start.linear().col(2)), -1.0, 1.0));
+      const double tipped =
+          std::acos(std::clamp(X_in.linear().col(2).dot(X_start.linear().col(2)), -1.0, 1.0));
       world.runGripper({0.0, 0.05, 100});
       const double closed_width = world.gripperWidth();
-      const double held_at = (world.objectPose(object.name).translation() - world.X_WTcp().translation()).norm();
+      const double held_at =
+          (world.objectPose(object.name).translation() - world.X_WTcp().translation()).norm();
       const auto up = testing_ik::cartesianLine(kinematics, world.armPositions(), lift, 2.0);
       if (up) world.executeTrajectory(*up);
       world.stepFor(1.0);
@@ -108,11 +117,16 @@ TEST(GraspPhysics, TheBestGraspHoldsMostObjectsThroughALift) {
       char why[96];
       std::snprintf(why, sizeof why, "(grasp %zu, score %.2f, width %.0f mm)", i, grasps[i].score,
                     1e3 * grasps[i].width_m);
-      if (end.z() - X_start.translation().z() > 0.15 && std::abs(to_hand - held_at) < 0.02) outcome = "held";
-      else if (pushed > 0.02 || tipped > 0.35) outcome = std::string("pushed on the way in ") + why;
-      else if (closed_width < 0.002) outcome = std::string("closed on nothing ") + why;
-      else if (!up) outcome = "no IK for the lift";
-      else outcome = std::string("dropped in the lift ") + why;
+      if (end.z() - X_start.translation().z() > 0.15 && std::abs(to_hand - held_at) < 0.02)
+        outcome = "held";
+      else if (pushed > 0.02 || tipped > 0.35)
+        outcome = std::string("pushed on the way in ") + why;
+      else if (closed_width < 0.002)
+        outcome = std::string("closed on nothing ") + why;
+      else if (!up)
+        outcome = "no IK for the lift";
+      else
+        outcome = std::string("dropped in the lift ") + why;
       break;  // the reachable best grasp was tried
     }
     held += outcome == "held";

@@ -23,12 +23,14 @@ namespace scooter::experiment {
 namespace {
 
 /// Pixels where `object` is the nearest surface in the view (its depth goes when it goes).
-wire::Image<std::uint8_t> maskOf(twin::Renderer& renderer, twin::World& world, const twin::FreeCamera& camera,
-                                 const wire::DepthImage& with, const std::string& object) {
+wire::Image<std::uint8_t> maskOf(twin::Renderer& renderer, twin::World& world,
+                                 const twin::FreeCamera& camera, const wire::DepthImage& with,
+                                 const std::string& object) {
   const Eigen::Isometry3d pose = world.objectPose(object);
   world.stowObject(object);
   world.forward();
-  const twin::RenderedView without = renderer.renderFree(world, camera, with.width_px, with.height_px);
+  const twin::RenderedView without =
+      renderer.renderFree(world, camera, with.width_px, with.height_px);
   world.placeObject(object, pose);
   world.forward();
   wire::Image<std::uint8_t> mask(with.width_px, with.height_px, 0);
@@ -64,33 +66,38 @@ TEST(LitScene, TheProjectorLightsTheTargetAndNotItsNeighbours) {
     twin::World& world = session.world();
     if (!renderer) renderer = std::make_unique<twin::Renderer>(world.model());
     const workflow::WorkflowParams params = calibratedParams(world);
-    const wire::ProjectorImage dsar = interface::dsarImage(*params.projector, report.perception.segment_cloud);
+    const wire::ProjectorImage dsar =
+        interface::dsarImage(*params.projector, report.perception.segment_cloud);
     const twin::FreeCamera camera = twin::Renderer::overviewCamera(world);
     const twin::LitScene lit = twin::renderLitScene(*renderer, world, camera, dsar, 640, 480);
     const auto target = maskOf(*renderer, world, camera, lit.view.depth, trial.target);
     int both = 0, either = 0;
-    for (std::size_t i = 0; i < target.data.size(); ++i) both += target.data[i] && lit.lit.data[i], either += target.data[i] || lit.lit.data[i];
+    for (std::size_t i = 0; i < target.data.size(); ++i)
+      both += target.data[i] && lit.lit.data[i], either += target.data[i] || lit.lit.data[i];
     const double iou = either ? static_cast<double>(both) / either : 0;
     ious.push_back(iou);
-    std::string line = "seed " + std::to_string(seed) + " " + trial.target + ": IoU " + std::to_string(iou);
+    std::string line =
+        "seed " + std::to_string(seed) + " " + trial.target + ": IoU " + std::to_string(iou);
     for (const auto& other : trial.others) {
       const auto mask = maskOf(*renderer, world, camera, lit.view.depth, other);
       int on = 0, all = 0;
-      for (std::size_t i = 0; i < mask.data.size(); ++i) all += mask.data[i], on += mask.data[i] && lit.lit.data[i];
+      for (std::size_t i = 0; i < mask.data.size(); ++i)
+        all += mask.data[i], on += mask.data[i] && lit.lit.data[i];
       const double share = all ? static_cast<double>(on) / all : 0;
       worst_neighbour = std::max(worst_neighbour, share);
       EXPECT_LE(share, 0.10) << line << "; " << other << " lit " << share;
     }
     std::printf("%s\n", line.c_str());
-    interface::writePng(out / ("lit_" + std::to_string(seed) + "_" + trial.target + ".png"), lit.rgb);
+    interface::writePng(out / ("lit_" + std::to_string(seed) + "_" + trial.target + ".png"),
+                        lit.rgb);
     ++scenes;
   }
   ASSERT_GE(scenes, 20);
   std::sort(ious.begin(), ious.end());
   double mean = 0;
   for (double x : ious) mean += x / ious.size();
-  std::printf("IoU over %d scenes: mean %.3f, median %.3f, worst %.3f; worst neighbour lit %.3f\n", scenes, mean,
-              ious[ious.size() / 2], ious.front(), worst_neighbour);
+  std::printf("IoU over %d scenes: mean %.3f, median %.3f, worst %.3f; worst neighbour lit %.3f\n",
+              scenes, mean, ious[ious.size() / 2], ious.front(), worst_neighbour);
   EXPECT_GE(mean, 0.7);
 }
 

@@ -77,11 +77,12 @@ PerceiveSession* PerceptionEval::session_ = nullptr;
 
 TEST_F(PerceptionEval, LaserWithin1cmAndSegmentsOnTheTargetAtNight) {
   const Tally t = evaluate(*session_, false, 50, true);
-  std::printf("night: %d aims, on target %d, aiming detected %d, confirming detected %d, laser "
-              "point found %d; median error %.1f mm; segment median precision %.3f recall %.3f "
-              "(%zu scored)\n",
-              t.runs, t.on_target, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m),
-              median(t.precision), median(t.recall), t.precision.size());
+  std::printf(
+      "night: %d aims, on target %d, aiming detected %d, confirming detected %d, laser "
+      "point found %d; median error %.1f mm; segment median precision %.3f recall %.3f "
+      "(%zu scored)\n",
+      t.runs, t.on_target, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m),
+      median(t.precision), median(t.recall), t.precision.size());
   // Measured: the laser point found in 50 of 50 (median error 1.0 mm, precision 0.988, recall
   // 0.924). Bounds: two misses of margin, and the medians with room for one more mm and 0.02.
   EXPECT_GE(t.detected, 48);
@@ -93,9 +94,10 @@ TEST_F(PerceptionEval, LaserWithin1cmAndSegmentsOnTheTargetAtNight) {
 
 TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
   const Tally t = evaluate(*session_, true, 50, false);
-  std::printf("sunlight: %d aims, aiming detected %d, confirming detected %d, laser point found "
-              "%d; median error %.1f mm\n",
-              t.runs, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m));
+  std::printf(
+      "sunlight: %d aims, aiming detected %d, confirming detected %d, laser point found "
+      "%d; median error %.1f mm\n",
+      t.runs, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m));
   // Measured: the laser point found in 50 of 50 by day too (median error 1.1 mm). Bounds: two
   // misses of margin, and the median with room for one more mm.
   EXPECT_GE(t.detected, 48);

@@ -13,9 +13,9 @@
 
 #include "scooter/experiment/scoring.hpp"
 #include "scooter/experiment/twin_robot.hpp"
-#include "scooter/twin/expert_user.hpp"
 #include "scooter/interface/image_io.hpp"
 #include "scooter/twin/driver.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/wire/paths.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
 
@@ -30,15 +30,17 @@ const twin::Tag& tag(const twin::SceneModel& scene, const std::string& name) {
 
 /// Parks in front of `surface` at the along-coordinate of world point p_W (plus an error along,
 /// across and in heading).
-twin::DriveResult parkAt(twin::World& world, const twin::Surface& surface, const Eigen::Vector3d& p_W,
-                         const std::string& carried = "", const Eigen::Vector3d& error = Eigen::Vector3d::Zero()) {
+twin::DriveResult parkAt(twin::World& world, const twin::Surface& surface,
+                         const Eigen::Vector3d& p_W, const std::string& carried = "",
+                         const Eigen::Vector3d& error = Eigen::Vector3d::Zero()) {
   return twin::driveTo(world, twin::reachParking(world, surface, p_W, error, carried));
 }
 
 TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
   const std::string object = "toy_block";
-  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", {catalogue.get(object)});
+  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml",
+                                            {catalogue.get(object)});
   twin::World world(scene);
   twin::Renderer renderer(scene->model());
   const twin::Surface& table = scene->surface("table31");
@@ -49,8 +51,9 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "place_test";
   std::filesystem::create_directories(out);
   auto snap = [&](const std::string& name) {
-    interface::writePng(out / (name + ".png"),
-                        renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
+    interface::writePng(
+        out / (name + ".png"),
+        renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
   };
 
   twin::SensorRigOptions rig;
@@ -106,7 +109,8 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
 TEST(Place, HomeTakesAnArmLeftOutBack) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
   const std::string object = "tea_box";
-  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", {catalogue.get(object)});
+  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml",
+                                            {catalogue.get(object)});
   twin::World world(scene);
   twin::Renderer renderer(scene->model());
   const twin::Surface& shelf = scene->surface("shelf_middle");
@@ -115,7 +119,8 @@ TEST(Place, HomeTakesAnArmLeftOutBack) {
   ASSERT_TRUE(world.stepFor(0.5));
   ASSERT_TRUE(parkAt(world, shelf, world.objectPose(object).translation()).arrived);
   // The arm straight up.
-  const wire::ArmVector out = (wire::ArmVector() << -1.5708, -1.5708, 0.0, -1.5708, 0.0, 0.0).finished();
+  const wire::ArmVector out =
+      (wire::ArmVector() << -1.5708, -1.5708, 0.0, -1.5708, 0.0, 0.0).finished();
   world.setArmConfiguration(out);
   ASSERT_FALSE(world.scooterContact()) << *world.scooterContact();
   ASSERT_TRUE(world.stepFor(0.5));
@@ -144,7 +149,8 @@ TEST(Place, HomeTakesAnArmLeftOutBack) {
 TEST(Place, ParkingErrorDoesNotBreakPerception) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
   const std::string object = "toy_block";
-  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml", {catalogue.get(object)});
+  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml",
+                                            {catalogue.get(object)});
   const twin::Surface& table = scene->surface("table31");
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   twin::World world(scene);
@@ -159,11 +165,13 @@ TEST(Place, ParkingErrorDoesNotBreakPerception) {
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> n(0.0, 1.0);
     const Eigen::Vector3d error(0.04 * n(rng), 0.04 * n(rng), 0.04 * n(rng));
-    const twin::DriveResult drive = parkAt(world, table, world.objectPose(object).translation(), "", error);
+    const twin::DriveResult drive =
+        parkAt(world, table, world.objectPose(object).translation(), "", error);
     ASSERT_TRUE(drive.arrived) << drive.detail;
     parked.push_back(world.basePose());
-    interface::writePng(std::filesystem::path(testing::TempDir()) / ("parking_" + std::to_string(seed) + ".png"),
-                        renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
+    interface::writePng(
+        std::filesystem::path(testing::TempDir()) / ("parking_" + std::to_string(seed) + ".png"),
+        renderer.renderFree(world, twin::Renderer::overviewCamera(world), 960, 540).rgb);
     twin::SensorRigOptions rig;
     rig.seed = seed;
     rig.sunlight = true;  // 8.2's daylight
@@ -178,9 +186,12 @@ TEST(Place, ParkingErrorDoesNotBreakPerception) {
     world.stepFor(1.0);
     const PickJudgement judged = judgePick(world, rec, object, X_VO);
     std::string why;
-    for (const auto& st : rec.stages) why += std::string(" ") + workflow::name(st.stage) + (st.ok ? "" : "(failed: " + st.detail + ")");
-    EXPECT_TRUE(judged.grasped) << workflow::name(judged.failure) << ": " << rec.detail << ";" << why << "; " << rec.grasps
-                                << " grasps, " << rec.reachable << " reachable";
+    for (const auto& st : rec.stages)
+      why += std::string(" ") + workflow::name(st.stage) +
+             (st.ok ? "" : "(failed: " + st.detail + ")");
+    EXPECT_TRUE(judged.grasped) << workflow::name(judged.failure) << ": " << rec.detail << ";"
+                                << why << "; " << rec.grasps << " grasps, " << rec.reachable
+                                << " reachable";
   }
   // Three different parking poses, really.
   for (std::size_t i = 1; i < parked.size(); ++i)

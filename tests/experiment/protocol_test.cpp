@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <tuple>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 namespace scooter::experiment {
 namespace {
@@ -163,7 +163,8 @@ TEST(Protocol, InsituDrivesToEachObjectAndEndsEachTask) {
   int done = 0;
   for (const auto& l : lines) {
     EXPECT_EQ(l["protocol"], "insitu");
-    EXPECT_THAT(l["surface"].get<std::string>(), testing::AnyOf("table73", "table31", "shelf_top", "shelf_middle"));
+    EXPECT_THAT(l["surface"].get<std::string>(),
+                testing::AnyOf("table73", "table31", "shelf_top", "shelf_middle"));
     if (l["retry"] == 0) {
       EXPECT_GT(l["driving_twin_s"].get<double>(), 2.0);  // metres at half a metre per second
       EXPECT_GT(l["driving_m"].get<double>(), 0.5);
@@ -250,7 +251,8 @@ TEST(Protocol, DumpsAndVideosLeaveTheAttemptsAsTheyAre) {
   int folders = 0, videos = 0;
   for (const auto& d : std::filesystem::directory_iterator(dumped.out / "images")) {
     ++folders;
-    for (const char* f : {"depth_sensor_high_44.png", "ir_sensor_left_25.png", "monitor.png", "overview_after.png"})
+    for (const char* f :
+         {"depth_sensor_high_44.png", "ir_sensor_left_25.png", "monitor.png", "overview_after.png"})
       EXPECT_TRUE(std::filesystem::exists(d.path() / f)) << d.path() << " lacks " << f;
   }
   for (const auto& v : std::filesystem::directory_iterator(dumped.out / "videos")) {
@@ -266,7 +268,8 @@ TEST(Protocol, DumpsAndVideosLeaveTheAttemptsAsTheyAre) {
 TEST(Protocol, ACrashingOrGarbageDetectorFailsTheAttemptNotTheRun) {
   for (const auto& [name, command, reason] :
        {std::tuple{"crash", "kill -SEGV $$ {full} {segment} {out}", "grasp detector failed"},
-        std::tuple{"garbage", "echo 'grasps: 12' > {out} {full} {segment}", "grasp detector failed"}}) {
+        std::tuple{"garbage", "echo 'grasps: 12' > {out} {full} {segment}",
+                   "grasp detector failed"}}) {
     ProtocolOptions o = small(std::string("protocol_detector_") + name);
     o.trials = 1;
     o.objects_per_trial = 1;
@@ -290,24 +293,31 @@ TEST(Protocol, BadOptionsAreClearErrors) {
   const auto quiet = [](const std::string&) {};
   ProtocolOptions o = small("protocol_bad");
   o.protocol = "kitchen";
-  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("unknown protocol 'kitchen'")));
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("unknown protocol 'kitchen'")));
   o = small("protocol_bad");
   o.trials = -1;
-  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--trials")));
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("--trials")));
   o = small("protocol_bad");
   o.jobs = 0;
-  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--jobs")));
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("--jobs")));
   o = small("protocol_bad");
   o.scene = "/nonexistent/kitchen.xml";
   EXPECT_THAT([&] { runProtocol(o, quiet); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("--scene /nonexistent/kitchen.xml: no such file")));
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("--scene /nonexistent/kitchen.xml: no such file")));
   o = small("protocol_bad");
   o.grasp_detector = "gpd";
-  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("ours or external")));
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("ours or external")));
   o.grasp_detector = "external";
-  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--grasp-command")));
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("--grasp-command")));
   o.grasp_command = "my_detector {full} {segment}";
-  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("must name {out}")));
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("must name {out}")));
   // Resuming a different seed's file is refused, naming the file and line.
   o = small("protocol_bad");
   std::filesystem::create_directories(o.out);
@@ -319,10 +329,12 @@ TEST(Protocol, BadOptionsAreClearErrors) {
   std::ofstream(o.out / "attempts.jsonl") << formatLine(foreign) << '\n';
   o.resume = true;
   EXPECT_THAT([&] { runProtocol(o, quiet); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("attempts.jsonl:1: a isolation run with seed 1")));
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("attempts.jsonl:1: a isolation run with seed 1")));
   // Not resuming over an existing file is refused too: nothing is lost.
   o.resume = false;
-  EXPECT_THAT([&] { runProtocol(o, quiet); }, ThrowsMessage<std::invalid_argument>(HasSubstr("--resume")));
+  EXPECT_THAT([&] { runProtocol(o, quiet); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("--resume")));
 }
 
 }  // namespace

@@ -27,12 +27,14 @@ AttemptLine attemptOf(const char* protocol, int attempt, bool detected, bool gra
   return a;
 }
 
-/// A results directory with `detected` of `n` attempts on target and `grasped` of those in the basket.
+/// A results directory with `detected` of `n` attempts on target and `grasped` of those in the
+/// basket.
 std::filesystem::path results(const std::string& name, int n, int detected, int grasped) {
   const auto dir = std::filesystem::path(testing::TempDir()) / name;
   std::filesystem::create_directories(dir);
   std::ofstream out(dir / "attempts.jsonl");
-  for (int i = 0; i < n; ++i) out << formatLine(attemptOf("isolation", i, i < detected, i < grasped)) << '\n';
+  for (int i = 0; i < n; ++i)
+    out << formatLine(attemptOf("isolation", i, i < detected, i < grasped)) << '\n';
   return dir;
 }
 
@@ -69,7 +71,8 @@ TEST(Regress, FlagsOnlyASignificantDrop) {
 
 /// An 8.3 results directory (or the same attempts as 8.1 lines, each its own unit): `tasks` tasks
 /// of 3 attempts, all detected; the first `held` tasks' attempts all grasped, the others' none.
-std::filesystem::path chainedResults(const std::string& name, const char* protocol, int tasks, int held) {
+std::filesystem::path chainedResults(const std::string& name, const char* protocol, int tasks,
+                                     int held) {
   const auto dir = std::filesystem::path(testing::TempDir()) / name;
   std::filesystem::create_directories(dir);
   std::ofstream out(dir / "attempts.jsonl");
@@ -92,7 +95,8 @@ std::filesystem::path chainedResults(const std::string& name, const char* protoc
 TEST(Regress, ChainedAttemptsCountByTaskNotByAttempt) {
   // Grasp SR 70% -> 45% over 60 attempts each, but the attempts of a task go together: as 60
   // independent attempts a drop at p 0.003, over 20 tasks not significant (p ~0.05 by hand).
-  const auto base = chainedResults("chained_base", "pnp", 20, 14), now = chainedResults("chained_now", "pnp", 20, 9);
+  const auto base = chainedResults("chained_base", "pnp", 20, 14),
+             now = chainedResults("chained_now", "pnp", 20, 9);
   const auto rows = regress(base, now);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[2].rate, "Grasp SR");
@@ -144,9 +148,11 @@ TEST(Report, APickThatHeldIsNotATaskDoneUntilThePlace) {
 TEST(Report, UnreadableResultsNameTheFileAndLine) {
   const auto dir = std::filesystem::path(testing::TempDir()) / "report_bad";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "attempts.jsonl") << formatLine(attemptOf("isolation", 0, true, true)) << "\n{oops\n";
+  std::ofstream(dir / "attempts.jsonl")
+      << formatLine(attemptOf("isolation", 0, true, true)) << "\n{oops\n";
   EXPECT_THAT([&] { writeReport(dir); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("attempts.jsonl:2: not a JSON line")));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("attempts.jsonl:2: not a JSON line")));
   EXPECT_THAT([&] { writeReport(std::filesystem::path(testing::TempDir()) / "nothing_here"); },
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("cannot read")));
 }

@@ -52,13 +52,14 @@ PlannedPick planPick(PerceiveSession& session, const std::string& object, bool h
   collision.setTarget(target);
   collision.setCloud(r.perception.cloud, q_now);
   out.reachable = motion::filterGrasps(out.grasps, ik, collision, q_now, selection, &out.rejected);
-  motion::rankGrasps(&out.reachable, q_now, r.perception.segment_cloud, r.laser_V.value_or(Eigen::Vector3d::Zero()),
-                     selection);
+  motion::rankGrasps(&out.reachable, q_now, r.perception.segment_cloud,
+                     r.laser_V.value_or(Eigen::Vector3d::Zero()), selection);
   params.seed = 77;
   const motion::MotionPlanner planner(ik, collision, params);
   out.plan = hold ? planner.planPickAndHold(out.reachable, q_now, target)
                   : planner.planPickAndDrop(out.reachable, q_now, target);
-  out.compute_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out.compute_ms =
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }
 
@@ -76,8 +77,8 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
     compute_ms.push_back(pick.compute_ms);
     char line[256];
     if (!plan.ok()) {
-      std::snprintf(line, sizeof line, "\n  %s: no plan (%zu grasps, %zu reachable; %s)", object.name.c_str(),
-                    pick.grasps.size(), reachable.size(), plan.detail.c_str());
+      std::snprintf(line, sizeof line, "\n  %s: no plan (%zu grasps, %zu reachable; %s)",
+                    object.name.c_str(), pick.grasps.size(), reachable.size(), plan.detail.c_str());
       report += line;
       if (!pick.rejected.empty()) report += "; the filter's last: " + pick.rejected.back().reason;
       continue;
@@ -88,8 +89,12 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
     for (const auto& step : plan.steps) {
       if (step.kind == motion::TaskStep::Kind::kArm) {
         const auto m = world.executeTrajectory(step.trajectory);
-        if (m.status == wire::MotionStatus::kDiverged) { outcome = std::string("diverged in ") + motion::name(step.step); break; }
-        if (m.status != wire::MotionStatus::kSucceeded && step.step != motion::TaskStep::Step::kApproach) {
+        if (m.status == wire::MotionStatus::kDiverged) {
+          outcome = std::string("diverged in ") + motion::name(step.step);
+          break;
+        }
+        if (m.status != wire::MotionStatus::kSucceeded &&
+            step.step != motion::TaskStep::Step::kApproach) {
           outcome = std::string(motion::name(step.step)) + ": " + m.reason;
           break;
         }
@@ -101,14 +106,15 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
     const bool basket = world.inBasket(object.name);
     if (outcome == "in the basket" && !basket) outcome = "not in the basket";
     in_basket += basket;
-    std::snprintf(line, sizeof line, "\n  %s: grasp %zu of %zu reachable, %zu checks, %.0f ms; %s", object.name.c_str(),
-                  plan.grasp, reachable.size(), plan.collision_checks, compute_ms.back(), outcome.c_str());
+    std::snprintf(line, sizeof line, "\n  %s: grasp %zu of %zu reachable, %zu checks, %.0f ms; %s",
+                  object.name.c_str(), plan.grasp, reachable.size(), plan.collision_checks,
+                  compute_ms.back(), outcome.c_str());
     report += line;
     world.setArmConfiguration(twin::homeConfiguration());
   }
   std::sort(compute_ms.begin(), compute_ms.end());
-  std::printf("planned %d of 30, in the basket %d; filter + select + plan median %.0f ms:%s\n", planned,
-              in_basket, compute_ms[compute_ms.size() / 2], report.c_str());
+  std::printf("planned %d of 30, in the basket %d; filter + select + plan median %.0f ms:%s\n",
+              planned, in_basket, compute_ms[compute_ms.size() / 2], report.c_str());
   // Measured by this build: 26 planned, 17 in the basket (the note of issue 5 says why the
   // others fail). Floors against regressions; issue 6 owns the execution's success rate.
   EXPECT_GE(planned, 24) << report;
@@ -122,8 +128,8 @@ TEST(TaskPlan, PickAndHoldWhereTheObjectIsLost) {
   PerceiveSession session(wire::projectRoot() / "scenes" / "isolation.xml");
   const motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
-  const std::set<std::string> chosen = {"soda_can", "mug", "tea_box", "apple", "tennis_ball",
-                                        "cracker_box", "banana", "marker"};
+  const std::set<std::string> chosen = {"soda_can",    "mug",         "tea_box", "apple",
+                                        "tennis_ball", "cracker_box", "banana",  "marker"};
   int planned = 0, held = 0;  // held: within 3 cm of where it was grasped, 3 s after the stow
   for (const auto& object : catalogue.objects()) {
     if (!chosen.count(object.name)) continue;
@@ -133,11 +139,14 @@ TEST(TaskPlan, PickAndHoldWhereTheObjectIsLost) {
     if (!plan.ok()) continue;
     twin::World& world = session.world();
     {  // the chosen grasp in the object's frame (ground truth)
-      const Eigen::Isometry3d X_OV = (world.X_WV().inverse() * world.objectPose(object.name)).inverse();
+      const Eigen::Isometry3d X_OV =
+          (world.X_WV().inverse() * world.objectPose(object.name)).inverse();
       const grasping::Grasp& g = pick.reachable[plan.grasp].grasp;
       const Eigen::Vector3d p = X_OV * g.position(), a = X_OV.linear() * g.approach();
-      std::printf("  %s: grasp at (%.3f %.3f %.3f) approach (%.2f %.2f %.2f) width %.3f in the object frame\n",
-                  object.name.c_str(), p.x(), p.y(), p.z(), a.x(), a.y(), a.z(), g.width_m);
+      std::printf(
+          "  %s: grasp at (%.3f %.3f %.3f) approach (%.2f %.2f %.2f) width %.3f in the object "
+          "frame\n",
+          object.name.c_str(), p.x(), p.y(), p.z(), a.x(), a.y(), a.z(), g.width_m);
     }
     std::string line = "\n  " + object.name + ":";
     bool closed = false;
@@ -156,20 +165,29 @@ TEST(TaskPlan, PickAndHoldWhereTheObjectIsLost) {
       }
       if (step.kind == motion::TaskStep::Kind::kArm) {
         std::set<std::string> touched;
-        world.setObserver([&] { for (const auto& g : world.objectContacts(object.name)) touched.insert(g); }, 0.01);
+        world.setObserver(
+            [&] {
+              for (const auto& g : world.objectContacts(object.name)) touched.insert(g);
+            },
+            0.01);
         const auto m = world.executeTrajectory(step.trajectory);
         world.setObserver(nullptr, 0.01);
-        if (m.status != wire::MotionStatus::kSucceeded && step.step != motion::TaskStep::Step::kApproach) line += " " + std::string(motion::name(step.step)) + " stopped;";
+        if (m.status != wire::MotionStatus::kSucceeded &&
+            step.step != motion::TaskStep::Step::kApproach)
+          line += " " + std::string(motion::name(step.step)) + " stopped;";
         if (closed) {  // how far the hand tilts from its grasp orientation along the step
-          const Eigen::Matrix3d R0 = kinematics.linkPose("tcp", step.trajectory.points.front().q_rad).linear();
+          const Eigen::Matrix3d R0 =
+              kinematics.linkPose("tcp", step.trajectory.points.front().q_rad).linear();
           double tilt = 0;
           for (const auto& pt : step.trajectory.points) {
             const Eigen::Matrix3d R = kinematics.linkPose("tcp", pt.q_rad).linear();
-            const Eigen::Vector3d g0 = R0.transpose() * Eigen::Vector3d::UnitZ(), g = R.transpose() * Eigen::Vector3d::UnitZ();
+            const Eigen::Vector3d g0 = R0.transpose() * Eigen::Vector3d::UnitZ(),
+                                  g = R.transpose() * Eigen::Vector3d::UnitZ();
             tilt = std::max(tilt, std::acos(std::clamp(g0.dot(g), -1.0, 1.0)) * 180 / M_PI);
           }
           char t[64];
-          std::snprintf(t, sizeof t, " %s tilts up to %.0f deg (%zu points);", motion::name(step.step), tilt, step.trajectory.points.size());
+          std::snprintf(t, sizeof t, " %s tilts up to %.0f deg (%zu points);",
+                        motion::name(step.step), tilt, step.trajectory.points.size());
           line += t;
         }
         if (!touched.empty()) {
@@ -185,17 +203,19 @@ TEST(TaskPlan, PickAndHoldWhereTheObjectIsLost) {
       if (closed && step.kind == motion::TaskStep::Kind::kArm) {
         const Eigen::Isometry3d rel = world.X_WTcp().inverse() * world.objectPose(object.name);
         char b[128];
-        std::snprintf(b, sizeof b, " %s moved %.3f m turned %.0f deg, width %.3f;", motion::name(step.step),
-                      (rel.translation() - rel0.translation()).norm(),
-                      Eigen::AngleAxisd(rel0.linear().transpose() * rel.linear()).angle() * 180 / M_PI,
-                      world.jointState().gripper_width_m);
+        std::snprintf(
+            b, sizeof b, " %s moved %.3f m turned %.0f deg, width %.3f;", motion::name(step.step),
+            (rel.translation() - rel0.translation()).norm(),
+            Eigen::AngleAxisd(rel0.linear().transpose() * rel.linear()).angle() * 180 / M_PI,
+            world.jointState().gripper_width_m);
         line += b;
       }
     }
     world.stepFor(3.0);
     const Eigen::Isometry3d rel = world.X_WTcp().inverse() * world.objectPose(object.name);
     char b[96];
-    std::snprintf(b, sizeof b, " after 3 s %.3f m", (rel.translation() - rel0.translation()).norm());
+    std::snprintf(b, sizeof b, " after 3 s %.3f m",
+                  (rel.translation() - rel0.translation()).norm());
     ++planned;
     held += (rel.translation() - rel0.translation()).norm() < 0.03;
     std::printf("%s%s\n", line.c_str(), b);

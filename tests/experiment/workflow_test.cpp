@@ -19,13 +19,14 @@
 namespace scooter::experiment {
 namespace {
 
-
 TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
-  const std::vector<std::string> names = {"soda_can", "mug", "tea_box", "apple", "toy_block", "tape_roll"};
+  const std::vector<std::string> names = {"soda_can", "mug",       "tea_box",
+                                          "apple",    "toy_block", "tape_roll"};
   std::vector<twin::ObjectSpec> specs;
   for (const auto& n : names) specs.push_back(catalogue.get(n));
-  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", specs);
+  const auto scene =
+      twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", specs);
   twin::World world(scene);
   twin::Renderer renderer(scene->model());
   std::mt19937_64 rng(5);
@@ -54,13 +55,18 @@ TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
     const bool basket = world.inBasket(target);
     picked += basket;
     char line[320];
-    std::snprintf(line, sizeof line, "\n  %s: %s%s%s; %zu grasps, %zu reachable; stages:", target.c_str(),
-                  basket ? "in the basket" : "not retrieved", rec.failure == workflow::Failure::kNone ? "" : ", stack: ",
-                  rec.failure == workflow::Failure::kNone ? "" : (std::string(workflow::name(rec.failure)) + " (" + rec.detail + ")").c_str(),
-                  rec.grasps, rec.reachable);
+    std::snprintf(
+        line, sizeof line, "\n  %s: %s%s%s; %zu grasps, %zu reachable; stages:", target.c_str(),
+        basket ? "in the basket" : "not retrieved",
+        rec.failure == workflow::Failure::kNone ? "" : ", stack: ",
+        rec.failure == workflow::Failure::kNone
+            ? ""
+            : (std::string(workflow::name(rec.failure)) + " (" + rec.detail + ")").c_str(),
+        rec.grasps, rec.reachable);
     report += line;
     for (const auto& s : rec.stages) {
-      std::snprintf(line, sizeof line, " %s %.2f/%.1f s", workflow::name(s.stage), s.compute_s, s.robot_s);
+      std::snprintf(line, sizeof line, " %s %.2f/%.1f s", workflow::name(s.stage), s.compute_s,
+                    s.robot_s);
       report += line;
     }
     // The stack's own record is complete and honest: a stage for each step it reached.

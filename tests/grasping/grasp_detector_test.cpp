@@ -74,10 +74,13 @@ TEST(HandGeometry, TheDetectorsCollisionCheckAgreesWithTheTestsOwnReading) {
   const HandGeometry hand;
   int collide = 0, poses = 0;
   for (int k = 0; k < 300; ++k, ++poses) {
-    const Eigen::Vector3d approach(unit(rng), unit(rng), unit(rng)), closing(unit(rng), unit(rng), unit(rng));
-    const Eigen::Isometry3d X_VG = handFrame(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.05, approach, closing);
+    const Eigen::Vector3d approach(unit(rng), unit(rng), unit(rng)),
+        closing(unit(rng), unit(rng), unit(rng));
+    const Eigen::Isometry3d X_VG =
+        handFrame(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.05, approach, closing);
     std::vector<Eigen::Vector3f> points;
-    for (int j = 0; j < 20; ++j) points.emplace_back((Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.12).cast<float>());
+    for (int j = 0; j < 20; ++j)
+      points.emplace_back((Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.12).cast<float>());
     const double opening = 0.085 * (0.5 + 0.5 * std::abs(unit(rng)));
     const bool ours = pointsInsideHand(hand, X_VG, opening, points, 0.003) > 0;
     EXPECT_EQ(handCollides(hand, X_VG, opening, points, 0.003), ours) << "pose " << k;
@@ -102,7 +105,8 @@ TEST(OurGraspDetector, GraspsACanWithoutTouchingTheTableOrTheCan) {
     EXPECT_LE(g.score, 1.0);
     EXPECT_LE(g.width_m, 0.085);
     EXPECT_GT(g.width_m, 0.06);  // across the can's 66 mm, not a chord of its rim
-    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
+    EXPECT_EQ(
+        pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
   }
 }
 
@@ -115,7 +119,8 @@ TEST(OurGraspDetector, TooWideObjectsGetNoGrasp) {
   // (Known weakness, issue 4 note: the one-side-unseen credit admits grasps across the top edge.)
   for (const auto& g : OurGraspDetector(params).detect(full, drum)) {
     EXPECT_LE(g.width_m, 0.085);
-    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
+    EXPECT_EQ(
+        pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
   }
   EXPECT_TRUE(OurGraspDetector().detect(full, perception::PointCloud{}).empty());
 }
@@ -129,8 +134,9 @@ void look(const wire::CameraModel& camera, int sensor, const Eigen::Vector3d& lo
   const Eigen::Vector3d o = camera.X_VS.translation();
   for (int v = 0; v < k.height_px; ++v)
     for (int u = 0; u < k.width_px; ++u) {
-      const Eigen::Vector3d d = camera.X_VS.linear() *
-                                Eigen::Vector3d((u + 0.5 - k.cx_px) / k.fx_px, (v + 0.5 - k.cy_px) / k.fy_px, 1);
+      const Eigen::Vector3d d =
+          camera.X_VS.linear() *
+          Eigen::Vector3d((u + 0.5 - k.cx_px) / k.fx_px, (v + 0.5 - k.cy_px) / k.fy_px, 1);
       double t0 = 0, t1 = 1e9;  // slab test against the box
       for (int a = 0; a < 3; ++a) {
         const double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
@@ -159,13 +165,15 @@ TEST(OurGraspDetector, KeepsTheFingersOutOfSpaceNoSensorSaw) {
   front.intrinsics = right.intrinsics = {320, 240, 285, 285, 160, 120};
   // Optical frames: z along the view, y down (vehicle z up).
   front.X_VS.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-  right.X_VS.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * front.X_VS.linear();
+  right.X_VS.linear() =
+      Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * front.X_VS.linear();
   right.X_VS.translation() = Eigen::Vector3d(0.5, 0.2, 0);
   perception::PointCloud full, box;
   look(front, 0, lo, hi, 1.4, &full, &box);
   look(right, 1, lo, hi, 1.4, &full, &box);
   for (auto* c : {&full, &box}) {
-    c->viewpoints_V = {front.X_VS.translation().cast<float>(), right.X_VS.translation().cast<float>()};
+    c->viewpoints_V = {front.X_VS.translation().cast<float>(),
+                       right.X_VS.translation().cast<float>()};
     c->cameras = {front, right};
   }
   // The box's true volume, filled, to test the open hand against.
@@ -182,7 +190,8 @@ TEST(OurGraspDetector, KeepsTheFingersOutOfSpaceNoSensorSaw) {
     // No open finger inside the real box; every grasp closes across its 40 mm (x).
     EXPECT_EQ(pointsInsideHand(hand, g.X_VG, hand.max_opening_m, solid, 0.002), 0)
         << "grasp at " << g.position().transpose() << " closing " << g.closing().transpose()
-        << " approach " << g.approach().transpose() << " width " << g.width_m << " score " << g.score;
+        << " approach " << g.approach().transpose() << " width " << g.width_m << " score "
+        << g.score;
     EXPECT_GT(std::abs(g.closing().x()), 0.9) << g.closing().transpose();
   }
   // Without the reasoning (or without calibration: a PCD file) the far finger goes into the box.
@@ -205,13 +214,29 @@ TEST(GraspJson, RoundTripsAndRejectsMalformedInput) {
   EXPECT_DOUBLE_EQ(back[0].width_m, 0.07);
   using testing::HasSubstr;
   using testing::ThrowsMessage;
-  EXPECT_THAT([] { fromJson("not json", "cmd"); }, ThrowsMessage<std::runtime_error>(HasSubstr("cmd: not JSON")));
-  EXPECT_THAT([] { fromJson(R"({"grasps":[{"position":[0,0],"approach":[1,0,0],"closing":[0,1,0],"width_m":0.05}]})", "cmd"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("grasps[0].position")));
-  EXPECT_THAT([] { fromJson(R"({"grasps":[{"position":[0,0,0],"approach":[1,0,0],"closing":[1,0,0],"width_m":0.05}]})", "cmd"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("orthogonal")));
-  EXPECT_THAT([] { fromJson(R"({"grasps":[{"position":[0,0,0],"approach":[1,0,0],"closing":[0,1,0],"width_m":0.05,"score":3}]})", "cmd"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("score = 3")));
+  EXPECT_THAT([] { fromJson("not json", "cmd"); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("cmd: not JSON")));
+  EXPECT_THAT(
+      [] {
+        fromJson(
+            R"({"grasps":[{"position":[0,0],"approach":[1,0,0],"closing":[0,1,0],"width_m":0.05}]})",
+            "cmd");
+      },
+      ThrowsMessage<std::runtime_error>(HasSubstr("grasps[0].position")));
+  EXPECT_THAT(
+      [] {
+        fromJson(
+            R"({"grasps":[{"position":[0,0,0],"approach":[1,0,0],"closing":[1,0,0],"width_m":0.05}]})",
+            "cmd");
+      },
+      ThrowsMessage<std::runtime_error>(HasSubstr("orthogonal")));
+  EXPECT_THAT(
+      [] {
+        fromJson(
+            R"({"grasps":[{"position":[0,0,0],"approach":[1,0,0],"closing":[0,1,0],"width_m":0.05,"score":3}]})",
+            "cmd");
+      },
+      ThrowsMessage<std::runtime_error>(HasSubstr("score = 3")));
 }
 
 // Third-party clouds the twin did not make (../shared/data/gpd); skipped when absent.
@@ -229,7 +254,8 @@ TEST(OurGraspDetector, GraspsTheKrylonCanScan) {
   const auto grasps = OurGraspDetector(params).detect(cloud, cloud);
   ASSERT_FALSE(grasps.empty());
   for (const auto& g : grasps)
-    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, cloud.points_V, 0.004), 0);
+    EXPECT_EQ(
+        pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, cloud.points_V, 0.004), 0);
 }
 
 TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
@@ -254,7 +280,8 @@ TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
   for (const auto& g : grasps) {
     const Eigen::Vector3f p = g.position().cast<float>();
     EXPECT_TRUE((p.array() >= lo.array() - 0.03f).all() && (p.array() <= hi.array() + 0.03f).all());
-    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
+    EXPECT_EQ(
+        pointsInsideHand(params.hand, g.X_VG, params.hand.max_opening_m, full.points_V, 0.004), 0);
   }
 }
 
@@ -277,7 +304,8 @@ TEST(ExternalGraspDetector, CrashGarbageAndHangAreDetectorErrors) {
   using testing::HasSubstr;
   using testing::ThrowsMessage;
   EXPECT_THAT([&] { ExternalGraspDetector("echo boom >&2; exit 3 # {out}").detect(full, can); },
-              ThrowsMessage<GraspDetectorError>(testing::AllOf(HasSubstr("exit status 3"), HasSubstr("boom"))));
+              ThrowsMessage<GraspDetectorError>(
+                  testing::AllOf(HasSubstr("exit status 3"), HasSubstr("boom"))));
   EXPECT_THAT([&] { ExternalGraspDetector("echo garbage > {out}").detect(full, can); },
               ThrowsMessage<GraspDetectorError>(HasSubstr("not JSON")));
   EXPECT_THAT([&] { ExternalGraspDetector("true # {out}").detect(full, can); },
@@ -288,17 +316,20 @@ TEST(ExternalGraspDetector, CrashGarbageAndHangAreDetectorErrors) {
 }
 
 TEST(DetectorParams, TheProjectFileLoadsAndBadValuesAreNamed) {
-  const auto p = loadDetectorParams(std::filesystem::path(SCOOTER_SOURCE_DIR) / "params" / "stack.yaml");
+  const auto p =
+      loadDetectorParams(std::filesystem::path(SCOOTER_SOURCE_DIR) / "params" / "stack.yaml");
   EXPECT_DOUBLE_EQ(p.hand.max_opening_m, 0.085);
   EXPECT_EQ(p.orientations, 8);
   const auto bad = std::filesystem::path(testing::TempDir()) / "bad_grasping.yaml";
   std::ofstream(bad) << "grasping:\n  hand:\n    hand_depth_m: -0.01\n";
   EXPECT_THAT([&] { loadDetectorParams(bad); },
-              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("grasping.hand.hand_depth_m = -0.01")));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("grasping.hand.hand_depth_m = -0.01")));
   std::ofstream(bad) << "grasping:\n  seedz: 3\n";
   EXPECT_THAT([&] { loadDetectorParams(bad); },
-              testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
-                  testing::HasSubstr("bad_grasping.yaml:2"), testing::HasSubstr("unknown key grasping.seedz"))));
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::AllOf(testing::HasSubstr("bad_grasping.yaml:2"),
+                                 testing::HasSubstr("unknown key grasping.seedz"))));
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ TEST(Monitor, DrawsTheCloudTheLaserTheClustersAndTheStatus) {
   ASSERT_EQ(image.width_px, 800);
   ASSERT_EQ(image.height_px, 480);
   writePng(std::filesystem::path(testing::TempDir()) / "monitor.png", image);
-  auto at = [&](int u, int v) { return image.data.data() + 3 * (static_cast<std::size_t>(v) * image.width_px + u); };
+  auto at = [&](int u, int v) {
+    return image.data.data() + 3 * (static_cast<std::size_t>(v) * image.width_px + u);
+  };
   int grey = 0, green = 0, orange = 0, red = 0, white_top = 0;
   for (int v = 0; v < image.height_px; ++v)
     for (int u = 0; u < image.width_px; ++u) {

@@ -34,7 +34,8 @@ TEST(Projector, TheFormulaOfThePaper) {
 
 TEST(Projector, BadMeasurementsNameTheField) {
   wire::WallMeasurement m;
-  m.distance_m = 2.0, m.width_m = 1.6, m.height_m = 0.9, m.principal_x_m = 0.8, m.principal_y_m = 0.45;
+  m.distance_m = 2.0, m.width_m = 1.6, m.height_m = 0.9, m.principal_x_m = 0.8,
+  m.principal_y_m = 0.45;
   wire::WallMeasurement zero = m;
   zero.width_m = 0;
   EXPECT_THROW(
@@ -53,7 +54,8 @@ TEST(Projector, BadMeasurementsNameTheField) {
 
 TEST(Projector, WallCalibrationRecoversTheTwinProjector) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();
-  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", {catalogue.get("mug")});
+  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml",
+                                            {catalogue.get("mug")});
   twin::World world(scene);
   const wire::Intrinsics truth = twin::projectorModel(world).intrinsics;
   for (double z : {1.0, 2.0, 3.5}) {
@@ -75,7 +77,8 @@ TEST(Projector, TheDsarImageLightsTheSegmentAndNothingElse) {
   const double radius = 0.10, z = 1.5;
   for (int i = 0; i <= 25; ++i)
     for (double a = 0, r = radius * i / 25; a < 2 * M_PI; a += 0.02)
-      disc.points_V.emplace_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)), static_cast<float>(z));
+      disc.points_V.emplace_back(static_cast<float>(r * std::cos(a)),
+                                 static_cast<float>(r * std::sin(a)), static_cast<float>(z));
   const wire::ProjectorImage image = dsarImage(projector, disc);
   int lit = 0, outside = 0;
   const double r_px = 1800 * radius / z;
@@ -88,7 +91,7 @@ TEST(Projector, TheDsarImageLightsTheSegmentAndNothingElse) {
   // The disc's projection, filled: area pi r^2 within 5%, nothing beyond its rim.
   EXPECT_NEAR(lit, M_PI * r_px * r_px, 0.05 * M_PI * r_px * r_px);
   EXPECT_EQ(outside, 0);
-  EXPECT_EQ(image.at(960, 540), 255);   // the centre is lit (holes filled)
+  EXPECT_EQ(image.at(960, 540), 255);  // the centre is lit (holes filled)
   EXPECT_EQ(image.at(100, 100), 0);
 
   // A place spot: a disc of 4 cm on a horizontal surface, lit around the spot's pixel.

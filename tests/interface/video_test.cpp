@@ -37,7 +37,8 @@ TEST(Video, FramesWrittenAreReadBack) {
 
 TEST(Video, AnUnwritablePathIsAClearError) {
   EXPECT_THROW(VideoWriter("/nonexistent/folder/x.mp4", 320, 240, 10), std::runtime_error);
-  EXPECT_THROW(VideoWriter(std::filesystem::path(testing::TempDir()) / "y.mp4", 0, 240, 10), std::invalid_argument);
+  EXPECT_THROW(VideoWriter(std::filesystem::path(testing::TempDir()) / "y.mp4", 0, 240, 10),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ TEST(CollisionWorld, HomeIsFreeAndTheArmMeetsTheScooterTheFloorAndItself) {
   const Kinematics k = Kinematics::loadDefault();
   CollisionWorld world(k);
   world.setCloud({}, home());
-  EXPECT_FALSE(world.collision(home())) << world.collision(home())->a << " / " << world.collision(home())->b;
+  EXPECT_FALSE(world.collision(home()))
+      << world.collision(home())->a << " / " << world.collision(home())->b;
   // Shoulder lift folded down onto the chassis side: the arm goes into the scooter or the floor.
   wire::ArmVector down = home();
   down[1] = 1.2;
@@ -75,7 +76,8 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
   box.X_VB.translation() = X.translation();
   box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
   perception::PointCloud object;
-  for (double z = -0.05; z <= 0.05; z += 0.005) object.points_V.emplace_back(0.0f, 1.1f, static_cast<float>(0.6 + z));
+  for (double z = -0.05; z <= 0.05; z += 0.005)
+    object.points_V.emplace_back(0.0f, 1.1f, static_cast<float>(0.6 + z));
   CollisionWorld grasping(k);
   grasping.setTarget(box);
   grasping.setCloud(object, home());
@@ -113,7 +115,8 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
 TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
   const Kinematics k = Kinematics::loadDefault();
   const CollisionWorld world(k);
-  const Eigen::Vector3d hand = k.linkPose("tcp", home()) * Eigen::Vector3d(0, 0, -0.08);  // the gripper's body
+  const Eigen::Vector3d hand =
+      k.linkPose("tcp", home()) * Eigen::Vector3d(0, 0, -0.08);  // the gripper's body
   const Eigen::Vector3d wrist = k.linkPose("wrist_2_link", home()).translation();
   EXPECT_TRUE(world.onRobot(wrist, home(), 0.03));
   EXPECT_TRUE(world.onRobot(hand, home(), 0.03));
@@ -147,8 +150,8 @@ TEST(CollisionWorld, AnObjectHeldUprightMayNotBeTippedOver) {
   };
   wire::ArmVector tipped = q;
   tipped[4] += 1.3;  // wrist 2: the hand swings the object over
-  const double tip = std::acos(std::abs((k.linkPose("tcp", q).linear().transpose() *
-                                         k.linkPose("tcp", tipped).linear())(2, 2)));
+  const double tip = std::acos(std::abs(
+      (k.linkPose("tcp", q).linear().transpose() * k.linkPose("tcp", tipped).linear())(2, 2)));
   ASSERT_GT(tip, 0.9);  // the test's premise: wrist 2 tips the tool here
   world.attachTarget(q, true);
   EXPECT_FALSE(tilted(q));
@@ -172,7 +175,9 @@ TEST(OrientedBox, FitsARotatedSegment) {
   EXPECT_NEAR(b.half_extents.x(), 0.08, 0.003);
   EXPECT_NEAR(b.half_extents.y(), 0.02, 0.003);
   EXPECT_NEAR(b.half_extents.z(), 0.05, 0.003);
-  EXPECT_NEAR(std::abs(b.X_VB.linear().col(0).dot(Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0))), 1, 1e-3);
+  EXPECT_NEAR(
+      std::abs(b.X_VB.linear().col(0).dot(Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0))), 1,
+      1e-3);
   EXPECT_TRUE(b.X_VB.translation().isApprox(Eigen::Vector3d(0.1, 1.0, 0.55), 1e-3));
 }
 

@@ -16,7 +16,7 @@ TEST(Kinematics, LoadsTheRobotUrdf) {
   EXPECT_EQ(k.rootLink(), "vehicle");
   for (const auto& j : Kinematics::armJointNames()) {
     EXPECT_NEAR(k.limits(j).upper, j == "elbow" ? M_PI : 2 * M_PI, 1e-9) << j;  // as ur_description
-    EXPECT_NEAR(k.limits(j).velocity, M_PI, 1e-4) << j;  // 180 deg/s
+    EXPECT_NEAR(k.limits(j).velocity, M_PI, 1e-4) << j;                         // 180 deg/s
   }
 }
 
@@ -73,7 +73,8 @@ TEST(Ur5Ik, EverySolutionReachesThePoseOnTheUrdf) {
       EXPECT_TRUE(ik.withinLimits(q));
       const Eigen::Isometry3d X = k.linkPose("tcp", q);
       worst_p = std::max(worst_p, (X.translation() - target.translation()).norm());
-      worst_r = std::max(worst_r, Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle());
+      worst_r =
+          std::max(worst_r, Eigen::AngleAxisd(X.linear().transpose() * target.linear()).angle());
       wire::ArmVector d = q - q0;
       for (int i = 0; i < 6; ++i) d[i] = std::remainder(d[i], 2 * M_PI);
       nearest = std::min(nearest, d.norm());
@@ -83,8 +84,8 @@ TEST(Ur5Ik, EverySolutionReachesThePoseOnTheUrdf) {
   EXPECT_LT(worst_p, 1e-6);
   EXPECT_LT(worst_r, 1e-6);
   EXPECT_GT(eight, 500u);  // most poses: all eight branches within reach
-  std::printf("1000 poses: %zu solutions, %zu with all 8; worst error %.2g m, %.2g rad\n", solutions,
-              eight, worst_p, worst_r);
+  std::printf("1000 poses: %zu solutions, %zu with all 8; worst error %.2g m, %.2g rad\n",
+              solutions, eight, worst_p, worst_r);
 }
 
 TEST(Ur5Ik, UnreachablePosesHaveNoSolutionAndNearestComesFirst) {

@@ -25,8 +25,9 @@ bool collidesDensely(const CollisionWorld& world, const JointPath& path, double 
     const wire::ArmVector d = path[i + 1] - path[i];
     double move = 0;
     for (int j = 0; j < 6; ++j) move += kLever[j] * std::abs(d[j]);
-    const int n = std::max({1, static_cast<int>(std::ceil(move / 0.001)),
-                            static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / (0.5 * M_PI / 180)))});
+    const int n =
+        std::max({1, static_cast<int>(std::ceil(move / 0.001)),
+                  static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / (0.5 * M_PI / 180)))});
     for (int k = 0; k <= n; ++k)
       if (world.collides(path[i] + d * (static_cast<double>(k) / n), opening)) return true;
   }
@@ -50,7 +51,8 @@ TEST(MotionPlanner, GoesAroundAWallAndTheSameSeedGivesTheSamePath) {
   // A wall (1 cm points) across x = 0 in front of the robot, 1.0 .. 1.3 m ahead, up to 0.8 m.
   perception::PointCloud wall;
   for (double y = 1.0; y <= 1.3; y += 0.01)
-    for (double z = 0.30; z <= 0.80; z += 0.01) wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
+    for (double z = 0.30; z <= 0.80; z += 0.01)
+      wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
   CollisionWorld world(f.k);
   world.setCloud(wall, home());
   const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
@@ -63,7 +65,8 @@ TEST(MotionPlanner, GoesAroundAWallAndTheSameSeedGivesTheSamePath) {
   const PathResult r = planner.planJoint(a, b, 0.0425, 1);
   ASSERT_TRUE(r.ok()) << r.detail;
   EXPECT_TRUE(r.used_sampling);
-  std::printf("around the wall: %zu waypoints, %zu collision checks\n", r.path.size(), world.checks() - before);
+  std::printf("around the wall: %zu waypoints, %zu collision checks\n", r.path.size(),
+              world.checks() - before);
   EXPECT_TRUE(r.path.front().isApprox(a));
   EXPECT_TRUE(r.path.back().isApprox(b));
   EXPECT_FALSE(collidesDensely(world, r.path, 0.0425));
@@ -89,7 +92,8 @@ TEST(MotionPlanner, ToAnyOfSeveralGoalsTheLineFirstThenOneQueryTowardAll) {
   Fixture f;
   perception::PointCloud wall;  // as above: across x = 0, 1.0 .. 1.3 m ahead, up to 0.8 m
   for (double y = 1.0; y <= 1.3; y += 0.01)
-    for (double z = 0.30; z <= 0.80; z += 0.01) wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
+    for (double z = 0.30; z <= 0.80; z += 0.01)
+      wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
   CollisionWorld world(f.k);
   world.setCloud(wall, home());
   const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
@@ -103,7 +107,8 @@ TEST(MotionPlanner, ToAnyOfSeveralGoalsTheLineFirstThenOneQueryTowardAll) {
   ASSERT_FALSE(planner.segmentFree(a, b2, 0.0425));
   ASSERT_TRUE(planner.segmentFree(a, near, 0.0425));
   // One goal: exactly planJoint's path.
-  const PathResult one = planner.planJointToAny(a, {b}, 0.0425, 1), joint = planner.planJoint(a, b, 0.0425, 1);
+  const PathResult one = planner.planJointToAny(a, {b}, 0.0425, 1),
+                   joint = planner.planJoint(a, b, 0.0425, 1);
   ASSERT_TRUE(one.ok()) << one.detail;
   ASSERT_EQ(one.path.size(), joint.path.size());
   for (std::size_t i = 0; i < one.path.size(); ++i) EXPECT_EQ(one.path[i], joint.path[i]);
@@ -150,7 +155,8 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
         }
   CollisionWorld world(f.k, tight);
   world.setCloud(cage, goal);
-  ASSERT_FALSE(world.collides(goal)) << world.collision(goal)->a << " / " << world.collision(goal)->b;
+  ASSERT_FALSE(world.collides(goal))
+      << world.collision(goal)->a << " / " << world.collision(goal)->b;
   ASSERT_FALSE(world.collides(home()));
   PlannerParams params;
   params.check_budget = 3000;
@@ -192,7 +198,8 @@ TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
   CollisionWorld blocked(f.k);
   blocked.setCloud(table, home());
   MotionPlanner blocked_planner(f.ik, blocked);
-  EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), 0.0425).failure, PlanFailure::kCollision);
+  EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), 0.0425).failure,
+            PlanFailure::kCollision);
 }
 
 // On a shelf (69 cm, the next board 31 cm above, as the kitchen's bookshelf): the full 20 cm
@@ -229,7 +236,8 @@ TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
     const MotionPlanner planner(f.ik, world);
     const TaskPlan plan = planner.planPickAndDrop(reachable, home(), box);
     ASSERT_TRUE(plan.ok()) << plan.detail;
-    const auto lift = std::find_if(plan.steps.begin(), plan.steps.end(), [](const auto& s) { return s.step == TaskStep::Step::kLift; });
+    const auto lift = std::find_if(plan.steps.begin(), plan.steps.end(),
+                                   [](const auto& s) { return s.step == TaskStep::Step::kLift; });
     ASSERT_NE(lift, plan.steps.end());
     const double up = f.ik.forward(lift->trajectory.points.back().q_rad).translation().z() - 0.74;
     if (board < 1.5) {

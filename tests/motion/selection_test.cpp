@@ -1,9 +1,9 @@
 #include "scooter/motion/grasp_selection.hpp"
 
 #include <gmock/gmock.h>
+#include <fstream>
 #include "scooter/motion/params.hpp"
 #include "scooter/wire/paths.hpp"
-#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -15,12 +15,12 @@ namespace {
 const SelectionParams kP;
 
 TEST(SelectionFactors, WidthIsPenalisedNearTheGrippersLimits) {
-  EXPECT_DOUBLE_EQ(widthFactor(0.050, kP), 1.0);            // 35 mm from the nearest limit
-  EXPECT_DOUBLE_EQ(widthFactor(0.070, kP), 1.0);            // exactly Wd from Wmax
+  EXPECT_DOUBLE_EQ(widthFactor(0.050, kP), 1.0);                  // 35 mm from the nearest limit
+  EXPECT_DOUBLE_EQ(widthFactor(0.070, kP), 1.0);                  // exactly Wd from Wmax
   EXPECT_NEAR(widthFactor(0.080, kP), 1 - 0.010 / 0.015, 1e-12);  // 5 mm from Wmax
-  EXPECT_NEAR(widthFactor(0.0075, kP), 0.5, 1e-12);         // 7.5 mm from Wmin
-  EXPECT_NEAR(widthFactor(0.085, kP), 0.0, 1e-12);          // at Wmax
-  EXPECT_NEAR(widthFactor(0.0, kP), 0.0, 1e-12);            // at Wmin
+  EXPECT_NEAR(widthFactor(0.0075, kP), 0.5, 1e-12);               // 7.5 mm from Wmin
+  EXPECT_NEAR(widthFactor(0.085, kP), 0.0, 1e-12);                // at Wmax
+  EXPECT_NEAR(widthFactor(0.0, kP), 0.0, 1e-12);                  // at Wmin
 }
 
 TEST(SelectionFactors, JointDistanceFromTheCurrentConfiguration) {
@@ -50,8 +50,8 @@ TEST(SelectionFactors, SurfaceAndLaserDistances) {
   sample.points_V = {Eigen::Vector3f(0.01f, 0, 0), Eigen::Vector3f(0.5f, 0, 0)};
   EXPECT_NEAR(surfaceFactor({0, 0, 0}, sample, kP), 1 - 0.01 / 0.1425, 1e-6);
   EXPECT_NEAR(surfaceFactor({-0.2, 0, 0}, sample, kP), 0.0, 1e-12);  // beyond l
-  EXPECT_DOUBLE_EQ(laserFactor({0, 0, 0}, {0.03, 0, 0}, kP), 1.0);    // below th
-  EXPECT_DOUBLE_EQ(laserFactor({0, 0, 0}, {0.05, 0, 0}, kP), 1.0);    // at th
+  EXPECT_DOUBLE_EQ(laserFactor({0, 0, 0}, {0.03, 0, 0}, kP), 1.0);   // below th
+  EXPECT_DOUBLE_EQ(laserFactor({0, 0, 0}, {0.05, 0, 0}, kP), 1.0);   // at th
   EXPECT_NEAR(laserFactor({0, 0, 0}, {0, 0.15, 0}, kP), std::exp(-1.0), 1e-12);
   SelectionFactors f;
   f.width = 0.5, f.joint = 0.8, f.approach = 0.9, f.surface = 0.5, f.laser = 0.25;
@@ -128,15 +128,19 @@ TEST(MotionParams, TheParameterFileLoadsAndBadValuesNameTheField) {
   const std::string bad = testing::TempDir() + "/bad_motion.yaml";
   std::ofstream(bad) << "motion:\n  selection:\n    width_window_m: -1\n";
   EXPECT_THAT([&] { loadMotionParams(bad); },
-              ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("bad_motion.yaml"), HasSubstr("width_window_m"))));
+              ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("bad_motion.yaml"), HasSubstr("width_window_m"))));
   std::ofstream(bad) << "motion:\n  planner:\n    no_such_key: 1\n";
   EXPECT_THAT([&] { loadMotionParams(bad); },
-              ThrowsMessage<std::runtime_error>(AllOf(HasSubstr(":3"), HasSubstr("motion.planner.no_such_key"))));
+              ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr(":3"), HasSubstr("motion.planner.no_such_key"))));
   std::ofstream(bad) << "motion:\n  collision:\n    held_padding_m: -0.01\n";
   EXPECT_THAT([&] { loadMotionParams(bad); },
-              ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("bad_motion.yaml"), HasSubstr("motion.collision.held_padding_m"))));
+              ThrowsMessage<std::runtime_error>(AllOf(
+                  HasSubstr("bad_motion.yaml"), HasSubstr("motion.collision.held_padding_m"))));
   std::ofstream(bad) << "motion:\n  planner:\n    basket_rim_V: [1, 2]\n";
-  EXPECT_THAT([&] { loadMotionParams(bad); }, ThrowsMessage<std::runtime_error>(HasSubstr("basket_rim_V")));
+  EXPECT_THAT([&] { loadMotionParams(bad); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("basket_rim_V")));
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ void drawSpots(wire::SensorFrame& f, const std::vector<Eigen::Vector3d>& points)
   for (const auto& p : points) {
     wire::SensorFrame one = f;
     drawSpot(one, p);
-    for (size_t i = 0; i < sum.data.size(); ++i) sum.data[i] = std::max(sum.data[i], one.ir.data[i]);
+    for (size_t i = 0; i < sum.data.size(); ++i)
+      sum.data[i] = std::max(sum.data[i], one.ir.data[i]);
   }
   f.ir = sum;
 }
@@ -118,7 +119,9 @@ TEST(LaserDetector, BothBeamsOnlyOneSensorSeesAreConfirming) {
 TEST(LaserDetector, BrightAreasOnTheRobotItselfAreNotSpots) {
   const Eigen::Vector3d s1(0.0, 0.0, 0), s2(0.03, 0.0, 0), on_arm(0.17, 0.09, 0);
   auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.05, 0, 1}, "b");
-  const auto arm = [&](const Eigen::Vector3d& p_V, double pad) { return (p_V - on_arm).norm() < 0.02 + pad; };
+  const auto arm = [&](const Eigen::Vector3d& p_V, double pad) {
+    return (p_V - on_arm).norm() < 0.02 + pad;
+  };
   // Aiming: the one beam in one image and the arm's patch in another disagree, unless the patch
   // is known for the robot.
   auto aiming = a;
@@ -134,12 +137,16 @@ TEST(LaserDetector, BrightAreasOnTheRobotItselfAreNotSpots) {
   // The arm nearer than the sensor's range (no depth on it): the depth under the bright area is
   // the floor behind, but the sensor's ray meets the arm on the way.
   const Eigen::Vector3d arm_above = 0.5 * (Eigen::Vector3d(0.05, 0, 1) + on_arm);
-  const auto arm_in_front = [&](const Eigen::Vector3d& p_V, double pad) { return (p_V - arm_above).norm() < 0.05 + pad; };
-  EXPECT_EQ(LaserDetector().compute({a, b}, arm_in_front).state, LaserDetection::State::kConfirming);
+  const auto arm_in_front = [&](const Eigen::Vector3d& p_V, double pad) {
+    return (p_V - arm_above).norm() < 0.05 + pad;
+  };
+  EXPECT_EQ(LaserDetector().compute({a, b}, arm_in_front).state,
+            LaserDetection::State::kConfirming);
   // Only the robot lit: the reason says so.
   auto c = floorFrame({0.1, 0, 1}, "c");
   drawSpot(c, on_arm);
-  EXPECT_THAT(LaserDetector().compute({c}, arm).reason, testing::HasSubstr("only on the robot itself"));
+  EXPECT_THAT(LaserDetector().compute({c}, arm).reason,
+              testing::HasSubstr("only on the robot itself"));
 }
 
 // A pale floor close to a sensor, lit by its own dot pattern, is nearly saturated: a few

@@ -116,8 +116,10 @@ TEST(Segmenter, TheGrownClusterIsPclsEuclideanClusterOfTheLaserVoxel) {
       for (int k = 0; k < 1500; ++k)
         cloud.points_V.push_back(c + r * Eigen::Vector3f(spread(rng), spread(rng), spread(rng)));
     }
-    for (int k = 0; k < 3000; ++k) cloud.points_V.emplace_back(at(rng), 0.8f + at(rng), 0.6f + at(rng));
-    const Eigen::Vector3d laser = cloud.points_V[static_cast<size_t>(1500 * (seed % 20) + 7)].cast<double>();
+    for (int k = 0; k < 3000; ++k)
+      cloud.points_V.emplace_back(at(rng), 0.8f + at(rng), 0.6f + at(rng));
+    const Eigen::Vector3d laser =
+        cloud.points_V[static_cast<size_t>(1500 * (seed % 20) + 7)].cast<double>();
     const Segment s = segmenter.compute(cloud, laser);
     ASSERT_TRUE(s.planes.empty());
 
@@ -130,7 +132,8 @@ TEST(Segmenter, TheGrownClusterIsPclsEuclideanClusterOfTheLaserVoxel) {
     for (size_t i = 0; i < cloud.size(); ++i) {
       const Eigen::Vector3f d = cloud.points_V[i] - laser.cast<float>();
       if (std::abs(d.x()) > h || std::abs(d.y()) > h || std::abs(d.z()) > h) continue;
-      if (d.squaredNorm() < nearest_d2) nearest_d2 = d.squaredNorm(), nearest = static_cast<int>(crop->size());
+      if (d.squaredNorm() < nearest_d2)
+        nearest_d2 = d.squaredNorm(), nearest = static_cast<int>(crop->size());
       crop->push_back({cloud.points_V[i].x(), cloud.points_V[i].y(), cloud.points_V[i].z()});
       crop_index.push_back(static_cast<int>(i));
     }
@@ -141,7 +144,8 @@ TEST(Segmenter, TheGrownClusterIsPclsEuclideanClusterOfTheLaserVoxel) {
     grid.setLeafSize(leaf, leaf, leaf);
     grid.setSaveLeafLayout(true);
     grid.filter(*voxels);
-    pcl::search::Octree<pcl::PointXYZ>::Ptr tree(new pcl::search::Octree<pcl::PointXYZ>(2 * p.cluster_tolerance_m));
+    pcl::search::Octree<pcl::PointXYZ>::Ptr tree(
+        new pcl::search::Octree<pcl::PointXYZ>(2 * p.cluster_tolerance_m));
     pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
     extraction.setClusterTolerance(p.cluster_tolerance_m);
     extraction.setSearchMethod(tree);
@@ -184,7 +188,8 @@ TEST(Segmenter, SmallPlanesStayAndBadInputGivesAnEmptySegment) {
 }
 
 TEST(PerceptionParams, TheProjectFileLoadsWithThePapersValues) {
-  const auto p = loadPerceptionParams(std::filesystem::path(SCOOTER_SOURCE_DIR) / "params" / "stack.yaml");
+  const auto p =
+      loadPerceptionParams(std::filesystem::path(SCOOTER_SOURCE_DIR) / "params" / "stack.yaml");
   EXPECT_DOUBLE_EQ(p.segment.plane_distance_m, 0.015);
   EXPECT_DOUBLE_EQ(p.segment.plane_max_angle_deg, 5);
   EXPECT_EQ(p.segment.plane_min_inliers, 13000);
@@ -202,14 +207,26 @@ TEST(PerceptionParams, BadKeysTypesAndValuesAreClearErrors) {
     std::ofstream(path) << text;
     return path;
   };
-  EXPECT_THAT([&] { loadPerceptionParams(write("typo.yaml", "perception:\n  segment:\n    plane_distance: 0.01\n")); },
-              ThrowsMessage<std::runtime_error>(testing::AllOf(
-                  HasSubstr("typo.yaml:3"), HasSubstr("unknown key perception.segment.plane_distance"))));
-  EXPECT_THAT([&] { loadPerceptionParams(write("type.yaml", "perception:\n  laser:\n    min_sensors: two\n")); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("perception.laser.min_sensors has the wrong type")));
-  EXPECT_THAT([&] { loadPerceptionParams(write("rule.yaml", "perception:\n  segment:\n    ball_radius_m: -0.1\n")); },
-              ThrowsMessage<std::runtime_error>(testing::AllOf(HasSubstr("rule.yaml"),
-                                                               HasSubstr("ball_radius_m = -0.1"))));
+  EXPECT_THAT(
+      [&] {
+        loadPerceptionParams(
+            write("typo.yaml", "perception:\n  segment:\n    plane_distance: 0.01\n"));
+      },
+      ThrowsMessage<std::runtime_error>(testing::AllOf(
+          HasSubstr("typo.yaml:3"), HasSubstr("unknown key perception.segment.plane_distance"))));
+  EXPECT_THAT(
+      [&] {
+        loadPerceptionParams(write("type.yaml", "perception:\n  laser:\n    min_sensors: two\n"));
+      },
+      ThrowsMessage<std::runtime_error>(
+          HasSubstr("perception.laser.min_sensors has the wrong type")));
+  EXPECT_THAT(
+      [&] {
+        loadPerceptionParams(
+            write("rule.yaml", "perception:\n  segment:\n    ball_radius_m: -0.1\n"));
+      },
+      ThrowsMessage<std::runtime_error>(
+          testing::AllOf(HasSubstr("rule.yaml"), HasSubstr("ball_radius_m = -0.1"))));
   EXPECT_THAT([&] { loadPerceptionParams(write("section.yaml", "perceptoin: {}\n")); },
               ThrowsMessage<std::runtime_error>(HasSubstr("unknown section 'perceptoin'")));
 }

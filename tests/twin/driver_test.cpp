@@ -9,8 +9,8 @@
 #include <tuple>
 
 #include "scooter/twin/driver.hpp"
-#include "scooter/twin/object_catalogue.hpp"
 #include "scooter/twin/expert_user.hpp"
+#include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
 
 namespace scooter::twin {
@@ -18,7 +18,8 @@ namespace {
 
 std::shared_ptr<const SceneModel> kitchen() {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  return SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml", {catalogue.get("soda_can")});
+  return SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml",
+                          {catalogue.get("soda_can")});
 }
 
 TEST(Driver, ParkingPoseFacesTheSurfaceFromItsFrontEdge) {
@@ -28,7 +29,8 @@ TEST(Driver, ParkingPoseFacesTheSurfaceFromItsFrontEdge) {
     const Surface& s = scene->surface(name);
     const Pose2d p = parkingPose(s, 0.1, 0.75);
     // In the surface frame: 0.1 along its front edge, 0.75 in front of it.
-    const Eigen::Vector3d p_S = s.X_WS.inverse() * Eigen::Vector3d(p.x_m, p.y_m, s.X_WS.translation().z());
+    const Eigen::Vector3d p_S =
+        s.X_WS.inverse() * Eigen::Vector3d(p.x_m, p.y_m, s.X_WS.translation().z());
     EXPECT_NEAR(p_S.x(), 0.1, 1e-9);
     EXPECT_NEAR(p_S.y(), -s.half_extent_m.y() - 0.75, 1e-9);
     // The vehicle's forward (+y) is the surface's +y: it looks across the surface.
@@ -48,12 +50,14 @@ TEST(Driver, ParksInFrontOfEverySurfaceFromStartPoint1) {
     const Surface& surface = scene->surface(name);
     // An object 15 cm behind the edge, 5 cm along: the user stops with it in comfortable reach
     // of the arm's base, or as close as the scooter fits.
-    const Eigen::Vector3d p_W = surface.X_WS * Eigen::Vector3d(0.05, -surface.half_extent_m.y() + 0.15, 0);
+    const Eigen::Vector3d p_W =
+        surface.X_WS * Eigen::Vector3d(0.05, -surface.half_extent_m.y() + 0.15, 0);
     const Pose2d goal = reachParking(world, surface, p_W);
     {
       World probe(scene);
       probe.setBasePose(goal);
-      const Eigen::Vector3d ahead = probe.X_WV().inverse() * p_W - probe.X_WV().inverse() * probe.armBase_W();
+      const Eigen::Vector3d ahead =
+          probe.X_WV().inverse() * p_W - probe.X_WV().inverse() * probe.armBase_W();
       EXPECT_NEAR(ahead.x(), 0.0, 1e-6);
       EXPECT_GE(ahead.y(), kComfortableReach_m - 1e-6);
       EXPECT_FALSE(probe.scooterContact());
@@ -71,7 +75,8 @@ TEST(Driver, ParksInFrontOfEverySurfaceFromStartPoint1) {
     EXPECT_GE(r.path_m, straight - 0.03);
     EXPECT_LT(r.path_m, straight + 2 * DriveParams{}.staging_m);
     EXPECT_GT(r.duration_s, r.path_m / DriveParams{}.speed_mps);
-    EXPECT_LT(r.duration_s, 3 * (r.path_m / DriveParams{}.speed_mps) + 3 * M_PI / DriveParams{}.yaw_rate_radps);
+    EXPECT_LT(r.duration_s,
+              3 * (r.path_m / DriveParams{}.speed_mps) + 3 * M_PI / DriveParams{}.yaw_rate_radps);
     // Stopped: the base is at rest.
     ASSERT_TRUE(world.stepFor(0.5));
     const Pose2d later = world.basePose();
@@ -99,7 +104,8 @@ TEST(Driver, TheUserParksWhereTheBeamReachesTheObject) {
   const Eigen::Vector3d hand_S = table.X_WS.inverse() * world.laserHandPosition_W();
   const Eigen::Vector2d towards = (hand_S.head<2>() - Eigen::Vector2d(0.0, y_can)).normalized();
   const Eigen::Vector2d box = Eigen::Vector2d(0.0, y_can) + 0.17 * towards;
-  world.placeOnSurface("cracker_box", table, box.x(), box.y(), std::atan2(towards.y(), towards.x()) + M_PI / 2);
+  world.placeOnSurface("cracker_box", table, box.x(), box.y(),
+                       std::atan2(towards.y(), towards.x()) + M_PI / 2);
   world.forward();
   ASSERT_FALSE(canPoint(world, p_W, "soda_can"));
 
@@ -108,7 +114,8 @@ TEST(Driver, TheUserParksWhereTheBeamReachesTheObject) {
   const auto sees = [&](World& w) { return canPoint(w, p_W, "soda_can"); };
   const Pose2d goal = reachParkingInSight(world, table, p_W, Eigen::Vector3d::Zero(), "", sees);
   const Pose2d after = world.basePose();
-  EXPECT_EQ(std::tie(after.x_m, after.y_m, after.yaw_rad), std::tie(start.x_m, start.y_m, start.yaw_rad));
+  EXPECT_EQ(std::tie(after.x_m, after.y_m, after.yaw_rad),
+            std::tie(start.x_m, start.y_m, start.yaw_rad));
   EXPECT_GT(std::hypot(goal.x_m - plain.x_m, goal.y_m - plain.y_m), 0.1);
   world.setBasePose(goal);
   EXPECT_TRUE(canPoint(world, p_W, "soda_can"));
@@ -143,7 +150,8 @@ TEST(Driver, DrivesRoundFurnitureInTheWayAndBacksAwayFromAParkingSpot) {
   // at its leg); the user backs away, goes round it and parks beside the spot asked for if that
   // cannot be got to.
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml", {catalogue.get("soda_can")});
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml",
+                                      {catalogue.get("soda_can")});
   const Surface& table = scene->surface("table31");
   const Surface& counter = scene->surface("counter87");
   auto drive = [&](World& world) {
@@ -170,7 +178,8 @@ TEST(Driver, DrivesRoundFurnitureInTheWayAndBacksAwayFromAParkingSpot) {
   World again(scene);
   const auto [goal2, r2] = drive(again);
   ASSERT_EQ(r2.route.waypoints.size(), r.route.waypoints.size());
-  for (std::size_t k = 0; k < r.route.waypoints.size(); ++k) EXPECT_EQ(r2.route.waypoints[k], r.route.waypoints[k]);
+  for (std::size_t k = 0; k < r.route.waypoints.size(); ++k)
+    EXPECT_EQ(r2.route.waypoints[k], r.route.waypoints[k]);
   EXPECT_EQ(r2.path_m, r.path_m);
 }
 

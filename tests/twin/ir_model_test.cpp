@@ -20,10 +20,13 @@ wire::Intrinsics structureIntrinsics() {
 
 /// One sensor's frame of a flat grey wall facing it at z_m, night, the laser spot at (du, dv)
 /// pixels from the image centre.
-wire::SensorFrame wallFrame(double z_m, double albedo, std::uint64_t seed, double du = 0, double dv = 0) {
+wire::SensorFrame wallFrame(double z_m, double albedo, std::uint64_t seed, double du = 0,
+                            double dv = 0) {
   const wire::Intrinsics k = structureIntrinsics();
-  wire::RgbImage rgb{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight * 3,
-                                                                static_cast<std::uint8_t>(std::lround(255 * albedo)))};
+  wire::RgbImage rgb{
+      kWidth, kHeight,
+      std::vector<std::uint8_t>(kWidth * kHeight * 3,
+                                static_cast<std::uint8_t>(std::lround(255 * albedo)))};
   const wire::DepthImage depth(kWidth, kHeight, static_cast<float>(z_m));
   const IrParams p;
   const DotPattern pattern(kWidth, kHeight, p.dot_density, 7);
@@ -55,8 +58,10 @@ TEST(IrModel, TheStackFindsTheLaserAndOnlyTheLaserOnWallsWithinReach) {
         const Eigen::Vector2d truth(kWidth / 2.0 + du, kHeight / 2.0 + dv);
         int on_spot = 0;
         for (const auto& c : detector.candidates(f, 0)) {
-          if ((c.px - truth).norm() < 1.5) ++on_spot;
-          else ++false_spots;
+          if ((c.px - truth).norm() < 1.5)
+            ++on_spot;
+          else
+            ++false_spots;
         }
         ++cases;
         const bool inside = (albedo >= 0.3 && z <= 1.4) || (albedo >= 0.6 && z <= 2.0) || z <= 0.5;

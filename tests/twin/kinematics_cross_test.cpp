@@ -30,11 +30,16 @@ TEST(KinematicsCrossCheck, UrdfForwardKinematicsEqualsMjcfAt200Configurations) {
   const mjModel* m = world.model();
   // MJCF body <-> URDF link.
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"ur5_base", "base_link"},      {"shoulder_link", "shoulder_link"},
-      {"upper_arm_link", "upper_arm_link"}, {"forearm_link", "forearm_link"},
-      {"wrist_1_link", "wrist_1_link"}, {"wrist_2_link", "wrist_2_link"},
-      {"wrist_3_link", "wrist_3_link"}, {"gripper_base", "tool0"},
-      {"finger_left", "finger_left"},   {"finger_right", "finger_right"}};
+      {"ur5_base", "base_link"},
+      {"shoulder_link", "shoulder_link"},
+      {"upper_arm_link", "upper_arm_link"},
+      {"forearm_link", "forearm_link"},
+      {"wrist_1_link", "wrist_1_link"},
+      {"wrist_2_link", "wrist_2_link"},
+      {"wrist_3_link", "wrist_3_link"},
+      {"gripper_base", "tool0"},
+      {"finger_left", "finger_left"},
+      {"finger_right", "finger_right"}};
 
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> angle(-2 * M_PI, 2 * M_PI), opening(0, 0.0425);
@@ -50,15 +55,18 @@ TEST(KinematicsCrossCheck, UrdfForwardKinematicsEqualsMjcfAt200Configurations) {
     world.setArmConfiguration(q);
     const Eigen::Isometry3d X_VW = world.X_WV().inverse();
     for (const auto& [body, link] : pairs) {
-      const Eigen::Isometry3d mj = X_VW * bodyPose(world.data(), mj_name2id(m, mjOBJ_BODY, body.c_str()));
+      const Eigen::Isometry3d mj =
+          X_VW * bodyPose(world.data(), mj_name2id(m, mjOBJ_BODY, body.c_str()));
       const Eigen::Isometry3d ur = urdf.linkPose(link, q, finger);
       worst_m = std::max(worst_m, (mj.translation() - ur.translation()).norm());
-      worst_rad = std::max(worst_rad, Eigen::AngleAxisd(mj.linear().transpose() * ur.linear()).angle());
+      worst_rad =
+          std::max(worst_rad, Eigen::AngleAxisd(mj.linear().transpose() * ur.linear()).angle());
     }
     const Eigen::Isometry3d tcp_mj = X_VW * world.X_WTcp();
     const Eigen::Isometry3d tcp_ur = urdf.linkPose("tcp", q, finger);
     worst_m = std::max(worst_m, (tcp_mj.translation() - tcp_ur.translation()).norm());
-    worst_rad = std::max(worst_rad, Eigen::AngleAxisd(tcp_mj.linear().transpose() * tcp_ur.linear()).angle());
+    worst_rad = std::max(worst_rad,
+                         Eigen::AngleAxisd(tcp_mj.linear().transpose() * tcp_ur.linear()).angle());
   }
   EXPECT_LE(worst_m, 1e-3);
   EXPECT_LE(worst_rad, 0.1 * M_PI / 180);
@@ -69,8 +77,8 @@ TEST(KinematicsCrossCheck, InertiaAndLimitsAgree) {
   const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml");
   const mjModel* m = scene->model();
   const std::vector<std::pair<const char*, double>> masses = {
-      {"shoulder_link", 3.7},   {"upper_arm_link", 8.393}, {"forearm_link", 2.275},
-      {"wrist_1_link", 1.219},  {"wrist_2_link", 1.219},   {"wrist_3_link", 0.1879}};
+      {"shoulder_link", 3.7},  {"upper_arm_link", 8.393}, {"forearm_link", 2.275},
+      {"wrist_1_link", 1.219}, {"wrist_2_link", 1.219},   {"wrist_3_link", 0.1879}};
   for (const auto& [body, mass] : masses)
     EXPECT_NEAR(m->body_mass[mj_name2id(m, mjOBJ_BODY, body)], mass, 1e-9) << body;
   const motion::Kinematics urdf = motion::Kinematics::loadDefault();

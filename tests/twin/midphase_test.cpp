@@ -20,12 +20,15 @@ namespace {
 /// Two free bodies with one geom each, `type1` and `type2`, with this margin.
 mjModel* pairModel(const std::string& type1, const std::string& type2, double margin) {
   auto geom = [&](const std::string& type, const char* size) {
-    return "<geom type=\"" + type + "\" size=\"" + size + "\" margin=\"" + std::to_string(margin) + "\"/>";
+    return "<geom type=\"" + type + "\" size=\"" + size + "\" margin=\"" + std::to_string(margin) +
+           "\"/>";
   };
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "midphase_pair.xml";
   std::ofstream(file) << "<mujoco><worldbody>"
-                      << "<body name=\"a\"><freejoint/>" << geom(type1, "0.05 0.08 0.03") << "</body>"
-                      << "<body name=\"b\"><freejoint/>" << geom(type2, "0.04 0.02 0.06") << "</body>"
+                      << "<body name=\"a\"><freejoint/>" << geom(type1, "0.05 0.08 0.03")
+                      << "</body>"
+                      << "<body name=\"b\"><freejoint/>" << geom(type2, "0.04 0.02 0.06")
+                      << "</body>"
                       << "</worldbody></mujoco>";
   char error[1000] = "";
   mjModel* m = mj_loadXML(file.string().c_str(), nullptr, error, sizeof error);
@@ -73,17 +76,20 @@ TEST(Midphase, DropsOnlyPairsTheNarrowphaseFindsApart) {
 
 /// Every catalogue object dropped in a grid on the 46 cm table (sleeping off, so they all stay in
 /// the solver), the arm sweeping over and into them; the state after `seconds`.
-std::vector<mjtNum> settleAndSweep(const std::shared_ptr<const SceneModel>& scene, double seconds, int* contacts) {
+std::vector<mjtNum> settleAndSweep(const std::shared_ptr<const SceneModel>& scene, double seconds,
+                                   int* contacts) {
   World world(scene);
   world.setSleeping(false);
   const Surface& table = scene->surface("table46");
   const auto& objects = scene->objects();
   for (std::size_t i = 0; i < objects.size(); ++i)
-    world.placeOnSurface(objects[i].spec.name, table, -0.5 + 0.17 * (i % 6), -0.2 + 0.1 * (i / 6), 0.4 * i);
+    world.placeOnSurface(objects[i].spec.name, table, -0.5 + 0.17 * (i % 6), -0.2 + 0.1 * (i / 6),
+                         0.4 * i);
   wire::JointTrajectory sweep;
   const wire::ArmVector home = homeConfiguration();
   const wire::ArmVector reach = (wire::ArmVector() << 0, -1.0, 1.9, -2.5, -1.5708, 0).finished();
-  sweep.points = {{0.0, home, wire::ArmVector::Zero()}, {seconds / 2, reach, wire::ArmVector::Zero()},
+  sweep.points = {{0.0, home, wire::ArmVector::Zero()},
+                  {seconds / 2, reach, wire::ArmVector::Zero()},
                   {seconds, home, wire::ArmVector::Zero()}};
   world.executeTrajectory(sweep);
   *contacts = world.data()->ncon;
@@ -95,7 +101,8 @@ std::vector<mjtNum> settleAndSweep(const std::shared_ptr<const SceneModel>& scen
 
 TEST(Midphase, ASettlingTableWithTheArmInItStepsTheSameToTheBit) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", catalogue.objects());
+  const auto scene =
+      SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", catalogue.objects());
   int contacts_on = 0, contacts_off = 0;
   useMidphase(true);
   const std::vector<mjtNum> on = settleAndSweep(scene, 2.0, &contacts_on);
@@ -110,7 +117,8 @@ TEST(Midphase, ASettlingTableWithTheArmInItStepsTheSameToTheBit) {
 
 TEST(Midphase, OnlyPairsAcrossKeepsExactlyTheContactsOfTheMarkedBodiesWithTheRest) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", catalogue.objects());
+  const auto scene =
+      SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml", catalogue.objects());
   World world(scene);
   world.setSleeping(false);
   const Surface& table = scene->surface("table46");
@@ -133,7 +141,8 @@ TEST(Midphase, OnlyPairsAcrossKeepsExactlyTheContactsOfTheMarkedBodiesWithTheRes
     marked[objects[i].body] = 1;
     std::vector<std::pair<int, int>> expected;
     for (const auto& c : all)
-      if ((m->geom_bodyid[c.first] == objects[i].body) != (m->geom_bodyid[c.second] == objects[i].body))
+      if ((m->geom_bodyid[c.first] == objects[i].body) !=
+          (m->geom_bodyid[c.second] == objects[i].body))
         expected.push_back(c);
     EXPECT_FALSE(expected.empty());  // it rests on the table
     const OnlyPairsAcross across(marked);

@@ -49,8 +49,8 @@ TEST(ObjectCatalogue, MissingFileIsAnError) {
     top_down_only: false
 )");
   EXPECT_THAT([&] { ObjectCatalogue::load(path); },
-              ThrowsMessage<std::runtime_error>(
-                  testing::AllOf(HasSubstr("missing.yaml:3"), HasSubstr("ghost.xml does not exist"))));
+              ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  HasSubstr("missing.yaml:3"), HasSubstr("ghost.xml does not exist"))));
 }
 
 TEST(ObjectCatalogue, ObjectWiderThanTheGripperEverywhereIsAnError) {

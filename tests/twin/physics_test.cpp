@@ -37,8 +37,8 @@ enum class Approach { kTopDown, kSide };
 /// Grasp of `object` on the table by joint commands, from above or from behind it (the hand
 /// horizontal, as the workflow grasps cans and bottles); returns the slip (m) of the object
 /// relative to the hand between the start of the lift and `hold_s` of holding it 20 cm up.
-double liftAndHold(const std::string& object, double* lifted_m, Approach approach = Approach::kTopDown,
-                   double hold_s = 5.0) {
+double liftAndHold(const std::string& object, double* lifted_m,
+                   Approach approach = Approach::kTopDown, double hold_s = 5.0) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
   const auto scene = SceneModel::load(isolation(), {catalogue.get(object)});
   World world(scene);
@@ -65,9 +65,10 @@ double liftAndHold(const std::string& object, double* lifted_m, Approach approac
   Eigen::Isometry3d pre = grasp, lift = grasp;
   pre.translation() -= (approach == Approach::kTopDown ? 0.15 : 0.12) * grasp.linear().col(2);
   lift.translation().z() += 0.20;
-  const wire::ArmVector seed = approach == Approach::kTopDown
-                                   ? (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished()
-                                   : (wire::ArmVector() << 0, -1.3, 1.9, -0.6, 1.5708, 0).finished();
+  const wire::ArmVector seed =
+      approach == Approach::kTopDown
+          ? (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished()
+          : (wire::ArmVector() << 0, -1.3, 1.9, -0.6, 1.5708, 0).finished();
   const motion::Ur5Ik ik(k);
   auto nearest = [&](const Eigen::Isometry3d& X, const wire::ArmVector& near) {
     const auto solutions = ik.solveNear(X, near);
@@ -82,16 +83,17 @@ double liftAndHold(const std::string& object, double* lifted_m, Approach approac
   world.setGripperWidth(0.085);
   world.setArmConfiguration(q_pre);
   const auto descend = world.executeTrajectory(testing_ik::line(q_pre, q_grasp, 2.0));
-  EXPECT_EQ(descend.status, wire::MotionStatus::kSucceeded) << descend.reason << "\nq_pre "
-      << q_pre.transpose() << "\nq_grasp " << q_grasp.transpose();
+  EXPECT_EQ(descend.status, wire::MotionStatus::kSucceeded)
+      << descend.reason << "\nq_pre " << q_pre.transpose() << "\nq_grasp " << q_grasp.transpose();
   world.runGripper({0.0, 0.05, 100});
   EXPECT_EQ(world.gripperState(), GripperDriver::State::kHolding);
 
   const Eigen::Isometry3d start_rel = world.X_WTcp().inverse() * world.objectPose(object);
   const double z0 = world.objectPose(object).translation().z();
   const auto up = world.executeTrajectory(testing_ik::line(q_grasp, q_lift, 2.0));
-  EXPECT_EQ(up.status, wire::MotionStatus::kSucceeded) << up.reason << "\nq_lift " << q_lift.transpose()
-      << "\nq " << world.armPositions().transpose();
+  EXPECT_EQ(up.status, wire::MotionStatus::kSucceeded)
+      << up.reason << "\nq_lift " << q_lift.transpose() << "\nq "
+      << world.armPositions().transpose();
   world.stepFor(hold_s);
   *lifted_m = world.objectPose(object).translation().z() - z0;
   const Eigen::Isometry3d end_rel = world.X_WTcp().inverse() * world.objectPose(object);
@@ -149,11 +151,13 @@ TEST(Physics, BaseDrivesOnTheFloor) {
 // Sleeping (World::setSleeping): still objects leave the solver and come back when needed.
 TEST(Physics, AnObjectAtRestSleepsWhereItCameToRestAndStowedOnesFloatStill) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  const auto scene = SceneModel::load(isolation(), {catalogue.get("cereal_box"), catalogue.get("soda_can")});
+  const auto scene =
+      SceneModel::load(isolation(), {catalogue.get("cereal_box"), catalogue.get("soda_can")});
   World world(scene);
   // The table's far corner, beyond the reach of the robot's bounding spheres.
   const Surface& table = scene->surface("table46");
-  world.placeOnSurface("cereal_box", table, -table.half_extent_m.x() + 0.1, table.half_extent_m.y() - 0.1);
+  world.placeOnSurface("cereal_box", table, -table.half_extent_m.x() + 0.1,
+                       table.half_extent_m.y() - 0.1);
   ASSERT_TRUE(world.stepFor(1.0));
   ASSERT_TRUE(world.asleep("cereal_box"));
   const Eigen::Isometry3d rest = world.objectPose("cereal_box");
@@ -162,16 +166,19 @@ TEST(Physics, AnObjectAtRestSleepsWhereItCameToRestAndStowedOnesFloatStill) {
   ASSERT_TRUE(world.stepFor(5.0));
   EXPECT_TRUE(world.asleep("cereal_box"));
   EXPECT_LT((world.objectPose("cereal_box").translation() - rest.translation()).norm(), 1e-9);
-  EXPECT_LT((world.objectPose("soda_can").translation() - stowed).norm(), 1e-6);  // weight cancelled
+  EXPECT_LT((world.objectPose("soda_can").translation() - stowed).norm(),
+            1e-6);  // weight cancelled
   world.setSleeping(false);
   EXPECT_FALSE(world.asleep("cereal_box"));
   ASSERT_TRUE(world.stepFor(1.0));
-  EXPECT_LT((world.objectPose("cereal_box").translation() - rest.translation()).norm(), 0.002);  // still on the table
+  EXPECT_LT((world.objectPose("cereal_box").translation() - rest.translation()).norm(),
+            0.002);  // still on the table
 }
 
 TEST(Physics, AFallingObjectWakesTheOneItLandsOnAndStopsOnIt) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  const auto scene = SceneModel::load(isolation(), {catalogue.get("cereal_box"), catalogue.get("tea_box")});
+  const auto scene =
+      SceneModel::load(isolation(), {catalogue.get("cereal_box"), catalogue.get("tea_box")});
   const Surface& table = scene->surface("table46");
   const Eigen::Vector2d corner(-table.half_extent_m.x() + 0.1, table.half_extent_m.y() - 0.1);
   double landed_on_sleeper = 0, landed_awake = 0;
@@ -184,7 +191,8 @@ TEST(Physics, AFallingObjectWakesTheOneItLandsOnAndStopsOnIt) {
     // The tea box let go 15 cm above the cereal box, lying flat.
     Eigen::Isometry3d X = world.objectPose("cereal_box");
     X.translation().z() += catalogue.get("cereal_box").size_m.z() / 2 + 0.15;
-    X.linear() = X.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    X.linear() =
+        X.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
     world.placeObject("tea_box", X);
     ASSERT_TRUE(world.stepFor(2.0));
     (sleeping ? landed_on_sleeper : landed_awake) = world.objectPose("tea_box").translation().z();

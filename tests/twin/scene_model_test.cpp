@@ -28,10 +28,14 @@ TEST(SceneModel, EverySceneLoadsWithItsSurfacesAndStartPoints) {
   };
   const std::vector<Expect> scenes = {
       {"isolation.xml", {"table46"}, {"start_point"}, 0},
-      {"kitchen_insitu.xml", {"table73", "table31", "shelf_top", "shelf_middle"}, {"start_point_1"}, 0},
+      {"kitchen_insitu.xml",
+       {"table73", "table31", "shelf_top", "shelf_middle"},
+       {"start_point_1"},
+       0},
       {"kitchen_pnp.xml",
        {"table73", "table31", "shelf_top", "shelf_middle", "table108", "counter87", "ground"},
-       {"start_point_1", "start_point_2"}, 28},
+       {"start_point_1", "start_point_2"},
+       28},
   };
   for (const auto& e : scenes) {
     SCOPED_TRACE(e.file);
@@ -55,8 +59,8 @@ TEST(SceneModel, EverySceneLoadsWithItsSurfacesAndStartPoints) {
 
 TEST(SceneModel, RobotModelAloneAndEveryObjectLoad) {
   char error[1000] = "";
-  mjModel* robot = mj_loadXML((wire::projectRoot() / "models/robot.xml").c_str(), nullptr, error,
-                              sizeof error);
+  mjModel* robot =
+      mj_loadXML((wire::projectRoot() / "models/robot.xml").c_str(), nullptr, error, sizeof error);
   ASSERT_TRUE(robot) << error;
   mj_deleteModel(robot);
 
@@ -75,7 +79,8 @@ TEST(SceneModel, RobotModelAloneAndEveryObjectLoad) {
 
 TEST(SceneModel, MalformedSceneNamesTheFileAndLine) {
   const fs::path bad = fs::path(testing::TempDir()) / "bad_scene.xml";
-  std::ofstream(bad) << "<mujoco>\n  <worldbody>\n    <geom type=\"box\" size=\"1 1\"/>\n  </worldbody>\n</mujoco>\n";
+  std::ofstream(bad) << "<mujoco>\n  <worldbody>\n    <geom type=\"box\" size=\"1 1\"/>\n  "
+                        "</worldbody>\n</mujoco>\n";
   EXPECT_THAT([&] { SceneModel::load(bad); },
               ThrowsMessage<std::runtime_error>(
                   testing::AllOf(HasSubstr("bad_scene.xml"), HasSubstr("line = 3"))));
@@ -85,7 +90,8 @@ TEST(SceneModel, MalformedSceneNamesTheFileAndLine) {
 
 TEST(SceneModel, SceneWithoutTheRobotIsAClearError) {
   const fs::path bare = fs::path(testing::TempDir()) / "bare_scene.xml";
-  std::ofstream(bare) << "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 1\"/></worldbody></mujoco>\n";
+  std::ofstream(bare)
+      << "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 1\"/></worldbody></mujoco>\n";
   EXPECT_THAT([&] { SceneModel::load(bare); },
               ThrowsMessage<std::runtime_error>(HasSubstr("must include models/robot.xml")));
 }
@@ -106,8 +112,8 @@ TEST(SceneModel, MalformedObjectFileIsNamed) {
 }
 
 TEST(World, StartsAtTheStartPointWithObjectsStowed) {
-  const auto model = SceneModel::load(scene("kitchen_pnp.xml"),
-                                      {ObjectCatalogue::loadDefault().get("soda_can")});
+  const auto model =
+      SceneModel::load(scene("kitchen_pnp.xml"), {ObjectCatalogue::loadDefault().get("soda_can")});
   World world(model);
   const Pose2d start = *model->startPoint("start_point_1");
   EXPECT_NEAR(world.basePose().x_m, start.x_m, 1e-12);

@@ -104,7 +104,8 @@ TEST(SensorRig, NoiseSpreadOnARenderedPlaneMatchesTheModel) {
   const double measured = std::sqrt(var / n);
   const double model = axialSigma(options.depth, 1.0);
   EXPECT_NEAR(measured / model, 1.0, 0.2) << "measured " << measured << " model " << model;
-  std::printf("noise spread at 1 m: measured %.3f mm, model %.3f mm\n", 1e3 * measured, 1e3 * model);
+  std::printf("noise spread at 1 m: measured %.3f mm, model %.3f mm\n", 1e3 * measured,
+              1e3 * model);
 }
 
 /// Intensity-weighted centre of the laser's contribution (image with laser minus without).
@@ -169,7 +170,8 @@ TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
   auto [on2, off2] = captureWithAndWithout();
   EXPECT_FALSE(spotCentre(on2[high].ir, off2[high].ir));
   int still_seen = 0;
-  for (size_t s = 0; s < on2.size(); ++s) still_seen += spotCentre(on2[s].ir, off2[s].ir).has_value();
+  for (size_t s = 0; s < on2.size(); ++s)
+    still_seen += spotCentre(on2[s].ir, off2[s].ir).has_value();
   EXPECT_GE(still_seen, 2);
 }
 
@@ -197,7 +199,8 @@ TEST(SensorRig, SameSeedSameCaptureAndFusedCloudInVehicleFrame) {
 
   // The same when the scooter stands elsewhere: the cloud is in the vehicle frame.
   world.setBasePose({2.0, -1.0, 0.0});
-  const auto moved = perception::CloudFusion().compute(SensorRig(*scene, options).capture(world, renderer));
+  const auto moved =
+      perception::CloudFusion().compute(SensorRig(*scene, options).capture(world, renderer));
   int floor_points = 0;
   for (const auto& p : moved.points_V) floor_points += std::abs(p.z()) < 0.01;
   EXPECT_GT(floor_points, 50000);
@@ -226,8 +229,9 @@ TEST(SensorRig, ObjectIdImagesMarkTheObjectWhereItsDepthIs) {
         const float z = frames[s].depth.at(u, v);
         if (z <= 0) continue;
         ++can_pixels;
-        const Eigen::Vector3d p_O = X_VO.inverse() * (frames[s].camera.X_VS *
-                                    frames[s].camera.backProject(u + 0.5, v + 0.5, z));
+        const Eigen::Vector3d p_O =
+            X_VO.inverse() *
+            (frames[s].camera.X_VS * frames[s].camera.backProject(u + 0.5, v + 0.5, z));
         inside += std::hypot(p_O.x(), p_O.y()) < 0.033 + 0.002 && std::abs(p_O.z()) < 0.061 + 0.002;
       }
   }

@@ -11,7 +11,8 @@ namespace {
 CameraModel camera() {
   CameraModel c;
   c.intrinsics = {640, 480, 579.4, 579.4, 320, 240};
-  c.X_VS = Eigen::Translation3d(0.3, 0.4, 1.1) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  c.X_VS = Eigen::Translation3d(0.3, 0.4, 1.1) *
+           Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
   return c;
 }
 

@@ -16,9 +16,9 @@ namespace scooter::workflow {
 namespace {
 
 using testing::Box;
+using ::testing::HasSubstr;
 using testing::Press;
 using testing::ScriptedRobot;
-using ::testing::HasSubstr;
 
 // The isolation table's top (46 cm), the floor, and a 6 x 6 x 12 cm box standing on the table
 // 0.5 m ahead of the arm's base (the base is at (0, 0.70, 0.45) in the vehicle frame).
@@ -58,15 +58,17 @@ TEST(PickWorkflow, PicksTheBoxAndDropsItInTheBasket) {
   EXPECT_GT(rec.segment_points, 500u);
   EXPECT_GT(rec.grasps, 0u);
   EXPECT_GT(rec.reachable, 0u);
-  for (Stage s : {Stage::kAcquire, Stage::kDetectLaser, Stage::kSegment, Stage::kDetectGrasps, Stage::kFilterGrasps,
-                  Stage::kSelectGrasp, Stage::kPlan, Stage::kExecute}) {
+  for (Stage s : {Stage::kAcquire, Stage::kDetectLaser, Stage::kSegment, Stage::kDetectGrasps,
+                  Stage::kFilterGrasps, Stage::kSelectGrasp, Stage::kPlan, Stage::kExecute}) {
     ASSERT_NE(stage(rec, s), nullptr) << name(s);
     EXPECT_TRUE(stage(rec, s)->ok) << name(s);
   }
   // The selected grasp closes on the box: its centre within the box grown 1 cm.
   ASSERT_TRUE(rec.selected);
   const Eigen::Vector3d p = rec.selected->position();
-  EXPECT_TRUE((p.array() > kCan.lo.array() - 0.01).all() && (p.array() < kCan.hi.array() + 0.01).all()) << p.transpose();
+  EXPECT_TRUE((p.array() > kCan.lo.array() - 0.01).all() &&
+              (p.array() < kCan.hi.array() + 0.01).all())
+      << p.transpose();
   // What the robot was asked: trajectories that each start where the arm is, in time order,
   // within the planner's joint speed; the gripper closed, then released; the projector lit the
   // target during execution and went dark after.
@@ -75,17 +77,20 @@ TEST(PickWorkflow, PicksTheBoxAndDropsItInTheBasket) {
   for (std::size_t k = 0; k < robot.trajectories.size(); ++k) {
     const auto& points = robot.trajectories[k].points;
     ASSERT_GE(points.size(), 2u);
-    EXPECT_LT((points.front().q_rad - robot.trajectory_starts[k]).cwiseAbs().maxCoeff(), 1e-6) << "trajectory " << k;
+    EXPECT_LT((points.front().q_rad - robot.trajectory_starts[k]).cwiseAbs().maxCoeff(), 1e-6)
+        << "trajectory " << k;
     for (std::size_t i = 1; i < points.size(); ++i) {
       EXPECT_GT(points[i].t_s, points[i - 1].t_s);
       EXPECT_LE(points[i].qd_radps.cwiseAbs().maxCoeff(), max_speed + 1e-6);
     }
   }
   ASSERT_EQ(robot.gripper_commands.size(), 2u);
-  EXPECT_LT(robot.gripper_commands[0].width_m, 0.01);   // close
-  EXPECT_GT(robot.gripper_commands[1].width_m, 0.06);   // release over the basket
-  EXPECT_DOUBLE_EQ(robot.gripper_commands[0].force_N, WorkflowParams().motion.planner.grasp_force_n);
-  EXPECT_TRUE(robot.projector_images.empty());  // no projector calibration: the projector stays dark
+  EXPECT_LT(robot.gripper_commands[0].width_m, 0.01);  // close
+  EXPECT_GT(robot.gripper_commands[1].width_m, 0.06);  // release over the basket
+  EXPECT_DOUBLE_EQ(robot.gripper_commands[0].force_N,
+                   WorkflowParams().motion.planner.grasp_force_n);
+  EXPECT_TRUE(
+      robot.projector_images.empty());  // no projector calibration: the projector stays dark
   EXPECT_FALSE(robot.monitor_frames.empty());
   EXPECT_EQ(robot.monitor_frames.back().status, "done");
 }
@@ -95,7 +100,8 @@ TEST(PickWorkflow, TheProjectorLightsTheTargetWhileTheArmMoves) {
   WorkflowParams params;
   wire::CameraModel projector;  // a projector on the crossbar, looking at the table
   projector.intrinsics = {1920, 1080, 1800.0, 1800.0, 960.0, 540.0};
-  const Eigen::Vector3d z = (Eigen::Vector3d(0, 1.2, 0.46) - Eigen::Vector3d(0, 0.36, 1.45)).normalized();
+  const Eigen::Vector3d z =
+      (Eigen::Vector3d(0, 1.2, 0.46) - Eigen::Vector3d(0, 0.36, 1.45)).normalized();
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
   projector.X_VS.linear() << x, z.cross(x), z;
   projector.X_VS.translation() = Eigen::Vector3d(0, 0.36, 1.45);
@@ -107,7 +113,7 @@ TEST(PickWorkflow, TheProjectorLightsTheTargetWhileTheArmMoves) {
   const auto& lit = robot.projector_images[0];
   ASSERT_EQ(lit.width_px, 1920);
   const long white = std::count(lit.data.begin(), lit.data.end(), std::uint8_t{255});
-  EXPECT_GT(white, 100);                                   // the box's top and front
+  EXPECT_GT(white, 100);                                     // the box's top and front
   EXPECT_LT(white, static_cast<long>(lit.data.size() / 4));  // not the whole table
   EXPECT_TRUE(robot.projector_images[1].empty());
 }
@@ -125,7 +131,8 @@ TEST(PickWorkflow, AUserWhoDoesNotAimIsALaserFailureBeforeAnyCapture) {
 
 TEST(PickWorkflow, NoSpotInTheImagesIsALaserFailure) {
   ScriptedRobot robot = robotWith({kFloor, kTable, kCan});
-  robot.presses = {{wire::Key::kConfirm, 0}, {wire::Key::kConfirm, 0}};  // the beam lands nowhere seen
+  robot.presses = {{wire::Key::kConfirm, 0},
+                   {wire::Key::kConfirm, 0}};  // the beam lands nowhere seen
   PickWorkflow flow(robot, kinematics());
   const AttemptRecord rec = flow.pickAndDrop(1);
   EXPECT_EQ(rec.failure, Failure::kDetectLaser);
@@ -139,7 +146,8 @@ TEST(PickWorkflow, ALaserOnTheBareTableIsAGraspDetectionFailure) {
   // The spot on the table, more than the segmenter's 0.3 m crop away from the box and the table's
   // visible front edge: the plane is removed, nothing is left there. (Nearer the front edge, the
   // stack takes the edge's strip of points for the object and finds no grasp on it.)
-  ScriptedRobot robot = robotWith({kFloor, kTable, kCan}, Eigen::Vector3d(-0.30, 1.40, kTableTop_m));
+  ScriptedRobot robot =
+      robotWith({kFloor, kTable, kCan}, Eigen::Vector3d(-0.30, 1.40, kTableTop_m));
   PickWorkflow flow(robot, kinematics());
   const AttemptRecord rec = flow.pickAndDrop(1);
   EXPECT_EQ(rec.failure, Failure::kDetectGrasp) << rec.detail;
@@ -151,7 +159,8 @@ TEST(PickWorkflow, ALaserOnTheBareTableIsAGraspDetectionFailure) {
 TEST(PickWorkflow, ABoxWiderThanTheGripperEverywayHasNoGrasp) {
   // 20 x 20 x 12 cm: wider than the 2F-85's 85 mm stroke across every pair of faces.
   const Box wide{{-0.05, 1.10, kTableTop_m}, {0.15, 1.30, kTableTop_m + 0.12}};
-  ScriptedRobot robot = robotWith({kFloor, kTable, wide}, Eigen::Vector3d(0.035, 1.20, kTableTop_m + 0.12));
+  ScriptedRobot robot =
+      robotWith({kFloor, kTable, wide}, Eigen::Vector3d(0.035, 1.20, kTableTop_m + 0.12));
   PickWorkflow flow(robot, kinematics());
   const AttemptRecord rec = flow.pickAndDrop(1);
   EXPECT_EQ(rec.failure, Failure::kDetectGrasp) << rec.detail;
@@ -164,8 +173,9 @@ TEST(PickWorkflow, ABoxOutOfTheArmsReachIsAnIkFailureWithReasons) {
   // The same box 1.1 m from the arm's base, on a deeper table: a UR5 reaches 0.85 m.
   const Box deep_table{{-0.6, 0.95, kTableTop_m - 0.03}, {0.6, 2.0, kTableTop_m}};
   const Box far_can{{0.07, 1.77, kTableTop_m}, {0.13, 1.83, kTableTop_m + 0.12}};
-  ScriptedRobot robot({kFloor, deep_table, far_can}, Eigen::Vector3d(0.085, 1.80, kTableTop_m + 0.12),
-                      WorkflowParams().home, Eigen::Vector3d(0.0, 1.8, 0.46));
+  ScriptedRobot robot({kFloor, deep_table, far_can},
+                      Eigen::Vector3d(0.085, 1.80, kTableTop_m + 0.12), WorkflowParams().home,
+                      Eigen::Vector3d(0.0, 1.8, 0.46));
   robot.presses = aimAndConfirm();
   PickWorkflow flow(robot, kinematics());
   const AttemptRecord rec = flow.pickAndDrop(1);

@@ -11,15 +11,16 @@ namespace {
 // paper's sensors).
 constexpr int kWidth_px = 640, kHeight_px = 480;
 constexpr double kFocal_px = 580.0;
-constexpr std::uint8_t kIrBackground = 40;   // the night's IR level with the dot pattern averaged
-constexpr double kSpotSigma_px = 1.8;        // a 5 mW spot at about a metre
-constexpr double kBeamSpacing_m = 0.03;      // the dual pointer's two beams on a facing surface
-constexpr double kSensorSwitch_s = 0.3;      // one sensor at a time (IR interference)
+constexpr std::uint8_t kIrBackground = 40;  // the night's IR level with the dot pattern averaged
+constexpr double kSpotSigma_px = 1.8;       // a 5 mW spot at about a metre
+constexpr double kBeamSpacing_m = 0.03;     // the dual pointer's two beams on a facing surface
+constexpr double kSensorSwitch_s = 0.3;     // one sensor at a time (IR interference)
 
 /// A camera at `origin` looking at `target`, optical frame x right, y down, z forward.
 wire::CameraModel lookAt(const Eigen::Vector3d& origin, const Eigen::Vector3d& target) {
   wire::CameraModel camera;
-  camera.intrinsics = {kWidth_px, kHeight_px, kFocal_px, kFocal_px, kWidth_px / 2.0, kHeight_px / 2.0};
+  camera.intrinsics = {kWidth_px, kHeight_px,      kFocal_px,
+                       kFocal_px, kWidth_px / 2.0, kHeight_px / 2.0};
   const Eigen::Vector3d z = (target - origin).normalized();
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d y = z.cross(x);
@@ -32,7 +33,8 @@ wire::CameraModel lookAt(const Eigen::Vector3d& origin, const Eigen::Vector3d& t
 
 }  // namespace
 
-std::optional<double> Box::hit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
+std::optional<double> Box::hit(const Eigen::Vector3d& origin,
+                               const Eigen::Vector3d& direction) const {
   double t_in = 0, t_out = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
     if (std::abs(direction[a]) < 1e-12) {
@@ -48,15 +50,16 @@ std::optional<double> Box::hit(const Eigen::Vector3d& origin, const Eigen::Vecto
   return t_in > 0 ? std::optional<double>(t_in) : std::nullopt;
 }
 
-ScriptedRobot::ScriptedRobot(std::vector<Box> scene, Eigen::Vector3d aim_V, const wire::ArmVector& home,
-                             const Eigen::Vector3d& look_at_V)
+ScriptedRobot::ScriptedRobot(std::vector<Box> scene, Eigen::Vector3d aim_V,
+                             const wire::ArmVector& home, const Eigen::Vector3d& look_at_V)
     : scene_(std::move(scene)),
       // Two sensors high on the scooter's front, left and right, looking down at the table ahead.
       cameras_{lookAt({-0.45, 0.75, 1.25}, look_at_V), lookAt({0.45, 0.75, 1.25}, look_at_V)},
       aim_V_(std::move(aim_V)),
       q_(home) {}
 
-wire::SensorFrame ScriptedRobot::render(const wire::CameraModel& camera, const std::string& name) const {
+wire::SensorFrame ScriptedRobot::render(const wire::CameraModel& camera,
+                                        const std::string& name) const {
   wire::SensorFrame frame;
   frame.sensor_name = name;
   frame.camera = camera;
@@ -73,7 +76,8 @@ wire::SensorFrame ScriptedRobot::render(const wire::CameraModel& camera, const s
       for (const Box& box : scene_)
         if (const auto t = box.hit(origin, direction)) nearest = std::min(nearest, *t);
       // t along a ray with z_S = 1 is the depth along the optical axis.
-      if (std::isfinite(nearest) && nearest < 6.0) frame.depth.at(u, v) = static_cast<float>(nearest);
+      if (std::isfinite(nearest) && nearest < 6.0)
+        frame.depth.at(u, v) = static_cast<float>(nearest);
     }
   // The lit beams' spots, where this sensor sees them (not behind something nearer).
   std::vector<Eigen::Vector3d> spots;
@@ -89,8 +93,10 @@ wire::SensorFrame ScriptedRobot::render(const wire::CameraModel& camera, const s
     for (int v = std::max(0, v0 - 8); v < std::min(kHeight_px, v0 + 9); ++v)
       for (int u = std::max(0, u0 - 8); u < std::min(kWidth_px, u0 + 9); ++u) {
         const double d2 = std::pow(u + 0.5 - px->x(), 2) + std::pow(v + 0.5 - px->y(), 2);
-        const double value = kIrBackground + 255 * std::exp(-d2 / (2 * kSpotSigma_px * kSpotSigma_px));
-        frame.ir.at(u, v) = std::max(frame.ir.at(u, v), static_cast<std::uint8_t>(std::min(255.0, value)));
+        const double value =
+            kIrBackground + 255 * std::exp(-d2 / (2 * kSpotSigma_px * kSpotSigma_px));
+        frame.ir.at(u, v) =
+            std::max(frame.ir.at(u, v), static_cast<std::uint8_t>(std::min(255.0, value)));
       }
   }
   return frame;
@@ -125,7 +131,8 @@ wire::MotionResult ScriptedRobot::execute(const wire::JointTrajectory& trajector
     const auto& points = trajectory.points;
     if (!points.empty()) q_ = points[points.size() / 2].q_rad;
     result.status = fail_status;
-    result.reason = fail_status == wire::MotionStatus::kDiverged ? "the driver lost the arm" : "protective stop";
+    result.reason = fail_status == wire::MotionStatus::kDiverged ? "the driver lost the arm"
+                                                                 : "protective stop";
     result.duration_s = 0.5 * trajectory.duration_s();
   } else {
     if (!trajectory.points.empty()) q_ = trajectory.points.back().q_rad;

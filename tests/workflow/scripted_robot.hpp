@@ -37,16 +37,16 @@ class ScriptedRobot : public wire::Robot {
                 const Eigen::Vector3d& look_at_V = Eigen::Vector3d(0.0, 1.2, 0.46));
 
   // ---- The script ------------------------------------------------------------------------------
-  std::deque<Press> presses;                  // popped by waitForKey; empty: the user gives up
-  double closed_width_m = 0.06;               // where the fingers stop when closing (0: nothing)
+  std::deque<Press> presses;     // popped by waitForKey; empty: the user gives up
+  double closed_width_m = 0.06;  // where the fingers stop when closing (0: nothing)
   /// The arm step (0-based, counting executed trajectories) that stops short, and how.
   std::optional<int> fail_arm_step;
   wire::MotionStatus fail_status = wire::MotionStatus::kCollision;
 
   // ---- What happened ---------------------------------------------------------------------------
-  int captures = 0;                                   // captureSensors calls
-  std::vector<wire::JointTrajectory> trajectories;    // executed, in order
-  std::vector<wire::ArmVector> trajectory_starts;     // the joint state when each was sent
+  int captures = 0;                                 // captureSensors calls
+  std::vector<wire::JointTrajectory> trajectories;  // executed, in order
+  std::vector<wire::ArmVector> trajectory_starts;   // the joint state when each was sent
   std::vector<wire::GripperCommand> gripper_commands;
   std::vector<wire::ProjectorImage> projector_images;
   std::vector<wire::MonitorFrame> monitor_frames;
@@ -56,7 +56,9 @@ class ScriptedRobot : public wire::Robot {
   wire::JointState jointState() override;
   wire::MotionResult execute(const wire::JointTrajectory& trajectory) override;
   wire::MotionResult commandGripper(const wire::GripperCommand& command) override;
-  void showProjectorImage(const wire::ProjectorImage& image) override { projector_images.push_back(image); }
+  void showProjectorImage(const wire::ProjectorImage& image) override {
+    projector_images.push_back(image);
+  }
   void showMonitor(const wire::MonitorFrame& frame) override { monitor_frames.push_back(frame); }
   std::optional<wire::KeyEvent> waitForKey() override;
   double now_s() override { return clock_s_; }

@@ -21,9 +21,11 @@ class SeededSampler : public ompl::base::StateSampler {
   void sampleUniform(ompl::base::State* state) override {
     const auto& b = bounds();
     auto* v = values(state);
-    for (std::size_t i = 0; i < b.low.size(); ++i) v[i] = std::uniform_real_distribution<double>(b.low[i], b.high[i])(gen_);
+    for (std::size_t i = 0; i < b.low.size(); ++i)
+      v[i] = std::uniform_real_distribution<double>(b.low[i], b.high[i])(gen_);
   }
-  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override {
+  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near,
+                         double distance) override {
     const auto& b = bounds();
     auto* v = values(state);
     const double* n = near->as<ompl::base::RealVectorStateSpace::StateType>()->values;
@@ -31,7 +33,8 @@ class SeededSampler : public ompl::base::StateSampler {
       v[i] = std::uniform_real_distribution<double>(std::max(b.low[i], n[i] - distance),
                                                     std::min(b.high[i], n[i] + distance))(gen_);
   }
-  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stddev) override {
+  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean,
+                      double stddev) override {
     const auto& b = bounds();
     auto* v = values(state);
     const double* m = mean->as<ompl::base::RealVectorStateSpace::StateType>()->values;
@@ -43,7 +46,9 @@ class SeededSampler : public ompl::base::StateSampler {
   const ompl::base::RealVectorBounds& bounds() const {
     return space_->as<ompl::base::RealVectorStateSpace>()->getBounds();
   }
-  static double* values(ompl::base::State* s) { return s->as<ompl::base::RealVectorStateSpace::StateType>()->values; }
+  static double* values(ompl::base::State* s) {
+    return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+  }
 
   std::mt19937_64 gen_;
 };

@@ -46,8 +46,8 @@ inline Setter field(T* target) {
 }
 
 /// Applies a mapping's keys through the setters; unknown keys and bad types are errors.
-inline void apply(const std::filesystem::path& file, const YAML::Node& section, const std::string& prefix,
-           const std::map<std::string, Setter>& setters) {
+inline void apply(const std::filesystem::path& file, const YAML::Node& section,
+                  const std::string& prefix, const std::map<std::string, Setter>& setters) {
   if (!section.IsMap()) failAt(file, section, prefix + " must be a mapping");
   for (const auto& kv : section) {
     const auto key = kv.first.as<std::string>();
@@ -65,7 +65,6 @@ inline void apply(const std::filesystem::path& file, const YAML::Node& section, 
   }
 }
 
-
 /// The stack parameter file's top level: a mapping of known module sections.
 inline void checkSections(const std::filesystem::path& file, const YAML::Node& root) {
   if (!root.IsMap()) failAt(file, root, "expected a mapping of module sections");
@@ -73,8 +72,9 @@ inline void checkSections(const std::filesystem::path& file, const YAML::Node& r
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (std::find(std::begin(kModules), std::end(kModules), key) == std::end(kModules))
-      failAt(file, kv.first, "unknown section '" + key +
-                                 "' (known: perception, grasping, motion, interface, workflow)");
+      failAt(file, kv.first,
+             "unknown section '" + key +
+                 "' (known: perception, grasping, motion, interface, workflow)");
   }
 }
 

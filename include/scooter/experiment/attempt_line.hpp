@@ -27,39 +27,39 @@ struct StageLine {
 
 /// 8.4: the attempt's selection mode, and the other object of the pair.
 struct PairPart {
-  std::string mode;       // "auto" or "manual" (workflow::name(Selection))
+  std::string mode;  // "auto" or "manual" (workflow::name(Selection))
   std::string neighbour;
 };
 
 /// 8.4 and 8.3: what manual selection showed and what the user pressed.
 struct ManualPart {
-  int clusters = 0;      // grasp clusters on the monitor
-  int key_presses = 0;   // toggles and the confirm
+  int clusters = 0;     // grasp clusters on the monitor
+  int key_presses = 0;  // toggles and the confirm
 };
 
 /// 8.2 and 8.3: the task (one object) the attempt belongs to, and the drive just before it.
 struct TaskPart {
-  int task = 0;                                   // its index in the trial's order
-  std::string surface;                            // where the object stood
-  double driving_twin_s = 0;                      // the drive's simulated seconds (0: no drive)
-  double driving_m = 0;                           // its path length
-  std::optional<std::string> driving_detail;      // where and on what a stopped drive stopped
-  std::optional<std::uint64_t> driving_waypoints; // 8.3: the route's waypoints, round furniture
-  std::optional<double> parked_beside_m;          // 8.3: parked this far beside the spot asked for
-  std::optional<bool> task_success;               // on the task's last attempt only (task_done)
+  int task = 0;                                    // its index in the trial's order
+  std::string surface;                             // where the object stood
+  double driving_twin_s = 0;                       // the drive's simulated seconds (0: no drive)
+  double driving_m = 0;                            // its path length
+  std::optional<std::string> driving_detail;       // where and on what a stopped drive stopped
+  std::optional<std::uint64_t> driving_waypoints;  // 8.3: the route's waypoints, round furniture
+  std::optional<double> parked_beside_m;           // 8.3: parked this far beside the spot asked for
+  std::optional<bool> task_success;                // on the task's last attempt only (task_done)
 };
 
 /// 8.3: the pick-and-place phase, the place's judgement, and what the user saw.
 struct PnpPart {
-  std::string phase;                         // pick, place, move_pick, move_place
-  std::string target_surface, tag;           // where the object goes; the tag it stood on
+  std::string phase;                // pick, place, move_pick, move_place
+  std::string target_surface, tag;  // where the object goes; the tag it stood on
   bool upright = true;
-  std::optional<bool> place_success;         // place and move_place lines
-  std::optional<double> place_error_m;       //   with the object's distance from the spot
-  std::optional<std::string> place_detail;   // why it is not placed, when the stack thought it was
-  std::optional<std::string> moving_for;     // move_* lines: the object the neighbour blocked
-  std::optional<std::string> home_detail;    // why the arm could not go home before the pick
-  std::optional<std::string> aim_detail;     // where the beam landed when it missed the target
+  std::optional<bool> place_success;        // place and move_place lines
+  std::optional<double> place_error_m;      //   with the object's distance from the spot
+  std::optional<std::string> place_detail;  // why it is not placed, when the stack thought it was
+  std::optional<std::string> moving_for;    // move_* lines: the object the neighbour blocked
+  std::optional<std::string> home_detail;   // why the arm could not go home before the pick
+  std::optional<std::string> aim_detail;    // where the beam landed when it missed the target
 };
 
 struct AttemptLine {

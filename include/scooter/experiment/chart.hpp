@@ -18,6 +18,7 @@ struct ChartBar {
 };
 
 /// Writes a bar chart (0..100%) of `bars`. Throws std::runtime_error naming the file on failure.
-void writeRateChart(const std::filesystem::path& png, const std::string& title, const std::vector<ChartBar>& bars);
+void writeRateChart(const std::filesystem::path& png, const std::string& title,
+                    const std::vector<ChartBar>& bars);
 
 }  // namespace scooter::experiment

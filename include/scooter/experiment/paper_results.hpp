@@ -35,7 +35,7 @@ inline constexpr Count kInsituExecute{2, 50};
 // Table 4 (8.2 timing), with driving per task and the system's task total.
 inline constexpr StageSeconds kInsituTiming{8.6, 6.0, 4.7, 1.6, 2.9, 24.3, 50.7};
 inline constexpr double kInsituDriving_s = 11.4;
-inline constexpr double kInsituTaskTotal_s = 57.7;      // the system's (69.0 s with the user's)
+inline constexpr double kInsituTaskTotal_s = 57.7;  // the system's (69.0 s with the user's)
 
 // Table 5 (8.3, pick-and-place in situ).
 inline constexpr Count kPnpTask{81, 84};
@@ -47,7 +47,7 @@ inline constexpr Count kPnpGraspExecute{13, 108};
 inline constexpr Count kPnpPlaceLaser{1, 104};
 inline constexpr Count kPnpPlacePlan{8, 103};
 inline constexpr Count kPnpPlaceExecute{3, 95};
-inline constexpr Count kPnpMovedNeighbour{13, 81};      // successful tasks with a neighbour moved
+inline constexpr Count kPnpMovedNeighbour{13, 81};  // successful tasks with a neighbour moved
 // Table 6 (8.3 timing), grasping and placing; the successful task's total, driving excluded.
 inline constexpr StageSeconds kPnpGraspTiming{8.3, 6.0, 3.7, 4.9, 10.0, 17.1, 53.3};
 inline constexpr StageSeconds kPnpPlaceTiming{9.5, 4.7, -1, -1, 1.1, 15.6, 35.1};

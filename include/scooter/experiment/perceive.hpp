@@ -23,24 +23,24 @@ namespace scooter::experiment {
 
 struct PerceiveTrial {
   std::string target;
-  std::vector<std::string> others;   // placed around the target on the same surface
-  bool lying = false;                // the target on its side (turned a quarter about its x axis)
+  std::vector<std::string> others;  // placed around the target on the same surface
+  bool lying = false;               // the target on its side (turned a quarter about its x axis)
   std::uint64_t seed = 0;
   bool sunlight = false;
   bool noise = true;
-  bool score = true;                 // render the object-id images and score the segment
-  std::filesystem::path out_dir;     // empty: write nothing
-  bool dump_images = false;          // also each sensor's depth, the DSAR image, the lit scene
-                                     //   and the monitor
+  bool score = true;              // render the object-id images and score the segment
+  std::filesystem::path out_dir;  // empty: write nothing
+  bool dump_images = false;       // also each sensor's depth, the DSAR image, the lit scene
+                                  //   and the monitor
 };
 
 struct PerceiveReport {
   twin::Aim aim;
-  perception::LaserDetection aiming;      // first capture: one beam
-  perception::LaserDetection confirming;  // second capture: both beams
-  std::optional<Eigen::Vector3d> laser_V; // the point of interest the segment was cut at
+  perception::LaserDetection aiming;       // first capture: one beam
+  perception::LaserDetection confirming;   // second capture: both beams
+  std::optional<Eigen::Vector3d> laser_V;  // the point of interest the segment was cut at
   Eigen::Vector3d truth_V = Eigen::Vector3d::Zero();  // where the first beam really landed
-  double laser_error_m = -1;              // |laser_V - truth_V|, -1 if not detected
+  double laser_error_m = -1;                          // |laser_V - truth_V|, -1 if not detected
   size_t cloud_points = 0;
   perception::Segment segment;
   SegmentScore score;

@@ -27,9 +27,10 @@ std::vector<Placement> randomPlacements(const twin::SceneModel& scene, const twi
 /// parked at its front), each yawed at random, their footprints' boxes a random gap in
 /// [min_gap_m, max_gap_m] apart, the pair at a random place on the surface (paper §8.4). Throws
 /// std::runtime_error if the pair does not fit.
-std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene, const twin::Surface& surface,
-                                            const std::string& left, const std::string& right,
-                                            double min_gap_m, double max_gap_m, std::mt19937_64& rng);
+std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene,
+                                            const twin::Surface& surface, const std::string& left,
+                                            const std::string& right, double min_gap_m,
+                                            double max_gap_m, std::mt19937_64& rng);
 
 /// The surface whose centre is nearest the robot's vehicle frame origin.
 const twin::Surface& nearestSurface(const twin::World& world);

@@ -25,10 +25,10 @@ struct OnTag {
   double x_S = 0, y_S = 0;
 };
 
-
 /// The object on the tag, posed: the narrower side along the tags' line (as a person lines
 /// things up), on the tag, but not hanging over the surface's front or back edge.
-OnTag poseOnTag(const twin::SceneModel& scene, const twin::Tag& tag, const std::string& object, bool upright);
+OnTag poseOnTag(const twin::SceneModel& scene, const twin::Tag& tag, const std::string& object,
+                bool upright);
 
 /// Spreads a surface's objects along its tags' line where wide ones would overlap (at least 5 mm
 /// apart), keeping their order, and inside the surface.
@@ -37,14 +37,14 @@ void spreadAlongLine(std::vector<OnTag*>& row, const twin::Surface& surface);
 /// A spot on `surface` a person would point at to put `object` down: in the front 25 cm, its
 /// footprint's circle at least 3 cm from every other object's there (and, if `seen` is given,
 /// one it accepts). Nothing if none is free.
-std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Surface& surface,
-                                        const std::string& object, const std::vector<std::string>& others,
-                                        std::mt19937_64& rng,
-                                        const std::function<bool(const Eigen::Vector3d&)>& seen = {});
+std::optional<Eigen::Vector3d> freeSpot(
+    const twin::World& world, const twin::Surface& surface, const std::string& object,
+    const std::vector<std::string>& others, std::mt19937_64& rng,
+    const std::function<bool(const Eigen::Vector3d&)>& seen = {});
 
 /// The nearest other object on the same surface closer than `gap_m` to `target` (their boxes'
 /// centres' horizontal distance less the two half diagonals), or "".
-std::string blockingNeighbour(const twin::World& world, const std::string& target, const std::vector<std::string>& objects,
-                              double gap_m);
+std::string blockingNeighbour(const twin::World& world, const std::string& target,
+                              const std::vector<std::string>& objects, double gap_m);
 
 }  // namespace scooter::experiment

@@ -13,10 +13,11 @@
 //
 // In-situ (8.2): per trial ten random objects in the kitchen, 3 on the 73 cm table, 3 on the
 // 31 cm table, 2 on the bookshelf's top shelf and 2 on its middle shelf (none of the top-down-only
-// ones there), each within 35 cm of its surface's front edge; in random order, for each the user drives from Start Point 1 up to it, parking
-// as a person does (seeded parking error, the drive in physics, its time on the twin's clock),
-// and triggers until it is retrieved or `attempts_per_task` attempts were made. Daylight (the
-// paper ran 8.2 by day; 8.3 at night). The stack perceives anew where it parked.
+// ones there), each within 35 cm of its surface's front edge; in random order, for each the user
+// drives from Start Point 1 up to it, parking as a person does (seeded parking error, the drive in
+// physics, its time on the twin's clock), and triggers until it is retrieved or `attempts_per_task`
+// attempts were made. Daylight (the paper ran 8.2 by day; 8.3 at night). The stack perceives anew
+// where it parked.
 //
 // The judge (ground truth, twin side) decides detection success (the selected grasp closes on the
 // target) and grasp success (the target ends in the basket). The results file and --resume:
@@ -36,25 +37,25 @@ struct ProtocolOptions {
   std::string protocol = "isolation";  // isolation (8.1), insitu (8.2) or selection (8.4)
   int trials = 0;                      // 0: the protocol's own (8.1: 15, 8.2: 5, 8.4: 50)
   std::uint64_t seed = 1;
-  std::filesystem::path out;           // empty: results/<protocol>
-  std::filesystem::path scene;         // empty: the project's scenes/isolation.xml (8.2:
-                                       //   kitchen_insitu.xml)
+  std::filesystem::path out;    // empty: results/<protocol>
+  std::filesystem::path scene;  // empty: the project's scenes/isolation.xml (8.2:
+                                //   kitchen_insitu.xml)
   bool resume = false;
-  int jobs = 1;                        // trials run in parallel
-  int objects_per_trial = 6;           // isolation
-  int attempts_per_object = 2;         // isolation: the first try and one re-trigger
-  int attempts_per_task = 3;           // in-situ: re-triggers until retrieved, at most this many
-  int tasks_per_trial = 0;             // in-situ, pick-and-place: the first N tasks of each trial
-                                       //   (0: all, 10 and 28)
-  bool sunlight = true;                // in-situ: the paper's daylight in the IR images
-  double parking_sigma_m = 0.04;       // in-situ: the person's parking error (along, depth)
-  double parking_sigma_rad = 0.04;     //   and heading
-  bool dump_images = false;            // a folder per attempt under OUT/images (README)
-  bool video = false;                  // an MP4 per attempt under OUT/videos
+  int jobs = 1;                         // trials run in parallel
+  int objects_per_trial = 6;            // isolation
+  int attempts_per_object = 2;          // isolation: the first try and one re-trigger
+  int attempts_per_task = 3;            // in-situ: re-triggers until retrieved, at most this many
+  int tasks_per_trial = 0;              // in-situ, pick-and-place: the first N tasks of each trial
+                                        //   (0: all, 10 and 28)
+  bool sunlight = true;                 // in-situ: the paper's daylight in the IR images
+  double parking_sigma_m = 0.04;        // in-situ: the person's parking error (along, depth)
+  double parking_sigma_rad = 0.04;      //   and heading
+  bool dump_images = false;             // a folder per attempt under OUT/images (README)
+  bool video = false;                   // an MP4 per attempt under OUT/videos
   std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
   std::string grasp_command;            // template with {full}, {segment}, {out} (see README)
   std::filesystem::path params;         // the stack's parameters (empty: params/stack.yaml)
-  bool sleeping = true;                 // objects at rest leave the solver (twin::World::setSleeping)
+  bool sleeping = true;  // objects at rest leave the solver (twin::World::setSleeping)
 };
 
 /// The protocols `run` knows.

@@ -12,16 +12,18 @@ namespace scooter::experiment {
 struct RegressionRow {
   std::string rate;
   Rate base, now;
-  double p_value = 1;      // one-sided test for a drop
-  bool dropped = false;    // significant at p < 0.05
-  bool clustered = false;  // the variance over tasks (8.2, 8.3's Detect SR and Grasp SR), not attempts
+  double p_value = 1;    // one-sided test for a drop
+  bool dropped = false;  // significant at p < 0.05
+  bool clustered =
+      false;  // the variance over tasks (8.2, 8.3's Detect SR and Grasp SR), not attempts
 };
 
 /// Compares each success rate of NEW against BASE (Detect SR and Grasp SR; for 8.4 per mode; for
 /// 8.2 and 8.3 Task SR too, and Detect SR's and Grasp SR's variance over tasks, not attempts:
 /// a task's attempts are chained). Throws std::runtime_error when the two are runs of different
 /// protocols.
-std::vector<RegressionRow> regress(const std::filesystem::path& base, const std::filesystem::path& now);
+std::vector<RegressionRow> regress(const std::filesystem::path& base,
+                                   const std::filesystem::path& now);
 std::string formatRegression(const std::vector<RegressionRow>& rows);
 
 }  // namespace scooter::experiment

@@ -16,8 +16,8 @@
 namespace scooter::experiment {
 
 struct SegmentScore {
-  double precision = 0;   // segment points on the target / segment points
-  double recall = 0;      // segment points on the target / fused points on the target
+  double precision = 0;  // segment points on the target / segment points
+  double recall = 0;     // segment points on the target / fused points on the target
   size_t segment_points = 0;
   size_t target_points = 0;
 };
@@ -29,11 +29,12 @@ SegmentScore scoreSegment(const perception::PointCloud& cloud, const std::vector
 
 /// The judge's detection: most of the grasp's closing points lie on the target (its box, grown
 /// 5 mm, at X_VO: where it stood when the sensors looked).
-bool graspOnTarget(const grasping::Grasp& grasp, const Eigen::Isometry3d& X_VO, const Eigen::Vector3d& size_m);
+bool graspOnTarget(const grasping::Grasp& grasp, const Eigen::Isometry3d& X_VO,
+                   const Eigen::Vector3d& size_m);
 
 struct PickJudgement {
-  bool detected = false;   // the selected grasp is on the target
-  bool grasped = false;    // the target is in the basket
+  bool detected = false;  // the selected grasp is on the target
+  bool grasped = false;   // the target is in the basket
   workflow::Failure failure = workflow::Failure::kNone;
 };
 
@@ -51,16 +52,17 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
 bool inHand(const twin::World& world, const std::string& target);
 
 struct PlaceJudgement {
-  bool placed = false;     // at rest on the target surface within the tolerance of the spot
-  double error_m = 0;      // horizontal distance of the object's centre from the spot
+  bool placed = false;  // at rest on the target surface within the tolerance of the spot
+  double error_m = 0;   // horizontal distance of the object's centre from the spot
   workflow::Failure failure = workflow::Failure::kNone;
-  std::string detail;      // why it is not placed, when the stack thought it was
+  std::string detail;  // why it is not placed, when the stack thought it was
 };
 
 /// Judges a finished place attempt (call after the world settled): the stack's own failure, else
 /// execute unless the object rests on `surface` (its lowest corner within 2 cm of the top, its
 /// centre over the top, moving under 2 cm/s, out of the hand) within `tolerance_m` of spot_W.
-PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& record, const std::string& target,
-                          const twin::Surface& surface, const Eigen::Vector3d& spot_W, double tolerance_m = 0.05);
+PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& record,
+                          const std::string& target, const twin::Surface& surface,
+                          const Eigen::Vector3d& spot_W, double tolerance_m = 0.05);
 
 }  // namespace scooter::experiment

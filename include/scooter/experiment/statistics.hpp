@@ -30,7 +30,8 @@ void tally(Rates& r, const AttemptLine& a);
 Rates rates(const std::vector<AttemptLine>& attempts, const std::string& mode = "");
 
 /// Attempts of `mode` whose failure is `failure`, over that mode's attempts.
-Rate failureRate(const std::vector<AttemptLine>& attempts, const std::string& mode, const std::string& failure);
+Rate failureRate(const std::vector<AttemptLine>& attempts, const std::string& mode,
+                 const std::string& failure);
 
 /// Tasks (one object each) of an 8.2 or 8.3 run: their attempts, in (trial, task) order.
 std::vector<std::vector<const AttemptLine*>> tasks(const std::vector<AttemptLine>& attempts);

@@ -31,7 +31,8 @@ class ResultsFile {
   /// line cut by a kill at the end is dropped, its trial run again). Throws std::runtime_error
   /// naming the file and line for a line that is not an attempt line or is from another
   /// protocol or seed, and std::invalid_argument for an existing file without `resume`.
-  ResultsFile(std::filesystem::path file, const std::string& protocol, std::uint64_t seed, bool resume);
+  ResultsFile(std::filesystem::path file, const std::string& protocol, std::uint64_t seed,
+              bool resume);
 
   const std::filesystem::path& path() const { return file_; }
   /// Whether trial `t` was finished by an earlier run (--resume).
@@ -59,7 +60,8 @@ class AttemptSink {
   AttemptSink(const std::filesystem::path& file, std::function<void(const std::string&)> progress,
               int expected_attempts, int expected_tasks = 0);
   /// `success_word` names a success in the progress line ("in basket", "held", "placed").
-  void write(const AttemptLine& line, const std::string& what, const char* success_word = "in basket");
+  void write(const AttemptLine& line, const std::string& what,
+             const char* success_word = "in basket");
   ProtocolSummary summary() const;
 
  private:
@@ -74,6 +76,7 @@ class AttemptSink {
 /// Runs run(trials[i], thread) for every i on `jobs` threads (thread in [0, jobs)), each trial
 /// on one thread. The first exception stops the threads taking new trials and is rethrown once
 /// all have stopped.
-void runTrials(const std::vector<int>& trials, int jobs, const std::function<void(int trial, int thread)>& run);
+void runTrials(const std::vector<int>& trials, int jobs,
+               const std::function<void(int trial, int thread)>& run);
 
 }  // namespace scooter::experiment

@@ -28,11 +28,11 @@ struct TwinRobotParams {
 
 /// What the robot showed and saw during an attempt, kept when TwinRobotParams::record is set.
 struct Recording {
-  std::vector<wire::SensorFrame> frames;   // the last capture
-  wire::ProjectorImage dsar;               // the last image the projector lit
-  wire::RgbImage lit_scene;                // the overview as the user saw it then
-  wire::MonitorFrame monitor_choice;       // the last frame that showed grasp clusters
-  wire::MonitorFrame monitor_last;         // the last frame shown
+  std::vector<wire::SensorFrame> frames;  // the last capture
+  wire::ProjectorImage dsar;              // the last image the projector lit
+  wire::RgbImage lit_scene;               // the overview as the user saw it then
+  wire::MonitorFrame monitor_choice;      // the last frame that showed grasp clusters
+  wire::MonitorFrame monitor_last;        // the last frame shown
 };
 
 class TwinRobot : public wire::Robot {
@@ -80,6 +80,7 @@ class TwinRobot : public wire::Robot {
 
 /// The stack's parameters with this robot's calibration: the projector's intrinsics by the
 /// paper's wall procedure (simulated 2 m from a wall) and its pose on the scooter.
-workflow::WorkflowParams calibratedParams(const twin::World& world, workflow::WorkflowParams params = {});
+workflow::WorkflowParams calibratedParams(const twin::World& world,
+                                          workflow::WorkflowParams params = {});
 
 }  // namespace scooter::experiment

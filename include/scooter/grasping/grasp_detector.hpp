@@ -15,25 +15,24 @@
 
 #include "scooter/grasping/grasp.hpp"
 #include "scooter/grasping/hand_geometry.hpp"
-#include "scooter/wire/types.hpp"
 #include "scooter/perception/point_cloud.hpp"
+#include "scooter/wire/types.hpp"
 
 namespace scooter::grasping {
 
-
 struct DetectorParams {
   HandGeometry hand;
-  int seeds = 120;                 // points sampled from the segment
-  int max_object_points = 4000;    // the segment thinned evenly to this many for the search
-                                   //   (normals still use every point)
-  std::uint64_t seed = 0;          // sampling seed
-  double normal_radius_m = 0.01;   // normals and local frames (GPD: 1 cm)
-  int orientations = 8;            // hand rotations about the curvature axis over [-90, 90) deg
-  int lateral_steps = 10;          // finger placements along the closing direction
-  double push_step_m = 0.005;      // deeper in these steps while the fingers stay free
-  int min_closing_points = 10;     // (thinned) object points between the fingers
-  double width_margin_m = 0.004;   // added to the measured width (both sides)
-  double collision_voxel_m = 0.003;// the full cloud thinned for collision checks
+  int seeds = 120;                   // points sampled from the segment
+  int max_object_points = 4000;      // the segment thinned evenly to this many for the search
+                                     //   (normals still use every point)
+  std::uint64_t seed = 0;            // sampling seed
+  double normal_radius_m = 0.01;     // normals and local frames (GPD: 1 cm)
+  int orientations = 8;              // hand rotations about the curvature axis over [-90, 90) deg
+  int lateral_steps = 10;            // finger placements along the closing direction
+  double push_step_m = 0.005;        // deeper in these steps while the fingers stay free
+  int min_closing_points = 10;       // (thinned) object points between the fingers
+  double width_margin_m = 0.004;     // added to the measured width (both sides)
+  double collision_voxel_m = 0.003;  // the full cloud thinned for collision checks
   // Occlusion reasoning (when the full cloud carries its sensors' calibration and pixels): a
   // finger, open and on its way in along the approach, must stay where some sensor saw free
   // space; space hidden behind a seen surface may be the unseen part of the object (the far face
@@ -42,12 +41,12 @@ struct DetectorParams {
   double occlusion_margin_m = 0.006;  // a point this far behind the first surface still counts
                                       //   as seen (depth noise)
   double approach_sweep_m = 0.06;     // the fingers' way in, behind their final position, checked
-  double friction = 0.5;           // Coulomb coefficient of the antipodal test
-  double hidden_contact = 0.15;    // a jaw without a seen good contact counts as unseen (half
-                                   //   credit) when this much of the slab inside it is hidden
-  double min_score = 0.3;          // keep grasps scoring at least this (scores in [0, 1])
-  double dedupe_distance_m = 0.01; // a grasp this close to a better one ...
-  double dedupe_angle_deg = 20;    // ... and turned less than this is a duplicate
+  double friction = 0.5;              // Coulomb coefficient of the antipodal test
+  double hidden_contact = 0.15;       // a jaw without a seen good contact counts as unseen (half
+                                      //   credit) when this much of the slab inside it is hidden
+  double min_score = 0.3;             // keep grasps scoring at least this (scores in [0, 1])
+  double dedupe_distance_m = 0.01;    // a grasp this close to a better one ...
+  double dedupe_angle_deg = 20;       // ... and turned less than this is a duplicate
   int max_grasps = 100;
   enum class Normals { kTowardViewpoint, kOutwardFromCentroid } normals = Normals::kTowardViewpoint;
 };
@@ -60,7 +59,7 @@ DetectorParams loadDetectorParams(const std::filesystem::path& yaml_path);
 struct Candidate {
   Eigen::Isometry3d X_VG = Eigen::Isometry3d::Identity();  // tcp: between the pads
   double width_m = 0;
-  std::vector<Eigen::Vector3f> closing_points_G;   // in the hand frame
+  std::vector<Eigen::Vector3f> closing_points_G;  // in the hand frame
   std::vector<Eigen::Vector3f> closing_normals_G;
   // For each jaw (0: at -y, 1: at +y), the fraction of the slab just inside its contact (8 mm
   // from the outermost point between the fingers) that no sensor saw (-1: no calibration to
@@ -83,9 +82,9 @@ class GraspScorer {
 /// jaw closes through space no sensor saw (the far face of a box, which no front sensor sees) its
 /// surface is unseen, not bad: 0.5 f of the other jaw; if it closes through seen free space it
 /// meets only what was seen (an edge): 0. "Hidden": at least `hidden_contact` of the slab inside
-/// the jaw's contact (Candidate::jaw_hidden). Without calibration to tell, the unseen reading. Times a
-/// fill term for how much of the finger height the closing region covers (0.5 .. 1). In [0, 1]:
-/// above 0.5 only with both jaws' contacts seen and good.
+/// the jaw's contact (Candidate::jaw_hidden). Without calibration to tell, the unseen reading.
+/// Times a fill term for how much of the finger height the closing region covers (0.5 .. 1). In [0,
+/// 1]: above 0.5 only with both jaws' contacts seen and good.
 class AntipodalScorer : public GraspScorer {
  public:
   explicit AntipodalScorer(double friction, double hidden_contact = 0.15)
@@ -142,6 +141,5 @@ class ExternalGraspDetector : public GraspDetector {
 struct GraspDetectorError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
 
 }  // namespace scooter::grasping

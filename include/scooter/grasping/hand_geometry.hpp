@@ -13,8 +13,8 @@ namespace scooter::grasping {
 /// Defaults: Robotiq 2F-85.
 struct HandGeometry {
   double max_opening_m = wire::kGripperStroke_m;  // between the pads, fully open
-  double finger_width_m = 0.012; // finger thickness along the closing direction
-  double finger_height_m = 0.022;// finger extent along the hand axis
+  double finger_width_m = 0.012;                  // finger thickness along the closing direction
+  double finger_height_m = 0.022;                 // finger extent along the hand axis
   double hand_depth_m = 0.038;   // finger length along the approach (pad length + tip)
   double palm_depth_m = 0.10;    // gripper body behind the fingers, along the approach
   double palm_width_m = 0.088;   // gripper body along the closing direction

@@ -13,7 +13,8 @@ namespace scooter::interface {
 void writePng(const std::filesystem::path& path, const wire::GrayImage& image);
 void writePng(const std::filesystem::path& path, const wire::RgbImage& image);
 /// Colour-maps depth (turbo: near red, far blue) over [near_m, far_m]; no data (0) is black.
-wire::RgbImage colorizeDepth(const wire::DepthImage& depth, double near_m = 0.4, double far_m = 3.5);
+wire::RgbImage colorizeDepth(const wire::DepthImage& depth, double near_m = 0.4,
+                             double far_m = 3.5);
 
 /// An IR image in grey with marks: green circles at `accepted` pixels, red at `rejected`.
 wire::RgbImage markSpots(const wire::IrImage& ir, const std::vector<Eigen::Vector2d>& accepted,

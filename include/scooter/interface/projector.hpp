@@ -20,10 +20,11 @@ wire::Intrinsics calibrateProjector(const wire::WallMeasurement& m);
 /// The DSAR image: the projector seen as a camera (its intrinsics and pose); white where a point
 /// of `points_V` lands, closed over gaps of `close_px` and its holes filled (a clean region),
 /// black elsewhere.
-wire::ProjectorImage dsarImage(const wire::CameraModel& projector, const perception::PointCloud& points_V,
-                               int close_px = 15);
+wire::ProjectorImage dsarImage(const wire::CameraModel& projector,
+                               const perception::PointCloud& points_V, int close_px = 15);
 
 /// The DSAR image of a place spot: a disc of `radius_m` on the surface (horizontal) around spot_V.
-wire::ProjectorImage dsarSpot(const wire::CameraModel& projector, const Eigen::Vector3d& spot_V, double radius_m = 0.04);
+wire::ProjectorImage dsarSpot(const wire::CameraModel& projector, const Eigen::Vector3d& spot_V,
+                              double radius_m = 0.04);
 
 }  // namespace scooter::interface

@@ -17,17 +17,17 @@
 namespace scooter::motion {
 
 struct CollisionWorldParams {
-  double voxel_m = 0.01;              // octree resolution of the cloud
-  double self_filter_padding_m = 0.03;// cloud points this close to the robot (arm at its joint
-                                      //   state, scooter body, user) are the robot, not obstacles
-  double target_padding_m = 0.015;    // cloud points this close to the target's box are the
-                                      //   target: the hand may touch it
-  double held_padding_m = 0.0;        // the held object's box grows by this at its sides and top
-                                      //   (at most target_padding_m - voxel_m / 2: the cloud kept
-                                      //   round it must not touch it as the lift starts)
-  double held_max_tilt_deg = 50;      // held upright: its vertical axis stays this close to vertical
-  double min_height_m = 0.02;         // cloud points below this (the floor under the scooter's
-                                      //   footprint, noise) are ignored
+  double voxel_m = 0.01;                // octree resolution of the cloud
+  double self_filter_padding_m = 0.03;  // cloud points this close to the robot (arm at its joint
+                                        //   state, scooter body, user) are the robot, not obstacles
+  double target_padding_m = 0.015;      // cloud points this close to the target's box are the
+                                        //   target: the hand may touch it
+  double held_padding_m = 0.0;          // the held object's box grows by this at its sides and top
+                                        //   (at most target_padding_m - voxel_m / 2: the cloud kept
+                                        //   round it must not touch it as the lift starts)
+  double held_max_tilt_deg = 50;  // held upright: its vertical axis stays this close to vertical
+  double min_height_m = 0.02;     // cloud points below this (the floor under the scooter's
+                                  //   footprint, noise) are ignored
 };
 
 /// An oriented box: centre, axes (columns) and half extents, in the vehicle frame.
@@ -60,7 +60,8 @@ class CollisionWorld {
   bool onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q, double padding_m) const;
   /// The same test for many points with the arm fixed at q: the link poses are computed once.
   /// The returned function refers to this world, which must outlive it.
-  std::function<bool(const Eigen::Vector3d& p_V, double padding_m)> onRobotAt(const wire::ArmVector& q) const;
+  std::function<bool(const Eigen::Vector3d& p_V, double padding_m)> onRobotAt(
+      const wire::ArmVector& q) const;
   /// The object to grasp: the hand may touch it; call before setCloud.
   void setTarget(const OrientedBox& target);
   /// After the grasp: the target's box rides with the tcp as it is at q (fingers closed on it);

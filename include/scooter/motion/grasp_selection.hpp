@@ -16,18 +16,18 @@
 namespace scooter::motion {
 
 struct SelectionParams {
-  double width_window_m = 0.015;  // Wd: widths this close to a limit are penalised
-  double min_width_m = 0.0;       // Wmin: the 2F-85 closed
+  double width_window_m = 0.015;                // Wd: widths this close to a limit are penalised
+  double min_width_m = 0.0;                     // Wmin: the 2F-85 closed
   double max_width_m = wire::kGripperStroke_m;  // Wmax: the 2F-85 open
-  double joint_range_rad = 2 * M_PI;  // Jm: a grasp this far (joint-space norm) from the
-                                      //   current configuration gets Cj = 0
-  double side_axis_z = 0.8;       // |Gx[2]| above this: a side grasp (hand axis vertical)
-  double gripper_length_m = 0.1425;  // l: the 2F-85 from flange to pad centre
-  double laser_threshold_m = 0.05;   // th
-  double laser_gain = 10;            // Cp = exp(-gain max(0, |p - Gb| - th))
-  double pregrasp_distance_m = 0.10; // the pre-grasp stands this far back along the approach
-  double max_branch_jump_rad = 1.0;  // pre-grasp and grasp on one IK branch: no joint moves more
-  double cluster_distance_m = 0.02;  // manual selection: complete linkage, at most this inside
+  double joint_range_rad = 2 * M_PI;            // Jm: a grasp this far (joint-space norm) from the
+                                                //   current configuration gets Cj = 0
+  double side_axis_z = 0.8;           // |Gx[2]| above this: a side grasp (hand axis vertical)
+  double gripper_length_m = 0.1425;   // l: the 2F-85 from flange to pad centre
+  double laser_threshold_m = 0.05;    // th
+  double laser_gain = 10;             // Cp = exp(-gain max(0, |p - Gb| - th))
+  double pregrasp_distance_m = 0.10;  // the pre-grasp stands this far back along the approach
+  double max_branch_jump_rad = 1.0;   // pre-grasp and grasp on one IK branch: no joint moves more
+  double cluster_distance_m = 0.02;   // manual selection: complete linkage, at most this inside
 };
 
 /// The tcp pose of a grasp (URDF tcp: z approach, y closing, x = -hand axis).
@@ -36,15 +36,15 @@ Eigen::Isometry3d tcpPose(const grasping::Grasp& grasp);
 Eigen::Isometry3d preGraspPose(const grasping::Grasp& grasp, double distance_m);
 
 // The five factors, each in [0, 1] (DESIGN §3).
-double widthFactor(double width_m, const SelectionParams& p);                              // Cw
+double widthFactor(double width_m, const SelectionParams& p);  // Cw
 double jointFactor(const wire::ArmVector& q_now, const wire::ArmVector& q_grasp,
-                   const SelectionParams& p);                                              // Cj
+                   const SelectionParams& p);  // Cj
 double approachFactor(const Eigen::Vector3d& approach_V, const Eigen::Vector3d& axis_V,
-                      const SelectionParams& p);                                           // Ca
+                      const SelectionParams& p);  // Ca
 double surfaceFactor(const Eigen::Vector3d& bottom_V, const perception::PointCloud& sample,
-                     const SelectionParams& p);                                            // Cs
+                     const SelectionParams& p);  // Cs
 double laserFactor(const Eigen::Vector3d& bottom_V, const Eigen::Vector3d& laser_V,
-                   const SelectionParams& p);                                              // Cp
+                   const SelectionParams& p);  // Cp
 
 struct SelectionFactors {
   double width = 1, joint = 1, approach = 1, surface = 1, laser = 1;
@@ -90,8 +90,12 @@ class ClusterCursor {
   explicit ClusterCursor(std::size_t clusters) : count_(clusters) {}
   std::size_t current() const { return index_; }
   std::size_t size() const { return count_; }
-  void next() { if (count_) index_ = (index_ + 1) % count_; }
-  void previous() { if (count_) index_ = (index_ + count_ - 1) % count_; }
+  void next() {
+    if (count_) index_ = (index_ + 1) % count_;
+  }
+  void previous() {
+    if (count_) index_ = (index_ + count_ - 1) % count_;
+  }
   void confirm() { confirmed_ = count_ > 0; }
   bool confirmed() const { return confirmed_; }
 

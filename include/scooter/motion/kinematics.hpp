@@ -50,7 +50,8 @@ class Kinematics {
   const std::vector<CollisionShape>& collisionShapes() const { return shapes_; }
 
   /// Pose of `link` in the root frame for arm configuration q and finger opening (per finger,
-  /// 0 .. maxFingerOpening_m(); the right finger mimics the left). Throws std::out_of_range on an unknown link.
+  /// 0 .. maxFingerOpening_m(); the right finger mimics the left). Throws std::out_of_range on an
+  /// unknown link.
   Eigen::Isometry3d linkPose(const std::string& link, const wire::ArmVector& q_rad,
                              double finger_opening_m = 0) const;
 

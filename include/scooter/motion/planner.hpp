@@ -32,17 +32,18 @@ struct PlannerParams {
   double range_rad = 0.6;                // RRTConnect's step
   // Known free configurations a joint move may pass through when its line collides, before
   // sampling: "ready", the hand raised over the table's right side, reached from home in a line.
-  std::vector<wire::ArmVector> via = {(wire::ArmVector() << -1.16, -1.75, 1.31, -1.13, -1.5708, -1.16).finished()};
-  int max_grasps = 10;                   // the ranked grasps tried, at most, before giving up
-  double lift_m = 0.20;                  // straight up after closing, as far as the space
-  double min_lift_m = 0.04;              //   above allows (a shelf's board), halved down to this
-  double retreat_m = 0.10;               // straight back along the approach after opening
-  double place_approach_m = 0.10;        // placing: lowered onto the spot from this high
-  Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};  // the handlebar basket's opening, centre
-  double drop_clearance_m = 0.06;        // the held object's lowest point above the rim
+  std::vector<wire::ArmVector> via = {
+      (wire::ArmVector() << -1.16, -1.75, 1.31, -1.13, -1.5708, -1.16).finished()};
+  int max_grasps = 10;             // the ranked grasps tried, at most, before giving up
+  double lift_m = 0.20;            // straight up after closing, as far as the space
+  double min_lift_m = 0.04;        //   above allows (a shelf's board), halved down to this
+  double retreat_m = 0.10;         // straight back along the approach after opening
+  double place_approach_m = 0.10;  // placing: lowered onto the spot from this high
+  Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};      // the handlebar basket's opening, centre
+  double drop_clearance_m = 0.06;                   // the held object's lowest point above the rim
   double release_width_m = wire::kGripperStroke_m;  // open this wide to drop or place
-  double grasp_force_n = 100;            // the 2F-85's closing force limit
-  std::uint64_t seed = 0;                // the run's seed (OMPL draws from it)
+  double grasp_force_n = 100;                       // the 2F-85's closing force limit
+  std::uint64_t seed = 0;                           // the run's seed (OMPL draws from it)
 };
 
 /// A joint path (waypoints; collision-free between them at the check resolution).
@@ -62,14 +63,25 @@ struct PathResult {
 /// One step of a task: an arm trajectory or a gripper command.
 struct TaskStep {
   /// What the step does in the task. The approach and the lowering end in contact by design.
-  enum class Step { kReach, kApproach, kClose, kLift, kStow, kCarry, kLower, kRelease, kRetreat, kHome };
+  enum class Step {
+    kReach,
+    kApproach,
+    kClose,
+    kLift,
+    kStow,
+    kCarry,
+    kLower,
+    kRelease,
+    kRetreat,
+    kHome
+  };
   Step step = Step::kReach;
   enum class Kind { kArm, kGripper } kind = Kind::kArm;
   wire::JointTrajectory trajectory;
   wire::GripperCommand gripper;
-  bool sampled = false;       // the joint line collided: the path came from OMPL
-  std::size_t checks = 0;     // collision checks its planning spent
-  std::string detail;         // when sampled: what the line met
+  bool sampled = false;    // the joint line collided: the path came from OMPL
+  std::size_t checks = 0;  // collision checks its planning spent
+  std::string detail;      // when sampled: what the line met
 };
 
 /// "reach", "approach", "close", "lift", "stow", "carry", "lower", "release", "retreat", "home".
@@ -80,12 +92,12 @@ bool endsInContact(TaskStep::Step step);
 
 struct TaskPlan {
   PlanFailure failure = PlanFailure::kNone;
-  std::string detail;                    // for the grasp that was chosen, or the last rejected
-  std::size_t grasp = 0;                 // index into the ranked list that was feasible
+  std::string detail;     // for the grasp that was chosen, or the last rejected
+  std::size_t grasp = 0;  // index into the ranked list that was feasible
   std::vector<TaskStep> steps;
-  std::vector<RejectedGrasp> rejected;   // the grasps tried before, with the reason each failed
+  std::vector<RejectedGrasp> rejected;  // the grasps tried before, with the reason each failed
   std::size_t collision_checks = 0;
-  double wall_s = 0;                     // compute time (reported apart, never a stop rule)
+  double wall_s = 0;  // compute time (reported apart, never a stop rule)
   bool ok() const { return failure == PlanFailure::kNone; }
 };
 
@@ -97,7 +109,8 @@ class MotionPlanner {
   /// <what> at N%"), or nothing if it is free.
   std::optional<std::string> firstCollision(const wire::ArmVector& a, const wire::ArmVector& b,
                                             double finger_opening_m) const;
-  bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m) const {
+  bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b,
+                   double finger_opening_m) const {
     return !firstCollision(a, b, finger_opening_m);
   }
   /// a -> b: the line if free, else two lines through a `via` configuration, else RRTConnect

@@ -34,15 +34,16 @@ class Ur5Ik {
   const Ur5Dh& dh() const { return dh_; }
   bool withinLimits(const wire::ArmVector& q) const;
   /// q with each joint shifted by multiples of 2 pi to lie nearest `reference`, within limits.
-  wire::ArmVector nearestEquivalent(const wire::ArmVector& q, const wire::ArmVector& reference) const;
+  wire::ArmVector nearestEquivalent(const wire::ArmVector& q,
+                                    const wire::ArmVector& reference) const;
 
  private:
   Eigen::Isometry3d dhForward(const wire::ArmVector& theta) const;  // DH base -> DH flange
 
   Ur5Dh dh_;
-  Eigen::Isometry3d X_VB_ = Eigen::Isometry3d::Identity();      // URDF base_link in V
-  Eigen::Isometry3d X_BD_ = Eigen::Isometry3d::Identity();      // DH base in base_link
-  Eigen::Isometry3d X_F_tcp_ = Eigen::Isometry3d::Identity();   // tcp in the DH flange frame
+  Eigen::Isometry3d X_VB_ = Eigen::Isometry3d::Identity();     // URDF base_link in V
+  Eigen::Isometry3d X_BD_ = Eigen::Isometry3d::Identity();     // DH base in base_link
+  Eigen::Isometry3d X_F_tcp_ = Eigen::Isometry3d::Identity();  // tcp in the DH flange frame
   wire::ArmVector lower_ = wire::ArmVector::Zero(), upper_ = wire::ArmVector::Zero();
 };
 

@@ -25,9 +25,9 @@ struct PerceptionParams {
 PerceptionParams loadPerceptionParams(const std::filesystem::path& yaml_path);
 
 struct PerceptionResult {
-  PointCloud cloud;          // fused, vehicle frame
+  PointCloud cloud;  // fused, vehicle frame
   LaserDetection laser;
-  Segment segment;           // indices into cloud; empty when the laser was not detected
+  Segment segment;  // indices into cloud; empty when the laser was not detected
   PointCloud segment_cloud;
 };
 

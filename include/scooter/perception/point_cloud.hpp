@@ -12,13 +12,13 @@
 namespace scooter::perception {
 
 struct PointCloud {
-  std::vector<Eigen::Vector3f> points_V;       // (n) vehicle frame, metres
-  std::vector<std::uint8_t> sensor;            // (n) index into viewpoints_V, or empty
-  std::vector<std::uint32_t> pixel;            // (n) v * width + u in that sensor's image, or empty
-  std::vector<Eigen::Vector3f> viewpoints_V;   // (sensors) each sensor's optical centre
-  std::vector<wire::CameraModel> cameras;      // (sensors) each sensor's calibration, or empty
-                                               //   (a PCD file): with `pixel`, what each sensor
-                                               //   saw free, for occlusion reasoning
+  std::vector<Eigen::Vector3f> points_V;      // (n) vehicle frame, metres
+  std::vector<std::uint8_t> sensor;           // (n) index into viewpoints_V, or empty
+  std::vector<std::uint32_t> pixel;           // (n) v * width + u in that sensor's image, or empty
+  std::vector<Eigen::Vector3f> viewpoints_V;  // (sensors) each sensor's optical centre
+  std::vector<wire::CameraModel> cameras;     // (sensors) each sensor's calibration, or empty
+                                              //   (a PCD file): with `pixel`, what each sensor
+                                              //   saw free, for occlusion reasoning
   size_t size() const { return points_V.size(); }
   bool empty() const { return points_V.empty(); }
 };

@@ -13,19 +13,19 @@
 namespace scooter::perception {
 
 struct SegmenterParams {
-  double plane_distance_m = 0.015;      // RANSAC inlier distance
-  double plane_max_angle_deg = 5;       // a plane's normal at most this far from vertical
-  int plane_min_inliers = 13000;        // a plane is removed only with this many inliers
-  double max_removed_fraction = 0.7;    // no new plane is sought once this much is removed
+  double plane_distance_m = 0.015;    // RANSAC inlier distance
+  double plane_max_angle_deg = 5;     // a plane's normal at most this far from vertical
+  int plane_min_inliers = 13000;      // a plane is removed only with this many inliers
+  double max_removed_fraction = 0.7;  // no new plane is sought once this much is removed
   int max_planes = 5;
-  int ransac_sample_points = 20000;     // RANSAC fits on an even subsample (speed); inliers are
-                                        //   then counted and removed on the whole cloud
+  int ransac_sample_points = 20000;  // RANSAC fits on an even subsample (speed); inliers are
+                                     //   then counted and removed on the whole cloud
   int ransac_iterations = 300;
-  double cluster_tolerance_m = 0.005;   // Euclidean clustering
+  double cluster_tolerance_m = 0.005;  // Euclidean clustering
   int min_cluster_points = 500;
-  double ball_radius_m = 0.1;           // the fallback
-  double crop_half_extent_m = 0.3;      // clustering runs in this box around the laser point
-                                        //   (every catalogue object fits in it)
+  double ball_radius_m = 0.1;       // the fallback
+  double crop_half_extent_m = 0.3;  // clustering runs in this box around the laser point
+                                    //   (every catalogue object fits in it)
 };
 
 /// A removed plane: n . p + d = 0 in the vehicle frame, |n| = 1, n.z > 0.
@@ -36,10 +36,10 @@ struct Plane {
 };
 
 struct Segment {
-  std::vector<int> indices;       // into the input cloud
+  std::vector<int> indices;  // into the input cloud
   bool ball_fallback = false;
-  size_t cluster_points = 0;      // size of the nearest cluster (before any fallback)
-  std::vector<Plane> planes;      // removed, in order
+  size_t cluster_points = 0;  // size of the nearest cluster (before any fallback)
+  std::vector<Plane> planes;  // removed, in order
   size_t plane_points_removed = 0;
 };
 
@@ -59,7 +59,8 @@ class Segmenter {
 /// The height of the removed plane an object stands on: the highest plane under p_V (at its x, y)
 /// no higher than p_V and at most max_gap_m below it; NaN if there is none. The segment stops a
 /// plane's inlier distance above it, so its lowest point is not the surface.
-double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V, double max_gap_m);
+double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V,
+                          double max_gap_m);
 
 /// The points of a cloud at the given indices (viewpoints kept).
 PointCloud select(const PointCloud& cloud, const std::vector<int>& indices);

@@ -61,8 +61,8 @@ class GripperDriver {
   wire::GripperCommand cmd_;
   double target_q_m_ = kMaxFingerTravel_m;  // ramping set point of one finger's opening
   State state_ = State::kReached;
-  static constexpr double kKp = 5000;       // N/m
-  static constexpr double kKd = 50;         // N s/m
+  static constexpr double kKp = 5000;  // N/m
+  static constexpr double kKd = 50;    // N s/m
   static constexpr double kBlockedLag_m = 0.002;
 };
 

@@ -24,7 +24,7 @@ struct DepthNoiseParams {
   double disparity_step_px = 0.125;  // 1/8 sub-pixel disparity
   double edge_jump_m = 0.04;         // a neighbour this much nearer/farther marks an edge
   double edge_dropout_probability = 0.5;
-  double grazing_limit_deg = 80;     // no data beyond this angle between ray and surface normal
+  double grazing_limit_deg = 80;  // no data beyond this angle between ray and surface normal
 };
 
 /// Expected axial standard deviation at depth z (metres).

@@ -18,22 +18,22 @@ namespace scooter::twin {
 
 /// How the user finds a way across the room (planRoute).
 struct RouteParams {
-  double check_step_m = 0.08;    // footprint checks along a straight leg
-  double turn_step_rad = 0.14;   // ... and through a turn in place (8 deg)
-  double range_m = 0.8;          // the planner's longest leg between two samples
-  int check_budget = 5000;       // footprint checks before the user gives up looking
-  std::uint64_t seed = 0;        // the planner's samples (each route also salts it with its ends)
+  double check_step_m = 0.08;   // footprint checks along a straight leg
+  double turn_step_rad = 0.14;  // ... and through a turn in place (8 deg)
+  double range_m = 0.8;         // the planner's longest leg between two samples
+  int check_budget = 5000;      // footprint checks before the user gives up looking
+  std::uint64_t seed = 0;       // the planner's samples (each route also salts it with its ends)
 };
 
 struct DriveParams {
-  double speed_mps = 0.5;         // a mobility scooter indoors
+  double speed_mps = 0.5;  // a mobility scooter indoors
   double yaw_rate_radps = 0.6;
-  double accel_mps2 = 0.5;        // speed ramps, forward and in yaw (rad/s^2 for yaw)
-  double staging_m = 0.7;         // the last straight roll-in to the parking spot
+  double accel_mps2 = 0.5;  // speed ramps, forward and in yaw (rad/s^2 for yaw)
+  double staging_m = 0.7;   // the last straight roll-in to the parking spot
   double control_period_s = 0.02;
   double position_tolerance_m = 0.02;
   double yaw_tolerance_rad = 0.015;
-  double timeout_factor = 3;      // a leg gives up after this times its nominal duration
+  double timeout_factor = 3;  // a leg gives up after this times its nominal duration
   RouteParams route;
 };
 
@@ -52,8 +52,8 @@ struct DriveResult {
   double duration_s = 0;  // twin time
   double path_m = 0;      // distance the base travelled
   Pose2d final_pose;
-  std::string detail;     // which leg stopped short, when one did
-  Route route;            // the way to the staging point the user took
+  std::string detail;          // which leg stopped short, when one did
+  Route route;                 // the way to the staging point the user took
   double parked_beside_m = 0;  // how far beside the goal asked for the user parked (no way there)
 };
 
@@ -105,8 +105,9 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
 /// 0.2 m, in 0.1 m steps) where furniture stands there; the scooter must fit there facing the
 /// goal and roll in touching nothing. With no such point, `staging_m` back all the same and
 /// *rolls_in (if given) false. The scooter is put back where it was.
-Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std::string& carried = "",
-                   const RouteParams& params = {}, bool* rolls_in = nullptr);
+Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m,
+                   const std::string& carried = "", const RouteParams& params = {},
+                   bool* rolls_in = nullptr);
 
 /// Drives from where the scooter stands to `goal` (turn, straight legs round the furniture
 /// (planRoute), turn, roll in, align). With no way to the goal's staging point, the user backs
@@ -114,6 +115,7 @@ Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std
 /// the goal, along the surface's edge. A leg
 /// that stops short says where and, if the scooter (or `carried`, in its hand) touches
 /// something, what.
-DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& params = {}, const std::string& carried = "");
+DriveResult driveTo(World& world, const Pose2d& goal, const DriveParams& params = {},
+                    const std::string& carried = "");
 
 }  // namespace scooter::twin

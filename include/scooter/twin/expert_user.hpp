@@ -59,7 +59,8 @@ class ExpertUser {
   /// cannot be made to land on the target.
   std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
   /// The cluster a person would choose for `target` on this monitor frame (-1 if none is shown).
-  static int chooseCluster(const World& world, const std::string& target, const wire::MonitorFrame& monitor);
+  static int chooseCluster(const World& world, const std::string& target,
+                           const wire::MonitorFrame& monitor);
   /// The order an expert takes objects in: nearest the arm's base first (nothing stands
   /// between the arm and it).
   static std::vector<std::string> order(const World& world, std::vector<std::string> objects);
@@ -68,8 +69,9 @@ class ExpertUser {
 
  private:
   /// Points the device from the hand at a point, with the hand's jitter; what the lit beam hits.
-  std::vector<LaserHit> point(const Eigen::Vector3d& aimed_W, std::normal_distribution<double>& jitter,
-                              Eigen::Vector3d* origin, Eigen::Vector3d* direction);
+  std::vector<LaserHit> point(const Eigen::Vector3d& aimed_W,
+                              std::normal_distribution<double>& jitter, Eigen::Vector3d* origin,
+                              Eigen::Vector3d* direction);
 
   World& world_;
   ExpertUserParams params_;

@@ -14,11 +14,11 @@ namespace scooter::twin {
 /// One catalogue entry. The object's MJCF body frame is at the centre of its bounding box, +z up
 /// when it stands upright.
 struct ObjectSpec {
-  std::string name;                       // also the MJCF body name
-  std::filesystem::path file;             // absolute path of its MJCF file
+  std::string name;                                  // also the MJCF body name
+  std::filesystem::path file;                        // absolute path of its MJCF file
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // bounding box (x, y, z), upright
   double mass_kg = 0;
-  bool top_down_only = false;             // graspable from above only (not on a middle shelf)
+  bool top_down_only = false;  // graspable from above only (not on a middle shelf)
 };
 
 /// The gripper's maximum opening (wire::kGripperStroke_m): an object must fit in some direction.

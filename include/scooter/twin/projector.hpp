@@ -2,10 +2,10 @@
 // The twin's projector (DESIGN §2 "Projector"): the MuJoCo camera "projector" of the robot's MJCF
 // at the EPSON's 1920 x 1080, and the paper's calibration measurement simulated on a wall.
 
-#include "scooter/wire/camera_model.hpp"
-#include "scooter/wire/wall_measurement.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/world.hpp"
+#include "scooter/wire/camera_model.hpp"
+#include "scooter/wire/wall_measurement.hpp"
 
 namespace scooter::twin {
 

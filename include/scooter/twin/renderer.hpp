@@ -53,8 +53,8 @@ class Renderer {
   /// The MuJoCo geom seen at each pixel of camera `camera_id` (-1: nothing), from the same
   /// viewpoint and resolution as renderCamera: ground truth for scoring.
   wire::Image<int> renderGeomIds(const World& world, int camera_id, int width_px, int height_px);
-  RenderedView renderFree(const World& world, const FreeCamera& camera, int width_px,
-                          int height_px, const RenderOptions& options = {});
+  RenderedView renderFree(const World& world, const FreeCamera& camera, int width_px, int height_px,
+                          const RenderOptions& options = {});
   /// A free camera framing the whole scene around the robot.
   static FreeCamera overviewCamera(const World& world);
 

@@ -29,7 +29,7 @@ struct Pose2d {
 /// A surface objects can stand on: an axis-aligned top face, from a `surface_<name>` site.
 struct Surface {
   std::string name;
-  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  // centre of the top face, z up
+  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();   // centre of the top face, z up
   Eigen::Vector2d half_extent_m = Eigen::Vector2d::Zero();  // usable half size along S's x, y
 };
 
@@ -43,25 +43,26 @@ struct Tag {
 
 /// Where the robot's parts live in the compiled model (MuJoCo ids and addresses).
 struct RobotIndex {
-  std::array<int, 3> base_qpos{};         // base_x, base_y, base_yaw
+  std::array<int, 3> base_qpos{};  // base_x, base_y, base_yaw
   std::array<int, 3> base_dof{};
   std::array<int, 3> base_actuator{};
   std::array<int, 6> arm_qpos{};
   std::array<int, 6> arm_dof{};
   std::array<int, 6> arm_actuator{};
-  std::array<int, 2> finger_qpos{};       // left, right (opening of each, 0 .. half wire::kGripperStroke_m)
+  std::array<int, 2>
+      finger_qpos{};  // left, right (opening of each, 0 .. half wire::kGripperStroke_m)
   std::array<int, 2> finger_dof{};
   int gripper_actuator = -1;
   int scooter_body = -1;
   int gripper_body = -1;
-  int arm_base_body = -1;                 // ur5_base: where the arm is mounted
+  int arm_base_body = -1;  // ur5_base: where the arm is mounted
   int laser_body = -1;
   int laser_mocap = -1;
   int tcp_site = -1;
   int basket_site = -1;
   std::array<int, 2> laser_site{};
   std::vector<int> pad_geoms;
-  std::vector<int> sensor_cameras;        // in capture order
+  std::vector<int> sensor_cameras;  // in capture order
   std::vector<std::string> sensor_names;
   int projector_camera = -1;
 };

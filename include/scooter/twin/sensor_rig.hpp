@@ -41,7 +41,8 @@ class SensorRig {
   const std::vector<std::vector<Eigen::Vector2d>>& lastLaserSpots() const { return spots_px_; }
   /// Ground truth for scoring: the scene object (index into SceneModel::objects()) seen at each
   /// pixel of a sensor, -1 for anything else (furniture, robot, nothing).
-  wire::Image<std::int16_t> objectIds(const World& world, Renderer& renderer, int sensor_index) const;
+  wire::Image<std::int16_t> objectIds(const World& world, Renderer& renderer,
+                                      int sensor_index) const;
   int sensorCount() const { return static_cast<int>(cameras_.size()); }
   const SensorRigOptions& options() const { return options_; }
 

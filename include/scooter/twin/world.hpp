@@ -24,10 +24,10 @@ wire::ArmVector homeConfiguration();
 
 /// Where a laser beam hit the scene.
 struct LaserHit {
-  int beam = 0;                                      // 0 or 1
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();     // hit point in the world
-  int geom = -1;                                     // the geom it hit
-  int body = -1;                                     // that geom's body
+  int beam = 0;                                   // 0 or 1
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // hit point in the world
+  int geom = -1;                                  // the geom it hit
+  int body = -1;                                  // that geom's body
 };
 
 class World {
@@ -68,8 +68,9 @@ class World {
   /// A footprint probe: the base put at `pose` (and `carried`, if named, at X_TcpO from the
   /// hand), positions and contacts computed, nothing else (cheaper than forward()); then
   /// scooterContact. Call setBasePose or forward() afterwards to make the world whole again.
-  std::optional<std::string> probeScooterAt(const Pose2d& pose, const std::string& carried = "",
-                                            const Eigen::Isometry3d& X_TcpO = Eigen::Isometry3d::Identity());
+  std::optional<std::string> probeScooterAt(
+      const Pose2d& pose, const std::string& carried = "",
+      const Eigen::Isometry3d& X_TcpO = Eigen::Isometry3d::Identity());
 
   // ---- objects ----
   /// Puts an object at a pose (its bounding-box centre) at rest.
@@ -163,8 +164,8 @@ class World {
   std::vector<int> island_;  // asleep: the island it fell asleep with
   std::vector<int> robot_geoms_;
   std::vector<char> ours_;  // per body: the scooter's tree (and, during a probe, what it carries)
-  std::vector<int> object_of_body_;               // by body id: the object's index, or -1
-  std::vector<std::vector<int>> object_geoms_;    // each object's geoms
+  std::vector<int> object_of_body_;             // by body id: the object's index, or -1
+  std::vector<std::vector<int>> object_geoms_;  // each object's geoms
   ArmDriver arm_;
   GripperDriver gripper_;
   double drive_forward_mps_ = 0;

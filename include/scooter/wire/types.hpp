@@ -23,16 +23,19 @@ using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
 /// The arm's home pose (rad): panned to the right and back, elbow low, forearm folded down and the
 /// gripper pointing down beside the scooter's front right corner, clear of the post: out of the
 /// user's line of sight, and of the sensors' view of a table ahead but for part of the right
-/// sensor's (the pose that left the five sensors the most table points of those tried). The robot starts there (the twin's arm), and the stack parks the arm there
+/// sensor's (the pose that left the five sensors the most table points of those tried). The robot
+/// starts there (the twin's arm), and the stack parks the arm there
 /// (workflow::WorkflowParams::home).
-inline ArmVector armHome_rad() { return (ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished(); }
+inline ArmVector armHome_rad() {
+  return (ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
+}
 
 /// One capture of one depth/IR sensor. Depth and IR share the camera model (registered).
 struct SensorFrame {
   std::string sensor_name;
   CameraModel camera;
-  DepthImage depth;  // metres along the optical axis, 0 = no data
-  IrImage ir;        // IR intensity with the projector's dot pattern and any laser spots
+  DepthImage depth;    // metres along the optical axis, 0 = no data
+  IrImage ir;          // IR intensity with the projector's dot pattern and any laser spots
   double stamp_s = 0;  // robot clock at capture
 };
 
@@ -59,8 +62,8 @@ struct JointTrajectory {
 /// closing stops where the force limit is reached).
 struct GripperCommand {
   double width_m = kGripperStroke_m;  // 0 .. kGripperStroke_m
-  double speed_mps = 0.05;    // 0.02 .. 0.15
-  double force_N = 100;       // 20 .. 235
+  double speed_mps = 0.05;            // 0.02 .. 0.15
+  double force_N = 100;               // 20 .. 235
 };
 
 /// How a motion or gripper command ended.

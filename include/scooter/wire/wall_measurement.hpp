@@ -7,13 +7,13 @@
 namespace scooter::wire {
 
 struct WallMeasurement {
-  int width_px = 1920;          // w
-  int height_px = 1080;         // h
-  double distance_m = 0;        // Z: from the projector's centre to the wall, along its axis
-  double width_m = 0;           // W: the projected image's width on the wall
-  double height_m = 0;          // H: and its height
-  double principal_x_m = 0;     // X: where the optical axis meets the wall, from the left edge
-  double principal_y_m = 0;     // Y: and from the top edge
+  int width_px = 1920;       // w
+  int height_px = 1080;      // h
+  double distance_m = 0;     // Z: from the projector's centre to the wall, along its axis
+  double width_m = 0;        // W: the projected image's width on the wall
+  double height_m = 0;       // H: and its height
+  double principal_x_m = 0;  // X: where the optical axis meets the wall, from the left edge
+  double principal_y_m = 0;  // Y: and from the top edge
 };
 
 }  // namespace scooter::wire

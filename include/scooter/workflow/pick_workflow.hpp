@@ -28,7 +28,7 @@ struct WorkflowParams {
   wire::ArmVector home = wire::armHome_rad();
   double empty_hand_width_m = 0.004;  // holding: pads closer than this hold nothing
   double place_clearance_m = 0.01;    // placing: let go this far above the surface
-  double support_gap_m = 0.04;        // the plane an object stood on: at most this far below its segment
+  double support_gap_m = 0.04;  // the plane an object stood on: at most this far below its segment
   /// The projector's calibration (intrinsics by the wall procedure, pose on the scooter); none:
   /// the projector stays dark.
   std::optional<wire::CameraModel> projector;
@@ -54,11 +54,11 @@ struct AttemptRecord {
   std::vector<StageRecord> stages;
   std::optional<Eigen::Vector3d> laser_V;
   std::size_t cloud_points = 0, segment_points = 0, grasps = 0, reachable = 0;
-  std::optional<grasping::Grasp> selected;       // the grasp the plan is for
-  std::vector<motion::RejectedGrasp> rejected;   // by the planner, with reasons
-  bool executed = false;                         // every step ran to its end
-  std::size_t clusters = 0;                      // manual selection: clusters shown
-  int key_presses = 0;                           // manual selection: toggles and the confirm
+  std::optional<grasping::Grasp> selected;      // the grasp the plan is for
+  std::vector<motion::RejectedGrasp> rejected;  // by the planner, with reasons
+  bool executed = false;                        // every step ran to its end
+  std::size_t clusters = 0;                     // manual selection: clusters shown
+  int key_presses = 0;                          // manual selection: toggles and the confirm
   // With WorkflowParams::keep_artifacts: what the stack worked on.
   std::shared_ptr<const perception::PointCloud> segment_cloud;
   std::vector<grasping::Grasp> candidates;
@@ -80,7 +80,8 @@ class PickWorkflow {
   AttemptRecord pickAndDrop(std::uint64_t seed, Selection selection = Selection::kAutomatic);
 
   /// Pick-and-place, first half: as pickAndDrop up to the carry over the basket, where the
-  /// object stays in the hand for the drive. On success holding() is true (the hand's encoders still feel it).
+  /// object stays in the hand for the drive. On success holding() is true (the hand's encoders
+  /// still feel it).
   AttemptRecord pickAndHold(std::uint64_t seed, Selection selection = Selection::kAutomatic);
   /// Second half, wherever the scooter now is: the user points the laser at the place spot;
   /// place selection (the grasp's height above the surface it was taken from, carried to the
@@ -105,8 +106,8 @@ class PickWorkflow {
     Eigen::Isometry3d X_V_tcp_grasp;  // the grasp, in the vehicle frame where it was taken
     Eigen::Isometry3d X_tcp_box;      // the object's box in the hand
     Eigen::Vector3d half_extents;
-    double support_height_m = 0;      // the surface it stood on, in that same frame
-    double opening_m = 0;             // per finger, while holding
+    double support_height_m = 0;  // the surface it stood on, in that same frame
+    double opening_m = 0;         // per finger, while holding
   };
   AttemptRecord pick(std::uint64_t seed, Selection selection, bool hold);
 

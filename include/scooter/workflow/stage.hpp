@@ -9,11 +9,11 @@
 namespace scooter::workflow {
 
 enum class Stage {
-  kAcquire,         // capture the five sensors and fuse the cloud
+  kAcquire,  // capture the five sensors and fuse the cloud
   kDetectLaser,
   kSegment,
   kDetectGrasps,
-  kFilterGrasps,    // IK and collision filter
+  kFilterGrasps,  // IK and collision filter
   kSelectGrasp,
   kPlan,
   kExecute,
@@ -22,13 +22,13 @@ enum class Stage {
 /// The paper's failure types (Tables 1, 4, 5) plus the ones the twin can reveal.
 enum class Failure {
   kNone,
-  kDetectLaser,     // no laser point found
-  kDetectGrasp,     // no grasp on the segment
-  kIkOrPlanning,    // no collision-free IK or no plan for any grasp
-  kWrongObject,     // the selected grasp is not on the target
-  kExecute,         // the arm moved but the object was not retrieved (or placed)
-  kSimulation,      // the physics diverged: the attempt is lost, not the run
-  kCancelled,       // the user gave up (no key press, or cancel, during manual selection)
+  kDetectLaser,   // no laser point found
+  kDetectGrasp,   // no grasp on the segment
+  kIkOrPlanning,  // no collision-free IK or no plan for any grasp
+  kWrongObject,   // the selected grasp is not on the target
+  kExecute,       // the arm moved but the object was not retrieved (or placed)
+  kSimulation,    // the physics diverged: the attempt is lost, not the run
+  kCancelled,     // the user gave up (no key press, or cancel, during manual selection)
 };
 
 /// How the grasp is chosen among the reachable ones (paper §7.1, §7.2).
