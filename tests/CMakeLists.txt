@@ -88,3 +88,12 @@ set_tests_properties(wall.stack_links_no_simulator wall.control_twin_links_simul
   wall.wire_includes_twin wall.perception_includes_twin wall.grasping_includes_twin
   wall.motion_includes_twin wall.interface_includes_twin wall.workflow_includes_twin
   wall.experiment_includes_twin PROPERTIES LABELS "quick;wall")
+
+# ---- The house style: the sources stay as clang-format writes them (.clang-format) -------------
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME style.clang_format
+           COMMAND sh -c "find include src tests -name '*.cpp' -o -name '*.hpp' | xargs '${CLANG_FORMAT}' --dry-run --Werror"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(style.clang_format PROPERTIES LABELS quick)
+endif()
