@@ -31,6 +31,24 @@ find_package(Threads REQUIRED)
 # (overridable at run time with SCOOTER_ROOT).
 add_compile_definitions(SCOOTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# gold links the ~30 test executables against PCL, OpenCV, VTK and MuJoCo in about half bfd's
+# time (two cores: linking is a large share of a build from scratch).
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=gold SCOOTER_HAVE_GOLD)
+if(SCOOTER_HAVE_GOLD)
+  add_link_options(-fuse-ld=gold)
+endif()
+
+# Unity builds: each target's sources compiled in batches of 8 (two cores: parsing the same
+# Eigen, PCL and standard headers once per batch, not once per file, takes a build from scratch
+# from ~430 s to ~250 s). Sources must not rely on what an earlier file in the batch included or
+# declared; -DSCOOTER_UNITY_BUILD=OFF builds each file alone (faster for editing one file).
+option(SCOOTER_UNITY_BUILD "Compile each target's sources in batches" ON)
+if(SCOOTER_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 # Warnings on for our code only.
 set(SCOOTER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-deprecated-copy)
 

@@ -259,13 +259,14 @@ std::vector<AttemptLine> phase(const std::vector<AttemptLine>& attempts, const c
   return out;
 }
 
-std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::filesystem::path& out) {
-  // Table 5: the paper's denominators (its counts: laser and grasp detection over every grasping
-  // attempt, IK/planning and wrong object over those that got grasps, execute over those executed
-  // on the target; placing: laser over every place attempt, IK/planning over those with a spot,
-  // execute over those executed).
+/// Table 5's rates over the paper's denominators (its counts: laser and grasp detection over
+/// every grasping attempt, IK/planning and wrong object over those that got grasps, execute over
+/// those executed on the target; placing: laser over every place attempt, IK/planning over those
+/// with a spot, execute over those executed).
+RateTable pnpFailureTable(const std::vector<AttemptLine>& attempts,
+                          const std::vector<AttemptLine>& picks,
+                          const std::vector<AttemptLine>& places) {
   const Rate task = taskRate(attempts);
-  const std::vector<AttemptLine> picks = phase(attempts, "pick"), places = phase(attempts, "place");
   Rate g_laser, g_grasp, g_plan, g_wrong, g_execute, p_laser, p_plan, p_execute;
   for (const auto& a : picks) {
     const std::string& f = a.failure;
@@ -285,44 +286,43 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
     if (a.laser_detected) p_plan.trials++, p_plan.successes += f == "ik_planning";
     if (a.stages.count("execute")) p_execute.trials++, p_execute.successes += f == "execute";
   }
+  return rateTable({{"Task SR", "task_sr", task, paper::kPnpTask, "Task SR"},
+                    {"grasping: detect laser failure", "grasp_detect_laser", g_laser,
+                     paper::kPnpGraspLaser, "g: laser"},
+                    {"grasping: detect grasp failure", "grasp_detect_grasp", g_grasp,
+                     paper::kPnpGraspDetect, "g: grasp"},
+                    {"grasping: IK/planning failure", "grasp_ik_planning", g_plan,
+                     paper::kPnpGraspPlan, "g: plan"},
+                    {"grasping: wrong object failure", "grasp_wrong_object", g_wrong,
+                     paper::kPnpGraspWrongObject, ""},
+                    {"grasping: execute failure", "grasp_execute", g_execute,
+                     paper::kPnpGraspExecute, "g: execute"},
+                    {"placing: detect laser failure", "place_detect_laser", p_laser,
+                     paper::kPnpPlaceLaser, "p: laser"},
+                    {"placing: IK/planning failure", "place_ik_planning", p_plan,
+                     paper::kPnpPlacePlan, "p: plan"},
+                    {"placing: execute failure", "place_execute", p_execute,
+                     paper::kPnpPlaceExecute, "p: execute"}});
+}
+
+/// The tasks in which the user first moved a neighbour aside.
+int movedTasks(const std::vector<AttemptLine>& attempts) {
   int moved_tasks = 0;
   for (const auto& t : tasks(attempts)) {
     bool moved = false;
     for (const AttemptLine* a : t) moved = moved || a->phase() == "move_pick";
     moved_tasks += moved;
   }
-  const RateTable table5 = rateTable({{"Task SR", "task_sr", task, paper::kPnpTask, "Task SR"},
-                                      {"grasping: detect laser failure", "grasp_detect_laser",
-                                       g_laser, paper::kPnpGraspLaser, "g: laser"},
-                                      {"grasping: detect grasp failure", "grasp_detect_grasp",
-                                       g_grasp, paper::kPnpGraspDetect, "g: grasp"},
-                                      {"grasping: IK/planning failure", "grasp_ik_planning", g_plan,
-                                       paper::kPnpGraspPlan, "g: plan"},
-                                      {"grasping: wrong object failure", "grasp_wrong_object",
-                                       g_wrong, paper::kPnpGraspWrongObject, ""},
-                                      {"grasping: execute failure", "grasp_execute", g_execute,
-                                       paper::kPnpGraspExecute, "g: execute"},
-                                      {"placing: detect laser failure", "place_detect_laser",
-                                       p_laser, paper::kPnpPlaceLaser, "p: laser"},
-                                      {"placing: IK/planning failure", "place_ik_planning", p_plan,
-                                       paper::kPnpPlacePlan, "p: plan"},
-                                      {"placing: execute failure", "place_execute", p_execute,
-                                       paper::kPnpPlaceExecute, "p: execute"}});
-  std::string md =
-      "## Table 5: pick-and-place in situ (8.3), with 95% Wilson intervals\n\n"
-      "| | twin | paper (real robot) |\n|---|---|---|\n" +
-      table5.md;
-  char b[256];
-  std::snprintf(b, sizeof b,
-                "\nTasks where the user first moved a neighbour aside: %d of %d (paper: %d of %d "
-                "successful).\n",
-                moved_tasks, task.trials, paper::kPnpMovedNeighbour.successes,
-                paper::kPnpMovedNeighbour.trials);
-  md += b;
-  const std::string csv5 = table5.csv;
+  return moved_tasks;
+}
 
-  // Table 6: timing, grasping and placing apart; the task total over successful tasks, every
-  // attempt of the task counted (neighbour moves included), driving not.
+/// Table 6: timing, grasping and placing apart; the task total over successful tasks, every
+/// attempt of the task counted (neighbour moves included), driving not. Writes table6.csv and
+/// returns the Markdown.
+std::string pnpTimingTable(const std::vector<AttemptLine>& attempts,
+                           const std::vector<AttemptLine>& picks,
+                           const std::vector<AttemptLine>& places,
+                           const std::filesystem::path& out) {
   const Timing grasping = timingTable(picks, paper::kPnpGraspTiming);
   const Timing placing = timingTable(places, paper::kPnpPlaceTiming);
   double task_total = 0, driving = 0;
@@ -338,6 +338,8 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
   }
   if (done) task_total /= done;
   if (driven) driving /= driven;
+  std::string md;
+  char b[256];
   md +=
       "\n## Table 6: timing of pick-and-place in situ (s), mean over successful stages\n\n### "
       "grasping\n\n" +
@@ -349,10 +351,29 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
                 "driving per task (to the object and to the target) | %.1f s | |\n",
                 task_total, paper::kPnpTaskTotal_s, driving);
   md += b;
-  std::ofstream(out / "table5.csv") << csv5;
   std::ofstream(out / "table6.csv")
       << "phase," << grasping.csv.substr(0, grasping.csv.find('\n') + 1)
       << prefixRows("grasping", grasping.csv) << prefixRows("placing", placing.csv);
+  return md;
+}
+
+std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::filesystem::path& out) {
+  const std::vector<AttemptLine> picks = phase(attempts, "pick"), places = phase(attempts, "place");
+  const Rate task = taskRate(attempts);
+  const RateTable table5 = pnpFailureTable(attempts, picks, places);
+  std::string md =
+      "## Table 5: pick-and-place in situ (8.3), with 95% Wilson intervals\n\n"
+      "| | twin | paper (real robot) |\n|---|---|---|\n" +
+      table5.md;
+  char b[256];
+  std::snprintf(b, sizeof b,
+                "\nTasks where the user first moved a neighbour aside: %d of %d (paper: %d of %d "
+                "successful).\n",
+                movedTasks(attempts), task.trials, paper::kPnpMovedNeighbour.successes,
+                paper::kPnpMovedNeighbour.trials);
+  md += b;
+  md += pnpTimingTable(attempts, picks, places, out);
+  std::ofstream(out / "table5.csv") << table5.csv;
   writeRateChart(out / "rates.png",
                  "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
                  table5.bars);

@@ -5,11 +5,9 @@
 
 #include "scooter/grasping/grasp_detector.hpp"
 
-namespace scooter::grasping {
-namespace {
-constexpr float kInf = std::numeric_limits<float>::infinity();
-}  // namespace
+#include "numeric.hpp"
 
+namespace scooter::grasping {
 double AntipodalScorer::score(const Candidate& c, const HandGeometry& hand) const {
   if (c.closing_points_G.empty()) return 0;
   float ymin = kInf, ymax = -kInf, zmin = kInf, zmax = -kInf;

@@ -14,10 +14,10 @@
 #include "local_frame.hpp"
 #include "scooter/wire/validate.hpp"
 
+#include "numeric.hpp"
+
 namespace scooter::grasping {
 namespace {
-
-constexpr float kInf = std::numeric_limits<float>::infinity();
 
 /// The segment's finite points, and the same thinned evenly to at most max_object_points (each
 /// kept point keeping its sensor).

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <limits>
 
-namespace scooter::grasping {
-namespace {
-constexpr float kInf = std::numeric_limits<float>::infinity();
-}  // namespace
+#include "numeric.hpp"
 
+namespace scooter::grasping {
 HandSearch::HandSearch(const DetectorParams& params, const FreeSpace& free_space, bool occlusion,
                        const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
                        const std::vector<Eigen::Vector3f>& obstacles,

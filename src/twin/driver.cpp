@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "angle.hpp"
+
 namespace scooter::twin {
 namespace {
-
-double wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 /// The yaw that points the vehicle's forward (+y) along a world direction.
 double yawFacing(double dx, double dy) { return std::atan2(dy, dx) - M_PI / 2; }
@@ -32,9 +32,9 @@ class Leg {
   /// Turns in place to `yaw`; false if it timed out or diverged.
   bool turn(double yaw) {
     const double nominal =
-        std::abs(wrap(yaw - world_.basePose().yaw_rad)) / p_.yaw_rate_radps + 1.0;
+        std::abs(wrapAngle(yaw - world_.basePose().yaw_rad)) / p_.yaw_rate_radps + 1.0;
     for (double t = 0; t < p_.timeout_factor * nominal; t += p_.control_period_s) {
-      const double err = wrap(yaw - world_.basePose().yaw_rad);
+      const double err = wrapAngle(yaw - world_.basePose().yaw_rad);
       if (std::abs(err) < p_.yaw_tolerance_rad && std::abs(w_) < 0.05) return stop();
       // Slow down into the goal: at most the rate that can still brake in the remaining angle.
       const double brake = std::sqrt(2 * 2 * p_.accel_mps2 * std::abs(err));
@@ -59,7 +59,8 @@ class Leg {
       const double v =
           std::copysign(std::min({p_.speed_mps, brake, 2 * std::abs(along) + 0.03}), along);
       // Steer at the point while it is ahead (a person looks where they drive).
-      const double heading = std::hypot(dx, dy) > 0.1 ? wrap(yawFacing(dx, dy) - now.yaw_rad) : 0.0;
+      const double heading =
+          std::hypot(dx, dy) > 0.1 ? wrapAngle(yawFacing(dx, dy) - now.yaw_rad) : 0.0;
       if (!command(v, std::clamp(2.0 * heading, -p_.yaw_rate_radps, p_.yaw_rate_radps)))
         return false;
     }

@@ -18,12 +18,13 @@
 #include "scooter/twin/driver.hpp"
 #include "scooter/wire/seed.hpp"
 
+#include "angle.hpp"
+
 namespace scooter::twin {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace {
 
-double wrap(double a) { return std::remainder(a, 2 * M_PI); }
 double heading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::atan2(b.y() - a.y(), b.x() - a.x()) - M_PI / 2;
 }
@@ -55,7 +56,7 @@ class Footprint {
   }
   /// Turning in place from yaw a to yaw b the short way (as the driver turns).
   bool turnFree(const Eigen::Vector2d& xy, double a, double b) {
-    const double sweep = wrap(b - a);
+    const double sweep = wrapAngle(b - a);
     const int n = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / p_.turn_step_rad)));
     for (int k = 0; k <= n; ++k)
       if (!free(xy, a + sweep * k / n)) return false;

@@ -8,7 +8,6 @@ namespace scooter::motion {
 namespace {
 
 // The home pose the twin starts in (twin::homeConfiguration; the stack knows it as a number).
-wire::ArmVector home() { return wire::armHome_rad(); }
 
 /// A wall of points (a 1 cm grid) across x in [x0, x1], z in [z0, z1] at y.
 perception::PointCloud wall(double x0, double x1, double y, double z0, double z1) {
@@ -21,11 +20,12 @@ perception::PointCloud wall(double x0, double x1, double y, double z0, double z1
 TEST(CollisionWorld, HomeIsFreeAndTheArmMeetsTheScooterTheFloorAndItself) {
   const Kinematics k = Kinematics::loadDefault();
   CollisionWorld world(k);
-  world.setCloud({}, home());
-  EXPECT_FALSE(world.collision(home()))
-      << world.collision(home())->a << " / " << world.collision(home())->b;
+  world.setCloud({}, wire::armHome_rad());
+  EXPECT_FALSE(world.collision(wire::armHome_rad()))
+      << world.collision(wire::armHome_rad())->a << " / "
+      << world.collision(wire::armHome_rad())->b;
   // Shoulder lift folded down onto the chassis side: the arm goes into the scooter or the floor.
-  wire::ArmVector down = home();
+  wire::ArmVector down = wire::armHome_rad();
   down[1] = 1.2;
   ASSERT_TRUE(world.collision(down));
   // Elbow folded fully: the forearm meets the upper arm's neighbours (self-collision).
@@ -45,11 +45,11 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // tcp z (approach) along -z
   X.translation() = Eigen::Vector3d(0.0, 1.1, 0.6);
-  const auto solutions = ik.solveNear(X, home());
+  const auto solutions = ik.solveNear(X, wire::armHome_rad());
   ASSERT_FALSE(solutions.empty());
   wire::ArmVector q;
   bool found = false;
-  world.setCloud({}, home());
+  world.setCloud({}, wire::armHome_rad());
   for (const auto& s : solutions)
     if (!world.collides(s)) {
       q = s;
@@ -59,7 +59,7 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
   ASSERT_TRUE(found);
   // A wall through the hand: collision with the octree.
   CollisionWorld walled(k);
-  walled.setCloud(wall(-0.3, 0.3, 1.1, 0.3, 0.9), home());
+  walled.setCloud(wall(-0.3, 0.3, 1.1, 0.3, 0.9), wire::armHome_rad());
   const auto hit = walled.collision(q);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->b, "octree");
@@ -80,7 +80,7 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
     object.points_V.emplace_back(0.0f, 1.1f, static_cast<float>(0.6 + z));
   CollisionWorld grasping(k);
   grasping.setTarget(box);
-  grasping.setCloud(object, home());
+  grasping.setCloud(object, wire::armHome_rad());
   EXPECT_EQ(grasping.occupiedVoxels(), 0u);
   EXPECT_FALSE(grasping.collides(q, 0.02));
   grasping.attachTarget(q);
@@ -92,11 +92,11 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
     for (double y = 1.0; y <= 1.2; y += 0.01) table.points_V.emplace_back(x, y, 0.515);
   CollisionWorld carrying(k);
   carrying.setTarget(box);
-  carrying.setCloud(table, home());
+  carrying.setCloud(table, wire::armHome_rad());
   Eigen::Isometry3d lower = X;
   lower.translation().z() -= 0.04;
   bool target_hits = false;
-  for (const auto& s : ik.solveNear(X, home())) {
+  for (const auto& s : ik.solveNear(X, wire::armHome_rad())) {
     if (carrying.collides(s, 0.02)) continue;
     const wire::ArmVector s_low = ik.solveNear(lower, s).front();
     if (carrying.collides(s_low, 0.02)) continue;  // the hand alone clears the table
@@ -116,17 +116,18 @@ TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
   const Kinematics k = Kinematics::loadDefault();
   const CollisionWorld world(k);
   const Eigen::Vector3d hand =
-      k.linkPose("tcp", home()) * Eigen::Vector3d(0, 0, -0.08);  // the gripper's body
-  const Eigen::Vector3d wrist = k.linkPose("wrist_2_link", home()).translation();
-  EXPECT_TRUE(world.onRobot(wrist, home(), 0.03));
-  EXPECT_TRUE(world.onRobot(hand, home(), 0.03));
-  EXPECT_FALSE(world.onRobot(Eigen::Vector3d(0, 1.5, 0.8), home(), 0.03));  // over a table ahead
+      k.linkPose("tcp", wire::armHome_rad()) * Eigen::Vector3d(0, 0, -0.08);  // the gripper's body
+  const Eigen::Vector3d wrist = k.linkPose("wrist_2_link", wire::armHome_rad()).translation();
+  EXPECT_TRUE(world.onRobot(wrist, wire::armHome_rad(), 0.03));
+  EXPECT_TRUE(world.onRobot(hand, wire::armHome_rad(), 0.03));
+  EXPECT_FALSE(world.onRobot(Eigen::Vector3d(0, 1.5, 0.8), wire::armHome_rad(),
+                             0.03));  // over a table ahead
   // The arm elsewhere: its old place is free.
-  wire::ArmVector turned = home();
+  wire::ArmVector turned = wire::armHome_rad();
   turned[0] += 1.2;
   EXPECT_FALSE(world.onRobot(wrist, turned, 0.03));
   // The many-point form (link poses computed once) answers alike.
-  const auto at_home = world.onRobotAt(home()), at_turned = world.onRobotAt(turned);
+  const auto at_home = world.onRobotAt(wire::armHome_rad()), at_turned = world.onRobotAt(turned);
   EXPECT_TRUE(at_home(wrist, 0.03));
   EXPECT_TRUE(at_home(hand, 0.03));
   EXPECT_FALSE(at_home(Eigen::Vector3d(0, 1.5, 0.8), 0.03));
@@ -138,7 +139,7 @@ TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
 TEST(CollisionWorld, AnObjectHeldUprightMayNotBeTippedOver) {
   const Kinematics k = Kinematics::loadDefault();
   CollisionWorld world(k);
-  const wire::ArmVector q = home();
+  const wire::ArmVector q = wire::armHome_rad();
   OrientedBox box;
   box.X_VB.translation() = k.linkPose("tcp", q).translation();
   box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);

@@ -8,8 +8,6 @@
 namespace scooter::motion {
 namespace {
 
-wire::ArmVector home() { return wire::armHome_rad(); }
-
 /// A top-down tcp pose at (x, y, z).
 Eigen::Isometry3d down(double x, double y, double z) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -38,11 +36,11 @@ struct Fixture {
   Kinematics k = Kinematics::loadDefault();
   Ur5Ik ik{k};
   wire::ArmVector solve(CollisionWorld& world, const Eigen::Isometry3d& X,
-                        const wire::ArmVector& near = home()) const {
+                        const wire::ArmVector& near = wire::armHome_rad()) const {
     for (const auto& q : ik.solveNear(X, near))
       if (!world.collides(q)) return q;
     ADD_FAILURE() << "no free IK solution at " << X.translation().transpose();
-    return home();
+    return wire::armHome_rad();
   }
 };
 
@@ -54,7 +52,7 @@ TEST(MotionPlanner, GoesAroundAWallAndTheSameSeedGivesTheSamePath) {
     for (double z = 0.30; z <= 0.80; z += 0.01)
       wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
   CollisionWorld world(f.k);
-  world.setCloud(wall, home());
+  world.setCloud(wall, wire::armHome_rad());
   const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
   const wire::ArmVector b = f.solve(world, down(0.25, 1.15, 0.6), a);  // the same IK branch
   PlannerParams params;
@@ -95,7 +93,7 @@ TEST(MotionPlanner, ToAnyOfSeveralGoalsTheLineFirstThenOneQueryTowardAll) {
     for (double z = 0.30; z <= 0.80; z += 0.01)
       wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
   CollisionWorld world(f.k);
-  world.setCloud(wall, home());
+  world.setCloud(wall, wire::armHome_rad());
   const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
   const wire::ArmVector b = f.solve(world, down(0.25, 1.15, 0.6), a);
   const wire::ArmVector b2 = f.solve(world, down(0.25, 1.05, 0.5), a);
@@ -137,7 +135,7 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   CollisionWorldParams tight;
   tight.self_filter_padding_m = 0.01;
   CollisionWorld free_world(f.k, tight);
-  free_world.setCloud({}, home());
+  free_world.setCloud({}, wire::armHome_rad());
   const Eigen::Isometry3d X_goal = down(0.0, 1.1, 0.6);
   const wire::ArmVector goal = f.solve(free_world, X_goal);
   // A closed box (1 cm points) around the hand at the goal; the self filter cuts the snug hole
@@ -157,22 +155,23 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   world.setCloud(cage, goal);
   ASSERT_FALSE(world.collides(goal))
       << world.collision(goal)->a << " / " << world.collision(goal)->b;
-  ASSERT_FALSE(world.collides(home()));
+  ASSERT_FALSE(world.collides(wire::armHome_rad()));
   PlannerParams params;
   params.check_budget = 3000;
   MotionPlanner planner(f.ik, world, params);
   const std::size_t before = world.checks();
-  const PathResult r = planner.planJoint(home(), goal, 0.0425, 7);
+  const PathResult r = planner.planJoint(wire::armHome_rad(), goal, 0.0425, 7);
   EXPECT_EQ(r.failure, PlanFailure::kBudget) << r.detail;
   EXPECT_FALSE(r.ok());
   // Stops on the count (one motion check may overrun it by its own steps).
   EXPECT_LE(world.checks() - before, 3000u + 2000u);
   // Toward the enclosed goal and a free one: the free one's line, at once.
-  wire::ArmVector open_goal = home();
+  wire::ArmVector open_goal = wire::armHome_rad();
   open_goal[0] += 0.3;  // the base turned a little: away from the cage
   ASSERT_FALSE(world.collides(open_goal));
-  ASSERT_TRUE(planner.segmentFree(home(), open_goal, 0.0425));
-  const PathResult either = planner.planJointToAny(home(), {goal, open_goal}, 0.0425, 7);
+  ASSERT_TRUE(planner.segmentFree(wire::armHome_rad(), open_goal, 0.0425));
+  const PathResult either =
+      planner.planJointToAny(wire::armHome_rad(), {goal, open_goal}, 0.0425, 7);
   ASSERT_TRUE(either.ok()) << either.detail;
   EXPECT_TRUE(either.path.back().isApprox(open_goal));
 }
@@ -180,7 +179,7 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
 TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
   Fixture f;
   CollisionWorld world(f.k);
-  world.setCloud({}, home());
+  world.setCloud({}, wire::armHome_rad());
   const wire::ArmVector a = f.solve(world, down(0.1, 1.05, 0.7));
   MotionPlanner planner(f.ik, world);
   const PathResult r = planner.planCartesian(a, down(0.1, 1.05, 0.55), 0.0425);
@@ -196,7 +195,7 @@ TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
   for (double x = -0.3; x <= 0.5; x += 0.01)
     for (double y = 0.85; y <= 1.35; y += 0.01) table.points_V.emplace_back(x, y, 0.55);
   CollisionWorld blocked(f.k);
-  blocked.setCloud(table, home());
+  blocked.setCloud(table, wire::armHome_rad());
   MotionPlanner blocked_planner(f.ik, blocked);
   EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), 0.0425).failure,
             PlanFailure::kCollision);
@@ -227,14 +226,14 @@ TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
       if (p.z() < 0.9 || board < 1.5) cloud.points_V.push_back(p);
     CollisionWorld world(f.k);
     world.setTarget(box);
-    world.setCloud(cloud, home());
+    world.setCloud(cloud, wire::armHome_rad());
     ReachableGrasp r;
     r.grasp = g;
     r.q_grasp = f.solve(world, tcpPose(g));
     r.q_pre = f.solve(world, preGraspPose(g, 0.08), r.q_grasp);
     const std::vector<ReachableGrasp> reachable = {r};
     const MotionPlanner planner(f.ik, world);
-    const TaskPlan plan = planner.planPickAndDrop(reachable, home(), box);
+    const TaskPlan plan = planner.planPickAndDrop(reachable, wire::armHome_rad(), box);
     ASSERT_TRUE(plan.ok()) << plan.detail;
     const auto lift = std::find_if(plan.steps.begin(), plan.steps.end(),
                                    [](const auto& s) { return s.step == TaskStep::Step::kLift; });
@@ -261,13 +260,13 @@ TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {
   box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05 - 0.015);  // the segment misses the bottom
   CollisionWorld world(f.k);
   world.setTarget(box);
-  world.setCloud(table, home());
+  world.setCloud(table, wire::armHome_rad());
   const Eigen::Isometry3d X_grasp = down(-0.2, 1.05, 0.56);
   const wire::ArmVector q_grasp = f.solve(world, X_grasp);
   world.attachTarget(q_grasp);
   MotionPlanner planner(f.ik, world);
   const Eigen::Isometry3d X_place = placePose(X_grasp, 0.46, {0.2, 1.1, 0.46});
-  const TaskPlan plan = planner.planPlace(q_grasp, X_place, 0.02, home());
+  const TaskPlan plan = planner.planPlace(q_grasp, X_place, 0.02, wire::armHome_rad());
   ASSERT_TRUE(plan.ok()) << plan.detail;
   std::vector<std::string> names;
   for (const auto& s : plan.steps) names.push_back(name(s.step));
@@ -278,7 +277,7 @@ TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {
   EXPECT_LT((f.ik.forward(lower).translation() - X_place.translation()).norm(), 1e-6);
   const auto& back = plan.steps[3].trajectory.points.back().q_rad;
   EXPECT_NEAR(f.ik.forward(back).translation().z(), X_place.translation().z() + 0.10, 1e-6);
-  EXPECT_TRUE(plan.steps[4].trajectory.points.back().q_rad.isApprox(home()));
+  EXPECT_TRUE(plan.steps[4].trajectory.points.back().q_rad.isApprox(wire::armHome_rad()));
 }
 
 }  // namespace
