@@ -132,14 +132,14 @@ class PnpTrial {
     bool held = false, moved = false;
     for (int k = 0; k < options_.attempts_per_task && !held; ++k) {
       VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_pick");
-      const JudgedAttempt r = holdAttempt(object);
-      held = r.judgement.grasped;
-      emit(line(task, "pick", k, r.record, r.judgement, k == 0 ? &to_object : nullptr),
+      const JudgedAttempt attempt = holdAttempt(object);
+      held = attempt.judgement.grasped;
+      emit(line(task, "pick", k, attempt.record, attempt.judgement, k == 0 ? &to_object : nullptr),
            describe("%s from %s%s", object, task.item.surface, k ? " (again)" : ""), "held");
       if (held || moved || k + 1 == options_.attempts_per_task) continue;
       // The user sees what is in the way and clears it: only after a failure a neighbour can
       // cause (not a laser the sensors missed).
-      const workflow::Failure f = r.judgement.failure;
+      const workflow::Failure f = attempt.judgement.failure;
       if (f != workflow::Failure::kDetectGrasp && f != workflow::Failure::kIkOrPlanning &&
           f != workflow::Failure::kWrongObject && f != workflow::Failure::kExecute)
         continue;
@@ -156,16 +156,16 @@ class PnpTrial {
   /// the scooter stands.
   void moveAside(const Task& task, const std::string& neighbour, int retry) {
     const std::string what = describe("%s moved aside for %s", neighbour, task.item.object, "");
-    const JudgedAttempt r = holdAttempt(neighbour);
-    AttemptLine picked = line(task, "move_pick", retry, r.record, r.judgement, nullptr);
+    const JudgedAttempt attempt = holdAttempt(neighbour);
+    AttemptLine picked = line(task, "move_pick", retry, attempt.record, attempt.judgement, nullptr);
     picked.target = neighbour;
     picked.pnp->moving_for = task.item.object;
     emit(std::move(picked), what, "held");
-    if (!r.judgement.grasped) return;
-    const JudgedPlace p = placeAttempt(neighbour, task.from,
-                                       freeSpot(world_, task.from, neighbour, layout_.names, rng_));
+    if (!attempt.judgement.grasped) return;
+    const JudgedPlace place_attempt = placeAttempt(
+        neighbour, task.from, freeSpot(world_, task.from, neighbour, layout_.names, rng_));
     if (rig_.flow.holding()) rig_.flow.release(), world_.stepFor(0.5);
-    AttemptLine placed = placeLine(task, "move_place", retry, p, nullptr);
+    AttemptLine placed = placeLine(task, "move_place", retry, place_attempt, nullptr);
     placed.target = neighbour;
     placed.pnp->moving_for = task.item.object;
     emit(std::move(placed), what, "placed");
@@ -181,18 +181,18 @@ class PnpTrial {
     bool placed = false;
     for (int k = 0; k < options_.attempts_per_task && rig_.flow.holding(); ++k) {
       VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_place");
-      const JudgedPlace p = placeAttempt(object, task.to, spot);
+      const JudgedPlace place_attempt = placeAttempt(object, task.to, spot);
       if (!spot) rig_.flow.release();
-      placed = p.judgement.placed;
+      placed = place_attempt.judgement.placed;
       // The beam could not be made to land on the spot from where the scooter stands (an
       // object in the way): the user points at another free spot there, one the beam reaches.
-      if (!placed && spot && p.record.failure == workflow::Failure::kDetectLaser &&
+      if (!placed && spot && place_attempt.record.failure == workflow::Failure::kDetectLaser &&
           !rig_.user.lastAim().on_target)
         if (auto other =
                 freeSpot(world_, task.to, object, layout_.names, rng_,
                          [&](const Eigen::Vector3d& p_W) { return twin::canPoint(world_, p_W); }))
           spot = other;
-      emit(placeLine(task, "place", k, p, k == 0 ? &to_place : nullptr),
+      emit(placeLine(task, "place", k, place_attempt, k == 0 ? &to_place : nullptr),
            describe("%s onto %s%s", object, task.to.name, k ? " (again)" : ""), "placed");
       if (placed) break;
     }
@@ -212,40 +212,40 @@ class PnpTrial {
     rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
     rig_.user.pointAt(thing);
     const Eigen::Isometry3d X_VO = world_.X_WV().inverse() * world_.objectPose(thing);
-    JudgedAttempt r;
-    r.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),
-                                     workflow::Selection::kManual);
+    JudgedAttempt attempt;
+    attempt.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),
+                                           workflow::Selection::kManual);
     world_.setLaserBeams(0);
     world_.stepFor(0.5);
-    r.judgement = judgeHold(world_, r.record, thing, X_VO);
-    if (r.judgement.grasped && !rig_.flow.holding()) {
+    attempt.judgement = judgeHold(world_, attempt.record, thing, X_VO);
+    if (attempt.judgement.grasped && !rig_.flow.holding()) {
       // In the hand, but the stack reported a failure (an arm stopped on the way to the stow,
       // say): it cannot place what it does not know it holds. The user opens the hand.
-      r.judgement.grasped = false;
-      r.judgement.failure = r.record.failure == workflow::Failure::kNone
-                                ? workflow::Failure::kExecute
-                                : r.record.failure;
+      attempt.judgement.grasped = false;
+      attempt.judgement.failure = attempt.record.failure == workflow::Failure::kNone
+                                      ? workflow::Failure::kExecute
+                                      : attempt.record.failure;
       rig_.flow.release(), world_.stepFor(0.5);
     }
-    if (!r.judgement.grasped && rig_.flow.holding()) rig_.flow.release(), world_.stepFor(0.5);
-    return r;
+    if (!attempt.judgement.grasped && rig_.flow.holding()) rig_.flow.release(), world_.stepFor(0.5);
+    return attempt;
   }
 
   /// One place of the held `thing` at `spot` on `surface`, judged (cancelled: no free spot).
   JudgedPlace placeAttempt(const std::string& thing, const twin::Surface& surface,
                            const std::optional<Eigen::Vector3d>& spot) {
-    JudgedPlace r;
+    JudgedPlace attempt;
     if (spot) {
       rig_.user.pointAtSpot(*spot);
-      r.record = rig_.flow.place(wire::deriveSeed(trial_seed_, 100 + n_));
+      attempt.record = rig_.flow.place(wire::deriveSeed(trial_seed_, 100 + n_));
       world_.setLaserBeams(0);
       world_.stepFor(1.0);
-      r.judgement = judgePlace(world_, r.record, thing, surface, *spot);
+      attempt.judgement = judgePlace(world_, attempt.record, thing, surface, *spot);
     } else {
-      r.record.failure = r.judgement.failure = workflow::Failure::kCancelled;
-      r.record.detail = "no free spot on " + surface.name;
+      attempt.record.failure = attempt.judgement.failure = workflow::Failure::kCancelled;
+      attempt.record.detail = "no free spot on " + surface.name;
     }
-    return r;
+    return attempt;
   }
 
   /// The attempt's line (and its artifacts), numbered; `driven`: the drive just before it.
@@ -288,13 +288,15 @@ class PnpTrial {
   }
 
   /// A place attempt's line: as a pick's, success meaning placed, with the place's judgement.
-  AttemptLine placeLine(const Task& task, const char* phase, int retry, const JudgedPlace& p,
-                        const twin::DriveResult* driven) {
-    const PickJudgement as_pick{p.judgement.placed, p.judgement.placed, p.judgement.failure};
-    AttemptLine out = line(task, phase, retry, p.record, as_pick, driven);
-    out.pnp->place_success = p.judgement.placed;
-    out.pnp->place_error_m = roundedLength_m(p.judgement.error_m);
-    if (!p.judgement.detail.empty()) out.pnp->place_detail = p.judgement.detail;
+  AttemptLine placeLine(const Task& task, const char* phase, int retry,
+                        const JudgedPlace& place_attempt, const twin::DriveResult* driven) {
+    const PickJudgement as_pick{place_attempt.judgement.placed, place_attempt.judgement.placed,
+                                place_attempt.judgement.failure};
+    AttemptLine out = line(task, phase, retry, place_attempt.record, as_pick, driven);
+    out.pnp->place_success = place_attempt.judgement.placed;
+    out.pnp->place_error_m = roundedLength_m(place_attempt.judgement.error_m);
+    if (!place_attempt.judgement.detail.empty())
+      out.pnp->place_detail = place_attempt.judgement.detail;
     return out;
   }
 

@@ -43,26 +43,27 @@ TrialFunction trialOf(Protocol protocol) {
 }
 
 /// --grasp-detector and --grasp-command: null for ours.
-std::shared_ptr<const grasping::GraspDetector> graspDetector(const ProtocolOptions& o) {
-  if (o.grasp_detector == "external") {
-    if (o.grasp_command.empty())
+std::shared_ptr<const grasping::GraspDetector> graspDetector(const ProtocolOptions& options) {
+  if (options.grasp_detector == "external") {
+    if (options.grasp_command.empty())
       throw std::invalid_argument(
           "--grasp-detector external needs --grasp-command 'CMD {full} {segment} {out}'");
-    return std::make_shared<grasping::ExternalGraspDetector>(o.grasp_command);  // checks {out}
+    return std::make_shared<grasping::ExternalGraspDetector>(
+        options.grasp_command);  // checks {out}
   }
-  if (o.grasp_detector != "ours")
+  if (options.grasp_detector != "ours")
     throw std::invalid_argument("--grasp-detector must be ours or external (got '" +
-                                o.grasp_detector + "')");
-  if (!o.grasp_command.empty())
+                                options.grasp_detector + "')");
+  if (!options.grasp_command.empty())
     throw std::invalid_argument("--grasp-command is for --grasp-detector external");
   return nullptr;
 }
 
 /// The stack's parameters from the parameter file (each loader names the file, the line and the
 /// rule on error).
-workflow::WorkflowParams stackParams(const ProtocolOptions& o) {
+workflow::WorkflowParams stackParams(const ProtocolOptions& options) {
   const std::filesystem::path file =
-      o.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : o.params;
+      options.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : options.params;
   workflow::WorkflowParams stack;
   stack.perception = perception::loadPerceptionParams(file);
   stack.detector = grasping::loadDetectorParams(file);
@@ -71,10 +72,10 @@ workflow::WorkflowParams stackParams(const ProtocolOptions& o) {
 }
 
 /// Roughly how many attempts and tasks the pending trials take (for the time to go).
-std::pair<int, int> expectedWork(const ProtocolOptions& o, Protocol protocol, int trials) {
+std::pair<int, int> expectedWork(const ProtocolOptions& options, Protocol protocol, int trials) {
   const bool insitu = protocol == Protocol::kInsitu, pnp = protocol == Protocol::kPnp;
-  const int tasks = o.tasks_per_trial > 0 ? o.tasks_per_trial : insitu ? 10 : 28;
-  const int per_trial = protocol == Protocol::kIsolation ? o.objects_per_trial * 6 / 5
+  const int tasks = options.tasks_per_trial > 0 ? options.tasks_per_trial : insitu ? 10 : 28;
+  const int per_trial = protocol == Protocol::kIsolation ? options.objects_per_trial * 6 / 5
                         : insitu                         ? tasks * 13 / 10
                         : pnp                            ? tasks * 5 / 2
                                                          : 2;
@@ -85,68 +86,73 @@ std::pair<int, int> expectedWork(const ProtocolOptions& o, Protocol protocol, in
 
 const char* protocolNames() { return "isolation (8.1), insitu (8.2), pnp (8.3), selection (8.4)"; }
 
-ProtocolOptions validated(ProtocolOptions o) {
-  const Protocol protocol = protocolOf(o.protocol);
-  if (o.trials == 0) {
-    o.trials = protocol == Protocol::kIsolation ? 15
-               : protocol == Protocol::kInsitu  ? 5
-               : protocol == Protocol::kPnp     ? 3
-                                                : 50;
+ProtocolOptions validated(ProtocolOptions options) {
+  const Protocol protocol = protocolOf(options.protocol);
+  if (options.trials == 0) {
+    options.trials = protocol == Protocol::kIsolation ? 15
+                     : protocol == Protocol::kInsitu  ? 5
+                     : protocol == Protocol::kPnp     ? 3
+                                                      : 50;
   }
-  if (o.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
-  if (o.tasks_per_trial < 0) throw std::invalid_argument("--tasks must be >= 0 (0: all)");
-  if (o.trials < 1)
-    throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(o.trials) + ")");
-  if (o.jobs < 1 || o.jobs > 64)
-    throw std::invalid_argument("--jobs must be in 1 .. 64 (got " + std::to_string(o.jobs) + ")");
-  if (o.objects_per_trial < 1 || o.objects_per_trial > 30)
+  if (options.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
+  if (options.tasks_per_trial < 0) throw std::invalid_argument("--tasks must be >= 0 (0: all)");
+  if (options.trials < 1)
+    throw std::invalid_argument("--trials must be >= 1 (got " + std::to_string(options.trials) +
+                                ")");
+  if (options.jobs < 1 || options.jobs > 64)
+    throw std::invalid_argument("--jobs must be in 1 .. 64 (got " + std::to_string(options.jobs) +
+                                ")");
+  if (options.objects_per_trial < 1 || options.objects_per_trial > 30)
     throw std::invalid_argument("objects per trial must be in 1 .. 30");
-  if (o.attempts_per_object < 1) throw std::invalid_argument("attempts per object must be >= 1");
-  if (o.out.empty()) o.out = std::filesystem::path("results") / o.protocol;
-  if (o.scene.empty()) {
+  if (options.attempts_per_object < 1)
+    throw std::invalid_argument("attempts per object must be >= 1");
+  if (options.out.empty()) options.out = std::filesystem::path("results") / options.protocol;
+  if (options.scene.empty()) {
     const char* scene = protocol == Protocol::kInsitu ? "kitchen_insitu.xml"
                         : protocol == Protocol::kPnp  ? "kitchen_pnp.xml"
                                                       : "isolation.xml";
-    o.scene = wire::projectRoot() / "scenes" / scene;
+    options.scene = wire::projectRoot() / "scenes" / scene;
   }
-  if (!std::filesystem::is_regular_file(o.scene))
-    throw std::invalid_argument("--scene " + o.scene.string() +
+  if (!std::filesystem::is_regular_file(options.scene))
+    throw std::invalid_argument("--scene " + options.scene.string() +
                                 ": no such file (an MJCF scene, e.g. scenes/isolation.xml)");
-  return o;
+  return options;
 }
 
-ProtocolSummary runProtocol(const ProtocolOptions& options,
+ProtocolSummary runProtocol(const ProtocolOptions& requested,
                             const std::function<void(const std::string&)>& progress) {
   // 1. The options, the detector and the results file checked before anything is loaded.
-  const ProtocolOptions o = validated(options);
-  const Protocol protocol = protocolOf(o.protocol);
-  std::shared_ptr<const grasping::GraspDetector> detector = graspDetector(o);
-  const ResultsFile results(o.out / "attempts.jsonl", o.protocol, o.seed, o.resume);
+  const ProtocolOptions options = validated(requested);
+  const Protocol protocol = protocolOf(options.protocol);
+  std::shared_ptr<const grasping::GraspDetector> detector = graspDetector(options);
+  const ResultsFile results(options.out / "attempts.jsonl", options.protocol, options.seed,
+                            options.resume);
 
   // 2. What every trial reads: the catalogue, the scene, the robot's kinematics, the stack's
   // parameters.
   auto catalogue = twin::ObjectCatalogue::loadDefault();
-  auto scene = twin::SceneModel::load(o.scene, catalogue.objects());  // names the file on error
-  const RunContext run{o,
+  auto scene =
+      twin::SceneModel::load(options.scene, catalogue.objects());  // names the file on error
+  const RunContext run{options,
                        std::move(catalogue),
                        std::move(scene),
                        motion::Kinematics::loadDefault(),
                        std::move(detector),
-                       stackParams(o)};
+                       stackParams(options)};
 
   // 3. The trials not finished yet, on --jobs workers, each attempt's line written as it ends.
   results.start();
   std::vector<int> pending;
-  for (int t = 0; t < o.trials; ++t)
+  for (int t = 0; t < options.trials; ++t)
     if (!results.finished(t)) pending.push_back(t);
-  const auto [attempts, tasks] = expectedWork(o, protocol, static_cast<int>(pending.size()));
+  const auto [attempts, tasks] = expectedWork(options, protocol, static_cast<int>(pending.size()));
   ProtocolSummary summary;
   {
     AttemptSink sink(results.path(), progress, attempts, tasks);
     std::mutex mujoco_mutex;
-    std::vector<std::unique_ptr<Worker>> workers(o.jobs);
+    std::vector<std::unique_ptr<Worker>> workers(options.jobs);
     const TrialFunction trial = trialOf(protocol);
-    runTrials(pending, o.jobs, [&](int t, int thread) {
+    runTrials(pending, options.jobs, [&](int t, int thread) {
       if (!workers[thread]) workers[thread] = std::make_unique<Worker>(run, mujoco_mutex);
       trial(t, run, *workers[thread], sink);
     });

@@ -35,13 +35,13 @@ void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
     settle(world, t);
     TrialRig rig(run, worker, trial_seed);
     VideoOfAttempt video(options, rig.robot, t, m, target + "_" + workflow::name(modes[m]));
-    const JudgedAttempt r =
+    const JudgedAttempt judged =
         pickAndDrop(world, rig, target, wire::deriveSeed(trial_seed, 100), modes[m]);
     if (options.dump_images)
-      dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, r.record);
-    AttemptLine line = attemptLine(options, t, m, target, r.record, r.judgement);
+      dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, judged.record);
+    AttemptLine line = attemptLine(options, t, m, target, judged.record, judged.judgement);
     line.pair = PairPart{workflow::name(modes[m]), neighbour};
-    line.manual = ManualPart{static_cast<int>(r.record.clusters), r.record.key_presses};
+    line.manual = ManualPart{static_cast<int>(judged.record.clusters), judged.record.key_presses};
     line.trial_done = m == 1;
     char what[96];
     std::snprintf(what, sizeof what, "trial %d/%d  %s %s", t + 1, options.trials, target.c_str(),
