@@ -126,7 +126,7 @@ scooter_library(interface
   PUBLIC wire perception
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 scooter_library(workflow
-  SOURCES src/workflow/stage.cpp src/workflow/pick_workflow.cpp
+  SOURCES src/workflow/stage.cpp src/workflow/pick_workflow.cpp src/workflow/place_and_home.cpp
   PUBLIC wire perception grasping motion interface)
 
 # ---- The twin (MuJoCo + OSMesa; the only target that sees the simulator) ------------------------

@@ -1,0 +1,85 @@
+// The place (second half of pick-and-place) and the user's "home" key.
+#include "scooter/workflow/pick_workflow.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "attempt.hpp"
+
+namespace scooter::workflow {
+
+bool PickWorkflow::goHome(std::uint64_t seed, std::string* why) {
+  auto failed = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  const wire::JointState joints = robot_.jointState();
+  if ((joints.q_rad - params_.home).cwiseAbs().maxCoeff() < 0.02)
+    return true;  // home, as the controller holds it
+  robot_.commandGripper(wire::GripperCommand{});
+  held_.reset();
+  const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
+  motion::CollisionWorld world(kinematics_, params_.motion.collision);
+  world.setCloud(perception_.fusion().compute(frames), joints.q_rad);
+  motion::PlannerParams planner_params = params_.motion.planner;
+  planner_params.seed = seed;
+  const motion::MotionPlanner planner(*ik_, world, planner_params);
+  const motion::PathResult path =
+      planner.planJoint(joints.q_rad, params_.home, params_.motion.selection.max_width_m / 2, 1);
+  if (!path.ok())
+    return failed("home: " + std::string(motion::toString(path.failure)) + " (" + path.detail +
+                  ")");
+  const wire::MotionResult m = robot_.execute(planner.timeParameterise(path.path));
+  if (m.status != wire::MotionStatus::kSucceeded) return failed("home: " + m.reason);
+  return true;
+}
+
+AttemptRecord PickWorkflow::place(std::uint64_t seed) {
+  Attempt a(*this);
+  AttemptRecord& rec = a.rec;
+  if (!held_) throw std::logic_error("PickWorkflow::place: nothing is held (pickAndHold first)");
+  std::optional<Attempt::Capture> capture = a.laserDialogue("the place spot");
+  if (!capture) return rec;
+  const wire::ArmVector& q = capture->joints.q_rad;
+
+  // The held object where the hand is now (the vehicle has moved since the pick: the frame is
+  // new, the hand's hold is not).
+  Attempt::Clock c = a.start();
+  motion::CollisionWorld world(kinematics_, params_.motion.collision);
+  motion::OrientedBox box;
+  box.X_VB = kinematics_.linkPose("tcp", q) * held_->X_tcp_box;
+  box.half_extents = held_->half_extents;
+  world.setTarget(box);
+  world.setCloud(capture->cloud, q);
+  world.attachTarget(q, true);
+  // Place selection (DESIGN §3): the grasp's height above its old surface carried to the spot,
+  // the grasp's orientation kept (then turned about the vertical if that has no plan), the
+  // object let go a little above the surface.
+  const Eigen::Isometry3d X_place = motion::placePose(
+      held_->X_V_tcp_grasp, held_->support_height_m - params_.place_clearance_m, *rec.laser_V);
+  a.finish(Stage::kSelectGrasp, c, true, "place");
+
+  motion::PlannerParams planner_params = params_.motion.planner;
+  planner_params.seed = seed;
+  const motion::MotionPlanner planner(*ik_, world, planner_params);
+  a.show("planning the place");
+  c = a.start();
+  motion::TaskPlan task;
+  for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+    Eigen::Isometry3d X = X_place;
+    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_place.linear();
+    if (!world.holding()) world.attachTarget(q, true);
+    task = planner.planPlace(q, X, held_->opening_m, params_.home);
+    if (task.ok()) break;
+  }
+  a.finish(Stage::kPlan, c, task.ok(), task.detail);
+  if (!task.ok()) return a.fail(Failure::kIkOrPlanning, task.detail);
+  a.project(nullptr, &*rec.laser_V);  // the spot it will put the object on
+  const bool done = a.execute(task);
+  a.project(nullptr, nullptr);
+  held_.reset();  // let go, or lost track of: either way the next task starts empty-handed
+  if (done) a.show("placed");
+  return rec;
+}
+
+}  // namespace scooter::workflow
