@@ -138,6 +138,7 @@ scooter_library(twin
     src/twin/world_arm.cpp
     src/twin/world_laser.cpp
     src/twin/world_physics.cpp
+    src/twin/world_copy.cpp
     src/twin/midphase.cpp
     src/twin/gl_context.cpp
     src/twin/renderer.cpp
@@ -160,9 +161,10 @@ scooter_library(experiment
     src/experiment/attempt_line.cpp src/experiment/trial_runner.cpp src/experiment/trial.cpp
     src/experiment/artifacts.cpp src/experiment/protocol.cpp src/experiment/isolation.cpp
     src/experiment/selection.cpp src/experiment/insitu.cpp src/experiment/pnp.cpp
-    src/experiment/pnp_layout.cpp
+    src/experiment/pnp_layout.cpp src/experiment/trace.cpp src/experiment/oracles.cpp
     src/experiment/statistics.cpp src/experiment/paper_results.cpp src/experiment/report.cpp
-    src/experiment/regression.cpp src/experiment/chart.cpp
+    src/experiment/regression.cpp src/experiment/chart.cpp src/experiment/causes.cpp
+    src/experiment/ladder.cpp
   PUBLIC wire twin perception grasping motion interface workflow
   PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
 

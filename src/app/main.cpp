@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "scooter/experiment/ladder.hpp"
 #include "scooter/experiment/perceive.hpp"
 #include "scooter/experiment/preview.hpp"
 #include "scooter/experiment/protocol.hpp"
@@ -298,6 +299,12 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
   run->add_flag("!--no-sleep", o.sleeping,
                 "Simulate every object all the time (by default objects at rest, away from the "
                 "robot, sleep: README)");
+  run->add_flag("--trace", o.trace,
+                "Also write OUT/trace.jsonl: per attempt, each stage's statistics and, after each "
+                "arm and gripper step, where the target was in the hand (README)");
+  run->add_option("--oracle", o.oracle,
+                  "Stages answered by the twin's ground truth, a comma list of laser, segment, "
+                  "grasps, execution (README: the ladder)");
   run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
   run->add_option(
       "--grasp-command", o.grasp_command,
@@ -318,6 +325,7 @@ int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
 
 struct ReportCommand {
   std::filesystem::path dir, base, now;
+  std::vector<std::filesystem::path> ladder;
 };
 
 void addReport(CLI::App& app, ReportCommand& c) {
@@ -336,6 +344,14 @@ void addReport(CLI::App& app, ReportCommand& c) {
       ->required()
       ->check(CLI::ExistingDirectory);
   regress->add_option("new", c.now, "New results directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  CLI::App* ladder = app.add_subcommand(
+      "ladder",
+      "The ladder's table (scripts/ladder runs it): runs of one protocol and seed, the stack\n"
+      "alone first, then with --oracle stages added one at a time; each rung's rates, with 95%\n"
+      "Wilson intervals, and the points it gains over the rung before.");
+  ladder->add_option("dirs", c.ladder, "Results directories, the stack's first")
       ->required()
       ->check(CLI::ExistingDirectory);
 }
@@ -379,6 +395,10 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return runProtocolCommand(protocol);
     if (app.got_subcommand("report")) {
       std::printf("%s", scooter::experiment::writeReport(report.dir).c_str());
+      return 0;
+    }
+    if (app.got_subcommand("ladder")) {
+      std::printf("%s", scooter::experiment::ladderTable(report.ladder).c_str());
       return 0;
     }
     if (app.got_subcommand("regress")) {

@@ -210,6 +210,7 @@ class PnpTrial {
     // of sight: the user presses "home" first.
     home_detail_.clear();
     rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
+    rig_.beginAttempt(thing);
     rig_.user.pointAt(thing);
     const Eigen::Isometry3d X_VO = world_.X_WV().inverse() * world_.objectPose(thing);
     JudgedAttempt attempt;
@@ -218,6 +219,7 @@ class PnpTrial {
     world_.setLaserBeams(0);
     world_.stepFor(0.5);
     attempt.judgement = judgeHold(world_, attempt.record, thing, X_VO);
+    trace_ = rig_.endAttempt(attempt.record);
     if (attempt.judgement.grasped && !rig_.flow.holding()) {
       // In the hand, but the stack reported a failure (an arm stopped on the way to the stow,
       // say): it cannot place what it does not know it holds. The user opens the hand.
@@ -236,11 +238,13 @@ class PnpTrial {
                            const std::optional<Eigen::Vector3d>& spot) {
     JudgedPlace attempt;
     if (spot) {
+      rig_.beginAttempt(thing);
       rig_.user.pointAtSpot(*spot);
       attempt.record = rig_.flow.place(wire::deriveSeed(trial_seed_, 100 + n_));
       world_.setLaserBeams(0);
       world_.stepFor(1.0);
       attempt.judgement = judgePlace(world_, attempt.record, thing, surface, *spot);
+      trace_ = rig_.endAttempt(attempt.record);
     } else {
       attempt.record.failure = attempt.judgement.failure = workflow::Failure::kCancelled;
       attempt.record.detail = "no free spot on " + surface.name;
@@ -257,6 +261,8 @@ class PnpTrial {
       dumpAttempt(options_, t_, n_, object + "_" + phase, rig_.robot, worker_.renderer(), world_,
                   record);
     AttemptLine out = attemptLine(options_, t_, n_++, object, record, judged);
+    out.trace = std::move(trace_);
+    trace_.reset();
     out.retry = retry;
     out.manual = ManualPart{static_cast<int>(record.clusters), record.key_presses};
     TaskPart& part = out.task.emplace();
@@ -335,6 +341,7 @@ class PnpTrial {
   int n_ = 0;                          // the trial's next attempt number
   std::optional<HeldBack> held_back_;  // the last line, not yet written
   std::string home_detail_;            // why the arm could not go home before the pick
+  std::optional<std::string> trace_;   // --trace: the last attempt's, for its line
 };
 
 }  // namespace

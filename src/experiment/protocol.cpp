@@ -5,6 +5,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "oracles.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/motion/params.hpp"
 #include "scooter/perception/perception.hpp"
@@ -113,6 +114,7 @@ ProtocolOptions validated(ProtocolOptions options) {
                                                       : "isolation.xml";
     options.scene = wire::projectRoot() / "scenes" / scene;
   }
+  options.oracle = OracleSet::parse(options.oracle).str();  // canonical, or names the bad word
   if (!std::filesystem::is_regular_file(options.scene))
     throw std::invalid_argument("--scene " + options.scene.string() +
                                 ": no such file (an MJCF scene, e.g. scenes/isolation.xml)");
@@ -126,7 +128,9 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   const Protocol protocol = protocolOf(options.protocol);
   std::shared_ptr<const grasping::GraspDetector> detector = graspDetector(options);
   const ResultsFile results(options.out / "attempts.jsonl", options.protocol, options.seed,
-                            options.resume);
+                            options.resume, options.oracle);
+  const std::filesystem::path trace_file =
+      options.trace ? options.out / "trace.jsonl" : std::filesystem::path();
 
   // 2. What every trial reads: the catalogue, the scene, the robot's kinematics, the stack's
   // parameters.
@@ -138,17 +142,19 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
                        std::move(scene),
                        motion::Kinematics::loadDefault(),
                        std::move(detector),
-                       stackParams(options)};
+                       stackParams(options),
+                       OracleSet::parse(options.oracle)};
 
   // 3. The trials not finished yet, on --jobs workers, each attempt's line written as it ends.
   results.start();
+  if (options.trace) results.startSibling(trace_file);
   std::vector<int> pending;
   for (int t = 0; t < options.trials; ++t)
     if (!results.finished(t)) pending.push_back(t);
   const auto [attempts, tasks] = expectedWork(options, protocol, static_cast<int>(pending.size()));
   ProtocolSummary summary;
   {
-    AttemptSink sink(results.path(), progress, attempts, tasks);
+    AttemptSink sink(results.path(), progress, attempts, tasks, trace_file);
     std::mutex mujoco_mutex;
     std::vector<std::unique_ptr<Worker>> workers(options.jobs);
     const TrialFunction trial = trialOf(protocol);
@@ -161,6 +167,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
 
   // 4. The file in (trial, attempt) order, as a --jobs 1 run writes it.
   results.sortByTrialAndAttempt();
+  if (options.trace) ResultsFile::sortSibling(trace_file);
   summary.trials_kept = results.finishedCount();
   summary.trials_run = static_cast<int>(pending.size());
   return summary;

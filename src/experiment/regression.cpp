@@ -46,6 +46,14 @@ std::vector<RegressionRow> regress(const std::filesystem::path& base,
     throw std::runtime_error(now.string() + ": a " + now_attempts.front().protocol + " run, but " +
                              base.string() + " is a " + protocol +
                              " run: regress compares runs of one protocol");
+  const std::string base_oracle = base_attempts.front().oracle.value_or(""),
+                    now_oracle = now_attempts.front().oracle.value_or("");
+  if (base_oracle != now_oracle)
+    throw std::runtime_error(now.string() + ": a run with " +
+                             (now_oracle.empty() ? "no --oracle" : "--oracle " + now_oracle) +
+                             ", but " + base.string() + " has " +
+                             (base_oracle.empty() ? "none" : "--oracle " + base_oracle) +
+                             ": regress compares runs with the same stage oracles");
   std::vector<RegressionRow> rows;
   if (protocol == "insitu" || protocol == "pnp") {
     // Tasks are the independent units: Task SR is one per task; the attempt rates' variance is

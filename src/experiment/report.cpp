@@ -1,4 +1,5 @@
 #include "scooter/experiment/report.hpp"
+#include "scooter/experiment/causes.hpp"
 
 #include <algorithm>
 #include <array>
@@ -444,10 +445,19 @@ std::string writeReport(const std::filesystem::path& dir) {
   const auto attempts = readRun(dir);
   const std::filesystem::path out = std::filesystem::is_directory(dir) ? dir : dir.parent_path();
   const std::string& protocol = attempts.front().protocol;
-  const std::string md = protocol == "selection" ? selectionReport(attempts, out)
-                         : protocol == "insitu"  ? insituReport(attempts, out)
-                         : protocol == "pnp"     ? pnpReport(attempts, out)
-                                                 : isolationReport(attempts, out);
+  for (const auto& a : attempts)
+    if (a.oracle)
+      throw std::runtime_error(
+          dir.string() + ": a run with --oracle " + *a.oracle +
+          ": its rates are not the stack's, and report puts them beside the paper's real robot "
+          "(scripts/ladder tabulates oracle runs against the stack's)");
+  std::string md = protocol == "selection" ? selectionReport(attempts, out)
+                   : protocol == "insitu"  ? insituReport(attempts, out)
+                   : protocol == "pnp"     ? pnpReport(attempts, out)
+                                           : isolationReport(attempts, out);
+  if (std::filesystem::exists(out / "trace.jsonl"))
+    md += "\n## Failure causes (from trace.jsonl)\n\n" +
+          causeTable(failureCauses(attempts, out / "trace.jsonl"));
   std::ofstream(out / "tables.md") << md;
   return md;
 }

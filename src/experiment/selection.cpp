@@ -40,6 +40,7 @@ void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
     if (options.dump_images)
       dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, judged.record);
     AttemptLine line = attemptLine(options, t, m, target, judged.record, judged.judgement);
+    line.trace = judged.trace;
     line.pair = PairPart{workflow::name(modes[m]), neighbour};
     line.manual = ManualPart{static_cast<int>(judged.record.clusters), judged.record.key_presses};
     line.trial_done = m == 1;

@@ -42,7 +42,7 @@ twin::World& Worker::load(const std::vector<std::string>& objects) {
   renderer_.reset();  // one GL context per worker at a time
   world_.reset();
   std::lock_guard<std::mutex> lock(mutex_);  // MuJoCo's XML loader and GL loader: one at a time
-  auto scene = twin::SceneModel::load(run_.options.scene, specs);
+  auto scene = twin::SceneModel::load(run_.options.scene, specs, run_.oracles.execution);
   world_ = std::make_unique<twin::World>(scene);
   world_->setSleeping(run_.options.sleeping);
   renderer_ = std::make_unique<twin::Renderer>(scene->model());
@@ -56,6 +56,75 @@ TrialRig::TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_se
       user(worker.world(), wire::deriveSeed(trial_seed, 1)),
       flow(robot, run.kinematics, stackParams(worker.world(), run), run.detector) {
   robot.setUser([this] { return user.press(robot.monitor()); });
+  if (run.options.trace) {
+    tracer_ = std::make_unique<AttemptTracer>(worker.world());
+    robot.setStepWatcher(
+        [this](const wire::GripperCommand* gripper, const wire::MotionResult* result) {
+          if (result)
+            tracer_->afterStep(gripper, *result);
+          else if (gripper)
+            tracer_->beforeGripper(*gripper);
+        });
+    robot.setMotionWatcher([this] { tracer_->watch(); }, 0.02);
+  }
+  if (run.oracles.any()) installOracles(run, worker);
+}
+
+void TrialRig::installOracles(const RunContext& run, Worker& worker) {
+  twin::World& world = worker.world();
+  oracle_execution_ = run.oracles.execution;
+  workflow::StageOracles oracles;
+  if (run.oracles.laser)
+    oracles.laser = [this, &world]() -> std::optional<Eigen::Vector3d> {
+      return world.X_WV().inverse() * user.lastAim().aimed_W;
+    };
+  if (run.oracles.segment)
+    oracles.segment = [this, &world, &worker](const perception::PointCloud& fused) {
+      return targetPoints(world, worker.renderer(), robot.rig(), fused, target_);
+    };
+  if (run.oracles.grasps) {
+    scratch_ = std::make_unique<twin::World>(world.scenePtr());
+    ik_ = std::make_unique<motion::Ur5Ik>(run.kinematics);
+    const double force_N = run.stack.motion.planner.grasp_force_n;
+    const double speed_radps = run.stack.motion.planner.max_velocity_radps;
+    // The ranked grasps checked best first, at most ten, until one holds: it goes first, the
+    // ones that did not hold go last.
+    oracles.grasps = [this, &world, force_N,
+                      speed_radps](std::vector<motion::ReachableGrasp>* ranked) {
+      const std::size_t n = std::min<std::size_t>(10, ranked->size());
+      std::vector<char> failed(ranked->size(), 0);
+      int held = -1, checked = 0;
+      std::vector<std::string> why_not;
+      for (std::size_t k = 0; k < n && held < 0; ++k, ++checked) {
+        const GraspCheck check =
+            checkGrasp(world, *scratch_, *ik_, target_, (*ranked)[k], force_N, speed_radps);
+        if (check.held)
+          held = static_cast<int>(k);
+        else
+          failed[k] = 1, why_not.push_back(check.why);
+      }
+      std::vector<motion::ReachableGrasp> order;
+      if (held >= 0) order.push_back((*ranked)[held]);
+      for (std::size_t k = 0; k < ranked->size(); ++k)
+        if (!failed[k] && static_cast<int>(k) != held) order.push_back((*ranked)[k]);
+      for (std::size_t k = 0; k < ranked->size(); ++k)
+        if (failed[k]) order.push_back((*ranked)[k]);
+      *ranked = std::move(order);
+      if (tracer_) tracer_->noteGraspChecks(checked, held, std::move(why_not));
+    };
+  }
+  flow.setOracles(std::move(oracles));
+}
+
+void TrialRig::beginAttempt(const std::string& target) {
+  target_ = target;
+  if (tracer_) tracer_->begin(target);
+  robot.setHoldOracle(oracle_execution_ ? target : "");
+}
+
+std::optional<std::string> TrialRig::endAttempt(const workflow::AttemptRecord& record) {
+  if (!tracer_) return std::nullopt;
+  return tracer_->finish(record);
 }
 
 std::uint64_t trialSeed(const ProtocolOptions& options, int trial) {
@@ -94,6 +163,7 @@ double roundedLength_m(double path_m) { return std::round(1e4 * path_m) / 1e4; }
 
 JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target,
                           std::uint64_t seed, workflow::Selection selection) {
+  rig.beginAttempt(target);
   rig.user.pointAt(target);
   const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
   JudgedAttempt judged;
@@ -101,6 +171,7 @@ JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& 
   world.setLaserBeams(0);
   world.stepFor(1.0);  // whatever was dropped comes to rest
   judged.judgement = judgePick(world, judged.record, target, X_VO);
+  judged.trace = rig.endAttempt(judged.record);
   return judged;
 }
 
@@ -115,6 +186,7 @@ NumberedAttempt automaticAttempt(const RunContext& run, Worker& worker, TrialRig
   if (options.dump_images)
     dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, out.judged.record);
   out.line = attemptLine(options, t, n, object, out.judged.record, out.judged.judgement);
+  out.line.trace = out.judged.trace;
   out.line.retry = retry;
   return out;
 }
@@ -146,6 +218,7 @@ AttemptLine attemptLine(const ProtocolOptions& options, int trial, int attempt,
   }
   line.twin_s = std::round(1e6 * twin_total) / 1e6;
   line.compute_s = compute_total;
+  if (!options.oracle.empty()) line.oracle = options.oracle;
   return line;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "oracles.hpp"
 #include "scooter/experiment/attempt_line.hpp"
 #include "scooter/experiment/protocol.hpp"
 #include "scooter/experiment/scoring.hpp"
@@ -25,6 +26,7 @@
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
+#include "trace.hpp"
 
 namespace scooter::experiment {
 
@@ -38,6 +40,7 @@ struct RunContext {
   const motion::Kinematics kinematics;
   std::shared_ptr<const grasping::GraspDetector> detector;  // null: ours
   const workflow::WorkflowParams stack;                     // from the parameter file
+  const OracleSet oracles;                                  // --oracle
 };
 
 /// One worker's simulator for the trial it runs: the scene compiled with only that trial's
@@ -72,6 +75,19 @@ struct TrialRig {
   TwinRobot robot;
   twin::ExpertUser user;
   workflow::PickWorkflow flow;
+
+  /// Before each attempt (pick or place) at `target`: the trace and the oracles follow it.
+  void beginAttempt(const std::string& target);
+  /// After it, once judged: its trace (--trace), else nothing.
+  std::optional<std::string> endAttempt(const workflow::AttemptRecord& record);
+
+ private:
+  void installOracles(const RunContext& run, Worker& worker);
+  std::string target_;
+  bool oracle_execution_ = false;
+  std::unique_ptr<AttemptTracer> tracer_;  // --trace
+  std::unique_ptr<twin::World> scratch_;   // --oracle grasps: the checks' copy of the world
+  std::unique_ptr<motion::Ur5Ik> ik_;      //   and their lift's IK
 };
 
 /// The trial's seed, from the run's seed and the trial's index.
@@ -101,6 +117,7 @@ double roundedLength_m(double path_m);
 struct JudgedAttempt {
   workflow::AttemptRecord record;
   PickJudgement judgement;
+  std::optional<std::string> trace;  // --trace
 };
 JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target,
                           std::uint64_t seed, workflow::Selection selection);

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -15,7 +16,7 @@
 namespace scooter::experiment {
 
 ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol,
-                         std::uint64_t seed, bool resume)
+                         std::uint64_t seed, bool resume, const std::string& oracle)
     : file_(std::move(file)) {
   if (!std::filesystem::exists(file_)) return;
   if (!resume) {
@@ -38,6 +39,10 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
       throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": a " +
                                line.protocol + " run with seed " + std::to_string(line.seed) +
                                "; --resume continues only the same protocol and --seed");
+    if (line.oracle.value_or("") != oracle)
+      throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": a run with " +
+                               (line.oracle ? "--oracle " + *line.oracle : "no --oracle") +
+                               "; --resume continues only the same --oracle");
     kept_[line.trial].push_back(text);
     if (line.trial_done) done.insert(line.trial);
   }
@@ -50,6 +55,49 @@ void ResultsFile::start() const {
   std::ofstream rewrite(file_, std::ios::trunc);
   for (const auto& [trial, lines] : kept_)
     for (const auto& text : lines) rewrite << text << '\n';
+}
+
+namespace {
+
+/// A line's (trial, attempt), read from its JSON; nothing for a line that is not one.
+std::optional<std::pair<int, int>> trialAndAttempt(const std::string& text) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object() || !j.contains("trial") || !j.contains("attempt") ||
+      !j["trial"].is_number_integer() || !j["attempt"].is_number_integer())
+    return std::nullopt;
+  return std::make_pair(j["trial"].get<int>(), j["attempt"].get<int>());
+}
+
+}  // namespace
+
+void ResultsFile::startSibling(const std::filesystem::path& file) const {
+  std::vector<std::string> keep;
+  {
+    std::ifstream in(file);
+    for (std::string text; std::getline(in, text);) {
+      const auto key = trialAndAttempt(text);
+      if (key && kept_.count(key->first)) keep.push_back(text);
+    }
+  }
+  std::ofstream rewrite(file, std::ios::trunc);
+  for (const auto& text : keep) rewrite << text << '\n';
+}
+
+void ResultsFile::sortSibling(const std::filesystem::path& file) {
+  std::vector<std::pair<std::pair<int, int>, std::string>> lines;
+  {
+    std::ifstream in(file);
+    for (std::string text; std::getline(in, text);)
+      if (const auto key = trialAndAttempt(text)) lines.push_back({*key, text});
+  }
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::filesystem::path tmp = file.string() + ".sorting";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    for (const auto& l : lines) out << l.second << '\n';
+  }
+  std::filesystem::rename(tmp, file);
 }
 
 void ResultsFile::sortByTrialAndAttempt() const {
@@ -76,18 +124,31 @@ void ResultsFile::sortByTrialAndAttempt() const {
 
 AttemptSink::AttemptSink(const std::filesystem::path& file,
                          std::function<void(const std::string&)> progress, int expected_attempts,
-                         int expected_tasks)
+                         int expected_tasks, const std::filesystem::path& trace_file)
     : out_(file, std::ios::app),
       progress_(std::move(progress)),
       expected_(expected_attempts),
       expected_tasks_(expected_tasks),
-      started_(std::chrono::steady_clock::now()) {}
+      started_(std::chrono::steady_clock::now()) {
+  if (!trace_file.empty()) trace_.open(trace_file, std::ios::app);
+}
 
 void AttemptSink::write(const AttemptLine& line, const std::string& what,
                         const char* success_word) {
   std::lock_guard<std::mutex> lock(mutex_);
   out_ << formatLine(line) << '\n';
   out_.flush();
+  if (trace_.is_open() && line.trace) {
+    nlohmann::json j = {{"protocol", line.protocol},
+                        {"seed", line.seed},
+                        {"trial", line.trial},
+                        {"attempt", line.attempt},
+                        {"target", line.target}};
+    if (line.pnp) j["phase"] = line.pnp->phase;
+    j.update(nlohmann::json::parse(*line.trace));
+    trace_ << j.dump() << '\n';
+    trace_.flush();
+  }
   ++summary_.attempts;
   summary_.detected += line.detection_success;
   summary_.grasped += line.grasp_success;

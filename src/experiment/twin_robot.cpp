@@ -33,20 +33,61 @@ void TwinRobot::showProjectorImage(const wire::ProjectorImage& image) {
           .rgb;
 }
 
+wire::MotionResult TwinRobot::execute(const wire::JointTrajectory& trajectory) {
+  if (step_watcher_) step_watcher_(nullptr, nullptr);
+  const wire::MotionResult result = world_.executeTrajectory(trajectory);
+  if (step_watcher_) step_watcher_(nullptr, &result);
+  return result;
+}
+
+wire::MotionResult TwinRobot::commandGripper(const wire::GripperCommand& command) {
+  const bool opening = command.width_m > world_.gripperWidth();
+  if (opening) world_.freeFromHand();
+  if (step_watcher_) step_watcher_(&command, nullptr);
+  const wire::MotionResult result = world_.runGripper(command);
+  if (!opening && !hold_oracle_.empty()) {
+    for (const auto& geom : world_.objectContacts(hold_oracle_))
+      if (geom.rfind("pad_", 0) == 0) {
+        world_.fixToHand(hold_oracle_);
+        break;
+      }
+  }
+  if (step_watcher_) step_watcher_(&command, &result);
+  return result;
+}
+
+// The world has one observer; the video (every 0.1 s) and the motion watcher share it, so that
+// neither changes when the other is on (an observer never steps the world).
+void TwinRobot::observe() {
+  if (video_ && world_.time_s() >= video_next_s_ - 1e-9) {
+    video_next_s_ += 0.1;
+    video_->add(renderer_.renderFree(world_, twin::Renderer::overviewCamera(world_), 960, 540).rgb);
+  }
+  if (motion_watcher_) motion_watcher_();
+}
+
+void TwinRobot::setMotionWatcher(std::function<void()> watcher, double period_s) {
+  motion_watcher_ = std::move(watcher);
+  motion_period_s_ = period_s;
+  const double period = video_ && motion_watcher_ ? std::min(0.1, period_s)
+                        : video_                  ? 0.1
+                                                  : period_s;
+  if (video_ || motion_watcher_)
+    world_.setObserver([this] { observe(); }, period);
+  else
+    world_.setObserver(nullptr, 0);
+}
+
 void TwinRobot::startVideo(const std::filesystem::path& path) {
   stopVideo();
   video_ = std::make_unique<interface::VideoWriter>(path, 960, 540, 10);
-  world_.setObserver(
-      [this] {
-        video_->add(
-            renderer_.renderFree(world_, twin::Renderer::overviewCamera(world_), 960, 540).rgb);
-      },
-      0.1);
+  video_next_s_ = world_.time_s();
+  setMotionWatcher(std::move(motion_watcher_), motion_period_s_);
 }
 
 void TwinRobot::stopVideo() {
-  world_.setObserver(nullptr, 0);
   video_.reset();
+  setMotionWatcher(std::move(motion_watcher_), motion_period_s_);
 }
 
 void TwinRobot::showMonitor(const wire::MonitorFrame& frame) {

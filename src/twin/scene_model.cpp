@@ -76,7 +76,8 @@ Eigen::Isometry3d Pose2d::toIsometry() const {
 }
 
 std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
-                                                   const std::vector<ObjectSpec>& objects) {
+                                                   const std::vector<ObjectSpec>& objects,
+                                                   bool hand_welds) {
   const fs::path scene = fs::absolute(scene_xml).lexically_normal();
   if (!fs::is_regular_file(scene))
     throw std::runtime_error(scene_xml.string() + ": scene file does not exist");
@@ -95,6 +96,14 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
     for (const auto& spec : objects)
       xml << "  <include file=\"" << fs::relative(spec.file, scene.parent_path()).generic_string()
           << "\"/>\n";
+    if (hand_welds) {
+      xml << "  <equality>\n";
+      for (const auto& spec : objects)
+        xml << "    <weld name=\"scooter_hold_" << spec.name << "\" body1=\"gripper_base\" body2=\""
+            << spec.name
+            << "\" active=\"false\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001\"/>\n";
+      xml << "  </equality>\n";
+    }
     xml << "</mujoco>\n";
     const fs::path wrapper = scene.parent_path() / ("__scooter_trial_" + scene.filename().string());
     model = compileVirtual(wrapper, xml.str(), &error);

@@ -54,6 +54,7 @@ World::~World() {
 void World::reset() {
   const mjModel* m = model();
   mj_resetData(m, data_);
+  freeFromHand();
   still_s_.assign(scene_->objects().size(), 0);
   asleep_.assign(scene_->objects().size(), 0);
   stowed_.assign(scene_->objects().size(), 0);

@@ -102,10 +102,13 @@ class PickWorkflow::Attempt {
       rec.laser_V = laser.pointOfInterest(previous ? &*previous : nullptr);
     else
       rec.laser_V = previous;
+    const auto& oracle = flow_.oracles_.laser;
+    if (oracle) rec.laser_V = oracle();
     if (!finish(Stage::kDetectLaser, c, rec.laser_V.has_value(),
-                laser.detected() ? "confirming"
-                                 : (previous ? "confirming: pair not seen, aiming spot kept"
-                                             : "confirming: " + laser.reason)))
+                oracle             ? "confirming: oracle"
+                : laser.detected() ? "confirming"
+                                   : (previous ? "confirming: pair not seen, aiming spot kept"
+                                               : "confirming: " + laser.reason)))
       return fail(Failure::kDetectLaser, "no laser point found (aiming: " + aiming.reason +
                                              "; confirming: " + laser.reason + ")"),
              std::nullopt;
@@ -140,6 +143,7 @@ class PickWorkflow::Attempt {
       if (holding && closed && step.kind == motion::TaskStep::Kind::kArm && empty_after &&
           !empty_after->empty())
         break;
+      rec.steps_run.push_back(step.step);
       const wire::MotionResult m = step.kind == motion::TaskStep::Kind::kArm
                                        ? robot_.execute(step.trajectory)
                                        : robot_.commandGripper(step.gripper);
@@ -179,6 +183,7 @@ class PickWorkflow::Attempt {
     const Clock c = start();
     Target target;
     target.segment = flow_.perception_.segmenter().compute(capture.cloud, *rec.laser_V);
+    if (flow_.oracles_.segment) target.segment.indices = flow_.oracles_.segment(capture.cloud);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
     if (flow_.params_.keep_artifacts)
@@ -202,6 +207,7 @@ class PickWorkflow::Attempt {
       error = e.what();
     }
     rec.grasps = grasps.size();
+    for (const auto& g : grasps) rec.candidate_scores.push_back(static_cast<float>(g.score));
     if (flow_.params_.keep_artifacts) rec.candidates = grasps;
     if (!finish(Stage::kDetectGrasps, c, !grasps.empty(), error))
       return fail(Failure::kDetectGrasp,
@@ -219,6 +225,7 @@ class PickWorkflow::Attempt {
     auto reachable = motion::filterGrasps(grasps, *flow_.ik_, world, joints.q_rad,
                                           flow_.params_.motion.selection, &filtered_out);
     rec.reachable = reachable.size();
+    rec.filtered_out = filtered_out;
     const std::string why = reachable.empty() ? rejectionSummary(filtered_out) : "";
     if (!finish(Stage::kFilterGrasps, c, !reachable.empty(), why))
       return fail(Failure::kIkOrPlanning,

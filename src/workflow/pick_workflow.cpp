@@ -81,6 +81,7 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   const Attempt::Clock c = a.start();
   motion::rankGrasps(&*reachable, capture->joints.q_rad, target->cloud, *a.rec.laser_V,
                      params_.motion.selection);
+  if (oracles_.grasps) oracles_.grasps(&*reachable);
   motion::PlannerParams planner_params = params_.motion.planner;
   planner_params.seed = seed;
   const motion::MotionPlanner planner(*ik_, world, planner_params);

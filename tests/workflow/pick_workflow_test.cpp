@@ -9,6 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "scooter/motion/kinematics.hpp"
 #include "scripted_robot.hpp"
 
@@ -262,6 +264,67 @@ TEST(PickWorkflow, PickAndHoldKeepsTheObjectForThePlace) {
   ASSERT_EQ(robot.gripper_commands.size(), 1u);  // closed, not released
   flow.release();
   EXPECT_FALSE(flow.holding());
+}
+
+// Stage oracles (the experiment layer's `run --oracle`): each replaces exactly the stage it names.
+TEST(PickWorkflow, ALaserOracleReplacesTheLaserDetection) {
+  ScriptedRobot robot = robotWith({kFloor, kTable, kCan});
+  robot.presses = {{wire::Key::kConfirm, 0}, {wire::Key::kConfirm, 0}};  // no spot seen
+  PickWorkflow flow(robot, kinematics());
+  StageOracles oracles;
+  oracles.laser = [] { return std::optional<Eigen::Vector3d>(kAimOnCan); };
+  flow.setOracles(oracles);
+  const AttemptRecord rec = flow.pickAndDrop(1);
+  ASSERT_EQ(rec.failure, Failure::kNone) << rec.detail;
+  ASSERT_TRUE(rec.laser_V);
+  EXPECT_EQ(*rec.laser_V, kAimOnCan);
+  const auto confirming =
+      std::find_if(rec.stages.rbegin(), rec.stages.rend(),
+                   [](const StageRecord& r) { return r.stage == Stage::kDetectLaser; });
+  ASSERT_NE(confirming, rec.stages.rend());
+  EXPECT_EQ(confirming->detail, "confirming: oracle");  // the aiming capture's is the stack's
+}
+
+TEST(PickWorkflow, ASegmentOracleReplacesTheSegment) {
+  // The laser on the bare table (an empty segment for the stack): the oracle gives the box.
+  ScriptedRobot robot =
+      robotWith({kFloor, kTable, kCan}, Eigen::Vector3d(-0.30, 1.40, kTableTop_m));
+  PickWorkflow flow(robot, kinematics());
+  StageOracles oracles;
+  std::size_t on_box = 0;
+  oracles.segment = [&](const perception::PointCloud& fused) {
+    std::vector<int> indices;
+    for (std::size_t i = 0; i < fused.size(); ++i) {
+      const Eigen::Vector3d p = fused.points_V[i].cast<double>();
+      if ((p.array() >= kCan.lo.array() - 0.002).all() &&
+          (p.array() <= kCan.hi.array() + 0.002).all() && p.z() > kTableTop_m + 0.005)
+        indices.push_back(static_cast<int>(i));
+    }
+    on_box = indices.size();
+    return indices;
+  };
+  flow.setOracles(oracles);
+  const AttemptRecord rec = flow.pickAndDrop(1);
+  ASSERT_EQ(rec.failure, Failure::kNone) << rec.detail;
+  EXPECT_GT(on_box, 500u);
+  EXPECT_EQ(rec.segment_points, on_box);
+}
+
+TEST(PickWorkflow, AGraspOracleReordersTheRankedGrasps) {
+  ScriptedRobot robot = robotWith({kFloor, kTable, kCan});
+  PickWorkflow flow(robot, kinematics());
+  StageOracles oracles;
+  std::optional<grasping::Grasp> put_first;
+  oracles.grasps = [&](std::vector<motion::ReachableGrasp>* ranked) {
+    ASSERT_GE(ranked->size(), 2u);
+    std::reverse(ranked->begin(), ranked->end());
+    put_first = ranked->front().grasp;
+  };
+  flow.setOracles(oracles);
+  const AttemptRecord rec = flow.pickAndDrop(1);
+  ASSERT_EQ(rec.failure, Failure::kNone) << rec.detail;
+  ASSERT_TRUE(put_first && rec.selected);
+  EXPECT_EQ(rec.selected->X_VG.matrix(), put_first->X_VG.matrix());  // planned first, and taken
 }
 
 }  // namespace

@@ -76,11 +76,16 @@ struct AttemptLine {
   std::map<std::string, StageLine> stages;  // by workflow::name(Stage)
   double twin_s = 0, compute_s = 0;         // the stages' sums
   std::optional<int> retry;                 // all but 8.4: the re-trigger's number (0: first)
+  std::optional<std::string> oracle;        // `run --oracle`: the stages replaced by the twin's
+                                            //   ground truth, a comma list (absent: none)
   bool trial_done = false;                  // the trial's last line
   std::optional<PairPart> pair;
   std::optional<ManualPart> manual;
   std::optional<TaskPart> task;
   std::optional<PnpPart> pnp;
+  /// --trace: the attempt's trace (a JSON object's text). Not part of the line: the sink writes
+  /// it to trace.jsonl beside the attempts.
+  std::optional<std::string> trace;
 
   bool taskDone() const { return task && task->task_success.has_value(); }
   const std::string& phase() const;  // 8.3's phase, else ""

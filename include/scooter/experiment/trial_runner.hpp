@@ -31,8 +31,9 @@ class ResultsFile {
   /// line cut by a kill at the end is dropped, its trial run again). Throws std::runtime_error
   /// naming the file and line for a line that is not an attempt line or is from another
   /// protocol or seed, and std::invalid_argument for an existing file without `resume`.
+  /// `oracle`: the run's --oracle list; --resume continues only a run with the same.
   ResultsFile(std::filesystem::path file, const std::string& protocol, std::uint64_t seed,
-              bool resume);
+              bool resume, const std::string& oracle = "");
 
   const std::filesystem::path& path() const { return file_; }
   /// Whether trial `t` was finished by an earlier run (--resume).
@@ -42,6 +43,10 @@ class ResultsFile {
   void start() const;
   /// Ends it: the file rewritten in (trial, attempt) order, atomically.
   void sortByTrialAndAttempt() const;
+  /// A file of lines beside it keyed like the attempts ("trial", "attempt": trace.jsonl): at the
+  /// start it keeps the kept trials' lines only, at the end it is put in the same order.
+  void startSibling(const std::filesystem::path& file) const;
+  static void sortSibling(const std::filesystem::path& file);
 
  private:
   std::filesystem::path file_;
@@ -57,8 +62,11 @@ struct ProtocolSummary {
 class AttemptSink {
  public:
   /// `expected_attempts` (and `expected_tasks` where the lines mark tasks) for the time to go.
+  /// `trace_file` not empty: each line's trace (AttemptLine::trace) goes there, keyed by the
+  /// line's protocol, seed, trial, attempt and target.
   AttemptSink(const std::filesystem::path& file, std::function<void(const std::string&)> progress,
-              int expected_attempts, int expected_tasks = 0);
+              int expected_attempts, int expected_tasks = 0,
+              const std::filesystem::path& trace_file = {});
   /// `success_word` names a success in the progress line ("in basket", "held", "placed").
   void write(const AttemptLine& line, const std::string& what,
              const char* success_word = "in basket");
@@ -66,7 +74,7 @@ class AttemptSink {
 
  private:
   mutable std::mutex mutex_;
-  std::ofstream out_;
+  std::ofstream out_, trace_;
   std::function<void(const std::string&)> progress_;
   int expected_, expected_tasks_, tasks_done_ = 0;
   ProtocolSummary summary_;

@@ -42,12 +42,8 @@ class TwinRobot : public wire::Robot {
 
   std::vector<wire::SensorFrame> captureSensors() override;
   wire::JointState jointState() override { return world_.jointState(); }
-  wire::MotionResult execute(const wire::JointTrajectory& trajectory) override {
-    return world_.executeTrajectory(trajectory);
-  }
-  wire::MotionResult commandGripper(const wire::GripperCommand& command) override {
-    return world_.runGripper(command);
-  }
+  wire::MotionResult execute(const wire::JointTrajectory& trajectory) override;
+  wire::MotionResult commandGripper(const wire::GripperCommand& command) override;
   void showProjectorImage(const wire::ProjectorImage& image) override;
   void showMonitor(const wire::MonitorFrame& frame) override;
   /// The user's next key: whatever the user callback does (aim, then confirm); nothing without one.
@@ -66,6 +62,17 @@ class TwinRobot : public wire::Robot {
   void startVideo(const std::filesystem::path& path);
   void stopVideo();
 
+  /// Called before (result null) and after each arm step (gripper null) and gripper step the
+  /// stack sent, after it with how it ended (--trace).
+  using StepWatcher =
+      std::function<void(const wire::GripperCommand* gripper, const wire::MotionResult* result)>;
+  void setStepWatcher(StepWatcher watcher) { step_watcher_ = std::move(watcher); }
+  /// Called every `period_s` of simulated time while the world steps (--trace), beside the video.
+  void setMotionWatcher(std::function<void()> watcher, double period_s);
+  /// The execution oracle (--oracle execution): once the fingers close touching `object`, it is
+  /// fixed to the hand until they open (twin::World::fixToHand); "" ends it.
+  void setHoldOracle(std::string object) { hold_oracle_ = std::move(object); }
+
  private:
   twin::World& world_;
   twin::Renderer& renderer_;
@@ -76,6 +83,12 @@ class TwinRobot : public wire::Robot {
   wire::MonitorFrame monitor_;
   Recording recording_;
   std::unique_ptr<interface::VideoWriter> video_;
+  double video_next_s_ = 0;
+  StepWatcher step_watcher_;
+  std::function<void()> motion_watcher_;
+  double motion_period_s_ = 0;
+  std::string hold_oracle_;
+  void observe();  // the world's one observer: the video's frames and the motion watcher
 };
 
 /// The stack's parameters with this robot's calibration: the projector's intrinsics by the

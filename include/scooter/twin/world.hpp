@@ -38,6 +38,7 @@ class World {
   World& operator=(const World&) = delete;
 
   const SceneModel& scene() const { return *scene_; }
+  std::shared_ptr<const SceneModel> scenePtr() const { return scene_; }
   /// This world's own copy of the scene's model (sleeping objects leave the contact solver by
   /// their geoms' contact bits).
   const mjModel* model() const { return model_; }
@@ -143,6 +144,20 @@ class World {
   void setSleeping(bool on);
   bool asleep(const std::string& object) const;
 
+  // ---- copies and the execution oracle (experiments, never the stack) ----
+  /// Makes this world's state a copy of `other`'s (physics, sleeping, the controllers, the
+  /// laser; not the observer): for trying something out without touching the trial's world.
+  /// Throws std::invalid_argument unless both run on the same scene.
+  void copyStateFrom(const World& other);
+  /// Fixes `object` to the gripper's base where it now is in the hand (its weld, with the scene
+  /// loaded with hand_welds) until freeFromHand. False, nothing fixed, when the scene has no weld
+  /// for it.
+  bool fixToHand(const std::string& object);
+  /// Frees whatever fixToHand fixed.
+  void freeFromHand();
+  /// The object fixed to the hand, or "".
+  const std::string& fixedToHand() const { return fixed_to_hand_; }
+
  private:
   void stepOnce();
   void updateSleep();
@@ -174,6 +189,7 @@ class World {
   bool diverged_ = false;
   std::function<void()> observer_;
   double observer_period_s_ = 0, observer_next_s_ = 0;
+  std::string fixed_to_hand_;
 };
 
 }  // namespace scooter::twin

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,19 @@ struct WorkflowParams {
   bool keep_artifacts = false;
 };
 
+/// Replacements for a stage's output, given from outside the stack: the experiment layer's stage
+/// oracles (`run --oracle`), which answer from the twin's ground truth. The stack never makes one
+/// and never looks behind one; each unset oracle leaves the stage's own output.
+struct StageOracles {
+  /// The point of interest (vehicle frame), in place of the laser detection's.
+  std::function<std::optional<Eigen::Vector3d>()> laser;
+  /// The target's points: indices into the fused cloud, in place of the segmenter's.
+  std::function<std::vector<int>(const perception::PointCloud& fused)> segment;
+  /// Re-orders the ranked reachable grasps in place (those that hold first).
+  std::function<void(std::vector<motion::ReachableGrasp>* ranked)> grasps;
+  bool any() const { return laser || segment || grasps; }
+};
+
 struct StageRecord {
   Stage stage = Stage::kAcquire;
   bool ok = true;
@@ -54,11 +68,14 @@ struct AttemptRecord {
   std::vector<StageRecord> stages;
   std::optional<Eigen::Vector3d> laser_V;
   std::size_t cloud_points = 0, segment_points = 0, grasps = 0, reachable = 0;
-  std::optional<grasping::Grasp> selected;      // the grasp the plan is for
-  std::vector<motion::RejectedGrasp> rejected;  // by the planner, with reasons
-  bool executed = false;                        // every step ran to its end
-  std::size_t clusters = 0;                     // manual selection: clusters shown
-  int key_presses = 0;                          // manual selection: toggles and the confirm
+  std::optional<grasping::Grasp> selected;          // the grasp the plan is for
+  std::vector<motion::RejectedGrasp> rejected;      // by the planner, with reasons
+  std::vector<motion::RejectedGrasp> filtered_out;  // by the grasp filter, with reasons
+  std::vector<float> candidate_scores;              // the detector's grasps' scores, in its order
+  std::vector<motion::TaskStep::Step> steps_run;    // the plan's steps the robot was sent
+  bool executed = false;                            // every step ran to its end
+  std::size_t clusters = 0;                         // manual selection: clusters shown
+  int key_presses = 0;                              // manual selection: toggles and the confirm
   // With WorkflowParams::keep_artifacts: what the stack worked on.
   std::shared_ptr<const perception::PointCloud> segment_cloud;
   std::vector<grasping::Grasp> candidates;
@@ -98,6 +115,8 @@ class PickWorkflow {
   /// of the user's line of sight and the sensors' view. False, with the arm where it was, if no
   /// path is found or the motion stops short (the reason in *why).
   bool goHome(std::uint64_t seed, std::string* why = nullptr);
+  /// Experiments only: stage oracles for the attempts from now on (see StageOracles).
+  void setOracles(StageOracles oracles) { oracles_ = std::move(oracles); }
 
  private:
   class Attempt;
@@ -118,6 +137,7 @@ class PickWorkflow {
   perception::Perception perception_;
   std::unique_ptr<motion::Ur5Ik> ik_;
   std::optional<Held> held_;
+  StageOracles oracles_;
 };
 
 }  // namespace scooter::workflow

@@ -1,0 +1,84 @@
+#include "scooter/experiment/ladder.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "scooter/experiment/report.hpp"
+#include "scooter/experiment/statistics.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+std::vector<std::string> words(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string w; std::getline(in, w, ',');)
+    if (!w.empty()) out.push_back(w);
+  return out;
+}
+
+bool contains(const std::vector<std::string>& all, const std::vector<std::string>& some) {
+  for (const auto& w : some)
+    if (std::find(all.begin(), all.end(), w) == all.end()) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string ladderTable(const std::vector<std::filesystem::path>& runs) {
+  if (runs.empty()) throw std::runtime_error("ladder: no runs given");
+  std::string protocol, previous_oracle;
+  std::uint64_t seed = 0;
+  double previous_end = -1;
+  std::string md;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::vector<AttemptLine> attempts = readRun(runs[r]);
+    const AttemptLine& first = attempts.front();
+    const std::string oracle = first.oracle.value_or("");
+    for (const auto& a : attempts)
+      if (a.oracle.value_or("") != oracle)
+        throw std::runtime_error(runs[r].string() + ": lines with different --oracle");
+    if (r == 0) {
+      protocol = first.protocol;
+      seed = first.seed;
+      const bool tasks = protocol == "insitu" || protocol == "pnp";
+      md =
+          "| Rung | Oracles | Attempts | Detect SR | Grasp SR | " +
+          std::string(tasks ? "Task SR | Task SR gain (points) |\n|---|---|---:|---|---|---|---:|\n"
+                            : "In the basket | gain (points) |\n|---|---|---:|---|---|---|---:|\n");
+    } else if (first.protocol != protocol || first.seed != seed) {
+      throw std::runtime_error(runs[r].string() + ": a " + first.protocol + " run with seed " +
+                               std::to_string(first.seed) + "; the ladder's first rung is " +
+                               protocol + " with seed " + std::to_string(seed));
+    } else if (!contains(words(oracle), words(previous_oracle))) {
+      throw std::runtime_error(runs[r].string() + ": --oracle '" + oracle +
+                               "' does not include the rung before's '" + previous_oracle + "'");
+    }
+    const bool tasks = protocol == "insitu" || protocol == "pnp";
+    std::vector<AttemptLine> picks;
+    for (const auto& a : attempts)
+      if (a.phase().empty() || a.phase() == "pick") picks.push_back(a);
+    const Rates rate = rates(picks, protocol == "selection" ? "auto" : "");
+    Rate end;
+    if (tasks) {
+      end = taskRate(attempts);
+    } else {
+      for (const auto& a : picks)
+        if (protocol != "selection" || a.mode() == "auto")
+          ++end.trials, end.successes += a.grasp_success;
+    }
+    char gain[32] = "";
+    if (previous_end >= 0)
+      std::snprintf(gain, sizeof gain, "%+.1f", 100 * (end.value() - previous_end));
+    md += "| " + std::to_string(r) + " | " + (oracle.empty() ? "none (the stack)" : oracle) +
+          " | " + std::to_string(picks.size()) + " | " + percent(rate.detect) + " | " +
+          percent(rate.grasp) + " | " + percent(end) + " | " + gain + " |\n";
+    previous_end = end.value();
+    previous_oracle = oracle;
+  }
+  return md;
+}
+
+}  // namespace scooter::experiment

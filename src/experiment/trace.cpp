@@ -1,0 +1,201 @@
+#include "trace.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "scooter/experiment/scoring.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+using nlohmann::json;
+
+const char* statusName(wire::MotionStatus s) {
+  switch (s) {
+    case wire::MotionStatus::kSucceeded:
+      return "succeeded";
+    case wire::MotionStatus::kCollision:
+      return "collision";
+    case wire::MotionStatus::kDiverged:
+      return "diverged";
+    case wire::MotionStatus::kTimeout:
+      return "timeout";
+    case wire::MotionStatus::kRejected:
+      return "rejected";
+  }
+  return "?";
+}
+
+/// Rounded as the trace writes it: to the 0.1 mm, the 0.01 degree, the microsecond.
+double mm(double v) { return std::round(1e4 * v) / 1e4; }
+json vec(const Eigen::Vector3d& v) { return {mm(v.x()), mm(v.y()), mm(v.z())}; }
+
+double angleDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return std::round(100 * Eigen::AngleAxisd(a.transpose() * b).angle() * 180 / M_PI) / 100;
+}
+
+/// Distance from p_W to the object's box (its catalogue size at X_WO); 0 inside.
+double distanceToBox(const Eigen::Vector3d& p_W, const Eigen::Isometry3d& X_WO,
+                     const Eigen::Vector3d& size_m) {
+  const Eigen::Vector3d q = (X_WO.inverse() * p_W).cwiseAbs() - 0.5 * size_m;
+  return q.cwiseMax(0.0).norm();
+}
+
+json countByReason(const std::vector<motion::RejectedGrasp>& rejected) {
+  std::map<std::string, int> count;
+  for (const auto& r : rejected) ++count[r.reason];
+  json out = json::object();
+  for (const auto& [reason, n] : count) out[reason] = n;
+  return out;
+}
+
+}  // namespace
+
+std::string restingOn(const twin::World& world, const std::string& object) {
+  const Eigen::Isometry3d X_WO = world.objectPose(object);
+  const Eigen::Vector3d half = 0.5 * world.scene().object(object).spec.size_m;
+  double lowest = 1e9;
+  for (int c = 0; c < 8; ++c)
+    lowest = std::min(
+        lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                        (c & 4 ? 1 : -1) * half.z()))
+                    .z());
+  for (const auto& s : world.scene().surfaces()) {
+    const Eigen::Vector3d p_S = s.X_WS.inverse() * X_WO.translation();
+    if (std::abs(lowest - s.X_WS.translation().z()) <= 0.03 &&
+        std::abs(p_S.x()) <= s.half_extent_m.x() && std::abs(p_S.y()) <= s.half_extent_m.y())
+      return s.name;
+  }
+  const std::vector<std::string> contacts = world.objectContacts(object);
+  auto touches = [&](const char* prefix) {
+    return std::any_of(contacts.begin(), contacts.end(),
+                       [&](const std::string& g) { return g.rfind(prefix, 0) == 0; });
+  };
+  if (touches("pad_") || touches("finger")) return "hand";
+  if (touches("floor")) return "floor";
+  if (touches("basket") || touches("chassis") || touches("seat") || touches("arm_pedestal"))
+    return "scooter";
+  return contacts.empty() ? "" : contacts.front();
+}
+
+void AttemptTracer::begin(const std::string& target) {
+  target_ = target;
+  X_WO_start_ = world_.objectPose(target);
+  X_WV_start_ = world_.X_WV();
+  start_on_ = restingOn(world_, target);
+  t0_s_ = world_.time_s();
+  steps_.clear();
+  closed_ = false;
+  left_t_s_.reset();
+  left_step_ = -1;
+  grasp_checks_ = grasp_check_held_ = -1;
+}
+
+AttemptTracer::Step AttemptTracer::observe() const {
+  Step s;
+  s.t_s = std::round(1e6 * (world_.time_s() - t0_s_)) / 1e6;
+  s.grip_width_m = world_.gripperWidth();
+  for (const auto& geom : world_.objectContacts(target_)) {
+    s.pads_left += geom.rfind("pad_left", 0) == 0;
+    s.pads_right += geom.rfind("pad_right", 0) == 0;
+  }
+  const Eigen::Isometry3d X_WO = world_.objectPose(target_);
+  s.X_TcpO = world_.X_WTcp().inverse() * X_WO;
+  s.moved_m = (X_WO.translation() - X_WO_start_.translation()).norm();
+  s.tilted_deg = angleDeg(X_WO_start_.linear(), X_WO.linear());
+  return s;
+}
+
+void AttemptTracer::afterStep(const wire::GripperCommand* gripper,
+                              const wire::MotionResult& result) {
+  if (target_.empty()) return;
+  Step s = observe();
+  s.gripper = gripper != nullptr;
+  s.status = statusName(result.status);
+  s.on = restingOn(world_, target_);
+  if (gripper) {
+    const bool closing = gripper->width_m < wire::kGripperStroke_m / 2;
+    closed_ = closing && s.pads_left + s.pads_right > 0;
+    if (closed_) X_TcpO_closed_ = s.X_TcpO;
+  }
+  steps_.push_back(std::move(s));
+}
+
+void AttemptTracer::watch() {
+  if (!closed_ || left_t_s_ || target_.empty()) return;
+  const Step s = observe();
+  const double slid = (s.X_TcpO.translation() - X_TcpO_closed_.translation()).norm();
+  if ((s.pads_left + s.pads_right == 0 && slid > 0.005) || slid > 0.03) {
+    left_t_s_ = s.t_s;
+    left_step_ = static_cast<int>(steps_.size());
+  }
+}
+
+std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
+  auto stepName = [&](int i) -> std::string {
+    if (i >= 0 && i < static_cast<int>(record.steps_run.size()))
+      return motion::name(record.steps_run[i]);
+    return "step " + std::to_string(i);
+  };
+  const twin::SceneObject& object = world_.scene().object(target_);
+  json j;
+  j["start_on"] = start_on_;
+  j["laser"] = {{"detected", record.laser_V.has_value()}};
+  if (record.laser_V)
+    j["laser"]["to_target_m"] =
+        mm(distanceToBox(X_WV_start_ * *record.laser_V, X_WO_start_, object.spec.size_m));
+  j["points"] = {{"cloud", record.cloud_points}, {"segment", record.segment_points}};
+  std::vector<int> by_score(10, 0);
+  float best = 0;
+  for (float score : record.candidate_scores) {
+    ++by_score[std::clamp(static_cast<int>(score * 10), 0, 9)];
+    best = std::max(best, score);
+  }
+  j["grasps"] = {{"candidates", record.grasps},
+                 {"by_score_decile", by_score},
+                 {"best_score", std::round(1e4 * best) / 1e4},
+                 {"reachable", record.reachable}};
+  j["filter_rejections"] = countByReason(record.filtered_out);
+  j["plan_rejections"] = countByReason(record.rejected);
+  if (grasp_checks_ >= 0)
+    j["grasp_checks"] = {{"checked", grasp_checks_},
+                         {"held_rank", grasp_check_held_},
+                         {"why_not", grasp_check_why_}};
+  if (record.selected) {
+    const grasping::Grasp& g = *record.selected;
+    const Eigen::Isometry3d X_OV = (X_WV_start_.inverse() * X_WO_start_).inverse();
+    j["selected"] = {
+        {"score", std::round(1e4 * g.score) / 1e4},
+        {"width_m", mm(g.width_m)},
+        {"p_O", vec(X_OV * g.position())},
+        {"approach_O", vec(X_OV.linear() * g.approach())},
+        {"closing_O", vec(X_OV.linear() * g.closing())},
+        {"on_target", graspOnTarget(g, X_WV_start_.inverse() * X_WO_start_, object.spec.size_m)}};
+  }
+  json steps = json::array();
+  for (std::size_t i = 0; i < steps_.size(); ++i) {
+    const Step& s = steps_[i];
+    steps.push_back({{"step", stepName(static_cast<int>(i))},
+                     {"kind", s.gripper ? "gripper" : "arm"},
+                     {"status", s.status},
+                     {"t_s", s.t_s},
+                     {"grip_width_m", mm(s.grip_width_m) + 0.0},
+                     {"pads", {s.pads_left, s.pads_right}},
+                     {"p_tcp_O", vec(s.X_TcpO.translation())},
+                     {"moved_m", mm(s.moved_m)},
+                     {"tilted_deg", s.tilted_deg},
+                     {"on", s.on}});
+  }
+  j["steps"] = steps;
+  if (left_t_s_)
+    j["left_hand"] = {{"t_s", *left_t_s_}, {"step", stepName(left_step_)}};
+  else
+    j["left_hand"] = nullptr;
+  j["end_on"] = restingOn(world_, target_);
+  return j.dump();
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,75 @@
+#pragma once
+// --trace (private to src/experiment): what happened in one attempt, stage by stage and step by
+// step, from the stack's record and the twin's ground truth: the inputs' sizes and each stage's
+// statistics, and after every arm and gripper step where the target was in the hand, how wide the
+// grip was and which pads touched it; when and during which step it left the hand; the selected
+// grasp in the object's frame. Reading only: an attempt is the same with and without it.
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/types.hpp"
+#include "scooter/workflow/pick_workflow.hpp"
+
+namespace scooter::experiment {
+
+/// What the target rests on (ground truth): a scene surface's name when its lowest corner is
+/// within 3 cm of the surface's top and its centre over it, else "floor", "scooter" (the basket,
+/// the chassis), "hand", or the first thing it touches ("" for nothing: in the air).
+std::string restingOn(const twin::World& world, const std::string& object);
+
+class AttemptTracer {
+ public:
+  explicit AttemptTracer(twin::World& world) : world_(world) {}
+
+  /// Starts an attempt at `target` (before the user aims).
+  void begin(const std::string& target);
+  /// After each step the robot ran: an arm step (gripper null) or a gripper command.
+  void afterStep(const wire::GripperCommand* gripper, const wire::MotionResult& result);
+  /// Before each gripper command: an opening one ends the hold (what falls then is released).
+  void beforeGripper(const wire::GripperCommand& command) {
+    if (command.width_m >= wire::kGripperStroke_m / 2) closed_ = false;
+  }
+  /// While the world steps: notes when the target leaves the closed hand.
+  void watch();
+  /// The grasp oracle's physics checks, for the trace (how many were tried, which held).
+  void noteGraspChecks(int checked, int held_rank, std::vector<std::string> why_not) {
+    grasp_checks_ = checked;
+    grasp_check_held_ = held_rank;
+    grasp_check_why_ = std::move(why_not);
+  }
+  /// The attempt's trace: a JSON object's text. `record`: the stack's record of it.
+  std::string finish(const workflow::AttemptRecord& record) const;
+
+ private:
+  struct Step {
+    bool gripper = false;
+    std::string status;
+    double t_s = 0;                     // since the attempt began
+    double grip_width_m = 0;            // the pads' distance
+    int pads_left = 0, pads_right = 0;  // pad geoms of each finger touching the target
+    Eigen::Isometry3d X_TcpO = Eigen::Isometry3d::Identity();
+    double moved_m = 0, tilted_deg = 0;  // the target from where it stood at the start
+    std::string on;                      // what it rests on then (restingOn)
+  };
+  Step observe() const;
+
+  twin::World& world_;
+  std::string target_;
+  Eigen::Isometry3d X_WO_start_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WV_start_ = Eigen::Isometry3d::Identity();
+  std::string start_on_;
+  double t0_s_ = 0;
+  std::vector<Step> steps_;
+  bool closed_ = false;  // the hand closed on something and has not opened since
+  Eigen::Isometry3d X_TcpO_closed_ = Eigen::Isometry3d::Identity();
+  std::optional<double> left_t_s_;
+  int left_step_ = -1;  // the index of the step running when it left
+  int grasp_checks_ = -1, grasp_check_held_ = -1;
+  std::vector<std::string> grasp_check_why_;  // each check that did not hold: why
+};
+
+}  // namespace scooter::experiment
