@@ -52,6 +52,7 @@ scooter_test(failure_types_test SOURCES experiment/failure_types_test.cpp LIBS e
 scooter_test(report_test SOURCES experiment/report_test.cpp experiment/attempt_line_test.cpp LIBS experiment
              LABELS quick)
 scooter_test(protocol_test SOURCES experiment/protocol_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
+scooter_test(trace_test SOURCES experiment/trace_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)
 target_compile_definitions(cli_test PRIVATE SCOOTER_TWIN_BIN="$<TARGET_FILE:scooter-twin>")
 add_dependencies(cli_test scooter-twin)

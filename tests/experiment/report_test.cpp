@@ -1,5 +1,7 @@
 #include "scooter/experiment/report.hpp"
 
+#include "scooter/experiment/causes.hpp"
+#include "scooter/experiment/ladder.hpp"
 #include "scooter/experiment/regression.hpp"
 
 #include <gmock/gmock.h>
@@ -155,6 +157,83 @@ TEST(Report, UnreadableResultsNameTheFileAndLine) {
                   testing::HasSubstr("attempts.jsonl:2: not a JSON line")));
   EXPECT_THAT([&] { writeReport(std::filesystem::path(testing::TempDir()) / "nothing_here"); },
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("cannot read")));
+}
+
+// Failure causes from trace lines (issue 23): each rule on a line made for it.
+TEST(Causes, EachFailureGetsItsCauseFromTheTrace) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "causes";
+  std::filesystem::create_directories(dir);
+  std::vector<AttemptLine> attempts;
+  std::ofstream trace(dir / "trace.jsonl");
+  auto step = [](const char* name, std::vector<int> pads, double moved, double tilted) {
+    return "{\"step\":\"" + std::string(name) + "\",\"pads\":[" + std::to_string(pads[0]) + "," +
+           std::to_string(pads[1]) + "],\"moved_m\":" + std::to_string(moved) +
+           ",\"tilted_deg\":" + std::to_string(tilted) + "}";
+  };
+  auto add = [&](int n, const char* failure, const std::string& on, const std::string& steps,
+                 const std::string& left) {
+    AttemptLine a = attemptOf("isolation", n, failure != std::string("wrong_object"), false);
+    a.failure = failure;
+    attempts.push_back(a);
+    trace << "{\"trial\":0,\"attempt\":" << n << ",\"start_on\":\"" << on
+          << "\",\"points\":{\"cloud\":9,\"segment\":9},\"grasps\":{\"candidates\":3,"
+          << "\"reachable\":0},\"filter_rejections\":{\"no IK\":2,\"collision at the "
+          << "grasp: wrist_1_link / octree\":1},\"plan_rejections\":{},\"steps\":[" << steps
+          << "],\"left_hand\":" << left << ",\"end_on\":\"floor\"}\n";
+  };
+  const std::string reach = step("reach", {0, 0}, 0, 0), approach = step("approach", {0, 0}, 0, 0);
+  add(0, "execute", "table46", reach + "," + approach + "," + step("close", {2, 2}, 0, 0),
+      "{\"step\":\"carry\",\"t_s\":3}");
+  add(1, "execute", "table46", step("reach", {0, 0}, 0.1, 80) + "," + step("close", {0, 0}, 0, 0),
+      "null");
+  add(2, "execute", "table46", reach + "," + approach + "," + step("close", {0, 0}, 0, 0), "null");
+  add(3, "ik_planning", "floor", "", "null");  // the same mug, now on the floor
+  trace.close();
+  const auto rows = failureCauses(attempts, dir / "trace.jsonl");
+  auto has = [&](const std::string& failure, const std::string& cause) {
+    for (const auto& r : rows)
+      if (r.failure == failure && r.cause == cause) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("execute", "lost during the carry"));
+  EXPECT_TRUE(has("execute", "pushed over during the reach"));
+  EXPECT_TRUE(has("execute", "closed on nothing"));
+  EXPECT_TRUE(has("ik_planning", "retry at an object no longer on its surface (on floor)"))
+      << causeTable(rows);
+  std::ofstream(dir / "trace.jsonl", std::ios::app) << "not json\n";
+  EXPECT_THAT([&] { failureCauses(attempts, dir / "trace.jsonl"); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("trace.jsonl:5")));
+}
+
+TEST(Ladder, RungsMustShareTheProtocolAndSeedAndAddOracles) {
+  auto run = [](const std::string& name, const char* protocol, std::uint64_t seed,
+                const std::string& oracle, int grasped) {
+    const auto dir = std::filesystem::path(testing::TempDir()) / name;
+    std::filesystem::create_directories(dir);
+    std::ofstream out(dir / "attempts.jsonl");
+    for (int i = 0; i < 10; ++i) {
+      AttemptLine a = attemptOf(protocol, i, true, i < grasped);
+      a.seed = seed;
+      if (!oracle.empty()) a.oracle = oracle;
+      out << formatLine(a) << '\n';
+    }
+    return dir;
+  };
+  const auto stack = run("ladder_0", "isolation", 1, "", 5);
+  const auto laser = run("ladder_1", "isolation", 1, "laser", 7);
+  const std::string md = ladderTable({stack, laser});
+  EXPECT_THAT(md, testing::HasSubstr("| 1 | laser | 10 |"));
+  EXPECT_THAT(md, testing::HasSubstr("| +20.0 |"));
+  EXPECT_THAT(
+      [&] {
+        ladderTable({stack, run("ladder_s", "isolation", 2, "laser", 7)});
+      },
+      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("seed 2")));
+  EXPECT_THAT(
+      [&] {
+        ladderTable({laser, run("ladder_g", "isolation", 1, "grasps", 7)});
+      },
+      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("does not include")));
 }
 
 }  // namespace

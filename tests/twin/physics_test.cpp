@@ -204,3 +204,72 @@ TEST(Physics, AFallingObjectWakesTheOneItLandsOnAndStopsOnIt) {
 
 }  // namespace
 }  // namespace scooter::twin
+
+namespace scooter::twin {
+namespace {
+
+// The grasp oracle's scratch world: a copy of a world's state steps exactly as the world does.
+TEST(Physics, ACopyOfAWorldStepsAsTheWorldDoes) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene =
+      SceneModel::load(isolation(), {catalogue.get("soda_can"), catalogue.get("tea_box")});
+  const Surface& table = scene->surface("table46");
+  World world(scene), copy(scene);
+  world.placeOnSurface("soda_can", table, 0.05, 0.10);
+  world.placeOnSurface("tea_box", table, -0.15, 0.05, 0.4);
+  ASSERT_TRUE(world.stepFor(1.0));  // both asleep by now
+  copy.copyStateFrom(world);
+  const wire::ArmVector q0 = world.armPositions(), q1 = q0 + wire::ArmVector::Constant(0.1);
+  for (World* w : {&world, &copy}) {
+    w->executeTrajectory(testing_ik::line(q0, q1, 1.0));
+    ASSERT_TRUE(w->stepFor(0.5));
+  }
+  EXPECT_EQ(copy.time_s(), world.time_s());
+  EXPECT_EQ(copy.armPositions(), world.armPositions());
+  for (const char* object : {"soda_can", "tea_box"}) {
+    EXPECT_EQ(copy.objectPose(object).matrix(), world.objectPose(object).matrix()) << object;
+    EXPECT_EQ(copy.asleep(object), world.asleep(object)) << object;
+  }
+  World other(SceneModel::load(isolation(), {catalogue.get("soda_can")}));
+  EXPECT_THROW(other.copyStateFrom(world), std::invalid_argument);
+}
+
+// The execution oracle: an object fixed to the hand moves with it, where it was in the hand,
+// until freed; a scene loaded without hand welds has none.
+TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(isolation(), {catalogue.get("soda_can")}, true);
+  World world(scene);
+  world.placeOnSurface("soda_can", scene->surface("table46"), 0.05, 0.10);
+  ASSERT_TRUE(world.stepFor(0.5));
+  ASSERT_TRUE(world.fixToHand("soda_can"));
+  EXPECT_EQ(world.fixedToHand(), "soda_can");
+  const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("soda_can");
+  const double z0 = world.objectPose("soda_can").translation().z();
+  const double tcp_z0 = world.X_WTcp().translation().z();
+  const wire::ArmVector q_start = world.armPositions();
+  wire::ArmVector q1 = q_start;
+  q1[2] -= 0.4;  // the elbow opens: the hand goes up
+  q1[0] += 0.3;  // and the arm turns
+  ASSERT_EQ(world.executeTrajectory(testing_ik::line(world.armPositions(), q1, 1.5)).status,
+            wire::MotionStatus::kSucceeded);
+  const double tcp_rise = world.X_WTcp().translation().z() - tcp_z0;
+  ASSERT_GT(tcp_rise, 0.05);
+  const Eigen::Isometry3d X_TcpO_after = world.X_WTcp().inverse() * world.objectPose("soda_can");
+  EXPECT_LT((X_TcpO_after.translation() - X_TcpO.translation()).norm(), 0.002);
+  // Rigidly with the hand (the can is half a metre from the tcp here: the hand's turn swings it).
+  EXPECT_GT(std::abs(world.objectPose("soda_can").translation().z() - z0), 0.05);
+  world.freeFromHand();
+  EXPECT_EQ(world.fixedToHand(), "");
+  const Eigen::Vector3d p_left = world.objectPose("soda_can").translation();
+  world.executeTrajectory(testing_ik::line(world.armPositions(), q_start, 1.5));
+  // The hand went back; the can, free, did not go with it (it lies where it was let go, or fell).
+  const Eigen::Isometry3d X_TcpO_freed = world.X_WTcp().inverse() * world.objectPose("soda_can");
+  EXPECT_GT((X_TcpO_freed.translation() - X_TcpO.translation()).norm(), 0.05);
+  EXPECT_LT(world.objectPose("soda_can").translation().z(), p_left.z() + 0.01);
+  World plain(SceneModel::load(isolation(), {catalogue.get("soda_can")}));
+  EXPECT_FALSE(plain.fixToHand("soda_can"));
+}
+
+}  // namespace
+}  // namespace scooter::twin
