@@ -70,15 +70,18 @@ std::string restingOn(const twin::World& world, const std::string& object) {
       return s.name;
   }
   const std::vector<std::string> contacts = world.objectContacts(object);
-  auto touches = [&](const char* prefix) {
+  if (lowest < 0.03) return "floor";  // the floor is z = 0 (a sleeping object touches nothing)
+  // Geoms by name, or "geom <id> of <body>" for unnamed ones (twin::World::geomName).
+  auto touches = [&](const char* part) {
     return std::any_of(contacts.begin(), contacts.end(),
-                       [&](const std::string& g) { return g.rfind(prefix, 0) == 0; });
+                       [&](const std::string& g) { return g.find(part) != std::string::npos; });
   };
-  if (touches("pad_") || touches("finger")) return "hand";
+  if (touches("pad_") || touches("finger") || touches("gripper")) return "hand";
   if (touches("floor")) return "floor";
-  if (touches("basket") || touches("chassis") || touches("seat") || touches("arm_pedestal"))
+  if (touches("basket") || touches("chassis") || touches("seat") || touches("arm_pedestal") ||
+      touches("tiller") || touches("handlebar") || touches("post_") || touches("crossbar"))
     return "scooter";
-  return contacts.empty() ? "" : contacts.front();
+  return contacts.empty() ? "nothing (in the air, or asleep off every surface)" : contacts.front();
 }
 
 void AttemptTracer::begin(const std::string& target) {

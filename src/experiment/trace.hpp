@@ -17,8 +17,8 @@
 namespace scooter::experiment {
 
 /// What the target rests on (ground truth): a scene surface's name when its lowest corner is
-/// within 3 cm of the surface's top and its centre over it, else "floor", "scooter" (the basket,
-/// the chassis), "hand", or the first thing it touches ("" for nothing: in the air).
+/// within 3 cm of the surface's top and its centre over it, else "hand", "floor", "scooter" (the
+/// basket, the chassis, the posts), or the first thing it touches, or "nothing (...)".
 std::string restingOn(const twin::World& world, const std::string& object);
 
 class AttemptTracer {

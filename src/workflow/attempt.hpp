@@ -3,6 +3,7 @@
 // "home" key (place_and_home.cpp): its record, the monitor, the stage clocks, the laser dialogue
 // and execution, and the pick's stages. Private to src/workflow.
 
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -183,7 +184,7 @@ class PickWorkflow::Attempt {
     const Clock c = start();
     Target target;
     target.segment = flow_.perception_.segmenter().compute(capture.cloud, *rec.laser_V);
-    if (flow_.oracles_.segment) target.segment.indices = flow_.oracles_.segment(capture.cloud);
+    if (flow_.oracles_.segment) target.segment.indices = oracleSegment(capture, target.segment);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
     if (flow_.params_.keep_artifacts)
@@ -301,6 +302,22 @@ class PickWorkflow::Attempt {
   }
 
  private:
+  /// The segment oracle's points of the target, off the planes the segmenter removed: the oracle
+  /// decides which points are the target's, the plane removal stays the stack's (what comes
+  /// after takes a segment that stops a plane's inlier distance above its support).
+  std::vector<int> oracleSegment(const Capture& capture, const perception::Segment& own) const {
+    const double band = flow_.perception_.segmenter().params().plane_distance_m;
+    std::vector<int> out;
+    for (int i : flow_.oracles_.segment(capture.cloud)) {
+      const Eigen::Vector3d p = capture.cloud.points_V[static_cast<std::size_t>(i)].cast<double>();
+      bool on_plane = false;
+      for (const auto& plane : own.planes)
+        on_plane = on_plane || std::abs(plane.normal.dot(p) + plane.d) <= band;
+      if (!on_plane) out.push_back(i);
+    }
+    return out;
+  }
+
   /// The toggle over `clusters` on the monitor until the user confirms one (its index) or gives
   /// up (nothing); records the selection stage, whose compute time is the clustering's (the
   /// user's own time is not the stack's).

@@ -13,6 +13,7 @@
 #include "scooter/experiment/protocol.hpp"
 #include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
+#include "scooter/wire/paths.hpp"
 
 namespace scooter::experiment {
 namespace {
@@ -76,8 +77,9 @@ TEST_F(TraceAndOracles, TheTraceChangesNoAttemptAndFollowsEachStep) {
   for (std::size_t i = 0; i < traces.size(); ++i) {
     EXPECT_EQ(traces[i]["attempt"], attempts[i]["attempt"]);
     EXPECT_EQ(traces[i]["target"], attempts[i]["target"]);
-    if (attempts[i]["retry"] == 0)
+    if (attempts[i]["retry"] == 0) {
       EXPECT_EQ(traces[i]["start_on"], "table46") << "every object stands on the table at first";
+    }
     if (attempts[i]["stages"].contains("execute")) {
       ++executed;
       const json& steps = traces[i]["steps"];
@@ -92,6 +94,24 @@ TEST_F(TraceAndOracles, TheTraceChangesNoAttemptAndFollowsEachStep) {
   const auto causes = failureCauses(readRun(*stack_), *stack_ / "trace.jsonl");
   EXPECT_GE(count(causes, "lost during the carry"), 1);
   EXPECT_THAT(writeReport(*stack_), HasSubstr("## Failure causes (from trace.jsonl)"));
+}
+
+// The stack's path with the oracle and trace code built in and unused: trial 0 of the committed
+// 8.1 reference (results/isolation, made before that code existed, and re-made only by an
+// intended change of outcomes) attempt by attempt, every field but the wall clock.
+TEST_F(TraceAndOracles, UnusedTheOraclesLeaveTheReferenceAsItWas) {
+  std::vector<json> reference;
+  for (json& j : repeatable(wire::projectRoot() / "results" / "isolation" / "attempts.jsonl"))
+    if (j["trial"] == 0) reference.push_back(std::move(j));
+  const std::vector<json> now = repeatable(*stack_ / "attempts.jsonl");
+  ASSERT_EQ(now.size(), reference.size());
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    json line = now[i];
+    line.erase("trial_done");
+    json ref = reference[i];
+    ref.erase("trial_done");  // the reference's trial 0 ends where this one-trial run ends
+    EXPECT_EQ(line, ref) << "attempt " << i;
+  }
 }
 
 TEST_F(TraceAndOracles, TheLaserOracleGivesThePointAimedAt) {

@@ -49,6 +49,7 @@ class Segmenter {
   /// Removes planes, then segments around laser_V. An empty cloud or a non-finite laser point
   /// gives an empty segment (never an exception).
   Segment compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V) const;
+  const SegmenterParams& params() const { return params_; }
   /// Step 3 alone: keep[i] is false for points on removed planes.
   std::vector<bool> removePlanes(const PointCloud& cloud, std::vector<Plane>* planes) const;
 
