@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "scooter/experiment/causes.hpp"
 #include "scooter/experiment/report.hpp"
 #include "scooter/experiment/statistics.hpp"
 
@@ -33,6 +35,7 @@ std::string ladderTable(const std::vector<std::filesystem::path>& runs) {
   std::uint64_t seed = 0;
   double previous_end = -1;
   std::string md;
+  std::map<std::pair<std::string, std::string>, std::vector<int>> causes;  // per rung
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const std::vector<AttemptLine> attempts = readRun(runs[r]);
     const AttemptLine& first = attempts.front();
@@ -77,6 +80,32 @@ std::string ladderTable(const std::vector<std::filesystem::path>& runs) {
           percent(rate.grasp) + " | " + percent(end) + " | " + gain + " |\n";
     previous_end = end.value();
     previous_oracle = oracle;
+    if (std::filesystem::exists(runs[r] / "trace.jsonl")) {
+      for (const auto& row : failureCauses(attempts, runs[r] / "trace.jsonl")) {
+        auto& counts = causes[{row.failure, row.cause}];
+        counts.resize(runs.size(), 0);
+        counts[r] = row.count;
+      }
+    }
+  }
+  if (causes.empty()) return md;
+  // The failures by cause at each rung (from the rungs' traces), most frequent overall first.
+  std::vector<std::pair<int, std::pair<std::string, std::string>>> order;
+  for (const auto& [key, counts] : causes) {
+    int total = 0;
+    for (int n : counts) total += n;
+    order.push_back({-total, key});
+  }
+  std::sort(order.begin(), order.end());
+  md += "\nFailures by cause at each rung (from the rungs' trace.jsonl):\n\n| Failure | Cause |";
+  for (std::size_t r = 0; r < runs.size(); ++r) md += " " + std::to_string(r) + " |";
+  md += "\n|---|---|";
+  for (std::size_t r = 0; r < runs.size(); ++r) md += "---:|";
+  md += "\n";
+  for (const auto& [total, key] : order) {
+    md += "| " + key.first + " | " + key.second + " |";
+    for (int n : causes[key]) md += " " + std::to_string(n) + " |";
+    md += "\n";
   }
   return md;
 }

@@ -6,7 +6,8 @@
 //
 //   laser      the point the user aimed at, in place of the detected laser spot
 //   segment    the fused cloud's points that lie on the target (each point projected into the
-//              sensor that saw it, and that pixel's object id)
+//              sensor that saw it: the target's object id within a pixel there, and the point
+//              within 1 cm of the target's box)
 //   grasps     the ranked reachable grasps re-ranked by a physics check of each, best first, in a
 //              copy of the world (checkGrasp): the first that holds goes first
 //   execution  the target fixed to the hand once the fingers close touching it (a weld), until
@@ -33,9 +34,10 @@ struct OracleSet {
   bool any() const { return laser || segment || grasps || execution; }
 };
 
-/// The segment oracle: the indices of `fused`'s points on `target`, each point projected into
-/// the sensor that saw it (its calibration in the cloud) and looked up in that sensor's object-id
-/// image rendered now.
+/// The segment oracle: the indices of `fused`'s points on `target`: each point projected into
+/// the sensor that saw it (its calibration in the cloud), the target's id within a pixel of there
+/// in that sensor's object-id image rendered now, and the point within 1 cm of the target's box
+/// (a voxel centroid on the rim projects beside the silhouette as often as into it).
 std::vector<int> targetPoints(const twin::World& world, twin::Renderer& renderer,
                               const twin::SensorRig& rig, const perception::PointCloud& fused,
                               const std::string& target);
