@@ -53,6 +53,7 @@ scooter_test(report_test SOURCES experiment/report_test.cpp experiment/attempt_l
              LABELS quick)
 scooter_test(protocol_test SOURCES experiment/protocol_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(trace_test SOURCES experiment/trace_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
+scooter_test(shard_test SOURCES experiment/shard_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)
 target_compile_definitions(cli_test PRIVATE SCOOTER_TWIN_BIN="$<TARGET_FILE:scooter-twin>")
 add_dependencies(cli_test scooter-twin)

@@ -21,6 +21,7 @@
 #include "scooter/experiment/protocol.hpp"
 #include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
+#include "scooter/experiment/run_manifest.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/grasping/grasp_io.hpp"
 #include "scooter/perception/segmenter.hpp"
@@ -259,7 +260,7 @@ int runPreviewCommand(PreviewOptions options) {
 
 }  // namespace
 
-void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
+void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string& shard) {
   CLI::App* run = app.add_subcommand(
       "run",
       "Run one of the paper's protocols in the twin, seeded, writing one JSON line per attempt to\n"
@@ -299,6 +300,9 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
   run->add_flag("!--no-sleep", o.sleeping,
                 "Simulate every object all the time (by default objects at rest, away from the "
                 "robot, sleep: README)");
+  run->add_option("--shard", shard,
+                  "K/N: only the trials whose index % N == K, into their own folder (default "
+                  "results/PROTOCOL/shard-K-of-N); `merge` joins the shards");
   run->add_flag("--trace", o.trace,
                 "Also write OUT/trace.jsonl: per attempt, each stage's statistics and, after each "
                 "arm and gripper step, where the target was in the hand (README)");
@@ -309,6 +313,23 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o) {
   run->add_option(
       "--grasp-command", o.grasp_command,
       "The external detector: a command with {full}, {segment} (PCD in) and {out} (JSON)");
+}
+
+/// --shard K/N into the options; throws CLI::ValidationError naming the flag.
+void parseShard(const std::string& text, scooter::experiment::ProtocolOptions& o) {
+  if (text.empty()) return;
+  std::size_t used_k = 0, used_n = 0;
+  const std::size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    o.shard = std::stoi(text.substr(0, slash), &used_k);
+    o.shards = std::stoi(text.substr(slash + 1), &used_n);
+  } catch (const std::exception&) {
+    used_k = 0;
+  }
+  if (used_k == 0 || used_k != slash || used_n != text.size() - slash - 1 || o.shards < 1 ||
+      o.shard < 0 || o.shard >= o.shards)
+    throw CLI::ValidationError("--shard", "expected K/N with 0 <= K < N, got '" + text + "'");
 }
 
 int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
@@ -324,8 +345,8 @@ int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
 }
 
 struct ReportCommand {
-  std::filesystem::path dir, base, now;
-  std::vector<std::filesystem::path> ladder;
+  std::filesystem::path dir, base, now, merge_out;
+  std::vector<std::filesystem::path> ladder, shards;
 };
 
 void addReport(CLI::App& app, ReportCommand& c) {
@@ -344,6 +365,15 @@ void addReport(CLI::App& app, ReportCommand& c) {
       ->required()
       ->check(CLI::ExistingDirectory);
   regress->add_option("new", c.now, "New results directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  CLI::App* merge = app.add_subcommand(
+      "merge",
+      "Join the folders of a sharded run (run ... --shard K/N) into OUT: the attempts.jsonl\n"
+      "the unsharded run writes. Refuses shards that overlap, miss trials, or differ in\n"
+      "protocol, seed, trial count, parameter file, scene, options or build.");
+  merge->add_option("out", c.merge_out, "The merged run's folder")->required();
+  merge->add_option("dirs", c.shards, "The shards' folders")
       ->required()
       ->check(CLI::ExistingDirectory);
   CLI::App* ladder = app.add_subcommand(
@@ -375,7 +405,8 @@ int main(int argc, char** argv) {
   DetectCommand detect;
   addDetect(app, detect);
   scooter::experiment::ProtocolOptions protocol;
-  addRun(app, protocol);
+  std::string shard;
+  addRun(app, protocol, shard);
   ReportCommand report;
   addReport(app, report);
 
@@ -392,9 +423,18 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("perceive")) return runPerceiveCommand(perceive);
     if (app.got_subcommand("detect-grasps")) return runDetectCommand(detect);
-    if (app.got_subcommand("run")) return runProtocolCommand(protocol);
+    if (app.got_subcommand("run")) {
+      parseShard(shard, protocol);
+      return runProtocolCommand(protocol);
+    }
     if (app.got_subcommand("report")) {
       std::printf("%s", scooter::experiment::writeReport(report.dir).c_str());
+      return 0;
+    }
+    if (app.got_subcommand("merge")) {
+      const int n = scooter::experiment::mergeShards(report.merge_out, report.shards);
+      std::printf("%d attempts from %zu shards: %s\n", n, report.shards.size(),
+                  (report.merge_out / "attempts.jsonl").c_str());
       return 0;
     }
     if (app.got_subcommand("ladder")) {

@@ -56,8 +56,10 @@ std::string ladderTable(const std::vector<std::filesystem::path>& runs) {
                                std::to_string(first.seed) + "; the ladder's first rung is " +
                                protocol + " with seed " + std::to_string(seed));
     } else if (!contains(words(oracle), words(previous_oracle))) {
-      throw std::runtime_error(runs[r].string() + ": --oracle '" + oracle +
-                               "' does not include the rung before's '" + previous_oracle + "'");
+      throw std::runtime_error(
+          runs[r].string() + ": " + (oracle.empty() ? "no --oracle" : "--oracle " + oracle) +
+          "; a rung's oracles must include the rung before's (" + previous_oracle +
+          "): the stack's run first, then one stage more per rung");
     }
     const bool tasks = protocol == "insitu" || protocol == "pnp";
     std::vector<AttemptLine> picks;

@@ -1,4 +1,5 @@
 #include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/run_manifest.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -107,7 +108,16 @@ ProtocolOptions validated(ProtocolOptions options) {
     throw std::invalid_argument("objects per trial must be in 1 .. 30");
   if (options.attempts_per_object < 1)
     throw std::invalid_argument("attempts per object must be >= 1");
-  if (options.out.empty()) options.out = std::filesystem::path("results") / options.protocol;
+  if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
+    throw std::invalid_argument("--shard K/N needs 0 <= K < N (got " +
+                                std::to_string(options.shard) + "/" +
+                                std::to_string(options.shards) + ")");
+  if (options.out.empty()) {
+    options.out = std::filesystem::path("results") / options.protocol;
+    if (options.shards > 1)
+      options.out /=
+          "shard-" + std::to_string(options.shard) + "-of-" + std::to_string(options.shards);
+  }
   if (options.scene.empty()) {
     const char* scene = protocol == Protocol::kInsitu ? "kitchen_insitu.xml"
                         : protocol == Protocol::kPnp  ? "kitchen_pnp.xml"
@@ -132,6 +142,15 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   const std::filesystem::path trace_file =
       options.trace ? options.out / "trace.jsonl" : std::filesystem::path();
 
+  // What the run is (run.json): a resumed run must be the same run; shards are merged by it.
+  const RunManifest manifest = manifestOf(options);
+  const std::filesystem::path manifest_file = options.out / "run.json";
+  if (options.resume && std::filesystem::exists(manifest_file)) {
+    if (const std::string d = difference(readManifest(manifest_file), manifest); !d.empty())
+      throw std::runtime_error(manifest_file.string() + ": --resume continues only the same run (" +
+                               d + ")");
+  }
+
   // 2. What every trial reads: the catalogue, the scene, the robot's kinematics, the stack's
   // parameters.
   auto catalogue = twin::ObjectCatalogue::loadDefault();
@@ -147,9 +166,10 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
 
   // 3. The trials not finished yet, on --jobs workers, each attempt's line written as it ends.
   results.start();
+  writeManifest(manifest_file, manifest);
   if (options.trace) results.startSibling(trace_file);
   std::vector<int> pending;
-  for (int t = 0; t < options.trials; ++t)
+  for (int t = options.shard; t < options.trials; t += options.shards)
     if (!results.finished(t)) pending.push_back(t);
   const auto [attempts, tasks] = expectedWork(options, protocol, static_cast<int>(pending.size()));
   ProtocolSummary summary;

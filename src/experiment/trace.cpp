@@ -32,6 +32,13 @@ const char* statusName(wire::MotionStatus s) {
 /// Rounded as the trace writes it: to the 0.1 mm, the 0.01 degree, the microsecond.
 double mm(double v) { return std::round(1e4 * v) / 1e4; }
 json vec(const Eigen::Vector3d& v) { return {mm(v.x()), mm(v.y()), mm(v.z())}; }
+/// A rotation as its unit quaternion (w, x, y, z), to 1e-4.
+json quat(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  return {mm(q.w()), mm(q.x()), mm(q.y()), mm(q.z())};
+}
 
 double angleDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return std::round(100 * Eigen::AngleAxisd(a.transpose() * b).angle() * 180 / M_PI) / 100;
@@ -188,6 +195,7 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
                      {"grip_width_m", mm(s.grip_width_m) + 0.0},
                      {"pads", {s.pads_left, s.pads_right}},
                      {"p_tcp_O", vec(s.X_TcpO.translation())},
+                     {"q_tcp_O", quat(s.X_TcpO.linear())},
                      {"moved_m", mm(s.moved_m)},
                      {"tilted_deg", s.tilted_deg},
                      {"on", s.on}});

@@ -233,7 +233,7 @@ TEST(Ladder, RungsMustShareTheProtocolAndSeedAndAddOracles) {
       [&] {
         ladderTable({laser, run("ladder_g", "isolation", 1, "grasps", 7)});
       },
-      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("does not include")));
+      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("must include the rung before")));
 }
 
 }  // namespace

@@ -1,0 +1,220 @@
+#include "scooter/experiment/run_manifest.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "scooter/experiment/attempt_line.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+using nlohmann::json;
+
+/// FNV-1a 64 of a file's bytes, in hex ("" when it cannot be read).
+std::string contentHash(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t h = 1469598103934665603ull;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buffer[i]);
+      h *= 1099511628211ull;
+    }
+    if (!in) break;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+std::string paramsFile(const ProtocolOptions& o) {
+  return (o.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : o.params).string();
+}
+
+template <typename T>
+std::string setting(const char* name, const T& value) {
+  std::ostringstream s;
+  s << name << "=" << value;
+  return s.str();
+}
+
+}  // namespace
+
+RunManifest manifestOf(const ProtocolOptions& o) {
+  RunManifest m;
+  m.protocol = o.protocol;
+  m.seed = o.seed;
+  m.trials = o.trials;
+  m.shard = o.shard;
+  m.shards = o.shards;
+  m.oracle = o.oracle;
+  m.params_file = paramsFile(o);
+  m.params_hash = contentHash(m.params_file);
+  m.scene_file = o.scene.string();
+  m.scene_hash = contentHash(o.scene);
+  m.build = contentHash("/proc/self/exe");
+  m.settings = {setting("objects_per_trial", o.objects_per_trial),
+                setting("attempts_per_object", o.attempts_per_object),
+                setting("retries", o.attempts_per_task),
+                setting("tasks", o.tasks_per_trial),
+                setting("sunlight", o.sunlight),
+                setting("parking_sigma_m", o.parking_sigma_m),
+                setting("parking_sigma_rad", o.parking_sigma_rad),
+                setting("sleeping", o.sleeping),
+                setting("grasp_detector", o.grasp_detector),
+                setting("grasp_command", o.grasp_command)};
+  return m;
+}
+
+void writeManifest(const std::filesystem::path& file, const RunManifest& m) {
+  const json j = {{"protocol", m.protocol},
+                  {"seed", m.seed},
+                  {"trials", m.trials},
+                  {"shard", m.shard},
+                  {"shards", m.shards},
+                  {"oracle", m.oracle},
+                  {"params_file", m.params_file},
+                  {"params_hash", m.params_hash},
+                  {"scene_file", m.scene_file},
+                  {"scene_hash", m.scene_hash},
+                  {"build", m.build},
+                  {"settings", m.settings}};
+  std::ofstream(file) << j.dump(2) << '\n';
+}
+
+RunManifest readManifest(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in)
+    throw std::runtime_error(file.string() + ": cannot read (a run's run.json, written by `run`)");
+  const json j = json::parse(in, nullptr, false);
+  RunManifest m;
+  try {
+    if (!j.is_object()) throw std::invalid_argument("not a JSON object");
+    m.protocol = j.at("protocol").get<std::string>();
+    m.seed = j.at("seed").get<std::uint64_t>();
+    m.trials = j.at("trials").get<int>();
+    m.shard = j.at("shard").get<int>();
+    m.shards = j.at("shards").get<int>();
+    m.oracle = j.at("oracle").get<std::string>();
+    m.params_file = j.at("params_file").get<std::string>();
+    m.params_hash = j.at("params_hash").get<std::string>();
+    m.scene_file = j.at("scene_file").get<std::string>();
+    m.scene_hash = j.at("scene_hash").get<std::string>();
+    m.build = j.at("build").get<std::string>();
+    m.settings = j.at("settings").get<std::vector<std::string>>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": not a run manifest (" + e.what() + ")");
+  }
+  return m;
+}
+
+std::string difference(const RunManifest& a, const RunManifest& b) {
+  auto differ = [](const std::string& what, const std::string& x, const std::string& y) {
+    return x == y ? std::string() : what + " " + x + " and " + y;
+  };
+  for (const std::string& d : {differ("protocol", a.protocol, b.protocol),
+                               differ("seed", std::to_string(a.seed), std::to_string(b.seed)),
+                               differ("trials", std::to_string(a.trials), std::to_string(b.trials)),
+                               differ("shards", std::to_string(a.shards), std::to_string(b.shards)),
+                               differ("--oracle", "'" + a.oracle + "'", "'" + b.oracle + "'"),
+                               differ("parameter file", a.params_file + " (" + a.params_hash + ")",
+                                      b.params_file + " (" + b.params_hash + ")"),
+                               differ("scene", a.scene_file + " (" + a.scene_hash + ")",
+                                      b.scene_file + " (" + b.scene_hash + ")"),
+                               differ("build", a.build, b.build)})
+    if (!d.empty()) return d;
+  for (std::size_t i = 0; i < std::max(a.settings.size(), b.settings.size()); ++i) {
+    const std::string x = i < a.settings.size() ? a.settings[i] : "(none)";
+    const std::string y = i < b.settings.size() ? b.settings[i] : "(none)";
+    if (x != y) return x + " and " + y;
+  }
+  return "";
+}
+
+int mergeShards(const std::filesystem::path& out, const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) throw std::runtime_error("merge: no shard folders given");
+  if (std::filesystem::exists(out / "attempts.jsonl") &&
+      std::filesystem::file_size(out / "attempts.jsonl") > 0)
+    throw std::runtime_error((out / "attempts.jsonl").string() +
+                             " exists: merge writes a new folder");
+  const RunManifest first = readManifest(dirs.front() / "run.json");
+  std::map<int, std::filesystem::path> shard_dir;  // shard -> its folder
+  std::map<int, std::filesystem::path> trial_dir;  // trial -> the folder that holds it
+  std::vector<std::pair<std::pair<int, int>, std::string>> lines, traces;
+  bool all_traced = true;
+  for (const auto& dir : dirs) {
+    const RunManifest m = readManifest(dir / "run.json");
+    if (const std::string d = difference(first, m); !d.empty())
+      throw std::runtime_error(dir.string() + ": not a shard of the run in " +
+                               dirs.front().string() + " (" + d + ")");
+    if (const auto [it, fresh] = shard_dir.insert({m.shard, dir}); !fresh)
+      throw std::runtime_error(dir.string() + ": shard " + std::to_string(m.shard) + "/" +
+                               std::to_string(m.shards) + " again (also " + it->second.string() +
+                               ")");
+    std::set<int> done;
+    std::ifstream in(dir / "attempts.jsonl");
+    if (!in) throw std::runtime_error((dir / "attempts.jsonl").string() + ": cannot read");
+    int number = 0;
+    for (std::string text; std::getline(in, text);) {
+      ++number;
+      if (text.empty()) continue;
+      const AttemptLine line = parseLine(text, dir / "attempts.jsonl", number);
+      if (line.trial % m.shards != m.shard || line.trial >= m.trials)
+        throw std::runtime_error((dir / "attempts.jsonl").string() + ":" + std::to_string(number) +
+                                 ": trial " + std::to_string(line.trial) + " is not shard " +
+                                 std::to_string(m.shard) + "/" + std::to_string(m.shards) + "'s");
+      if (const auto [it, fresh] = trial_dir.insert({line.trial, dir}); !fresh && it->second != dir)
+        throw std::runtime_error(dir.string() + ": trial " + std::to_string(line.trial) +
+                                 " is also in " + it->second.string());
+      if (line.trial_done) done.insert(line.trial);
+      lines.push_back({{line.trial, line.attempt}, text});
+    }
+    for (int t = m.shard; t < m.trials; t += m.shards)
+      if (!done.count(t))
+        throw std::runtime_error(dir.string() + ": trial " + std::to_string(t) +
+                                 (trial_dir.count(t) ? " is not finished" : " is missing") +
+                                 " (run it again with --resume)");
+    std::ifstream trace(dir / "trace.jsonl");
+    all_traced = all_traced && static_cast<bool>(trace);
+    for (std::string text; trace && std::getline(trace, text);) {
+      const json j = json::parse(text, nullptr, false);
+      if (j.is_object() && j.contains("trial") && j.contains("attempt"))
+        traces.push_back({{j["trial"].get<int>(), j["attempt"].get<int>()}, text});
+    }
+  }
+  for (int k = 0; k < first.shards; ++k)
+    if (!shard_dir.count(k))
+      throw std::runtime_error("merge: shard " + std::to_string(k) + "/" +
+                               std::to_string(first.shards) + " of the run in " +
+                               dirs.front().string() + " is missing");
+  auto byKey = [](const auto& a, const auto& b) { return a.first < b.first; };
+  std::stable_sort(lines.begin(), lines.end(), byKey);
+  std::stable_sort(traces.begin(), traces.end(), byKey);
+  std::filesystem::create_directories(out);
+  {
+    std::ofstream file(out / "attempts.jsonl");
+    for (const auto& l : lines) file << l.second << '\n';
+    if (!file.flush())
+      throw std::runtime_error((out / "attempts.jsonl").string() + ": write failed");
+  }
+  if (all_traced) {
+    std::ofstream file(out / "trace.jsonl");
+    for (const auto& l : traces) file << l.second << '\n';
+  }
+  RunManifest whole = first;
+  whole.shard = 0;
+  whole.shards = 1;
+  writeManifest(out / "run.json", whole);
+  return static_cast<int>(lines.size());
+}
+
+}  // namespace scooter::experiment
