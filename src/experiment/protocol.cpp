@@ -143,12 +143,19 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
       options.trace ? options.out / "trace.jsonl" : std::filesystem::path();
 
   // What the run is (run.json): a resumed run must be the same run; shards are merged by it.
-  const RunManifest manifest = manifestOf(options);
+  // A run resumed by another build keeps going (a fix mid-sweep), and says so: its build is both
+  // builds' hashes, which no shard of one build matches at the merge.
+  RunManifest manifest = manifestOf(options);
   const std::filesystem::path manifest_file = options.out / "run.json";
   if (options.resume && std::filesystem::exists(manifest_file)) {
-    if (const std::string d = difference(readManifest(manifest_file), manifest); !d.empty())
+    const RunManifest before = readManifest(manifest_file);
+    RunManifest same_build = manifest;
+    same_build.build = before.build;
+    if (const std::string d = difference(before, same_build); !d.empty())
       throw std::runtime_error(manifest_file.string() + ": --resume continues only the same run (" +
                                d + ")");
+    if (before.build.find(manifest.build) == std::string::npos)
+      manifest.build = before.build + "+" + manifest.build;
   }
 
   // 2. What every trial reads: the catalogue, the scene, the robot's kinematics, the stack's
