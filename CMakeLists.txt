@@ -164,9 +164,10 @@ scooter_library(experiment
     src/experiment/pnp_layout.cpp src/experiment/trace.cpp src/experiment/oracles.cpp
     src/experiment/statistics.cpp src/experiment/paper_results.cpp src/experiment/report.cpp
     src/experiment/regression.cpp src/experiment/chart.cpp src/experiment/causes.cpp
-    src/experiment/ladder.cpp src/experiment/run_manifest.cpp
+    src/experiment/ladder.cpp src/experiment/run_manifest.cpp src/experiment/sweep.cpp
   PUBLIC wire twin perception grasping motion interface workflow
-  PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+  PRIVATE common nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
+    Threads::Threads)
 
 add_executable(scooter-twin src/app/main.cpp)
 target_compile_options(scooter-twin PRIVATE ${SCOOTER_WARNINGS})

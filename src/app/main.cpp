@@ -22,6 +22,7 @@
 #include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
 #include "scooter/experiment/run_manifest.hpp"
+#include "scooter/experiment/sweep.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/grasping/grasp_io.hpp"
 #include "scooter/perception/segmenter.hpp"
@@ -344,6 +345,73 @@ int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
   return 0;
 }
 
+struct SweepCommand {
+  std::filesystem::path file, dir;
+  int jobs = 1;
+  int index = 0;
+};
+
+void addSweep(CLI::App& app, SweepCommand& c) {
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "Protocols x seeds x parameter files (x --night, --oracle) from a YAML sweep file, in\n"
+      "shards of a few trials (README: sweeps): plan, run here, run one job (Slurm), merge,\n"
+      "report over seeds.");
+  sweep->require_subcommand(1);
+  CLI::App* plan = sweep->add_subcommand("plan", "List the sweep's jobs, one command each");
+  plan->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
+  CLI::App* run = sweep->add_subcommand(
+      "run", "Run the jobs on this machine, J at a time (finished ones skipped), then merge");
+  run->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--jobs", c.jobs, "Jobs at once (each one process, one trial at a time)")
+      ->check(CLI::Range(1, 64));
+  CLI::App* one = sweep->add_subcommand(
+      "job", "Run job INDEX of the plan (a Slurm array task: $SLURM_ARRAY_TASK_ID)");
+  one->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
+  one->add_option("index", c.index, "The job's index in the plan")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
+  CLI::App* merge = sweep->add_subcommand("merge", "Merge each run whose shards all finished");
+  merge->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
+  CLI::App* report = sweep->add_subcommand(
+      "report", "Per protocol and variant: each seed's rates and the rates pooled over seeds");
+  report->add_option("dir", c.dir, "The sweep's folder (its `out`)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+}
+
+int runSweepCommand(CLI::App& app, const SweepCommand& c) {
+  namespace ex = scooter::experiment;
+  CLI::App* sweep = app.get_subcommand("sweep");
+  auto print = [](const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  };
+  if (sweep->got_subcommand("report")) {
+    std::printf("%s", ex::sweepReport(c.dir).c_str());
+    return 0;
+  }
+  const ex::Sweep s = ex::Sweep::load(c.file);
+  if (sweep->got_subcommand("plan")) {
+    std::printf("%s", ex::planText(s).c_str());
+    return 0;
+  }
+  if (sweep->got_subcommand("job")) {
+    const auto [run, k] = ex::job(s, c.index);
+    std::filesystem::create_directories(run->shardDir(k));
+    return runProtocolCommand(run->shardOptions(k));
+  }
+  if (sweep->got_subcommand("merge")) {
+    const int merged = ex::mergeSweep(s, print);
+    std::printf("%d of %zu runs merged\n", merged, s.runs.size());
+    return merged == static_cast<int>(s.runs.size()) ? 0 : 1;
+  }
+  const int failed =
+      ex::runSweep(s, std::filesystem::read_symlink("/proc/self/exe"), c.jobs, print);
+  std::printf("%d jobs failed\n", failed);
+  return failed == 0 ? 0 : 1;
+}
+
 struct ReportCommand {
   std::filesystem::path dir, base, now, merge_out;
   std::vector<std::filesystem::path> ladder, shards;
@@ -409,6 +477,8 @@ int main(int argc, char** argv) {
   addRun(app, protocol, shard);
   ReportCommand report;
   addReport(app, report);
+  SweepCommand sweep;
+  addSweep(app, sweep);
 
   try {
     app.parse(argc, argv);
@@ -431,6 +501,7 @@ int main(int argc, char** argv) {
       std::printf("%s", scooter::experiment::writeReport(report.dir).c_str());
       return 0;
     }
+    if (app.got_subcommand("sweep")) return runSweepCommand(app, sweep);
     if (app.got_subcommand("merge")) {
       const int n = scooter::experiment::mergeShards(report.merge_out, report.shards);
       std::printf("%d attempts from %zu shards: %s\n", n, report.shards.size(),

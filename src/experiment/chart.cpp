@@ -32,7 +32,8 @@ void writeRateChart(const std::filesystem::path& png, const std::string& title,
     const int x0 = left + static_cast<int>(i) * slot + 30, x1 = x0 + slot - 60, xm = (x0 + x1) / 2;
     if (b.twin.trials > 0) {
       cv::rectangle(img, {x0, yOf(b.twin.value())}, {x1, yOf(0)}, bar, cv::FILLED);
-      const int lo = yOf(b.twin.low()), hi = yOf(b.twin.high());
+      const int lo = yOf(b.interval ? b.interval->first : b.twin.low()),
+                hi = yOf(b.interval ? b.interval->second : b.twin.high());
       cv::line(img, {xm, lo}, {xm, hi}, ink, 2);
       cv::line(img, {xm - 10, lo}, {xm + 10, lo}, ink, 2);
       cv::line(img, {xm - 10, hi}, {xm + 10, hi}, ink, 2);

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 #include <tuple>
 
 #include "scooter/experiment/report.hpp"
+#include "scooter/experiment/sweep.hpp"
 
 namespace scooter::experiment {
 namespace {
@@ -38,8 +40,71 @@ RegressionRow compare(const std::string& rate, const Rate& base, const Rate& now
 
 }  // namespace
 
+namespace {
+
+/// Each trial of each seed of a sweep group: its Detect SR, Grasp SR and Task SR counts.
+struct Pooled {
+  Rates total;
+  Rate task;
+  Clusters detect, grasp, tasks;
+  bool has_tasks = false;
+};
+Pooled pool(const std::vector<std::filesystem::path>& runs) {
+  Pooled p;
+  for (const auto& run : runs) {
+    std::map<int, std::vector<AttemptLine>> by_trial;
+    for (auto& a : readRun(run)) by_trial[a.trial].push_back(std::move(a));
+    for (const auto& [t, lines] : by_trial) {
+      const Rates r = rates(lines);
+      p.detect.push_back(r.detect);
+      p.grasp.push_back(r.grasp);
+      p.has_tasks = lines.front().task.has_value();
+      if (p.has_tasks) p.tasks.push_back(taskRate(lines));
+    }
+  }
+  auto sum = [](const Clusters& c) {
+    Rate r;
+    for (const auto& x : c) r.successes += x.successes, r.trials += x.trials;
+    return r;
+  };
+  p.total.detect = sum(p.detect);
+  p.total.grasp = sum(p.grasp);
+  p.task = sum(p.tasks);
+  return p;
+}
+
+/// Two sweeps' groups in common, each pooled over its seeds, trials as clusters.
+std::vector<RegressionRow> regressSweeps(const std::filesystem::path& base,
+                                         const std::filesystem::path& now) {
+  const auto base_runs = sweepRuns(base), now_runs = sweepRuns(now);
+  std::vector<RegressionRow> rows;
+  for (const auto& [group, runs] : base_runs) {
+    const auto it = now_runs.find(group);
+    if (it == now_runs.end()) continue;
+    const Pooled a = pool(runs), b = pool(it->second);
+    if (a.has_tasks)
+      rows.push_back(compare(group + " Task SR", a.task, b.task, &a.tasks, &b.tasks));
+    rows.push_back(
+        compare(group + " Detect SR", a.total.detect, b.total.detect, &a.detect, &b.detect));
+    rows.push_back(compare(group + " Grasp SR", a.total.grasp, b.total.grasp, &a.grasp, &b.grasp));
+  }
+  if (rows.empty())
+    throw std::runtime_error(now.string() + ": no protocol and variant in common with " +
+                             base.string());
+  return rows;
+}
+
+}  // namespace
+
 std::vector<RegressionRow> regress(const std::filesystem::path& base,
                                    const std::filesystem::path& now) {
+  if (isSweep(base) || isSweep(now)) {
+    if (!isSweep(base) || !isSweep(now))
+      throw std::runtime_error((isSweep(base) ? now : base).string() +
+                               ": not a sweep's folder, but the other is: regress compares two "
+                               "runs or two sweeps");
+    return regressSweeps(base, now);
+  }
   const auto base_attempts = readRun(base), now_attempts = readRun(now);
   const std::string& protocol = base_attempts.front().protocol;
   if (now_attempts.front().protocol != protocol)
@@ -90,8 +155,9 @@ std::string formatRegression(const std::vector<RegressionRow>& rows) {
   }
   for (const auto& r : rows)
     if (r.clustered) {
-      s += "\nDetect SR and Grasp SR: the variance over tasks (a task's attempts are chained, not "
-           "independent; cluster-robust z-test); Task SR: the two-proportion z-test.\n";
+      s += "\nCluster-robust z-test where the attempts come in chained groups (8.2's and 8.3's "
+           "Detect SR and Grasp SR over their tasks; a sweep's rates over its trials of every "
+           "seed); the two-proportion z-test elsewhere.\n";
       break;
     }
   return s;

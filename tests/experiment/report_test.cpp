@@ -107,7 +107,8 @@ TEST(Regress, ChainedAttemptsCountByTaskNotByAttempt) {
   EXPECT_GT(rows[2].p_value, 0.05);
   EXPECT_LT(rows[2].p_value, 0.08);
   EXPECT_FALSE(rows[2].dropped);
-  EXPECT_THAT(formatRegression(rows), testing::HasSubstr("the variance over tasks"));
+  EXPECT_THAT(formatRegression(rows),
+              testing::HasSubstr("Detect SR and Grasp SR over their tasks"));
   const auto iso_base = chainedResults("independent_base", "isolation", 20, 14),
              iso_now = chainedResults("independent_now", "isolation", 20, 9);
   const auto independent = regress(iso_base, iso_now);
@@ -233,7 +234,8 @@ TEST(Ladder, RungsMustShareTheProtocolAndSeedAndAddOracles) {
       [&] {
         ladderTable({laser, run("ladder_g", "isolation", 1, "grasps", 7)});
       },
-      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("must include the rung before")));
+      testing::ThrowsMessage<std::runtime_error>(
+          testing::HasSubstr("must include the rung before")));
 }
 
 }  // namespace

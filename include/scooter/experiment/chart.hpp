@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scooter/experiment/statistics.hpp"
@@ -15,6 +16,8 @@ struct ChartBar {
   std::string label;
   Rate twin;                    // a bar with its Wilson interval
   std::optional<double> paper;  // a marker at the paper's value
+  /// Another interval than the bar's Wilson one (a pooled rate's cluster-robust interval).
+  std::optional<std::pair<double, double>> interval;
 };
 
 /// Writes a bar chart (0..100%) of `bars`. Throws std::runtime_error naming the file on failure.

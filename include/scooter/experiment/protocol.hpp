@@ -55,8 +55,8 @@ struct ProtocolOptions {
   std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
   std::string grasp_command;            // template with {full}, {segment}, {out} (see README)
   std::filesystem::path params;         // the stack's parameters (empty: params/stack.yaml)
-  bool sleeping = true;  // objects at rest leave the solver (twin::World::setSleeping)
-  bool trace = false;    // OUT/trace.jsonl: a line per attempt, what each stage and step did
+  bool sleeping = true;       // objects at rest leave the solver (twin::World::setSleeping)
+  bool trace = false;         // OUT/trace.jsonl: a line per attempt, what each stage and step did
   int shard = 0, shards = 1;  // --shard K/N: only the trials with index % N == K
   /// Stage oracles: a comma list of laser, segment, grasps, execution (oracles.hpp); the stages
   /// named answer from the twin's ground truth. Empty: the stack alone.

@@ -1,0 +1,82 @@
+#pragma once
+// Sweeps (issue 24): protocols x seeds x parameter files (x --night, --oracle) as one YAML file,
+// cut into shards of a few trials each: the jobs a cluster (scripts/slurm-sweep) or this machine
+// (`sweep run`) runs, merged per run (`merge`), reported over seeds (`sweep report`).
+//
+//   out: results/sweeps/isolation_ab   # the sweep's folder (relative paths: to the project root)
+//   protocols:                         # each with its trials (default the protocol's) and, for
+//     isolation: {trials: 15}          #   insitu and pnp, tasks per trial (default all)
+//   seeds: [1, 2]
+//   params:                            # a name for each parameter file (relative paths: to the
+//     stack: ../params/stack.yaml      #   sweep file's folder)
+//     min_score_020: min_score_020.yaml
+//   trials_per_shard: 5                # a job runs this many trials (default 5)
+//   night: [false]                     # optional: insitu's --night, both: [false, true]
+//   oracle: [""]                       # optional: run --oracle lists ("" the stack alone)
+//
+// Folders: OUT/<protocol>/<params name>[-night][-oracle-<list>]/seed-<S>/ holds a run's merged
+// attempts; its shards run in shard-<K>-of-<N>/ inside it.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scooter/experiment/protocol.hpp"
+
+namespace scooter::experiment {
+
+/// One run of the sweep: a protocol, a parameter file, a seed (and --night, --oracle).
+struct SweepRun {
+  std::string protocol, params_name, oracle;
+  std::filesystem::path params;
+  std::uint64_t seed = 1;
+  bool night = false;
+  int trials = 0, tasks = 0, shards = 1;
+  std::filesystem::path dir;    // the merged run's folder
+  std::string variant() const;  // "<params name>[-night][-oracle-<list>]"
+  std::filesystem::path shardDir(int k) const;
+  /// The `scooter-twin` arguments of shard k.
+  std::vector<std::string> shardArguments(int k) const;
+  ProtocolOptions shardOptions(int k) const;
+};
+
+struct Sweep {
+  std::filesystem::path file, out;
+  std::vector<SweepRun> runs;
+  /// Reads and checks a sweep file; errors name the file, the line and what was expected.
+  static Sweep load(const std::filesystem::path& file);
+  int jobCount() const;
+};
+
+/// `sweep plan`: one line per job (its index, run, shard and command), then the totals.
+std::string planText(const Sweep& sweep);
+/// The job with this index (in plan order): its run and shard. Throws std::out_of_range.
+std::pair<const SweepRun*, int> job(const Sweep& sweep, int index);
+
+/// `sweep run`: the jobs on this machine, `jobs` at a time, each a `scooter-twin run` process
+/// (`exe`) with its output in its shard folder's run.log; a shard already finished is skipped, a
+/// killed one resumed; then `mergeSweep`. Returns the number of jobs that failed (each named on
+/// `progress` with its log).
+int runSweep(const Sweep& sweep, const std::filesystem::path& exe, int jobs,
+             const std::function<void(const std::string&)>& progress);
+/// Merges each run whose shards all finished (and is not merged yet); returns how many runs are
+/// merged now, naming on `progress` each that is not.
+int mergeSweep(const Sweep& sweep, const std::function<void(const std::string&)>& progress);
+
+/// The merged runs under a sweep's folder, by group ("<protocol>/<variant>"), seeds in order.
+std::map<std::string, std::vector<std::filesystem::path>> sweepRuns(
+    const std::filesystem::path& dir);
+/// Whether DIR is a sweep's folder (merged runs below it, no attempts.jsonl of its own).
+bool isSweep(const std::filesystem::path& dir);
+
+/// `sweep report DIR`: per protocol and variant, each seed's Detect SR, Grasp SR (and Task SR)
+/// with Wilson intervals, and the rates pooled over seeds with a cluster-robust interval (each
+/// trial of each seed a cluster: a trial's attempts are chained, and the seeds' spread is the
+/// trials' spread); writes DIR/sweep.md and DIR/sweep.png and returns the Markdown. Throws
+/// std::runtime_error when DIR holds no merged run.
+std::string sweepReport(const std::filesystem::path& dir);
+
+}  // namespace scooter::experiment

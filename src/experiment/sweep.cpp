@@ -1,0 +1,412 @@
+#include "scooter/experiment/sweep.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <stdexcept>
+
+#include "oracles.hpp"
+#include "scooter/common/yaml_errors.hpp"
+#include "scooter/experiment/chart.hpp"
+#include "scooter/experiment/report.hpp"
+#include "scooter/experiment/run_manifest.hpp"
+#include "scooter/experiment/statistics.hpp"
+#include "scooter/wire/paths.hpp"
+
+extern char** environ;
+
+namespace scooter::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+int defaultTrials(const std::string& protocol) {
+  return protocol == "isolation" ? 15 : protocol == "insitu" ? 5 : protocol == "pnp" ? 3 : 50;
+}
+
+template <typename T>
+T scalar(const fs::path& file, const YAML::Node& node, const std::string& what) {
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    yaml::failAt(file, node, what);
+  }
+}
+
+std::vector<YAML::Node> list(const fs::path& file, const YAML::Node& node,
+                             const std::string& what) {
+  if (!node.IsSequence() || node.size() == 0) yaml::failAt(file, node, what + ": expected a list");
+  return std::vector<YAML::Node>(node.begin(), node.end());
+}
+
+/// A job's shard finished: its run.json and a trial_done line for each of its trials.
+bool shardFinished(const SweepRun& run, int k) {
+  const fs::path dir = run.shardDir(k);
+  if (!fs::exists(dir / "run.json")) return false;
+  std::set<int> done;
+  std::ifstream in(dir / "attempts.jsonl");
+  for (std::string text; std::getline(in, text);)
+    if (text.find("\"trial_done\":true") != std::string::npos) {
+      const auto at = text.find("\"trial\":");
+      if (at != std::string::npos) done.insert(std::atoi(text.c_str() + at + 8));
+    }
+  for (int t = k; t < run.trials; t += run.shards)
+    if (!done.count(t)) return false;
+  return true;
+}
+
+/// A pooled rate's 95% interval over clusters, cluster-robust (statistics.hpp), clipped to [0, 1].
+std::pair<double, double> clusteredInterval(const Clusters& clusters) {
+  Rate sum;
+  for (const auto& c : clusters) sum.successes += c.successes, sum.trials += c.trials;
+  const double half = 1.96 * std::sqrt(clusteredVariance(clusters));
+  return {std::max(0.0, sum.value() - half), std::min(1.0, sum.value() + half)};
+}
+
+std::string pooledText(const Clusters& clusters) {
+  Rate sum;
+  for (const auto& c : clusters) sum.successes += c.successes, sum.trials += c.trials;
+  if (sum.trials == 0) return "—";
+  const auto [lo, hi] = clusteredInterval(clusters);
+  char text[96];
+  std::snprintf(text, sizeof text, "%.1f%% (%d/%d) [%.1f, %.1f]", 100 * sum.value(), sum.successes,
+                sum.trials, 100 * lo, 100 * hi);
+  return text;
+}
+
+}  // namespace
+
+std::string SweepRun::variant() const {
+  return params_name + (night ? "-night" : "") +
+         (oracle.empty() ? "" : "-oracle-" + std::regex_replace(oracle, std::regex(","), "+"));
+}
+
+fs::path SweepRun::shardDir(int k) const {
+  return dir / ("shard-" + std::to_string(k) + "-of-" + std::to_string(shards));
+}
+
+std::vector<std::string> SweepRun::shardArguments(int k) const {
+  std::vector<std::string> args = {"run",      protocol,
+                                   "--trials", std::to_string(trials),
+                                   "--seed",   std::to_string(seed),
+                                   "--params", params.string(),
+                                   "--shard",  std::to_string(k) + "/" + std::to_string(shards),
+                                   "--out",    shardDir(k).string()};
+  if (night) args.push_back("--night");
+  if (tasks > 0) args.insert(args.end(), {"--tasks", std::to_string(tasks)});
+  if (!oracle.empty()) args.insert(args.end(), {"--oracle", oracle});
+  return args;
+}
+
+ProtocolOptions SweepRun::shardOptions(int k) const {
+  ProtocolOptions o;
+  o.protocol = protocol;
+  o.trials = trials;
+  o.seed = seed;
+  o.params = params;
+  o.shard = k;
+  o.shards = shards;
+  o.out = shardDir(k);
+  o.sunlight = !night;
+  o.tasks_per_trial = tasks;
+  o.oracle = oracle;
+  o.resume = fs::exists(o.out / "attempts.jsonl");
+  return o;
+}
+
+Sweep Sweep::load(const fs::path& file) {
+  const YAML::Node root = yaml::load(file, "the sweep file");
+  if (!root.IsMap())
+    yaml::failAt(file, root, "expected a mapping (out, protocols, seeds, params, ...)");
+  Sweep sweep;
+  sweep.file = file;
+  const std::set<std::string> known = {"out",   "protocols", "seeds", "params", "trials_per_shard",
+                                       "night", "oracle"};
+  for (const auto& kv : root) {
+    const auto key = kv.first.as<std::string>();
+    if (!known.count(key))
+      yaml::failAt(file, kv.first,
+                   "unknown key '" + key +
+                       "' (known: out, protocols, seeds, params, trials_per_shard, night, oracle)");
+  }
+  for (const char* key : {"out", "protocols", "seeds", "params"})
+    if (!root[key]) yaml::failAt(file, root, std::string("missing key '") + key + "'");
+  const fs::path out(scalar<std::string>(file, root["out"], "out: expected a folder"));
+  sweep.out = out.is_absolute() ? out : wire::projectRoot() / out;
+  const int per_shard =
+      root["trials_per_shard"]
+          ? scalar<int>(file, root["trials_per_shard"], "trials_per_shard: expected a number")
+          : 5;
+  if (per_shard < 1) yaml::failAt(file, root["trials_per_shard"], "trials_per_shard: must be >= 1");
+
+  std::vector<std::uint64_t> seeds;
+  for (const auto& node : list(file, root["seeds"], "seeds")) {
+    const auto text = scalar<std::string>(file, node, "seeds: expected whole numbers");
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+        text.size() > 19)
+      yaml::failAt(file, node, "seeds: expected a whole number in 0 .. 10^19, got '" + text + "'");
+    seeds.push_back(std::stoull(text));
+  }
+  std::vector<std::pair<std::string, fs::path>> params;
+  if (!root["params"].IsMap() || root["params"].size() == 0)
+    yaml::failAt(file, root["params"], "params: expected a mapping of names to parameter files");
+  for (const auto& kv : root["params"]) {
+    const auto name = kv.first.as<std::string>();
+    if (!std::regex_match(name, std::regex("[A-Za-z0-9_.]+")))
+      yaml::failAt(file, kv.first,
+                   "params: a name is letters, digits, '_' and '.', got '" + name + "'");
+    const fs::path p(scalar<std::string>(file, kv.second, "params." + name + ": expected a file"));
+    const fs::path resolved = p.is_absolute() ? p : file.parent_path() / p;
+    if (!fs::is_regular_file(resolved))
+      yaml::failAt(file, kv.second, "params." + name + ": no such file " + resolved.string());
+    params.push_back({name, fs::weakly_canonical(resolved)});
+  }
+  std::vector<bool> nights = {false};
+  if (root["night"]) {
+    nights.clear();
+    for (const auto& node : list(file, root["night"], "night"))
+      nights.push_back(scalar<bool>(file, node, "night: expected true or false"));
+  }
+  std::vector<std::string> oracles = {""};
+  if (root["oracle"]) {
+    oracles.clear();
+    for (const auto& node : list(file, root["oracle"], "oracle")) {
+      const auto text = scalar<std::string>(file, node, "oracle: expected a comma list");
+      try {
+        oracles.push_back(OracleSet::parse(text).str());
+      } catch (const std::invalid_argument& e) {
+        yaml::failAt(file, node, e.what());
+      }
+    }
+  }
+  if (!root["protocols"].IsMap() || root["protocols"].size() == 0)
+    yaml::failAt(file, root["protocols"], "protocols: expected a mapping of protocols");
+  for (const auto& kv : root["protocols"]) {
+    const auto protocol = kv.first.as<std::string>();
+    if (protocol != "isolation" && protocol != "insitu" && protocol != "pnp" &&
+        protocol != "selection")
+      yaml::failAt(file, kv.first,
+                   "unknown protocol '" + protocol + "' (isolation, insitu, pnp, selection)");
+    int trials = defaultTrials(protocol), tasks = 0;
+    if (kv.second && !kv.second.IsNull()) {
+      if (!kv.second.IsMap())
+        yaml::failAt(file, kv.second, protocol + ": expected {trials, tasks}");
+      for (const auto& field : kv.second) {
+        const auto key = field.first.as<std::string>();
+        if (key == "trials")
+          trials = scalar<int>(file, field.second, protocol + ".trials: expected a number");
+        else if (key == "tasks")
+          tasks = scalar<int>(file, field.second, protocol + ".tasks: expected a number");
+        else
+          yaml::failAt(file, field.first,
+                       "unknown key " + protocol + "." + key + " (known: trials, tasks)");
+      }
+      if (trials < 1) yaml::failAt(file, kv.second["trials"], protocol + ".trials: must be >= 1");
+      if (tasks < 0) yaml::failAt(file, kv.second["tasks"], protocol + ".tasks: must be >= 1");
+    }
+    for (const auto& [name, path] : params)
+      for (bool night : nights) {
+        if (night && protocol != "insitu") continue;  // only 8.2 runs by day
+        for (const auto& oracle : oracles)
+          for (std::uint64_t seed : seeds) {
+            SweepRun run;
+            run.protocol = protocol;
+            run.params_name = name;
+            run.params = path;
+            run.night = night;
+            run.oracle = oracle;
+            run.seed = seed;
+            run.trials = trials;
+            run.tasks = tasks;
+            run.shards = (trials + per_shard - 1) / per_shard;
+            run.dir = sweep.out / protocol / run.variant() / ("seed-" + std::to_string(seed));
+            sweep.runs.push_back(std::move(run));
+          }
+      }
+  }
+  return sweep;
+}
+
+int Sweep::jobCount() const {
+  int n = 0;
+  for (const auto& r : runs) n += r.shards;
+  return n;
+}
+
+std::pair<const SweepRun*, int> job(const Sweep& sweep, int index) {
+  int k = index;
+  for (const auto& run : sweep.runs) {
+    if (k < run.shards) return {&run, k};
+    k -= run.shards;
+  }
+  throw std::out_of_range("job " + std::to_string(index) + ": the sweep has " +
+                          std::to_string(sweep.jobCount()) + " jobs (0 .. " +
+                          std::to_string(sweep.jobCount() - 1) + ")");
+}
+
+std::string planText(const Sweep& sweep) {
+  std::string text;
+  int trials = 0;
+  for (int i = 0; i < sweep.jobCount(); ++i) {
+    const auto [run, k] = job(sweep, i);
+    std::string command = "scooter-twin";
+    for (const auto& a : run->shardArguments(k)) command += " " + a;
+    char line[64];
+    std::snprintf(line, sizeof line, "%4d  ", i);
+    text += line + command + (shardFinished(*run, k) ? "   (finished)" : "") + "\n";
+    trials += (run->trials - k + run->shards - 1) / run->shards;
+  }
+  text += std::to_string(sweep.jobCount()) + " jobs, " + std::to_string(sweep.runs.size()) +
+          " runs, " + std::to_string(trials) + " trials; out " + sweep.out.string() + "\n";
+  return text;
+}
+
+int runSweep(const Sweep& sweep, const fs::path& exe, int jobs,
+             const std::function<void(const std::string&)>& progress) {
+  if (jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
+  std::map<pid_t, int> running;  // pid -> job index
+  int next = 0, failed = 0;
+  auto reap = [&] {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid <= 0) return;
+    const int i = running.at(pid);
+    running.erase(pid);
+    const auto [run, k] = job(sweep, i);
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    failed += !ok;
+    progress("job " + std::to_string(i) + (ok ? " done: " : " FAILED: ") +
+             run->shardDir(k).string() + (ok ? "" : " (see its run.log)"));
+  };
+  while (next < sweep.jobCount() || !running.empty()) {
+    if (next < sweep.jobCount() && static_cast<int>(running.size()) < jobs) {
+      const int i = next++;
+      const auto [run, k] = job(sweep, i);
+      if (shardFinished(*run, k)) continue;
+      fs::create_directories(run->shardDir(k));
+      std::vector<std::string> args = run->shardArguments(k);
+      if (fs::exists(run->shardDir(k) / "attempts.jsonl")) args.push_back("--resume");
+      std::vector<char*> argv = {const_cast<char*>(exe.c_str())};
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      posix_spawn_file_actions_t actions;
+      posix_spawn_file_actions_init(&actions);
+      const std::string log = (run->shardDir(k) / "run.log").string();
+      posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                       0644);
+      posix_spawn_file_actions_adddup2(&actions, 1, 2);
+      pid_t pid = 0;
+      const int err = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+      posix_spawn_file_actions_destroy(&actions);
+      if (err != 0) {
+        ++failed;
+        progress("job " + std::to_string(i) + " FAILED to start " + exe.string());
+        continue;
+      }
+      running[pid] = i;
+      progress("job " + std::to_string(i) + " started: " + run->shardDir(k).string());
+    } else {
+      reap();
+    }
+  }
+  mergeSweep(sweep, progress);
+  return failed;
+}
+
+int mergeSweep(const Sweep& sweep, const std::function<void(const std::string&)>& progress) {
+  int merged = 0;
+  for (const auto& run : sweep.runs) {
+    if (fs::exists(run.dir / "attempts.jsonl")) {
+      ++merged;
+      continue;
+    }
+    std::vector<fs::path> dirs;
+    for (int k = 0; k < run.shards; ++k) dirs.push_back(run.shardDir(k));
+    try {
+      mergeShards(run.dir, dirs);
+      ++merged;
+      progress("merged " + run.dir.string());
+    } catch (const std::exception& e) {
+      progress("not merged: " + std::string(e.what()));
+    }
+  }
+  return merged;
+}
+
+std::map<std::string, std::vector<fs::path>> sweepRuns(const fs::path& dir) {
+  // The merged runs under DIR, by their group (protocol and variant: the seed folder's parent).
+  std::map<std::string, std::vector<fs::path>> groups;
+  if (!fs::is_directory(dir)) return groups;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.path().filename() != "run.json") continue;
+    const fs::path run = entry.path().parent_path();
+    if (readManifest(entry.path()).shards != 1 || !fs::exists(run / "attempts.jsonl")) continue;
+    groups[fs::relative(run.parent_path(), dir).generic_string()].push_back(run);
+  }
+  for (auto& [group, runs] : groups) std::sort(runs.begin(), runs.end());
+  return groups;
+}
+
+bool isSweep(const fs::path& dir) {
+  return !fs::exists(dir / "attempts.jsonl") && !sweepRuns(dir).empty();
+}
+
+std::string sweepReport(const fs::path& dir) {
+  const auto groups = sweepRuns(dir);
+  if (groups.empty())
+    throw std::runtime_error(dir.string() + ": no merged run (run `sweep run` or `sweep merge`)");
+  std::string md =
+      "# Sweep: " + dir.string() +
+      "\n\nPer seed: Wilson 95% intervals. Pooled over seeds: the rate over all attempts with a "
+      "cluster-robust 95% interval, each trial of each seed a cluster (a trial's attempts are "
+      "chained; the seeds' spread is their trials' spread).\n\n"
+      "| Protocol | Variant | Seed | Attempts | Detect SR | Grasp SR | Task SR |\n"
+      "|---|---|---|---:|---|---|---|\n";
+  std::vector<ChartBar> bars;
+  for (const auto& [group, runs] : groups) {
+    const std::string variant = fs::path(group).filename().string();
+    std::string protocol;
+    Clusters detect, grasp, task;
+    int attempts_total = 0;
+    for (const auto& run : runs) {
+      const std::vector<AttemptLine> attempts = readRun(run);
+      protocol = attempts.front().protocol;
+      const bool tasks = protocol == "insitu" || protocol == "pnp";
+      std::map<int, std::vector<AttemptLine>> by_trial;
+      for (const auto& a : attempts) by_trial[a.trial].push_back(a);
+      for (const auto& [t, lines] : by_trial) {
+        const Rates r = rates(lines);
+        detect.push_back(r.detect);
+        grasp.push_back(r.grasp);
+        if (tasks) task.push_back(taskRate(lines));
+      }
+      const Rates r = rates(attempts);
+      attempts_total += static_cast<int>(attempts.size());
+      md += "| " + protocol + " | " + variant + " | " + run.filename().string() + " | " +
+            std::to_string(attempts.size()) + " | " + percent(r.detect) + " | " + percent(r.grasp) +
+            " | " + (tasks ? percent(taskRate(attempts)) : "—") + " |\n";
+    }
+    md += "| " + protocol + " | " + variant + " | **pooled** | " + std::to_string(attempts_total) +
+          " | " + pooledText(detect) + " | " + pooledText(grasp) + " | " +
+          (task.empty() ? "—" : pooledText(task)) + " |\n";
+    Rate g;
+    for (const auto& c : grasp) g.successes += c.successes, g.trials += c.trials;
+    bars.push_back(
+        {protocol + " " + variant + " Grasp SR", g, std::nullopt, clusteredInterval(grasp)});
+  }
+  std::ofstream(dir / "sweep.md") << md;
+  writeRateChart(dir / "sweep.png", "Sweep: Grasp SR pooled over seeds (cluster-robust 95%)", bars);
+  md += "\nChart: sweep.png.\n";
+  return md;
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,107 @@
+// Sweep files (issue 24): validated with file and line; planned into shards; run here as
+// `scooter-twin run` processes, merged, reported over seeds, and regressed as a whole.
+// Label: physics (the run); the file checks are quick.
+
+#include "scooter/experiment/sweep.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "scooter/experiment/regression.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path sweepFile(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "sweeps";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / (name + ".yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+const std::string kStack = (wire::projectRoot() / "params" / "stack.yaml").string();
+
+TEST(SweepFile, PlansEveryRunInShards) {
+  const auto file = sweepFile("plan", "out: " + std::string(testing::TempDir()) +
+                                          "/sweep_plan\nprotocols:\n  isolation: {trials: 5}\n"
+                                          "  insitu: {trials: 2, tasks: 3}\nseeds: [1, 2]\n"
+                                          "params:\n  a: " +
+                                          kStack + "\n  b: " + kStack +
+                                          "\ntrials_per_shard: 2\nnight: [false, true]\n");
+  const Sweep s = Sweep::load(file);
+  // isolation: 2 params x 2 seeds, 3 shards each; insitu: 2 x 2 nights x 2 seeds, 1 shard each.
+  EXPECT_EQ(s.runs.size(), 4u + 8u);
+  EXPECT_EQ(s.jobCount(), 4 * 3 + 8 * 1);
+  const std::string plan = planText(s);
+  EXPECT_THAT(plan, HasSubstr("run isolation --trials 5 --seed 2 --params"));
+  EXPECT_THAT(plan, HasSubstr("--shard 2/3 --out"));
+  EXPECT_THAT(plan, HasSubstr("/insitu/b-night/seed-1/shard-0-of-1 --night --tasks 3"));
+  EXPECT_THAT(plan, HasSubstr("20 jobs, 12 runs"));
+  EXPECT_THROW(job(s, 20), std::out_of_range);
+}
+
+TEST(SweepFile, BadFilesNameTheLine) {
+  auto error = [](const std::string& name, const std::string& text) {
+    try {
+      Sweep::load(sweepFile(name, text));
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string head = "out: x\nprotocols:\n  isolation:\nseeds: [1]\nparams:\n  a: " + kStack;
+  EXPECT_THAT(error("key", head + "\nshards: 3\n"), HasSubstr("key.yaml:7: unknown key 'shards'"));
+  EXPECT_THAT(error("seed", "out: x\nprotocols:\n  isolation:\nseeds: [1, -1]\nparams:\n  a: " +
+                                kStack + "\n"),
+              HasSubstr("seed.yaml:4: seeds: expected a whole number"));
+  EXPECT_THAT(error("protocol",
+                    "out: x\nprotocols:\n  isolaton:\nseeds: [1]\nparams:\n  a: " + kStack + "\n"),
+              HasSubstr("protocol.yaml:3: unknown protocol 'isolaton'"));
+  EXPECT_THAT(
+      error("params", "out: x\nprotocols:\n  isolation:\nseeds: [1]\nparams:\n  a: no.yaml\n"),
+      HasSubstr("params.yaml:6: params.a: no such file"));
+  EXPECT_THAT(error("oracle", head + "\noracle: [laser, lazer]\n"),
+              HasSubstr("oracle.yaml:7: --oracle: unknown stage 'lazer'"));
+  EXPECT_THAT(error("missing", "out: x\nseeds: [1]\n"), HasSubstr("missing key 'protocols'"));
+  EXPECT_THAT(error("trials",
+                    "out: x\nprotocols:\n  isolation: {trials: 0}\nseeds: [1]\n"
+                    "params:\n  a: " +
+                        kStack + "\n"),
+              HasSubstr("isolation.trials: must be >= 1"));
+}
+
+TEST(Sweep, RunsMergesReportsAndRegressesTwoSeeds) {
+  const std::string out = std::string(testing::TempDir()) + "/sweep_run";
+  std::filesystem::remove_all(out);
+  const auto file = sweepFile("run", "out: " + out +
+                                         "\nprotocols:\n  selection: {trials: 2}\n"
+                                         "seeds: [3, 4]\nparams:\n  stack: " +
+                                         kStack + "\ntrials_per_shard: 1\n");
+  const Sweep s = Sweep::load(file);
+  ASSERT_EQ(s.jobCount(), 4);
+  std::vector<std::string> progress;
+  EXPECT_EQ(runSweep(s, SCOOTER_EXE, 2, [&](const std::string& l) { progress.push_back(l); }), 0);
+  for (const auto& run : s.runs) EXPECT_TRUE(std::filesystem::exists(run.dir / "attempts.jsonl"));
+  // Again: every shard finished, nothing runs.
+  progress.clear();
+  EXPECT_EQ(runSweep(s, SCOOTER_EXE, 2, [&](const std::string& l) { progress.push_back(l); }), 0);
+  for (const auto& line : progress) EXPECT_THAT(line, ::testing::Not(HasSubstr("started")));
+  const std::string md = sweepReport(out);
+  EXPECT_THAT(md, HasSubstr("| selection | stack | seed-3 | 4 |"));
+  EXPECT_THAT(md, HasSubstr("| selection | stack | **pooled** | 8 |"));
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "sweep.png"));
+  const auto rows = regress(out, out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].rate, "selection/stack Detect SR");
+  EXPECT_FALSE(rows[0].dropped);
+  EXPECT_THROW(regress(out, s.runs.front().dir), std::runtime_error);  // a sweep and a run
+}
+
+}  // namespace
+}  // namespace scooter::experiment
