@@ -11,6 +11,7 @@ PACKAGES=(
   libmujoco-dev libosmesa6-dev libeigen3-dev libpcl-dev libfcl-dev libompl-dev libopencv-dev
   liburdfdom-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev time
+  slurm-wlm munge
 )
 
 install_missing_packages() {

@@ -94,6 +94,14 @@ set_tests_properties(wall.stack_links_no_simulator wall.control_twin_links_simul
   wall.motion_includes_twin wall.interface_includes_twin wall.workflow_includes_twin
   wall.experiment_includes_twin PROPERTIES LABELS "quick;wall")
 
+# ---- Slurm (issue 24): a single-node Slurm from Debian's packages runs a sharded sweep --------
+# scripts/slurm-sweep submits it; the merged result must be the unsharded run's. Where Slurm
+# cannot start, the test fails with the reason.
+add_test(NAME slurm.sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:scooter-twin>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.sweep PROPERTIES LABELS "slurm" TIMEOUT 900)
+
 # ---- The house style: the sources stay as clang-format writes them (.clang-format) -------------
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
