@@ -69,8 +69,16 @@ std::string causeOf(const AttemptLine& a, const json* t, const json* first) {
   if (!t) return "no trace";
   if (first && isPickLine(a) && t->value("start_on", "") != first->value("start_on", ""))
     return "retry at an object no longer on its surface (on " + t->value("start_on", "?") + ")";
-  if (a.pnp && !isPickLine(a))
-    return "place: " + a.pnp->place_detail.value_or(a.detail.empty() ? f : a.detail);
+  if (a.pnp && !isPickLine(a)) {
+    // The place's reason without its numbers: "on table31 but 0.0507 m from the spot" is "on
+    // table31 but off the spot"; a planner's reason up to its parenthesis.
+    std::string why = a.pnp->place_detail.value_or(a.detail.empty() ? f : a.detail);
+    if (const auto but = why.find(" but ");
+        but != std::string::npos && why.find("from the spot") != std::string::npos)
+      why = why.substr(0, but) + " but off the spot";
+    if (const auto paren = why.find(" ("); paren != std::string::npos) why = why.substr(0, paren);
+    return "place: " + why;
+  }
   if (f == "detect_laser") return "no laser spot found";
   if (f == "detect_grasp") {
     if (t->at("points").at("segment").get<int>() == 0) return "empty segment";

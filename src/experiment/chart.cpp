@@ -49,12 +49,19 @@ void writeRateChart(const std::filesystem::path& png, const std::string& title,
     cv::putText(img, "n = " + std::to_string(b.twin.trials), {x0 - 20, top + plot_h + 44}, font,
                 0.4, ink, 1, cv::LINE_AA);
   }
-  // Legend.
+  // Legend: the paper only where a bar has its value; the interval as the bars give it.
   const int ly = height - 18;
+  const bool any_paper =
+      std::any_of(bars.begin(), bars.end(), [](const ChartBar& b) { return b.paper.has_value(); });
+  const bool clustered = std::any_of(bars.begin(), bars.end(),
+                                     [](const ChartBar& b) { return b.interval.has_value(); });
   cv::rectangle(img, {left, ly - 10}, {left + 20, ly}, bar, cv::FILLED);
-  cv::putText(img, "twin (95% Wilson interval)", {left + 28, ly}, font, 0.45, ink, 1, cv::LINE_AA);
-  cv::line(img, {left + 260, ly - 5}, {left + 290, ly - 5}, paper, 3);
-  cv::putText(img, "paper (real robot)", {left + 298, ly}, font, 0.45, ink, 1, cv::LINE_AA);
+  cv::putText(img, clustered ? "twin (95% cluster-robust interval)" : "twin (95% Wilson interval)",
+              {left + 28, ly}, font, 0.45, ink, 1, cv::LINE_AA);
+  if (any_paper) {
+    cv::line(img, {left + 300, ly - 5}, {left + 330, ly - 5}, paper, 3);
+    cv::putText(img, "paper (real robot)", {left + 338, ly}, font, 0.45, ink, 1, cv::LINE_AA);
+  }
   if (!cv::imwrite(png.string(), img))
     throw std::runtime_error(png.string() + ": cannot write the chart");
 }

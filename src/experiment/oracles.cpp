@@ -72,17 +72,30 @@ std::vector<int> targetPoints(const twin::World& world, twin::Renderer& renderer
   std::vector<wire::Image<std::int16_t>> ids;
   for (std::size_t s = 0; s < fused.cameras.size(); ++s)
     ids.push_back(rig.objectIds(world, renderer, static_cast<int>(s)));
+  // A fused point is a voxel's centroid, not a pixel's point: one on the object's rim projects
+  // beside its silhouette as often as into it. So: the target's id within a pixel of where the
+  // point projects, and the point within 1 cm of the target's box (its pose and catalogue size):
+  // the rim kept, the background seen past the rim left out.
+  const Eigen::Isometry3d X_OV = (world.X_WV().inverse() * world.objectPose(target)).inverse();
+  const Eigen::Vector3d half = 0.5 * it->spec.size_m;
   std::vector<int> out;
   for (std::size_t i = 0; i < fused.size(); ++i) {
+    const Eigen::Vector3d p_V = fused.points_V[i].cast<double>();
+    if (((X_OV * p_V).cwiseAbs() - half).cwiseMax(0.0).norm() > 0.01) continue;
     const std::size_t s = fused.sensor[i];
-    const auto uv = fused.cameras[s].projectFromVehicle(fused.points_V[i].cast<double>());
+    const auto uv = fused.cameras[s].projectFromVehicle(p_V);
     if (!uv) continue;
     const int u = static_cast<int>(std::lround(uv->x())),
               v = static_cast<int>(std::lround(uv->y()));
     const auto& image = ids[s];
-    if (u < 0 || v < 0 || u >= image.width_px || v >= image.height_px) continue;
-    if (image.data[static_cast<std::size_t>(v) * image.width_px + u] == id)
-      out.push_back(static_cast<int>(i));
+    bool seen = false;
+    for (int dv = -1; dv <= 1 && !seen; ++dv)
+      for (int du = -1; du <= 1 && !seen; ++du) {
+        const int x = u + du, y = v + dv;
+        seen = x >= 0 && y >= 0 && x < image.width_px && y < image.height_px &&
+               image.data[static_cast<std::size_t>(y) * image.width_px + x] == id;
+      }
+    if (seen) out.push_back(static_cast<int>(i));
   }
   return out;
 }

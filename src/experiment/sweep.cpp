@@ -400,11 +400,14 @@ std::string sweepReport(const fs::path& dir) {
           (task.empty() ? "—" : pooledText(task)) + " |\n";
     Rate g;
     for (const auto& c : grasp) g.successes += c.successes, g.trials += c.trials;
-    bars.push_back(
-        {protocol + " " + variant + " Grasp SR", g, std::nullopt, clusteredInterval(grasp)});
+    bars.push_back({variant, g, std::nullopt, clusteredInterval(grasp)});
   }
   std::ofstream(dir / "sweep.md") << md;
-  writeRateChart(dir / "sweep.png", "Sweep: Grasp SR pooled over seeds (cluster-robust 95%)", bars);
+  std::set<std::string> protocols;
+  for (const auto& [group, runs] : groups) protocols.insert(group.substr(0, group.find('/')));
+  std::string names;
+  for (const auto& p : protocols) names += (names.empty() ? "" : ", ") + p;
+  writeRateChart(dir / "sweep.png", "Grasp SR pooled over seeds: " + names, bars);
   md += "\nChart: sweep.png.\n";
   return md;
 }

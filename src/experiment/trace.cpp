@@ -148,7 +148,7 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
   auto stepName = [&](int i) -> std::string {
     if (i >= 0 && i < static_cast<int>(record.steps_run.size()))
       return motion::name(record.steps_run[i]);
-    return "step " + std::to_string(i);
+    return "command " + std::to_string(i + 1) + " (after the plan's steps)";
   };
   const twin::SceneObject& object = world_.scene().object(target_);
   json j;
