@@ -86,7 +86,7 @@ std::string pooledText(const Clusters& clusters) {
 }  // namespace
 
 std::string SweepRun::variant() const {
-  return params_name + (night ? "-night" : "") +
+  return params_name + (scene_name.empty() ? "" : "-" + scene_name) + (night ? "-night" : "") +
          (oracle.empty() ? "" : "-oracle-" + std::regex_replace(oracle, std::regex(","), "+"));
 }
 
@@ -101,6 +101,7 @@ std::vector<std::string> SweepRun::shardArguments(int k) const {
                                    "--params", params.string(),
                                    "--shard",  std::to_string(k) + "/" + std::to_string(shards),
                                    "--out",    shardDir(k).string()};
+  if (!scene.empty()) args.insert(args.end(), {"--scene", scene.string()});
   if (night) args.push_back("--night");
   if (tasks > 0) args.insert(args.end(), {"--tasks", std::to_string(tasks)});
   if (!oracle.empty()) args.insert(args.end(), {"--oracle", oracle});
@@ -119,6 +120,7 @@ ProtocolOptions SweepRun::shardOptions(int k) const {
   o.sunlight = !night;
   o.tasks_per_trial = tasks;
   o.oracle = oracle;
+  o.scene = scene;
   o.resume = fs::exists(o.out / "attempts.jsonl");
   return o;
 }
@@ -130,13 +132,14 @@ Sweep Sweep::load(const fs::path& file) {
   Sweep sweep;
   sweep.file = file;
   const std::set<std::string> known = {"out",   "protocols", "seeds", "params", "trials_per_shard",
-                                       "night", "oracle"};
+                                       "night", "oracle",    "scenes"};
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (!known.count(key))
-      yaml::failAt(file, kv.first,
-                   "unknown key '" + key +
-                       "' (known: out, protocols, seeds, params, trials_per_shard, night, oracle)");
+      yaml::failAt(
+          file, kv.first,
+          "unknown key '" + key +
+              "' (known: out, protocols, seeds, params, trials_per_shard, night, oracle, scenes)");
   }
   for (const char* key : {"out", "protocols", "seeds", "params"})
     if (!root[key]) yaml::failAt(file, root, std::string("missing key '") + key + "'");
@@ -188,6 +191,24 @@ Sweep Sweep::load(const fs::path& file) {
       }
     }
   }
+  std::vector<std::pair<std::string, fs::path>> scenes = {{"", fs::path()}};
+  if (root["scenes"]) {
+    if (!root["scenes"].IsMap() || root["scenes"].size() == 0)
+      yaml::failAt(file, root["scenes"], "scenes: expected a mapping of names to MJCF scenes");
+    scenes.clear();
+    for (const auto& kv : root["scenes"]) {
+      const auto name = kv.first.as<std::string>();
+      if (!std::regex_match(name, std::regex("[A-Za-z0-9_.]+")))
+        yaml::failAt(file, kv.first,
+                     "scenes: a name is letters, digits, '_' and '.', got '" + name + "'");
+      const fs::path p(
+          scalar<std::string>(file, kv.second, "scenes." + name + ": expected a file"));
+      const fs::path resolved = p.is_absolute() ? p : file.parent_path() / p;
+      if (!fs::is_regular_file(resolved))
+        yaml::failAt(file, kv.second, "scenes." + name + ": no such file " + resolved.string());
+      scenes.push_back({name, fs::weakly_canonical(resolved)});
+    }
+  }
   if (!root["protocols"].IsMap() || root["protocols"].size() == 0)
     yaml::failAt(file, root["protocols"], "protocols: expected a mapping of protocols");
   for (const auto& kv : root["protocols"]) {
@@ -214,24 +235,27 @@ Sweep Sweep::load(const fs::path& file) {
       if (tasks < 0) yaml::failAt(file, kv.second["tasks"], protocol + ".tasks: must be >= 1");
     }
     for (const auto& [name, path] : params)
-      for (bool night : nights) {
-        if (night && protocol != "insitu") continue;  // only 8.2 runs by day
-        for (const auto& oracle : oracles)
-          for (std::uint64_t seed : seeds) {
-            SweepRun run;
-            run.protocol = protocol;
-            run.params_name = name;
-            run.params = path;
-            run.night = night;
-            run.oracle = oracle;
-            run.seed = seed;
-            run.trials = trials;
-            run.tasks = tasks;
-            run.shards = (trials + per_shard - 1) / per_shard;
-            run.dir = sweep.out / protocol / run.variant() / ("seed-" + std::to_string(seed));
-            sweep.runs.push_back(std::move(run));
-          }
-      }
+      for (const auto& [scene_name, scene] : scenes)
+        for (bool night : nights) {
+          if (night && protocol != "insitu") continue;  // only 8.2 runs by day
+          for (const auto& oracle : oracles)
+            for (std::uint64_t seed : seeds) {
+              SweepRun run;
+              run.protocol = protocol;
+              run.params_name = name;
+              run.params = path;
+              run.scene_name = scene_name;
+              run.scene = scene;
+              run.night = night;
+              run.oracle = oracle;
+              run.seed = seed;
+              run.trials = trials;
+              run.tasks = tasks;
+              run.shards = (trials + per_shard - 1) / per_shard;
+              run.dir = sweep.out / protocol / run.variant() / ("seed-" + std::to_string(seed));
+              sweep.runs.push_back(std::move(run));
+            }
+        }
   }
   return sweep;
 }

@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -39,7 +41,8 @@ ProtocolOptions small(const std::string& protocol, const std::string& dir, int s
   o.tasks_per_trial = 1;
   o.shard = shard;
   o.shards = shards;
-  o.out = std::filesystem::path(testing::TempDir()) / ("shard_" + protocol + "_" + dir);
+  o.out = std::filesystem::path(testing::TempDir()) /
+          ("shard_" + std::to_string(::getpid()) + "_" + protocol + "_" + dir);
   std::filesystem::remove_all(o.out);
   return o;
 }
@@ -57,7 +60,8 @@ TEST_P(Shards, MergedShardsAreTheUnshardedRun) {
   const ProtocolOptions a = small(protocol, "a", 0, 2), b = small(protocol, "b", 1, 2);
   run(b);  // in either order
   run(a);
-  const auto out = std::filesystem::path(testing::TempDir()) / ("shard_" + protocol + "_merged");
+  const auto out = std::filesystem::path(testing::TempDir()) /
+                   ("shard_" + std::to_string(::getpid()) + "_" + protocol + "_merged");
   std::filesystem::remove_all(out);
   const int n = mergeShards(out, {a.out, b.out});
   const auto expected = repeatable(whole.out / "attempts.jsonl");
@@ -76,7 +80,8 @@ TEST(Merge, RefusesWhatIsNotOneRunInPieces) {
   run(b);
   const ProtocolOptions other = small("selection", "rseed", 1, 2, 5);
   run(other);
-  const auto out = std::filesystem::path(testing::TempDir()) / "shard_refused";
+  const auto out = std::filesystem::path(testing::TempDir()) /
+                   ("shard_" + std::to_string(::getpid()) + "_refused");
   auto merging = [&](std::vector<std::filesystem::path> dirs) {
     std::filesystem::remove_all(out);
     return [=] { mergeShards(out, dirs); };
@@ -87,7 +92,8 @@ TEST(Merge, RefusesWhatIsNotOneRunInPieces) {
   EXPECT_THAT(merging({a.out, other.out}),
               ::testing::ThrowsMessage<Error>(HasSubstr("seed 4 and 5")));
   // A shard whose last trial was cut short: its trial is not finished.
-  const auto cut = std::filesystem::path(testing::TempDir()) / "shard_selection_cut";
+  const auto cut = std::filesystem::path(testing::TempDir()) /
+                   ("shard_" + std::to_string(::getpid()) + "_selection_cut");
   std::filesystem::remove_all(cut);
   std::filesystem::copy(b.out, cut);
   {

@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "scooter/experiment/regression.hpp"
@@ -18,7 +20,8 @@ namespace {
 using ::testing::HasSubstr;
 
 std::filesystem::path sweepFile(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::path(testing::TempDir()) / "sweeps";
+  const auto dir =
+      std::filesystem::path(testing::TempDir()) / ("sweeps_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / (name + ".yaml");
   std::ofstream(file) << text;
@@ -44,6 +47,16 @@ TEST(SweepFile, PlansEveryRunInShards) {
   EXPECT_THAT(plan, HasSubstr("/insitu/b-night/seed-1/shard-0-of-1 --night --tasks 3"));
   EXPECT_THAT(plan, HasSubstr("20 jobs, 12 runs"));
   EXPECT_THROW(job(s, 20), std::out_of_range);
+  // A scene axis: each run on each scene, named in its folder and its command.
+  const auto scenes = sweepFile(
+      "scenes",
+      "out: x\nprotocols:\n  isolation: {trials: 1}\nseeds: [1]\nparams:\n  a: " + kStack +
+          "\nscenes:\n  plain: " + (wire::projectRoot() / "scenes" / "isolation.xml").string() +
+          "\n");
+  const Sweep with_scene = Sweep::load(scenes);
+  ASSERT_EQ(with_scene.runs.size(), 1u);
+  EXPECT_EQ(with_scene.runs[0].variant(), "a-plain");
+  EXPECT_THAT(planText(with_scene), HasSubstr("--scene "));
 }
 
 TEST(SweepFile, BadFilesNameTheLine) {
@@ -69,6 +82,8 @@ TEST(SweepFile, BadFilesNameTheLine) {
   EXPECT_THAT(error("oracle", head + "\noracle: [laser, lazer]\n"),
               HasSubstr("oracle.yaml:7: --oracle: unknown stage 'lazer'"));
   EXPECT_THAT(error("missing", "out: x\nseeds: [1]\n"), HasSubstr("missing key 'protocols'"));
+  EXPECT_THAT(error("scene", head + "\nscenes:\n  wide: no_such_scene.xml\n"),
+              HasSubstr("scene.yaml:8: scenes.wide: no such file"));
   EXPECT_THAT(error("trials",
                     "out: x\nprotocols:\n  isolation: {trials: 0}\nseeds: [1]\n"
                     "params:\n  a: " +
@@ -77,7 +92,8 @@ TEST(SweepFile, BadFilesNameTheLine) {
 }
 
 TEST(Sweep, RunsMergesReportsAndRegressesTwoSeeds) {
-  const std::string out = std::string(testing::TempDir()) + "/sweep_run";
+  const std::string out =
+      std::string(testing::TempDir()) + "/sweep_run_" + std::to_string(::getpid());
   std::filesystem::remove_all(out);
   const auto file = sweepFile("run", "out: " + out +
                                          "\nprotocols:\n  selection: {trials: 2}\n"

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -45,8 +47,10 @@ std::filesystem::path runTrial(const std::string& oracle, bool trace = true) {
   o.seed = 1;
   o.trace = trace;
   o.oracle = oracle;
+  // ctest runs each test as its own process, two at a time: each process its own folders.
   o.out = std::filesystem::path(testing::TempDir()) /
-          ("trace_" + (oracle.empty() ? std::string("none") : oracle) + (trace ? "_t" : ""));
+          ("trace_" + std::to_string(::getpid()) + "_" +
+           (oracle.empty() ? std::string("none") : oracle) + (trace ? "_t" : ""));
   std::filesystem::remove_all(o.out);
   runProtocol(o, [](const std::string&) {});
   return o.out;

@@ -13,9 +13,11 @@
 //   trials_per_shard: 5                # a job runs this many trials (default 5)
 //   night: [false]                     # optional: insitu's --night, both: [false, true]
 //   oracle: [""]                       # optional: run --oracle lists ("" the stack alone)
+//   scenes:                            # optional: a name for each --scene (relative paths: to
+//     wide_table: wide_table.xml       #   the sweep file's folder); absent: each protocol's own
 //
-// Folders: OUT/<protocol>/<params name>[-night][-oracle-<list>]/seed-<S>/ holds a run's merged
-// attempts; its shards run in shard-<K>-of-<N>/ inside it.
+// Folders: OUT/<protocol>/<params name>[-<scene name>][-night][-oracle-<list>]/seed-<S>/ holds a
+// run's merged attempts; its shards run in shard-<K>-of-<N>/ inside it.
 
 #include <cstdint>
 #include <filesystem>
@@ -30,13 +32,13 @@ namespace scooter::experiment {
 
 /// One run of the sweep: a protocol, a parameter file, a seed (and --night, --oracle).
 struct SweepRun {
-  std::string protocol, params_name, oracle;
-  std::filesystem::path params;
+  std::string protocol, params_name, oracle, scene_name;
+  std::filesystem::path params, scene;  // scene empty: the protocol's own
   std::uint64_t seed = 1;
   bool night = false;
   int trials = 0, tasks = 0, shards = 1;
   std::filesystem::path dir;    // the merged run's folder
-  std::string variant() const;  // "<params name>[-night][-oracle-<list>]"
+  std::string variant() const;  // "<params name>[-<scene name>][-night][-oracle-<list>]"
   std::filesystem::path shardDir(int k) const;
   /// The `scooter-twin` arguments of shard k.
   std::vector<std::string> shardArguments(int k) const;
