@@ -169,7 +169,7 @@ scooter_library(experiment
   PRIVATE common nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
     Threads::Threads)
 
-add_executable(scooter-twin src/app/main.cpp)
+add_executable(scooter-twin src/app/main.cpp src/app/run_commands.cpp)
 target_compile_options(scooter-twin PRIVATE ${SCOOTER_WARNINGS})
 target_link_libraries(scooter-twin PRIVATE experiment CLI11::CLI11)
 target_compile_definitions(scooter-twin PRIVATE SCOOTER_VERSION="${PROJECT_VERSION}")

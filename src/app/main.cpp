@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "run_commands.hpp"
 #include "scooter/experiment/ladder.hpp"
 #include "scooter/experiment/perceive.hpp"
 #include "scooter/experiment/preview.hpp"
@@ -22,7 +23,6 @@
 #include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
 #include "scooter/experiment/run_manifest.hpp"
-#include "scooter/experiment/sweep.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/grasping/grasp_io.hpp"
 #include "scooter/perception/segmenter.hpp"
@@ -260,199 +260,6 @@ int runPreviewCommand(PreviewOptions options) {
 }
 
 }  // namespace
-
-void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string& shard) {
-  CLI::App* run = app.add_subcommand(
-      "run",
-      "Run one of the paper's protocols in the twin, seeded, writing one JSON line per attempt to\n"
-      "OUT/attempts.jsonl as it finishes (fields ending in compute_s are wall clock; the rest\n"
-      "repeat exactly for the same seed and build, whatever --jobs).");
-  run->add_option("protocol", o.protocol,
-                  std::string("Protocol: ") + scooter::experiment::protocolNames())
-      ->required();
-  run->add_option("--trials", o.trials, "Trials (default 8.1: 15, 8.2: 5, 8.3: 3, 8.4: 50)")
-      ->check(CLI::Range(1, 100000));
-  run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it");
-  run->add_option("--jobs", o.jobs,
-                  "Trials run in parallel (each its own simulator and GL context)")
-      ->check(CLI::Range(1, 64));
-  run->add_option("--out", o.out, "Results directory (default results/PROTOCOL)");
-  run->add_option("--scene", o.scene,
-                  "Scene MJCF (default the project's scenes/isolation.xml; 8.2: "
-                  "kitchen_insitu.xml, 8.3: kitchen_pnp.xml)");
-  run->add_option("--retries", o.attempts_per_task,
-                  "8.2, 8.3: attempts per object (and per place) until it succeeds (default 3)")
-      ->check(CLI::Range(1, 20));
-  run->add_flag("!--night", o.sunlight,
-                "8.2: no sunlight in the IR images (the paper ran 8.2 by day)");
-  run->add_option("--tasks", o.tasks_per_trial,
-                  "8.2, 8.3: only the first N tasks of each trial (default all)")
-      ->check(CLI::Range(1, 1000));
-  run->add_flag("--resume", o.resume, "Continue a killed run in OUT: finished trials are kept");
-  run->add_flag(
-      "--video", o.video,
-      "An MP4 per attempt in OUT/videos, from the overview camera (10 frames per twin second)");
-  run->add_flag("--dump-images", o.dump_images,
-                "A folder per attempt in OUT/images: each sensor's depth and IR, the segment, the "
-                "grasp candidates, "
-                "the DSAR image, the lit scene, the monitor");
-  run->add_option("--params", o.params, "Stack parameter file (default params/stack.yaml)")
-      ->check(CLI::ExistingFile);
-  run->add_flag("!--no-sleep", o.sleeping,
-                "Simulate every object all the time (by default objects at rest, away from the "
-                "robot, sleep: README)");
-  run->add_option("--shard", shard,
-                  "K/N: only the trials whose index % N == K, into their own folder (default "
-                  "results/PROTOCOL/shard-K-of-N); `merge` joins the shards");
-  run->add_flag("--trace", o.trace,
-                "Also write OUT/trace.jsonl: per attempt, each stage's statistics and, after each "
-                "arm and gripper step, where the target was in the hand (README)");
-  run->add_option("--oracle", o.oracle,
-                  "Stages answered by the twin's ground truth, a comma list of laser, segment, "
-                  "grasps, execution (README: the ladder)");
-  run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
-  run->add_option(
-      "--grasp-command", o.grasp_command,
-      "The external detector: a command with {full}, {segment} (PCD in) and {out} (JSON)");
-}
-
-/// --shard K/N into the options; throws CLI::ValidationError naming the flag.
-void parseShard(const std::string& text, scooter::experiment::ProtocolOptions& o) {
-  if (text.empty()) return;
-  std::size_t used_k = 0, used_n = 0;
-  const std::size_t slash = text.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    o.shard = std::stoi(text.substr(0, slash), &used_k);
-    o.shards = std::stoi(text.substr(slash + 1), &used_n);
-  } catch (const std::exception&) {
-    used_k = 0;
-  }
-  if (used_k == 0 || used_k != slash || used_n != text.size() - slash - 1 || o.shards < 1 ||
-      o.shard < 0 || o.shard >= o.shards)
-    throw CLI::ValidationError("--shard", "expected K/N with 0 <= K < N, got '" + text + "'");
-}
-
-int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
-  const auto s = scooter::experiment::runProtocol(o, [](const std::string& line) {
-    std::printf("%s\n", line.c_str());
-    std::fflush(stdout);
-  });
-  std::printf(
-      "%d attempts: detection %d, in the basket %d (%d trials run, %d kept from before); %s\n",
-      s.attempts, s.detected, s.grasped, s.trials_run, s.trials_kept,
-      (o.out / "attempts.jsonl").c_str());
-  return 0;
-}
-
-struct SweepCommand {
-  std::filesystem::path file, dir;
-  int jobs = 1;
-  int index = 0;
-};
-
-void addSweep(CLI::App& app, SweepCommand& c) {
-  CLI::App* sweep = app.add_subcommand(
-      "sweep",
-      "Protocols x seeds x parameter files (x --night, --oracle) from a YAML sweep file, in\n"
-      "shards of a few trials (README: sweeps): plan, run here, run one job (Slurm), merge,\n"
-      "report over seeds.");
-  sweep->require_subcommand(1);
-  CLI::App* plan = sweep->add_subcommand("plan", "List the sweep's jobs, one command each");
-  plan->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
-  CLI::App* run = sweep->add_subcommand(
-      "run", "Run the jobs on this machine, J at a time (finished ones skipped), then merge");
-  run->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--jobs", c.jobs, "Jobs at once (each one process, one trial at a time)")
-      ->check(CLI::Range(1, 64));
-  CLI::App* one = sweep->add_subcommand(
-      "job", "Run job INDEX of the plan (a Slurm array task: $SLURM_ARRAY_TASK_ID)");
-  one->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
-  one->add_option("index", c.index, "The job's index in the plan")
-      ->required()
-      ->check(CLI::NonNegativeNumber);
-  CLI::App* merge = sweep->add_subcommand("merge", "Merge each run whose shards all finished");
-  merge->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
-  CLI::App* report = sweep->add_subcommand(
-      "report", "Per protocol and variant: each seed's rates and the rates pooled over seeds");
-  report->add_option("dir", c.dir, "The sweep's folder (its `out`)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-}
-
-int runSweepCommand(CLI::App& app, const SweepCommand& c) {
-  namespace ex = scooter::experiment;
-  CLI::App* sweep = app.get_subcommand("sweep");
-  auto print = [](const std::string& line) {
-    std::printf("%s\n", line.c_str());
-    std::fflush(stdout);
-  };
-  if (sweep->got_subcommand("report")) {
-    std::printf("%s", ex::sweepReport(c.dir).c_str());
-    return 0;
-  }
-  const ex::Sweep s = ex::Sweep::load(c.file);
-  if (sweep->got_subcommand("plan")) {
-    std::printf("%s", ex::planText(s).c_str());
-    return 0;
-  }
-  if (sweep->got_subcommand("job")) {
-    const auto [run, k] = ex::job(s, c.index);
-    std::filesystem::create_directories(run->shardDir(k));
-    return runProtocolCommand(run->shardOptions(k));
-  }
-  if (sweep->got_subcommand("merge")) {
-    const int merged = ex::mergeSweep(s, print);
-    std::printf("%d of %zu runs merged\n", merged, s.runs.size());
-    return merged == static_cast<int>(s.runs.size()) ? 0 : 1;
-  }
-  const int failed =
-      ex::runSweep(s, std::filesystem::read_symlink("/proc/self/exe"), c.jobs, print);
-  std::printf("%d jobs failed\n", failed);
-  return failed == 0 ? 0 : 1;
-}
-
-struct ReportCommand {
-  std::filesystem::path dir, base, now, merge_out;
-  std::vector<std::filesystem::path> ladder, shards;
-};
-
-void addReport(CLI::App& app, ReportCommand& c) {
-  CLI::App* report = app.add_subcommand(
-      "report",
-      "Regenerate the paper's tables for a results directory's protocol (8.1: Tables 1-2, 8.2: "
-      "3-4,\n"
-      "8.3: 5-6, 8.4: 7) as Markdown and CSV beside attempts.jsonl, the twin's numbers beside\n"
-      "the paper's, 95% Wilson intervals.");
-  report->add_option("dir", c.dir, "Results directory")->required()->check(CLI::ExistingDirectory);
-  CLI::App* regress = app.add_subcommand(
-      "regress",
-      "Exit 1 on a statistically significant drop (one-sided two-proportion test,\n"
-      "p < 0.05) of any success rate from BASE to NEW; prints the differences.");
-  regress->add_option("base", c.base, "Reference results directory")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  regress->add_option("new", c.now, "New results directory")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  CLI::App* merge = app.add_subcommand(
-      "merge",
-      "Join the folders of a sharded run (run ... --shard K/N) into OUT: the attempts.jsonl\n"
-      "the unsharded run writes. Refuses shards that overlap, miss trials, or differ in\n"
-      "protocol, seed, trial count, parameter file, scene, options or build.");
-  merge->add_option("out", c.merge_out, "The merged run's folder")->required();
-  merge->add_option("dirs", c.shards, "The shards' folders")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  CLI::App* ladder = app.add_subcommand(
-      "ladder",
-      "The ladder's table (scripts/ladder runs it): runs of one protocol and seed, the stack\n"
-      "alone first, then with --oracle stages added one at a time; each rung's rates, with 95%\n"
-      "Wilson intervals, and the points it gains over the rung before.");
-  ladder->add_option("dirs", c.ladder, "Results directories, the stack's first")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-}
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -130,10 +130,11 @@ std::vector<CauseRow> failureCauses(const std::vector<AttemptLine>& attempts,
     const json* t = it == traces.end() ? nullptr : &it->second;
     const auto f = first.find({a.trial, a.target});
     const json* start = f == first.end() || f->second == t ? nullptr : f->second;
-    CauseRow& row = rows[{a.failure, causeOf(a, t, start)}];
+    const std::string cause = causeOf(a, t, start);
+    CauseRow& row = rows[{a.failure, cause}];
     if (row.count++ == 0) {
       row.failure = a.failure;
-      row.cause = causeOf(a, t, start);
+      row.cause = cause;
       row.example_trial = a.trial;
       row.example_attempt = a.attempt;
     }

@@ -73,18 +73,24 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
   return j;
 }
 
-PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec,
-                          const std::string& target, const twin::Surface& surface,
-                          const Eigen::Vector3d& spot_W, double tolerance_m) {
-  PlaceJudgement j;
-  const Eigen::Isometry3d X_WO = world.objectPose(target);
-  const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
+double lowestCorner_z(const twin::World& world, const std::string& object) {
+  const Eigen::Isometry3d X_WO = world.objectPose(object);
+  const Eigen::Vector3d half = 0.5 * world.scene().object(object).spec.size_m;
   double lowest = 1e9;
   for (int c = 0; c < 8; ++c)
     lowest = std::min(
         lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
                                         (c & 4 ? 1 : -1) * half.z()))
                     .z());
+  return lowest;
+}
+
+PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec,
+                          const std::string& target, const twin::Surface& surface,
+                          const Eigen::Vector3d& spot_W, double tolerance_m) {
+  PlaceJudgement j;
+  const Eigen::Isometry3d X_WO = world.objectPose(target);
+  const double lowest = lowestCorner_z(world, target);
   const Eigen::Vector3d p_S = surface.X_WS.inverse() * X_WO.translation();
   j.error_m = (X_WO.translation() - spot_W).head<2>().norm();
   if (inHand(world, target))

@@ -48,6 +48,28 @@ std::vector<YAML::Node> list(const fs::path& file, const YAML::Node& node,
   return std::vector<YAML::Node>(node.begin(), node.end());
 }
 
+/// A mapping of names to files (relative paths: to the sweep file's folder), each file checked.
+std::vector<std::pair<std::string, fs::path>> namedFiles(const fs::path& file,
+                                                         const YAML::Node& node,
+                                                         const std::string& key,
+                                                         const std::string& what) {
+  if (!node.IsMap() || node.size() == 0)
+    yaml::failAt(file, node, key + ": expected a mapping of names to " + what);
+  std::vector<std::pair<std::string, fs::path>> out;
+  for (const auto& kv : node) {
+    const auto name = kv.first.as<std::string>();
+    if (!std::regex_match(name, std::regex("[A-Za-z0-9_.]+")))
+      yaml::failAt(file, kv.first,
+                   key + ": a name is letters, digits, '_' and '.', got '" + name + "'");
+    const fs::path p(scalar<std::string>(file, kv.second, key + "." + name + ": expected a file"));
+    const fs::path resolved = p.is_absolute() ? p : file.parent_path() / p;
+    if (!fs::is_regular_file(resolved))
+      yaml::failAt(file, kv.second, key + "." + name + ": no such file " + resolved.string());
+    out.push_back({name, fs::weakly_canonical(resolved)});
+  }
+  return out;
+}
+
 /// A job's shard finished: its run.json and a trial_done line for each of its trials.
 bool shardFinished(const SweepRun& run, int k) {
   const fs::path dir = run.shardDir(k);
@@ -159,20 +181,7 @@ Sweep Sweep::load(const fs::path& file) {
       yaml::failAt(file, node, "seeds: expected a whole number in 0 .. 10^19, got '" + text + "'");
     seeds.push_back(std::stoull(text));
   }
-  std::vector<std::pair<std::string, fs::path>> params;
-  if (!root["params"].IsMap() || root["params"].size() == 0)
-    yaml::failAt(file, root["params"], "params: expected a mapping of names to parameter files");
-  for (const auto& kv : root["params"]) {
-    const auto name = kv.first.as<std::string>();
-    if (!std::regex_match(name, std::regex("[A-Za-z0-9_.]+")))
-      yaml::failAt(file, kv.first,
-                   "params: a name is letters, digits, '_' and '.', got '" + name + "'");
-    const fs::path p(scalar<std::string>(file, kv.second, "params." + name + ": expected a file"));
-    const fs::path resolved = p.is_absolute() ? p : file.parent_path() / p;
-    if (!fs::is_regular_file(resolved))
-      yaml::failAt(file, kv.second, "params." + name + ": no such file " + resolved.string());
-    params.push_back({name, fs::weakly_canonical(resolved)});
-  }
+  const auto params = namedFiles(file, root["params"], "params", "parameter files");
   std::vector<bool> nights = {false};
   if (root["night"]) {
     nights.clear();
@@ -192,23 +201,7 @@ Sweep Sweep::load(const fs::path& file) {
     }
   }
   std::vector<std::pair<std::string, fs::path>> scenes = {{"", fs::path()}};
-  if (root["scenes"]) {
-    if (!root["scenes"].IsMap() || root["scenes"].size() == 0)
-      yaml::failAt(file, root["scenes"], "scenes: expected a mapping of names to MJCF scenes");
-    scenes.clear();
-    for (const auto& kv : root["scenes"]) {
-      const auto name = kv.first.as<std::string>();
-      if (!std::regex_match(name, std::regex("[A-Za-z0-9_.]+")))
-        yaml::failAt(file, kv.first,
-                     "scenes: a name is letters, digits, '_' and '.', got '" + name + "'");
-      const fs::path p(
-          scalar<std::string>(file, kv.second, "scenes." + name + ": expected a file"));
-      const fs::path resolved = p.is_absolute() ? p : file.parent_path() / p;
-      if (!fs::is_regular_file(resolved))
-        yaml::failAt(file, kv.second, "scenes." + name + ": no such file " + resolved.string());
-      scenes.push_back({name, fs::weakly_canonical(resolved)});
-    }
-  }
+  if (root["scenes"]) scenes = namedFiles(file, root["scenes"], "scenes", "MJCF scenes");
   if (!root["protocols"].IsMap() || root["protocols"].size() == 0)
     yaml::failAt(file, root["protocols"], "protocols: expected a mapping of protocols");
   for (const auto& kv : root["protocols"]) {

@@ -63,13 +63,7 @@ json countByReason(const std::vector<motion::RejectedGrasp>& rejected) {
 
 std::string restingOn(const twin::World& world, const std::string& object) {
   const Eigen::Isometry3d X_WO = world.objectPose(object);
-  const Eigen::Vector3d half = 0.5 * world.scene().object(object).spec.size_m;
-  double lowest = 1e9;
-  for (int c = 0; c < 8; ++c)
-    lowest = std::min(
-        lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
-                                        (c & 4 ? 1 : -1) * half.z()))
-                    .z());
+  const double lowest = lowestCorner_z(world, object);
   for (const auto& s : world.scene().surfaces()) {
     const Eigen::Vector3d p_S = s.X_WS.inverse() * X_WO.translation();
     if (std::abs(lowest - s.X_WS.translation().z()) <= 0.03 &&

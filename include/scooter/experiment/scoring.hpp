@@ -51,6 +51,9 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
                         const std::string& target, const Eigen::Isometry3d& X_VO);
 bool inHand(const twin::World& world, const std::string& target);
 
+/// The height of the lowest corner of the object's box (its catalogue size, at its pose now).
+double lowestCorner_z(const twin::World& world, const std::string& object);
+
 struct PlaceJudgement {
   bool placed = false;  // at rest on the target surface within the tolerance of the spot
   double error_m = 0;   // horizontal distance of the object's centre from the spot

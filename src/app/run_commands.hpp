@@ -1,0 +1,32 @@
+#pragma once
+// The `scooter-twin` subcommands of the protocols' runs and their results (run, report, regress,
+// merge, ladder, sweep): their flags and what each does. main.cpp holds the rest and dispatches.
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scooter/experiment/protocol.hpp"
+
+/// `run`'s flags; --shard's text goes to `shard` (parseShard reads it).
+void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string& shard);
+/// --shard K/N into the options; throws CLI::ValidationError naming the flag.
+void parseShard(const std::string& text, scooter::experiment::ProtocolOptions& o);
+int runProtocolCommand(const scooter::experiment::ProtocolOptions& o);
+
+struct SweepCommand {
+  std::filesystem::path file, dir;
+  int jobs = 1;
+  int index = 0;
+};
+void addSweep(CLI::App& app, SweepCommand& c);
+int runSweepCommand(CLI::App& app, const SweepCommand& c);
+
+struct ReportCommand {
+  std::filesystem::path dir, base, now, merge_out;
+  std::vector<std::filesystem::path> ladder, shards;
+};
+/// `report`, `regress`, `merge` and `ladder`.
+void addReport(CLI::App& app, ReportCommand& c);
