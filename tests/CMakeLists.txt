@@ -17,7 +17,7 @@ scooter_test(projector_test SOURCES interface/projector_test.cpp LIBS interface 
 scooter_test(monitor_test SOURCES interface/monitor_test.cpp LIBS interface LABELS quick)
 scooter_test(video_test SOURCES interface/video_test.cpp LIBS interface opencv_core opencv_videoio LABELS quick)
 scooter_test(motion_test SOURCES motion/kinematics_test.cpp motion/collision_world_test.cpp
-  motion/selection_test.cpp motion/planner_test.cpp LIBS motion LABELS quick)
+  motion/selection_test.cpp motion/planner_test.cpp motion/reach_test.cpp LIBS motion LABELS quick)
 scooter_test(grasping_test SOURCES grasping/grasp_test.cpp grasping/grasp_detector_test.cpp
              LIBS grasping LABELS quick)
 # The workflow on the wire alone: a scripted robot, no simulator (links `workflow` only).

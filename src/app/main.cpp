@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -25,6 +26,7 @@
 #include "scooter/experiment/run_manifest.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/grasping/grasp_io.hpp"
+#include "scooter/motion/reach.hpp"
 #include "scooter/perception/segmenter.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
@@ -244,6 +246,53 @@ int runDetectCommand(const DetectCommand& command) {
   return 0;
 }
 
+struct ReachCommand {
+  std::string urdf;
+  std::vector<double> heights_m, ahead_m;
+  std::string out;
+  bool why = false;
+};
+
+void addReach(CLI::App& app, ReachCommand& command) {
+  CLI::App* reach = app.add_subcommand(
+      "reach",
+      "The arm's reach table from the URDF: for each surface height and distance ahead of the\n"
+      "arm's base, how many turns of a top-down, 45-degree and horizontal hand 10 cm above the\n"
+      "surface pass the grasp filter (collision-free IK at the pose and its pre-grasp). Markdown.");
+  reach->add_option("--urdf", command.urdf, "Robot URDF (default models/ur5_2f85.urdf)")
+      ->check(CLI::ExistingFile);
+  reach->add_option("--heights", command.heights_m, "Surface heights, m (default: the scenes')")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 3.0));
+  reach->add_option("--ahead", command.ahead_m, "Distances ahead of the base, m (0.2 .. 0.9)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 2.0));
+  reach->add_option("--out", command.out, "Write the table here (default: standard output)");
+  reach->add_flag("--why", command.why, "Also list each blocked cell's first filter reason");
+}
+
+int runReachCommand(const ReachCommand& command) {
+  namespace m = scooter::motion;
+  const m::Kinematics kinematics =
+      command.urdf.empty() ? m::Kinematics::loadDefault() : m::Kinematics::loadUrdf(command.urdf);
+  m::ReachQuery query;
+  if (!command.heights_m.empty()) query.heights_m = command.heights_m;
+  if (!command.ahead_m.empty()) query.ahead_m = command.ahead_m;
+  const m::ReachTable table = m::reachTable(kinematics, query);
+  std::string text = m::markdown(table, query);
+  if (command.why) text += m::blockedReasons(table);
+  if (command.out.empty()) {
+    std::printf("%s", text.c_str());
+    return 0;
+  }
+  std::ofstream file(command.out);
+  file << text;
+  file.close();
+  if (!file) throw std::runtime_error(command.out + ": could not write the reach table");
+  std::printf("wrote %s\n", command.out.c_str());
+  return 0;
+}
+
 int runPreviewCommand(PreviewOptions options) {
   options.scene = scooter::wire::resolveProjectPath(options.scene);
   const auto report = scooter::experiment::runPreview(options);
@@ -286,6 +335,8 @@ int main(int argc, char** argv) {
   addReport(app, report);
   SweepCommand sweep;
   addSweep(app, sweep);
+  ReachCommand reach;
+  addReach(app, reach);
 
   try {
     app.parse(argc, argv);
@@ -300,6 +351,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("perceive")) return runPerceiveCommand(perceive);
     if (app.got_subcommand("detect-grasps")) return runDetectCommand(detect);
+    if (app.got_subcommand("reach")) return runReachCommand(reach);
     if (app.got_subcommand("run")) {
       parseShard(shard, protocol);
       return runProtocolCommand(protocol);

@@ -1,0 +1,99 @@
+#include "scooter/motion/reach.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "scooter/motion/collision_world.hpp"
+#include "scooter/motion/ur5_ik.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::motion {
+namespace {
+
+const Kinematics& robot() {
+  static const Kinematics k = Kinematics::loadDefault();
+  return k;
+}
+
+/// The mount models/README.md derives (flange 0.70 m, 0.75 m ahead): the project's URDF with its
+/// mount and the post and plate under it changed, not yet the twin's (see the README).
+const Kinematics& derivedMount() {
+  static const Kinematics k =
+      Kinematics::loadUrdf(wire::projectRoot() / "tests" / "data" / "ur5_2f85_mount_070.urdf");
+  return k;
+}
+
+/// Whether a surface of every height in q has a reachable hand at every distance of q.
+std::string unreachedSurfaces(const Kinematics& k, const ReachQuery& q) {
+  const ReachTable table = reachTable(k, q);
+  std::string out;
+  for (double h : q.heights_m)
+    for (double d : q.ahead_m) {
+      int reachable = 0;
+      for (const ReachCell& c : table.cells)
+        if (c.height_m == h && c.ahead_m == d && !c.over_edge) reachable += c.reachable;
+      if (reachable == 0)
+        out += std::to_string(h).substr(0, 4) + " m at " + std::to_string(d).substr(0, 4) + " m; ";
+    }
+  return out;
+}
+
+TEST(Reach, APoseOfTheTableIsTheHandAskedFor) {
+  const Eigen::Isometry3d X = reachPose(robot(), 0.87, 0.5, HandOrientation::kTopDown, 0.0, 0.10);
+  const Eigen::Vector3d base = robot().linkPose("base_link", wire::armHome_rad()).translation();
+  EXPECT_NEAR(X.translation().z(), 0.97, 1e-12);
+  EXPECT_NEAR(X.translation().y() - base.y(), 0.5, 1e-12);
+  EXPECT_NEAR(X.linear().col(2).z(), -1, 1e-12);  // the tcp's z is the approach: down
+  const Eigen::Isometry3d side =
+      reachPose(robot(), 0.87, 0.5, HandOrientation::kTilted45, M_PI / 3, 0.10);
+  EXPECT_NEAR(side.linear().col(2).z(), -std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR((side.linear().transpose() * side.linear() - Eigen::Matrix3d::Identity()).norm(), 0,
+              1e-12);
+}
+
+// Each reachable cell's turns have an IK solution whose forward kinematics is the pose asked for,
+// free of collisions: the table is the filter's, re-checked independently here.
+TEST(Reach, EveryReachableCellIsReachedByForwardKinematics) {
+  ReachQuery q;
+  q.heights_m = {0.46, 1.08};
+  q.ahead_m = {0.4, 0.6};
+  q.rotations = 2;
+  const ReachTable table = reachTable(robot(), q);
+  ASSERT_EQ(table.cells.size(), 2u * 2u * 3u);
+  const Ur5Ik ik(robot());
+  int checked = 0;
+  for (const ReachCell& c : table.cells) {
+    if (c.reachable == 0) continue;
+    bool found = false;
+    for (int k = 0; k < q.rotations && !found; ++k) {
+      const Eigen::Isometry3d X =
+          reachPose(robot(), c.height_m, c.ahead_m, c.orientation, M_PI * k / q.rotations, 0.10);
+      for (const auto& sol : ik.solve(X))
+        if ((robot().linkPose("tcp", sol).translation() - X.translation()).norm() < 1e-6)
+          found = true;
+    }
+    EXPECT_TRUE(found) << c.height_m << " m, " << c.ahead_m << " m, " << name(c.orientation);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+// The paper's robot picked and placed on every surface of 8.3, from the ground up to the 108 cm
+// table, from where the user parks (the object about 0.4-0.5 m ahead of the arm's base): each
+// surface has a reachable hand at both distances, top-down or at 45 degrees (models/README.md).
+// The derived mount meets it; the twin's mount (flange 0.45 m) does not, above 0.87 m.
+TEST(Reach, EverySurfaceOfTheKitchenIsReachableFromTheDerivedMountNotFromTodays) {
+  ReachQuery q;
+  q.ahead_m = {0.4, 0.5};
+  q.orientations = {HandOrientation::kTopDown, HandOrientation::kTilted45};
+  EXPECT_EQ(unreachedSurfaces(derivedMount(), q), "");
+  EXPECT_NEAR(derivedMount().linkPose("base_link", wire::armHome_rad()).translation().z(), 0.70,
+              1e-9);
+  const std::string today = unreachedSurfaces(robot(), q);
+  EXPECT_NE(today.find("1.08 m at 0.50 m"), std::string::npos) << today;
+  EXPECT_NE(today.find("1.00 m at 0.40 m"), std::string::npos) << today;
+}
+
+}  // namespace
+}  // namespace scooter::motion
