@@ -74,15 +74,7 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
 }
 
 double lowestCorner_z(const twin::World& world, const std::string& object) {
-  const Eigen::Isometry3d X_WO = world.objectPose(object);
-  const Eigen::Vector3d half = 0.5 * world.scene().object(object).spec.size_m;
-  double lowest = 1e9;
-  for (int c = 0; c < 8; ++c)
-    lowest = std::min(
-        lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
-                                        (c & 4 ? 1 : -1) * half.z()))
-                    .z());
-  return lowest;
+  return world.lowestCorner_z(object);
 }
 
 PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec,

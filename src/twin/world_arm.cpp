@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -130,8 +131,31 @@ Eigen::Vector3d World::armBase_W() const {
 bool World::inBasket(const std::string& object) const {
   const int s = scene_->robot().basket_site;
   const Eigen::Isometry3d X_WB = mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
-  const Eigen::Vector3d p = X_WB.inverse() * objectPose(object).translation();
-  return (p.cwiseAbs().array() <= mj::toVec(model()->site_size + 3 * s).array()).all();
+  const Eigen::Vector3d half = mj::toVec(model()->site_size + 3 * s);
+  const Eigen::Vector3d p_B = X_WB.inverse() * objectPose(object).translation();
+  if (std::abs(p_B.x()) > half.x() || std::abs(p_B.y()) > half.y()) return false;
+  // The rim: the site's top face (the walls' top edge). The basket stays level (the scooter
+  // drives on a flat floor), so heights compare in the world.
+  const double rim_z = (X_WB * Eigen::Vector3d(0, 0, half.z())).z();
+  if (lowestCorner_z(object) > rim_z - 0.01) return false;
+  if (!asleep(object) && objectLinearVelocity(object).norm() > 0.02) return false;
+  for (const std::string& other : objectContacts(object))
+    if (other.find("pad_") != std::string::npos || other.find("finger") != std::string::npos ||
+        other.find("gripper") != std::string::npos)
+      return false;
+  return true;
+}
+
+double World::lowestCorner_z(const std::string& object) const {
+  const Eigen::Isometry3d X_WO = objectPose(object);
+  const Eigen::Vector3d half = 0.5 * scene_->object(object).spec.size_m;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c)
+    lowest = std::min(
+        lowest, (X_WO * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                        (c & 4 ? 1 : -1) * half.z()))
+                    .z());
+  return lowest;
 }
 
 wire::JointState World::jointState() const {

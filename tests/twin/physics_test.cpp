@@ -273,3 +273,59 @@ TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
 
 }  // namespace
 }  // namespace scooter::twin
+
+namespace scooter::twin {
+namespace {
+
+// The judge's "in the basket" as a person would see it: at rest inside the walls, on the floor or
+// leaning on a wall below the rim; not on the rim outside it (models/robot.xml: the basket's
+// floor top at 0.708 m, its rim at 0.88 m, its inner walls x +-0.165, y 0.415 .. 0.625 in V).
+TEST(Physics, TheBasketHoldsWhatRestsInsideItsWallsNotWhatRestsOnItsRim) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene =
+      SceneModel::load(isolation(), {catalogue.get("soda_can"), catalogue.get("cracker_box"),
+                                     catalogue.get("tea_box"), catalogue.get("toy_block")});
+  World world(scene);
+  ASSERT_TRUE(world.basePose().x_m == 0 && world.basePose().y_m == 0);
+  auto at = [](double x, double y, double z, double roll_deg = 0, double yaw_deg = 0) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(x, y, z);
+    X.linear() = (Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(roll_deg * M_PI / 180, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    return X;
+  };
+  // Upright on the floor; leaning on the front wall (tipped 35 degrees towards it, its top end
+  // against the wall); the toy block, out of the basket, on the floor of the room.
+  world.placeObject("soda_can", at(-0.08, 0.48, 0.708 + 0.062));
+  world.placeObject("cracker_box", at(0.08, 0.56, 0.708 + 0.095, -35));
+  world.placeObject("tea_box", at(0.0, 1.8, 0.04, 90));
+  world.placeObject("toy_block", at(0.0, 1.6, 0.03));
+  world.forward();
+  ASSERT_TRUE(world.stepFor(2.0));
+  EXPECT_TRUE(world.inBasket("soda_can")) << world.objectPose("soda_can").translation().transpose();
+  EXPECT_TRUE(world.inBasket("cracker_box"))
+      << world.objectPose("cracker_box").translation().transpose() << ", lowest "
+      << world.lowestCorner_z("cracker_box");
+  EXPECT_FALSE(world.inBasket("toy_block"));
+  // Lying on the rim (its lowest corner 5 mm above it), its centre over the basket: not in; its
+  // centre behind the back wall, over the gap to the handlebar: not in; the same box 1 cm lower
+  // inside (it cannot be there but through a wall: the rule looks at where it is).
+  world.placeObject("tea_box", at(0.0, 0.50, 0.88 + 0.005 + 0.0375, 90));
+  world.forward();
+  EXPECT_FALSE(world.inBasket("tea_box")) << world.lowestCorner_z("tea_box");
+  world.placeObject("tea_box", at(0.0, 0.40, 0.88 + 0.005 + 0.0375, 90));
+  world.forward();
+  EXPECT_FALSE(world.inBasket("tea_box"));
+  world.placeObject("tea_box", at(0.0, 0.50, 0.86 - 0.0375, 90));
+  world.forward();
+  EXPECT_TRUE(world.inBasket("tea_box")) << world.lowestCorner_z("tea_box");
+  // In the basket but still moving (dropped in this instant) is not yet "in".
+  world.placeObject("toy_block", at(0.0, 0.52, 0.80));
+  world.forward();
+  ASSERT_TRUE(world.stepFor(0.05));
+  EXPECT_FALSE(world.inBasket("toy_block")) << world.objectLinearVelocity("toy_block").norm();
+}
+
+}  // namespace
+}  // namespace scooter::twin

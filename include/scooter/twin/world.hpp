@@ -103,9 +103,15 @@ class World {
   Eigen::Isometry3d X_WTcp() const;
   /// The origin of the arm's base (the UR5's mounting flange on the pedestal) in the world.
   Eigen::Vector3d armBase_W() const;
-  /// Whether the object's centre lies inside the handlebar basket (the MJCF's basket_volume
-  /// site): the judge's "in the basket".
+  /// The judge's "in the basket", as a person looking into it would say: the object at rest
+  /// (slower than 2 cm/s, or asleep), its centre inside the basket's walls (the MJCF's
+  /// basket_volume site, in x and y), its lowest corner below the rim by 1 cm or more (supported
+  /// by the floor, by what lies on it or by a wall below the rim: it cannot stand through a wall),
+  /// and not touching the gripper — whatever the height of its centre. An object across the rim
+  /// or resting on it outside is not in.
   bool inBasket(const std::string& object) const;
+  /// The lowest of the 8 corners of the object's catalogue box (size_m about its origin), world z.
+  double lowestCorner_z(const std::string& object) const;
   wire::JointState jointState() const;
 
   // ---- laser device ----
