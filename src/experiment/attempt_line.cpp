@@ -79,6 +79,7 @@ void to_json(json& j, const AttemptLine& a) {
   j["twin_s"] = a.twin_s;
   j["compute_s"] = a.compute_s;
   putIf(j, "retry", a.retry);
+  putIf(j, "reset_by_experimenter", a.reset_by_experimenter);
   putIf(j, "oracle", a.oracle);
   if (a.trial_done) j["trial_done"] = true;
   if (a.pair) j["mode"] = a.pair->mode, j["neighbour"] = a.pair->neighbour;
@@ -130,6 +131,7 @@ void from_json(const json& j, AttemptLine& a) {
   f.take("twin_s", a.twin_s);
   f.take("compute_s", a.compute_s);
   f.takeIf("retry", a.retry);
+  f.takeIf("reset_by_experimenter", a.reset_by_experimenter);
   f.takeIf("oracle", a.oracle);
   std::optional<bool> trial_done;
   f.takeIf("trial_done", trial_done);

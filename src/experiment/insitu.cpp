@@ -76,6 +76,8 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
       static_cast<std::size_t>(options.tasks_per_trial) < objects.size())
     objects.resize(options.tasks_per_trial);
 
+  std::map<std::string, Eigen::Isometry3d> stood;  // where the experimenter put each one
+  for (const auto& name : objects) stood[name] = world.objectPose(name);
   TrialRig rig(run, worker, trial_seed, options.sunlight);
   const twin::Pose2d start =
       run.scene->startPoint("start_point_1").value_or(run.scene->defaultStart());
@@ -91,10 +93,13 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
     const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(),
                                           options, rng, "", object);
     const twin::DriveResult drive = twin::driveTo(world, goal);
-    // 4. Triggers until it is in the basket or the retries are spent.
+    // 4. Triggers until it is in the basket or the retries are spent; before each, the
+    // experimenter puts it back where it stood if it fell.
     for (int k = 0; k < options.attempts_per_task; ++k) {
+      const bool reset = putBackIfFallen(world, object, surface, stood.at(object));
       NumberedAttempt attempt = automaticAttempt(run, worker, rig, t, n++, trial_seed, object, k);
       AttemptLine& line = attempt.line;
+      if (reset) line.reset_by_experimenter = true;
       TaskPart& task = line.task.emplace();
       task.task = static_cast<int>(i);
       task.surface = surface_name;

@@ -1,8 +1,10 @@
 // Protocol 8.1, grasping in isolation (DESIGN §4): per trial six random objects of the 30 stand
 // upright on the 46 cm table, at least 2 cm apart; the expert user takes them nearest the arm
 // first, aims, confirms; automatic selection, pick-and-drop. An object that was not retrieved is
-// re-triggered once.
+// re-triggered until it is, at most --retries attempts (default 3, as 8.2); before each trigger
+// the experimenter puts it back on the table if it fell (the paper retrieved all 90 objects).
 #include <cstdio>
+#include <map>
 
 #include "scooter/experiment/placement.hpp"
 #include "scooter/wire/seed.hpp"
@@ -22,6 +24,8 @@ void isolationTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
   for (const auto& p : randomPlacements(*run.scene, table, names, 0.02, rng))
     world.placeOnSurface(p.object, table, p.x_m, p.y_m, p.yaw_rad);
   settle(world, t);
+  std::map<std::string, Eigen::Isometry3d> stood;  // where the experimenter put each one
+  for (const auto& name : names) stood[name] = world.objectPose(name);
 
   // 2. The expert takes them nearest the arm first, re-triggering one not retrieved.
   TrialRig rig(run, worker, trial_seed);
@@ -29,12 +33,14 @@ void isolationTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
   int n = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::string& object = order[i];
-    for (int k = 0; k < options.attempts_per_object; ++k) {
+    for (int k = 0; k < options.attempts_per_task; ++k) {
+      const bool reset = putBackIfFallen(world, object, table, stood[object]);
       NumberedAttempt attempt = automaticAttempt(run, worker, rig, t, n++, trial_seed, object, k);
       AttemptLine& line = attempt.line;
+      if (reset) line.reset_by_experimenter = true;
       const bool grasped = attempt.judged.judgement.grasped;
       // The trial's last line is marked when it is known.
-      line.trial_done = (grasped || k + 1 == options.attempts_per_object) && i + 1 == order.size();
+      line.trial_done = (grasped || k + 1 == options.attempts_per_task) && i + 1 == order.size();
       char what[96];
       std::snprintf(what, sizeof what, "trial %d/%d  %s%s", t + 1, options.trials, object.c_str(),
                     k ? " (again)" : "");

@@ -7,6 +7,7 @@
 // surface and points at a free spot there; the stack places the object (re-pointing up to the
 // retry limit). At night (the paper ran 8.3 at night).
 #include <cstdio>
+#include <map>
 
 #include "scooter/experiment/pnp_layout.hpp"
 #include "scooter/wire/seed.hpp"
@@ -85,7 +86,9 @@ class PnpTrial {
         layout_(layOut(t, run, worker, rng_)),
         world_(worker.world()),
         rig_(run, worker, trial_seed_, false),
-        start_(run.scene->startPoint("start_point_2").value_or(run.scene->defaultStart())) {}
+        start_(run.scene->startPoint("start_point_2").value_or(run.scene->defaultStart())) {
+    for (const auto& item : layout_.items) stood_[item.object] = world_.objectPose(item.object);
+  }
 
   void run() {
     for (std::size_t i = 0; i < layout_.order.size(); ++i) runTask(i);
@@ -131,10 +134,15 @@ class PnpTrial {
     const std::string& object = task.item.object;
     bool held = false, moved = false;
     for (int k = 0; k < options_.attempts_per_task && !held; ++k) {
+      // The experimenter first puts it back where it stood if it fell (an earlier task or try).
+      const bool reset = putBackIfFallen(world_, object, task.from, stood_.at(object));
       VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_pick");
       const JudgedAttempt attempt = holdAttempt(object);
       held = attempt.judgement.grasped;
-      emit(line(task, "pick", k, attempt.record, attempt.judgement, k == 0 ? &to_object : nullptr),
+      AttemptLine picked =
+          line(task, "pick", k, attempt.record, attempt.judgement, k == 0 ? &to_object : nullptr);
+      if (reset) picked.reset_by_experimenter = true;
+      emit(std::move(picked),
            describe("%s from %s%s", object, task.item.surface, k ? " (again)" : ""), "held");
       if (held || moved || k + 1 == options_.attempts_per_task) continue;
       // The user sees what is in the way and clears it: only after a failure a neighbour can
@@ -168,6 +176,7 @@ class PnpTrial {
     AttemptLine placed = placeLine(task, "move_place", retry, place_attempt, nullptr);
     placed.target = neighbour;
     placed.pnp->moving_for = task.item.object;
+    if (place_attempt.judgement.placed) stood_[neighbour] = world_.objectPose(neighbour);
     emit(std::move(placed), what, "placed");
   }
 
@@ -338,10 +347,11 @@ class PnpTrial {
   twin::World& world_;
   TrialRig rig_;
   const twin::Pose2d start_;
-  int n_ = 0;                          // the trial's next attempt number
-  std::optional<HeldBack> held_back_;  // the last line, not yet written
-  std::string home_detail_;            // why the arm could not go home before the pick
-  std::optional<std::string> trace_;   // --trace: the last attempt's, for its line
+  int n_ = 0;                                       // the trial's next attempt number
+  std::optional<HeldBack> held_back_;               // the last line, not yet written
+  std::string home_detail_;                         // why the arm could not go home before the pick
+  std::optional<std::string> trace_;                // --trace: the last attempt's, for its line
+  std::map<std::string, Eigen::Isometry3d> stood_;  // where each object was put on its surface
 };
 
 }  // namespace

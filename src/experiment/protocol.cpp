@@ -106,8 +106,6 @@ ProtocolOptions validated(ProtocolOptions options) {
                                 ")");
   if (options.objects_per_trial < 1 || options.objects_per_trial > 30)
     throw std::invalid_argument("objects per trial must be in 1 .. 30");
-  if (options.attempts_per_object < 1)
-    throw std::invalid_argument("attempts per object must be >= 1");
   if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
     throw std::invalid_argument("--shard K/N needs 0 <= K < N (got " +
                                 std::to_string(options.shard) + "/" +

@@ -63,7 +63,6 @@ RunManifest manifestOf(const ProtocolOptions& o) {
   m.scene_hash = contentHash(o.scene);
   m.build = contentHash("/proc/self/exe");
   m.settings = {setting("objects_per_trial", o.objects_per_trial),
-                setting("attempts_per_object", o.attempts_per_object),
                 setting("retries", o.attempts_per_task),
                 setting("tasks", o.tasks_per_trial),
                 setting("sunlight", o.sunlight),

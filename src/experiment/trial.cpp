@@ -158,6 +158,54 @@ twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
                                    [&](twin::World& w) { return twin::canPoint(w, p_W, object); });
 }
 
+bool putBackIfFallen(twin::World& world, const std::string& object, const twin::Surface& surface,
+                     const Eigen::Isometry3d& X_W_stood) {
+  const Eigen::Isometry3d X_WO = world.objectPose(object);
+  const Eigen::Vector3d p_S = surface.X_WS.inverse() * X_WO.translation();
+  const bool on_surface =
+      std::abs(world.lowestCorner_z(object) - surface.X_WS.translation().z()) <= 0.02 &&
+      std::abs(p_S.x()) <= surface.half_extent_m.x() &&
+      std::abs(p_S.y()) <= surface.half_extent_m.y() && !inHand(world, object);
+  if (on_surface) return false;
+  const auto radius = [&](const std::string& name) {
+    return 0.5 * world.scene().object(name).spec.size_m.head<2>().norm();
+  };
+  const double r = radius(object);
+  const Eigen::Vector3d stood_S = surface.X_WS.inverse() * X_W_stood.translation();
+  auto free = [&](const Eigen::Vector2d& xy_S) {
+    if (std::abs(xy_S.x()) > surface.half_extent_m.x() - r ||
+        std::abs(xy_S.y()) > surface.half_extent_m.y() - r)
+      return false;
+    const Eigen::Vector3d p_W = surface.X_WS * Eigen::Vector3d(xy_S.x(), xy_S.y(), 0);
+    for (const auto& o : world.scene().objects()) {
+      if (o.spec.name == object) continue;
+      const Eigen::Vector3d q = world.objectPose(o.spec.name).translation();
+      if ((q - p_W).head<2>().norm() < r + radius(o.spec.name) + 0.01 &&
+          std::abs(q.z() - p_W.z()) < 0.5)
+        return false;
+    }
+    return true;
+  };
+  // Where it stood, else the nearest free spot in rings of 2 cm (12 directions each).
+  Eigen::Vector2d spot = stood_S.head<2>();
+  bool found = free(spot);
+  for (int ring = 1; ring <= 25 && !found; ++ring)
+    for (int k = 0; k < 12 && !found; ++k) {
+      const double a = 2 * M_PI * k / 12;
+      const Eigen::Vector2d c =
+          stood_S.head<2>() + 0.02 * ring * Eigen::Vector2d(std::cos(a), std::sin(a));
+      if (free(c)) spot = c, found = true;
+    }
+  Eigen::Isometry3d X = X_W_stood;
+  X.translation() =
+      surface.X_WS * Eigen::Vector3d(spot.x(), spot.y(), 0) +
+      Eigen::Vector3d(0, 0, X_W_stood.translation().z() - surface.X_WS.translation().z() + 0.002);
+  world.placeObject(object, X);
+  world.forward();
+  world.stepFor(1.0);
+  return true;
+}
+
 double roundedDriveTime_s(double duration_s) { return std::round(1e6 * duration_s) / 1e6; }
 double roundedLength_m(double path_m) { return std::round(1e4 * path_m) / 1e4; }
 

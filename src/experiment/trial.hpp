@@ -108,6 +108,16 @@ twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
                          std::mt19937_64& rng, const std::string& carried = "",
                          const std::string& object = "");
 
+/// The experimenter between two triggers at `object` (every protocol): an object that no longer
+/// rests on `surface` (it fell to the floor, onto the scooter or another surface, or came to rest
+/// in or on the hand) is taken and put back upright where it stood (X_W_stood), or on the nearest
+/// free spot of the surface (2 cm rings, 1 cm from every other object), and left to settle; the
+/// arm is sent home first if it holds it. As in the paper, where the 90 objects of 8.1 were all
+/// retrieved from the table in 104 attempts. Returns whether it was put back (the next line's
+/// `reset_by_experimenter`).
+bool putBackIfFallen(twin::World& world, const std::string& object, const twin::Surface& surface,
+                     const Eigen::Isometry3d& X_W_stood);
+
 /// Times and lengths as the lines carry them: to the microsecond, to the 0.1 mm.
 double roundedDriveTime_s(double duration_s);
 double roundedLength_m(double path_m);

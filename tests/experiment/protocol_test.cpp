@@ -84,7 +84,7 @@ TEST(Protocol, AFailingExternalDetectorIsAGraspDetectionFailure) {
   ProtocolOptions o = small("protocol_external");
   o.trials = 1;
   o.objects_per_trial = 1;
-  o.attempts_per_object = 1;
+  o.attempts_per_task = 1;
   o.grasp_detector = "external";
   o.grasp_command = "sh -c 'exit 1' {full} {segment} {out}";
   const ProtocolSummary s = runProtocol(o, [](const std::string&) {});
@@ -239,12 +239,12 @@ TEST(Protocol, DumpsAndVideosLeaveTheAttemptsAsTheyAre) {
   ProtocolOptions plain = small("protocol_plain");
   plain.trials = 1;
   plain.objects_per_trial = 2;
-  plain.attempts_per_object = 1;
+  plain.attempts_per_task = 1;
   runProtocol(plain, quiet);
   ProtocolOptions dumped = small("protocol_dumped");
   dumped.trials = 1;
   dumped.objects_per_trial = 2;
-  dumped.attempts_per_object = 1;
+  dumped.attempts_per_task = 1;
   dumped.dump_images = dumped.video = true;
   runProtocol(dumped, quiet);
   EXPECT_EQ(repeatable(dumped.out / "attempts.jsonl"), repeatable(plain.out / "attempts.jsonl"));
@@ -273,7 +273,7 @@ TEST(Protocol, ACrashingOrGarbageDetectorFailsTheAttemptNotTheRun) {
     ProtocolOptions o = small(std::string("protocol_detector_") + name);
     o.trials = 1;
     o.objects_per_trial = 1;
-    o.attempts_per_object = 2;
+    o.attempts_per_task = 2;
     o.grasp_detector = "external";
     o.grasp_command = command;
     const ProtocolSummary s = runProtocol(o, [](const std::string&) {});

@@ -73,12 +73,14 @@ struct AttemptLine {
   std::string failure;         // workflow::name(Failure); "none" on success
   std::string detail;
   int grasps = 0, reachable = 0;
-  std::map<std::string, StageLine> stages;  // by workflow::name(Stage)
-  double twin_s = 0, compute_s = 0;         // the stages' sums
-  std::optional<int> retry;                 // all but 8.4: the re-trigger's number (0: first)
-  std::optional<std::string> oracle;        // `run --oracle`: the stages replaced by the twin's
-                                            //   ground truth, a comma list (absent: none)
-  bool trial_done = false;                  // the trial's last line
+  std::map<std::string, StageLine> stages;    // by workflow::name(Stage)
+  double twin_s = 0, compute_s = 0;           // the stages' sums
+  std::optional<int> retry;                   // all but 8.4: the re-trigger's number (0: first)
+  std::optional<bool> reset_by_experimenter;  // true: before this trigger the experimenter put
+                                              //   the target back on its surface (it had fallen)
+  std::optional<std::string> oracle;          // `run --oracle`: the stages replaced by the twin's
+                                              //   ground truth, a comma list (absent: none)
+  bool trial_done = false;                    // the trial's last line
   std::optional<PairPart> pair;
   std::optional<ManualPart> manual;
   std::optional<TaskPart> task;
