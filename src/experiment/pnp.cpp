@@ -228,6 +228,7 @@ class PnpTrial {
     world_.setLaserBeams(0);
     world_.stepFor(0.5);
     attempt.judgement = judgeHold(world_, attempt.record, thing, X_VO);
+    countOffTargetCancel(rig_.user, &attempt);
     trace_ = rig_.endAttempt(attempt.record);
     if (attempt.judgement.grasped && !rig_.flow.holding()) {
       // In the hand, but the stack reported a failure (an arm stopped on the way to the stow,

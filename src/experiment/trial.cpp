@@ -158,6 +158,17 @@ twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
                                    [&](twin::World& w) { return twin::canPoint(w, p_W, object); });
 }
 
+void countOffTargetCancel(const twin::ExpertUser& user, JudgedAttempt* attempt) {
+  if (!user.cancelledOffTarget() || attempt->record.failure != workflow::Failure::kCancelled)
+    return;
+  const bool planned = !attempt->record.rejected.empty();
+  attempt->judgement.failure =
+      planned ? workflow::Failure::kIkOrPlanning : workflow::Failure::kDetectGrasp;
+  attempt->record.detail += planned
+                                ? " (no plan for the grasps on the target; the rest were off it)"
+                                : " (no grasp shown was on the target)";
+}
+
 bool putBackIfFallen(twin::World& world, const std::string& object, const twin::Surface& surface,
                      const Eigen::Isometry3d& X_W_stood) {
   const Eigen::Isometry3d X_WO = world.objectPose(object);
@@ -219,6 +230,7 @@ JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& 
   world.setLaserBeams(0);
   world.stepFor(1.0);  // whatever was dropped comes to rest
   judged.judgement = judgePick(world, judged.record, target, X_VO);
+  countOffTargetCancel(rig.user, &judged);
   judged.trace = rig.endAttempt(judged.record);
   return judged;
 }

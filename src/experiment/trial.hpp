@@ -108,6 +108,12 @@ twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
                          std::mt19937_64& rng, const std::string& carried = "",
                          const std::string& object = "");
 
+struct JudgedAttempt;
+/// A manual selection the expert cancelled because no cluster shown was on the target
+/// (twin::ExpertUser::cancelledOffTarget) is what the paper counts it as: a grasp-detection
+/// failure, or a planning failure when the on-target grasps had been chosen and found no plan.
+void countOffTargetCancel(const twin::ExpertUser& user, JudgedAttempt* attempt);
+
 /// The experimenter between two triggers at `object` (every protocol): an object that no longer
 /// rests on `surface` (it fell to the floor, onto the scooter or another surface, or came to rest
 /// in or on the hand) is taken and put back upright where it stood (X_W_stood), or on the nearest

@@ -109,6 +109,7 @@ void ExpertUser::pointAt(const std::string& target) {
   target_ = target;
   spot_.reset();
   presses_ = 0;
+  cancelled_off_target_ = false;
 }
 
 void ExpertUser::pointAtSpot(const Eigen::Vector3d& spot_W) {
@@ -134,6 +135,10 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   const int n = static_cast<int>(monitor.clusters.size());
   if (n == 0 || monitor.current < 0) return key(wire::Key::kConfirm);
   const int choice = chooseCluster(world_, target_, monitor);
+  if (choice < 0) {  // nothing shown on the target: a person does not take a grasp off it
+    cancelled_off_target_ = true;
+    return key(wire::Key::kCancel);
+  }
   if (monitor.current == choice) return key(wire::Key::kConfirm);
   const int ahead = (choice - monitor.current + n) % n;
   return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
@@ -146,16 +151,13 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target,
   // object (its box, grown 5 mm, where it stands now) reads as "on it".
   const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
   const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
-  int nearest = 0;
-  double nearest_m = std::numeric_limits<double>::infinity();
   const int n = static_cast<int>(monitor.clusters.size());
   for (int i = 0; i < n; ++i) {  // in the monitor's order (the stack's best first)
     const Eigen::Vector3d q = X_VO.inverse() * monitor.clusters[i].X_V_tcp.translation();
     const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
     if (outside_m <= 0.005) return i;
-    if (outside_m < nearest_m) nearest_m = outside_m, nearest = i;
   }
-  return nearest;
+  return -1;
 }
 
 std::vector<std::string> ExpertUser::order(const World& world, std::vector<std::string> objects) {

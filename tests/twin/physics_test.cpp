@@ -6,6 +6,7 @@
 #include "../common/test_ik.hpp"
 #include "scooter/motion/kinematics.hpp"
 #include "scooter/motion/ur5_ik.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -325,6 +326,40 @@ TEST(Physics, TheBasketHoldsWhatRestsInsideItsWallsNotWhatRestsOnItsRim) {
   world.forward();
   ASSERT_TRUE(world.stepFor(0.05));
   EXPECT_FALSE(world.inBasket("toy_block")) << world.objectLinearVelocity("toy_block").norm();
+}
+
+}  // namespace
+}  // namespace scooter::twin
+
+namespace scooter::twin {
+namespace {
+
+// The expert never confirms a grasp off the target (issue 21 item 5): of the clusters shown, the
+// first whose grip point lies on the target's box (grown 5 mm); none on it: -1 (the expert
+// cancels, and the judge counts a grasp-detection failure).
+TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene =
+      SceneModel::load(isolation(), {catalogue.get("soda_can"), catalogue.get("mug")});
+  World world(scene);
+  world.placeOnSurface("soda_can", scene->surface("table46"), 0.05, 0.10);
+  world.placeOnSurface("mug", scene->surface("table46"), -0.20, 0.10);
+  world.forward();
+  const Eigen::Isometry3d X_VW = world.X_WV().inverse();
+  auto grasp_at = [&](const std::string& object, double dz) {
+    wire::MonitorGrasp g;
+    g.X_V_tcp.translation() =
+        X_VW * world.objectPose(object).translation() + Eigen::Vector3d(0, 0, dz);
+    return g;
+  };
+  wire::MonitorFrame monitor;
+  monitor.clusters = {grasp_at("mug", 0.0), grasp_at("soda_can", 0.03)};
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), 1);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "mug", monitor), 0);
+  monitor.clusters = {grasp_at("mug", 0.0), grasp_at("soda_can", 0.12)};  // 6 cm over the can
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), -1);
+  monitor.clusters.clear();
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), -1);
 }
 
 }  // namespace

@@ -58,7 +58,9 @@ class ExpertUser {
   /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
   /// cannot be made to land on the target.
   std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
-  /// The cluster a person would choose for `target` on this monitor frame (-1 if none is shown).
+  /// The cluster a person would choose for `target` on this monitor frame: the first (the
+  /// stack's best) whose grip point lies on the target; -1 if none shown is on it (until session
+  /// 13 the nearest one was confirmed then).
   static int chooseCluster(const World& world, const std::string& target,
                            const wire::MonitorFrame& monitor);
   /// The order an expert takes objects in: nearest the arm's base first (nothing stands
@@ -66,6 +68,10 @@ class ExpertUser {
   static std::vector<std::string> order(const World& world, std::vector<std::string> objects);
   /// The last aim at the keys (the twin's ground truth, for the attempt's record).
   const Aim& lastAim() const { return last_aim_; }
+  /// Whether, since the last pointAt, the expert cancelled a manual selection because no cluster
+  /// shown was on the target (the expert never confirms a grasp off the target: the judge counts
+  /// it as a grasp-detection failure, as the paper's 8.3 does, and the user re-triggers).
+  bool cancelledOffTarget() const { return cancelled_off_target_; }
 
  private:
   /// Points the device from the hand at a point, with the hand's jitter; what the lit beam hits.
@@ -80,6 +86,7 @@ class ExpertUser {
   std::optional<Eigen::Vector3d> spot_;
   int presses_ = 0;
   Aim last_aim_;
+  bool cancelled_off_target_ = false;
 };
 
 }  // namespace scooter::twin
