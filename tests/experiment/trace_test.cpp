@@ -81,9 +81,9 @@ TEST_F(TraceAndOracles, TheTraceChangesNoAttemptAndFollowsEachStep) {
   for (std::size_t i = 0; i < traces.size(); ++i) {
     EXPECT_EQ(traces[i]["attempt"], attempts[i]["attempt"]);
     EXPECT_EQ(traces[i]["target"], attempts[i]["target"]);
-    if (attempts[i]["retry"] == 0) {
-      EXPECT_EQ(traces[i]["start_on"], "table46") << "every object stands on the table at first";
-    }
+    // Every trigger finds its object on the table: standing there at first, and put back by
+    // the experimenter after a failure that left it elsewhere.
+    EXPECT_EQ(traces[i]["start_on"], "table46") << "attempt " << i;
     if (attempts[i]["stages"].contains("execute")) {
       ++executed;
       const json& steps = traces[i]["steps"];
@@ -94,9 +94,9 @@ TEST_F(TraceAndOracles, TheTraceChangesNoAttemptAndFollowsEachStep) {
     }
   }
   EXPECT_GE(executed, 4);
-  // The seed's box lost on the way to the basket is named, and the report says so.
+  // The seed's cracker box pushed over on the way in is named, and the report says so.
   const auto causes = failureCauses(readRun(*stack_), *stack_ / "trace.jsonl");
-  EXPECT_GE(count(causes, "lost during the carry"), 1);
+  EXPECT_GE(count(causes, "pushed over during the reach"), 1);
   EXPECT_THAT(writeReport(*stack_), HasSubstr("## Failure causes (from trace.jsonl)"));
 }
 
