@@ -73,8 +73,12 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
   return j;
 }
 
-double lowestCorner_z(const twin::World& world, const std::string& object) {
-  return world.lowestCorner_z(object);
+bool onSurface(const twin::World& world, const std::string& object, const twin::Surface& surface,
+               double tolerance_m) {
+  const Eigen::Vector3d p_S = surface.X_WS.inverse() * world.objectPose(object).translation();
+  return std::abs(world.lowestCorner_z(object) - surface.X_WS.translation().z()) <= tolerance_m &&
+         std::abs(p_S.x()) <= surface.half_extent_m.x() &&
+         std::abs(p_S.y()) <= surface.half_extent_m.y();
 }
 
 PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec,
@@ -82,14 +86,10 @@ PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecor
                           const Eigen::Vector3d& spot_W, double tolerance_m) {
   PlaceJudgement j;
   const Eigen::Isometry3d X_WO = world.objectPose(target);
-  const double lowest = lowestCorner_z(world, target);
-  const Eigen::Vector3d p_S = surface.X_WS.inverse() * X_WO.translation();
   j.error_m = (X_WO.translation() - spot_W).head<2>().norm();
   if (inHand(world, target))
     j.detail = "still in the hand";
-  else if (std::abs(lowest - surface.X_WS.translation().z()) > 0.02 ||
-           std::abs(p_S.x()) > surface.half_extent_m.x() ||
-           std::abs(p_S.y()) > surface.half_extent_m.y())
+  else if (!onSurface(world, target, surface))
     j.detail = "not on " + surface.name;
   else if (world.objectLinearVelocity(target).norm() > 0.02)
     j.detail = "not at rest";

@@ -62,14 +62,9 @@ json countByReason(const std::vector<motion::RejectedGrasp>& rejected) {
 }  // namespace
 
 std::string restingOn(const twin::World& world, const std::string& object) {
-  const Eigen::Isometry3d X_WO = world.objectPose(object);
-  const double lowest = lowestCorner_z(world, object);
-  for (const auto& s : world.scene().surfaces()) {
-    const Eigen::Vector3d p_S = s.X_WS.inverse() * X_WO.translation();
-    if (std::abs(lowest - s.X_WS.translation().z()) <= 0.03 &&
-        std::abs(p_S.x()) <= s.half_extent_m.x() && std::abs(p_S.y()) <= s.half_extent_m.y())
-      return s.name;
-  }
+  for (const auto& s : world.scene().surfaces())
+    if (onSurface(world, object, s, 0.03)) return s.name;
+  const double lowest = world.lowestCorner_z(object);
   const std::vector<std::string> contacts = world.objectContacts(object);
   if (lowest < 0.03) return "floor";  // the floor is z = 0 (a sleeping object touches nothing)
   // Geoms by name, or "geom <id> of <body>" for unnamed ones (twin::World::geomName).
@@ -77,7 +72,7 @@ std::string restingOn(const twin::World& world, const std::string& object) {
     return std::any_of(contacts.begin(), contacts.end(),
                        [&](const std::string& g) { return g.find(part) != std::string::npos; });
   };
-  if (touches("pad_") || touches("finger") || touches("gripper")) return "hand";
+  if (std::any_of(contacts.begin(), contacts.end(), twin::isHandGeom)) return "hand";
   if (touches("floor")) return "floor";
   if (touches("basket") || touches("chassis") || touches("seat") || touches("arm_pedestal") ||
       touches("tiller") || touches("handlebar") || touches("post_") || touches("crossbar"))

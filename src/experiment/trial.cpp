@@ -171,13 +171,7 @@ void countOffTargetCancel(const twin::ExpertUser& user, JudgedAttempt* attempt) 
 
 bool putBackIfFallen(twin::World& world, const std::string& object, const twin::Surface& surface,
                      const Eigen::Isometry3d& X_W_stood) {
-  const Eigen::Isometry3d X_WO = world.objectPose(object);
-  const Eigen::Vector3d p_S = surface.X_WS.inverse() * X_WO.translation();
-  const bool on_surface =
-      std::abs(world.lowestCorner_z(object) - surface.X_WS.translation().z()) <= 0.02 &&
-      std::abs(p_S.x()) <= surface.half_extent_m.x() &&
-      std::abs(p_S.y()) <= surface.half_extent_m.y() && !inHand(world, object);
-  if (on_surface) return false;
+  if (onSurface(world, object, surface) && !inHand(world, object)) return false;
   const auto radius = [&](const std::string& name) {
     return 0.5 * world.scene().object(name).spec.size_m.head<2>().norm();
   };

@@ -117,8 +117,8 @@ void countOffTargetCancel(const twin::ExpertUser& user, JudgedAttempt* attempt);
 /// The experimenter between two triggers at `object` (every protocol): an object that no longer
 /// rests on `surface` (it fell to the floor, onto the scooter or another surface, or came to rest
 /// in or on the hand) is taken and put back upright where it stood (X_W_stood), or on the nearest
-/// free spot of the surface (2 cm rings, 1 cm from every other object), and left to settle; the
-/// arm is sent home first if it holds it. As in the paper, where the 90 objects of 8.1 were all
+/// free spot of the surface (2 cm rings, 1 cm from every other object), and left to settle (the
+/// arm stays where it is). As in the paper, where the 90 objects of 8.1 were all
 /// retrieved from the table in 104 attempts. Returns whether it was put back (the next line's
 /// `reset_by_experimenter`).
 bool putBackIfFallen(twin::World& world, const std::string& object, const twin::Surface& surface,

@@ -75,17 +75,27 @@ const char* name(HandOrientation o) {
   return "?";
 }
 
-Eigen::Isometry3d reachPose(const Kinematics& kinematics, double height_m, double ahead_m,
-                            HandOrientation orientation, double turn_rad, double tcp_above_m) {
-  const Eigen::Vector3d base = kinematics.linkPose("base_link", wire::armHome_rad()).translation();
+namespace {
+
+/// The hand at a cell, as the grasp filter takes it.
+grasping::Grasp reachGrasp(const Eigen::Vector3d& base_V, double height_m, double ahead_m,
+                           HandOrientation orientation, double turn_rad, double tcp_above_m) {
   const Eigen::Vector3d a = approachOf(orientation);
   const Eigen::Vector3d u1 = Eigen::Vector3d::UnitX();  // every approach here is normal to x
   const Eigen::Vector3d u2 = a.cross(u1).normalized();
   grasping::Grasp g;
   g.X_VG =
-      grasping::handFrame(Eigen::Vector3d(base.x(), base.y() + ahead_m, height_m + tcp_above_m), a,
-                          std::cos(turn_rad) * u1 + std::sin(turn_rad) * u2);
-  return tcpPose(g);
+      grasping::handFrame(Eigen::Vector3d(base_V.x(), base_V.y() + ahead_m, height_m + tcp_above_m),
+                          a, std::cos(turn_rad) * u1 + std::sin(turn_rad) * u2);
+  return g;
+}
+
+}  // namespace
+
+Eigen::Isometry3d reachPose(const Kinematics& kinematics, double height_m, double ahead_m,
+                            HandOrientation orientation, double turn_rad, double tcp_above_m) {
+  const Eigen::Vector3d base = kinematics.linkPose("base_link", wire::armHome_rad()).translation();
+  return tcpPose(reachGrasp(base, height_m, ahead_m, orientation, turn_rad, tcp_above_m));
 }
 
 ReachTable reachTable(const Kinematics& kinematics, const ReachQuery& query,
@@ -109,14 +119,9 @@ ReachTable reachTable(const Kinematics& kinematics, const ReachQuery& query,
         cell.orientation = o;
         cell.over_edge = d < table.edge_ahead_m;
         std::vector<grasping::Grasp> grasps;
-        for (int k = 0; k < query.rotations; ++k) {
-          const Eigen::Isometry3d X =
-              reachPose(kinematics, h, d, o, M_PI * k / query.rotations, query.tcp_above_m);
-          grasping::Grasp g;  // the tcp's frame back to the hand frame (see tcpPose)
-          g.X_VG.linear() << X.linear().col(2), X.linear().col(1), -X.linear().col(0);
-          g.X_VG.translation() = X.translation();
-          grasps.push_back(g);
-        }
+        for (int k = 0; k < query.rotations; ++k)
+          grasps.push_back(
+              reachGrasp(base, h, d, o, M_PI * k / query.rotations, query.tcp_above_m));
         std::vector<RejectedGrasp> rejected;
         cell.reachable =
             static_cast<int>(filterGrasps(grasps, ik, world, q_home, selection, &rejected).size());

@@ -139,11 +139,14 @@ bool World::inBasket(const std::string& object) const {
   const double rim_z = (X_WB * Eigen::Vector3d(0, 0, half.z())).z();
   if (lowestCorner_z(object) > rim_z - 0.01) return false;
   if (!asleep(object) && objectLinearVelocity(object).norm() > 0.02) return false;
-  for (const std::string& other : objectContacts(object))
-    if (other.find("pad_") != std::string::npos || other.find("finger") != std::string::npos ||
-        other.find("gripper") != std::string::npos)
-      return false;
-  return true;
+  const std::vector<std::string> contacts = objectContacts(object);
+  return std::none_of(contacts.begin(), contacts.end(), isHandGeom);
+}
+
+bool isHandGeom(const std::string& geom) {
+  for (const char* part : {"pad_", "finger", "gripper"})
+    if (geom.find(part) != std::string::npos) return true;
+  return false;
 }
 
 double World::lowestCorner_z(const std::string& object) const {

@@ -52,8 +52,10 @@ TEST(Reach, APoseOfTheTableIsTheHandAskedFor) {
               1e-12);
 }
 
-// Each reachable cell's turns have an IK solution whose forward kinematics is the pose asked for,
-// free of collisions: the table is the filter's, re-checked independently here.
+// Each reachable cell has a turn with an IK solution whose forward kinematics is the pose asked
+// for (position and the approach axis) and that is free of collisions with the scooter and the
+// arm itself (a world without the surface): the filter's verdict re-checked with the IK and the
+// collision world called directly.
 TEST(Reach, EveryReachableCellIsReachedByForwardKinematics) {
   ReachQuery q;
   q.heights_m = {0.46, 1.08};
@@ -62,6 +64,8 @@ TEST(Reach, EveryReachableCellIsReachedByForwardKinematics) {
   const ReachTable table = reachTable(robot(), q);
   ASSERT_EQ(table.cells.size(), 2u * 2u * 3u);
   const Ur5Ik ik(robot());
+  CollisionWorld bare(robot());
+  bare.setCloud({}, wire::armHome_rad());
   int checked = 0;
   for (const ReachCell& c : table.cells) {
     if (c.reachable == 0) continue;
@@ -69,9 +73,12 @@ TEST(Reach, EveryReachableCellIsReachedByForwardKinematics) {
     for (int k = 0; k < q.rotations && !found; ++k) {
       const Eigen::Isometry3d X =
           reachPose(robot(), c.height_m, c.ahead_m, c.orientation, M_PI * k / q.rotations, 0.10);
-      for (const auto& sol : ik.solve(X))
-        if ((robot().linkPose("tcp", sol).translation() - X.translation()).norm() < 1e-6)
+      for (const auto& sol : ik.solve(X)) {
+        const Eigen::Isometry3d tcp = robot().linkPose("tcp", sol);
+        if ((tcp.translation() - X.translation()).norm() < 1e-6 &&
+            tcp.linear().col(2).dot(X.linear().col(2)) > 1 - 1e-9 && !bare.collides(sol))
           found = true;
+      }
     }
     EXPECT_TRUE(found) << c.height_m << " m, " << c.ahead_m << " m, " << name(c.orientation);
     ++checked;

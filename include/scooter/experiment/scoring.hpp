@@ -51,8 +51,10 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
                         const std::string& target, const Eigen::Isometry3d& X_VO);
 bool inHand(const twin::World& world, const std::string& target);
 
-/// The height of the lowest corner of the object's box (its catalogue size, at its pose now).
-double lowestCorner_z(const twin::World& world, const std::string& object);
+/// Whether the object rests on `surface`: the lowest corner of its box within `tolerance_m` of the
+/// top and its centre over the surface's extent (the place judge, the experimenter, the trace).
+bool onSurface(const twin::World& world, const std::string& object, const twin::Surface& surface,
+               double tolerance_m = 0.02);
 
 struct PlaceJudgement {
   bool placed = false;  // at rest on the target surface within the tolerance of the spot

@@ -30,6 +30,9 @@ struct LaserHit {
   int body = -1;                                  // that geom's body
 };
 
+/// Whether a geom (by World::geomName) belongs to the gripper: a finger, a pad or its base.
+bool isHandGeom(const std::string& geom);
+
 class World {
  public:
   explicit World(std::shared_ptr<const SceneModel> scene);
