@@ -7,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -338,6 +339,9 @@ int main(int argc, char** argv) {
   ReachCommand reach;
   addReach(app, reach);
 
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which the run reports and keeps
+  // what it wrote, instead of SIGXFSZ ending it unannounced.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -179,7 +179,11 @@ void from_json(const json& j, AttemptLine& a) {
   f.checkAllTaken();
 }
 
-std::string formatLine(const AttemptLine& line) { return json(line).dump(); }
+std::string formatLine(const AttemptLine& line) {
+  // Text from outside (an external detector's message in `detail`) may hold bytes that are not
+  // UTF-8: they become U+FFFD rather than make the line unwritable.
+  return json(line).dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 AttemptLine parseLine(const std::string& text, const std::filesystem::path& file, int line_number) {
   const std::string where = file.string() + ":" + std::to_string(line_number) + ": ";

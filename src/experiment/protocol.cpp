@@ -1,4 +1,6 @@
 #include "scooter/experiment/protocol.hpp"
+
+#include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/run_manifest.hpp"
 
 #include <algorithm>
@@ -179,7 +181,8 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   const auto [attempts, tasks] = expectedWork(options, protocol, static_cast<int>(pending.size()));
   ProtocolSummary summary;
   {
-    AttemptSink sink(results.path(), progress, attempts, tasks, trace_file);
+    AttemptSink sink(results.path(), progress, attempts, tasks, trace_file, results.keptAttempts(),
+                     results.finishedCount());
     std::mutex mujoco_mutex;
     std::vector<std::unique_ptr<Worker>> workers(options.jobs);
     const TrialFunction trial = trialOf(protocol);
@@ -191,8 +194,15 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   }
 
   // 4. The file in (trial, attempt) order, as a --jobs 1 run writes it.
-  results.sortByTrialAndAttempt();
-  if (options.trace) ResultsFile::sortSibling(trace_file);
+  try {
+    results.sortByTrialAndAttempt();
+    if (options.trace) ResultsFile::sortSibling(trace_file);
+  } catch (const durable::WriteError& e) {
+    throw durable::WriteError(std::string(e.what()) + "; nothing lost: " +
+                              std::to_string(results.keptAttempts() + summary.attempts) +
+                              " attempts kept in " + results.path().string() +
+                              " in the order they finished (--resume continues it)");
+  }
   summary.trials_kept = results.finishedCount();
   summary.trials_run = static_cast<int>(pending.size());
   return summary;

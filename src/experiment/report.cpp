@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/chart.hpp"
 #include "scooter/experiment/paper_results.hpp"
 #include "scooter/experiment/statistics.hpp"
@@ -129,8 +130,8 @@ std::string isolationReport(const std::vector<AttemptLine>& attempts,
       "user's time too). Twin physical time: sensor switching (0.3 s per sensor, two captures), "
       "arm and gripper motion.\n";
 
-  std::ofstream(out / "table1.csv") << csv1;
-  std::ofstream(out / "table2.csv") << csv2;
+  durable::replaceFile(out / "table1.csv", csv1);
+  durable::replaceFile(out / "table2.csv", csv2);
   writeRateChart(out / "rates.png", "Isolation (8.1): success rates, twin and paper",
                  {{"Detect SR", r.detect, paper::kIsolationDetect.value()},
                   {"Grasp SR", r.grasp, paper::kIsolationGrasp.value()}});
@@ -234,8 +235,8 @@ std::string insituReport(const std::vector<AttemptLine>& attempts,
                 "in physics.\n",
                 paper::kInsituTaskTotal_s);
   md += b;
-  std::ofstream(out / "table3.csv") << csv3;
-  std::ofstream(out / "table4.csv") << csv4;
+  durable::replaceFile(out / "table3.csv", csv3);
+  durable::replaceFile(out / "table4.csv", csv4);
   writeRateChart(out / "rates.png", "In situ (8.2): task success and failure rates, twin and paper",
                  table3.bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
@@ -352,9 +353,10 @@ std::string pnpTimingTable(const std::vector<AttemptLine>& attempts,
                 "driving per task (to the object and to the target) | %.1f s | |\n",
                 task_total, paper::kPnpTaskTotal_s, driving);
   md += b;
-  std::ofstream(out / "table6.csv")
-      << "phase," << grasping.csv.substr(0, grasping.csv.find('\n') + 1)
-      << prefixRows("grasping", grasping.csv) << prefixRows("placing", placing.csv);
+  durable::replaceFile(out / "table6.csv", "phase," +
+                                               grasping.csv.substr(0, grasping.csv.find('\n') + 1) +
+                                               prefixRows("grasping", grasping.csv) +
+                                               prefixRows("placing", placing.csv));
   return md;
 }
 
@@ -374,7 +376,7 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
                 paper::kPnpMovedNeighbour.trials);
   md += b;
   md += pnpTimingTable(attempts, picks, places, out);
-  std::ofstream(out / "table5.csv") << table5.csv;
+  durable::replaceFile(out / "table5.csv", table5.csv);
   writeRateChart(out / "rates.png",
                  "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
                  table5.bars);
@@ -432,7 +434,7 @@ std::string selectionReport(const std::vector<AttemptLine>& attempts,
   const Rates ra = rates(attempts, "auto"), rm = rates(attempts, "manual");
   md += "| Detect SR | " + percent(ra.detect) + " | " + percent(rm.detect) + " |\n";
   md += "| Grasp SR | " + percent(ra.grasp) + " | " + percent(rm.grasp) + " |\n";
-  std::ofstream(out / "table7.csv") << csv;
+  durable::replaceFile(out / "table7.csv", csv);
   writeRateChart(out / "rates.png", "Auto vs manual selection (8.4): failure rates, twin and paper",
                  bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
@@ -458,7 +460,7 @@ std::string writeReport(const std::filesystem::path& dir) {
   if (std::filesystem::exists(out / "trace.jsonl"))
     md += "\n## Failure causes (from trace.jsonl)\n\n" +
           causeTable(failureCauses(attempts, out / "trace.jsonl"));
-  std::ofstream(out / "tables.md") << md;
+  durable::replaceFile(out / "tables.md", md);
   return md;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/attempt_line.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -87,7 +88,7 @@ void writeManifest(const std::filesystem::path& file, const RunManifest& m) {
                   {"scene_hash", m.scene_hash},
                   {"build", m.build},
                   {"settings", m.settings}};
-  std::ofstream(file) << j.dump(2) << '\n';
+  durable::replaceFile(file, j.dump(2) + '\n');
 }
 
 RunManifest readManifest(const std::filesystem::path& file) {
@@ -199,16 +200,13 @@ int mergeShards(const std::filesystem::path& out, const std::vector<std::filesys
   std::stable_sort(lines.begin(), lines.end(), byKey);
   std::stable_sort(traces.begin(), traces.end(), byKey);
   std::filesystem::create_directories(out);
-  {
-    std::ofstream file(out / "attempts.jsonl");
-    for (const auto& l : lines) file << l.second << '\n';
-    if (!file.flush())
-      throw std::runtime_error((out / "attempts.jsonl").string() + ": write failed");
-  }
-  if (all_traced) {
-    std::ofstream file(out / "trace.jsonl");
-    for (const auto& l : traces) file << l.second << '\n';
-  }
+  auto joined = [](const auto& keyed) {
+    std::string text;
+    for (const auto& l : keyed) text += l.second + '\n';
+    return text;
+  };
+  durable::replaceFile(out / "attempts.jsonl", joined(lines));
+  if (all_traced) durable::replaceFile(out / "trace.jsonl", joined(traces));
   RunManifest whole = first;
   whole.shard = 0;
   whole.shards = 1;

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "oracles.hpp"
+#include "scooter/common/durable_file.hpp"
 #include "scooter/common/yaml_errors.hpp"
 #include "scooter/experiment/chart.hpp"
 #include "scooter/experiment/report.hpp"
@@ -419,7 +420,7 @@ std::string sweepReport(const fs::path& dir) {
     for (const auto& c : grasp) g.successes += c.successes, g.trials += c.trials;
     bars.push_back({variant, g, std::nullopt, clusteredInterval(grasp)});
   }
-  std::ofstream(dir / "sweep.md") << md;
+  durable::replaceFile(dir / "sweep.md", md);
   std::set<std::string> protocols;
   for (const auto& [group, runs] : groups) protocols.insert(group.substr(0, group.find('/')));
   std::string names;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "scooter/common/durable_file.hpp"
 #include "scooter/workflow/stage.hpp"
 
 namespace scooter::experiment {
@@ -50,11 +51,18 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
     it = done.count(it->first) ? std::next(it) : kept_.erase(it);
 }
 
+int ResultsFile::keptAttempts() const {
+  int n = 0;
+  for (const auto& [trial, lines] : kept_) n += static_cast<int>(lines.size());
+  return n;
+}
+
 void ResultsFile::start() const {
   std::filesystem::create_directories(file_.parent_path().empty() ? "." : file_.parent_path());
-  std::ofstream rewrite(file_, std::ios::trunc);
+  std::string text;
   for (const auto& [trial, lines] : kept_)
-    for (const auto& text : lines) rewrite << text << '\n';
+    for (const auto& line : lines) text += line + '\n';
+  durable::replaceFile(file_, text);
 }
 
 namespace {
@@ -68,6 +76,16 @@ std::optional<std::pair<int, int>> trialAndAttempt(const std::string& text) {
   return std::make_pair(j["trial"].get<int>(), j["attempt"].get<int>());
 }
 
+/// The lines in (trial, attempt) order, written over `file` at once (durable::replaceFile).
+void writeSorted(const std::filesystem::path& file,
+                 std::vector<std::pair<std::pair<int, int>, std::string>> lines) {
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::string text;
+  for (const auto& l : lines) text += l.second + '\n';
+  durable::replaceFile(file, text);
+}
+
 }  // namespace
 
 void ResultsFile::startSibling(const std::filesystem::path& file) const {
@@ -79,8 +97,9 @@ void ResultsFile::startSibling(const std::filesystem::path& file) const {
       if (key && kept_.count(key->first)) keep.push_back(text);
     }
   }
-  std::ofstream rewrite(file, std::ios::trunc);
-  for (const auto& text : keep) rewrite << text << '\n';
+  std::string text;
+  for (const auto& line : keep) text += line + '\n';
+  durable::replaceFile(file, text);
 }
 
 void ResultsFile::sortSibling(const std::filesystem::path& file) {
@@ -90,14 +109,7 @@ void ResultsFile::sortSibling(const std::filesystem::path& file) {
     for (std::string text; std::getline(in, text);)
       if (const auto key = trialAndAttempt(text)) lines.push_back({*key, text});
   }
-  std::stable_sort(lines.begin(), lines.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  const std::filesystem::path tmp = file.string() + ".sorting";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    for (const auto& l : lines) out << l.second << '\n';
-  }
-  std::filesystem::rename(tmp, file);
+  writeSorted(file, std::move(lines));
 }
 
 void ResultsFile::sortByTrialAndAttempt() const {
@@ -112,33 +124,52 @@ void ResultsFile::sortByTrialAndAttempt() const {
       lines.push_back({{line.trial, line.attempt}, text});
     }
   }
-  std::stable_sort(lines.begin(), lines.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  const std::filesystem::path tmp = file_.string() + ".sorting";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    for (const auto& l : lines) out << l.second << '\n';
-  }
-  std::filesystem::rename(tmp, file_);
+  writeSorted(file_, std::move(lines));
 }
 
 AttemptSink::AttemptSink(const std::filesystem::path& file,
                          std::function<void(const std::string&)> progress, int expected_attempts,
-                         int expected_tasks, const std::filesystem::path& trace_file)
-    : out_(file, std::ios::app),
+                         int expected_tasks, const std::filesystem::path& trace_file,
+                         int kept_attempts, int kept_trials)
+    : out_(std::make_unique<durable::AppendFile>(file)),
       progress_(std::move(progress)),
       expected_(expected_attempts),
       expected_tasks_(expected_tasks),
+      kept_attempts_(kept_attempts),
+      kept_trials_(kept_trials),
       started_(std::chrono::steady_clock::now()) {
-  if (!trace_file.empty()) trace_.open(trace_file, std::ios::app);
+  if (!trace_file.empty()) trace_ = std::make_unique<durable::AppendFile>(trace_file);
+}
+
+AttemptSink::~AttemptSink() = default;
+
+std::string AttemptSink::nothingLost() const {
+  return "nothing lost: " + std::to_string(kept_attempts_ + summary_.attempts) +
+         " attempts kept in " + out_->path().string() + " (" +
+         std::to_string(kept_trials_ + trials_done_) +
+         " trials finished); free some space and run the same command with --resume: it keeps "
+         "the finished trials and runs the others again from their start";
 }
 
 void AttemptSink::write(const AttemptLine& line, const std::string& what,
                         const char* success_word) {
   std::lock_guard<std::mutex> lock(mutex_);
-  out_ << formatLine(line) << '\n';
-  out_.flush();
-  if (trace_.is_open() && line.trace) {
+  // A write that fails stops the run (the first error is rethrown by runTrials): the lines
+  // written before it are whole, a part of this one may follow them (a cut last line, dropped
+  // by --resume), and no thread writes after it.
+  if (failed_) throw durable::WriteError(out_->path().string() + ": not written after an error");
+  auto append = [&](durable::AppendFile& file, const std::string& text) {
+    try {
+      file.append(text);
+    } catch (const durable::WriteError& e) {
+      failed_ = true;
+      throw durable::WriteError(std::string(e.what()) + "; " + nothingLost());
+    }
+  };
+  append(*out_, formatLine(line) + '\n');
+  ++summary_.attempts;
+  trials_done_ += line.trial_done;
+  if (trace_ && line.trace) {
     nlohmann::json j = {{"protocol", line.protocol},
                         {"seed", line.seed},
                         {"trial", line.trial},
@@ -146,10 +177,8 @@ void AttemptSink::write(const AttemptLine& line, const std::string& what,
                         {"target", line.target}};
     if (line.pnp) j["phase"] = line.pnp->phase;
     j.update(nlohmann::json::parse(*line.trace));
-    trace_ << j.dump() << '\n';
-    trace_.flush();
+    append(*trace_, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
   }
-  ++summary_.attempts;
   summary_.detected += line.detection_success;
   summary_.grasped += line.grasp_success;
   const double elapsed =

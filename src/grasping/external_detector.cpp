@@ -22,7 +22,12 @@ std::string replaceAll(std::string s, const std::string& key, const std::string&
   return s;
 }
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+/// `text` as one word of sh (not std::quoted, which ADL would pick for a non-const string): in
+/// single quotes, its own single quotes written '\''.
+std::string shellWord(const std::string& text) {
+  return "'" + replaceAll(text, "'", "'\\''") + "'";
+}
+std::string shellWord(const fs::path& p) { return shellWord(p.string()); }
 
 }  // namespace
 
@@ -39,35 +44,47 @@ std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& f
   static std::atomic<int> counter{0};
   const fs::path dir = fs::temp_directory_path() / ("scooter-grasps-" + std::to_string(::getpid()) +
                                                     "-" + std::to_string(counter++));
+  // The attempt's files go whatever happens (a throw from savePcd, a bad answer, a success).
+  struct RemoveAll {
+    const fs::path& dir;
+    ~RemoveAll() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  } remove_all{dir};
   fs::create_directories(dir);
   const fs::path full_pcd = dir / "full.pcd", segment_pcd = dir / "segment.pcd",
                  out = dir / "grasps.json";
   perception::savePcd(full_pcd, full);
   perception::savePcd(segment_pcd, segment);
-  std::string command = replaceAll(command_, "{full}", quoted(full_pcd));
-  command = replaceAll(command, "{segment}", quoted(segment_pcd));
-  command = replaceAll(command, "{out}", quoted(out));
-  // coreutils' timeout ends a hung detector; its output goes to a log beside the files.
+  std::string command = replaceAll(command_, "{full}", shellWord(full_pcd));
+  command = replaceAll(command, "{segment}", shellWord(segment_pcd));
+  command = replaceAll(command, "{out}", shellWord(out));
+  // coreutils' timeout ends a hung detector: SIGTERM to its process group at the timeout, SIGKILL
+  // 2 s later to what ignored it (-k). Its output goes to a log beside the files.
   std::ostringstream shell;
-  shell << "timeout " << timeout_s_ << " sh -c " << quoted(command) << " > "
-        << quoted(dir / "log.txt") << " 2>&1";
+  shell << "timeout -k 2 " << timeout_s_ << " sh -c " << shellWord(command) << " > "
+        << shellWord(dir / "log.txt") << " 2>&1";
   const int status = std::system(shell.str().c_str());
   auto fail = [&](const std::string& why) {
     std::ifstream log(dir / "log.txt");
     std::string tail((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     if (tail.size() > 400) tail = "..." + tail.substr(tail.size() - 400);
-    fs::remove_all(dir);
     throw GraspDetectorError("external grasp detector '" + command_ + "' " + why +
                              (tail.empty() ? "" : "; its output: " + tail));
   };
   if (status == -1) fail("could not be started");
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 124)
-    fail("timed out after " + std::to_string(timeout_s_) + " s");
+  if (WIFEXITED(status) && (WEXITSTATUS(status) == 124 || WEXITSTATUS(status) == 137))
+    fail("timed out after " + std::to_string(timeout_s_) + " s" +
+         (WEXITSTATUS(status) == 137 ? " and was killed (it ignored SIGTERM)" : ""));
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     fail("failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
          ")");
+  if (!fs::exists(out)) fail("wrote no " + out.filename().string());
+  if (!fs::is_regular_file(out))
+    fail("made " + out.filename().string() + " ({out}) something other than a file");
   std::ifstream in(out);
-  if (!in) fail("wrote no " + out.filename().string());
+  if (!in) fail("wrote " + out.filename().string() + " unreadable");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::vector<Grasp> grasps;
   try {
@@ -75,7 +92,6 @@ std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& f
   } catch (const std::exception& e) {
     fail(std::string("returned unusable grasps: ") + e.what());
   }
-  fs::remove_all(dir);
   std::stable_sort(grasps.begin(), grasps.end(),
                    [](const Grasp& a, const Grasp& b) { return a.score > b.score; });
   return grasps;

@@ -9,26 +9,15 @@
 #include <fstream>
 #include <string>
 
+#include "../common/run_cli.hpp"
+
 namespace {
 
 using testing::HasSubstr;
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = 0;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& args) {
-  const std::string command = std::string(SCOOTER_TWIN_BIN) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using scooter::testing_cli::CommandResult;
+using scooter::testing_cli::run;
 
 TEST(Cli, HelpIsUseful) {
   const CommandResult top = run("--help");

@@ -3,8 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <fstream>
 
+#include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/trial_runner.hpp"
 
 namespace scooter::experiment {
@@ -137,6 +141,70 @@ TEST(ResultsFile, EndsInTrialAndAttemptOrder) {
   EXPECT_EQ(std::make_pair(lines[0].trial, lines[0].attempt), std::make_pair(0, 0));
   EXPECT_EQ(std::make_pair(lines[1].trial, lines[1].attempt), std::make_pair(0, 1));
   EXPECT_EQ(std::make_pair(lines[2].trial, lines[2].attempt), std::make_pair(1, 0));
+}
+
+// Issue 25: the end's rewrite goes through a temporary; when it cannot be written (here the
+// temporary's name is taken by a folder) the run's file is left as it was.
+TEST(ResultsFile, AWriteErrorAtTheEndLeavesTheFileAsItWas) {
+  const auto file = fileWith("end_error", {isolationLine(1, 0, true), isolationLine(0, 0, true)});
+  std::filesystem::create_directories(file.string() + ".tmp");
+  std::ifstream before_in(file);
+  const std::string before((std::istreambuf_iterator<char>(before_in)), {});
+  EXPECT_THAT([&] { ResultsFile(file, "isolation", 1, true).sortByTrialAndAttempt(); },
+              testing::ThrowsMessage<durable::WriteError>(
+                  testing::AllOf(testing::HasSubstr("attempts.jsonl.tmp: open failed"),
+                                 testing::HasSubstr("Is a directory"))));
+  std::ifstream after_in(file);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after_in)), {}), before);
+}
+
+// Issue 25: a write the file system refuses (here a file-size limit, as `ulimit -f` sets; a
+// full disk fails the same write with ENOSPC) stops the sink with the file, the reason and what
+// is kept, and nothing is written after it.
+TEST(AttemptSink, AFailedWriteSaysWhatIsKeptAndWritesNothingAfter) {
+  const auto file = fileWith("sink_full", {});
+  const std::string line0 = isolationLine(0, 0, false);
+  std::signal(SIGXFSZ, SIG_IGN);
+  rlimit before{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
+  rlimit small = before;
+  small.rlim_cur = 2 * (line0.size() + 1) + 10;  // two whole lines and a part of the third
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string first, second;
+  {
+    AttemptSink sink(
+        file, [](const std::string&) {}, 3, 0, {}, 0, 0);
+    for (int a = 0; a < 2; ++a) sink.write(parseLine(isolationLine(0, a, false), "lines", 1), "x");
+    try {
+      sink.write(parseLine(isolationLine(0, 2, true), "lines", 1), "x");
+    } catch (const durable::WriteError& e) {
+      first = e.what();
+    }
+    try {
+      sink.write(parseLine(isolationLine(1, 0, true), "lines", 1), "x");
+    } catch (const durable::WriteError& e) {
+      second = e.what();
+    }
+  }
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &before), 0);
+  EXPECT_THAT(first, testing::HasSubstr("attempts.jsonl: write failed: File too large"));
+  EXPECT_THAT(first, testing::HasSubstr("nothing lost: 2 attempts kept"));
+  EXPECT_THAT(first, testing::HasSubstr("--resume"));
+  EXPECT_THAT(second, testing::HasSubstr("not written after an error"));
+  EXPECT_EQ(std::filesystem::file_size(file), small.rlim_cur);  // 2 lines and a cut third
+  const ResultsFile resumed(file, "isolation", 1, true);        // the cut line is dropped
+  EXPECT_EQ(resumed.finishedCount(), 0);
+}
+
+// Issue 25: a detail holding bytes that are not UTF-8 (an external detector's message) is
+// written with U+FFFD in their place rather than making the line unwritable.
+TEST(AttemptLine, BytesThatAreNotUtf8AreWrittenAsReplacementCharacters) {
+  AttemptLine line = parseLine(kLines[0], "lines", 1);
+  line.detail = "detector said \xff\xfe then stopped";
+  std::string text;
+  ASSERT_NO_THROW(text = formatLine(line));
+  EXPECT_EQ(parseLine(text, "lines", 1).detail,
+            "detector said \xEF\xBF\xBD\xEF\xBF\xBD then stopped");
 }
 
 TEST(RunTrials, EveryTrialOnceAndTheFirstErrorRethrown) {

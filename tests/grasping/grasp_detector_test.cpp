@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -313,6 +316,56 @@ TEST(ExternalGraspDetector, CrashGarbageAndHangAreDetectorErrors) {
   EXPECT_THAT([&] { ExternalGraspDetector("sleep 5 # {out}", 0.5).detect(full, can); },
               ThrowsMessage<GraspDetectorError>(HasSubstr("timed out")));
   EXPECT_THROW(ExternalGraspDetector("no placeholder"), std::invalid_argument);
+}
+
+// Issue 25: a detector that ignores SIGTERM is killed with what it started (SIGKILL to its
+// process group 2 s after the timeout); one that makes {out} a folder is named in the error;
+// neither leaves its temporary files behind.
+TEST(ExternalGraspDetector, OneThatIgnoresTermIsKilledAndNothingIsLeftBehind) {
+  perception::PointCloud full;
+  const perception::PointCloud can = cylinderOnTable(0.033, 0.122, &full);
+  const std::filesystem::path tmp = std::filesystem::path(testing::TempDir()) / "external_tmp";
+  std::filesystem::remove_all(tmp);
+  std::filesystem::create_directories(tmp);
+  ::setenv("TMPDIR", tmp.c_str(), 1);
+  const std::filesystem::path pid_file = tmp / "child.pid";
+  using testing::HasSubstr;
+  using testing::ThrowsMessage;
+  EXPECT_THAT(
+      [&] {
+        ExternalGraspDetector(
+            "trap '' TERM; sleep 60 & echo $! > " + pid_file.string() + "; wait; wait # {out}", 0.5)
+            .detect(full, can);
+      },
+      ThrowsMessage<GraspDetectorError>(HasSubstr("killed (it ignored SIGTERM)")));
+  std::ifstream in(pid_file);
+  pid_t child = 0;
+  ASSERT_TRUE(in >> child);
+  // Gone: no such process, or a zombie (killed, waiting for init to reap it).
+  auto running = [](pid_t pid) {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string pid_text, name, state;
+    return static_cast<bool>(stat >> pid_text >> name >> state) && state != "Z";
+  };
+  bool gone = false;
+  for (int i = 0; i < 50 && !gone; ++i) {
+    gone = !running(child);
+    if (!gone) ::usleep(20000);
+  }
+  EXPECT_TRUE(gone) << "the detector's child " << child << " outlived the timeout";
+  EXPECT_THAT([&] { ExternalGraspDetector("mkdir {out}").detect(full, can); },
+              ThrowsMessage<GraspDetectorError>(testing::AllOf(
+                  HasSubstr("'mkdir {out}'"), HasSubstr("something other than a file"))));
+  EXPECT_THAT(
+      [&] {
+        ExternalGraspDetector("printf 'bad \\377\\376' >&2; exit 2 # {out}").detect(full, can);
+      },
+      ThrowsMessage<GraspDetectorError>(HasSubstr("exit status 2")));
+  int left = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(tmp))
+    left += entry.path().filename().string().rfind("scooter-grasps-", 0) == 0;
+  EXPECT_EQ(left, 0) << "temporary folders left in " << tmp;
+  ::unsetenv("TMPDIR");
 }
 
 TEST(DetectorParams, TheProjectFileLoadsAndBadValuesAreNamed) {

@@ -16,11 +16,16 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "scooter/experiment/attempt_line.hpp"
+
+namespace scooter::durable {
+class AppendFile;  // common/durable_file.hpp
+}
 
 namespace scooter::experiment {
 
@@ -39,9 +44,13 @@ class ResultsFile {
   /// Whether trial `t` was finished by an earlier run (--resume).
   bool finished(int t) const { return kept_.count(t) > 0; }
   int finishedCount() const { return static_cast<int>(kept_.size()); }
-  /// Starts the run: the file holds the kept trials' lines only.
+  /// The attempts of the finished trials kept from before.
+  int keptAttempts() const;
+  /// Starts the run: the file holds the kept trials' lines only (written to a temporary and
+  /// renamed over it: durable::replaceFile). Throws durable::WriteError.
   void start() const;
-  /// Ends it: the file rewritten in (trial, attempt) order, atomically.
+  /// Ends it: the file rewritten in (trial, attempt) order, atomically (a write error leaves it
+  /// as it was, in the order the attempts finished, and throws durable::WriteError).
   void sortByTrialAndAttempt() const;
   /// A file of lines beside it keyed like the attempts ("trial", "attempt": trace.jsonl): at the
   /// start it keeps the kept trials' lines only, at the end it is put in the same order.
@@ -58,25 +67,34 @@ struct ProtocolSummary {
 };
 
 /// Where finished attempts go: the results file (a line each, flushed at once) and one progress
-/// line each (what, outcome, running Grasp SR, time elapsed and to go). Thread-safe.
+/// line each (what, outcome, running Grasp SR, time elapsed and to go). Thread-safe. A write that
+/// fails (a full disk) throws durable::WriteError naming the file and the reason, and saying
+/// what is kept ("nothing lost: N attempts kept ..."); the sink writes nothing after it.
 class AttemptSink {
  public:
   /// `expected_attempts` (and `expected_tasks` where the lines mark tasks) for the time to go.
   /// `trace_file` not empty: each line's trace (AttemptLine::trace) goes there, keyed by the
   /// line's protocol, seed, trial, attempt and target.
+  /// `kept_attempts`, `kept_trials`: what the file holds from before (--resume), for the message.
   AttemptSink(const std::filesystem::path& file, std::function<void(const std::string&)> progress,
               int expected_attempts, int expected_tasks = 0,
-              const std::filesystem::path& trace_file = {});
+              const std::filesystem::path& trace_file = {}, int kept_attempts = 0,
+              int kept_trials = 0);
+  ~AttemptSink();
   /// `success_word` names a success in the progress line ("in basket", "held", "placed").
   void write(const AttemptLine& line, const std::string& what,
              const char* success_word = "in basket");
   ProtocolSummary summary() const;
 
  private:
+  std::string nothingLost() const;
+
   mutable std::mutex mutex_;
-  std::ofstream out_, trace_;
+  std::unique_ptr<durable::AppendFile> out_, trace_;
   std::function<void(const std::string&)> progress_;
   int expected_, expected_tasks_, tasks_done_ = 0;
+  int kept_attempts_, kept_trials_, trials_done_ = 0;
+  bool failed_ = false;
   ProtocolSummary summary_;
   std::chrono::steady_clock::time_point started_;
 };
