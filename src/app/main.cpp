@@ -27,7 +27,9 @@
 #include "scooter/experiment/run_manifest.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/grasping/grasp_io.hpp"
+#include "scooter/motion/params.hpp"
 #include "scooter/motion/reach.hpp"
+#include "scooter/perception/perception.hpp"
 #include "scooter/perception/segmenter.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
@@ -66,7 +68,7 @@ void addPreview(CLI::App& app, PreviewOptions& options, std::string& laser, std:
       ->required();
   preview->add_option("--out", options.out_dir, "Output folder (created if missing)")->required();
   preview->add_option("--seed", options.seed, "Seed of the object placement and sensor noise")
-      ->check(CLI::NonNegativeNumber);
+      ->check(seedRule());
   preview->add_option("--laser", laser,
                       "Aim both laser beams at X,Y,Z in the vehicle frame (m; x right, y forward, "
                       "z up), e.g. 0,1.1,0.5");
@@ -77,10 +79,26 @@ void addPreview(CLI::App& app, PreviewOptions& options, std::string& laser, std:
   preview->add_flag("!--no-noise", options.noise, "Exact depth (no structured-light noise)");
 }
 
+bool allDigits(const std::string& text) {
+  return !text.empty() &&
+         std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+/// A flag's "how many objects" (0 .. `most`, the catalogue's size); throws CLI::ValidationError.
+int objectCount(const std::string& text, const std::string& flag, int most) {
+  if (text.size() > 6 || std::stoi(text) > most)
+    throw CLI::ValidationError(flag, "'" + text + "' objects: the catalogue has " +
+                                         std::to_string(most) + " (a number 0 to " +
+                                         std::to_string(most) + ", or names)");
+  return std::stoi(text);
+}
+
 void parseObjects(const std::string& text, PreviewOptions& options) {
   if (text.empty()) return;
-  if (std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); })) {
-    options.random_objects = std::stoi(text);
+  if (allDigits(text)) {
+    options.random_objects = objectCount(
+        text, "--objects",
+        static_cast<int>(scooter::twin::ObjectCatalogue::loadDefault().objects().size()));
     return;
   }
   std::stringstream in(text);
@@ -113,7 +131,7 @@ void addPerceive(CLI::App& app, PerceiveCommand& command) {
                        "Other objects beside the target: a number of random catalogue objects "
                        "(default 5) or a comma-separated list of names");
   perceive->add_option("--seed", command.trial.seed, "Seed of placement, aim and sensor noise")
-      ->check(CLI::NonNegativeNumber);
+      ->check(seedRule());
   perceive
       ->add_option("--params", command.params, "Stack parameter file (default params/stack.yaml)")
       ->check(CLI::ExistingFile);
@@ -127,14 +145,13 @@ int runPerceiveCommand(PerceiveCommand command) {
   namespace ex = scooter::experiment;
   const auto catalogue = scooter::twin::ObjectCatalogue::loadDefault();
   catalogue.get(command.trial.target);  // a clear error for an unknown target
-  if (std::all_of(command.others.begin(), command.others.end(),
-                  [](unsigned char c) { return std::isdigit(c); })) {
+  if (allDigits(command.others)) {
     std::vector<std::string> pool;
     for (const auto& o : catalogue.objects())
       if (o.name != command.trial.target) pool.push_back(o.name);
     std::mt19937_64 rng(command.trial.seed + 1);
     std::shuffle(pool.begin(), pool.end(), rng);
-    pool.resize(std::min<size_t>(pool.size(), std::stoul(command.others)));
+    pool.resize(objectCount(command.others, "--others", static_cast<int>(pool.size())));
     command.trial.others = pool;
   } else {
     std::stringstream in(command.others);
@@ -202,8 +219,8 @@ void addDetect(CLI::App& app, DetectCommand& command) {
       ->excludes(vp);
   detect->add_option("--out", command.out, "Output JSON file")->required();
   detect->add_option("--seeds", command.seeds, "Points sampled from the segment (default: params)")
-      ->check(CLI::PositiveNumber);
-  detect->add_option("--seed", command.seed, "Sampling seed")->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(1, 1000000));
+  detect->add_option("--seed", command.seed, "Sampling seed")->check(seedRule());
   detect->add_option("--params", command.params, "Stack parameter file (default params/stack.yaml)")
       ->check(CLI::ExistingFile);
 }
@@ -211,6 +228,13 @@ void addDetect(CLI::App& app, DetectCommand& command) {
 int runDetectCommand(const DetectCommand& command) {
   namespace g = scooter::grasping;
   namespace p = scooter::perception;
+  const std::filesystem::path params_file =
+      command.params.empty() ? scooter::wire::projectRoot() / "params" / "stack.yaml"
+                             : command.params;
+  g::DetectorParams params = g::loadDetectorParams(params_file);
+  // The whole file is checked, as `run` checks it, though only grasping: is used here.
+  scooter::perception::loadPerceptionParams(params_file);
+  scooter::motion::loadMotionParams(params_file);
   p::PointCloud full = p::loadPcd(command.full);
   p::PointCloud segment;
   if (!command.segment.empty()) {
@@ -230,9 +254,6 @@ int runDetectCommand(const DetectCommand& command) {
       c->sensor.assign(c->size(), 0);
     }
   }
-  g::DetectorParams params = g::loadDetectorParams(
-      command.params.empty() ? scooter::wire::projectRoot() / "params" / "stack.yaml"
-                             : command.params);
   if (command.seeds) params.seeds = *command.seeds;
   if (command.seed) params.seed = *command.seed;
   if (command.outward) params.normals = g::DetectorParams::Normals::kOutwardFromCentroid;

@@ -1,11 +1,26 @@
 #include "run_commands.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <stdexcept>
 
 #include "scooter/experiment/ladder.hpp"
 #include "scooter/experiment/run_manifest.hpp"
 #include "scooter/experiment/sweep.hpp"
+
+CLI::Validator seedRule() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        static const std::string kMax = "18446744073709551615";  // 2^64 - 1
+        const bool digits =
+            !text.empty() && text.size() <= kMax.size() &&
+            std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+        if (digits && (text.size() < kMax.size() || text <= kMax)) return "";
+        return "'" + text + "' is not a seed (a whole number from 0 to " + kMax + ")";
+      },
+      "SEED");
+}
 
 void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string& shard) {
   CLI::App* run = app.add_subcommand(
@@ -18,7 +33,8 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string&
       ->required();
   run->add_option("--trials", o.trials, "Trials (default 8.1: 15, 8.2: 5, 8.3: 3, 8.4: 50)")
       ->check(CLI::Range(1, 100000));
-  run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it");
+  run->add_option("--seed", o.seed, "The run's seed: every random choice derives from it")
+      ->check(seedRule());
   run->add_option("--jobs", o.jobs,
                   "Trials run in parallel (each its own simulator and GL context)")
       ->check(CLI::Range(1, 64));

@@ -10,6 +10,10 @@
 
 #include "scooter/experiment/protocol.hpp"
 
+/// The rule of every --seed: a whole number from 0 to 2^64 - 1 in decimal digits ("-1" and
+/// numbers past 2^64 are errors, not wrapped or clamped).
+CLI::Validator seedRule();
+
 /// `run`'s flags; --shard's text goes to `shard` (parseShard reads it).
 void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string& shard);
 /// --shard K/N into the options; throws CLI::ValidationError naming the flag.

@@ -5,12 +5,40 @@
 #include <fstream>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 namespace scooter::experiment {
 
 using nlohmann::json;
 
 namespace {
+
+/// What a field of type T holds, for a message.
+template <typename T>
+const char* expected() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  if constexpr (std::is_integral_v<T>) return "a whole number";
+  if constexpr (std::is_floating_point_v<T>) return "a number";
+  if constexpr (std::is_same_v<T, std::string>) return "a string";
+  return "a JSON object";
+}
+
+/// `j` as a T, or std::invalid_argument naming the field, what it must hold and what it held.
+template <typename T>
+T as(const json& j, const std::string& key) {
+  const bool fits = std::is_same_v<T, bool> ? j.is_boolean()
+                    : std::is_integral_v<T>
+                        ? j.is_number_integer() && (std::is_signed_v<T> || j.is_number_unsigned())
+                    : std::is_floating_point_v<T>    ? j.is_number()
+                    : std::is_same_v<T, std::string> ? j.is_string()
+                                                     : j.is_object();
+  if (!fits)
+    throw std::invalid_argument(
+        "field \"" + key + "\" must be " + expected<T>() + " (got " +
+        j.dump(-1, ' ', false, json::error_handler_t::replace).substr(0, 40) + ")");
+  return j.get<T>();
+}
 
 /// Reads a line's keys, remembering which it took, so that a key no part knows is an error.
 class Fields {
@@ -20,13 +48,14 @@ class Fields {
   }
   template <typename T>
   void take(const char* key, T& out) {
-    out = j_.at(key).get<T>();
+    if (!has(key)) throw std::invalid_argument("missing field \"" + std::string(key) + "\"");
+    out = as<T>(j_.at(key), key);
     taken_.insert(key);
   }
   template <typename T>
   void takeIf(const char* key, std::optional<T>& out) {
     if (!has(key)) return;
-    out = j_.at(key).get<T>();
+    out = as<T>(j_.at(key), key);
     taken_.insert(key);
   }
   bool has(const char* key) const { return j_.contains(key); }
@@ -125,9 +154,16 @@ void from_json(const json& j, AttemptLine& a) {
   json stages;
   f.take("stages", stages);
   a.stages.clear();
-  for (const auto& [name, s] : stages.items())
-    a.stages[name] = {s.at("ok").get<bool>(), s.at("twin_s").get<double>(),
-                      s.at("compute_s").get<double>()};
+  for (const auto& [name, s] : stages.items()) {
+    const std::string at = "stages." + name;
+    if (!s.is_object() || !s.contains("ok") || !s.contains("twin_s") || !s.contains("compute_s"))
+      throw std::invalid_argument("field \"" + at +
+                                  "\" must be {\"ok\", \"twin_s\", \"compute_s\"}");
+    a.stages[name] = {as<bool>(s["ok"], at + ".ok"), as<double>(s["twin_s"], at + ".twin_s"),
+                      as<double>(s["compute_s"], at + ".compute_s")};
+  }
+  if (a.trial < 0 || a.attempt < 0)
+    throw std::invalid_argument("fields \"trial\" and \"attempt\" must be >= 0");
   f.take("twin_s", a.twin_s);
   f.take("compute_s", a.compute_s);
   f.takeIf("retry", a.retry);

@@ -163,6 +163,15 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   auto catalogue = twin::ObjectCatalogue::loadDefault();
   auto scene =
       twin::SceneModel::load(options.scene, catalogue.objects());  // names the file on error
+  // What every protocol needs of a scene, checked before the results file is touched.
+  if (scene->surfaces().empty())
+    throw std::runtime_error(options.scene.string() +
+                             ": no site named surface_* (the protocols place their objects on "
+                             "a scene's surfaces: scenes/README.md)");
+  if (scene->startPoints().empty())
+    throw std::runtime_error(options.scene.string() +
+                             ": no site named start_point* (where the scooter starts; without one "
+                             "it would start at the origin: scenes/README.md)");
   const RunContext run{options,
                        std::move(catalogue),
                        std::move(scene),

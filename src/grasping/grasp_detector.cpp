@@ -4,7 +4,9 @@
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -19,17 +21,46 @@
 namespace scooter::grasping {
 namespace {
 
-/// The segment's finite points, and the same thinned evenly to at most max_object_points (each
-/// kept point keeping its sensor).
+/// The points of `all` one per 10 um cell (the first in the cell): what the normals' radius
+/// searches run over. Copies of one point (a degenerate cloud: 10 M identical points) are one
+/// point, so a search costs what it would on a cloud of distinct points; no sensor resolves 10 um,
+/// so a cloud of real surface samples keeps all its points.
+std::vector<Eigen::Vector3f> distinctPoints(const std::vector<Eigen::Vector3f>& all) {
+  constexpr double kCell_m = 1e-5;
+  struct Keyed {
+    std::array<std::int64_t, 3> key;
+    std::uint32_t index;
+  };
+  std::vector<Keyed> keyed(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (int a = 0; a < 3; ++a)
+      keyed[i].key[a] = static_cast<std::int64_t>(std::floor(all[i][a] / kCell_m));
+    keyed[i].index = static_cast<std::uint32_t>(i);
+  }
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
+  std::vector<std::uint32_t> kept;
+  for (std::size_t i = 0; i < keyed.size(); ++i)
+    if (i == 0 || keyed[i].key != keyed[i - 1].key) kept.push_back(keyed[i].index);
+  std::sort(kept.begin(), kept.end());  // in the cloud's order, as PCL would have met them
+  std::vector<Eigen::Vector3f> out;
+  out.reserve(kept.size());
+  for (std::uint32_t i : kept) out.push_back(all[i]);
+  return out;
+}
+
+/// The segment's finite points, the same thinned evenly to at most max_object_points (each
+/// kept point keeping its sensor), and the distinct ones the normals are estimated over.
 struct ObjectPoints {
-  std::vector<Eigen::Vector3f> all;
+  std::vector<Eigen::Vector3f> all, distinct;
   perception::PointCloud thinned;
 };
 ObjectPoints objectPoints(const perception::PointCloud& segment, int max_points) {
   ObjectPoints out;
   for (const auto& p : segment.points_V)
     if (p.allFinite()) out.all.push_back(p);
-  if (out.all.size() < 10) return out;
+  out.distinct = distinctPoints(out.all);
+  if (out.distinct.size() < 10) return out;
   const size_t stride = (segment.size() + max_points - 1) / max_points;
   out.thinned.viewpoints_V = segment.viewpoints_V;
   for (size_t i = 0; i < segment.size(); i += std::max<size_t>(1, stride)) {
@@ -84,12 +115,27 @@ OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const 
   positive(h.palm_depth_m, "hand.palm_depth_m");
   positive(params_.normal_radius_m, "normal_radius_m");
   positive(params_.push_step_m, "push_step_m");
-  positive(params_.collision_voxel_m, "collision_voxel_m");
+  // Below a millimetre the sensors resolve nothing more, and PCL's voxel grid over the hand's
+  // reach (about 0.4 m) would overflow its 32-bit cell indices.
+  wire::requireInRange(params_.collision_voxel_m, 0.001, 0.05, "grasping.collision_voxel_m");
+  wire::requireInRange(params_.friction, 1e-3, 10, "grasping.friction");
+  wire::requireInRange(params_.width_margin_m, 0, 0.05, "grasping.width_margin_m");
+  wire::requireInRange(params_.dedupe_distance_m, 0, 1, "grasping.dedupe_distance_m");
+  wire::requireInRange(params_.dedupe_angle_deg, 0, 180, "grasping.dedupe_angle_deg");
+  auto atLeast = [](int v, int least, const char* field) {
+    if (v < least)
+      throw std::invalid_argument(std::string("grasping.") + field + " = " + std::to_string(v) +
+                                  "; must be >= " + std::to_string(least));
+  };
+  atLeast(params_.max_grasps, 1, "max_grasps");
+  atLeast(params_.max_object_points, 10, "max_object_points");
+  atLeast(params_.min_closing_points, 1, "min_closing_points");
   wire::requireInRange(params_.hidden_contact, 0, 1, "grasping.hidden_contact");
   wire::requireInRange(params_.occlusion_margin_m, 0, 0.1, "grasping.occlusion_margin_m");
   wire::requireInRange(params_.approach_sweep_m, 0, 1, "grasping.approach_sweep_m");
-  if (params_.seeds < 1 || params_.orientations < 1 || params_.lateral_steps < 1)
-    throw std::invalid_argument("grasping.seeds, orientations and lateral_steps must be >= 1");
+  atLeast(params_.seeds, 1, "seeds");
+  atLeast(params_.orientations, 1, "orientations");
+  atLeast(params_.lateral_steps, 1, "lateral_steps");
   wire::requireInRange(params_.min_score, 0, 1, "grasping.min_score");
 }
 
@@ -97,7 +143,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
                                                     const perception::PointCloud& segment) const {
   std::vector<Candidate> out;
   const ObjectPoints points = objectPoints(segment, params_.max_object_points);
-  if (points.all.size() < 10) return out;
+  if (points.distinct.size() < 10) return out;
   const std::vector<Eigen::Vector3f>& object = points.thinned.points_V;
 
   const HandGeometry& h = params_.hand;
@@ -120,7 +166,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   // 2. Normals and a kd-tree of the segment.
   const Cloud::Ptr object_pcl = toPcl(object);
   const std::vector<Eigen::Vector3f> n =
-      normals(points.thinned, object_pcl, toPcl(points.all), params_);
+      normals(points.thinned, object_pcl, toPcl(points.distinct), params_);
   pcl::KdTreeFLANN<pcl::PointXYZ> object_tree(false);
   object_tree.setInputCloud(object_pcl);
 

@@ -58,7 +58,7 @@ DetectorParams loadDetectorParams(const std::filesystem::path& path) {
   try {
     OurGraspDetector check(p);  // the rules live in the detector's constructor
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
+    yaml::failRule(path, root, e.what());
   }
   return p;
 }

@@ -94,7 +94,7 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
     const Ur5Ik ik(k);
     MotionPlanner check(ik, world, m);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
+    yaml::failRule(path, root, e.what());
   }
   return p;
 }

@@ -1,5 +1,7 @@
 #include "scooter/motion/planner.hpp"
+
 #include "scooter/wire/seed.hpp"
+#include "scooter/wire/validate.hpp"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -88,10 +90,19 @@ const char* toString(PlanFailure f) {
 
 MotionPlanner::MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerParams params)
     : ik_(ik), world_(world), params_(params) {
-  if (!(params_.max_velocity_radps > 0 && params_.max_acceleration_radps2 > 0 &&
-        params_.sample_period_s > 0 && params_.check_displacement_m > 0 &&
-        params_.cartesian_step_m > 0 && params_.check_budget > 0 && params_.range_rad > 0))
-    throw std::invalid_argument("motion planner: speeds, steps, budget and range must be > 0");
+  const std::string at = "motion.planner.";
+  wire::requirePositive(params_.max_velocity_radps, at + "max_velocity_radps");
+  wire::requirePositive(params_.max_acceleration_radps2, at + "max_acceleration_radps2");
+  wire::requireInRange(params_.sample_period_s, 1e-3, 1, at + "sample_period_s");
+  wire::requirePositive(params_.check_displacement_m, at + "check_displacement_m");
+  wire::requirePositive(params_.cartesian_step_m, at + "cartesian_step_m");
+  wire::requirePositive(params_.check_budget, at + "check_budget");
+  wire::requirePositive(params_.range_rad, at + "range_rad");
+  wire::requirePositive(params_.max_joint_step_rad, at + "max_joint_step_rad");
+  wire::requireInRange(params_.max_grasps, 1, 1000, at + "max_grasps");
+  wire::requireInRange(params_.drop_clearance_m, 0, 1, at + "drop_clearance_m");
+  wire::requireInRange(params_.release_width_m, 0, 0.2, at + "release_width_m");
+  wire::requirePositive(params_.grasp_force_n, at + "grasp_force_n");
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }
 

@@ -1,21 +1,69 @@
 #include "scooter/perception/cloud_fusion.hpp"
 
+#include <pcl/common/common.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 
+#include "scooter/wire/validate.hpp"
+
 namespace scooter::perception {
+namespace {
+
+/// PCL's voxel grid, in slabs along x where the cloud's grid would pass PCL's 32-bit cell
+/// indices (a millimetre leaf over a room). PCL puts a point in the cell floor(p / leaf) whatever
+/// the slab, so the slabs, cut at whole cells, give the cells one grid over all would.
+pcl::PointCloud<pcl::PointXYZ> voxelFilter(const pcl::PointCloud<pcl::PointXYZ>& in, float leaf) {
+  Eigen::Vector4f lo, hi;
+  pcl::getMinMax3D(in, lo, hi);
+  const float inverse = 1.0f / leaf;  // as PCL computes the cells
+  auto cell = [inverse](float v) { return static_cast<std::int64_t>(std::floor(v * inverse)); };
+  const std::int64_t ny = cell(hi.y()) - cell(lo.y()) + 1, nz = cell(hi.z()) - cell(lo.z()) + 1;
+  const std::int64_t max_cells = std::numeric_limits<std::int32_t>::max() / 2;
+  if (ny * nz > max_cells)
+    throw std::invalid_argument("[perception::CloudFusion] a " + std::to_string(leaf) +
+                                " m voxel leaf over the cloud's y-z extent needs " +
+                                std::to_string(ny * nz) + " cells per slab; raise voxel_leaf_m");
+  const std::int64_t slab_cells = std::max<std::int64_t>(1, max_cells / (ny * nz));
+  std::map<std::int64_t, pcl::PointCloud<pcl::PointXYZ>::Ptr> slabs;
+  for (const auto& p : in) {
+    const std::int64_t k = (cell(p.x) - cell(lo.x())) / slab_cells;
+    auto& slab = slabs[k];
+    if (!slab) slab.reset(new pcl::PointCloud<pcl::PointXYZ>);
+    slab->push_back(p);
+  }
+  pcl::PointCloud<pcl::PointXYZ> out;
+  for (const auto& [k, slab] : slabs) {
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    grid.setInputCloud(slab);
+    grid.setLeafSize(leaf, leaf, leaf);
+    pcl::PointCloud<pcl::PointXYZ> part;
+    grid.filter(part);
+    out += part;
+  }
+  return out;
+}
+
+}  // namespace
 
 CloudFusion::CloudFusion(CloudFusionParams params) : params_(params) {
-  if (!(params_.voxel_leaf_m >= 0) || !std::isfinite(params_.voxel_leaf_m))
-    throw std::invalid_argument("perception.voxel_leaf_m = " +
-                                std::to_string(params_.voxel_leaf_m) + "; must be >= 0 (0 = off)");
+  // 0 = off; else at least a millimetre (the sensors resolve nothing finer, and a finer grid over
+  // a room-sized cloud is billions of cells).
+  if (!(params_.voxel_leaf_m == 0 ||
+        (params_.voxel_leaf_m >= 0.001 && params_.voxel_leaf_m <= 0.1)))
+    throw std::invalid_argument(
+        "perception.fusion.voxel_leaf_m = " + wire::formatValue(params_.voxel_leaf_m) +
+        "; must be 0 (off) or in [0.001, 0.1] m");
   if (params_.stride_px < 1)
-    throw std::invalid_argument("perception.stride_px = " + std::to_string(params_.stride_px) +
-                                "; must be >= 1");
+    throw std::invalid_argument(
+        "perception.fusion.stride_px = " + std::to_string(params_.stride_px) + "; must be >= 1");
 }
 
 PointCloud CloudFusion::compute(const std::vector<wire::SensorFrame>& frames) const {
@@ -62,12 +110,7 @@ PointCloud CloudFusion::compute(const std::vector<wire::SensorFrame>& frames) co
         in->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
       }
     if (in->empty()) continue;
-    pcl::VoxelGrid<pcl::PointXYZ> grid;
-    grid.setInputCloud(in);
-    grid.setLeafSize(leaf, leaf, leaf);
-    pcl::PointCloud<pcl::PointXYZ> out;
-    grid.filter(out);
-    for (const auto& p : out) {
+    for (const auto& p : voxelFilter(*in, leaf)) {
       filtered.points_V.emplace_back(p.x, p.y, p.z);
       filtered.sensor.push_back(static_cast<std::uint8_t>(s));
     }

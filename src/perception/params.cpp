@@ -72,7 +72,7 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
   try {
     Perception check(p);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
+    yaml::failRule(path, root, e.what());
   }
   return p;
 }

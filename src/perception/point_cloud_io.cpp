@@ -1,11 +1,15 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "scooter/perception/point_cloud.hpp"
 
@@ -40,30 +44,158 @@ void savePcd(const std::filesystem::path& path, const PointCloud& cloud) {
 
 namespace {
 
-/// PCL's reader crashes on some malformed files: check the header's shape first (PCD v0.7: the
-/// keys FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, POINTS, DATA, with x, y and z among the fields).
-void checkHeader(const std::filesystem::path& path) {
+/// PCL's reader crashes, throws std::bad_alloc or silently reads garbage on malformed files:
+/// the header (PCD v0.7) and the data's size and shape are checked first, each error naming the
+/// file and line. Fields: FIELDS names, SIZE 1|2|4|8 each, TYPE I|U|F each (F: 4 or 8 bytes),
+/// COUNT >= 1 each, WIDTH >= 0, HEIGHT >= 1, POINTS = WIDTH x HEIGHT, DATA ascii|binary|
+/// binary_compressed, x, y and z among the fields. ascii: POINTS lines of numbers, each with as
+/// many as the counts add up to; binary: exactly POINTS records after the header.
+void checkPcd(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::set<std::string> keys;
-  bool xyz[3] = {false, false, false};
-  for (int n = 0; n < 40 && std::getline(in, line); ++n) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream words(line);
+  auto fail = [&](int line, const std::string& what) {
+    throw std::runtime_error(path.string() + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
+                             what);
+  };
+  std::map<std::string, std::vector<std::string>> values;  // key -> its words
+  std::map<std::string, int> line_of;
+  std::string text;
+  int number = 0;
+  while (std::getline(in, text)) {
+    ++number;
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    if (text.empty() || text[0] == '#') continue;
+    std::istringstream words(text);
     std::string key;
     words >> key;
-    keys.insert(key);
-    if (key == "FIELDS")
-      for (std::string f; words >> f;)
-        for (int a = 0; a < 3; ++a) xyz[a] |= f == std::string(1, "xyz"[a]);
+    static const std::set<std::string> kKeys = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                                "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    if (!kKeys.count(key)) fail(number, "not a PCD header line ('" + key.substr(0, 40) + "')");
+    if (line_of.count(key)) fail(number, key + " given twice");
+    line_of[key] = number;
+    for (std::string w; words >> w;) values[key].push_back(w);
     if (key == "DATA") break;
+    if (number > 100) break;
   }
   for (const char* k : {"FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "POINTS", "DATA"})
-    if (!keys.count(k))
-      throw std::runtime_error(path.string() + ": not a PCD file (its header has no " + k +
-                               " line)");
-  if (!(xyz[0] && xyz[1] && xyz[2]))
-    throw std::runtime_error(path.string() + ": PCD has no x, y, z fields");
+    if (!line_of.count(k))
+      fail(0, std::string("not a PCD file (its header has no ") + k + " line)");
+  const auto& fields = values["FIELDS"];
+  const std::size_t n = fields.size();
+  if (n == 0 || n > 64) fail(line_of["FIELDS"], "FIELDS must name 1 to 64 fields");
+  for (const char* k : {"SIZE", "TYPE", "COUNT"})
+    if (values[k].size() != n)
+      fail(line_of[k], std::string(k) + " has " + std::to_string(values[k].size()) +
+                           " values for " + std::to_string(n) + " fields");
+  // A whole number in [lo, hi], or an error at the key's line.
+  auto whole = [&](const std::string& key, const std::string& word, long long lo, long long hi) {
+    std::size_t used = 0;
+    long long v = 0;
+    try {
+      v = std::stoll(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != word.size() || word.empty() || v < lo || v > hi)
+      fail(line_of[key], key + " '" + word + "' must be a whole number from " + std::to_string(lo) +
+                             " to " + std::to_string(hi));
+    return v;
+  };
+  long long point_bytes = 0, columns = 0;
+  for (std::size_t f = 0; f < n; ++f) {
+    const long long size = whole("SIZE", values["SIZE"][f], 1, 8);
+    if (size != 1 && size != 2 && size != 4 && size != 8)
+      fail(line_of["SIZE"],
+           "SIZE " + values["SIZE"][f] + " of field " + fields[f] + " must be 1, 2, 4 or 8");
+    const std::string& type = values["TYPE"][f];
+    if (type != "I" && type != "U" && type != "F")
+      fail(line_of["TYPE"], "TYPE '" + type + "' of field " + fields[f] + " must be I, U or F");
+    if (type == "F" && size != 4 && size != 8)
+      fail(line_of["SIZE"], "field " + fields[f] + " is F (float) of SIZE " + values["SIZE"][f] +
+                                "; must be 4 or 8");
+    const long long count = whole("COUNT", values["COUNT"][f], 1, 4096);
+    point_bytes += size * count;
+    columns += count;
+  }
+  for (const char* axis : {"x", "y", "z"}) {
+    const auto at = std::find(fields.begin(), fields.end(), axis);
+    if (at == fields.end()) fail(line_of["FIELDS"], "PCD has no x, y, z fields");
+    if (values["COUNT"][at - fields.begin()] != "1")
+      fail(line_of["COUNT"], std::string("field ") + axis + " must have COUNT 1");
+  }
+  constexpr long long kMaxPoints = 200'000'000;  // 200 M points: far past any sensor's cloud
+  if (values["WIDTH"].size() != 1) fail(line_of["WIDTH"], "WIDTH must be one number");
+  const long long width = whole("WIDTH", values["WIDTH"][0], 0, kMaxPoints);
+  long long height = 1;
+  if (line_of.count("HEIGHT")) {
+    if (values["HEIGHT"].size() != 1) fail(line_of["HEIGHT"], "HEIGHT must be one number");
+    height = whole("HEIGHT", values["HEIGHT"][0], 1, kMaxPoints);
+  }
+  if (values["POINTS"].size() != 1) fail(line_of["POINTS"], "POINTS must be one number");
+  const long long points = whole("POINTS", values["POINTS"][0], 0, kMaxPoints);
+  if (width * height != points)
+    fail(line_of["POINTS"], "POINTS " + std::to_string(points) + " is not WIDTH x HEIGHT (" +
+                                std::to_string(width) + " x " + std::to_string(height) + ")");
+  if (points * point_bytes > 8'000'000'000LL)
+    fail(line_of["POINTS"], "POINTS x the fields' sizes is " +
+                                std::to_string(points * point_bytes) + " bytes; more than 8 GB");
+  if (line_of.count("VIEWPOINT")) {
+    if (values["VIEWPOINT"].size() != 7)
+      fail(line_of["VIEWPOINT"], "VIEWPOINT must be 7 numbers (tx ty tz qw qx qy qz)");
+    for (const auto& w : values["VIEWPOINT"]) {
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(w, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != w.size() || !std::isfinite(v))
+        fail(line_of["VIEWPOINT"], "VIEWPOINT '" + w + "' is not a finite number");
+    }
+  }
+  if (values["DATA"].size() != 1)
+    fail(line_of["DATA"], "DATA must be ascii, binary or binary_compressed");
+  const std::string& data = values["DATA"][0];
+  const int data_line = line_of["DATA"];
+  if (data == "binary") {
+    const auto header_end = static_cast<long long>(in.tellg());
+    const auto file_bytes = static_cast<long long>(std::filesystem::file_size(path));
+    if (header_end < 0 || file_bytes - header_end != points * point_bytes)
+      fail(data_line, "binary data of " + std::to_string(file_bytes - std::max(0LL, header_end)) +
+                          " bytes; POINTS x the fields' sizes is " +
+                          std::to_string(points * point_bytes));
+  } else if (data == "binary_compressed") {
+    // PCL checks the compressed block's sizes itself; the uncompressed size is bounded above.
+  } else if (data == "ascii") {
+    long long read = 0;
+    while (std::getline(in, text)) {
+      ++number;
+      if (!text.empty() && text.back() == '\r') text.pop_back();
+      if (text.find_first_not_of(" \t") == std::string::npos) continue;
+      if (++read > points)
+        fail(number, "more data lines than POINTS (" + std::to_string(points) + ")");
+      std::istringstream words(text);
+      long long got = 0;
+      for (std::string w; words >> w; ++got) {
+        std::size_t used = 0;
+        try {
+          std::stod(w, &used);
+        } catch (const std::out_of_range&) {
+          used = w.size();  // a huge or tiny number is still a number
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != w.size()) fail(number, "'" + w.substr(0, 40) + "' is not a number");
+      }
+      if (got != columns)
+        fail(number,
+             std::to_string(got) + " values; the header's fields need " + std::to_string(columns));
+    }
+    if (read != points)
+      fail(number, std::to_string(read) + " data lines; POINTS says " + std::to_string(points));
+  } else {
+    fail(data_line, "DATA '" + data.substr(0, 40) + "' must be ascii, binary or binary_compressed");
+  }
 }
 
 }  // namespace
@@ -71,7 +203,7 @@ void checkHeader(const std::filesystem::path& path) {
 PointCloud loadPcd(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path))
     throw std::runtime_error(path.string() + ": PCD file does not exist");
-  checkHeader(path);
+  checkPcd(path);
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;

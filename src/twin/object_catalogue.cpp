@@ -1,10 +1,12 @@
 #include "scooter/twin/object_catalogue.hpp"
 
+#include <mujoco/mujoco.h>
 #include <yaml-cpp/yaml.h>
 
 #include "scooter/common/yaml_errors.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -78,6 +80,92 @@ ObjectSpec parseEntry(const fs::path& file, const YAML::Node& entry, size_t inde
   return spec;
 }
 
+/// The entry against its MJCF, compiled alone: primitive geoms only (the scene composer copies an
+/// object's file into the scene without its assets, and the judge's and trace's shape tests are
+/// for primitives), and the geoms' bounding box and total mass as the entry says (within 5% or
+/// 3 mm, 5% or 5 g): the stack's tests and the judge's tolerances read size_m and mass_kg.
+void checkAgainstMjcf(const fs::path& file, const YAML::Node& entry, const ObjectSpec& spec) {
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(spec.file.c_str(), nullptr, error, sizeof error);
+  if (!m)
+    fail(file, entry["file"],
+         "object '" + spec.name + "': MuJoCo cannot load " + spec.file.string() + ": " + error);
+  const int body = mj_name2id(m, mjOBJ_BODY, spec.name.c_str());
+  std::string problem;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  double mass = 0;
+  if (body < 0) problem = "defines no body named '" + spec.name + "'";
+  for (int g = 0; g < m->ngeom && problem.empty(); ++g) {
+    int owner = m->geom_bodyid[g];
+    while (owner > 0 && owner != body) owner = m->body_parentid[owner];
+    if (owner != body) continue;
+    const int type = m->geom_type[g];
+    const mjtNum* s = m->geom_size + 3 * g;
+    if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&
+        type != mjGEOM_ELLIPSOID && type != mjGEOM_BOX) {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+      problem = "geom " + (name ? "'" + std::string(name) + "'" : std::to_string(g)) + " is a " +
+                (type == mjGEOM_MESH     ? "mesh"
+                 : type == mjGEOM_HFIELD ? "height field"
+                                         : "plane") +
+                "; catalogue objects are built of sphere, capsule, cylinder, ellipsoid and box "
+                "geoms";
+      break;
+    }
+    // The geom's exact axis-aligned extent in the body's frame (geom_pos/quat are in the body's
+    // frame; an object is one body, whose frame is the object's).
+    const Eigen::Matrix3d R = Eigen::Quaterniond(m->geom_quat[4 * g], m->geom_quat[4 * g + 1],
+                                                 m->geom_quat[4 * g + 2], m->geom_quat[4 * g + 3])
+                                  .toRotationMatrix();
+    const Eigen::Vector3d p(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+    Eigen::Vector3d extent;
+    for (int a = 0; a < 3; ++a) {
+      const Eigen::Vector3d row = R.row(a).transpose();  // axis a in the geom's frame
+      const double radial = std::sqrt(std::max(0.0, 1 - row.z() * row.z()));
+      switch (type) {
+        case mjGEOM_SPHERE:
+          extent[a] = s[0];
+          break;
+        case mjGEOM_CAPSULE:
+          extent[a] = std::abs(row.z()) * s[1] + s[0];
+          break;
+        case mjGEOM_CYLINDER:
+          extent[a] = std::abs(row.z()) * s[1] + radial * s[0];
+          break;
+        case mjGEOM_ELLIPSOID:
+          extent[a] = Eigen::Vector3d(row.x() * s[0], row.y() * s[1], row.z() * s[2]).norm();
+          break;
+        default:  // box
+          extent[a] = row.cwiseAbs().dot(Eigen::Vector3d(s[0], s[1], s[2]));
+      }
+    }
+    lo = lo.cwiseMin(p - extent);
+    hi = hi.cwiseMax(p + extent);
+  }
+  if (problem.empty() && body >= 0) {
+    mass = m->body_subtreemass[body];
+    const Eigen::Vector3d size = hi - lo;
+    auto off = [](double a, double b, double absolute) {
+      return std::abs(a - b) > std::max(absolute, 0.05 * std::max(a, b));
+    };
+    if (off(mass, spec.mass_kg, 0.005)) {
+      std::ostringstream msg;
+      msg << "mass_kg = " << spec.mass_kg << " but the geoms of " << spec.file.filename().string()
+          << " weigh " << mass << " kg";
+      problem = msg.str();
+    }
+    for (int a = 0; a < 3 && problem.empty(); ++a)
+      if (off(size[a], spec.size_m[a], 0.003)) {
+        std::ostringstream msg;
+        msg << "size_m = [" << spec.size_m.transpose() << "] but the geoms of "
+            << spec.file.filename().string() << " span [" << size.transpose() << "] m";
+        problem = msg.str();
+      }
+  }
+  mj_deleteModel(m);
+  if (!problem.empty()) fail(file, entry, "object '" + spec.name + "': " + problem);
+}
+
 }  // namespace
 
 ObjectCatalogue ObjectCatalogue::load(const fs::path& yaml_path) {
@@ -95,6 +183,7 @@ ObjectCatalogue ObjectCatalogue::load(const fs::path& yaml_path) {
   size_t index = 0;
   for (const auto& entry : root["objects"]) {
     ObjectSpec spec = parseEntry(yaml_path, entry, index++);
+    checkAgainstMjcf(yaml_path, entry, spec);
     if (!seen.insert(spec.name).second)
       fail(yaml_path, entry["name"], "duplicate object name '" + spec.name + "'");
     catalogue.objects_.push_back(std::move(spec));

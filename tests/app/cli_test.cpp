@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../common/run_cli.hpp"
 
@@ -117,6 +119,58 @@ TEST(Cli, PerceiveFindsTheLaserAndWritesTheSegment) {
       run("perceive scenes/isolation.xml --target mug --out /tmp/x --params /no/such.yaml");
   EXPECT_NE(bad_params.exit_code, 0);
   EXPECT_THAT(bad_params.output, HasSubstr("--params"));
+}
+
+// Issue 25: a parameter file with a key given twice, a number that is not finite or a value
+// that breaks a rule is refused with its line, whichever command reads it (detect-grasps checks
+// every section, as run does); seeds and counts out of range are refused, not wrapped.
+TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
+  const fs::path dir = fs::path(testing::TempDir()) / "bad_values";
+  fs::create_directories(dir);
+  const fs::path pcd = dir / "two.pcd";
+  std::ofstream(pcd) << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                        "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0 0 0\n1 1 1\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"grasping:\n  seeds: 120\n  seeds: 30\n",
+       "p.yaml:3: grasping.seeds given twice (first on line 2)"},
+      {"grasping:\n  friction: -1\n", "p.yaml:2: grasping.friction = -1; must be in [0.001, 10]"},
+      {"grasping:\n  max_grasps: 0\n", "p.yaml:2: grasping.max_grasps = 0; must be >= 1"},
+      {"grasping:\n  collision_voxel_m: 1e-9\n", "p.yaml:2: grasping.collision_voxel_m = 1e-09"},
+      {"perception:\n  fusion:\n    voxel_leaf_m: 1e-9\n",
+       "p.yaml:3: perception.fusion.voxel_leaf_m = 1e-09; must be 0 (off) or in [0.001, 0.1]"},
+      {"motion:\n  planner:\n    sample_period_s: .inf\n",
+       "p.yaml:3: motion.planner.sample_period_s must be a finite number"},
+      {"motion:\n  planner:\n    max_grasps: 0\n", "p.yaml:3: motion.planner.max_grasps = 0"},
+      {"motion:\n  collision:\n    voxel_m: -5\n", "p.yaml:3: motion.collision.voxel_m = -5"},
+      {"motion: {}\nmotion: {}\n", "p.yaml:2: motion given twice (first on line 1)"},
+  };
+  for (const auto& [yaml, message] : cases) {
+    std::ofstream(dir / "p.yaml", std::ios::trunc) << yaml;
+    const CommandResult r =
+        run("detect-grasps " + pcd.string() + " --out " + (dir / "g.json").string() + " --params " +
+            (dir / "p.yaml").string());
+    EXPECT_EQ(r.exit_code, 1) << yaml;
+    EXPECT_THAT(r.output, HasSubstr(message)) << yaml;
+  }
+  for (const std::string seed : {"-1", "18446744073709551616", "1e3", "abc"}) {
+    const CommandResult r =
+        run("run isolation --trials 1 --seed " + seed + " --out " + (dir / "never").string());
+    EXPECT_NE(r.exit_code, 0) << seed;
+    EXPECT_THAT(r.output, HasSubstr("--seed: '" + seed + "' is not a seed")) << seed;
+  }
+  EXPECT_FALSE(fs::exists(dir / "never"));
+  EXPECT_EQ(run("detect-grasps " + pcd.string() + " --seed 18446744073709551615 --out " +
+                (dir / "g.json").string())
+                .exit_code,
+            0);
+  const CommandResult objects =
+      run("preview scenes/isolation.xml --objects 99999999999 --out " + (dir / "p").string());
+  EXPECT_NE(objects.exit_code, 0);
+  EXPECT_THAT(objects.output, HasSubstr("--objects: '99999999999' objects: the catalogue has"));
+  const CommandResult seeds =
+      run("detect-grasps " + pcd.string() + " --seeds 0 --out " + (dir / "g.json").string());
+  EXPECT_NE(seeds.exit_code, 0);
+  EXPECT_THAT(seeds.output, HasSubstr("--seeds: Value 0 not in range 1 to 1000000"));
 }
 
 TEST(Cli, DetectGraspsOnAPcdWritesJson) {

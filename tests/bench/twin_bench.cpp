@@ -180,6 +180,23 @@ void BM_DetectGraspsFullCloud(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectGraspsFullCloud)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+/// Issue 25: a degenerate cloud (the full isolation cloud's size, every point the same) must cost
+/// no more than BM_DetectGraspsFullCloud's real one of that size (before: quadratic in the
+/// normals' radius searches, past 150 s for 10 M points).
+void BM_DetectGraspsIdenticalPoints(benchmark::State& state) {
+  const auto& c = laserCapture();
+  perception::PointCloud same;
+  same.viewpoints_V = c.cloud.viewpoints_V;
+  same.points_V.assign(c.cloud.size(), Eigen::Vector3f(0.1f, 1.1f, 0.5f));
+  same.sensor.assign(c.cloud.size(), 0);
+  const grasping::OurGraspDetector detector;
+  size_t grasps = 0;
+  for (auto _ : state) grasps = detector.detect(same, same).size();
+  state.counters["grasps"] = static_cast<double>(grasps);
+  state.counters["cloud_points"] = static_cast<double>(same.size());
+}
+BENCHMARK(BM_DetectGraspsIdenticalPoints)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 /// The motion stage's input for the soda can: its grasps (more seeds, up to 200 grasps), the
 /// collision world with the fused cloud, the arm at home.
 struct MotionInput {

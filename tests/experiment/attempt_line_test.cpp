@@ -66,9 +66,15 @@ TEST(AttemptLine, UnknownMissingAndMistypedFieldsAreErrorsNamingThem) {
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("target")));
   std::string mistyped = kLines[0];
   mistyped.replace(mistyped.find(R"("trial":0)"), 9, R"("trial":"zero")");
-  EXPECT_THAT(
-      [&] { parseLine(mistyped, "f", 3); },
-      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("f:3: not an attempt line")));
+  EXPECT_THAT([&] { parseLine(mistyped, "f", 3); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                  "f:3: not an attempt line (field \"trial\" must be a whole number (got "
+                  "\"zero\"))")));
+  std::string stage = kLines[0];
+  stage.replace(stage.find(R"("ok":true)"), 9, R"("ok":5)");
+  EXPECT_THAT([&] { parseLine(stage, "f", 4); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("field \"stages.acquire.ok\" must be true or false (got 5)")));
 }
 
 std::filesystem::path fileWith(const std::string& name, const std::vector<std::string>& lines) {

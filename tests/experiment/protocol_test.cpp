@@ -7,6 +7,7 @@
 #include "scooter/experiment/attempt_line.hpp"
 #include "scooter/experiment/regression.hpp"
 #include "scooter/experiment/report.hpp"
+#include "scooter/wire/paths.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <tuple>
+#include <utility>
 
 namespace scooter::experiment {
 namespace {
@@ -335,6 +337,37 @@ TEST(Protocol, BadOptionsAreClearErrors) {
   o.resume = false;
   EXPECT_THAT([&] { runProtocol(o, quiet); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("--resume")));
+}
+
+// Issue 25: a scene without surfaces or without a start point is refused before the results
+// file is touched (neither an empty attempts.jsonl left behind, nor a scooter at the origin).
+TEST(Protocol, ASceneWithoutSurfacesOrStartPointIsRefusedBeforeAnythingIsWritten) {
+  const std::filesystem::path source = wire::projectRoot() / "scenes" / "isolation.xml";
+  std::ifstream in(source);
+  const std::string scene((std::istreambuf_iterator<char>(in)), {});
+  auto without = [&](const std::string& site, const std::string& name) {
+    std::string text = scene;
+    const std::string include = "file=\"../models/";
+    const auto dir = std::filesystem::path(testing::TempDir());
+    text.replace(
+        text.find(include), include.size(),  // MuJoCo includes relative paths only
+        "file=\"" + std::filesystem::relative(wire::projectRoot() / "models", dir).string() + "/");
+    const std::string key = "name=\"" + site + "\"";
+    text.replace(text.find(key), key.size(), "name=\"renamed_" + site + "\"");
+    const auto path = std::filesystem::path(testing::TempDir()) / name;
+    std::ofstream(path) << text;
+    return path;
+  };
+  for (const auto& [site, message] :
+       {std::pair<std::string, std::string>{"surface_table46", "no site named surface_*"},
+        {"start_point", "no site named start_point*"}}) {
+    ProtocolOptions o = small("protocol_scene_" + site);
+    o.scene = without(site, site + ".xml");
+    EXPECT_THAT([&] { runProtocol(o, [](const std::string&) {}); },
+                testing::ThrowsMessage<std::runtime_error>(testing::AllOf(
+                    testing::HasSubstr(site + ".xml: "), testing::HasSubstr(message))));
+    EXPECT_FALSE(std::filesystem::exists(o.out / "attempts.jsonl")) << site;
+  }
 }
 
 }  // namespace

@@ -288,6 +288,17 @@ TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
   }
 }
 
+// Issue 25: copies of one point are one point: a cloud of 300 000 identical points gives no grasp
+// (one point has no surface), and its normals' radius searches meet one point each, not 300 000
+// (before: 4 000 searches of 300 000 neighbours; BM_DetectGraspsIdenticalPoints times it).
+TEST(OurGraspDetector, ACloudOfIdenticalPointsGivesNoGrasp) {
+  perception::PointCloud same;
+  same.viewpoints_V = {Eigen::Vector3f(0, 0, 1.2f)};
+  same.points_V.assign(300000, Eigen::Vector3f(0.1f, 1.1f, 0.5f));
+  same.sensor.assign(same.size(), 0);
+  EXPECT_TRUE(OurGraspDetector().detect(same, same).empty());
+}
+
 TEST(ExternalGraspDetector, RunsAProgramAndReadsItsGrasps) {
   perception::PointCloud full;
   const perception::PointCloud can = cylinderOnTable(0.033, 0.122, &full);

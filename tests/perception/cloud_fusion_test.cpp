@@ -1,6 +1,10 @@
 #include "scooter/perception/cloud_fusion.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include <cmath>
 
@@ -56,6 +60,25 @@ TEST(CloudFusion, VoxelFilterThinsOverlappingViews) {
   EXPECT_THROW(CloudFusion{params}, std::invalid_argument);
 }
 
+// Issue 25: a millimetre leaf over a cloud tens of metres wide is more cells than PCL's 32-bit
+// indices hold (PCL would warn and return the cloud unfiltered): it is filtered in slabs, and
+// thins as a coarse grid would.
+TEST(CloudFusion, AMillimetreLeafOverARoomIsFilteredInSlabs) {
+  wire::SensorFrame f = downward();
+  f.camera.intrinsics.fx_px = f.camera.intrinsics.fy_px = 1.0;  // 0.5 mm between pixels ...
+  std::fill(f.depth.data.begin(), f.depth.data.end(), 0.0005f);
+  f.depth.data.front() = 3.0f;  // ... and one 3 m away, tens of metres aside
+  CloudFusionParams params;
+  params.voxel_leaf_m = 0.001;
+  const auto full = CloudFusion().compute({f});
+  const auto thin = CloudFusion(params).compute({f});
+  ASSERT_EQ(full.size(), 64u * 48u);
+  EXPECT_LT(thin.size(), full.size() / 3);  // about four pixels per millimetre cell
+  EXPECT_GT(thin.size(), full.size() / 8);
+  params.voxel_leaf_m = 1e-9;
+  EXPECT_THROW(CloudFusion{params}, std::invalid_argument);
+}
+
 TEST(PointCloudIo, SavesAndLoadsPcd) {
   const auto cloud = CloudFusion().compute({downward()});
   const auto path = std::filesystem::path(testing::TempDir()) / "fused.pcd";
@@ -67,6 +90,49 @@ TEST(PointCloudIo, SavesAndLoadsPcd) {
   const auto empty_path = std::filesystem::path(testing::TempDir()) / "empty.pcd";
   savePcd(empty_path, PointCloud{});
   EXPECT_TRUE(loadPcd(empty_path).empty());
+}
+
+// Issue 25: malformed PCDs are errors naming the file, the line and what was expected, never a
+// crash, an allocation failure or garbage read as points.
+TEST(PointCloudIo, MalformedFilesAreErrorsNamingTheLine) {
+  const std::string header =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n";
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string h = header;
+    h.replace(h.find(from), from.size(), to);
+    return h;
+  };
+  const std::string data = "1 2 3\n4 5 6\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {with("TYPE F F F", "TYPE F F Q") + data, "bad.pcd:4: TYPE 'Q' of field z must be I, U or F"},
+      {with("SIZE 4 4 4", "SIZE 4 4 3") + data, "bad.pcd:3: SIZE 3 of field z"},
+      {with("SIZE 4 4 4", "SIZE 4 4") + data, "bad.pcd:3: SIZE has 2 values for 3 fields"},
+      {header + "1 2 abc\n4 5 6\n", "bad.pcd:11: 'abc' is not a number"},
+      {header + "1 2\n4 5 6\n", "bad.pcd:11: 2 values; the header's fields need 3"},
+      {header + "1 2 3 4\n4 5 6\n", "bad.pcd:11: 4 values"},
+      {header + "1 2 3\n", "1 data lines; POINTS says 2"},
+      {header + data + "7 8 9\n", "bad.pcd:13: more data lines than POINTS (2)"},
+      {with("DATA ascii", "DATA weird") + data, "bad.pcd:10: DATA 'weird' must be ascii"},
+      {with("WIDTH 2", "WIDTH -2") + data, "bad.pcd:6: WIDTH '-2' must be a whole number"},
+      {with("POINTS 2", "POINTS 99999999999999") + data, "bad.pcd:9: POINTS '99999999999999'"},
+      {with("WIDTH 2", "WIDTH 4") + data, "POINTS 2 is not WIDTH x HEIGHT (4 x 1)"},
+      {with("COUNT 1 1 1", "COUNT 1 1 99999999") + data, "bad.pcd:5: COUNT '99999999'"},
+      {with("DATA ascii", "DATA binary") + "0123",
+       "binary data of 4 bytes; POINTS x the fields' "
+       "sizes is 24"},
+      {with("FIELDS x y z", "FIELDS x y w") + data, "PCD has no x, y, z fields"},
+      {"hello world\n", "bad.pcd:1: not a PCD header line ('hello')"},
+  };
+  const auto path = std::filesystem::path(testing::TempDir()) / "bad.pcd";
+  for (const auto& [text, message] : cases) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+    EXPECT_THAT([&] { loadPcd(path); },
+                testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(message)))
+        << text;
+  }
+  std::ofstream(path, std::ios::trunc) << header << data;
+  EXPECT_EQ(loadPcd(path).size(), 2u);
 }
 
 }  // namespace

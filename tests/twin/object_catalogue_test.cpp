@@ -65,6 +65,47 @@ TEST(ObjectCatalogue, ObjectWiderThanTheGripperEverywhereIsAnError) {
                   testing::AllOf(HasSubstr("wide.yaml:4"), HasSubstr("wider than the gripper"))));
 }
 
+// Issue 25: an entry must agree with its MJCF: the mass and bounding box its geoms give (the
+// soda can's geoms weigh 0.385 kg and span 66 x 66 x 122 mm), and primitive geoms only.
+TEST(ObjectCatalogue, AnEntryThatDisagreesWithItsMjcfIsAnError) {
+  const auto heavy = writeCatalogue("heavy.yaml", R"(  - name: soda_can
+    file: OBJDIR/soda_can.xml
+    size_m: [0.066, 0.066, 0.122]
+    mass_kg: 34
+    top_down_only: false
+)");
+  EXPECT_THAT([&] { ObjectCatalogue::load(heavy); },
+              ThrowsMessage<std::runtime_error>(testing::AllOf(
+                  HasSubstr("heavy.yaml:2: object 'soda_can': mass_kg = 34 but the geoms of "
+                            "soda_can.xml weigh 0.385 kg"))));
+  const auto small = writeCatalogue("small.yaml", R"(  - name: soda_can
+    file: OBJDIR/soda_can.xml
+    size_m: [0.066, 0.066, 0.03]
+    mass_kg: 0.385
+    top_down_only: false
+)");
+  EXPECT_THAT([&] { ObjectCatalogue::load(small); },
+              ThrowsMessage<std::runtime_error>(HasSubstr(
+                  "object 'soda_can': size_m = [0.066 0.066  0.03] but the geoms of soda_can.xml "
+                  "span [0.066 0.066 0.122] m")));
+  const auto dir = std::filesystem::path(testing::TempDir()) / "catalogue_test";
+  std::ofstream(dir / "rock.xml") << R"(<mujoco model="rock">
+  <asset><mesh name="rock" vertex="0 0 0  0.05 0 0  0 0.05 0  0 0 0.05"/></asset>
+  <worldbody><body name="rock"><freejoint/><geom name="rock_shell" type="mesh" mesh="rock" mass="0.2"/></body></worldbody>
+</mujoco>
+)";
+  std::ofstream(dir / "rock.yaml") << R"(objects:
+  - name: rock
+    file: rock.xml
+    size_m: [0.05, 0.05, 0.05]
+    mass_kg: 0.2
+    top_down_only: false
+)";
+  EXPECT_THAT([&] { ObjectCatalogue::load(dir / "rock.yaml"); },
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("rock.yaml:2: object 'rock': geom 'rock_shell' is a mesh")));
+}
+
 TEST(ObjectCatalogue, UnknownAndMissingKeysAreErrors) {
   const auto typo = writeCatalogue("typo.yaml", R"(  - name: soda_can
     file: OBJDIR/soda_can.xml
