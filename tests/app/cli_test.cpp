@@ -173,6 +173,46 @@ TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
   EXPECT_THAT(seeds.output, HasSubstr("--seeds: Value 0 not in range 1 to 1000000"));
 }
 
+// Issue 25: a run whose results file cannot grow (a 5000-byte file-size limit, as `ulimit -f`
+// sets; a full disk fails the same write with ENOSPC) stops with exit 1, the file, the reason and
+// what is kept; the lines written are whole (a cut last one aside), and --resume finishes the run
+// with the lines an uninterrupted run writes first.
+TEST(Cli, AFullDiskStopsTheRunWithNothingLostAndResumeContinuesIt) {
+  const fs::path out = fs::path(testing::TempDir()) / "run_disk_full";
+  fs::remove_all(out);
+  const std::string args = "run isolation --trials 1 --seed 3 --out " + out.string();
+  const CommandResult full = run(args, "prlimit --fsize=5000");
+  EXPECT_EQ(full.exit_code, 1) << full.output;
+  EXPECT_THAT(full.output, HasSubstr("attempts.jsonl: write failed: File too large"));
+  EXPECT_THAT(full.output, HasSubstr("nothing lost: "));
+  EXPECT_THAT(full.output, HasSubstr("--resume"));
+  std::vector<std::string> kept;
+  {
+    std::ifstream in(out / "attempts.jsonl");
+    for (std::string line; std::getline(in, line);) kept.push_back(line);
+  }
+  ASSERT_GE(kept.size(), 2u);
+  const CommandResult resumed = run(args + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  std::vector<std::string> all;
+  {
+    std::ifstream in(out / "attempts.jsonl");
+    for (std::string line; std::getline(in, line);) all.push_back(line);
+  }
+  ASSERT_GT(all.size(), kept.size() - 1);
+  // The trial was not finished, so it ran again from its start: the same attempts (the wall-clock
+  // compute_s fields aside) as the lines the full disk kept whole.
+  auto withoutClock = [](std::string line) {
+    for (std::size_t at; (at = line.find("\"compute_s\":")) != std::string::npos;) {
+      const std::size_t end = line.find_first_of(",}", at);
+      line.erase(at, end - at + (line[end] == ',' ? 1 : 0));
+    }
+    return line;
+  };
+  for (std::size_t i = 0; i + 1 < kept.size(); ++i)
+    EXPECT_EQ(withoutClock(kept[i]), withoutClock(all[i])) << "line " << i + 1;
+}
+
 TEST(Cli, DetectGraspsOnAPcdWritesJson) {
   const fs::path dir = fs::path(testing::TempDir()) / "detect";
   fs::create_directories(dir);
