@@ -49,9 +49,12 @@ scooter_test(lit_scene_test SOURCES experiment/lit_scene_test.cpp LIBS experimen
 scooter_test(place_test SOURCES experiment/place_test.cpp LIBS experiment workflow LABELS physics)
 scooter_test(failure_types_test SOURCES experiment/failure_types_test.cpp LIBS experiment workflow mujoco::mujoco
   LABELS physics)
-scooter_test(report_test SOURCES experiment/report_test.cpp experiment/attempt_line_test.cpp LIBS experiment common
+scooter_test(report_test SOURCES experiment/report_test.cpp experiment/attempt_line_test.cpp
+             experiment/scoring_test.cpp LIBS experiment twin common
              LABELS quick)
 scooter_test(protocol_test SOURCES experiment/protocol_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
+target_compile_definitions(protocol_test PRIVATE SCOOTER_EXE="$<TARGET_FILE:scooter-twin>")
+add_dependencies(protocol_test scooter-twin)
 scooter_test(trace_test SOURCES experiment/trace_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(shard_test SOURCES experiment/shard_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(sweep_test SOURCES experiment/sweep_test.cpp LIBS experiment LABELS physics)

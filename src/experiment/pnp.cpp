@@ -221,13 +221,13 @@ class PnpTrial {
     rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
     rig_.beginAttempt(thing);
     rig_.user.pointAt(thing);
-    const Eigen::Isometry3d X_VO = world_.X_WV().inverse() * world_.objectPose(thing);
+    const Poses_V poses_V = objectPoses_V(world_);
     JudgedAttempt attempt;
     attempt.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),
                                            workflow::Selection::kManual);
     world_.setLaserBeams(0);
     world_.stepFor(0.5);
-    attempt.judgement = judgeHold(world_, attempt.record, thing, X_VO);
+    attempt.judgement = judgeHold(world_, attempt.record, thing, poses_V);
     countOffTargetCancel(rig_.user, &attempt);
     trace_ = rig_.endAttempt(attempt.record);
     if (attempt.judgement.grasped && !rig_.flow.holding()) {

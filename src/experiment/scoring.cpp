@@ -25,24 +25,65 @@ SegmentScore scoreSegment(const perception::PointCloud& cloud, const std::vector
   return score;
 }
 
-bool graspOnTarget(const grasping::Grasp& g, const Eigen::Isometry3d& X_VO,
-                   const Eigen::Vector3d& size) {
-  if (g.closing_points_V.empty()) return false;
-  int inside = 0;
-  const Eigen::Isometry3d X_OV = X_VO.inverse();
-  for (const auto& p : g.closing_points_V) {
-    const Eigen::Vector3d q = X_OV * p.cast<double>();
-    inside += (q.cwiseAbs().array() <= 0.5 * size.array() + 0.005).all();
+Poses_V objectPoses_V(const twin::World& world) {
+  Poses_V poses;
+  const Eigen::Isometry3d X_VW = world.X_WV().inverse();
+  for (const auto& o : world.scene().objects())
+    poses[o.spec.name] = X_VW * world.objectPose(o.spec.name);
+  return poses;
+}
+
+BetweenFingers betweenFingers(const grasping::Grasp& g, const twin::SceneModel& scene,
+                              const Poses_V& poses_V, const std::string& target) {
+  // The closing region in the hand frame G (grasp.hpp): along the approach from the fingers' base
+  // to their tips, across the grasp's opening between the pads, the fingers' height along the
+  // hand axis; sampled at 2 mm, cell centres.
+  const grasping::HandGeometry hand;  // the 2F-85 (hand_geometry.hpp)
+  constexpr double kStep_m = 0.002;
+  const Eigen::Vector3d lo(hand.pad_center_m - hand.hand_depth_m, -g.width_m / 2,
+                           -hand.finger_height_m / 2);
+  const Eigen::Vector3d hi(hand.pad_center_m, g.width_m / 2, hand.finger_height_m / 2);
+  const Eigen::Array3i n = ((hi - lo) / kStep_m).array().ceil().cast<int>().max(1);
+  // Each object's pose relative to the hand: p_O = X_OG p_G.
+  struct Near {
+    const twin::SceneObject* object;
+    Eigen::Isometry3d X_OG;
+  };
+  std::vector<Near> near;
+  const double reach = (hi - lo).norm();
+  for (const auto& o : scene.objects()) {
+    const auto at = poses_V.find(o.spec.name);
+    if (at == poses_V.end()) continue;
+    const Eigen::Isometry3d X_OG = at->second.inverse() * g.X_VG;
+    if (X_OG.translation().norm() > reach + o.spec.size_m.norm()) continue;  // far from the hand
+    near.push_back({&o, X_OG});
   }
-  return 2 * inside >= static_cast<int>(g.closing_points_V.size());
+  BetweenFingers between;
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j)
+      for (int k = 0; k < n[2]; ++k) {
+        const Eigen::Vector3d p_G =
+            lo + ((Eigen::Array3d(i, j, k) + 0.5) * (hi - lo).array() / n.cast<double>()).matrix();
+        for (const auto& o : near)
+          if (o.object->contains(o.X_OG * p_G)) {
+            (o.object->spec.name == target ? between.target : between.others) += 1;
+            break;
+          }
+      }
+  return between;
+}
+
+bool graspOnTarget(const grasping::Grasp& g, const twin::SceneModel& scene, const Poses_V& poses_V,
+                   const std::string& target) {
+  const BetweenFingers b = betweenFingers(g, scene, poses_V, target);
+  return b.target > 0 && b.target >= b.others;
 }
 
 PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& rec,
-                        const std::string& target, const Eigen::Isometry3d& X_VO) {
+                        const std::string& target, const Poses_V& poses_V) {
   using workflow::Failure;
   PickJudgement j;
-  j.detected =
-      rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
+  j.detected = rec.selected && graspOnTarget(*rec.selected, world.scene(), poses_V, target);
   j.grasped = world.inBasket(target);
   j.failure = rec.failure;
   if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
@@ -58,11 +99,11 @@ bool inHand(const twin::World& world, const std::string& target) {
 }
 
 PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& rec,
-                        const std::string& target, const Eigen::Isometry3d& X_VO) {
+                        const std::string& target, const Poses_V& poses_V) {
   using workflow::Failure;
   PickJudgement j;
-  j.detected =
-      rec.selected && graspOnTarget(*rec.selected, X_VO, world.scene().object(target).spec.size_m);
+  j.detected = rec.selected && graspOnTarget(*rec.selected, world.scene(), poses_V, target);
+  const Eigen::Isometry3d& X_VO = poses_V.at(target);
   const Eigen::Isometry3d X_WO_then = world.X_WV() * X_VO;  // the vehicle has not moved since
   j.grasped = inHand(world, target) &&
               world.objectPose(target).translation().z() > X_WO_then.translation().z() + 0.03;

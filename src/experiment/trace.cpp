@@ -84,6 +84,7 @@ void AttemptTracer::begin(const std::string& target) {
   target_ = target;
   X_WO_start_ = world_.objectPose(target);
   X_WV_start_ = world_.X_WV();
+  poses_V_start_ = objectPoses_V(world_);
   start_on_ = restingOn(world_, target);
   t0_s_ = world_.time_s();
   steps_.clear();
@@ -166,13 +167,12 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
   if (record.selected) {
     const grasping::Grasp& g = *record.selected;
     const Eigen::Isometry3d X_OV = (X_WV_start_.inverse() * X_WO_start_).inverse();
-    j["selected"] = {
-        {"score", std::round(1e4 * g.score) / 1e4},
-        {"width_m", mm(g.width_m)},
-        {"p_O", vec(X_OV * g.position())},
-        {"approach_O", vec(X_OV.linear() * g.approach())},
-        {"closing_O", vec(X_OV.linear() * g.closing())},
-        {"on_target", graspOnTarget(g, X_WV_start_.inverse() * X_WO_start_, object.spec.size_m)}};
+    j["selected"] = {{"score", std::round(1e4 * g.score) / 1e4},
+                     {"width_m", mm(g.width_m)},
+                     {"p_O", vec(X_OV * g.position())},
+                     {"approach_O", vec(X_OV.linear() * g.approach())},
+                     {"closing_O", vec(X_OV.linear() * g.closing())},
+                     {"on_target", graspOnTarget(g, world_.scene(), poses_V_start_, target_)}};
   }
   json steps = json::array();
   for (std::size_t i = 0; i < steps_.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "scooter/experiment/scoring.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/types.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
@@ -61,6 +62,7 @@ class AttemptTracer {
   std::string target_;
   Eigen::Isometry3d X_WO_start_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WV_start_ = Eigen::Isometry3d::Identity();
+  Poses_V poses_V_start_;  // every object where the attempt found it (the judge's "then")
   std::string start_on_;
   double t0_s_ = 0;
   std::vector<Step> steps_;

@@ -218,12 +218,12 @@ JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& 
                           std::uint64_t seed, workflow::Selection selection) {
   rig.beginAttempt(target);
   rig.user.pointAt(target);
-  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
+  const Poses_V poses_V = objectPoses_V(world);
   JudgedAttempt judged;
   judged.record = rig.flow.pickAndDrop(seed, selection);
   world.setLaserBeams(0);
   world.stepFor(1.0);  // whatever was dropped comes to rest
-  judged.judgement = judgePick(world, judged.record, target, X_VO);
+  judged.judgement = judgePick(world, judged.record, target, poses_V);
   countOffTargetCancel(rig.user, &judged);
   judged.trace = rig.endAttempt(judged.record);
   return judged;

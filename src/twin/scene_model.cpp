@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -201,6 +202,35 @@ void SceneModel::index() {
                                "' must have exactly one <freejoint/>");
     object.qpos_adr = m->jnt_qposadr[joint];
     object.dof_adr = m->jnt_dofadr[joint];
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != object.body) continue;
+      Primitive p;
+      switch (m->geom_type[g]) {
+        case mjGEOM_SPHERE:
+          p.type = Primitive::Type::kSphere;
+          break;
+        case mjGEOM_CAPSULE:
+          p.type = Primitive::Type::kCapsule;
+          break;
+        case mjGEOM_CYLINDER:
+          p.type = Primitive::Type::kCylinder;
+          break;
+        case mjGEOM_ELLIPSOID:
+          p.type = Primitive::Type::kEllipsoid;
+          break;
+        case mjGEOM_BOX:
+          p.type = Primitive::Type::kBox;
+          break;
+        default:
+          throw std::runtime_error(object.spec.file.string() + ": geom " + std::to_string(g) +
+                                   " of '" + object.spec.name + "' is not a primitive");
+      }
+      p.size =
+          Eigen::Vector3d(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2]);
+      p.X_OP.linear() = mj::toQuat(m->geom_quat + 4 * g).toRotationMatrix();
+      p.X_OP.translation() = mj::toVec(m->geom_pos + 3 * g);
+      object.shape.push_back(p);
+    }
   }
 
   // Sites in world coordinates at qpos0 (surfaces, tags and start points are static).
@@ -234,6 +264,30 @@ void SceneModel::index() {
   mj_deleteData(d);
   std::sort(starts_.begin(), starts_.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+bool Primitive::contains(const Eigen::Vector3d& p_O) const {
+  const Eigen::Vector3d p = X_OP.inverse() * p_O;
+  switch (type) {
+    case Type::kSphere:
+      return p.norm() <= size[0];
+    case Type::kCapsule: {
+      const double z = std::clamp(p.z(), -size[1], size[1]);
+      return (p - Eigen::Vector3d(0, 0, z)).norm() <= size[0];
+    }
+    case Type::kCylinder:
+      return p.head<2>().norm() <= size[0] && std::abs(p.z()) <= size[1];
+    case Type::kEllipsoid:
+      return p.cwiseQuotient(size).squaredNorm() <= 1;
+    case Type::kBox:
+      return (p.cwiseAbs().array() <= size.array()).all();
+  }
+  return false;
+}
+
+bool SceneObject::contains(const Eigen::Vector3d& p_O) const {
+  return std::any_of(shape.begin(), shape.end(),
+                     [&](const Primitive& p) { return p.contains(p_O); });
 }
 
 const SceneObject& SceneModel::object(const std::string& name) const {

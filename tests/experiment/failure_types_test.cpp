@@ -127,13 +127,13 @@ class FailureTypes : public testing::Test {
       return user.press(robot.monitor());
     };
     if (c.before_motion) robot.before_motion = [&] { c.before_motion(world); };
-    const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
+    const Poses_V poses_V = objectPoses_V(world);
     workflow::PickWorkflow flow(robot, kinematics_, {}, c.detector);
     const workflow::AttemptRecord rec = flow.pickAndDrop(c.seed, c.selection);
     world.setLaserBeams(0);
     world.stepFor(1.0);
     if (out) *out = rec;
-    return judgePick(world, rec, target, X_VO);
+    return judgePick(world, rec, target, poses_V);
   }
 
   std::map<std::string, Scene> scenes_;

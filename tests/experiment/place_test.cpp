@@ -70,12 +70,12 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   const twin::DriveResult to_table = parkAt(world, table, world.objectPose(object).translation());
   ASSERT_TRUE(to_table.arrived) << to_table.detail;
   snap("0_before");
-  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
+  const Poses_V poses_V = objectPoses_V(world);
   user.pointAt(object);
   const workflow::AttemptRecord pick = flow.pickAndHold(11);
   world.setLaserBeams(0);
   ASSERT_TRUE(world.stepFor(0.5));
-  const PickJudgement held = judgeHold(world, pick, object, X_VO);
+  const PickJudgement held = judgeHold(world, pick, object, poses_V);
   snap("1_holding");
   ASSERT_EQ(pick.failure, workflow::Failure::kNone) << pick.detail;
   ASSERT_TRUE(flow.holding());
@@ -180,11 +180,11 @@ TEST(Place, ParkingErrorDoesNotBreakPerception) {
     robot.setUser([&] { return user.press(robot.monitor()); });
     workflow::PickWorkflow flow(robot, kinematics, calibratedParams(world));
     user.pointAt(object);
-    const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(object);
+    const Poses_V poses_V = objectPoses_V(world);
     const workflow::AttemptRecord rec = flow.pickAndDrop(seed);
     world.setLaserBeams(0);
     world.stepFor(1.0);
-    const PickJudgement judged = judgePick(world, rec, object, X_VO);
+    const PickJudgement judged = judgePick(world, rec, object, poses_V);
     std::string why;
     for (const auto& st : rec.stages)
       why += std::string(" ") + workflow::name(st.stage) +

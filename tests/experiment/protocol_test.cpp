@@ -100,6 +100,27 @@ TEST(Protocol, AFailingExternalDetectorIsAGraspDetectionFailure) {
   EXPECT_THAT(j["detail"].get<std::string>(), testing::HasSubstr("grasp detector failed"));
 }
 
+// Issue 25: an external detector's grasps carry no closing points; the judge works out what lies
+// between the fingers itself. Our own detector run through the external interface (detect-grasps
+// as the command) is judged a detection as it is run in-process.
+TEST(Protocol, AnExternalDetectorsGraspsAreJudgedAsOurs) {
+  ProtocolOptions o = small("protocol_external_ours");
+  o.trials = 1;
+  o.objects_per_trial = 1;
+  o.attempts_per_task = 1;
+  o.grasp_detector = "external";
+  o.grasp_command =
+      std::string(SCOOTER_EXE) + " detect-grasps {full} --segment {segment} --out {out}";
+  const ProtocolSummary s = runProtocol(o, [](const std::string&) {});
+  ASSERT_EQ(s.attempts, 1);
+  std::ifstream in(o.out / "attempts.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const auto j = nlohmann::json::parse(line);
+  ASSERT_GT(j["grasps"].get<int>(), 0) << line;
+  EXPECT_TRUE(j["detection_success"].get<bool>()) << line;
+}
+
 // 8.4: per trial an automatic and a manual attempt at one target beside one neighbour, from the
 // same scene; --jobs 2 and --jobs 1 write the same file.
 TEST(Protocol, SelectionPairsTheTwoModesOnOneScene) {

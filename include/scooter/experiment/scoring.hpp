@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,25 @@ struct SegmentScore {
 SegmentScore scoreSegment(const perception::PointCloud& cloud, const std::vector<int>& segment,
                           const std::vector<wire::Image<std::int16_t>>& object_ids, int target);
 
-/// The judge's detection: most of the grasp's closing points lie on the target (its box, grown
-/// 5 mm, at X_VO: where it stood when the sensors looked).
-bool graspOnTarget(const grasping::Grasp& grasp, const Eigen::Isometry3d& X_VO,
-                   const Eigen::Vector3d& size_m);
+/// Every object's pose in the vehicle frame, as an attempt finds them (the judge's "then").
+using Poses_V = std::map<std::string, Eigen::Isometry3d>;
+Poses_V objectPoses_V(const twin::World& world);
+
+/// What lies between the fingers: the 2 mm cells of the hand's closing region (hand frame G: from
+/// the fingers' base to their tips along the approach, the grasp's opening between the pads, the
+/// fingers' height; hand_geometry.hpp's 2F-85) inside the target's geoms and inside any other
+/// object's, with every object where `poses_V` has it. Ground truth: the grasp's pose and the
+/// objects' true shapes, never what the detector says it saw, so every detector is judged alike.
+struct BetweenFingers {
+  int target = 0, others = 0;
+};
+BetweenFingers betweenFingers(const grasping::Grasp& grasp, const twin::SceneModel& scene,
+                              const Poses_V& poses_V, const std::string& target);
+
+/// The judge's detection: some of the target lies between the fingers, and at least as much of it
+/// as of all the other objects together.
+bool graspOnTarget(const grasping::Grasp& grasp, const twin::SceneModel& scene,
+                   const Poses_V& poses_V, const std::string& target);
 
 struct PickJudgement {
   bool detected = false;  // the selected grasp is on the target
@@ -40,15 +56,15 @@ struct PickJudgement {
 
 /// Judges a finished pick-and-drop attempt: the stack's own failure, else wrong object when the
 /// selected grasp is not on the target, else execute when the target is not in the basket; a
-/// target in the basket is a success whatever was selected. X_VO: the target at the attempt's
+/// target in the basket is a success whatever was selected. poses_V: every object at the attempt's
 /// start.
 PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& record,
-                        const std::string& target, const Eigen::Isometry3d& X_VO);
+                        const std::string& target, const Poses_V& poses_V);
 
 /// Pick-and-place, first half: as judgePick, but success is the target held in the hand (its
 /// centre within its own half diagonal plus 2 cm of the tcp, and off its surface).
 PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& record,
-                        const std::string& target, const Eigen::Isometry3d& X_VO);
+                        const std::string& target, const Poses_V& poses_V);
 bool inHand(const twin::World& world, const std::string& target);
 
 /// Whether the object rests on `surface`: the lowest corner of its box within `tolerance_m` of the

@@ -68,11 +68,24 @@ struct RobotIndex {
 };
 
 /// A catalogue object present in the model.
+/// One geom of an object, as MuJoCo collides it (catalogue objects are primitives only).
+struct Primitive {
+  enum class Type { kSphere, kCapsule, kCylinder, kEllipsoid, kBox };
+  Type type = Type::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // MuJoCo's geom_size: radius, half-length(s)
+  Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();  // in the object's (body) frame
+  /// Whether p_O (object frame) lies inside the geom.
+  bool contains(const Eigen::Vector3d& p_O) const;
+};
+
 struct SceneObject {
   ObjectSpec spec;
   int body = -1;
   int qpos_adr = -1;  // free joint: 3 position + 4 quaternion (w, x, y, z)
   int dof_adr = -1;
+  std::vector<Primitive> shape;  // its geoms: the true shape the judge tests points against
+  /// Whether p_O (object frame) lies inside any of its geoms.
+  bool contains(const Eigen::Vector3d& p_O) const;
 };
 
 class SceneModel {
