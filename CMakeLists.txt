@@ -11,6 +11,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SCOOTER_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(SCOOTER_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz)" OFF)
 
 # ---- Dependencies (all from Debian 12) --------------------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -178,4 +179,7 @@ target_compile_definitions(scooter-twin PRIVATE SCOOTER_VERSION="${PROJECT_VERSI
 if(SCOOTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SCOOTER_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

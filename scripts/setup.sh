@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# Shared by scripts/run and scripts/test: installs the Debian packages the project needs (only
-# those missing), then configures and builds in build/. Sourced, not run.
+# Shared by scripts/run, scripts/test and scripts/fuzz: installs the Debian packages the project
+# needs (only those missing), then configures and builds in build/. Sourced, not run.
+# SCOOTER_BUILD names another build folder and the array SCOOTER_CMAKE_ARGS adds its configure
+# arguments
+# (scripts/test --sanitize: build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD="$ROOT/build"
+BUILD="${SCOOTER_BUILD:-$ROOT/build}"
 
 PACKAGES=(
   build-essential cmake pkg-config
   libmujoco-dev libosmesa6-dev libeigen3-dev libpcl-dev libfcl-dev libompl-dev libopencv-dev
   liburdfdom-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev time
-  slurm-wlm munge
+  slurm-wlm munge ${SCOOTER_EXTRA_PACKAGES:-}
 )
 
 install_missing_packages() {
@@ -32,7 +35,8 @@ install_missing_packages() {
 
 build_project() {
   if [ ! -f "$BUILD/CMakeCache.txt" ]; then
-    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
+    cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release \
+      ${SCOOTER_CMAKE_ARGS[@]+"${SCOOTER_CMAKE_ARGS[@]}"}
   fi
   cmake --build "$BUILD" -j "$(nproc)" "$@"
 }

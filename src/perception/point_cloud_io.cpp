@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <set>
@@ -217,10 +218,13 @@ PointCloud loadPcd(const std::filesystem::path& path) {
       if (f.name == std::string(1, "xyz"[a])) has_xyz[a] = true;
   if (!(has_xyz[0] && has_xyz[1] && has_xyz[2]))
     throw std::runtime_error(path.string() + ": PCD has no x, y, z fields");
-  pcl::PointCloud<pcl::PointXYZ> xyz;
-  pcl::fromPCLPointCloud2(blob, xyz);
   PointCloud cloud;
   cloud.viewpoints_V.push_back(origin.head<3>());
+  // No points: PCL's conversion would take the address of an empty vector's first element
+  // (undefined behaviour, found by scripts/sanitize).
+  if (static_cast<std::uint64_t>(blob.width) * blob.height == 0) return cloud;
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  pcl::fromPCLPointCloud2(blob, xyz);
   for (const auto& p : xyz) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
     cloud.points_V.emplace_back(p.x, p.y, p.z);
