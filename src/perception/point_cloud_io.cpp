@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -50,8 +52,19 @@ namespace {
 /// file and line. Fields: FIELDS names, SIZE 1|2|4|8 each, TYPE I|U|F each (F: 4 or 8 bytes),
 /// COUNT >= 1 each, WIDTH >= 0, HEIGHT >= 1, POINTS = WIDTH x HEIGHT, DATA ascii|binary|
 /// binary_compressed, x, y and z among the fields. ascii: POINTS lines of numbers, each with as
-/// many as the counts add up to; binary: exactly POINTS records after the header.
-void checkPcd(const std::filesystem::path& path) {
+/// many as the counts add up to; binary: exactly POINTS records after the header. x, y, z: TYPE F
+/// (4 or 8 bytes), COUNT 1.
+///
+/// ascii and binary data are read here too, from the checked layout: PCL 1.13's PCDReader
+/// segfaults on a valid binary file whose data holds the bytes of a header line ("\nFIELDS",
+/// "\nTYPE": tests/fuzz/corpus/pcd/pcl_reads_data_as_header.pcd, found by scripts/fuzz pcd).
+/// binary_compressed goes to PCL (its LZF decompression).
+struct PcdContent {
+  std::string data;  // ascii, binary or binary_compressed
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
+  std::vector<Eigen::Vector3f> points;  // ascii and binary: every point, finite or not
+};
+PcdContent readCheckedPcd(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   auto fail = [&](int line, const std::string& what) {
     throw std::runtime_error(path.string() + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
@@ -117,11 +130,20 @@ void checkPcd(const std::filesystem::path& path) {
     point_bytes += size * count;
     columns += count;
   }
-  for (const char* axis : {"x", "y", "z"}) {
+  long long column[3] = {0, 0, 0}, offset[3] = {0, 0, 0}, bytes[3] = {0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    const std::string axis(1, "xyz"[a]);
     const auto at = std::find(fields.begin(), fields.end(), axis);
     if (at == fields.end()) fail(line_of["FIELDS"], "PCD has no x, y, z fields");
-    if (values["COUNT"][at - fields.begin()] != "1")
-      fail(line_of["COUNT"], std::string("field ") + axis + " must have COUNT 1");
+    const std::size_t f = static_cast<std::size_t>(at - fields.begin());
+    if (values["COUNT"][f] != "1") fail(line_of["COUNT"], "field " + axis + " must have COUNT 1");
+    if (values["TYPE"][f] != "F")
+      fail(line_of["TYPE"], "field " + axis + " must be TYPE F (a float of 4 or 8 bytes)");
+    for (std::size_t e = 0; e < f; ++e) {
+      column[a] += std::stoll(values["COUNT"][e]);
+      offset[a] += std::stoll(values["SIZE"][e]) * std::stoll(values["COUNT"][e]);
+    }
+    bytes[a] = std::stoll(values["SIZE"][f]);
   }
   constexpr long long kMaxPoints = 200'000'000;  // 200 M points: far past any sensor's cloud
   if (values["WIDTH"].size() != 1) fail(line_of["WIDTH"], "WIDTH must be one number");
@@ -139,6 +161,7 @@ void checkPcd(const std::filesystem::path& path) {
   if (points * point_bytes > 8'000'000'000LL)
     fail(line_of["POINTS"], "POINTS x the fields' sizes is " +
                                 std::to_string(points * point_bytes) + " bytes; more than 8 GB");
+  PcdContent content;
   if (line_of.count("VIEWPOINT")) {
     if (values["VIEWPOINT"].size() != 7)
       fail(line_of["VIEWPOINT"], "VIEWPOINT must be 7 numbers (tx ty tz qw qx qy qz)");
@@ -153,10 +176,12 @@ void checkPcd(const std::filesystem::path& path) {
       if (used != w.size() || !std::isfinite(v))
         fail(line_of["VIEWPOINT"], "VIEWPOINT '" + w + "' is not a finite number");
     }
+    for (int a = 0; a < 3; ++a) content.viewpoint[a] = std::stof(values["VIEWPOINT"][a]);
   }
   if (values["DATA"].size() != 1)
     fail(line_of["DATA"], "DATA must be ascii, binary or binary_compressed");
   const std::string& data = values["DATA"][0];
+  content.data = data;
   const int data_line = line_of["DATA"];
   if (data == "binary") {
     const auto header_end = static_cast<long long>(in.tellg());
@@ -165,6 +190,24 @@ void checkPcd(const std::filesystem::path& path) {
       fail(data_line, "binary data of " + std::to_string(file_bytes - std::max(0LL, header_end)) +
                           " bytes; POINTS x the fields' sizes is " +
                           std::to_string(points * point_bytes));
+    std::vector<char> record(static_cast<std::size_t>(point_bytes));
+    content.points.reserve(static_cast<std::size_t>(points));
+    for (long long i = 0; i < points; ++i) {
+      if (!in.read(record.data(), point_bytes)) fail(data_line, "binary data ends early");
+      Eigen::Vector3f p;
+      for (int a = 0; a < 3; ++a) {
+        if (bytes[a] == 4) {
+          float v;
+          std::memcpy(&v, record.data() + offset[a], 4);
+          p[a] = v;
+        } else {
+          double v;
+          std::memcpy(&v, record.data() + offset[a], 8);
+          p[a] = static_cast<float>(v);
+        }
+      }
+      content.points.push_back(p);
+    }
   } else if (data == "binary_compressed") {
     // PCL checks the compressed block's sizes itself; the uncompressed size is bounded above.
   } else if (data == "ascii") {
@@ -177,26 +220,26 @@ void checkPcd(const std::filesystem::path& path) {
         fail(number, "more data lines than POINTS (" + std::to_string(points) + ")");
       std::istringstream words(text);
       long long got = 0;
+      Eigen::Vector3f p = Eigen::Vector3f::Zero();
       for (std::string w; words >> w; ++got) {
-        std::size_t used = 0;
-        try {
-          std::stod(w, &used);
-        } catch (const std::out_of_range&) {
-          used = w.size();  // a huge or tiny number is still a number
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != w.size()) fail(number, "'" + w.substr(0, 40) + "' is not a number");
+        // strtod, not stod: "nan", "inf" and numbers past a double's range are numbers here.
+        char* end = nullptr;
+        const double v = std::strtod(w.c_str(), &end);
+        if (end != w.c_str() + w.size()) fail(number, "'" + w.substr(0, 40) + "' is not a number");
+        for (int a = 0; a < 3; ++a)
+          if (got == column[a]) p[a] = static_cast<float>(v);
       }
       if (got != columns)
         fail(number,
              std::to_string(got) + " values; the header's fields need " + std::to_string(columns));
+      content.points.push_back(p);
     }
     if (read != points)
       fail(number, std::to_string(read) + " data lines; POINTS says " + std::to_string(points));
   } else {
     fail(data_line, "DATA '" + data.substr(0, 40) + "' must be ascii, binary or binary_compressed");
   }
+  return content;
 }
 
 }  // namespace
@@ -204,7 +247,18 @@ void checkPcd(const std::filesystem::path& path) {
 PointCloud loadPcd(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path))
     throw std::runtime_error(path.string() + ": PCD file does not exist");
-  checkPcd(path);
+  PcdContent content = readCheckedPcd(path);
+  PointCloud cloud;
+  cloud.viewpoints_V.push_back(content.viewpoint);
+  auto keep = [&](const Eigen::Vector3f& p) {
+    if (!p.allFinite()) return;
+    cloud.points_V.push_back(p);
+    cloud.sensor.push_back(0);
+  };
+  if (content.data != "binary_compressed") {
+    for (const auto& p : content.points) keep(p);
+    return cloud;
+  }
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
@@ -212,24 +266,12 @@ PointCloud loadPcd(const std::filesystem::path& path) {
   pcl::PCDReader reader;
   if (reader.read(path.string(), blob, origin, orientation, version) != 0)
     throw std::runtime_error(path.string() + ": not a readable PCD file");
-  bool has_xyz[3] = {false, false, false};
-  for (const auto& f : blob.fields)
-    for (int a = 0; a < 3; ++a)
-      if (f.name == std::string(1, "xyz"[a])) has_xyz[a] = true;
-  if (!(has_xyz[0] && has_xyz[1] && has_xyz[2]))
-    throw std::runtime_error(path.string() + ": PCD has no x, y, z fields");
-  PointCloud cloud;
-  cloud.viewpoints_V.push_back(origin.head<3>());
   // No points: PCL's conversion would take the address of an empty vector's first element
   // (undefined behaviour, found by scripts/sanitize).
   if (static_cast<std::uint64_t>(blob.width) * blob.height == 0) return cloud;
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::fromPCLPointCloud2(blob, xyz);
-  for (const auto& p : xyz) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    cloud.points_V.emplace_back(p.x, p.y, p.z);
-    cloud.sensor.push_back(0);
-  }
+  for (const auto& p : xyz) keep(Eigen::Vector3f(p.x, p.y, p.z));
   return cloud;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include <cmath>
+#include <cstring>
 
 namespace scooter::perception {
 namespace {
@@ -133,6 +134,19 @@ TEST(PointCloudIo, MalformedFilesAreErrorsNamingTheLine) {
   }
   std::ofstream(path, std::ios::trunc) << header << data;
   EXPECT_EQ(loadPcd(path).size(), 2u);
+  // Binary data that holds the bytes of header lines: read as data (PCL 1.13's reader segfaults
+  // on it; found by scripts/fuzz pcd). Each 16-byte record: x y z as floats, then the label.
+  const std::string record = std::string("\nFIELDS x\nTYPE ", 12) + std::string(4, '\0');
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      << "VERSION 0.7\nFIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 3\n"
+         "HEIGHT 1\nVIEWPOINT 0 0 1 1 0 0 0\nPOINTS 3\nDATA binary\n"
+      << record << record << record;
+  const PointCloud odd = loadPcd(path);
+  ASSERT_EQ(odd.size(), 3u);
+  float x;
+  std::memcpy(&x, record.data(), 4);
+  EXPECT_EQ(odd.points_V[0].x(), x);
+  EXPECT_FLOAT_EQ(odd.viewpoints_V[0].z(), 1.0f);
 }
 
 }  // namespace
