@@ -21,28 +21,37 @@
 namespace scooter::grasping {
 namespace {
 
-/// The points of `all` one per 10 um cell (the first in the cell): what the normals' radius
-/// searches run over. Copies of one point (a degenerate cloud: 10 M identical points) are one
-/// point, so a search costs what it would on a cloud of distinct points; no sensor resolves 10 um,
-/// so a cloud of real surface samples keeps all its points.
-std::vector<Eigen::Vector3f> distinctPoints(const std::vector<Eigen::Vector3f>& all) {
+/// A point's 10 um cell: no sensor resolves finer, so two real surface samples never share one.
+std::array<std::int64_t, 3> cellOf(const Eigen::Vector3f& p) {
   constexpr double kCell_m = 1e-5;
+  return {static_cast<std::int64_t>(std::floor(p.x() / kCell_m)),
+          static_cast<std::int64_t>(std::floor(p.y() / kCell_m)),
+          static_cast<std::int64_t>(std::floor(p.z() / kCell_m))};
+}
+
+/// Whether two of `points` share a 10 um cell.
+bool sharesACell(const std::vector<Eigen::Vector3f>& points) {
+  std::vector<std::array<std::int64_t, 3>> cells(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) cells[i] = cellOf(points[i]);
+  std::sort(cells.begin(), cells.end());
+  return std::adjacent_find(cells.begin(), cells.end()) != cells.end();
+}
+
+/// The points of `all` one per 10 um cell (the first in the cell), in their order.
+std::vector<Eigen::Vector3f> distinctPoints(const std::vector<Eigen::Vector3f>& all) {
   struct Keyed {
-    std::array<std::int64_t, 3> key;
+    std::array<std::int64_t, 3> cell;
     std::uint32_t index;
   };
   std::vector<Keyed> keyed(all.size());
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    for (int a = 0; a < 3; ++a)
-      keyed[i].key[a] = static_cast<std::int64_t>(std::floor(all[i][a] / kCell_m));
-    keyed[i].index = static_cast<std::uint32_t>(i);
-  }
+  for (std::size_t i = 0; i < all.size(); ++i)
+    keyed[i] = {cellOf(all[i]), static_cast<std::uint32_t>(i)};
   std::stable_sort(keyed.begin(), keyed.end(),
-                   [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
+                   [](const Keyed& a, const Keyed& b) { return a.cell < b.cell; });
   std::vector<std::uint32_t> kept;
   for (std::size_t i = 0; i < keyed.size(); ++i)
-    if (i == 0 || keyed[i].key != keyed[i - 1].key) kept.push_back(keyed[i].index);
-  std::sort(kept.begin(), kept.end());  // in the cloud's order, as PCL would have met them
+    if (i == 0 || keyed[i].cell != keyed[i - 1].cell) kept.push_back(keyed[i].index);
+  std::sort(kept.begin(), kept.end());
   std::vector<Eigen::Vector3f> out;
   out.reserve(kept.size());
   for (std::uint32_t i : kept) out.push_back(all[i]);
@@ -50,17 +59,19 @@ std::vector<Eigen::Vector3f> distinctPoints(const std::vector<Eigen::Vector3f>& 
 }
 
 /// The segment's finite points, the same thinned evenly to at most max_object_points (each
-/// kept point keeping its sensor), and the distinct ones the normals are estimated over.
+/// kept point keeping its sensor), and the surface the normals' radius searches run over.
 struct ObjectPoints {
   std::vector<Eigen::Vector3f> all, distinct;
   perception::PointCloud thinned;
+  /// All the points, or one per 10 um cell where the cloud holds copies of points (a degenerate
+  /// cloud: 10 M identical points), so that a search costs what it would on distinct points.
+  const std::vector<Eigen::Vector3f>& surface() const { return distinct.empty() ? all : distinct; }
 };
 ObjectPoints objectPoints(const perception::PointCloud& segment, int max_points) {
   ObjectPoints out;
   for (const auto& p : segment.points_V)
     if (p.allFinite()) out.all.push_back(p);
-  out.distinct = distinctPoints(out.all);
-  if (out.distinct.size() < 10) return out;
+  if (out.all.size() < 10) return out;
   const size_t stride = (segment.size() + max_points - 1) / max_points;
   out.thinned.viewpoints_V = segment.viewpoints_V;
   for (size_t i = 0; i < segment.size(); i += std::max<size_t>(1, stride)) {
@@ -68,6 +79,9 @@ ObjectPoints objectPoints(const perception::PointCloud& segment, int max_points)
     out.thinned.points_V.push_back(segment.points_V[i]);
     if (segment.sensor.size() == segment.size()) out.thinned.sensor.push_back(segment.sensor[i]);
   }
+  // Copies are looked for only where the even sample holds some: a real cloud's never does, and
+  // sorting a million points (0.4 s) would cost more than their normals.
+  if (sharesACell(out.thinned.points_V)) out.distinct = distinctPoints(out.all);
   return out;
 }
 
@@ -143,7 +157,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
                                                     const perception::PointCloud& segment) const {
   std::vector<Candidate> out;
   const ObjectPoints points = objectPoints(segment, params_.max_object_points);
-  if (points.distinct.size() < 10) return out;
+  if (points.surface().size() < 10) return out;
   const std::vector<Eigen::Vector3f>& object = points.thinned.points_V;
 
   const HandGeometry& h = params_.hand;
@@ -166,7 +180,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   // 2. Normals and a kd-tree of the segment.
   const Cloud::Ptr object_pcl = toPcl(object);
   const std::vector<Eigen::Vector3f> n =
-      normals(points.thinned, object_pcl, toPcl(points.distinct), params_);
+      normals(points.thinned, object_pcl, toPcl(points.surface()), params_);
   pcl::KdTreeFLANN<pcl::PointXYZ> object_tree(false);
   object_tree.setInputCloud(object_pcl);
 
