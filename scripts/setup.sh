@@ -3,7 +3,8 @@
 # needs (only those missing), then configures and builds in build/. Sourced, not run.
 # SCOOTER_BUILD names another build folder and the array SCOOTER_CMAKE_ARGS adds its configure
 # arguments
-# (scripts/test --sanitize: build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer).
+# (scripts/test --sanitize: build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer);
+# SCOOTER_TARGET builds that target only.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -42,4 +43,6 @@ build_project() {
 }
 
 install_missing_packages
-build_project "$@"
+# Only SCOOTER_TARGET (one target) reaches the build: a sourcing script's own arguments (ctest's,
+# for scripts/test) are not the build's.
+build_project ${SCOOTER_TARGET:+--target "$SCOOTER_TARGET"}

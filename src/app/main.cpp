@@ -87,9 +87,9 @@ bool allDigits(const std::string& text) {
 /// A flag's "how many objects" (0 .. `most`, the catalogue's size); throws CLI::ValidationError.
 int objectCount(const std::string& text, const std::string& flag, int most) {
   if (text.size() > 6 || std::stoi(text) > most)
-    throw CLI::ValidationError(flag, "'" + text + "' objects: the catalogue has " +
-                                         std::to_string(most) + " (a number 0 to " +
-                                         std::to_string(most) + ", or names)");
+    throw CLI::ValidationError(flag, "'" + text + "' objects: there are " + std::to_string(most) +
+                                         " to choose from (a number 0 to " + std::to_string(most) +
+                                         ", or names)");
   return std::stoi(text);
 }
 

@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -33,7 +35,17 @@ T as(const json& j, const std::string& key) {
                     : std::is_floating_point_v<T>    ? j.is_number()
                     : std::is_same_v<T, std::string> ? j.is_string()
                                                      : j.is_object();
-  if (!fits)
+  bool in_range = true;
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (fits && j.is_number_unsigned())
+      in_range =
+          j.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+    else if (fits)
+      in_range =
+          j.get<std::int64_t>() >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+          j.get<std::int64_t>() <= static_cast<std::int64_t>(std::numeric_limits<T>::max());
+  }
+  if (!fits || !in_range)
     throw std::invalid_argument(
         "field \"" + key + "\" must be " + expected<T>() + " (got " +
         j.dump(-1, ' ', false, json::error_handler_t::replace).substr(0, 40) + ")");

@@ -157,18 +157,17 @@ void AttemptSink::write(const AttemptLine& line, const std::string& what,
   // A write that fails stops the run (the first error is rethrown by runTrials): the lines
   // written before it are whole, a part of this one may follow them (a cut last line, dropped
   // by --resume), and no thread writes after it.
-  if (failed_) throw durable::WriteError(out_->path().string() + ": not written after an error");
+  if (!first_error_.empty()) throw durable::WriteError(first_error_);  // the same, every thread
   auto append = [&](durable::AppendFile& file, const std::string& text) {
     try {
       file.append(text);
     } catch (const durable::WriteError& e) {
-      failed_ = true;
-      throw durable::WriteError(std::string(e.what()) + "; " + nothingLost());
+      first_error_ = std::string(e.what()) + "; " + nothingLost();
+      throw durable::WriteError(first_error_);
     }
   };
-  append(*out_, formatLine(line) + '\n');
-  ++summary_.attempts;
-  trials_done_ += line.trial_done;
+  // The trace line first: a trace line without its attempt line belongs to a trial --resume runs
+  // again (startSibling drops it); an attempt line without its trace line would be kept.
   if (trace_ && line.trace) {
     nlohmann::json j = {{"protocol", line.protocol},
                         {"seed", line.seed},
@@ -179,6 +178,9 @@ void AttemptSink::write(const AttemptLine& line, const std::string& what,
     j.update(nlohmann::json::parse(*line.trace));
     append(*trace_, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
   }
+  append(*out_, formatLine(line) + '\n');
+  ++summary_.attempts;
+  trials_done_ += line.trial_done;
   summary_.detected += line.detection_success;
   summary_.grasped += line.grasp_success;
   const double elapsed =

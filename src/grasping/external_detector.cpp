@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/grasping/grasp_io.hpp"
+#include "scooter/wire/validate.hpp"
 
 namespace scooter::grasping {
 namespace {
@@ -65,7 +67,10 @@ std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& f
   std::ostringstream shell;
   shell << "timeout -k 2 " << timeout_s_ << " sh -c " << shellWord(command) << " > "
         << shellWord(dir / "log.txt") << " 2>&1";
+  const auto started = std::chrono::steady_clock::now();
   const int status = std::system(shell.str().c_str());
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   auto fail = [&](const std::string& why) {
     std::ifstream log(dir / "log.txt");
     std::string tail((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
@@ -74,11 +79,16 @@ std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& f
                              (tail.empty() ? "" : "; its output: " + tail));
   };
   if (status == -1) fail("could not be started");
-  if (WIFEXITED(status) && (WEXITSTATUS(status) == 124 || WEXITSTATUS(status) == 137))
-    fail("timed out after " + std::to_string(timeout_s_) + " s" +
+  // 124 and 137 are timeout's own answers only once the time is up (137 is also what a detector
+  // killed by SIGKILL, e.g. out of memory, exits with).
+  const bool time_up = took_s >= timeout_s_;
+  if (time_up && WIFEXITED(status) && (WEXITSTATUS(status) == 124 || WEXITSTATUS(status) == 137))
+    fail("timed out after " + wire::formatValue(timeout_s_) + " s" +
          (WEXITSTATUS(status) == 137 ? " and was killed (it ignored SIGTERM)" : ""));
+  if (WIFSIGNALED(status)) fail("was killed by signal " + std::to_string(WTERMSIG(status)));
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     fail("failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+         (WIFEXITED(status) && WEXITSTATUS(status) == 137 ? ": killed, e.g. out of memory" : "") +
          ")");
   if (!fs::exists(out)) fail("wrote no " + out.filename().string());
   if (!fs::is_regular_file(out))

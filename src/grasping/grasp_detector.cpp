@@ -23,10 +23,11 @@ namespace {
 
 /// A point's 10 um cell: no sensor resolves finer, so two real surface samples never share one.
 std::array<std::int64_t, 3> cellOf(const Eigen::Vector3f& p) {
-  constexpr double kCell_m = 1e-5;
-  return {static_cast<std::int64_t>(std::floor(p.x() / kCell_m)),
-          static_cast<std::int64_t>(std::floor(p.y() / kCell_m)),
-          static_cast<std::int64_t>(std::floor(p.z() / kCell_m))};
+  constexpr double kCell_m = 1e-5, kMax = 1e18;  // cells within +-1e13 m: int64 holds them
+  std::array<std::int64_t, 3> cell;
+  for (int a = 0; a < 3; ++a)
+    cell[a] = static_cast<std::int64_t>(std::clamp(std::floor(p[a] / kCell_m), -kMax, kMax));
+  return cell;
 }
 
 /// Whether two of `points` share a 10 um cell.

@@ -176,7 +176,13 @@ PcdContent readCheckedPcd(const std::filesystem::path& path) {
       if (used != w.size() || !std::isfinite(v))
         fail(line_of["VIEWPOINT"], "VIEWPOINT '" + w + "' is not a finite number");
     }
-    for (int a = 0; a < 3; ++a) content.viewpoint[a] = std::stof(values["VIEWPOINT"][a]);
+    for (int a = 0; a < 3; ++a) {
+      const double v = std::stod(values["VIEWPOINT"][a]);
+      if (std::abs(v) > 1e6)
+        fail(line_of["VIEWPOINT"], "VIEWPOINT '" + values["VIEWPOINT"][a] +
+                                       "' is more than 1000 km from the cloud's origin");
+      content.viewpoint[a] = static_cast<float>(v);
+    }
   }
   if (values["DATA"].size() != 1)
     fail(line_of["DATA"], "DATA must be ascii, binary or binary_compressed");
@@ -203,12 +209,17 @@ PcdContent readCheckedPcd(const std::filesystem::path& path) {
         } else {
           double v;
           std::memcpy(&v, record.data() + offset[a], 8);
-          p[a] = static_cast<float>(v);
+          p[a] = std::abs(v) <= 3e38 ? static_cast<float>(v) : NAN;  // past a float: dropped
         }
       }
       content.points.push_back(p);
     }
   } else if (data == "binary_compressed") {
+    // Read by PCL, whose conversion maps x, y, z only from 4-byte floats.
+    for (int a = 0; a < 3; ++a)
+      if (bytes[a] != 4)
+        fail(line_of["SIZE"], std::string("field ") + "xyz"[a] +
+                                  " of a binary_compressed PCD must be a 4-byte float");
     // PCL checks the compressed block's sizes itself; the uncompressed size is bounded above.
   } else if (data == "ascii") {
     long long read = 0;
@@ -226,8 +237,8 @@ PcdContent readCheckedPcd(const std::filesystem::path& path) {
         char* end = nullptr;
         const double v = std::strtod(w.c_str(), &end);
         if (end != w.c_str() + w.size()) fail(number, "'" + w.substr(0, 40) + "' is not a number");
-        for (int a = 0; a < 3; ++a)
-          if (got == column[a]) p[a] = static_cast<float>(v);
+        for (int a = 0; a < 3; ++a)  // past a float's range: not finite, dropped
+          if (got == column[a]) p[a] = std::abs(v) <= 3e38 ? static_cast<float>(v) : NAN;
       }
       if (got != columns)
         fail(number,

@@ -99,6 +99,10 @@ void checkAgainstMjcf(const fs::path& file, const YAML::Node& entry, const Objec
     int owner = m->geom_bodyid[g];
     while (owner > 0 && owner != body) owner = m->body_parentid[owner];
     if (owner != body) continue;
+    if (m->geom_bodyid[g] != body) {  // the judge and the scene read the object's own geoms
+      problem = "has geoms in a child body; an object is one body with its geoms";
+      break;
+    }
     const int type = m->geom_type[g];
     const mjtNum* s = m->geom_size + 3 * g;
     if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&

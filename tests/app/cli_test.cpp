@@ -166,7 +166,7 @@ TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
   const CommandResult objects =
       run("preview scenes/isolation.xml --objects 99999999999 --out " + (dir / "p").string());
   EXPECT_NE(objects.exit_code, 0);
-  EXPECT_THAT(objects.output, HasSubstr("--objects: '99999999999' objects: the catalogue has"));
+  EXPECT_THAT(objects.output, HasSubstr("--objects: '99999999999' objects: there are"));
   const CommandResult seeds =
       run("detect-grasps " + pcd.string() + " --seeds 0 --out " + (dir / "g.json").string());
   EXPECT_NE(seeds.exit_code, 0);

@@ -70,6 +70,11 @@ TEST(AttemptLine, UnknownMissingAndMistypedFieldsAreErrorsNamingThem) {
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
                   "f:3: not an attempt line (field \"trial\" must be a whole number (got "
                   "\"zero\"))")));
+  std::string huge = kLines[0];
+  huge.replace(huge.find(R"("trial":0)"), 9, R"("trial":4294967296)");
+  EXPECT_THAT([&] { parseLine(huge, "f", 5); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("field \"trial\" must be a whole number (got 4294967296)")));
   std::string stage = kLines[0];
   stage.replace(stage.find(R"("ok":true)"), 9, R"("ok":5)");
   EXPECT_THAT([&] { parseLine(stage, "f", 4); },
@@ -196,7 +201,7 @@ TEST(AttemptSink, AFailedWriteSaysWhatIsKeptAndWritesNothingAfter) {
   EXPECT_THAT(first, testing::HasSubstr("attempts.jsonl: write failed: File too large"));
   EXPECT_THAT(first, testing::HasSubstr("nothing lost: 2 attempts kept"));
   EXPECT_THAT(first, testing::HasSubstr("--resume"));
-  EXPECT_THAT(second, testing::HasSubstr("not written after an error"));
+  EXPECT_EQ(second, first);  // the same message whichever thread meets it
   EXPECT_EQ(std::filesystem::file_size(file), small.rlim_cur);  // 2 lines and a cut third
   const ResultsFile resumed(file, "isolation", 1, true);        // the cut line is dropped
   EXPECT_EQ(resumed.finishedCount(), 0);

@@ -289,8 +289,9 @@ TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
 }
 
 // Issue 25: copies of one point are one point: a cloud of 300 000 identical points gives no grasp
-// (one point has no surface), and its normals' radius searches meet one point each, not 300 000
-// (before: 4 000 searches of 300 000 neighbours; BM_DetectGraspsIdenticalPoints times it).
+// (one point has no surface). What it costs is measured, not asserted here:
+// BM_DetectGraspsIdenticalPoints against BM_DetectGraspsFullCloud (before: 4 000 radius searches
+// of 300 000 neighbours each).
 TEST(OurGraspDetector, ACloudOfIdenticalPointsGivesNoGrasp) {
   perception::PointCloud same;
   same.viewpoints_V = {Eigen::Vector3f(0, 0, 1.2f)};
@@ -364,6 +365,11 @@ TEST(ExternalGraspDetector, OneThatIgnoresTermIsKilledAndNothingIsLeftBehind) {
     if (!gone) ::usleep(20000);
   }
   EXPECT_TRUE(gone) << "the detector's child " << child << " outlived the timeout";
+  // Killed (SIGKILL, as the kernel's out-of-memory killer does) long before its time is up: not
+  // a timeout.
+  EXPECT_THAT([&] { ExternalGraspDetector("kill -KILL $$ # {out}", 60).detect(full, can); },
+              ThrowsMessage<GraspDetectorError>(
+                  testing::AllOf(HasSubstr("killed"), testing::Not(HasSubstr("timed out")))));
   EXPECT_THAT([&] { ExternalGraspDetector("mkdir {out}").detect(full, can); },
               ThrowsMessage<GraspDetectorError>(testing::AllOf(
                   HasSubstr("'mkdir {out}'"), HasSubstr("something other than a file"))));

@@ -67,6 +67,13 @@ inline void replaceFile(const std::filesystem::path& file, const std::string& co
     ::unlink(tmp.c_str());
     detail::fail(file, "rename", error);
   }
+  // The rename itself survives a crash once the folder is on the disk.
+  const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
 }
 
 /// An append-only file whose every append is written at once and checked.

@@ -94,7 +94,7 @@ class AttemptSink {
   std::function<void(const std::string&)> progress_;
   int expected_, expected_tasks_, tasks_done_ = 0;
   int kept_attempts_, kept_trials_, trials_done_ = 0;
-  bool failed_ = false;
+  std::string first_error_;  // the first failed write's message: every later write throws it
   ProtocolSummary summary_;
   std::chrono::steady_clock::time_point started_;
 };
