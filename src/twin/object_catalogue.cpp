@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "scooter/common/yaml_errors.hpp"
+#include "scooter/twin/scene_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,10 +104,9 @@ void checkAgainstMjcf(const fs::path& file, const YAML::Node& entry, const Objec
       problem = "has geoms in a child body; an object is one body with its geoms";
       break;
     }
-    const int type = m->geom_type[g];
-    const mjtNum* s = m->geom_size + 3 * g;
-    if (type != mjGEOM_SPHERE && type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER &&
-        type != mjGEOM_ELLIPSOID && type != mjGEOM_BOX) {
+    const std::optional<Primitive> primitive = Primitive::fromGeom(m, g);
+    if (!primitive) {
+      const int type = m->geom_type[g];
       const char* name = mj_id2name(m, mjOBJ_GEOM, g);
       problem = "geom " + (name ? "'" + std::string(name) + "'" : std::to_string(g)) + " is a " +
                 (type == mjGEOM_MESH     ? "mesh"
@@ -116,33 +116,10 @@ void checkAgainstMjcf(const fs::path& file, const YAML::Node& entry, const Objec
                 "geoms";
       break;
     }
-    // The geom's exact axis-aligned extent in the body's frame (geom_pos/quat are in the body's
-    // frame; an object is one body, whose frame is the object's).
-    const Eigen::Matrix3d R = Eigen::Quaterniond(m->geom_quat[4 * g], m->geom_quat[4 * g + 1],
-                                                 m->geom_quat[4 * g + 2], m->geom_quat[4 * g + 3])
-                                  .toRotationMatrix();
-    const Eigen::Vector3d p(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
-    Eigen::Vector3d extent;
-    for (int a = 0; a < 3; ++a) {
-      const Eigen::Vector3d row = R.row(a).transpose();  // axis a in the geom's frame
-      const double radial = std::sqrt(std::max(0.0, 1 - row.z() * row.z()));
-      switch (type) {
-        case mjGEOM_SPHERE:
-          extent[a] = s[0];
-          break;
-        case mjGEOM_CAPSULE:
-          extent[a] = std::abs(row.z()) * s[1] + s[0];
-          break;
-        case mjGEOM_CYLINDER:
-          extent[a] = std::abs(row.z()) * s[1] + radial * s[0];
-          break;
-        case mjGEOM_ELLIPSOID:
-          extent[a] = Eigen::Vector3d(row.x() * s[0], row.y() * s[1], row.z() * s[2]).norm();
-          break;
-        default:  // box
-          extent[a] = row.cwiseAbs().dot(Eigen::Vector3d(s[0], s[1], s[2]));
-      }
-    }
+    // The geom's exact axis-aligned extent in the body's frame (an object is one body, whose
+    // frame is the object's).
+    const Eigen::Vector3d p = primitive->X_OP.translation();
+    const Eigen::Vector3d extent = primitive->halfExtent_O();
     lo = lo.cwiseMin(p - extent);
     hi = hi.cwiseMax(p + extent);
   }

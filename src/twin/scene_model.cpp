@@ -204,32 +204,11 @@ void SceneModel::index() {
     object.dof_adr = m->jnt_dofadr[joint];
     for (int g = 0; g < m->ngeom; ++g) {
       if (m->geom_bodyid[g] != object.body) continue;
-      Primitive p;
-      switch (m->geom_type[g]) {
-        case mjGEOM_SPHERE:
-          p.type = Primitive::Type::kSphere;
-          break;
-        case mjGEOM_CAPSULE:
-          p.type = Primitive::Type::kCapsule;
-          break;
-        case mjGEOM_CYLINDER:
-          p.type = Primitive::Type::kCylinder;
-          break;
-        case mjGEOM_ELLIPSOID:
-          p.type = Primitive::Type::kEllipsoid;
-          break;
-        case mjGEOM_BOX:
-          p.type = Primitive::Type::kBox;
-          break;
-        default:
-          throw std::runtime_error(object.spec.file.string() + ": geom " + std::to_string(g) +
-                                   " of '" + object.spec.name + "' is not a primitive");
-      }
-      p.size =
-          Eigen::Vector3d(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2]);
-      p.X_OP.linear() = mj::toQuat(m->geom_quat + 4 * g).toRotationMatrix();
-      p.X_OP.translation() = mj::toVec(m->geom_pos + 3 * g);
-      object.shape.push_back(p);
+      const std::optional<Primitive> p = Primitive::fromGeom(m, g);
+      if (!p)
+        throw std::runtime_error(object.spec.file.string() + ": geom " + std::to_string(g) +
+                                 " of '" + object.spec.name + "' is not a primitive");
+      object.shape.push_back(*p);
     }
   }
 
@@ -283,6 +262,59 @@ bool Primitive::contains(const Eigen::Vector3d& p_O) const {
       return (p.cwiseAbs().array() <= size.array()).all();
   }
   return false;
+}
+
+std::optional<Primitive> Primitive::fromGeom(const mjModel* m, int g) {
+  Primitive p;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      p.type = Type::kSphere;
+      break;
+    case mjGEOM_CAPSULE:
+      p.type = Type::kCapsule;
+      break;
+    case mjGEOM_CYLINDER:
+      p.type = Type::kCylinder;
+      break;
+    case mjGEOM_ELLIPSOID:
+      p.type = Type::kEllipsoid;
+      break;
+    case mjGEOM_BOX:
+      p.type = Type::kBox;
+      break;
+    default:
+      return std::nullopt;
+  }
+  p.size = mj::toVec(m->geom_size + 3 * g);
+  p.X_OP.linear() = mj::toQuat(m->geom_quat + 4 * g).toRotationMatrix();
+  p.X_OP.translation() = mj::toVec(m->geom_pos + 3 * g);
+  return p;
+}
+
+Eigen::Vector3d Primitive::halfExtent_O() const {
+  Eigen::Vector3d extent;
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Vector3d row = X_OP.linear().row(a).transpose();  // axis a in the geom's frame
+    const double radial = std::sqrt(std::max(0.0, 1 - row.z() * row.z()));
+    switch (type) {
+      case Type::kSphere:
+        extent[a] = size[0];
+        break;
+      case Type::kCapsule:
+        extent[a] = std::abs(row.z()) * size[1] + size[0];
+        break;
+      case Type::kCylinder:
+        extent[a] = std::abs(row.z()) * size[1] + radial * size[0];
+        break;
+      case Type::kEllipsoid:
+        extent[a] = row.cwiseProduct(size).norm();
+        break;
+      case Type::kBox:
+        extent[a] = row.cwiseAbs().dot(size);
+        break;
+    }
+  }
+  return extent;
 }
 
 bool SceneObject::contains(const Eigen::Vector3d& p_O) const {

@@ -79,7 +79,6 @@ inline void replaceFile(const std::filesystem::path& file, const std::string& co
 /// An append-only file whose every append is written at once and checked.
 class AppendFile {
  public:
-  AppendFile() = default;
   /// Opens (creating) `file` for appending; throws WriteError.
   explicit AppendFile(const std::filesystem::path& file) : file_(file) {
     fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
@@ -91,7 +90,6 @@ class AppendFile {
     if (fd_ >= 0) ::close(fd_);
   }
 
-  bool isOpen() const { return fd_ >= 0; }
   const std::filesystem::path& path() const { return file_; }
   /// Appends `text`; throws WriteError if not all of it was written (a part may have been: a
   /// line cut at the end, which --resume drops).

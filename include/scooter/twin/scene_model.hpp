@@ -76,6 +76,11 @@ struct Primitive {
   Eigen::Isometry3d X_OP = Eigen::Isometry3d::Identity();  // in the object's (body) frame
   /// Whether p_O (object frame) lies inside the geom.
   bool contains(const Eigen::Vector3d& p_O) const;
+  /// Its exact axis-aligned half extent in the object frame, about X_OP's origin.
+  Eigen::Vector3d halfExtent_O() const;
+  /// Geom `g` of a compiled model (pose in its body's frame); nothing for a mesh, a height field
+  /// or a plane. The scene's objects and the catalogue's checks read their geoms through it.
+  static std::optional<Primitive> fromGeom(const mjModel* m, int g);
 };
 
 struct SceneObject {
