@@ -166,6 +166,7 @@ scooter_library(experiment
     src/experiment/statistics.cpp src/experiment/paper_results.cpp src/experiment/report.cpp
     src/experiment/regression.cpp src/experiment/chart.cpp src/experiment/causes.cpp
     src/experiment/ladder.cpp src/experiment/run_manifest.cpp src/experiment/sweep.cpp
+    src/experiment/hold.cpp
   PUBLIC wire twin perception grasping motion interface workflow
   PRIVATE common nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
     Threads::Threads)

@@ -359,6 +359,8 @@ int main(int argc, char** argv) {
   addSweep(app, sweep);
   ReachCommand reach;
   addReach(app, reach);
+  HoldCommand hold;
+  addHold(app, hold);
 
   // A file-size limit (ulimit -f) then fails the write with EFBIG, which the run reports and keeps
   // what it wrote, instead of SIGXFSZ ending it unannounced.
@@ -377,6 +379,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("perceive")) return runPerceiveCommand(perceive);
     if (app.got_subcommand("detect-grasps")) return runDetectCommand(detect);
     if (app.got_subcommand("reach")) return runReachCommand(reach);
+    if (app.got_subcommand("hold")) return runHoldCommand(hold);
     if (app.got_subcommand("run")) {
       parseShard(shard, protocol);
       return runProtocolCommand(protocol);

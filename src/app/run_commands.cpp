@@ -106,6 +106,45 @@ int runProtocolCommand(const scooter::experiment::ProtocolOptions& o) {
   return 0;
 }
 
+void addHold(CLI::App& app, HoldCommand& c) {
+  CLI::App* hold = app.add_subcommand(
+      "hold",
+      "The hold test: each catalogue object, upright and lying, alone on 8.1's table, picked by\n"
+      "the stack and carried through the drop motion; how far it slipped in the hand from the\n"
+      "close to the release (pass: 5 mm, 5 deg). Writes OUT/hold.jsonl and OUT/hold.md.");
+  hold->add_option("--objects", c.objects, "Catalogue objects, comma-separated (default all)")
+      ->delimiter(',');
+  hold->add_option("--poses", c.poses, "upright, lying or both (default upright,lying)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"upright", "lying"}));
+  hold->add_option("--seed", c.options.seed, "The test's seed (each case's yaw, noise, planner)")
+      ->check(seedRule());
+  hold->add_option("--jobs", c.options.jobs, "Cases run in parallel")->check(CLI::Range(1, 64));
+  hold->add_option("--params", c.options.params, "The stack's parameters (default stack.yaml)")
+      ->check(CLI::ExistingFile);
+  hold->add_option("--out", c.options.out, "Results directory")->required();
+}
+
+int runHoldCommand(HoldCommand c) {
+  c.options.objects = c.objects;
+  if (!c.poses.empty()) {
+    const auto has = [&](const char* p) {
+      return std::find(c.poses.begin(), c.poses.end(), p) != c.poses.end();
+    };
+    c.options.upright = has("upright");
+    c.options.lying = has("lying");
+  }
+  const auto results = scooter::experiment::runHoldTest(c.options, [](const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  });
+  int passed = 0;
+  for (const auto& r : results) passed += r.passed();
+  std::printf("%d of %zu held within 5 mm and 5 deg; %s\n", passed, results.size(),
+              (c.options.out / "hold.md").c_str());
+  return 0;
+}
+
 void addSweep(CLI::App& app, SweepCommand& c) {
   CLI::App* sweep = app.add_subcommand(
       "sweep",

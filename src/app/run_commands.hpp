@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scooter/experiment/hold.hpp"
 #include "scooter/experiment/protocol.hpp"
 
 /// The rule of every --seed: a whole number from 0 to 2^64 - 1 in decimal digits ("-1" and
@@ -19,6 +20,14 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string&
 /// --shard K/N into the options; throws CLI::ValidationError naming the flag.
 void parseShard(const std::string& text, scooter::experiment::ProtocolOptions& o);
 int runProtocolCommand(const scooter::experiment::ProtocolOptions& o);
+
+struct HoldCommand {
+  scooter::experiment::HoldOptions options;
+  std::vector<std::string> objects, poses;
+};
+/// `hold`: the hold test (experiment/hold.hpp).
+void addHold(CLI::App& app, HoldCommand& c);
+int runHoldCommand(HoldCommand c);
 
 struct SweepCommand {
   std::filesystem::path file, dir;

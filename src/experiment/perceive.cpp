@@ -107,14 +107,7 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
     world.placeOnSurface(p.object, surface, p.x_m, p.y_m, p.yaw_rad);
     report.placed.push_back(p.object);
   }
-  if (trial.lying) {  // on its side where it stood, its y axis now up
-    Eigen::Isometry3d X_WO = world.objectPose(trial.target);
-    X_WO.linear() =
-        X_WO.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    X_WO.translation().z() =
-        surface.X_WS.translation().z() + 0.5 * scene_->object(trial.target).spec.size_m.y() + 0.002;
-    world.placeObject(trial.target, X_WO);
-  }
+  if (trial.lying) layOnSide(world, trial.target, surface);  // on its side where it stood
   if (!world.stepFor(1.0)) throw std::runtime_error("physics diverged while the objects settled");
 
   // 2. The user aims one beam at the target; the sensors look; then the second beam confirms.

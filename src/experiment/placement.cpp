@@ -1,6 +1,7 @@
 #include "scooter/experiment/placement.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +74,15 @@ std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene,
   b.x_m = cx + 0.5 * pair - hb.x();
   a.y_m = b.y_m = cy;
   return {a, b};
+}
+
+void layOnSide(twin::World& world, const std::string& object, const twin::Surface& surface) {
+  Eigen::Isometry3d X_WO = world.objectPose(object);
+  X_WO.linear() =
+      X_WO.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X_WO.translation().z() =
+      surface.X_WS.translation().z() + 0.5 * world.scene().object(object).spec.size_m.y() + 0.002;
+  world.placeObject(object, X_WO);
 }
 
 const twin::Surface& nearestSurface(const twin::World& world) {

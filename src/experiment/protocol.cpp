@@ -63,18 +63,6 @@ std::shared_ptr<const grasping::GraspDetector> graspDetector(const ProtocolOptio
   return nullptr;
 }
 
-/// The stack's parameters from the parameter file (each loader names the file, the line and the
-/// rule on error).
-workflow::WorkflowParams stackParams(const ProtocolOptions& options) {
-  const std::filesystem::path file =
-      options.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : options.params;
-  workflow::WorkflowParams stack;
-  stack.perception = perception::loadPerceptionParams(file);
-  stack.detector = grasping::loadDetectorParams(file);
-  stack.motion = motion::loadMotionParams(file);
-  return stack;
-}
-
 /// Roughly how many attempts and tasks the pending trials take (for the time to go).
 std::pair<int, int> expectedWork(const ProtocolOptions& options, Protocol protocol, int trials) {
   const bool insitu = protocol == Protocol::kInsitu, pnp = protocol == Protocol::kPnp;
@@ -87,6 +75,18 @@ std::pair<int, int> expectedWork(const ProtocolOptions& options, Protocol protoc
 }
 
 }  // namespace
+
+/// The stack's parameters from the parameter file (each loader names the file, the line and the
+/// rule on error).
+workflow::WorkflowParams loadStackParams(const ProtocolOptions& options) {
+  const std::filesystem::path file =
+      options.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : options.params;
+  workflow::WorkflowParams stack;
+  stack.perception = perception::loadPerceptionParams(file);
+  stack.detector = grasping::loadDetectorParams(file);
+  stack.motion = motion::loadMotionParams(file);
+  return stack;
+}
 
 const char* protocolNames() { return "isolation (8.1), insitu (8.2), pnp (8.3), selection (8.4)"; }
 
@@ -177,7 +177,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
                        std::move(scene),
                        motion::Kinematics::loadDefault(),
                        std::move(detector),
-                       stackParams(options),
+                       loadStackParams(options),
                        OracleSet::parse(options.oracle)};
 
   // 3. The trials not finished yet, on --jobs workers, each attempt's line written as it ends.

@@ -89,6 +89,7 @@ void AttemptTracer::begin(const std::string& target) {
   t0_s_ = world_.time_s();
   steps_.clear();
   closed_ = false;
+  slip_before_release_.reset();
   left_t_s_.reset();
   left_step_ = -1;
   grasp_checks_ = grasp_check_held_ = -1;
@@ -103,7 +104,9 @@ AttemptTracer::Step AttemptTracer::observe() const {
     s.pads_right += geom.rfind("pad_right", 0) == 0;
   }
   const Eigen::Isometry3d X_WO = world_.objectPose(target_);
-  s.X_TcpO = world_.X_WTcp().inverse() * X_WO;
+  // Both at the kinematics' instant: the integrated state is a step ahead of the tcp's, which
+  // reads as a slip of speed x step (2 mm at 1 m/s) while the hand moves.
+  s.X_TcpO = world_.X_WTcp().inverse() * world_.objectPoseAtKinematics(target_);
   s.moved_m = (X_WO.translation() - X_WO_start_.translation()).norm();
   s.tilted_deg = angleDeg(X_WO_start_.linear(), X_WO.linear());
   return s;
@@ -122,6 +125,16 @@ void AttemptTracer::afterStep(const wire::GripperCommand* gripper,
     if (closed_) X_TcpO_closed_ = s.X_TcpO;
   }
   steps_.push_back(std::move(s));
+}
+
+void AttemptTracer::beforeGripper(const wire::GripperCommand& command) {
+  if (command.width_m < wire::kGripperStroke_m / 2) return;
+  if (closed_ && !left_t_s_ && !target_.empty()) {
+    const Eigen::Isometry3d X_TcpO = observe().X_TcpO;
+    slip_before_release_ = {mm((X_TcpO.translation() - X_TcpO_closed_.translation()).norm()),
+                            angleDeg(X_TcpO_closed_.linear(), X_TcpO.linear())};
+  }
+  closed_ = false;
 }
 
 void AttemptTracer::watch() {
@@ -194,6 +207,13 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
     j["left_hand"] = {{"t_s", *left_t_s_}, {"step", stepName(left_step_)}};
   else
     j["left_hand"] = nullptr;
+  // The hold: how far the target moved in the hand from the close to the release (null: it was
+  // never closed on, or left the hand before).
+  if (slip_before_release_)
+    j["hold"] = {{"slip_m", slip_before_release_->first},
+                 {"slip_deg", slip_before_release_->second}};
+  else
+    j["hold"] = nullptr;
   j["end_on"] = restingOn(world_, target_);
   return j.dump();
 }

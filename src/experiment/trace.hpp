@@ -30,10 +30,9 @@ class AttemptTracer {
   void begin(const std::string& target);
   /// After each step the robot ran: an arm step (gripper null) or a gripper command.
   void afterStep(const wire::GripperCommand* gripper, const wire::MotionResult& result);
-  /// Before each gripper command: an opening one ends the hold (what falls then is released).
-  void beforeGripper(const wire::GripperCommand& command) {
-    if (command.width_m >= wire::kGripperStroke_m / 2) closed_ = false;
-  }
+  /// Before each gripper command: an opening one ends the hold (what falls then is released);
+  /// the target's slip in the hand from the close to here is the hold's measure.
+  void beforeGripper(const wire::GripperCommand& command);
   /// While the world steps: notes when the target leaves the closed hand.
   void watch();
   /// The grasp oracle's physics checks, for the trace (how many were tried, which held).
@@ -68,6 +67,9 @@ class AttemptTracer {
   std::vector<Step> steps_;
   bool closed_ = false;  // the hand closed on something and has not opened since
   Eigen::Isometry3d X_TcpO_closed_ = Eigen::Isometry3d::Identity();
+  /// The target's displacement in the hand from the close to the release's command, when it was
+  /// still in the hand then: metres and degrees.
+  std::optional<std::pair<double, double>> slip_before_release_;
   std::optional<double> left_t_s_;
   int left_step_ = -1;  // the index of the step running when it left
   int grasp_checks_ = -1, grasp_check_held_ = -1;

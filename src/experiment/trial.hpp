@@ -90,6 +90,10 @@ struct TrialRig {
   std::unique_ptr<motion::Ur5Ik> ik_;      //   and their lift's IK
 };
 
+/// The stack's parameters from the run's parameter file (--params, else params/stack.yaml); each
+/// loader names the file, the line and the rule on error.
+workflow::WorkflowParams loadStackParams(const ProtocolOptions& options);
+
 /// The trial's seed, from the run's seed and the trial's index.
 std::uint64_t trialSeed(const ProtocolOptions& options, int trial);
 

@@ -204,6 +204,11 @@ void World::stowObject(const std::string& name) {
   holdUp(index);
 }
 
+Eigen::Isometry3d World::objectPoseAtKinematics(const std::string& name) const {
+  const int body = scene_->object(name).body;
+  return mj::pose(data_->xpos + 3 * body, data_->xmat + 9 * body);
+}
+
 Eigen::Isometry3d World::objectPose(const std::string& name) const {
   const SceneObject& object = scene_->object(name);
   const mjtNum* qpos = data_->qpos + object.qpos_adr;

@@ -32,6 +32,10 @@ std::vector<Placement> sideBySidePlacements(const twin::SceneModel& scene,
                                             const std::string& right, double min_gap_m,
                                             double max_gap_m, std::mt19937_64& rng);
 
+/// Lays an object placed on `surface` on its side where it stands: turned a quarter about its x
+/// axis (its y axis up), resting on the surface (8.3's lying objects, perceive --lying, hold).
+void layOnSide(twin::World& world, const std::string& object, const twin::Surface& surface);
+
 /// The surface whose centre is nearest the robot's vehicle frame origin.
 const twin::Surface& nearestSurface(const twin::World& world);
 

@@ -85,6 +85,10 @@ class World {
   /// Moves an object far away from everything, at rest.
   void stowObject(const std::string& name);
   Eigen::Isometry3d objectPose(const std::string& name) const;
+  /// The object's pose at the instant of the last kinematics pass: the instant X_WTcp, the
+  /// contacts and every other derived quantity describe (objectPose is the state integrated one
+  /// step further). Relative poses of the object and the hand take both from the same instant.
+  Eigen::Isometry3d objectPoseAtKinematics(const std::string& name) const;
   Eigen::Vector3d objectLinearVelocity(const std::string& name) const;
 
   // ---- arm and gripper (encoders, and the controllers' commands) ----

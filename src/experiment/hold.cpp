@@ -1,0 +1,183 @@
+// The hold test (hold.hpp): each object and pose a case, run on --jobs workers as the protocols'
+// trials are, the case's measure read from its attempt's trace.
+#include "scooter/experiment/hold.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "scooter/common/durable_file.hpp"
+#include "scooter/experiment/placement.hpp"
+#include "scooter/wire/seed.hpp"
+#include "trial.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+using nlohmann::json;
+
+json toJson(const HoldResult& r) {
+  json j = {{"object", r.object},       {"pose", r.lying ? "lying" : "upright"},
+            {"outcome", r.outcome},     {"passed", r.passed()},
+            {"in_basket", r.in_basket}, {"score", r.score}};
+  if (r.outcome == "held") j["slip"] = {{"m", r.slip_m}, {"deg", r.slip_deg}};
+  if (!r.lost_during.empty()) j["lost_during"] = r.lost_during;
+  if (!r.failure.empty()) j["failure"] = r.failure;
+  if (!r.detail.empty()) j["detail"] = r.detail;
+  return j;
+}
+
+/// One case: the object alone at the table's middle, the stack's pick-and-drop, its trace read.
+HoldResult holdCase(const RunContext& run, Worker& worker, int index, const std::string& object,
+                    bool lying) {
+  const std::uint64_t seed = trialSeed(run.options, index);
+  std::mt19937_64 rng(seed);
+  twin::World& world = worker.load({object});
+  const twin::Surface& table = nearestSurface(world);
+  world.placeOnSurface(object, table, 0, 0,
+                       std::uniform_real_distribution<double>(-M_PI, M_PI)(rng));
+  if (lying) layOnSide(world, object, table);
+  settle(world, index);
+  TrialRig rig(run, worker, seed);
+  const JudgedAttempt attempt =
+      pickAndDrop(world, rig, object, wire::deriveSeed(seed, 100), workflow::Selection::kAutomatic);
+  HoldResult r;
+  r.object = object;
+  r.lying = lying;
+  r.in_basket = attempt.judgement.grasped;
+  if (attempt.record.selected) r.score = std::round(1e4 * attempt.record.selected->score) / 1e4;
+  r.trace = attempt.trace.value();
+  const json trace = json::parse(r.trace);
+  if (trace.contains("hold") && !trace["hold"].is_null()) {
+    r.outcome = "held";
+    r.slip_m = trace["hold"]["slip_m"].get<double>();
+    r.slip_deg = trace["hold"]["slip_deg"].get<double>();
+  } else if (!trace["left_hand"].is_null()) {
+    r.outcome = "lost";
+    r.lost_during = trace["left_hand"]["step"].get<std::string>();
+  } else {
+    r.outcome = "not picked";
+  }
+  if (attempt.judgement.failure != workflow::Failure::kNone) {
+    r.failure = workflow::name(attempt.judgement.failure);
+    r.detail = attempt.record.detail;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<HoldResult> runHoldTest(const HoldOptions& options,
+                                    const std::function<void(const std::string&)>& progress) {
+  if (options.out.empty()) throw std::invalid_argument("hold: --out is required");
+  if (!options.upright && !options.lying)
+    throw std::invalid_argument("--poses names no pose (upright, lying)");
+  ProtocolOptions protocol;
+  protocol.seed = options.seed;
+  protocol.jobs = options.jobs;
+  protocol.params = options.params;
+  protocol.out = options.out;
+  protocol.trace = true;
+  protocol = validated(protocol);  // the jobs' range, 8.1's scene
+  auto catalogue = twin::ObjectCatalogue::loadDefault();
+  std::vector<std::string> objects = options.objects;
+  if (objects.empty())
+    for (const auto& spec : catalogue.objects()) objects.push_back(spec.name);
+  for (const auto& o : objects)
+    if (!catalogue.contains(o))
+      throw std::invalid_argument("--objects: '" + o + "' is not in the catalogue (" +
+                                  catalogue.source().string() + ")");
+  auto scene = twin::SceneModel::load(protocol.scene, catalogue.objects());
+  const RunContext run{
+      protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
+      nullptr,  loadStackParams(protocol), OracleSet{}};
+
+  std::vector<std::pair<std::string, bool>> cases;
+  for (const auto& o : objects) {
+    if (options.upright) cases.emplace_back(o, false);
+    if (options.lying) cases.emplace_back(o, true);
+  }
+  std::filesystem::create_directories(options.out);
+  const std::filesystem::path lines = options.out / "hold.jsonl";
+  durable::replaceFile(lines, "");
+  durable::AppendFile file(lines);
+  std::vector<HoldResult> results(cases.size());
+  std::vector<int> pending(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) pending[i] = static_cast<int>(i);
+  std::mutex mujoco_mutex, write_mutex;
+  std::vector<std::unique_ptr<Worker>> workers(protocol.jobs);
+  int done = 0;
+  runTrials(pending, protocol.jobs, [&](int i, int thread) {
+    if (!workers[thread]) workers[thread] = std::make_unique<Worker>(run, mujoco_mutex);
+    HoldResult r = holdCase(run, *workers[thread], i, cases[i].first, cases[i].second);
+    std::lock_guard<std::mutex> lock(write_mutex);
+    file.append(toJson(r).dump() + "\n");
+    char line[160];
+    std::snprintf(line, sizeof line, "[%d/%zu] %s %s: %s", ++done, cases.size(), r.object.c_str(),
+                  r.lying ? "lying" : "upright", r.outcome.c_str());
+    std::string what = line;
+    if (r.outcome == "held") {
+      std::snprintf(line, sizeof line, " %.1f mm %.1f deg%s", 1e3 * r.slip_m, r.slip_deg,
+                    r.passed() ? "" : " (over the limit)");
+      what += line;
+    }
+    if (!r.lost_during.empty()) what += " during the " + r.lost_during;
+    if (!r.failure.empty()) what += " (" + r.failure + ")";
+    progress(what);
+    results[i] = std::move(r);
+  });
+  std::string sorted, traces;
+  for (const auto& r : results) {
+    sorted += toJson(r).dump() + "\n";
+    json t = json::parse(r.trace);
+    t["object"] = r.object;
+    t["pose"] = r.lying ? "lying" : "upright";
+    traces += t.dump() + "\n";
+  }
+  durable::replaceFile(lines, sorted);
+  durable::replaceFile(options.out / "trace.jsonl", traces);
+  durable::replaceFile(options.out / "hold.md", holdTable(results, options));
+  return results;
+}
+
+std::string holdTable(const std::vector<HoldResult>& results, const HoldOptions& options) {
+  std::ostringstream md;
+  md << "# Hold test\n\n"
+     << "`scooter-twin hold --seed " << options.seed << "`: each object alone at the middle of "
+     << "the 46 cm table, picked by the stack and carried over the basket; slip is the object's "
+     << "displacement in the hand from the close to the release (pass: at most "
+     << 1e3 * kHoldSlipLimit_m << " mm and " << kHoldSlipLimit_deg << " deg).\n\n"
+     << "| object | pose | outcome | slip, mm | slip, deg | score | in the basket |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  int held = 0, passed = 0, lost = 0, picked = 0;
+  char cell[64];
+  for (const auto& r : results) {
+    md << "| " << r.object << " | " << (r.lying ? "lying" : "upright") << " | ";
+    if (r.outcome == "held") {
+      ++held, ++picked;
+      passed += r.passed();
+      md << (r.passed() ? "held" : "held, slipped");
+      std::snprintf(cell, sizeof cell, " | %.1f | %.1f", 1e3 * r.slip_m, r.slip_deg);
+      md << cell;
+    } else if (r.outcome == "lost") {
+      ++lost, ++picked;
+      md << "lost during the " << r.lost_during << " | - | -";
+    } else {
+      md << "not picked (" << r.failure << ") | - | -";
+    }
+    std::snprintf(cell, sizeof cell, " | %.2f | %s |\n", r.score, r.in_basket ? "yes" : "no");
+    md << cell;
+  }
+  md << "\nOf " << results.size() << " cases, " << picked << " closed on the object: " << held
+     << " still in the hand at the release (" << passed << " within the limits), " << lost
+     << " lost before it.\n";
+  return md.str();
+}
+
+}  // namespace scooter::experiment
