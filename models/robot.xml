@@ -40,9 +40,15 @@
         <geom contype="0" conaffinity="0" group="1" mass="0"/>
       </default>
       <default class="pad">
-        <!-- Silicone finger pads: high friction, torsional friction (condim 4), stiff contact. -->
-        <geom type="capsule" size="0.004" friction="1.0 0.01 0.0002" condim="4"
-              solref="0.004 1" solimp="0.95 0.99 0.001" rgba="0.15 0.15 0.15 1" mass="0.005"/>
+        <!-- Silicone finger pads: high friction, torsional friction (condim 4). Contact priority:
+             a pad's contact takes the pad's parameters (condim, friction, solref, solimp), so the
+             twin's static friction (world_grip.cpp) can make the pads' contacts frictionless
+             while the object sticks. solref and solimp are what MuJoCo's mix gave every pad
+             contact before (the pad's former 0.004 1 / 0.95 0.99 0.001 averaged with the
+             objects' and furniture's defaults 0.02 1 / 0.9 0.95 0.001); the friction and condim
+             were already the pad's (the larger of the pair's). -->
+        <geom type="capsule" size="0.004" friction="1.0 0.01 0.0002" condim="4" priority="1"
+              solref="0.012 1" solimp="0.925 0.97 0.001" rgba="0.15 0.15 0.15 1" mass="0.005"/>
       </default>
     </default>
     <default class="chassis">

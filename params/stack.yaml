@@ -98,4 +98,5 @@ motion:                      # arm motion (motion/*.hpp): collision world, grasp
     basket_rim_V: [0.0, 0.52, 0.88]
     drop_clearance_m: 0.06
     release_width_m: 0.085
+    release_dwell_s: 0.5       # still after the release, before the arm moves
     grasp_force_n: 100

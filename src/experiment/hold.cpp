@@ -26,7 +26,8 @@ json toJson(const HoldResult& r) {
   json j = {{"object", r.object},       {"pose", r.lying ? "lying" : "upright"},
             {"outcome", r.outcome},     {"passed", r.passed()},
             {"in_basket", r.in_basket}, {"score", r.score}};
-  if (r.outcome == "held") j["slip"] = {{"m", r.slip_m}, {"deg", r.slip_deg}};
+  if (r.outcome == "held")
+    j["slip"] = {{"m", r.slip_m}, {"deg", r.slip_deg}, {"gave_way", r.gave_way}};
   if (!r.lost_during.empty()) j["lost_during"] = r.lost_during;
   if (!r.failure.empty()) j["failure"] = r.failure;
   if (!r.detail.empty()) j["detail"] = r.detail;
@@ -58,6 +59,7 @@ HoldResult holdCase(const RunContext& run, Worker& worker, int index, const std:
     r.outcome = "held";
     r.slip_m = trace["hold"]["slip_m"].get<double>();
     r.slip_deg = trace["hold"]["slip_deg"].get<double>();
+    r.gave_way = trace["hold"].value("gave_way", 0);
   } else if (!trace["left_hand"].is_null()) {
     r.outcome = "lost";
     r.lost_during = trace["left_hand"]["step"].get<std::string>();
@@ -98,10 +100,17 @@ std::vector<HoldResult> runHoldTest(const HoldOptions& options,
       protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
       nullptr,  loadStackParams(protocol), OracleSet{}};
 
+  // Each case's seed from its place in the whole test (the catalogue's order, upright then lying),
+  // so that a case run alone (--objects, --poses) is the same case.
   std::vector<std::pair<std::string, bool>> cases;
+  std::vector<int> seed_index;
   for (const auto& o : objects) {
-    if (options.upright) cases.emplace_back(o, false);
-    if (options.lying) cases.emplace_back(o, true);
+    const auto& all = run.catalogue.objects();
+    const int k = static_cast<int>(
+        std::find_if(all.begin(), all.end(), [&](const auto& s) { return s.name == o; }) -
+        all.begin());
+    if (options.upright) cases.emplace_back(o, false), seed_index.push_back(2 * k);
+    if (options.lying) cases.emplace_back(o, true), seed_index.push_back(2 * k + 1);
   }
   std::filesystem::create_directories(options.out);
   const std::filesystem::path lines = options.out / "hold.jsonl";
@@ -115,7 +124,7 @@ std::vector<HoldResult> runHoldTest(const HoldOptions& options,
   int done = 0;
   runTrials(pending, protocol.jobs, [&](int i, int thread) {
     if (!workers[thread]) workers[thread] = std::make_unique<Worker>(run, mujoco_mutex);
-    HoldResult r = holdCase(run, *workers[thread], i, cases[i].first, cases[i].second);
+    HoldResult r = holdCase(run, *workers[thread], seed_index[i], cases[i].first, cases[i].second);
     std::lock_guard<std::mutex> lock(write_mutex);
     file.append(toJson(r).dump() + "\n");
     char line[160];
@@ -153,8 +162,9 @@ std::string holdTable(const std::vector<HoldResult>& results, const HoldOptions&
      << "the 46 cm table, picked by the stack and carried over the basket; slip is the object's "
      << "displacement in the hand from the close to the release (pass: at most "
      << 1e3 * kHoldSlipLimit_m << " mm and " << kHoldSlipLimit_deg << " deg).\n\n"
-     << "| object | pose | outcome | slip, mm | slip, deg | score | in the basket |\n"
-     << "|---|---|---|---|---|---|---|\n";
+     << "| object | pose | outcome | slip, mm | slip, deg | friction gave way | score | in the "
+        "basket |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
   int held = 0, passed = 0, lost = 0, picked = 0;
   char cell[64];
   for (const auto& r : results) {
@@ -163,13 +173,14 @@ std::string holdTable(const std::vector<HoldResult>& results, const HoldOptions&
       ++held, ++picked;
       passed += r.passed();
       md << (r.passed() ? "held" : "held, slipped");
-      std::snprintf(cell, sizeof cell, " | %.1f | %.1f", 1e3 * r.slip_m, r.slip_deg);
+      std::snprintf(cell, sizeof cell, " | %.1f | %.1f | %d", 1e3 * r.slip_m, r.slip_deg,
+                    r.gave_way);
       md << cell;
     } else if (r.outcome == "lost") {
       ++lost, ++picked;
-      md << "lost during the " << r.lost_during << " | - | -";
+      md << "lost during the " << r.lost_during << " | - | - | -";
     } else {
-      md << "not picked (" << r.failure << ") | - | -";
+      md << "not picked (" << r.failure << ") | - | - | -";
     }
     std::snprintf(cell, sizeof cell, " | %.2f | %s |\n", r.score, r.in_basket ? "yes" : "no");
     md << cell;

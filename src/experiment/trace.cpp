@@ -90,6 +90,8 @@ void AttemptTracer::begin(const std::string& target) {
   steps_.clear();
   closed_ = false;
   slip_before_release_.reset();
+  gave_way_start_ = world_.gripSlips();
+  gave_way_ = 0;
   left_t_s_.reset();
   left_step_ = -1;
   grasp_checks_ = grasp_check_held_ = -1;
@@ -211,7 +213,8 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
   // never closed on, or left the hand before).
   if (slip_before_release_)
     j["hold"] = {{"slip_m", slip_before_release_->first},
-                 {"slip_deg", slip_before_release_->second}};
+                 {"slip_deg", slip_before_release_->second},
+                 {"gave_way", gave_way_}};
   else
     j["hold"] = nullptr;
   j["end_on"] = restingOn(world_, target_);

@@ -76,6 +76,7 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
                                {"basket_rim_V", field(&rim)},
                                {"drop_clearance_m", field(&m.drop_clearance_m)},
                                {"release_width_m", field(&m.release_width_m)},
+                               {"release_dwell_s", field(&m.release_dwell_s)},
                                {"grasp_force_n", field(&m.grasp_force_n)}});
                   if (n["basket_rim_V"]) {
                     if (rim.size() != 3)

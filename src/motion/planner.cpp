@@ -102,6 +102,7 @@ MotionPlanner::MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerPara
   wire::requireInRange(params_.max_grasps, 1, 1000, at + "max_grasps");
   wire::requireInRange(params_.drop_clearance_m, 0, 1, at + "drop_clearance_m");
   wire::requireInRange(params_.release_width_m, 0, 0.2, at + "release_width_m");
+  wire::requireInRange(params_.release_dwell_s, 0, 10, at + "release_dwell_s");
   wire::requirePositive(params_.grasp_force_n, at + "grasp_force_n");
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }

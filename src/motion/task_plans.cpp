@@ -35,6 +35,8 @@ const char* name(TaskStep::Step step) {
       return "lower";
     case Step::kRelease:
       return "release";
+    case Step::kWait:
+      return "wait";
     case Step::kRetreat:
       return "retreat";
     case Step::kHome:
@@ -56,6 +58,14 @@ TaskStep MotionPlanner::armStep(TaskStep::Step kind, const PathResult& r,
   step.detail = r.detail;
   step.checks = world_.checks() - *since;
   *since = world_.checks();
+  return step;
+}
+
+TaskStep MotionPlanner::waitStep(const wire::ArmVector& q) const {
+  TaskStep step;
+  step.step = TaskStep::Step::kWait;
+  step.trajectory.points = {{0.0, q, wire::ArmVector::Zero()},
+                            {params_.release_dwell_s, q, wire::ArmVector::Zero()}};
   return step;
 }
 
@@ -181,6 +191,7 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
     } else {
       arm(TaskStep::Step::kCarry, carry);
       gripper(TaskStep::Step::kRelease, params_.release_width_m);
+      if (params_.release_dwell_s > 0) steps.push_back(waitStep(carry.path.back()));
       world_.detachTarget();
       // Nothing below the hand to back away from: straight home.
       const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
@@ -241,6 +252,7 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   if (!lower.ok()) return fail("lower", lower);
   arm(TaskStep::Step::kLower, lower);
   plan.steps.push_back(gripperStep(TaskStep::Step::kRelease, params_.release_width_m));
+  if (params_.release_dwell_s > 0) plan.steps.push_back(waitStep(lower.path.back()));
   world_.detachTarget();
   Eigen::Isometry3d X_back = X_place;
   X_back.translation() -= params_.retreat_m * X_place.linear().col(2);  // tcp z is the approach

@@ -77,8 +77,7 @@ Eigen::Isometry3d Pose2d::toIsometry() const {
 }
 
 std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
-                                                   const std::vector<ObjectSpec>& objects,
-                                                   bool hand_welds) {
+                                                   const std::vector<ObjectSpec>& objects) {
   const fs::path scene = fs::absolute(scene_xml).lexically_normal();
   if (!fs::is_regular_file(scene))
     throw std::runtime_error(scene_xml.string() + ": scene file does not exist");
@@ -97,7 +96,7 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
     for (const auto& spec : objects)
       xml << "  <include file=\"" << fs::relative(spec.file, scene.parent_path()).generic_string()
           << "\"/>\n";
-    if (hand_welds) {
+    {
       xml << "  <equality>\n";
       for (const auto& spec : objects)
         xml << "    <weld name=\"scooter_hold_" << spec.name << "\" body1=\"gripper_base\" body2=\""

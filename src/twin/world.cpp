@@ -43,6 +43,7 @@ World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene))
       robot_geoms_.push_back(g);  // moves: the scooter, its arm and hand
     }
   }
+  initGrip();
   reset();
 }
 
@@ -55,6 +56,9 @@ void World::reset() {
   const mjModel* m = model();
   mj_resetData(m, data_);
   freeFromHand();
+  unstick();
+  grip_candidate_ = -1;
+  grip_slips_ = 0;
   still_s_.assign(scene_->objects().size(), 0);
   asleep_.assign(scene_->objects().size(), 0);
   stowed_.assign(scene_->objects().size(), 0);
@@ -166,6 +170,7 @@ std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::
 
 void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) {
   const SceneObject& object = scene_->object(name);
+  if (stuck_ >= 0 && &scene_->objects()[stuck_] == &object) unstick();  // taken from the hand
   mjtNum* qpos = data_->qpos + object.qpos_adr;
   mj::fromVec(X_WO.translation(), qpos);
   mj::fromQuat(Eigen::Quaterniond(X_WO.linear()).normalized(), qpos + 3);

@@ -21,6 +21,12 @@ void World::copyStateFrom(const World& other) {
   std::copy_n(other.model_->geom_conaffinity, ngeom, model_->geom_conaffinity);
   std::copy_n(other.model_->eq_active, model_->neq, model_->eq_active);
   std::copy_n(other.model_->eq_data, mjNEQDATA * model_->neq, model_->eq_data);
+  std::copy_n(other.model_->geom_condim, ngeom, model_->geom_condim);  // the pads' stick
+  static_friction_ = other.static_friction_;
+  grip_slips_ = other.grip_slips_;
+  stuck_ = other.stuck_;
+  grip_candidate_ = other.grip_candidate_;
+  X_HO_last_ = other.X_HO_last_;
   sleeping_ = other.sleeping_;
   steps_since_sleep_check_ = other.steps_since_sleep_check_;
   still_s_ = other.still_s_;
@@ -39,6 +45,7 @@ void World::copyStateFrom(const World& other) {
 
 bool World::fixToHand(const std::string& object) {
   freeFromHand();
+  unstick();  // the oracle's weld is the same one
   const int weld = mj_name2id(model_, mjOBJ_EQUALITY, ("scooter_hold_" + object).c_str());
   if (weld < 0) return false;
   // The weld's data (MuJoCo 2.2): [0, 3) the anchor in body2's frame (its origin), [3, 6) that

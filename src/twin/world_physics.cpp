@@ -71,6 +71,7 @@ bool World::step(int n) {
       diverged_ = true;
       return false;
     }
+    updateGrip();
     if (sleeping_ && ++steps_since_sleep_check_ >= kSleepCheckSteps) {
       steps_since_sleep_check_ = 0;
       updateSleep();

@@ -284,9 +284,11 @@ void BM_FilterSelectPlan(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterSelectPlan)->Unit(benchmark::kMillisecond);
 
+/// Arg: the pads' static friction off (0) or on (1, the twin's default).
 void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   const auto scene = sixObjects();
   World world(scene);
+  world.setStaticFriction(state.range(0) != 0);
   placeSix(world);
   // A 2 s sweep of the arm between its home and a reach over the table, and back.
   wire::JointTrajectory sweep;
@@ -304,7 +306,56 @@ void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   state.counters["realtime_factor"] =
       benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // simulated s per wall s
 }
-BENCHMARK(BM_PhysicsArmMovingSixObjects)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_PhysicsArmMovingSixObjects)
+    ->ArgName("static_friction")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+
+/// The same sweep with the toy block closed in the hand at 100 N (the other five on the table):
+/// what holding costs, with the pads' static friction off (0: MuJoCo's friction alone) or on
+/// (1: the object stuck by its weld, the pads' contacts frictionless, the limit checked each
+/// step). Counter slip_mm: how far the block moved in the hand over the sweeps.
+void BM_PhysicsCarryingAnObject(benchmark::State& state) {
+  const auto scene = sixObjects();
+  World world(scene);
+  placeSix(world);
+  world.setStaticFriction(state.range(0) != 0);
+  // Over the table with the elbow opened (the hand raised clear of it), and turned 1 rad away
+  // from the table's objects.
+  const wire::ArmVector a = (wire::ArmVector() << 0, -1.3, 1.5, -1.77, -1.5708, 0).finished();
+  wire::ArmVector b = a;
+  b[0] -= 1.0;
+  world.setArmConfiguration(a);
+  world.setGripperWidth(0.05);  // the block's width: closing takes hold before it can fall
+  world.forward();
+  world.placeObject("toy_block", world.X_WTcp());
+  world.forward();
+  world.runGripper({0.0, 0.05, 100});
+  state.SetLabel(world.stuckInHand().empty() ? "slides" : "stuck");
+  const Eigen::Isometry3d X_TcpO_0 = world.X_WTcp().inverse() * world.objectPose("toy_block");
+  wire::JointTrajectory sweep;
+  sweep.points = {{0.0, a, wire::ArmVector::Zero()},
+                  {1.0, b, wire::ArmVector::Zero()},
+                  {2.0, a, wire::ArmVector::Zero()}};
+  double simulated = 0;
+  for (auto _ : state) {
+    world.executeTrajectory(sweep);
+    simulated += 2.0;
+  }
+  const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("toy_block");
+  state.counters["slip_mm"] = 1e3 * (X_TcpO.translation() - X_TcpO_0.translation()).norm();
+  state.counters["gave_way"] = world.gripSlips();
+  state.counters["realtime_factor"] =
+      benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // simulated s per wall s
+}
+BENCHMARK(BM_PhysicsCarryingAnObject)
+    ->ArgName("static_friction")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 
 /// The kitchen of 8.2 with the first N catalogue objects in the model (all stowed off-stage, as a
 /// trial starts) and the arm holding home: what a protocol's idle second of physics costs.

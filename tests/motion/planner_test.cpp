@@ -270,14 +270,15 @@ TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {
   ASSERT_TRUE(plan.ok()) << plan.detail;
   std::vector<std::string> names;
   for (const auto& s : plan.steps) names.push_back(name(s.step));
-  EXPECT_EQ(names, (std::vector<std::string>{"carry", "lower", "release", "retreat", "home"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"carry", "lower", "release", "wait", "retreat", "home"}));
   EXPECT_FALSE(world.holding());
   // The lowered tcp is at the place pose; the retreat backs 10 cm up.
   const auto& lower = plan.steps[1].trajectory.points.back().q_rad;
   EXPECT_LT((f.ik.forward(lower).translation() - X_place.translation()).norm(), 1e-6);
-  const auto& back = plan.steps[3].trajectory.points.back().q_rad;
+  const auto& back = plan.steps[4].trajectory.points.back().q_rad;
   EXPECT_NEAR(f.ik.forward(back).translation().z(), X_place.translation().z() + 0.10, 1e-6);
-  EXPECT_TRUE(plan.steps[4].trajectory.points.back().q_rad.isApprox(wire::armHome_rad()));
+  EXPECT_TRUE(plan.steps[5].trajectory.points.back().q_rad.isApprox(wire::armHome_rad()));
 }
 
 }  // namespace

@@ -130,6 +130,98 @@ TEST(Physics, GripperHoldsObjectsFromTheSideThroughADrive) {
   }
 }
 
+/// The toy block closed in the hand at 100 N over the table, the arm's pan turned 1 rad and back
+/// twice (the hand 0.5 m from the axis, up to 1 m/s); how far the block moved in the hand and
+/// how often the pads' friction gave way.
+struct TurnResult {
+  double slip_m = 0;
+  int gave_way = 0;
+  bool stuck = false;
+};
+TurnResult turnHolding(bool static_friction) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  World world(SceneModel::load(isolation(), {catalogue.get("toy_block")}));
+  world.setStaticFriction(static_friction);
+  const wire::ArmVector a = (wire::ArmVector() << 0, -1.3, 1.5, -1.77, -1.5708, 0).finished();
+  wire::ArmVector b = a;
+  b[0] -= 1.0;
+  world.setArmConfiguration(a);
+  world.setGripperWidth(0.05);  // the block's width: the close takes hold before it can fall
+  world.forward();
+  world.placeObject("toy_block", world.X_WTcp());
+  world.forward();
+  world.runGripper({0.0, 0.05, 100});
+  TurnResult r;
+  r.stuck = world.stuckInHand() == "toy_block";
+  const Eigen::Isometry3d X_TcpO_0 = world.X_WTcp().inverse() * world.objectPose("toy_block");
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(world.executeTrajectory(testing_ik::line(a, b, 1.0)).status,
+              wire::MotionStatus::kSucceeded);
+    EXPECT_EQ(world.executeTrajectory(testing_ik::line(b, a, 1.0)).status,
+              wire::MotionStatus::kSucceeded);
+  }
+  world.stepFor(0.2);
+  const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("toy_block");
+  r.slip_m = (X_TcpO.translation() - X_TcpO_0.translation()).norm();
+  r.gave_way = world.gripSlips();
+  return r;
+}
+
+// MuJoCo's friction alone lets a held object drift in the hand while the hand turns (it has no
+// stick state); the pads' static friction holds it where it closed (world_grip.cpp).
+TEST(Physics, PadsHoldAnObjectStillInTheHandThroughTurnsOfTheArm) {
+  const TurnResult sliding = turnHolding(false), sticking = turnHolding(true);
+  RecordProperty("slip_without_m", std::to_string(sliding.slip_m));
+  RecordProperty("slip_with_m", std::to_string(sticking.slip_m));
+  EXPECT_FALSE(sliding.stuck);
+  EXPECT_GT(sliding.slip_m, 0.002);  // the drift the model removes (measured 2.9 mm)
+  EXPECT_TRUE(sticking.stuck);
+  EXPECT_EQ(sticking.gave_way, 0);
+  EXPECT_LT(sticking.slip_m, 0.0005);
+}
+
+// Past the friction limit the pads let go: the soda can held 3 cm from its bottom by a top-down
+// hand is pushed down into the table until the arm's push exceeds mu N; the can slides up in the
+// hand (and, once the push stops, sticks again), as silicone pads slide.
+TEST(Physics, PadsLetGoOfAnObjectPushedPastTheirFrictionLimit) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(isolation(), {catalogue.get("soda_can")});
+  World world(scene);
+  world.placeOnSurface("soda_can", scene->surface("table46"), 0.05, 0.12);
+  world.stepFor(0.5);
+  const motion::Kinematics k = motion::Kinematics::loadDefault();
+  const motion::Ur5Ik ik(k);
+  const Eigen::Vector3d p_V = world.X_WV().inverse() * world.objectPose("soda_can").translation();
+  Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+  grasp.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // top-down, closing along V x
+  grasp.translation() = p_V + Eigen::Vector3d(0, 0, 0.03);
+  Eigen::Isometry3d pushed = grasp;
+  pushed.translation().z() -= 0.04;  // 4 cm into the table, the can standing on it
+  const wire::ArmVector seed = (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished();
+  const auto q_grasp = ik.solveNear(grasp, seed), q_pushed = ik.solveNear(pushed, seed);
+  ASSERT_FALSE(q_grasp.empty());
+  ASSERT_FALSE(q_pushed.empty());
+  world.setArmConfiguration(q_grasp.front());
+  world.setGripperWidth(0.085);
+  world.forward();
+  world.runGripper({0.0, 0.05, 100});
+  world.stepFor(0.1);
+  ASSERT_EQ(world.stuckInHand(), "soda_can");
+  const Eigen::Isometry3d X_TcpO_0 = world.X_WTcp().inverse() * world.objectPose("soda_can");
+  const double tcp_z0 = world.X_WTcp().translation().z();
+  world.executeTrajectory(testing_ik::line(q_grasp.front(), q_pushed.front(), 2.0));
+  world.stepFor(0.3);
+  const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("soda_can");
+  const double descent = tcp_z0 - world.X_WTcp().translation().z();
+  RecordProperty("descent_m", std::to_string(descent));
+  EXPECT_GE(world.gripSlips(), 1);
+  // The hand went down (until its fingertips met the table), the can stayed on the table: it
+  // moved up in the hand as far as the hand went down.
+  EXPECT_GT(descent, 0.005);
+  EXPECT_NEAR((X_TcpO.translation() - X_TcpO_0.translation()).norm(), descent, 0.003);
+  EXPECT_NEAR(world.lowestCorner_z("soda_can"), 0.46, 0.005);
+}
+
 TEST(Physics, BaseDrivesOnTheFloor) {
   const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_insitu.xml");
   World world(scene);
@@ -236,10 +328,10 @@ TEST(Physics, ACopyOfAWorldStepsAsTheWorldDoes) {
 }
 
 // The execution oracle: an object fixed to the hand moves with it, where it was in the hand,
-// until freed; a scene loaded without hand welds has none.
+// until freed; an object not in the scene has no weld.
 TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
-  const auto scene = SceneModel::load(isolation(), {catalogue.get("soda_can")}, true);
+  const auto scene = SceneModel::load(isolation(), {catalogue.get("soda_can")});
   World world(scene);
   world.placeOnSurface("soda_can", scene->surface("table46"), 0.05, 0.10);
   ASSERT_TRUE(world.stepFor(0.5));
@@ -268,7 +360,7 @@ TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
   const Eigen::Isometry3d X_TcpO_freed = world.X_WTcp().inverse() * world.objectPose("soda_can");
   EXPECT_GT((X_TcpO_freed.translation() - X_TcpO.translation()).norm(), 0.05);
   EXPECT_LT(world.objectPose("soda_can").translation().z(), p_left.z() + 0.01);
-  World plain(SceneModel::load(isolation(), {catalogue.get("soda_can")}));
+  World plain(SceneModel::load(isolation(), {catalogue.get("mug")}));
   EXPECT_FALSE(plain.fixToHand("soda_can"));
 }
 

@@ -38,6 +38,7 @@ struct HoldResult {
   std::string outcome;
   std::string failure, detail, lost_during;
   double slip_m = 0, slip_deg = 0;  // when held
+  int gave_way = 0;                 // when held: how often the pads' static friction gave way
   double score = 0;                 // the selected grasp's score (0: none selected)
   bool in_basket = false;           // the judge's grasp success
   std::string trace;                // the attempt's trace (trace.hpp), one JSON object

@@ -42,8 +42,11 @@ struct PlannerParams {
   Eigen::Vector3d basket_rim_V{0, 0.52, 0.88};      // the handlebar basket's opening, centre
   double drop_clearance_m = 0.06;                   // the held object's lowest point above the rim
   double release_width_m = wire::kGripperStroke_m;  // open this wide to drop or place
-  double grasp_force_n = 100;                       // the 2F-85's closing force limit
-  std::uint64_t seed = 0;                           // the run's seed (OMPL draws from it)
+  // Still after the release before the arm moves: what the hand let go falls clear of the pads
+  // (5 cm of finger in 0.1 s of free fall) or settles where it was placed.
+  double release_dwell_s = 0.5;
+  double grasp_force_n = 100;  // the 2F-85's closing force limit
+  std::uint64_t seed = 0;      // the run's seed (OMPL draws from it)
 };
 
 /// A joint path (waypoints; collision-free between them at the check resolution).
@@ -72,6 +75,7 @@ struct TaskStep {
     kCarry,
     kLower,
     kRelease,
+    kWait,
     kRetreat,
     kHome
   };
@@ -84,7 +88,8 @@ struct TaskStep {
   std::string detail;      // when sampled: what the line met
 };
 
-/// "reach", "approach", "close", "lift", "stow", "carry", "lower", "release", "retreat", "home".
+/// "reach", "approach", "close", "lift", "stow", "carry", "lower", "release", "wait", "retreat",
+/// "home".
 const char* name(TaskStep::Step step);
 /// The steps that end in contact by design (the approach, the lowering): stopping short is their
 /// normal end, not a failure.
@@ -155,6 +160,8 @@ class MotionPlanner {
   /// A task step from a planned path (timed), charged the checks spent since *since.
   TaskStep armStep(TaskStep::Step step, const PathResult& r, std::size_t* since) const;
   TaskStep gripperStep(TaskStep::Step step, double width_m) const;
+  /// The arm held still at q for release_dwell_s.
+  TaskStep waitStep(const wire::ArmVector& q) const;
 
   const Ur5Ik& ik_;
   CollisionWorld& world_;

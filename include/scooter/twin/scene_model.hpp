@@ -98,11 +98,11 @@ class SceneModel {
   /// Compiles `scene_xml` with the given objects added to its world body. Throws
   /// std::runtime_error naming the file (scene or object) and MuJoCo's message with its line, or
   /// naming the missing robot element when the scene does not include models/robot.xml.
-  /// `hand_welds`: each object also gets an inactive weld to the gripper's base, named
-  /// "scooter_hold_<object>" (World::fixToHand; the execution oracle of `run --oracle`).
+  /// Each object also gets an inactive weld to the gripper's base, named "scooter_hold_<object>":
+  /// the pads' static friction (World, world_grip.cpp) and the execution oracle of
+  /// `run --oracle` (World::fixToHand) hold it with it.
   static std::shared_ptr<const SceneModel> load(const std::filesystem::path& scene_xml,
-                                                const std::vector<ObjectSpec>& objects = {},
-                                                bool hand_welds = false);
+                                                const std::vector<ObjectSpec>& objects = {});
   ~SceneModel();
   SceneModel(const SceneModel&) = delete;
   SceneModel& operator=(const SceneModel&) = delete;

@@ -162,17 +162,41 @@ class World {
   /// laser; not the observer): for trying something out without touching the trial's world.
   /// Throws std::invalid_argument unless both run on the same scene.
   void copyStateFrom(const World& other);
-  /// Fixes `object` to the gripper's base where it now is in the hand (its weld, with the scene
-  /// loaded with hand_welds) until freeFromHand. False, nothing fixed, when the scene has no weld
-  /// for it.
+  /// Fixes `object` to the gripper's base where it now is in the hand (its weld) until
+  /// freeFromHand, whatever the load (the execution oracle). False, nothing fixed, when the scene
+  /// has no weld for it.
   bool fixToHand(const std::string& object);
   /// Frees whatever fixToHand fixed.
   void freeFromHand();
   /// The object fixed to the hand, or "".
   const std::string& fixedToHand() const { return fixed_to_hand_; }
 
+  /// The object the pads hold by static friction now (world_grip.cpp), or "".
+  std::string stuckInHand() const;
+  /// Static friction at the pads on (the default) or off (MuJoCo's friction alone, as before
+  /// issue 21: for measuring what it changes and costs).
+  void setStaticFriction(bool on);
+  /// How often the pads' friction gave way (a stuck object's load past the limit) since reset.
+  int gripSlips() const { return grip_slips_; }
+
  private:
   void stepOnce();
+  // Static friction at the pads (world_grip.cpp).
+  struct PadContacts {
+    struct Point {
+      Eigen::Vector3d p_W;
+      double normal_N, mu, mu_torsion_m;
+      double cone_used;  // of its friction cone (1: it slides)
+    };
+    std::vector<Point> points;
+    bool left = false, right = false;  // a pad of that finger presses on the object
+  };
+  void initGrip();
+  void updateGrip();
+  void unstick();
+  void setPadFriction(bool on);
+  PadContacts padContacts(int object) const;
+  bool frictionHolds(int object, const PadContacts& contacts) const;
   void updateSleep();
   void setContacts(std::size_t object, bool on);
   void holdUp(std::size_t object);  // its weight cancelled
@@ -203,6 +227,14 @@ class World {
   std::function<void()> observer_;
   double observer_period_s_ = 0, observer_next_s_ = 0;
   std::string fixed_to_hand_;
+  std::vector<char> pad_left_;       // per pad geom: on the left finger
+  std::vector<int> pad_condim_;      // per pad geom: its condim while it slides
+  std::vector<int> weld_of_object_;  // per object: its weld to the hand (-1: none)
+  bool static_friction_ = true;
+  int grip_slips_ = 0;
+  int stuck_ = -1;           // the object stuck to the pads, or -1
+  int grip_candidate_ = -1;  // the object both fingers touched at the last step
+  Eigen::Isometry3d X_HO_last_ = Eigen::Isometry3d::Identity();  // and where it was in the hand
 };
 
 }  // namespace scooter::twin
