@@ -137,7 +137,7 @@ class PnpTrial {
       // The experimenter first puts it back where it stood if it fell (an earlier task or try).
       const bool reset = putBackIfFallen(world_, object, task.from, stood_.at(object));
       VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_pick");
-      const JudgedAttempt attempt = holdAttempt(object);
+      const JudgedAttempt attempt = holdAttempt(object, task.to);
       held = attempt.judgement.grasped;
       AttemptLine picked =
           line(task, "pick", k, attempt.record, attempt.judgement, k == 0 ? &to_object : nullptr);
@@ -164,7 +164,7 @@ class PnpTrial {
   /// the scooter stands.
   void moveAside(const Task& task, const std::string& neighbour, int retry) {
     const std::string what = describe("%s moved aside for %s", neighbour, task.item.object, "");
-    const JudgedAttempt attempt = holdAttempt(neighbour);
+    const JudgedAttempt attempt = holdAttempt(neighbour, task.from);
     AttemptLine picked = line(task, "move_pick", retry, attempt.record, attempt.judgement, nullptr);
     picked.target = neighbour;
     picked.pnp->moving_for = task.item.object;
@@ -212,15 +212,16 @@ class PnpTrial {
     return placed;
   }
 
-  /// One pick-and-hold of `thing` (manual selection), judged; a hand that holds the wrong thing
-  /// is emptied.
-  JudgedAttempt holdAttempt(const std::string& thing) {
+  /// One pick-and-hold of `thing` (manual selection) that the user will place on `then_on`,
+  /// judged; a hand that holds the wrong thing is emptied.
+  JudgedAttempt holdAttempt(const std::string& thing, const twin::Surface& then_on) {
     // An arm left out (a pick that lost its object, a place given up) stands in the user's line
     // of sight: the user presses "home" first.
     home_detail_.clear();
     rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
     rig_.beginAttempt(thing);
     rig_.user.pointAt(thing);
+    rig_.user.willPlaceAt(then_on.X_WS.translation().z());  // chooses a grasp it can put there
     const Poses_V poses_V = objectPoses_V(world_);
     JudgedAttempt attempt;
     attempt.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),

@@ -79,6 +79,16 @@ bool graspOnTarget(const grasping::Grasp& g, const twin::SceneModel& scene, cons
   return b.target > 0 && b.target >= b.others;
 }
 
+std::string liftedOther(const twin::World& world, const Poses_V& poses_V,
+                        const std::string& target) {
+  for (const auto& [name, X_VO] : poses_V) {
+    if (name == target) continue;
+    const double z_then = (world.X_WV() * X_VO).translation().z();
+    if (world.objectPose(name).translation().z() > z_then + 0.03) return name;
+  }
+  return "";
+}
+
 PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& rec,
                         const std::string& target, const Poses_V& poses_V) {
   using workflow::Failure;
@@ -88,6 +98,7 @@ PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord&
   j.failure = rec.failure;
   if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
   if (j.failure == Failure::kNone && !j.grasped) j.failure = Failure::kExecute;
+  if (!j.grasped && !liftedOther(world, poses_V, target).empty()) j.failure = Failure::kWrongObject;
   if (j.grasped) j.failure = Failure::kNone;
   return j;
 }
@@ -110,6 +121,8 @@ PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord&
   j.failure = rec.failure;
   if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
   if (j.failure == Failure::kNone && !j.grasped) j.failure = Failure::kExecute;
+  if (!(j.grasped && j.detected) && !liftedOther(world, poses_V, target).empty())
+    j.failure = Failure::kWrongObject;
   if (j.grasped && j.detected) j.failure = Failure::kNone;
   return j;
 }

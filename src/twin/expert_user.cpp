@@ -108,6 +108,7 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
 void ExpertUser::pointAt(const std::string& target) {
   target_ = target;
   spot_.reset();
+  place_z_W_.reset();
   presses_ = 0;
   cancelled_off_target_ = false;
 }
@@ -134,7 +135,7 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   // Manual selection: the toggle is on monitor.current.
   const int n = static_cast<int>(monitor.clusters.size());
   if (n == 0 || monitor.current < 0) return key(wire::Key::kConfirm);
-  const int choice = chooseCluster(world_, target_, monitor);
+  const int choice = chooseCluster(world_, target_, monitor, place_z_W_);
   if (choice < 0) {  // nothing shown on the target: a person does not take a grasp off it
     cancelled_off_target_ = true;
     return key(wire::Key::kCancel);
@@ -145,19 +146,28 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
 }
 
 int ExpertUser::chooseCluster(const World& world, const std::string& target,
-                              const wire::MonitorFrame& monitor) {
+                              const wire::MonitorFrame& monitor, std::optional<double> place_z_W) {
   if (monitor.clusters.empty()) return -1;
   // The person sees the object and the outline's fingers: the grip point between the pads on the
   // object (its box, grown 5 mm, where it stands now) reads as "on it".
-  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose(target);
+  const Eigen::Isometry3d X_VW = world.X_WV().inverse();
+  const Eigen::Isometry3d X_VO = X_VW * world.objectPose(target);
   const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
+  const Eigen::Vector3d down_V = X_VW.linear() * -Eigen::Vector3d::UnitZ();
+  const bool high = place_z_W && *place_z_W > world.armShoulder_W().z();
   const int n = static_cast<int>(monitor.clusters.size());
+  int first = -1;
   for (int i = 0; i < n; ++i) {  // in the monitor's order (the stack's best first)
-    const Eigen::Vector3d q = X_VO.inverse() * monitor.clusters[i].X_V_tcp.translation();
+    const Eigen::Isometry3d& X_V_tcp = monitor.clusters[i].X_V_tcp;
+    const Eigen::Vector3d q = X_VO.inverse() * X_V_tcp.translation();
     const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
-    if (outside_m <= 0.005) return i;
+    if (outside_m > 0.005) continue;
+    if (!high) return i;
+    if (first < 0) first = i;
+    const double from_down = std::acos(std::clamp(X_V_tcp.linear().col(2).dot(down_V), -1.0, 1.0));
+    if (from_down > M_PI / 8) return i;  // nearer 45 degrees than top-down
   }
-  return -1;
+  return first;
 }
 
 std::vector<std::string> ExpertUser::order(const World& world, std::vector<std::string> objects) {

@@ -124,6 +124,11 @@ Eigen::Isometry3d World::X_WTcp() const {
   return mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
 }
 
+Eigen::Vector3d World::armShoulder_W() const {
+  const int b = mj_name2id(model_, mjOBJ_BODY, "shoulder_link");
+  return mj::toVec(data_->xpos + 3 * b);
+}
+
 Eigen::Vector3d World::armBase_W() const {
   return mj::toVec(data_->xpos + 3 * scene_->robot().arm_base_body);
 }

@@ -43,13 +43,10 @@ void World::copyStateFrom(const World& other) {
   fixed_to_hand_ = other.fixed_to_hand_;
 }
 
-bool World::fixToHand(const std::string& object) {
-  freeFromHand();
-  unstick();  // the oracle's weld is the same one
-  const int weld = mj_name2id(model_, mjOBJ_EQUALITY, ("scooter_hold_" + object).c_str());
-  if (weld < 0) return false;
+void World::activateHandWeld(int weld) {
   // The weld's data (MuJoCo 2.2): [0, 3) the anchor in body2's frame (its origin), [3, 6) that
-  // point in body1's frame, [6, 10) body2's orientation in body1's, [10] the torque scale.
+  // point in body1's frame, [6, 10) body2's orientation in body1's, [10] the torque scale. Body1
+  // is the hand, body2 the object, held where it is now.
   const int hand = model_->eq_obj1id[weld], body = model_->eq_obj2id[weld];
   const Eigen::Isometry3d X_WH = mj::pose(data_->xpos + 3 * hand, data_->xmat + 9 * hand);
   const Eigen::Isometry3d X_WB = mj::pose(data_->xpos + 3 * body, data_->xmat + 9 * body);
@@ -60,6 +57,14 @@ bool World::fixToHand(const std::string& object) {
   mj::fromQuat(Eigen::Quaterniond(X_HB.linear()).normalized(), d + 6);
   d[10] = 1;
   model_->eq_active[weld] = 1;
+}
+
+bool World::fixToHand(const std::string& object) {
+  freeFromHand();
+  unstick();  // the oracle's weld is the same one
+  const int weld = mj_name2id(model_, mjOBJ_EQUALITY, ("scooter_hold_" + object).c_str());
+  if (weld < 0) return false;
+  activateHandWeld(weld);
   fixed_to_hand_ = object;
   return true;
 }

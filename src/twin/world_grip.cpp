@@ -203,13 +203,7 @@ void World::updateGrip() {
   grip_candidate_ = touched;
   X_HO_last_ = X_HO;
   if (!still) return;
-  // Stick where it is: the weld's data (MuJoCo 2.2) as fixToHand writes it.
-  mjtNum* d = model_->eq_data + mjNEQDATA * weld_of_object_[touched];
-  mj::fromVec(Eigen::Vector3d::Zero(), d);
-  mj::fromVec(X_HO.translation(), d + 3);
-  mj::fromQuat(Eigen::Quaterniond(X_HO.linear()).normalized(), d + 6);
-  d[10] = 1;
-  model_->eq_active[weld_of_object_[touched]] = 1;
+  activateHandWeld(weld_of_object_[touched]);  // stick where it is
   setPadFriction(false);
   stuck_ = touched;
 }

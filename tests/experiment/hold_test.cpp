@@ -5,6 +5,7 @@
 // same seed); the files are written as the README says. Label: physics.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>

@@ -9,7 +9,9 @@
 #include "scooter/grasping/grasp.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/twin/scene_model.hpp"
+#include "scooter/twin/world.hpp"
 #include "scooter/wire/paths.hpp"
+#include "scooter/workflow/pick_workflow.hpp"
 
 namespace scooter::experiment {
 namespace {
@@ -49,6 +51,36 @@ TEST(Judge, WhatLiesBetweenTheFingersIsWorkedOutFromTheTrueShapes) {
   Poses_V moved = poses;
   moved["soda_can"].translation().x() += 0.3;
   EXPECT_FALSE(graspOnTarget(on_can, *scene, moved, "soda_can"));
+}
+
+// A pick that lifted anything but the target is a wrong object whatever the stack reported
+// (issue 21 item 5): the mug carried 10 cm up while the stack says its plan failed; the can
+// knocked over (lower than it stood) is not lifted.
+TEST(Judge, APickThatLiftedAnotherObjectIsAWrongObjectWhateverTheStackSays) {
+  const auto catalogue = twin::ObjectCatalogue::loadDefault();
+  const auto scene = twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml",
+                                            {catalogue.get("soda_can"), catalogue.get("mug")});
+  twin::World world(scene);
+  world.placeOnSurface("soda_can", scene->surface("table46"), 0.05, 0.10);
+  world.placeOnSurface("mug", scene->surface("table46"), -0.20, 0.10);
+  ASSERT_TRUE(world.stepFor(0.5));
+  const Poses_V then = objectPoses_V(world);
+  workflow::AttemptRecord record;
+  record.failure = workflow::Failure::kIkOrPlanning;
+  EXPECT_EQ(liftedOther(world, then, "soda_can"), "");
+  EXPECT_EQ(judgePick(world, record, "soda_can", then).failure, workflow::Failure::kIkOrPlanning);
+  Eigen::Isometry3d knocked = world.objectPose("soda_can");
+  knocked.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  knocked.translation().z() = 0.46 + 0.034;
+  world.placeObject("soda_can", knocked);
+  Eigen::Isometry3d up = world.objectPose("mug");
+  up.translation().z() += 0.10;
+  world.placeObject("mug", up);
+  world.forward();
+  EXPECT_EQ(liftedOther(world, then, "soda_can"), "mug");
+  EXPECT_EQ(liftedOther(world, then, "mug"), "");  // the can lies lower than it stood
+  EXPECT_EQ(judgePick(world, record, "soda_can", then).failure, workflow::Failure::kWrongObject);
+  EXPECT_EQ(judgeHold(world, record, "soda_can", then).failure, workflow::Failure::kWrongObject);
 }
 
 }  // namespace

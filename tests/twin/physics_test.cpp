@@ -428,7 +428,8 @@ namespace {
 
 // The expert never confirms a grasp off the target (issue 21 item 5): of the clusters shown, the
 // first whose grip point lies on the target's box (grown 5 mm); none on it: -1 (the expert
-// cancels, and the judge counts a grasp-detection failure).
+// cancels, and the judge counts a grasp-detection failure). For a place above the arm's
+// shoulder, the first on it with a hand more than 22.5 degrees from top-down.
 TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
   const auto scene =
@@ -452,6 +453,26 @@ TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), -1);
   monitor.clusters.clear();
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), -1);
+
+  // Placing above the shoulder (8.3's high surfaces), the expert takes the first cluster on the
+  // target whose hand is not top-down; below it, or with none such shown, the first on it.
+  auto turned = [&](wire::MonitorGrasp g, double from_down_deg) {
+    // tcp z (the approach) from straight down toward the vehicle's forward axis.
+    const double a = from_down_deg * M_PI / 180;
+    const Eigen::Vector3d z(0, std::sin(a), -std::cos(a)), y(1, 0, 0);
+    g.X_V_tcp.linear().col(0) = y.cross(z);
+    g.X_V_tcp.linear().col(1) = y;
+    g.X_V_tcp.linear().col(2) = z;
+    return g;
+  };
+  monitor.clusters = {turned(grasp_at("soda_can", 0.03), 0), turned(grasp_at("mug", 0.0), 45),
+                      turned(grasp_at("soda_can", 0.0), 20), turned(grasp_at("soda_can", 0.0), 45)};
+  const double shoulder_z = world.armShoulder_W().z();
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shoulder_z + 0.3), 3);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shoulder_z - 0.1), 0);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), 0);
+  monitor.clusters.pop_back();  // only top-down-ish hands on the can: the first of them
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shoulder_z + 0.3), 0);
 }
 
 }  // namespace

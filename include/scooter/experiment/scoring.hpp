@@ -54,10 +54,17 @@ struct PickJudgement {
   workflow::Failure failure = workflow::Failure::kNone;
 };
 
+/// The first object other than `target` that the attempt lifted: now 3 cm or more above where
+/// it stood at the attempt's start (poses_V), in the hand, in the basket or wherever it was
+/// carried; "" if none was.
+std::string liftedOther(const twin::World& world, const Poses_V& poses_V,
+                        const std::string& target);
+
 /// Judges a finished pick-and-drop attempt: the stack's own failure, else wrong object when the
 /// selected grasp is not on the target, else execute when the target is not in the basket; a
-/// target in the basket is a success whatever was selected. poses_V: every object at the attempt's
-/// start.
+/// pick that lifted another object (liftedOther) is wrong object whatever the stack reported;
+/// a target in the basket is a success whatever was selected. poses_V: every object at the
+/// attempt's start.
 PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& record,
                         const std::string& target, const Poses_V& poses_V);
 

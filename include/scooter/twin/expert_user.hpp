@@ -58,11 +58,21 @@ class ExpertUser {
   /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
   /// cannot be made to land on the target.
   std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
+  /// Where the user will put the object being pointed at (8.3): the place surface's top, m in
+  /// the world (nullopt: nowhere yet, as in 8.1, 8.2 and 8.4). Until the next pointAt.
+  void willPlaceAt(std::optional<double> surface_z_W) { place_z_W_ = surface_z_W; }
   /// The cluster a person would choose for `target` on this monitor frame: the first (the
   /// stack's best) whose grip point lies on the target; -1 if none shown is on it (until session
-  /// 13 the nearest one was confirmed then).
+  /// 13 the nearest one was confirmed then). With a place surface above the arm's shoulder
+  /// (`place_z_W`), the first on the target whose hand is not top-down (its approach nearer 45°
+  /// than straight down: more than 22.5° from it), if one is shown: a person who has watched the
+  /// arm knows it cannot put a top-down hand's object down up there (the wrist would have to come
+  /// over the surface by the hand's length and the object's height: the reach table,
+  /// models/README.md, has no top-down hand 10 cm over the 87 to 108 cm surfaces, and 45° hands
+  /// there).
   static int chooseCluster(const World& world, const std::string& target,
-                           const wire::MonitorFrame& monitor);
+                           const wire::MonitorFrame& monitor,
+                           std::optional<double> place_z_W = std::nullopt);
   /// The order an expert takes objects in: nearest the arm's base first (nothing stands
   /// between the arm and it).
   static std::vector<std::string> order(const World& world, std::vector<std::string> objects);
@@ -84,6 +94,7 @@ class ExpertUser {
   std::mt19937_64 rng_;
   std::string target_;
   std::optional<Eigen::Vector3d> spot_;
+  std::optional<double> place_z_W_;  // willPlaceAt
   int presses_ = 0;
   Aim last_aim_;
   bool cancelled_off_target_ = false;

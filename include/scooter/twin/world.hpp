@@ -110,6 +110,9 @@ class World {
   Eigen::Isometry3d X_WTcp() const;
   /// The origin of the arm's base (the UR5's mounting flange on the pedestal) in the world.
   Eigen::Vector3d armBase_W() const;
+  /// The arm's shoulder joint (the UR5's shoulder_link origin, 89 mm above the base) in the
+  /// world.
+  Eigen::Vector3d armShoulder_W() const;
   /// The judge's "in the basket", as a person looking into it would say: the object at rest
   /// (slower than 2 cm/s, or asleep), its centre inside the basket's walls (the MJCF's
   /// basket_volume site, in x and y), its lowest corner below the rim by 1 cm or more (supported
@@ -191,6 +194,7 @@ class World {
     std::vector<Point> points;
     bool left = false, right = false;  // a pad of that finger presses on the object
   };
+  void activateHandWeld(int weld);  // the object's weld to the hand, where it is now
   void initGrip();
   void updateGrip();
   void unstick();
