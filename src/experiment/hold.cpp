@@ -64,7 +64,13 @@ HoldResult holdCase(const RunContext& run, Worker& worker, int index, const std:
     r.outcome = "lost";
     r.lost_during = trace["left_hand"]["step"].get<std::string>();
   } else {
-    r.outcome = "not picked";
+    // Closed on it (a pad touched it after the close) but no release came: the execution stopped
+    // with it in the hand.
+    bool closed_on_it = false;
+    for (const auto& step : trace["steps"])
+      if (step["step"] == "close")
+        closed_on_it = step["pads"][0].get<int>() + step["pads"][1].get<int>() > 0;
+    r.outcome = closed_on_it ? "stopped" : "not picked";
   }
   if (attempt.judgement.failure != workflow::Failure::kNone) {
     r.failure = workflow::name(attempt.judgement.failure);
@@ -179,6 +185,9 @@ std::string holdTable(const std::vector<HoldResult>& results, const HoldOptions&
     } else if (r.outcome == "lost") {
       ++lost, ++picked;
       md << "lost during the " << r.lost_during << " | - | - | -";
+    } else if (r.outcome == "stopped") {
+      ++picked;
+      md << "stopped in the hand (" << r.failure << ") | - | - | -";
     } else {
       md << "not picked (" << r.failure << ") | - | - | -";
     }
@@ -187,7 +196,7 @@ std::string holdTable(const std::vector<HoldResult>& results, const HoldOptions&
   }
   md << "\nOf " << results.size() << " cases, " << picked << " closed on the object: " << held
      << " still in the hand at the release (" << passed << " within the limits), " << lost
-     << " lost before it.\n";
+     << " lost before it, " << picked - held - lost << " stopped with it in the hand.\n";
   return md.str();
 }
 

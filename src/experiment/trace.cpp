@@ -135,6 +135,7 @@ void AttemptTracer::beforeGripper(const wire::GripperCommand& command) {
     const Eigen::Isometry3d X_TcpO = observe().X_TcpO;
     slip_before_release_ = {mm((X_TcpO.translation() - X_TcpO_closed_.translation()).norm()),
                             angleDeg(X_TcpO_closed_.linear(), X_TcpO.linear())};
+    gave_way_ = world_.gripSlips() - gave_way_start_;
   }
   closed_ = false;
 }

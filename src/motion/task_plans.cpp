@@ -46,7 +46,10 @@ const char* name(TaskStep::Step step) {
 }
 
 bool endsInContact(TaskStep::Step step) {
-  return step == TaskStep::Step::kApproach || step == TaskStep::Step::kLower;
+  // The wait holds the lowering's planned end, which a lowering stopped by the surface never
+  // reached: still short of it after the release is the same contact, not a failure.
+  return step == TaskStep::Step::kApproach || step == TaskStep::Step::kLower ||
+         step == TaskStep::Step::kWait;
 }
 
 TaskStep MotionPlanner::armStep(TaskStep::Step kind, const PathResult& r,

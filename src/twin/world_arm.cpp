@@ -31,6 +31,7 @@ ArmVector World::armVelocities() const {
 }
 
 void World::setArmConfiguration(const ArmVector& q) {
+  unstick();  // a teleport of the hand takes nothing with it
   const RobotIndex& r = scene_->robot();
   for (int i = 0; i < 6; ++i) {
     data_->qpos[r.arm_qpos[i]] = q[i];
@@ -72,6 +73,7 @@ wire::MotionResult World::executeTrajectory(const wire::JointTrajectory& traject
 }
 
 void World::setGripperWidth(double width_m) {
+  unstick();
   const RobotIndex& r = scene_->robot();
   const double q = std::clamp(width_m / 2, 0.0, GripperDriver::kMaxFingerTravel_m);
   for (int i = 0; i < 2; ++i) {

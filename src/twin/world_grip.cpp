@@ -9,13 +9,14 @@
 // until the load exceeds what Coulomb friction can carry, then slide.
 //
 // The model: while the gripper squeezes (GripperDriver::kHolding) and pads of both fingers touch
-// one object that moves with the hand (slower than 2 mm/s and 0.05 rad/s relative to it), the
-// object sticks: its weld to the gripper's base holds it where it is, and the pads' contacts
-// carry the normal force only (their condim 1; the pads have contact priority, so the pad's
-// condim and friction are the contact's). Each step the weld's wrench on the object is checked
-// against what friction at the pads' contacts could carry, from the contacts' own normal forces
-// and the pads' friction coefficients: the tangential force and the twist about the closing axis
-// on an elliptic limit surface (|F_t| / (mu N))^2 + (|tau_y| / sum N_i (mu r_i + mu_torsion))^2
+// one object whose pad contacts do not slide and that does not tumble in the hand (kSliding,
+// kStickSpeed_mps, kStickRate_radps below), the object sticks: its weld to the gripper's base holds
+// it where it is, and the pads' contacts carry the normal force only (their condim 1; the pads have
+// contact priority, so the pad's condim and friction are the contact's). Each step the weld's
+// wrench on the object is checked against what friction at the pads' contacts could carry, from the
+// contacts' own normal forces and the pads' friction coefficients: the tangential force and the
+// twist about the closing axis on an elliptic limit surface (|F_t| / (mu N))^2 + (|tau_y| / sum N_i
+// (mu r_i + mu_torsion))^2
 // <= 1, and the torques in the pads' plane within what the normal forces' spread resists. Past it
 // the weld lets go and MuJoCo's (kinetic) friction takes over until the object moves with the
 // hand again. Opening the hand, or losing either finger's contact, ends the stick.
@@ -70,6 +71,9 @@ void World::setPadFriction(bool on) {
 }
 
 void World::unstick() {
+  // Known (session 16's review): grip_candidate_ and X_HO_last_ are left as they were before the
+  // stick, so the first test to stick again compares with that pose, not the last step's.
+  // Resetting them here changes the references' outcomes (8.1 from trial 0): to be A/B'd.
   if (stuck_ < 0) return;
   model_->eq_active[weld_of_object_[stuck_]] = 0;
   setPadFriction(true);

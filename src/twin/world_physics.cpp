@@ -69,6 +69,7 @@ bool World::step(int n) {
     for (int k = 0; k < model()->nq && !bad; ++k) bad = !std::isfinite(data_->qpos[k]);
     if (bad) {
       diverged_ = true;
+      unstick();  // MuJoCo reset the state: nothing is in the hand
       return false;
     }
     updateGrip();

@@ -34,7 +34,9 @@ struct HoldResult {
   std::string object;
   bool lying = false;
   /// "held": in the hand at the release (slip measured); "lost": it left the closed hand during
-  /// `lost_during`; "not picked": the stack stopped before closing on it (`failure`, `detail`).
+  /// `lost_during`; "stopped": closed on it, but the execution stopped before the release
+  /// (`failure`, `detail`); "not picked": the hand never closed on it (the stack stopped before,
+  /// or closed on nothing).
   std::string outcome;
   std::string failure, detail, lost_during;
   double slip_m = 0, slip_deg = 0;  // when held

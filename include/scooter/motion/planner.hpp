@@ -91,8 +91,8 @@ struct TaskStep {
 /// "reach", "approach", "close", "lift", "stow", "carry", "lower", "release", "wait", "retreat",
 /// "home".
 const char* name(TaskStep::Step step);
-/// The steps that end in contact by design (the approach, the lowering): stopping short is their
-/// normal end, not a failure.
+/// The steps that end in contact by design (the approach, the lowering, and the wait that holds
+/// the lowering's end): stopping short is their normal end, not a failure.
 bool endsInContact(TaskStep::Step step);
 
 struct TaskPlan {
