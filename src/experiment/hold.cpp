@@ -53,8 +53,10 @@ HoldResult holdCase(const RunContext& run, Worker& worker, int index, const std:
   r.lying = lying;
   r.in_basket = attempt.judgement.grasped;
   if (attempt.record.selected) r.score = std::round(1e4 * attempt.record.selected->score) / 1e4;
-  r.trace = attempt.trace.value();
-  const json trace = json::parse(r.trace);
+  json trace = json::parse(attempt.trace.value());
+  trace["object"] = object;  // keyed as trace.jsonl's lines are
+  trace["pose"] = lying ? "lying" : "upright";
+  r.trace = trace.dump();
   if (trace.contains("hold") && !trace["hold"].is_null()) {
     r.outcome = "held";
     r.slip_m = trace["hold"]["slip_m"].get<double>();
@@ -150,10 +152,7 @@ std::vector<HoldResult> runHoldTest(const HoldOptions& options,
   std::string sorted, traces;
   for (const auto& r : results) {
     sorted += toJson(r).dump() + "\n";
-    json t = json::parse(r.trace);
-    t["object"] = r.object;
-    t["pose"] = r.lying ? "lying" : "upright";
-    traces += t.dump() + "\n";
+    traces += r.trace + "\n";
   }
   durable::replaceFile(lines, sorted);
   durable::replaceFile(options.out / "trace.jsonl", traces);

@@ -4,9 +4,9 @@
 // inside its friction cone still drifts in the hand while the hand moves (measured: a 75 g cube
 // squeezed at 100 N between the 2F-85's capsule pads drifts 3.3 mm outward in a 1.5 rad turn of
 // the hand at 0.6 m, 13 mm in a 3 rad turn, the same with noslip_iterations 0 or 50, with box or
-// capsule pads, condim 3 or 4, impratio 1 to 100; the object of the hold test slides 6-20 mm
-// between the close and the release). Silicone pads closed at 100 N do not creep: they stick
-// until the load exceeds what Coulomb friction can carry, then slide.
+// capsule pads, condim 3 or 4, impratio 1 to 100; the objects the hold test's carries kept slid a
+// median 10.9 mm (1.6 to 24.4 mm) between the close and the release). Silicone pads closed at 100 N
+// do not creep: they stick until the load exceeds what Coulomb friction can carry, then slide.
 //
 // The model: while the gripper squeezes (GripperDriver::kHolding) and pads of both fingers touch
 // one object whose pad contacts do not slide and that does not tumble in the hand (kSliding,

@@ -284,6 +284,24 @@ void BM_FilterSelectPlan(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterSelectPlan)->Unit(benchmark::kMillisecond);
 
+/// The arm from a to b and back in 2 s, once per iteration (from `start` when given); the
+/// realtime factor counter.
+void sweepEachIteration(benchmark::State& state, World& world, const wire::ArmVector& a,
+                        const wire::ArmVector& b, const wire::ArmVector* start = nullptr) {
+  wire::JointTrajectory sweep;
+  sweep.points = {{0.0, a, wire::ArmVector::Zero()},
+                  {1.0, b, wire::ArmVector::Zero()},
+                  {2.0, a, wire::ArmVector::Zero()}};
+  double simulated = 0;
+  for (auto _ : state) {
+    if (start) world.setArmConfiguration(*start);
+    world.executeTrajectory(sweep);
+    simulated += 2.0;
+  }
+  state.counters["realtime_factor"] =
+      benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // simulated s per wall s
+}
+
 /// Arg: the pads' static friction off (0) or on (1, the twin's default).
 void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   const auto scene = sixObjects();
@@ -291,20 +309,9 @@ void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   world.setStaticFriction(state.range(0) != 0);
   placeSix(world);
   // A 2 s sweep of the arm between its home and a reach over the table, and back.
-  wire::JointTrajectory sweep;
   const wire::ArmVector home = homeConfiguration();
   const wire::ArmVector reach = (wire::ArmVector() << 0, -1.3, 1.9, -2.17, -1.5708, 0).finished();
-  sweep.points = {{0.0, home, wire::ArmVector::Zero()},
-                  {1.0, reach, wire::ArmVector::Zero()},
-                  {2.0, home, wire::ArmVector::Zero()}};
-  double simulated = 0;
-  for (auto _ : state) {
-    world.setArmConfiguration(home);
-    world.executeTrajectory(sweep);
-    simulated += 2.0;
-  }
-  state.counters["realtime_factor"] =
-      benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // simulated s per wall s
+  sweepEachIteration(state, world, home, reach, &home);
 }
 BENCHMARK(BM_PhysicsArmMovingSixObjects)
     ->ArgName("static_friction")
@@ -335,20 +342,10 @@ void BM_PhysicsCarryingAnObject(benchmark::State& state) {
   world.runGripper({0.0, 0.05, 100});
   state.SetLabel(world.stuckInHand().empty() ? "slides" : "stuck");
   const Eigen::Isometry3d X_TcpO_0 = world.X_WTcp().inverse() * world.objectPose("toy_block");
-  wire::JointTrajectory sweep;
-  sweep.points = {{0.0, a, wire::ArmVector::Zero()},
-                  {1.0, b, wire::ArmVector::Zero()},
-                  {2.0, a, wire::ArmVector::Zero()}};
-  double simulated = 0;
-  for (auto _ : state) {
-    world.executeTrajectory(sweep);
-    simulated += 2.0;
-  }
+  sweepEachIteration(state, world, a, b);
   const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("toy_block");
   state.counters["slip_mm"] = 1e3 * (X_TcpO.translation() - X_TcpO_0.translation()).norm();
   state.counters["gave_way"] = world.gripSlips();
-  state.counters["realtime_factor"] =
-      benchmark::Counter(simulated, benchmark::Counter::kIsRate);  // simulated s per wall s
 }
 BENCHMARK(BM_PhysicsCarryingAnObject)
     ->ArgName("static_friction")

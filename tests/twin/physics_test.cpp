@@ -174,7 +174,7 @@ TEST(Physics, PadsHoldAnObjectStillInTheHandThroughTurnsOfTheArm) {
   RecordProperty("slip_without_m", std::to_string(sliding.slip_m));
   RecordProperty("slip_with_m", std::to_string(sticking.slip_m));
   EXPECT_FALSE(sliding.stuck);
-  EXPECT_GT(sliding.slip_m, 0.002);  // the drift the model removes (measured 2.9 mm)
+  EXPECT_GT(sliding.slip_m, 0.002);  // the drift the model removes (measured 2.6 mm)
   EXPECT_TRUE(sticking.stuck);
   EXPECT_EQ(sticking.gave_way, 0);
   EXPECT_LT(sticking.slip_m, 0.0005);

@@ -43,7 +43,7 @@ struct HoldResult {
   int gave_way = 0;                 // when held: how often the pads' static friction gave way
   double score = 0;                 // the selected grasp's score (0: none selected)
   bool in_basket = false;           // the judge's grasp success
-  std::string trace;                // the attempt's trace (trace.hpp), one JSON object
+  std::string trace;                // the attempt's trace (trace.hpp) with object and pose
   bool passed() const {
     return outcome == "held" && slip_m <= kHoldSlipLimit_m && slip_deg <= kHoldSlipLimit_deg;
   }
