@@ -56,7 +56,15 @@ std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& gra
   const double open = world.kinematics().maxFingerOpening_m();
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     std::optional<ReachableGrasp> best;
+    // A rejection names why its nearest IK branch (of both flips: the grasp solution nearest
+    // q_now) failed, the branch the arm would have taken; the farther ones fail for reasons of
+    // their own (another elbow, another wrist) that say little about the grasp.
     std::string reason = "no IK";
+    double nearest = std::numeric_limits<double>::infinity();
+    const auto failed = [&](const wire::ArmVector& q_grasp, std::string why) {
+      if (const double d = (q_grasp - q_now).norm(); d < nearest)
+        nearest = d, reason = std::move(why);
+    };
     for (int flip = 0; flip < 2; ++flip) {
       grasping::Grasp g = grasps[i];
       if (flip)
@@ -64,16 +72,16 @@ std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& gra
       for (const auto& q_grasp : ik.solveNear(tcpPose(g), q_now)) {
         if (best && (q_grasp - q_now).norm() >= (best->q_grasp - q_now).norm()) break;
         if (const auto hit = world.collision(q_grasp, open)) {
-          reason = "collision at the grasp: " + hit->a + " / " + hit->b;
+          failed(q_grasp, "collision at the grasp: " + hit->a + " / " + hit->b);
           continue;
         }
         const auto pre = ik.solveNear(preGraspPose(g, p.pregrasp_distance_m), q_grasp);
         if (pre.empty() || (pre.front() - q_grasp).cwiseAbs().maxCoeff() > p.max_branch_jump_rad) {
-          reason = "no IK for the pre-grasp on the grasp's branch";
+          failed(q_grasp, "no IK for the pre-grasp on the grasp's branch");
           continue;
         }
         if (const auto hit = world.collision(pre.front(), open)) {
-          reason = "collision at the pre-grasp: " + hit->a + " / " + hit->b;
+          failed(q_grasp, "collision at the pre-grasp: " + hit->a + " / " + hit->b);
           continue;
         }
         ReachableGrasp r;

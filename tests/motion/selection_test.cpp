@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace scooter::motion {
@@ -114,6 +115,55 @@ TEST(GraspPoses, TcpFrameAndPreGrasp) {
   EXPECT_TRUE(X.linear().col(1).isApprox(Eigen::Vector3d(1, 0, 0)));   // tcp y = closing
   EXPECT_NEAR(X.linear().determinant(), 1, 1e-12);
   EXPECT_TRUE(preGraspPose(g, 0.1).translation().isApprox(Eigen::Vector3d(0, 1, 0.6)));
+}
+
+TEST(GraspFilter, ARejectionNamesItsNearestIkBranchsReason) {
+  // A top-down grasp ahead of the arm (at home) whose every IK branch is blocked: the nearest
+  // ones by the scooter (the upper arm in the basket's front wall), every branch free of the
+  // scooter by a blob of cloud at its upper arm. The rejection must name the nearest branch's
+  // collision, not the last branch's.
+  const Kinematics kinematics = Kinematics::loadDefault();
+  const Ur5Ik ik(kinematics);
+  const wire::ArmVector q_now = wire::armHome_rad();
+  grasping::Grasp g;
+  g.X_VG = grasping::handFrame({0.05, 1.0, 0.60}, {0, 0, -1}, {1, 0, 0});
+  g.width_m = 0.05;
+  std::vector<wire::ArmVector> branches;
+  for (int flip = 0; flip < 2; ++flip) {
+    grasping::Grasp h = g;
+    if (flip) h.X_VG.linear().col(1) *= -1, h.X_VG.linear().col(2) *= -1;
+    for (const auto& q : ik.solveNear(tcpPose(h), q_now)) branches.push_back(q);
+  }
+  ASSERT_GE(branches.size(), 4u);
+  std::sort(branches.begin(), branches.end(),
+            [&](const auto& a, const auto& b) { return (a - q_now).norm() < (b - q_now).norm(); });
+  perception::PointCloud cloud;
+  const auto blob = [&](const Eigen::Vector3d& c) {
+    for (double dx = -0.02; dx <= 0.02; dx += 0.01)
+      for (double dy = -0.02; dy <= 0.02; dy += 0.01)
+        for (double dz = -0.02; dz <= 0.02; dz += 0.01)
+          cloud.points_V.push_back((c + Eigen::Vector3d(dx, dy, dz)).cast<float>());
+  };
+  const auto middle = [&](const std::string& from, const std::string& to, const auto& q) {
+    return Eigen::Vector3d(0.5 * (kinematics.linkPose(from, q).translation() +
+                                  kinematics.linkPose(to, q).translation()));
+  };
+  const CollisionWorld scooter_only(kinematics);
+  for (const auto& q : branches)
+    if (!scooter_only.collision(q)) blob(middle("upper_arm_link", "forearm_link", q));
+  CollisionWorld world(kinematics);
+  world.setCloud(cloud, q_now);
+  const auto nearest = world.collision(branches.front());
+  ASSERT_TRUE(nearest);
+  std::vector<RejectedGrasp> rejected;
+  EXPECT_TRUE(filterGrasps({g}, ik, world, q_now, SelectionParams{}, &rejected).empty());
+  ASSERT_EQ(rejected.size(), 1u);
+  EXPECT_EQ(rejected[0].reason, "collision at the grasp: " + nearest->a + " / " + nearest->b);
+  // The test means something only if a farther branch fails for another reason.
+  bool another = false;
+  for (std::size_t b = 1; b < branches.size(); ++b)
+    if (const auto hit = world.collision(branches[b])) another = another || hit->a != nearest->a;
+  EXPECT_TRUE(another);
 }
 
 TEST(MotionParams, TheParameterFileLoadsAndBadValuesNameTheField) {

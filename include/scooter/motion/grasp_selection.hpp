@@ -63,11 +63,14 @@ struct ReachableGrasp {
 
 struct RejectedGrasp {
   std::size_t index = 0;
-  std::string reason;  // "no IK", "collision: <link> / <what>", ...
+  std::string reason;  // its nearest IK branch's: "no IK", "collision at the grasp: <link> /
+                       //   <what>", ...
 };
 
 /// The grasp filter. The hand is symmetric about its approach, so both hand flips are tried;
-/// each grasp keeps the collision-free solution pair nearest q_now. Rejections with reasons.
+/// each grasp keeps the collision-free solution pair nearest q_now. A rejected grasp's reason is
+/// its nearest IK branch's (of both flips, the grasp solution nearest q_now): why the arm could
+/// not take the branch it would have taken.
 std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& grasps,
                                          const Ur5Ik& ik, const CollisionWorld& world,
                                          const wire::ArmVector& q_now, const SelectionParams& p,
