@@ -27,6 +27,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the twin edits MJCF in memory (SceneOptions::free_hand)
 
 # The project root, so the executable and tests find models/ and scenes/ from any directory
 # (overridable at run time with SCOOTER_ROOT).
@@ -152,7 +153,7 @@ scooter_library(twin
     src/twin/route.cpp
     src/twin/projector.cpp
   PUBLIC wire
-  PRIVATE common mujoco::mujoco PkgConfig::OSMESA yaml-cpp Threads::Threads ${OMPL_LIBRARIES} opencv_core opencv_imgproc)
+  PRIVATE common mujoco::mujoco PkgConfig::OSMESA tinyxml2::tinyxml2 yaml-cpp Threads::Threads ${OMPL_LIBRARIES} opencv_core opencv_imgproc)
 target_include_directories(twin SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # ---- Experiments and the executable --------------------------------------------------------------
@@ -167,6 +168,7 @@ scooter_library(experiment
     src/experiment/regression.cpp src/experiment/chart.cpp src/experiment/causes.cpp
     src/experiment/ladder.cpp src/experiment/run_manifest.cpp src/experiment/sweep.cpp
     src/experiment/hold.cpp
+    src/experiment/grasp_eval.cpp
   PUBLIC wire twin perception grasping motion interface workflow
   PRIVATE common nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
     Threads::Threads)

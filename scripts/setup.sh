@@ -13,7 +13,7 @@ BUILD="${SCOOTER_BUILD:-$ROOT/build}"
 PACKAGES=(
   build-essential cmake pkg-config
   libmujoco-dev libosmesa6-dev libeigen3-dev libpcl-dev libfcl-dev libompl-dev libopencv-dev
-  liburdfdom-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  liburdfdom-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev time
   slurm-wlm munge ${SCOOTER_EXTRA_PACKAGES:-}
 )

@@ -361,6 +361,8 @@ int main(int argc, char** argv) {
   addReach(app, reach);
   HoldCommand hold;
   addHold(app, hold);
+  GraspEvalCommand grasp_eval;
+  addGraspEval(app, grasp_eval);
 
   // A file-size limit (ulimit -f) then fails the write with EFBIG, which the run reports and keeps
   // what it wrote, instead of SIGXFSZ ending it unannounced.
@@ -380,6 +382,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("detect-grasps")) return runDetectCommand(detect);
     if (app.got_subcommand("reach")) return runReachCommand(reach);
     if (app.got_subcommand("hold")) return runHoldCommand(hold);
+    if (app.got_subcommand("grasp-eval")) return runGraspEvalCommand(grasp_eval);
     if (app.got_subcommand("run")) {
       parseShard(shard, protocol);
       return runProtocolCommand(protocol);

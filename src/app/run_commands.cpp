@@ -125,23 +125,71 @@ void addHold(CLI::App& app, HoldCommand& c) {
   hold->add_option("--out", c.options.out, "Results directory")->required();
 }
 
+namespace {
+/// --poses (upright, lying; empty: both) into the two flags.
+void readPoses(const std::vector<std::string>& poses, bool* upright, bool* lying) {
+  if (poses.empty()) return;
+  const auto has = [&](const char* p) {
+    return std::find(poses.begin(), poses.end(), p) != poses.end();
+  };
+  *upright = has("upright");
+  *lying = has("lying");
+}
+
+void progressLine(const std::string& line) {
+  std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+}
+}  // namespace
+
 int runHoldCommand(HoldCommand c) {
   c.options.objects = c.objects;
-  if (!c.poses.empty()) {
-    const auto has = [&](const char* p) {
-      return std::find(c.poses.begin(), c.poses.end(), p) != c.poses.end();
-    };
-    c.options.upright = has("upright");
-    c.options.lying = has("lying");
-  }
-  const auto results = scooter::experiment::runHoldTest(c.options, [](const std::string& line) {
-    std::printf("%s\n", line.c_str());
-    std::fflush(stdout);
-  });
+  readPoses(c.poses, &c.options.upright, &c.options.lying);
+  const auto results = scooter::experiment::runHoldTest(c.options, progressLine);
   int passed = 0;
   for (const auto& r : results) passed += r.passed();
   std::printf("%d of %zu held within 5 mm and 5 deg; %s\n", passed, results.size(),
               (c.options.out / "hold.md").c_str());
+  return 0;
+}
+
+void addGraspEval(CLI::App& app, GraspEvalCommand& c) {
+  CLI::App* eval = app.add_subcommand(
+      "grasp-eval",
+      "The grasp evaluator: each catalogue object, upright and lying, alone on 8.1's table, seen\n"
+      "by the sensors; the stack's best K grasps each tried by a free-floating 2F-85 (no arm, no\n"
+      "planner): approach, close, lift 20 cm, shake. Writes OUT/grasp_eval.jsonl (a line per\n"
+      "grasp), OUT/grasp_eval.md and OUT/reliability.png (success by score decile).");
+  eval->add_option("--objects", c.objects, "Catalogue objects, comma-separated (default all)")
+      ->delimiter(',');
+  eval->add_option("--poses", c.poses, "upright, lying or both (default upright,lying)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"upright", "lying"}));
+  eval->add_option("--seed", c.options.seed, "The evaluation's seed (each case's yaw and noise)")
+      ->check(seedRule());
+  eval->add_option("--top", c.options.top, "The detector's best K grasps are tried (default 10)")
+      ->check(CLI::Range(1, 1000));
+  eval->add_option("--jobs", c.options.jobs, "Cases run in parallel")->check(CLI::Range(1, 64));
+  eval->add_option("--params", c.options.params, "The stack's parameters (default stack.yaml)")
+      ->check(CLI::ExistingFile);
+  eval->add_flag("--dump-images", c.options.dump_images,
+                 "Each try's phases (approached, closed, lifted, shaken) as PNGs in OUT/images");
+  eval->add_flag("--resume", c.options.resume,
+                 "Keep the cases OUT/grasp_eval.jsonl already holds and run the rest");
+  eval->add_option("--out", c.options.out, "Results directory")->required();
+}
+
+int runGraspEvalCommand(GraspEvalCommand c) {
+  c.options.objects = c.objects;
+  readPoses(c.poses, &c.options.upright, &c.options.lying);
+  const auto cases = scooter::experiment::runGraspEval(c.options, progressLine);
+  int top1 = 0, tried = 0, held = 0;
+  for (const auto& k : cases) {
+    top1 += !k.tries.empty() && k.tries.front().success();
+    for (const auto& t : k.tries) tried += 1, held += t.success();
+  }
+  std::printf("top-1 grasp held in %d of %zu cases; %d of %d grasps tried held; %s\n", top1,
+              cases.size(), held, tried, (c.options.out / "grasp_eval.md").c_str());
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scooter/experiment/grasp_eval.hpp"
 #include "scooter/experiment/hold.hpp"
 #include "scooter/experiment/protocol.hpp"
 
@@ -28,6 +29,14 @@ struct HoldCommand {
 /// `hold`: the hold test (experiment/hold.hpp).
 void addHold(CLI::App& app, HoldCommand& c);
 int runHoldCommand(HoldCommand c);
+
+struct GraspEvalCommand {
+  scooter::experiment::GraspEvalOptions options;
+  std::vector<std::string> objects, poses;
+};
+/// `grasp-eval`: the grasp evaluator (experiment/grasp_eval.hpp).
+void addGraspEval(CLI::App& app, GraspEvalCommand& c);
+int runGraspEvalCommand(GraspEvalCommand c);
 
 struct SweepCommand {
   std::filesystem::path file, dir;

@@ -42,7 +42,7 @@ twin::World& Worker::load(const std::vector<std::string>& objects) {
   renderer_.reset();  // one GL context per worker at a time
   world_.reset();
   std::lock_guard<std::mutex> lock(mutex_);  // MuJoCo's XML loader and GL loader: one at a time
-  auto scene = twin::SceneModel::load(run_.options.scene, specs);
+  auto scene = twin::SceneModel::load(run_.options.scene, specs, scene_options_);
   world_ = std::make_unique<twin::World>(scene);
   world_->setSleeping(run_.options.sleeping);
   renderer_ = std::make_unique<twin::Renderer>(scene->model());

@@ -48,7 +48,9 @@ struct RunContext {
 /// and the solver), a World on it and a Renderer with its own GL context.
 class Worker {
  public:
-  Worker(const RunContext& run, std::mutex& mujoco_mutex) : run_(run), mutex_(mujoco_mutex) {}
+  /// `scene`: how the trials' scenes are compiled (grasp-eval's free hand).
+  Worker(const RunContext& run, std::mutex& mujoco_mutex, twin::SceneOptions scene = {})
+      : run_(run), mutex_(mujoco_mutex), scene_options_(scene) {}
   /// A fresh world (all objects stowed, the robot at the scene's default start) holding exactly
   /// `objects` (catalogue names), in catalogue order whatever the order given.
   twin::World& load(const std::vector<std::string>& objects);
@@ -58,6 +60,7 @@ class Worker {
  private:
   const RunContext& run_;
   std::mutex& mutex_;
+  twin::SceneOptions scene_options_;
   std::unique_ptr<twin::World> world_;
   std::unique_ptr<twin::Renderer> renderer_;
 };

@@ -1,6 +1,7 @@
 #include "scooter/twin/scene_model.hpp"
 
 #include <mujoco/mujoco.h>
+#include <tinyxml2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,17 +30,31 @@ mjModel* compileFile(const fs::path& path, std::string* error) {
   return m;
 }
 
+/// A file MuJoCo reads from memory in place of the disk's (MuJoCo 2.2's virtual file system
+/// matches an include by its file name).
+struct VirtualFile {
+  fs::path path;
+  std::string xml;
+};
+
 /// Compiles an in-memory wrapper as if it were the file `virtual_path` (so that MuJoCo resolves
-/// the wrapper's includes relative to that file's directory, as for any main file).
-mjModel* compileVirtual(const fs::path& virtual_path, const std::string& xml, std::string* error) {
+/// the wrapper's includes relative to that file's directory, as for any main file); `overrides`
+/// stand in for the included files of their names.
+mjModel* compileVirtual(const fs::path& virtual_path, const std::string& xml, std::string* error,
+                        const std::vector<VirtualFile>& overrides = {}) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
-  if (mj_makeEmptyFileVFS(&vfs, virtual_path.c_str(), static_cast<int>(xml.size())) != 0) {
-    *error = "cannot create the virtual file " + virtual_path.string();
-    return nullptr;
+  std::vector<VirtualFile> files = overrides;
+  files.insert(files.begin(), VirtualFile{virtual_path, xml});
+  for (const auto& file : files) {
+    if (mj_makeEmptyFileVFS(&vfs, file.path.c_str(), static_cast<int>(file.xml.size())) != 0) {
+      *error = "cannot create the virtual file " + file.path.string();
+      mj_deleteVFS(&vfs);
+      return nullptr;
+    }
+    const int slot = mj_findFileVFS(&vfs, file.path.c_str());
+    std::memcpy(vfs.filedata[slot], file.xml.data(), file.xml.size());
   }
-  const int slot = mj_findFileVFS(&vfs, virtual_path.c_str());
-  std::memcpy(vfs.filedata[slot], xml.data(), xml.size());
   char err[2000] = "";
   mjModel* m = mj_loadXML(virtual_path.c_str(), &vfs, err, sizeof err);
   mj_deleteVFS(&vfs);
@@ -63,6 +78,72 @@ int requireId(const mjModel* m, mjtObj type, const char* name, const fs::path& s
   return id;
 }
 
+/// Where the free hand waits: behind and above the scooter parked at the start, out of every
+/// sensor's view and touching nothing.
+constexpr const char* kFreeHandParking = "0 -1.5 2.5";
+
+tinyxml2::XMLElement* findBody(tinyxml2::XMLElement* parent, const char* name) {
+  for (auto* e = parent->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    if (std::strcmp(e->Name(), "body") == 0 && e->Attribute("name", name)) return e;
+    if (auto* found = findBody(e, name)) return found;
+  }
+  return nullptr;
+}
+
+/// The robot file the scene includes (an include of a file named robot.xml at its top level).
+fs::path includedRobot(const fs::path& scene) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(scene.c_str()) != tinyxml2::XML_SUCCESS)
+    throw std::runtime_error(scene.string() + ": not XML: " + doc.ErrorStr());
+  for (auto* e = doc.RootElement()->FirstChildElement("include"); e;
+       e = e->NextSiblingElement("include"))
+    if (const char* file = e->Attribute("file"); file && fs::path(file).filename() == "robot.xml")
+      return (scene.parent_path() / file).lexically_normal();
+  throw std::runtime_error(scene.string() +
+                           ": a free hand needs the scene to include models/robot.xml");
+}
+
+/// robot.xml with its gripper off the arm (SceneOptions::free_hand): gripper_base, its fingers
+/// and pads as they are, moved to the world body with a free joint, parked; a mocap body
+/// free_hand_target at the same pose and a weld free_hand_drive from it to the hand (World sets
+/// the weld's pose: the hand at the target).
+std::string freeHandRobot(const fs::path& robot) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(robot.c_str()) != tinyxml2::XML_SUCCESS)
+    throw std::runtime_error(robot.string() + ": not XML: " + doc.ErrorStr());
+  tinyxml2::XMLElement* root = doc.RootElement();
+  tinyxml2::XMLElement* worldbody = root->FirstChildElement("worldbody");
+  tinyxml2::XMLElement* hand = worldbody ? findBody(worldbody, "gripper_base") : nullptr;
+  if (!hand) throw std::runtime_error(robot.string() + ": no body named 'gripper_base'");
+  auto* moved = worldbody->InsertEndChild(hand->DeepClone(&doc))->ToElement();
+  hand->Parent()->DeleteChild(hand);
+  moved->SetAttribute("pos", kFreeHandParking);
+  moved->SetAttribute("quat", "1 0 0 0");
+  moved->SetAttribute("childclass", "robot");  // as under the arm's ur5_base
+  tinyxml2::XMLElement* joint = doc.NewElement("freejoint");
+  joint->SetAttribute("name", "free_hand");
+  moved->InsertFirstChild(joint);
+  tinyxml2::XMLElement* target = doc.NewElement("body");
+  target->SetAttribute("name", "free_hand_target");
+  target->SetAttribute("mocap", "true");
+  target->SetAttribute("pos", kFreeHandParking);
+  target->SetAttribute("quat", "1 0 0 0");
+  worldbody->InsertEndChild(target);
+  tinyxml2::XMLElement* equality = root->FirstChildElement("equality");
+  if (!equality) equality = root->InsertEndChild(doc.NewElement("equality"))->ToElement();
+  tinyxml2::XMLElement* weld = doc.NewElement("weld");
+  weld->SetAttribute("name", "free_hand_drive");
+  weld->SetAttribute("body1", "free_hand_target");
+  weld->SetAttribute("body2", "gripper_base");
+  // As stiff as the hold welds: the hand follows its target within a step or two.
+  weld->SetAttribute("solref", "0.004 1");
+  weld->SetAttribute("solimp", "0.99 0.999 0.001");
+  equality->InsertEndChild(weld);
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
 bool startsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }
@@ -77,14 +158,20 @@ Eigen::Isometry3d Pose2d::toIsometry() const {
 }
 
 std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
-                                                   const std::vector<ObjectSpec>& objects) {
+                                                   const std::vector<ObjectSpec>& objects,
+                                                   const SceneOptions& options) {
   const fs::path scene = fs::absolute(scene_xml).lexically_normal();
   if (!fs::is_regular_file(scene))
     throw std::runtime_error(scene_xml.string() + ": scene file does not exist");
 
   std::string error;
   mjModel* model = nullptr;
-  if (objects.empty()) {
+  std::vector<VirtualFile> overrides;
+  if (options.free_hand) {
+    const fs::path robot = includedRobot(scene);
+    overrides.push_back({robot, freeHandRobot(robot)});
+  }
+  if (objects.empty() && overrides.empty()) {
     model = compileFile(scene, &error);
     if (!model)
       throw std::runtime_error(scene.string() + ": MuJoCo cannot load the scene: " + error);
@@ -96,7 +183,7 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
     for (const auto& spec : objects)
       xml << "  <include file=\"" << fs::relative(spec.file, scene.parent_path()).generic_string()
           << "\"/>\n";
-    {
+    if (!objects.empty()) {
       xml << "  <equality>\n";
       for (const auto& spec : objects)
         xml << "    <weld name=\"scooter_hold_" << spec.name << "\" body1=\"gripper_base\" body2=\""
@@ -106,7 +193,7 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
     }
     xml << "</mujoco>\n";
     const fs::path wrapper = scene.parent_path() / ("__scooter_trial_" + scene.filename().string());
-    model = compileVirtual(wrapper, xml.str(), &error);
+    model = compileVirtual(wrapper, xml.str(), &error, overrides);
     if (!model) {
       // Only on failure: compile the parts alone, so the message names the culprit's own file
       // and lines rather than the wrapper's include element.
@@ -130,6 +217,7 @@ std::shared_ptr<const SceneModel> SceneModel::load(const fs::path& scene_xml,
   std::shared_ptr<SceneModel> result(new SceneModel());
   result->model_ = model;
   result->scene_path_ = scene;
+  result->options_ = options;
   for (const auto& spec : objects) result->objects_.push_back(SceneObject{spec});
   result->index();
   return result;
@@ -188,6 +276,13 @@ void SceneModel::index() {
   if (r.sensor_cameras.empty())
     throw std::runtime_error(scene.string() + ": no cameras named 'sensor_*' (the depth sensors)");
   r.projector_camera = requireId(m, mjOBJ_CAMERA, "projector", scene);
+  if (options_.free_hand) {
+    const int joint = requireId(m, mjOBJ_JOINT, "free_hand", scene);
+    r.free_hand_qpos = m->jnt_qposadr[joint];
+    r.free_hand_dof = m->jnt_dofadr[joint];
+    r.free_hand_mocap = m->body_mocapid[requireId(m, mjOBJ_BODY, "free_hand_target", scene)];
+    r.free_hand_weld = requireId(m, mjOBJ_EQUALITY, "free_hand_drive", scene);
+  }
 
   for (auto& object : objects_) {
     object.body = mj_name2id(m, mjOBJ_BODY, object.spec.name.c_str());

@@ -44,6 +44,7 @@ World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene))
     }
   }
   initGrip();
+  initFreeHand();
   reset();
 }
 

@@ -126,6 +126,58 @@ Eigen::Isometry3d World::X_WTcp() const {
   return mj::pose(data_->site_xpos + 3 * s, data_->site_xmat + 9 * s);
 }
 
+// ---- the free hand (SceneOptions::free_hand)
+// -----------------------------------------------------
+
+namespace {
+/// The tcp site in gripper_base's frame (the model's constant).
+Eigen::Isometry3d X_GTcp(const mjModel* m, int tcp_site) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = mj::toQuat(m->site_quat + 4 * tcp_site).toRotationMatrix();
+  X.translation() = mj::toVec(m->site_pos + 3 * tcp_site);
+  return X;
+}
+}  // namespace
+
+void World::initFreeHand() {
+  const RobotIndex& r = scene_->robot();
+  if (!r.freeHand()) return;
+  // The drive's weld holds the hand at its target: the weld's anchor at the hand's origin, at
+  // the target's origin, in the same orientation (the data's layout as in activateHandWeld).
+  mjtNum* d = model_->eq_data + mjNEQDATA * r.free_hand_weld;
+  mj::fromVec(Eigen::Vector3d::Zero(), d);
+  mj::fromVec(Eigen::Vector3d::Zero(), d + 3);
+  mj::fromQuat(Eigen::Quaterniond::Identity(), d + 6);
+  d[10] = 1;
+  model_->eq_active[r.free_hand_weld] = 1;
+}
+
+void World::requireFreeHand(const char* what) const {
+  if (!scene_->robot().freeHand())
+    throw std::logic_error(std::string("[twin::World] ") + what +
+                           ": the scene was compiled without a free hand (SceneOptions)");
+}
+
+void World::driveFreeHand(const Eigen::Isometry3d& X_WTcp) {
+  requireFreeHand("driveFreeHand");
+  const RobotIndex& r = scene_->robot();
+  const Eigen::Isometry3d X_WG = X_WTcp * X_GTcp(model_, r.tcp_site).inverse();
+  mj::fromVec(X_WG.translation(), data_->mocap_pos + 3 * r.free_hand_mocap);
+  mj::fromQuat(Eigen::Quaterniond(X_WG.linear()).normalized(),
+               data_->mocap_quat + 4 * r.free_hand_mocap);
+}
+
+void World::placeFreeHand(const Eigen::Isometry3d& X_WTcp) {
+  requireFreeHand("placeFreeHand");
+  const RobotIndex& r = scene_->robot();
+  unstick();
+  driveFreeHand(X_WTcp);
+  mju_copy(data_->qpos + r.free_hand_qpos, data_->mocap_pos + 3 * r.free_hand_mocap, 3);
+  mju_copy(data_->qpos + r.free_hand_qpos + 3, data_->mocap_quat + 4 * r.free_hand_mocap, 4);
+  mju_zero(data_->qvel + r.free_hand_dof, 6);
+  forward();
+}
+
 Eigen::Vector3d World::armShoulder_W() const {
   const int b = mj_name2id(model_, mjOBJ_BODY, "shoulder_link");
   return mj::toVec(data_->xpos + 3 * b);

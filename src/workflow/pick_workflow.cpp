@@ -56,6 +56,21 @@ AttemptRecord PickWorkflow::pickAndHold(std::uint64_t seed, Selection selection)
   return pick(seed, selection, true);
 }
 
+AttemptRecord PickWorkflow::detect() {
+  Attempt a(*this);
+  const std::optional<Attempt::Capture> capture = a.laserDialogue("the object");
+  if (!capture) return a.rec;
+  a.show("detecting grasps");
+  const std::optional<Attempt::Target> target = a.segment(*capture);
+  if (!target) return a.rec;
+  a.rec.segment_cloud = std::make_shared<const perception::PointCloud>(target->cloud);
+  const std::optional<std::vector<grasping::Grasp>> grasps = a.detectGrasps(*capture, *target);
+  if (!grasps) return a.rec;
+  a.rec.candidates = *grasps;
+  a.show("done");
+  return a.rec;
+}
+
 AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool hold) {
   held_.reset();
   Attempt a(*this);

@@ -111,6 +111,57 @@ TEST(SceneModel, MalformedObjectFileIsNamed) {
               ThrowsMessage<std::runtime_error>(HasSubstr("broken_thing.xml")));
 }
 
+TEST(SceneModel, AFreeHandIsTheGripperOffTheArmDrivenByItsTarget) {
+  const auto model =
+      SceneModel::load(scene("isolation.xml"), {ObjectCatalogue::loadDefault().get("soda_can")},
+                       SceneOptions{/*free_hand=*/true});
+  const mjModel* m = model->model();
+  const RobotIndex& r = model->robot();
+  ASSERT_TRUE(r.freeHand());
+  EXPECT_EQ(m->body_parentid[r.gripper_body], 0);  // a body of the world, not of the flange
+  EXPECT_EQ(r.pad_geoms.size(), 4u);
+  // The same gripper as on the arm: its mass and its bodies.
+  const auto plain = SceneModel::load(scene("isolation.xml"));
+  EXPECT_EQ(m->body_subtreemass[r.gripper_body],
+            plain->model()->body_subtreemass[plain->robot().gripper_body]);
+  EXPECT_EQ(m->nbody, plain->model()->nbody + 1 + 1);  // the target and the soda can
+  World world(model);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // down
+  X.translation() = Eigen::Vector3d(0.1, 1.0, 0.8);
+  world.placeFreeHand(X);
+  EXPECT_TRUE(world.X_WTcp().isApprox(X, 1e-9));
+  // Driven 10 cm along x and turned a quarter about the vertical, it follows within a few
+  // steps and holds its weight there (sag under a millimetre).
+  Eigen::Isometry3d Y = X;
+  Y.translation().x() += 0.1;
+  Y.linear() =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X.linear();
+  for (int i = 1; i <= 250; ++i) {  // 0.5 s, the target moving for the first 0.4 s
+    const double s = std::min(1.0, i / 200.0);
+    Eigen::Isometry3d T = X;
+    T.translation() = (1 - s) * X.translation() + s * Y.translation();
+    T.linear() =
+        Eigen::Quaterniond(X.linear()).slerp(s, Eigen::Quaterniond(Y.linear())).toRotationMatrix();
+    world.driveFreeHand(T);
+    ASSERT_TRUE(world.step());
+  }
+  EXPECT_LT((world.X_WTcp().translation() - Y.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(world.X_WTcp().linear().transpose() * Y.linear()).angle(), 0.01);
+  // The arm's own world has no free hand to drive.
+  World arm_world(plain);
+  EXPECT_THROW(arm_world.placeFreeHand(X), std::logic_error);
+}
+
+TEST(SceneModel, AFreeHandNeedsTheRobotFile) {
+  const fs::path bare = fs::path(testing::TempDir()) / "bare_free_hand.xml";
+  std::ofstream(bare)
+      << "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 1\"/></worldbody></mujoco>\n";
+  EXPECT_THAT([&] { SceneModel::load(bare, {}, SceneOptions{true}); },
+              ThrowsMessage<std::runtime_error>(
+                  testing::AllOf(HasSubstr("bare_free_hand.xml"), HasSubstr("robot.xml"))));
+}
+
 TEST(World, StartsAtTheStartPointWithObjectsStowed) {
   const auto model =
       SceneModel::load(scene("kitchen_pnp.xml"), {ObjectCatalogue::loadDefault().get("soda_can")});

@@ -65,6 +65,22 @@ struct RobotIndex {
   std::vector<int> sensor_cameras;  // in capture order
   std::vector<std::string> sensor_names;
   int projector_camera = -1;
+  // A scene compiled with SceneOptions::free_hand: the hand's free joint and its drive.
+  int free_hand_qpos = -1;   // position 3, quaternion 4
+  int free_hand_dof = -1;    // 6
+  int free_hand_mocap = -1;  // the drive's target (a mocap body)
+  int free_hand_weld = -1;   // the weld from the target to gripper_base
+  bool freeHand() const { return free_hand_weld >= 0; }
+};
+
+/// How a scene is compiled.
+struct SceneOptions {
+  /// The gripper off the arm (grasp-eval: grasps tried without the arm and its planner): the
+  /// models/robot.xml the scene includes is compiled with its gripper_base (and fingers) moved
+  /// from the UR5's flange to a free body of the world, pulled by a weld from a mocap target
+  /// (World::placeFreeHand, World::driveFreeHand). Parked out of the sensors' view; the arm
+  /// stays, its flange bare. The scene must include a file named robot.xml.
+  bool free_hand = false;
 };
 
 /// A catalogue object present in the model.
@@ -102,13 +118,15 @@ class SceneModel {
   /// the pads' static friction (World, world_grip.cpp) and the execution oracle of
   /// `run --oracle` (World::fixToHand) hold it with it.
   static std::shared_ptr<const SceneModel> load(const std::filesystem::path& scene_xml,
-                                                const std::vector<ObjectSpec>& objects = {});
+                                                const std::vector<ObjectSpec>& objects = {},
+                                                const SceneOptions& options = {});
   ~SceneModel();
   SceneModel(const SceneModel&) = delete;
   SceneModel& operator=(const SceneModel&) = delete;
 
   const mjModel* model() const { return model_; }
   const std::filesystem::path& scenePath() const { return scene_path_; }
+  const SceneOptions& options() const { return options_; }
   const RobotIndex& robot() const { return robot_; }
   const std::vector<SceneObject>& objects() const { return objects_; }
   /// The object with this name; throws std::out_of_range if the scene does not hold it.
@@ -128,6 +146,7 @@ class SceneModel {
 
   mjModel* model_ = nullptr;
   std::filesystem::path scene_path_;
+  SceneOptions options_;
   RobotIndex robot_;
   std::vector<SceneObject> objects_;
   std::vector<Surface> surfaces_;

@@ -124,6 +124,14 @@ class World {
   double lowestCorner_z(const std::string& object) const;
   wire::JointState jointState() const;
 
+  // ---- the free hand (a scene compiled with SceneOptions::free_hand) ----
+  /// Puts the hand with its tcp at X_WTcp, at rest, its drive's target with it (what stuck to
+  /// the pads is let go). Throws std::logic_error without a free hand.
+  void placeFreeHand(const Eigen::Isometry3d& X_WTcp);
+  /// Moves the drive's target to X_WTcp: from the next step its weld pulls the hand there (it
+  /// stops against what it meets, as the arm's hand does against its PD loop).
+  void driveFreeHand(const Eigen::Isometry3d& X_WTcp);
+
   // ---- laser device ----
   /// Places the handheld device at origin_W pointing along direction_W with 0, 1 (aiming) or 2
   /// (confirming) beams lit.
@@ -196,6 +204,8 @@ class World {
   };
   void activateHandWeld(int weld);  // the object's weld to the hand, where it is now
   void initGrip();
+  void initFreeHand();
+  void requireFreeHand(const char* what) const;
   void updateGrip();
   void unstick();
   void setPadFriction(bool on);

@@ -96,6 +96,12 @@ class PickWorkflow {
   /// failed stage: the failure is recorded (a detector that throws is a grasp detection failure).
   AttemptRecord pickAndDrop(std::uint64_t seed, Selection selection = Selection::kAutomatic);
 
+  /// The user points and the stack looks, nothing more (grasp-eval tries the grasps without the
+  /// arm): the laser dialogue, the segment at the point of interest and the detector's grasps,
+  /// kept in the record (candidates, segment_cloud) whatever keep_artifacts says. The arm does
+  /// not move.
+  AttemptRecord detect();
+
   /// Pick-and-place, first half: as pickAndDrop up to the carry over the basket, where the
   /// object stays in the hand for the drive. On success holding() is true (the hand's encoders
   /// still feel it).

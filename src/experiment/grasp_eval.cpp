@@ -1,0 +1,499 @@
+// The grasp evaluator (grasp_eval.hpp): the stack looks, a free-floating 2F-85 tries its grasps.
+#include "scooter/experiment/grasp_eval.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "scooter/common/durable_file.hpp"
+#include "scooter/experiment/chart.hpp"
+#include "scooter/experiment/placement.hpp"
+#include "scooter/experiment/statistics.hpp"
+#include "scooter/interface/image_io.hpp"
+#include "scooter/motion/grasp_selection.hpp"
+#include "trial.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+using nlohmann::json;
+
+// The free hand moves as the arm's hand does in 8.1 (results/isolation/trace.jsonl of the session
+// 16 reference, medians of its 90 executions, each step's time to its end and settle): the
+// approach's 0.10 m in 0.755 s, the lift's 0.20 m in 1.057 s, each with a triangular speed
+// profile. The shake's turns run at the planner's joint limits (params: max_velocity_radps,
+// max_acceleration_radps2), as the wrist would turn them.
+constexpr double kApproach_s = 0.755;
+constexpr double kLift_s = 1.057;
+constexpr double kLift_m = 0.20;
+constexpr double kShake_rad = M_PI / 4;
+constexpr double kSettle_s = 0.2;   // the target held still after the approach, the lift, the shake
+constexpr double kPushed_m = 0.01;  // the approach moved the object this far: `pushed`
+
+/// s(t) in [0, 1] of a symmetric trapezoid over T seconds, accelerating for ta (<= T / 2).
+double trapezoid(double t, double T, double ta) {
+  if (t <= 0) return 0;
+  if (t >= T) return 1;
+  const double v = 1 / (T - ta);  // the cruise speed, in s per second
+  if (t < ta) return 0.5 * v / ta * t * t;
+  if (t > T - ta) return 1 - 0.5 * v / ta * (T - t) * (T - t);
+  return v * (t - 0.5 * ta);
+}
+
+/// Drives the free hand's target from `from` to `to` (translation straight, rotation about the
+/// tcp) over T seconds accelerating for ta, then holds it still for settle_s. False if the
+/// world diverged.
+bool driveHand(twin::World& w, const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, double T,
+               double ta, double settle_s) {
+  const Eigen::Quaterniond q0(from.linear()), q1(to.linear());
+  const double t0 = w.time_s();
+  while (w.time_s() - t0 < T + settle_s) {
+    const double s = trapezoid(w.time_s() - t0, T, ta);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = q0.slerp(s, q1).toRotationMatrix();
+    X.translation() = (1 - s) * from.translation() + s * to.translation();
+    w.driveFreeHand(X);
+    if (!w.step()) return false;
+  }
+  return true;
+}
+
+/// A turn of `angle` at the joint limits: trapezoidal, or triangular when too short to cruise.
+void turnTiming(double angle, const motion::PlannerParams& p, double* T, double* ta) {
+  const double v = p.max_velocity_radps, a = p.max_acceleration_radps2;
+  if (angle >= v * v / a) {
+    *ta = v / a;
+    *T = angle / v + *ta;
+  } else {
+    *ta = std::sqrt(angle / a);
+    *T = 2 * *ta;
+  }
+}
+
+/// Whether the object touches a geom of each finger (pad, plate or knuckle), as last computed.
+bool betweenFingers(const twin::World& w, const std::string& object) {
+  bool left = false, right = false;
+  for (const auto& g : w.objectContacts(object)) {
+    if (!twin::isHandGeom(g)) continue;
+    left = left || g.find("left") != std::string::npos;
+    right = right || g.find("right") != std::string::npos;
+  }
+  return left && right;
+}
+
+double angleDeg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180 / M_PI; }
+
+}  // namespace
+
+GraspTry tryGrasp(twin::World& w, const grasping::Grasp& g, const std::string& object,
+                  const motion::MotionParams& motion, const GraspSnapshot& snapshot) {
+  const Eigen::Isometry3d X_WV = w.X_WV(), X_WO = w.objectPose(object);
+  const auto phase = [&](const char* name) {
+    if (snapshot) snapshot(name, w);
+  };
+  GraspTry t;
+  t.score = g.score;
+  t.width_m = g.width_m;
+  const Eigen::Isometry3d grasp_W = X_WV * motion::tcpPose(g);
+  const Eigen::Isometry3d X_OTcp = X_WO.inverse() * grasp_W;
+  t.p_O = X_OTcp.translation();
+  t.approach_O = X_OTcp.linear().col(2);
+  t.closing_O = X_OTcp.linear().col(1);
+  const Eigen::Isometry3d pre_W =
+      X_WV * motion::preGraspPose(g, motion.selection.pregrasp_distance_m);
+  const auto diverged = [&] {
+    t.outcome = "diverged";
+    return t;
+  };
+  w.setGripperWidth(wire::kGripperStroke_m);
+  w.placeFreeHand(pre_W);
+  if (!driveHand(w, pre_W, grasp_W, kApproach_s, kApproach_s / 2, kSettle_s)) return diverged();
+  t.pushed = (w.objectPose(object).translation() - X_WO.translation()).norm() >= kPushed_m;
+  phase("approached");
+  const wire::MotionResult closed =
+      w.runGripper(wire::GripperCommand{0.0, 0.05, motion.planner.grasp_force_n});
+  if (closed.status == wire::MotionStatus::kDiverged) return diverged();
+  phase("closed");
+  if (!betweenFingers(w, object)) {
+    t.outcome = "missed";
+    return t;
+  }
+  const Eigen::Isometry3d X_TcpO_closed = w.X_WTcp().inverse() * w.objectPoseAtKinematics(object);
+  // Lifted from where the hand was told to grasp (the target stays continuous even where the
+  // table held the hand above it).
+  Eigen::Isometry3d up = grasp_W;
+  up.translation().z() += kLift_m;
+  if (!driveHand(w, grasp_W, up, kLift_s, kLift_s / 2, kSettle_s)) return diverged();
+  phase("lifted");
+  if (!betweenFingers(w, object)) {
+    t.outcome = "lost in the lift";
+    return t;
+  }
+  Eigen::Isometry3d at = up;
+  for (const Eigen::Vector3d axis : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
+    double angle = 0;
+    for (const double next : {kShake_rad, -kShake_rad, 0.0}) {
+      Eigen::Isometry3d to = up;
+      to.linear() = Eigen::AngleAxisd(next, axis).toRotationMatrix() * up.linear();
+      double T = 0, ta = 0;
+      turnTiming(std::abs(next - angle), motion.planner, &T, &ta);
+      if (!driveHand(w, at, to, T, ta, 0)) return diverged();
+      at = to, angle = next;
+    }
+  }
+  if (!w.stepFor(kSettle_s)) return diverged();
+  phase("shaken");
+  if (!betweenFingers(w, object)) {
+    t.outcome = "lost in the shake";
+    return t;
+  }
+  t.outcome = "held";
+  const Eigen::Isometry3d X_TcpO = w.X_WTcp().inverse() * w.objectPoseAtKinematics(object);
+  t.slip_m = (X_TcpO.translation() - X_TcpO_closed.translation()).norm();
+  t.slip_deg = angleDeg(X_TcpO_closed.linear().transpose() * X_TcpO.linear());
+  return t;
+}
+
+namespace {
+
+/// x to `per` parts of a unit (1e4: to the 0.1 mm, the trace's rounding).
+double rounded(double x, double per) { return std::round(x * per) / per; }
+
+json vec(const Eigen::Vector3d& v) {
+  return {rounded(v.x(), 1e4), rounded(v.y(), 1e4), rounded(v.z(), 1e4)};
+}
+
+Eigen::Vector3d vec(const json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
+
+const char* poseName(bool lying) { return lying ? "lying" : "upright"; }
+
+/// A case's lines: one per grasp tried, or one (rank -1) when the stack found none.
+std::string caseLines(const GraspEvalCase& c) {
+  std::string out;
+  if (c.tries.empty()) {
+    json j = {{"object", c.object},
+              {"pose", poseName(c.lying)},
+              {"rank", -1},
+              {"candidates", c.candidates},
+              {"outcome", "no grasp"}};
+    if (!c.failure.empty()) j["failure"] = c.failure;
+    if (!c.detail.empty()) j["detail"] = c.detail;
+    return j.dump() + "\n";
+  }
+  for (const auto& t : c.tries) {
+    json j = {{"object", c.object},
+              {"pose", poseName(c.lying)},
+              {"rank", t.rank},
+              {"candidates", c.candidates},
+              {"score", rounded(t.score, 1e4)},
+              {"width_m", rounded(t.width_m, 1e4)},
+              {"p_O", vec(t.p_O)},
+              {"approach_O", vec(t.approach_O)},
+              {"closing_O", vec(t.closing_O)},
+              {"outcome", t.outcome},
+              {"pushed", t.pushed}};
+    if (t.success()) j["slip"] = {{"m", rounded(t.slip_m, 1e4)}, {"deg", rounded(t.slip_deg, 10)}};
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
+/// The cases a previous run's lines hold (--resume), keyed by object and pose.
+std::map<std::pair<std::string, bool>, GraspEvalCase> readCases(const std::filesystem::path& file) {
+  std::map<std::pair<std::string, bool>, GraspEvalCase> cases;
+  std::ifstream in(file);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    try {
+      const json j = json::parse(line);
+      const bool lying = j.at("pose").get<std::string>() == "lying";
+      GraspEvalCase& c = cases[{j.at("object").get<std::string>(), lying}];
+      c.object = j.at("object").get<std::string>();
+      c.lying = lying;
+      c.candidates = j.at("candidates").get<int>();
+      if (j.at("rank").get<int>() < 0) {
+        c.failure = j.value("failure", "");
+        c.detail = j.value("detail", "");
+        continue;
+      }
+      GraspTry t;
+      t.rank = j.at("rank").get<int>();
+      t.score = j.at("score").get<double>();
+      t.width_m = j.at("width_m").get<double>();
+      t.p_O = vec(j.at("p_O"));
+      t.approach_O = vec(j.at("approach_O"));
+      t.closing_O = vec(j.at("closing_O"));
+      t.outcome = j.at("outcome").get<std::string>();
+      t.pushed = j.at("pushed").get<bool>();
+      if (j.contains("slip")) {
+        t.slip_m = j["slip"].at("m").get<double>();
+        t.slip_deg = j["slip"].at("deg").get<double>();
+      }
+      c.tries.push_back(t);
+    } catch (const json::exception& e) {
+      throw std::runtime_error(file.string() + ":" + std::to_string(n) +
+                               ": not a grasp-eval line (" + e.what() + ")");
+    }
+  }
+  return cases;
+}
+
+/// One case: the object alone at the table's middle (placed as the hold test places it), the
+/// stack's look, the free hand's tries.
+GraspEvalCase evalCase(const RunContext& run, Worker& worker, int index, const std::string& object,
+                       bool lying, const GraspEvalOptions& options) {
+  const std::uint64_t seed = trialSeed(run.options, index);
+  std::mt19937_64 rng(seed);
+  twin::World& world = worker.load({object});
+  const twin::Surface& table = nearestSurface(world);
+  world.placeOnSurface(object, table, 0, 0,
+                       std::uniform_real_distribution<double>(-M_PI, M_PI)(rng));
+  if (lying) layOnSide(world, object, table);
+  settle(world, index);
+  TrialRig rig(run, worker, seed);
+  rig.user.pointAt(object);
+  const workflow::AttemptRecord record = rig.flow.detect();
+  world.setLaserBeams(0);
+  GraspEvalCase c;
+  c.object = object;
+  c.lying = lying;
+  c.candidates = static_cast<int>(record.candidates.size());
+  if (record.candidates.empty()) {
+    c.failure = workflow::name(record.failure);
+    c.detail = record.detail;
+    return c;
+  }
+  std::vector<std::size_t> order(record.candidates.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return record.candidates[a].score > record.candidates[b].score;
+  });
+  const Eigen::Isometry3d X_WO = world.objectPose(object);
+  twin::World trial(world.scenePtr());
+  for (int k = 0; k < std::min<int>(options.top, static_cast<int>(order.size())); ++k) {
+    trial.copyStateFrom(world);
+    // --dump-images: each phase seen from 0.9 m, from the table's side, looking 12 cm above
+    // where the object stood (the lift rises through the frame).
+    const std::filesystem::path dir = options.out / "images";
+    const GraspSnapshot snapshot = [&](const char* phase, const twin::World& w) {
+      if (!options.dump_images) return;
+      twin::FreeCamera camera;
+      camera.lookat_W = X_WO.translation() + Eigen::Vector3d(0, 0, 0.12);
+      camera.distance_m = 0.9;
+      camera.azimuth_deg = 0;
+      camera.elevation_deg = -20;
+      std::filesystem::create_directories(dir);
+      interface::writePng(
+          dir / (object + "_" + poseName(lying) + "_r" + std::to_string(k) + "_" + phase + ".png"),
+          worker.renderer().renderFree(w, camera, 480, 360).rgb);
+    };
+    GraspTry t = tryGrasp(trial, record.candidates[order[k]], object, run.stack.motion, snapshot);
+    t.rank = k;
+    c.tries.push_back(t);
+  }
+  return c;
+}
+
+std::string decileLabel(int d) {
+  char label[16];
+  std::snprintf(label, sizeof label, "%.1f-%.1f", d / 10.0, (d + 1) / 10.0);
+  return label;
+}
+
+int decile(double score) { return std::clamp(static_cast<int>(score * 10), 0, 9); }
+
+/// The grasps tried and held, by the decile of their score.
+std::array<Rate, 10> byDecile(const std::vector<GraspEvalCase>& cases) {
+  std::array<Rate, 10> out{};
+  for (const auto& c : cases)
+    for (const auto& t : c.tries) {
+      Rate& r = out[decile(t.score)];
+      ++r.trials;
+      r.successes += t.success();
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
+                                        const std::function<void(const std::string&)>& progress) {
+  if (options.out.empty()) throw std::invalid_argument("grasp-eval: --out is required");
+  if (!options.upright && !options.lying)
+    throw std::invalid_argument("--poses names no pose (upright, lying)");
+  if (options.top < 1) throw std::invalid_argument("--top must be 1 or more");
+  ProtocolOptions protocol;
+  protocol.seed = options.seed;
+  protocol.jobs = options.jobs;
+  protocol.params = options.params;
+  protocol.out = options.out;
+  protocol = validated(protocol);  // the jobs' range, 8.1's scene
+  auto catalogue = twin::ObjectCatalogue::loadDefault();
+  std::vector<std::string> objects = options.objects;
+  if (objects.empty())
+    for (const auto& spec : catalogue.objects()) objects.push_back(spec.name);
+  for (const auto& o : objects)
+    if (!catalogue.contains(o))
+      throw std::invalid_argument("--objects: '" + o + "' is not in the catalogue (" +
+                                  catalogue.source().string() + ")");
+  auto scene = twin::SceneModel::load(protocol.scene, catalogue.objects());
+  const RunContext run{
+      protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
+      nullptr,  loadStackParams(protocol), OracleSet{}};
+
+  // Each case's seed from its place in the catalogue (upright 2k, lying 2k + 1), as the hold
+  // test's: a case run alone is the same case, on the same yaw and noise as its hold case.
+  struct Case {
+    std::string object;
+    bool lying;
+    int seed_index;
+  };
+  std::vector<Case> cases;
+  for (const auto& o : objects) {
+    const auto& all = run.catalogue.objects();
+    const int k = static_cast<int>(
+        std::find_if(all.begin(), all.end(), [&](const auto& s) { return s.name == o; }) -
+        all.begin());
+    if (options.upright) cases.push_back({o, false, 2 * k});
+    if (options.lying) cases.push_back({o, true, 2 * k + 1});
+  }
+  std::filesystem::create_directories(options.out);
+  const std::filesystem::path lines = options.out / "grasp_eval.jsonl";
+  std::map<std::pair<std::string, bool>, GraspEvalCase> done_before;
+  if (options.resume && std::filesystem::exists(lines))
+    done_before = readCases(lines);
+  else
+    durable::replaceFile(lines, "");
+  durable::AppendFile file(lines);
+  std::vector<GraspEvalCase> results(cases.size());
+  std::vector<int> pending;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto it = done_before.find({cases[i].object, cases[i].lying});
+    if (it != done_before.end())
+      results[i] = it->second;
+    else
+      pending.push_back(static_cast<int>(i));
+  }
+  if (pending.size() < cases.size())
+    progress(std::to_string(cases.size() - pending.size()) + " of " + std::to_string(cases.size()) +
+             " cases kept from " + lines.string());
+  std::mutex mujoco_mutex, write_mutex;
+  std::vector<std::unique_ptr<Worker>> workers(protocol.jobs);
+  int done = 0;
+  runTrials(pending, protocol.jobs, [&](int i, int thread) {
+    if (!workers[thread])
+      workers[thread] =
+          std::make_unique<Worker>(run, mujoco_mutex, twin::SceneOptions{/*free_hand=*/true});
+    GraspEvalCase c = evalCase(run, *workers[thread], cases[i].seed_index, cases[i].object,
+                               cases[i].lying, options);
+    std::lock_guard<std::mutex> lock(write_mutex);
+    file.append(caseLines(c));
+    int held = 0;
+    for (const auto& t : c.tries) held += t.success();
+    char line[200];
+    if (c.tries.empty())
+      std::snprintf(line, sizeof line, "[%d/%zu] %s %s: no grasp (%s)", ++done, pending.size(),
+                    c.object.c_str(), poseName(c.lying), c.failure.c_str());
+    else
+      std::snprintf(line, sizeof line, "[%d/%zu] %s %s: best %s (score %.2f); %d of %zu held",
+                    ++done, pending.size(), c.object.c_str(), poseName(c.lying),
+                    c.tries.front().outcome.c_str(), c.tries.front().score, held, c.tries.size());
+    progress(line);
+    results[i] = std::move(c);
+  });
+  std::string sorted;
+  for (const auto& c : results) sorted += caseLines(c);
+  durable::replaceFile(lines, sorted);
+  durable::replaceFile(options.out / "grasp_eval.md", graspEvalTable(results, options));
+  std::vector<ChartBar> bars;
+  const std::array<Rate, 10> by_decile = byDecile(results);
+  for (int d = 0; d < 10; ++d) bars.push_back({decileLabel(d), by_decile[d], std::nullopt, {}});
+  writeRateChart(options.out / "reliability.png",
+                 "Grasps held after the shake, by the detector's score", bars);
+  return results;
+}
+
+std::string graspEvalTable(const std::vector<GraspEvalCase>& cases,
+                           const GraspEvalOptions& options) {
+  std::ostringstream md;
+  md << "# Grasp evaluator\n\n"
+     << "`scooter-twin grasp-eval --seed " << options.seed << " --top " << options.top
+     << "`: each object alone at the middle of the 46 cm table, seen by the five sensors; the "
+        "stack's detector's best "
+     << options.top
+     << " grasps each tried by a free-floating 2F-85 (approach, close at the planner's force, "
+        "lift 20 cm, shake +-45 deg about two axes). Held: touching both fingers after the "
+        "shake.\n\n"
+     << "| object | pose | grasps | top-1 | top-1 score | held of the top " << options.top
+     << " | slip of the held, median mm |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  int with_grasps = 0, top1_held = 0, any_held = 0, tried = 0, held = 0;
+  std::map<std::string, int> outcomes;
+  char cell[96];
+  for (const auto& c : cases) {
+    md << "| " << c.object << " | " << poseName(c.lying) << " | " << c.candidates << " | ";
+    if (c.tries.empty()) {
+      md << "no grasp (" << c.failure << ") | - | - | - |\n";
+      continue;
+    }
+    ++with_grasps;
+    int n_held = 0;
+    std::vector<double> slips;
+    for (const auto& t : c.tries) {
+      ++outcomes[t.outcome];
+      ++tried;
+      if (t.success()) ++n_held, slips.push_back(1e3 * t.slip_m);
+    }
+    held += n_held;
+    any_held += n_held > 0;
+    top1_held += c.tries.front().success();
+    std::sort(slips.begin(), slips.end());
+    std::snprintf(cell, sizeof cell, "%s | %.2f | %d of %zu | ", c.tries.front().outcome.c_str(),
+                  c.tries.front().score, n_held, c.tries.size());
+    md << cell;
+    if (slips.empty()) {
+      md << "- |\n";
+    } else {
+      std::snprintf(cell, sizeof cell, "%.1f |\n", slips[slips.size() / 2]);
+      md << cell;
+    }
+  }
+  const Rate top1{top1_held, static_cast<int>(cases.size())};
+  const Rate all{held, tried};
+  md << "\nOf " << cases.size() << " cases the stack found grasps in " << with_grasps
+     << "; the top-1 grasp held in " << top1_held << " (" << percent(top1)
+     << " of all cases), at least one of the top " << options.top << " in " << any_held
+     << "; of the " << tried << " grasps tried " << held << " held (" << percent(all) << ").";
+  md << " Outcomes:";
+  for (const auto& [o, n] : outcomes) md << " " << o << " " << n << ";";
+  md << "\n\n## Success by the detector's score (reliability.png)\n\n"
+     << "| score | grasps | held | rate | 95% interval |\n|---|---|---|---|---|\n";
+  const std::array<Rate, 10> by_decile = byDecile(cases);
+  for (int d = 0; d < 10; ++d) {
+    const Rate& r = by_decile[d];
+    if (!r.trials) {
+      md << "| " << decileLabel(d) << " | 0 | - | - | - |\n";
+      continue;
+    }
+    std::snprintf(cell, sizeof cell, "| %s | %d | %d | %.0f%% | %.0f-%.0f%% |\n",
+                  decileLabel(d).c_str(), r.trials, r.successes, 100 * r.value(), 100 * r.low(),
+                  100 * r.high());
+    md << cell;
+  }
+  return md.str();
+}
+
+}  // namespace scooter::experiment

@@ -1,0 +1,133 @@
+// The grasp evaluator (experiment/grasp_eval.hpp): a free hand's try holds a block it closes on
+// and misses one it closes beside; a run writes a line per grasp, the table and the chart, and
+// --resume keeps what a run wrote. Label: physics.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scooter/experiment/grasp_eval.hpp"
+#include "scooter/grasping/grasp.hpp"
+#include "scooter/motion/params.hpp"
+#include "scooter/twin/world.hpp"
+#include "scooter/wire/paths.hpp"
+
+namespace scooter::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path tempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::vector<nlohmann::json> readLines(const fs::path& file) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+TEST(GraspEvalTry, AFreeHandHoldsTheBlockItClosesOnAndMissesTheOneItClosesBeside) {
+  const auto catalogue = twin::ObjectCatalogue::loadDefault();
+  const auto scene =
+      twin::SceneModel::load(wire::projectRoot() / "scenes" / "isolation.xml",
+                             {catalogue.get("toy_block")}, twin::SceneOptions{/*free_hand=*/true});
+  twin::World world(scene);
+  const twin::Surface& table = scene->surface("table46");
+  world.placeOnSurface("toy_block", table, 0, 0, 0.3);
+  ASSERT_TRUE(world.stepFor(1.0));
+  const motion::MotionParams motion;
+  // Top-down at the block's centre, closing across it (the detector's frame: the vehicle's).
+  const Eigen::Isometry3d X_VO = world.X_WV().inverse() * world.objectPose("toy_block");
+  const auto topDown = [&](const Eigen::Vector3d& offset_V) {
+    grasping::Grasp g;
+    g.X_VG = grasping::handFrame(X_VO.translation() + offset_V, {0, 0, -1}, X_VO.linear().col(0));
+    g.width_m = catalogue.get("toy_block").size_m.x();
+    g.score = 1;
+    return g;
+  };
+  twin::World trial(scene);
+  trial.copyStateFrom(world);
+  const GraspTry on = tryGrasp(trial, topDown({0, 0, 0.01}), "toy_block", motion);
+  EXPECT_EQ(on.outcome, "held");
+  EXPECT_LT(on.slip_m, 0.005);
+  EXPECT_FALSE(on.pushed);
+  EXPECT_NEAR(on.approach_O.z(), -1, 1e-6);  // in the block's frame: straight down
+  // 10 cm to the side: the fingers close on air.
+  trial.copyStateFrom(world);
+  const GraspTry beside = tryGrasp(trial, topDown({0.10, 0, 0}), "toy_block", motion);
+  EXPECT_EQ(beside.outcome, "missed");
+}
+
+TEST(GraspEval, ARunWritesALinePerGraspTheTableAndTheChartAndResumes) {
+  const fs::path out = tempDir("scooter_grasp_eval_test");
+  GraspEvalOptions options;
+  options.out = out;
+  options.objects = {"soda_can"};
+  options.lying = false;
+  options.top = 2;
+  const auto first = runGraspEval(options, [](const std::string&) {});
+  ASSERT_EQ(first.size(), 1u);
+  ASSERT_EQ(first[0].tries.size(), 2u);
+  const auto lines = readLines(out / "grasp_eval.jsonl");
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& j : lines)
+    for (const char* key : {"object", "pose", "rank", "score", "p_O", "approach_O", "closing_O",
+                            "outcome", "candidates"})
+      EXPECT_TRUE(j.contains(key)) << key << " in " << j.dump();
+  EXPECT_EQ(lines[0]["rank"], 0);
+  EXPECT_GE(lines[0]["score"].get<double>(), lines[1]["score"].get<double>());
+  EXPECT_TRUE(fs::exists(out / "reliability.png"));
+  std::ifstream md(out / "grasp_eval.md");
+  const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(table.find("| soda_can | upright |"), std::string::npos) << table;
+  // Resumed with the lying case added: the upright case is kept as written, the lying one runs.
+  options.lying = true;
+  options.resume = true;
+  std::vector<std::string> progress;
+  const auto second = runGraspEval(options, [&](const std::string& l) { progress.push_back(l); });
+  ASSERT_EQ(second.size(), 2u);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_NE(progress.front().find("1 of 2 cases kept"), std::string::npos) << progress.front();
+  EXPECT_EQ(progress.size(), 2u);  // the note and the one case run
+  const auto after = readLines(out / "grasp_eval.jsonl");
+  ASSERT_GE(after.size(), 3u);
+  EXPECT_EQ(after[0], lines[0]);
+  EXPECT_EQ(after[1], lines[1]);
+  // A line that is not the evaluator's is named with its line number.
+  std::ofstream(out / "grasp_eval.jsonl", std::ios::app) << "{\"object\": 3}\n";
+  try {
+    runGraspEval(options, [](const std::string&) {});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("grasp_eval.jsonl:" + std::to_string(after.size() + 1)),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(out);
+}
+
+TEST(GraspEval, BadOptionsAreErrorsNamingThem) {
+  GraspEvalOptions options;
+  options.out = tempDir("scooter_grasp_eval_bad");
+  options.objects = {"teapot"};
+  EXPECT_THROW(runGraspEval(options, [](const std::string&) {}), std::invalid_argument);
+  options.objects = {"soda_can"};
+  options.top = 0;
+  try {
+    runGraspEval(options, [](const std::string&) {});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--top"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace scooter::experiment
