@@ -33,6 +33,8 @@ perception:
     min_cluster_points: 500
     ball_radius_m: 0.1
     crop_half_extent_m: 0.3
+    surface_sigmas: 3          # a plane's surface: its points within 3 noise sigmas (measured)
+    regrow_in_band: true       # the target grows back down into the band above that surface
 grasping:                    # GPD-style detection for the Robotiq 2F-85 (grasping/grasp_detector.hpp)
   hand:
     max_opening_m: 0.085
@@ -58,6 +60,8 @@ grasping:                    # GPD-style detection for the Robotiq 2F-85 (graspi
   approach_sweep_m: 0.06
   friction: 0.5
   hidden_contact: 0.15         # a jaw's contact counts as unseen (not bad) above this hidden share
+  support_clearance_m: 0.005  # the hand this far above the surface the object stands on (the
+                               #   URDF's fingers reach 3.5 mm past hand.pad_center_m's tips)
   min_score: 0.3
   dedupe_distance_m: 0.01
   dedupe_angle_deg: 20

@@ -184,6 +184,12 @@ int runPerceiveCommand(PerceiveCommand command) {
         "planes removed: %zu (%zu points); segment: %zu points%s; precision %.3f recall %.3f\n",
         r.segment.planes.size(), r.segment.plane_points_removed, r.segment.indices.size(),
         r.segment.ball_fallback ? " (ball fallback)" : "", r.score.precision, r.score.recall);
+    for (const auto& plane : r.segment.planes)
+      std::printf("  plane at %.3f m: %zu points, noise %.1f mm, surface +-%.1f mm\n",
+                  -plane.d / plane.normal.z(), plane.inliers, 1e3 * plane.noise_m,
+                  1e3 * plane.surface_m);
+    std::printf("  segment: %zu points taken back from the plane bands\n",
+                r.segment.regrown_points);
   }
   std::printf("fused cloud: %zu points\nwrote %zu files to %s\n", r.cloud_points, r.files.size(),
               command.trial.out_dir.c_str());

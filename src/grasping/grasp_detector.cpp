@@ -90,7 +90,8 @@ ObjectPoints objectPoints(const perception::PointCloud& segment, int max_points)
 /// what a hand holding any seed can touch. [lo, hi]: that box.
 Cloud::Ptr obstaclesNear(const perception::PointCloud& full,
                          const std::vector<Eigen::Vector3f>& object, float reach, double voxel_m,
-                         Eigen::Vector3f* lo, Eigen::Vector3f* hi) {
+                         const perception::Plane* support, Eigen::Vector3f* lo,
+                         Eigen::Vector3f* hi) {
   *lo = Eigen::Vector3f::Constant(kInf), *hi = -*lo;
   for (const auto& p : object) {
     *lo = lo->cwiseMin(p);
@@ -100,7 +101,8 @@ Cloud::Ptr obstaclesNear(const perception::PointCloud& full,
   hi->array() += reach;
   Cloud::Ptr near(new Cloud);
   for (const auto& p : full.points_V)
-    if (p.allFinite() && (p.array() >= lo->array()).all() && (p.array() <= hi->array()).all())
+    if (p.allFinite() && (p.array() >= lo->array()).all() && (p.array() <= hi->array()).all() &&
+        !(support && std::abs(support->signedDistance(p.cast<double>())) <= support->surface_m))
       near->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   for (const auto& p : object) near->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   Cloud::Ptr obstacles(new Cloud);
@@ -152,10 +154,12 @@ OurGraspDetector::OurGraspDetector(DetectorParams params, std::shared_ptr<const 
   atLeast(params_.orientations, 1, "orientations");
   atLeast(params_.lateral_steps, 1, "lateral_steps");
   wire::requireInRange(params_.min_score, 0, 1, "grasping.min_score");
+  wire::requireInRange(params_.support_clearance_m, 0, 0.05, "grasping.support_clearance_m");
 }
 
 std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud& full,
-                                                    const perception::PointCloud& segment) const {
+                                                    const perception::PointCloud& segment,
+                                                    const perception::Plane* support) const {
   std::vector<Candidate> out;
   const ObjectPoints points = objectPoints(segment, params_.max_object_points);
   if (points.surface().size() < 10) return out;
@@ -172,7 +176,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   // 1. The full cloud near the segment, thinned, for collision checks; what the sensors saw free.
   Eigen::Vector3f lo, hi;
   const Cloud::Ptr obstacles =
-      obstaclesNear(full, points.all, reach, params_.collision_voxel_m, &lo, &hi);
+      obstaclesNear(full, points.all, reach, params_.collision_voxel_m, support, &lo, &hi);
   pcl::KdTreeFLANN<pcl::PointXYZ> obstacle_tree(false);
   obstacle_tree.setInputCloud(obstacles);
   const FreeSpace free_space(full, params_.occlusion_margin_m, lo, hi);
@@ -228,8 +232,13 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
       const Eigen::Vector3f closing = frame->axis.cross(approach);
       Eigen::Matrix3f R_VH;
       R_VH << approach, closing, frame->axis;
+      std::optional<SupportInHand> plane;
+      if (support)
+        plane = SupportInHand{R_VH.transpose() * support->normal.cast<float>(),
+                              static_cast<float>(support->signedDistance(seed.cast<double>())),
+                              static_cast<float>(params_.support_clearance_m)};
       const HandSearch search(params_, free_space, occlusion, seed, R_VH, obstacle_local,
-                              object_local, object_normals);
+                              object_local, object_normals, plane);
       for (int l = 0; l < params_.lateral_steps; ++l)
         if (std::optional<Candidate> candidate = search.at(l)) out.push_back(std::move(*candidate));
     }
@@ -239,8 +248,17 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
 
 std::vector<Grasp> OurGraspDetector::detect(const perception::PointCloud& full,
                                             const perception::PointCloud& segment) const {
+  return scored(candidates(full, segment));
+}
+
+std::vector<Grasp> OurGraspDetector::detectOn(const perception::PointCloud& full,
+                                              const perception::PointCloud& segment,
+                                              const perception::Plane& support) const {
+  return scored(candidates(full, segment, &support));
+}
+
+std::vector<Grasp> OurGraspDetector::scored(std::vector<Candidate> cands) const {
   // 1.-8. Candidates; 9. scored; 10. best first without duplicates.
-  std::vector<Candidate> cands = candidates(full, segment);
   std::vector<std::pair<double, size_t>> ranked;
   for (size_t i = 0; i < cands.size(); ++i) {
     const double s = scorer_->score(cands[i], params_.hand);

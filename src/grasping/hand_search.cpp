@@ -11,7 +11,8 @@ HandSearch::HandSearch(const DetectorParams& params, const FreeSpace& free_space
                        const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
                        const std::vector<Eigen::Vector3f>& obstacles,
                        const std::vector<Eigen::Vector3f>& object,
-                       const std::vector<Eigen::Vector3f>& object_normals)
+                       const std::vector<Eigen::Vector3f>& object_normals,
+                       std::optional<SupportInHand> support)
     : params_(params),
       free_space_(free_space),
       occlusion_(occlusion),
@@ -25,7 +26,8 @@ HandSearch::HandSearch(const DetectorParams& params, const FreeSpace& free_space
       tip_ahead_(static_cast<float>(params.hand.pad_center_m)),
       py_(std::max(static_cast<float>(params.hand.palm_width_m / 2), half_open_ + fw_)),
       object_H_(object.size()),
-      object_normals_(object_normals) {
+      object_normals_(object_normals),
+      support_(support) {
   std::vector<Eigen::Vector3f> obstacles_H(obstacles.size());
   for (size_t j = 0; j < obstacles_H.size(); ++j) obstacles_H[j] = R_HV_ * obstacles[j];
   for (size_t j = 0; j < object_H_.size(); ++j) object_H_[j] = R_HV_ * object[j];
@@ -57,7 +59,28 @@ float HandSearch::deepest(float c, float* start) const {
                                       rangeMin(finger_min_, c + half_open_, c + half_open_ + fw_));
   const float palm_limit =
       rangeMin(palm_min_, c - py_, c + py_) + hd_;  // palm front: hd behind the tips
-  return std::min(finger_limit, palm_limit) - 1e-4f;
+  float limit = std::min(finger_limit, palm_limit) - 1e-4f;
+  // The support: where going deeper brings the hand nearer it (the approach points into it),
+  // the hand's height above it falls by -m.x per metre of depth.
+  if (support_ && support_->m.x() < -1e-6f)
+    limit = std::min(limit, (supportHeight(c, 0) - support_->clearance) / -support_->m.x());
+  return limit;
+}
+
+float HandSearch::supportHeight(float c, float tip) const {
+  const Eigen::Vector3f& m = support_->m;
+  // The lowest corner of a box [x0, x1] x [y0, y1] x [z0, z1] (hand frame).
+  const auto low = [&](float x0, float x1, float y0, float y1, float z0, float z1) {
+    return support_->h0 + std::min(m.x() * x0, m.x() * x1) + std::min(m.y() * y0, m.y() * y1) +
+           std::min(m.z() * z0, m.z() * z1);
+  };
+  const float sweep = static_cast<float>(params_.approach_sweep_m);
+  const float pd = static_cast<float>(params_.hand.palm_depth_m);
+  const float pz = static_cast<float>(params_.hand.palm_height_m / 2);
+  const float fingers =
+      low(tip - hd_ - sweep, tip, c - half_open_ - fw_, c + half_open_ + fw_, -fz_, fz_);
+  const float palm = low(tip - hd_ - pd, tip - hd_, c - py_, c + py_, -pz, pz);
+  return std::min(fingers, palm);
 }
 
 int HandSearch::closingRegion(float c, float tip, float* ymin, float* ymax) const {
@@ -133,6 +156,8 @@ std::optional<Candidate> HandSearch::at(int l) const {
   if (count < params_.min_closing_points) return std::nullopt;
   const double width = (ymax - ymin) + 2 * params_.width_margin_m;
   if (width > params_.hand.max_opening_m) return std::nullopt;
+  // The hand and the fingers' way in above the support.
+  if (support_ && supportHeight(centre, tip) < support_->clearance - 1e-5f) return std::nullopt;
   // 8. Both fingers, open, and their way in must lie in space a sensor saw free.
   if (occlusion_ && !fingersSeenFree(centre, tip)) return std::nullopt;
 

@@ -13,6 +13,14 @@
 
 namespace scooter::grasping {
 
+/// The surface the object stands on, in a hand's frame: the height above it of a point p_H of
+/// the hand is h0 + m . p_H (m: the plane's normal in hand axes, h0: the seed's height).
+struct SupportInHand {
+  Eigen::Vector3f m;
+  float h0 = 0;
+  float clearance = 0;  // the hand stays at least this above it
+};
+
 class HandSearch {
  public:
   /// `seed`: the seed point (V); R_VH: the hand's orientation (columns approach, closing, axis);
@@ -22,7 +30,8 @@ class HandSearch {
              const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
              const std::vector<Eigen::Vector3f>& obstacles,
              const std::vector<Eigen::Vector3f>& object,
-             const std::vector<Eigen::Vector3f>& object_normals);
+             const std::vector<Eigen::Vector3f>& object_normals,
+             std::optional<SupportInHand> support = std::nullopt);
 
   /// The candidate with the hand at lateral step `l` (of params.lateral_steps across the
   /// opening), or nothing when the hand does not fit there.
@@ -45,6 +54,9 @@ class HandSearch {
   /// high where the jaw's surface lies hidden under a seen face (a box's far face below its
   /// top), low where the jaw closes through seen free space onto an edge.
   float hiddenFraction(float y_contact, float toward, float tip) const;
+  /// The lowest height above the support of the fingers (from their tips back through the
+  /// approach sweep) and the palm, for a hand at y = c with its tips at `tip`.
+  float supportHeight(float c, float tip) const;
 
   static constexpr float kBin = 0.001f;  // the obstacle tables' bins across the closing direction
 
@@ -59,6 +71,7 @@ class HandSearch {
   float y_extent_;
   int bins_;
   std::vector<float> finger_min_, palm_min_;  // nearest obstacle along the approach, per bin
+  std::optional<SupportInHand> support_;
 };
 
 }  // namespace scooter::grasping

@@ -44,6 +44,7 @@ DetectorParams loadDetectorParams(const std::filesystem::path& path) {
                {"approach_sweep_m", field(&p.approach_sweep_m)},
                {"friction", field(&p.friction)},
                {"hidden_contact", field(&p.hidden_contact)},
+               {"support_clearance_m", field(&p.support_clearance_m)},
                {"min_score", field(&p.min_score)},
                {"dedupe_distance_m", field(&p.dedupe_distance_m)},
                {"dedupe_angle_deg", field(&p.dedupe_angle_deg)},

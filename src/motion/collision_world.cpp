@@ -13,8 +13,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "scooter/wire/validate.hpp"
@@ -149,6 +152,9 @@ struct CollisionWorld::Impl {
   } coarse;
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   std::optional<OrientedBox> target;
+  std::vector<perception::Plane> support_planes;  // setSupports
+  std::vector<OrientedBox> support_boxes;         // setCloud: the planes, exactly
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> supports;
   std::unique_ptr<fcl::CollisionObjectd> held;  // the target's box, riding with the tcp
   Eigen::Isometry3d X_tcp_held = Eigen::Isometry3d::Identity();
   bool held_upright = false;
@@ -274,6 +280,58 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 void CollisionWorld::setTarget(const OrientedBox& target) { impl_->target = target; }
 
+void CollisionWorld::setSupports(const std::vector<perception::Plane>& planes) {
+  impl_->support_planes.clear();
+  for (const auto& plane : planes)
+    if (plane.normal.z() > 0 && -plane.d / plane.normal.z() >= impl_->params.min_height_m)
+      impl_->support_planes.push_back(plane);
+}
+
+std::vector<OrientedBox> CollisionWorld::supportBoxes() const { return impl_->support_boxes; }
+
+namespace {
+
+constexpr double kSupportCell_m = 0.05;   // the support boxes' grid in the vehicle's x-y
+constexpr int kSupportCellPoints = 50;    // a cell this full of surface points is surface
+constexpr double kSupportDepth_m = 0.02;  // the boxes' depth below the plane
+constexpr int kBandVoxelPoints = 5;       // a voxel in a support's band needs this many points
+
+/// A plane's surface cells as boxes: each row of the grid (fixed y) merged into runs along x.
+std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane,
+                                        const std::map<std::pair<int, int>, int>& cells) {
+  std::vector<OrientedBox> boxes;
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), plane.normal).toRotationMatrix();
+  const auto heightAt = [&](double x, double y) {
+    return -(plane.d + plane.normal.x() * x + plane.normal.y() * y) / plane.normal.z();
+  };
+  for (auto it = cells.begin(); it != cells.end();) {
+    if (it->second < kSupportCellPoints) {
+      ++it;
+      continue;
+    }
+    // A run: consecutive full cells of the same row.
+    const int y = it->first.first, x0 = it->first.second;
+    int x1 = x0;
+    auto next = std::next(it);
+    while (next != cells.end() && next->first.first == y && next->first.second == x1 + 1 &&
+           next->second >= kSupportCellPoints)
+      x1 = next->first.second, ++next;
+    const double cx = (x0 + x1 + 1) * kSupportCell_m / 2, cy = (y + 0.5) * kSupportCell_m;
+    OrientedBox box;
+    box.X_VB.linear() = R;
+    box.X_VB.translation() =
+        Eigen::Vector3d(cx, cy, heightAt(cx, cy)) - R.col(2) * (kSupportDepth_m / 2);
+    box.half_extents = Eigen::Vector3d((x1 - x0 + 1) * kSupportCell_m / 2, kSupportCell_m / 2,
+                                       kSupportDepth_m / 2);
+    boxes.push_back(box);
+    it = next;
+  }
+  return boxes;
+}
+
+}  // namespace
+
 bool CollisionWorld::onRobot(const Eigen::Vector3d& p_V, const wire::ArmVector& q,
                              double padding_m) const {
   return impl_->onRobot(impl_->linkPoses(q, kinematics().maxFingerOpening_m()), p_V, padding_m);
@@ -293,24 +351,63 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   auto octree = std::make_shared<octomap::OcTree>(w.params.voxel_m);
   std::unordered_set<std::uint64_t> seen;
   seen.reserve(1 << 16);
-  for (const auto& pf : cloud.points_V) {
-    if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
-    octomap::OcTreeKey key;
-    if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
-    const std::uint64_t packed =
-        (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
-    if (!seen.insert(packed).second) continue;
+  // Per support plane, its surface points per cell, keyed (y, x): a row's cells are adjacent.
+  std::vector<std::map<std::pair<int, int>, int>> cells(w.support_planes.size());
+  // Voxels in a support's band (above its surface, within its inlier distance): their points,
+  // counted. What stands on a surface fills its voxels; the surface's noise tail (a point past
+  // three sigmas, alone in its voxel) makes none.
+  std::unordered_map<std::uint64_t, int> band_voxels;
+  const auto onSupport = [&](const Eigen::Vector3f& pf) {
+    int where = 0;  // 1: its surface, 2: its band
+    for (std::size_t k = 0; k < w.support_planes.size() && !where; ++k) {
+      const perception::Plane& plane = w.support_planes[k];
+      const double distance = std::abs(plane.signedDistance(pf.cast<double>()));
+      if (distance <= plane.surface_m) {
+        ++cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
+                    static_cast<int>(std::floor(pf.x() / kSupportCell_m))}];
+        where = 1;
+      } else if (distance <= plane.band_m) {
+        where = 2;
+      }
+    }
+    return where;
+  };
+  const auto pack = [](const octomap::OcTreeKey& key) {
+    return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
+  };
+  const auto insert = [&](const octomap::OcTreeKey& key) {
     // The voxel's centre stands for all its points.
     const octomap::point3d c = octree->keyToCoord(key);
     const Eigen::Vector3d p(c.x(), c.y(), c.z());
-    if (w.onRobot(X, p, pad)) continue;
+    if (w.onRobot(X, p, pad)) return;
     if (w.target) {
       const Eigen::Vector3d q = w.target->X_VB.inverse() * p;
       if ((q.cwiseAbs().array() <= w.target->half_extents.array() + w.params.target_padding_m)
               .all())
-        continue;
+        return;
     }
     octree->updateNode(key, true, true);
+  };
+  for (const auto& pf : cloud.points_V) {
+    if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
+    const int support = w.support_planes.empty() ? 0 : onSupport(pf);
+    if (support == 1) continue;
+    octomap::OcTreeKey key;
+    if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
+    if (support == 2) {
+      ++band_voxels[pack(key)];
+      continue;
+    }
+    if (!seen.insert(pack(key)).second) continue;
+    insert(key);
+  }
+  for (const auto& [packed, points] : band_voxels) {
+    if (points < kBandVoxelPoints || !seen.insert(packed).second) continue;
+    octomap::OcTreeKey key;
+    key[0] = static_cast<octomap::key_type>(packed >> 32);
+    key[1] = static_cast<octomap::key_type>((packed >> 16) & 0xffff);
+    key[2] = static_cast<octomap::key_type>(packed & 0xffff);
+    insert(key);
   }
   octree->updateInnerOccupancy();
   // The coarse grid: one cell per 5 cm, over the occupied voxels' extent (plus a voxel).
@@ -350,6 +447,18 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
           }
   }
   w.coarse = std::move(coarse);
+  w.support_boxes.clear();
+  w.supports.clear();
+  for (std::size_t k = 0; k < w.support_planes.size(); ++k)
+    for (const OrientedBox& box : supportBoxesOf(w.support_planes[k], cells[k])) {
+      const Eigen::Vector3d size = 2 * box.half_extents;
+      auto object = std::make_unique<fcl::CollisionObjectd>(
+          std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
+      object->setTransform(toFcl(box.X_VB));
+      object->computeAABB();
+      w.supports.push_back(std::move(object));
+      w.support_boxes.push_back(box);
+    }
   w.octree = octree;
   w.octree_object = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(octree));
   w.octree_object->computeAABB();
@@ -398,6 +507,8 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
         if (touch(*w.shapes[i].object, *w.shapes[v].object))
           return CollisionPair{kArmLinks[l], "vehicle:" + w.shapes[v].spec.name};
       if (touch(*w.shapes[i].object, *w.floor)) return CollisionPair{kArmLinks[l], "floor"};
+      for (const auto& support : w.supports)
+        if (touch(*w.shapes[i].object, *support)) return CollisionPair{kArmLinks[l], "support"};
       if (w.octree_object && w.coarse.any(w.shapes[i].object->getAABB()) &&
           touch(*w.shapes[i].object, *w.octree_object))
         return CollisionPair{kArmLinks[l], "octree"};
@@ -410,6 +521,8 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
       if (touch(*w.held, *w.shapes[v].object))
         return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.name};
     if (touch(*w.held, *w.floor)) return CollisionPair{"target", "floor"};
+    for (const auto& support : w.supports)
+      if (touch(*w.held, *support)) return CollisionPair{"target", "support"};
     if (w.octree_object && w.coarse.any(w.held->getAABB()) && touch(*w.held, *w.octree_object))
       return CollisionPair{"target", "octree"};
     for (int l = kBase; l <= kWrist2; ++l)

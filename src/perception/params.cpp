@@ -66,7 +66,9 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
                    {"cluster_tolerance_m", field(&s.cluster_tolerance_m)},
                    {"min_cluster_points", field(&s.min_cluster_points)},
                    {"ball_radius_m", field(&s.ball_radius_m)},
-                   {"crop_half_extent_m", field(&s.crop_half_extent_m)}});
+                   {"crop_half_extent_m", field(&s.crop_half_extent_m)},
+                   {"surface_sigmas", field(&s.surface_sigmas)},
+                   {"regrow_in_band", field(&s.regrow_in_band)}});
           }}});
   // The rules live in the steps' constructors; re-throw their messages with the file's name.
   try {

@@ -11,8 +11,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "scooter/wire/validate.hpp"
 
@@ -54,6 +57,7 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
   positive(params_.cluster_tolerance_m, "cluster_tolerance_m");
   positive(params_.ball_radius_m, "ball_radius_m");
   positive(params_.crop_half_extent_m, "crop_half_extent_m");
+  wire::requireInRange(params_.surface_sigmas, 0, 20, "perception.segment.surface_sigmas");
   positive(params_.ransac_sample_points, "ransac_sample_points");
   positive(params_.ransac_iterations, "ransac_iterations");
   wire::requireInRange(params_.max_removed_fraction, 0, 1,
@@ -135,6 +139,24 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud,
     }
     plane.inliers = on_plane.size();
     if (static_cast<int>(on_plane.size()) < params_.plane_min_inliers) break;
+    // Its noise, from an even sample of its inliers: the plane moved to their median distance
+    // (objects' feet in the band pull a least-squares fit up) and their spread about it.
+    {
+      std::vector<double> distance;
+      const size_t every = std::max<size_t>(1, on_plane.size() / 20000);
+      for (size_t j = 0; j < on_plane.size(); j += every)
+        distance.push_back(plane.normal.dot(cloud.points_V[on_plane[j]].cast<double>()) + plane.d);
+      const auto median = [](std::vector<double> v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+      };
+      const double centre = median(distance);
+      for (double& x : distance) x = std::abs(x - centre);
+      plane.d -= centre;
+      plane.noise_m = 1.4826 * median(distance);
+      plane.surface_m = std::min(params_.plane_distance_m, params_.surface_sigmas * plane.noise_m);
+      plane.band_m = params_.plane_distance_m;
+    }
     for (int i : on_plane) keep[i] = false;
     remaining.swap(off_plane);
     if (planes) planes->push_back(plane);
@@ -220,20 +242,105 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
     for (int i : crop)
       if ((cloud.points_V[i] - laser).squaredNorm() <= r2) segment.indices.push_back(i);
   }
+  // 6. The target grown back down into the plane bands: its points there stand above the
+  // surface (by more than the surface's noise) and within the clustering tolerance of it.
+  if (params_.regrow_in_band && !segment.ball_fallback && !segment.planes.empty())
+    regrow(cloud, keep, laser, &segment);
   std::sort(segment.indices.begin(), segment.indices.end());
   return segment;
 }
 
-double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V,
-                          double max_gap_m) {
-  double best = std::nan("");
+void Segmenter::regrow(const PointCloud& cloud, const std::vector<bool>& keep,
+                       const Eigen::Vector3f& laser, Segment* segment) const {
+  const float h = static_cast<float>(params_.crop_half_extent_m);
+  const auto inCrop = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3f d = p - laser;
+    return std::abs(d.x()) <= h && std::abs(d.y()) <= h && std::abs(d.z()) <= h;
+  };
+  // The height above the plane whose band holds p, or nothing.
+  const auto heightInBand = [&](const Eigen::Vector3f& p) -> std::optional<double> {
+    for (const Plane& plane : segment->planes) {
+      const double above = plane.signedDistance(p.cast<double>());
+      if (std::abs(above) <= params_.plane_distance_m) return above - plane.surface_m;
+    }
+    return std::nullopt;
+  };
+  // The cluster's footprint: its points' cells (half the tolerance) across the vertical. A point
+  // in the band joins only under it (the cell or a neighbour): the walls of the target go down,
+  // a touching neighbour's feet stay out.
+  const double cell = params_.cluster_tolerance_m / 2;
+  const auto key = [&](double x, double y) {
+    return (static_cast<std::int64_t>(std::floor(x / cell)) << 32) ^
+           (static_cast<std::int64_t>(std::floor(y / cell)) & 0xffffffff);
+  };
+  std::unordered_set<std::int64_t> footprint;
+  for (int i : segment->indices)
+    footprint.insert(key(cloud.points_V[i].x(), cloud.points_V[i].y()));
+  const auto underTarget = [&](const Eigen::Vector3f& p) {
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        if (footprint.count(key(p.x() + dx * cell, p.y() + dy * cell))) return true;
+    return false;
+  };
+  std::vector<int> band;  // removed points in the crop above their plane's surface, under it
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    if (keep[i] || !cloud.points_V[i].allFinite() || !inCrop(cloud.points_V[i])) continue;
+    const std::optional<double> above = heightInBand(cloud.points_V[i]);
+    if (above && *above > 0 && underTarget(cloud.points_V[i])) band.push_back(static_cast<int>(i));
+  }
+  if (band.empty()) return;
+  const auto band_pcl = toPcl(cloud, band);
+  pcl::search::Octree<pcl::PointXYZ> tree(2 * params_.cluster_tolerance_m);
+  tree.setInputCloud(band_pcl);
+  const float radius = static_cast<float>(params_.cluster_tolerance_m);
+  std::vector<char> taken(band.size(), 0);
+  std::vector<int> frontier, found;
+  std::vector<float> distances;
+  // Seeds: the cluster's points within the tolerance of the band's top.
+  const double top = params_.plane_distance_m + params_.cluster_tolerance_m;
+  std::vector<int> seeds;
+  for (int i : segment->indices)
+    for (const Plane& plane : segment->planes) {
+      const double above = plane.signedDistance(cloud.points_V[i].cast<double>());
+      if (above > 0 && above <= top) {
+        seeds.push_back(i);
+        break;
+      }
+    }
+  const auto grow = [&](const Eigen::Vector3f& p) {
+    tree.radiusSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), radius, found, distances);
+    for (int n : found)
+      if (!taken[n]) taken[n] = 1, frontier.push_back(n);
+  };
+  for (int i : seeds) grow(cloud.points_V[i]);
+  while (!frontier.empty()) {
+    const int n = frontier.back();
+    frontier.pop_back();
+    grow(cloud.points_V[band[n]]);
+  }
+  for (size_t n = 0; n < band.size(); ++n)
+    if (taken[n]) segment->indices.push_back(band[n]), ++segment->regrown_points;
+}
+
+std::optional<Plane> supportBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V,
+                                  double max_gap_m) {
+  std::optional<Plane> best;
+  double best_z = std::nan("");
   for (const Plane& plane : planes) {
     if (plane.normal.z() <= 0) continue;
     const double z =
         -(plane.d + plane.normal.x() * p_V.x() + plane.normal.y() * p_V.y()) / plane.normal.z();
-    if (z <= p_V.z() && z >= p_V.z() - max_gap_m && !(z <= best)) best = z;
+    if (z <= p_V.z() && z >= p_V.z() - max_gap_m && !(z <= best_z)) best_z = z, best = plane;
   }
   return best;
+}
+
+double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V,
+                          double max_gap_m) {
+  const std::optional<Plane> plane = supportBelow(planes, p_V, max_gap_m);
+  if (!plane) return std::nan("");
+  return -(plane->d + plane->normal.x() * p_V.x() + plane->normal.y() * p_V.y()) /
+         plane->normal.z();
 }
 
 }  // namespace scooter::perception

@@ -178,6 +178,8 @@ class PickWorkflow::Attempt {
     perception::Segment segment;
     perception::PointCloud cloud;
     motion::OrientedBox box;
+    /// The removed plane it stands on (the segment stops that plane's surface above it), if any.
+    std::optional<perception::Plane> support;
   };
   /// The segment at the laser point; nothing (the attempt failed) when it is empty.
   std::optional<Target> segment(const Capture& capture) {
@@ -192,6 +194,10 @@ class PickWorkflow::Attempt {
     if (!finish(Stage::kSegment, c, !target.cloud.empty()))
       return fail(Failure::kDetectGrasp, "the segment at the laser point is empty"), std::nullopt;
     target.box = motion::OrientedBox::aroundSegment(target.cloud);
+    const Eigen::Vector3d bottom =
+        target.box.X_VB.translation() - Eigen::Vector3d(0, 0, target.box.half_extents.z());
+    target.support =
+        perception::supportBelow(target.segment.planes, bottom, flow_.params_.support_gap_m);
     return target;
   }
 
@@ -203,7 +209,9 @@ class PickWorkflow::Attempt {
     std::vector<grasping::Grasp> grasps;
     std::string error;
     try {
-      grasps = flow_.detector_->detect(capture.cloud, target.cloud);
+      grasps = target.support
+                   ? flow_.detector_->detectOn(capture.cloud, target.cloud, *target.support)
+                   : flow_.detector_->detect(capture.cloud, target.cloud);
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -242,8 +250,8 @@ class PickWorkflow::Attempt {
     h.X_V_tcp_grasp = X_V_tcp_grasp;
     h.X_tcp_box = X_V_tcp_grasp.inverse() * target.box.X_VB;
     h.half_extents = target.box.half_extents;
-    // The surface it stood on: the removed plane under the object's box (the segment stops a
-    // plane's inlier distance above it), else the box's bottom.
+    // The surface it stood on: the removed plane under the object's box (the segment stops
+    // above that plane's surface), else the box's bottom.
     const Eigen::Vector3d bottom =
         target.box.X_VB.translation() - Eigen::Vector3d(0, 0, target.box.half_extents.z());
     const double plane_z =

@@ -88,6 +88,7 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   const Attempt::Clock filter_clock = a.start();
   motion::CollisionWorld world(kinematics_, params_.motion.collision);
   world.setTarget(target->box);
+  world.setSupports(target->segment.planes);
   world.setCloud(capture->cloud, capture->joints.q_rad);
   std::optional<std::vector<motion::ReachableGrasp>> reachable =
       a.filterGrasps(*grasps, world, capture->joints, filter_clock);

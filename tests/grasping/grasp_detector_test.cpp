@@ -113,6 +113,74 @@ TEST(OurGraspDetector, GraspsACanWithoutTouchingTheTableOrTheCan) {
   }
 }
 
+/// The lowest point (V z) of a hand's fingers and palm, open at `opening_m` (the boxes of
+/// pointsInsideHand: every corner of each).
+double handBottom(const HandGeometry& hand, const Eigen::Isometry3d& X_VG, double opening_m) {
+  using Box = Eigen::AlignedBox3d;
+  const double tips = hand.pad_center_m, knuckles = hand.pad_center_m - hand.hand_depth_m;
+  const double inner = opening_m / 2, outer = inner + hand.finger_width_m;
+  const double body_y = std::max(hand.palm_width_m / 2, outer);
+  const Box boxes[] = {
+      Box(Eigen::Vector3d(knuckles, -outer, -hand.finger_height_m / 2),
+          Eigen::Vector3d(tips, -inner, hand.finger_height_m / 2)),
+      Box(Eigen::Vector3d(knuckles, inner, -hand.finger_height_m / 2),
+          Eigen::Vector3d(tips, outer, hand.finger_height_m / 2)),
+      Box(Eigen::Vector3d(knuckles - hand.palm_depth_m, -body_y, -hand.palm_height_m / 2),
+          Eigen::Vector3d(knuckles, body_y, hand.palm_height_m / 2))};
+  double lowest = 1e9;
+  for (const Box& box : boxes)
+    for (int corner = 0; corner < 8; ++corner)
+      lowest = std::min(lowest, (X_VG * box.corner(static_cast<Box::CornerType>(corner))).z());
+  return lowest;
+}
+
+TEST(OurGraspDetector, OnItsSupportAFlatObjectsHandsStayAboveThePlane) {
+  // A remote-like box 180 x 50 x 15 mm on a table at z = 0 (2 mm depth noise): its segment keeps
+  // its walls from 6 mm up (the surface's three sigmas). Without the plane the fingertips stop on
+  // the highest table point under them, or go down into the table's noise; with it the table's
+  // surface points are no obstacles and the plane is: every hand, top-down ones among them, stays
+  // the clearance above it. (Scores aside: min_score 0 here, the score is the scorer's test.)
+  std::mt19937_64 rng(3);
+  std::normal_distribution<float> noise(0, 0.002f);
+  perception::PointCloud full, segment;
+  for (double x = -0.2; x <= 0.2; x += 0.004)
+    for (double y = -0.15; y <= 0.15; y += 0.004)
+      if (std::abs(x) > 0.092 || std::abs(y) > 0.027) full.points_V.emplace_back(x, y, noise(rng));
+  const auto wall = [&](float x, float y) {
+    for (float z = 0.006f; z <= 0.015f; z += 0.002f) segment.points_V.emplace_back(x, y, z);
+  };
+  for (float x = -0.09f; x <= 0.09f; x += 0.002f) {
+    for (float y = -0.025f; y <= 0.025f; y += 0.002f) segment.points_V.emplace_back(x, y, 0.015f);
+    wall(x, -0.025f), wall(x, 0.025f);
+  }
+  for (float y = -0.025f; y <= 0.025f; y += 0.002f) wall(-0.09f, y), wall(0.09f, y);
+  full.points_V.insert(full.points_V.end(), segment.points_V.begin(), segment.points_V.end());
+  full.viewpoints_V = segment.viewpoints_V = {Eigen::Vector3f(0, 0, 1)};
+  perception::Plane table;
+  table.noise_m = 0.002;
+  table.surface_m = 0.006;
+  table.band_m = 0.015;
+  DetectorParams params;
+  params.normals = DetectorParams::Normals::kOutwardFromCentroid;
+  params.min_score = 0;
+  const OurGraspDetector detector(params);
+  const double open = params.hand.max_opening_m;
+  int top_down = 0;
+  for (const auto& g : detector.detectOn(full, segment, table)) {
+    top_down += g.approach().z() < -0.9;
+    EXPECT_GE(handBottom(params.hand, g.X_VG, open), params.support_clearance_m - 1e-4);
+    EXPECT_EQ(pointsInsideHand(params.hand, g.X_VG, open, segment.points_V, 0.004), 0);
+  }
+  EXPECT_GE(top_down, 3);
+  // Without it: some hands reach below the clearance (into the table's noise).
+  int below = 0;
+  for (const auto& g : detector.detect(full, segment))
+    below += handBottom(params.hand, g.X_VG, open) < params.support_clearance_m - 1e-4;
+  EXPECT_GT(below, 0);
+  RecordProperty("top_down_on_support", top_down);
+  RecordProperty("below_clearance_without", below);
+}
+
 TEST(OurGraspDetector, TooWideObjectsGetNoGrasp) {
   perception::PointCloud full;
   const perception::PointCloud drum = cylinderOnTable(0.06, 0.10, &full);  // 120 mm across

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "scooter/motion/ur5_ik.hpp"
 
 namespace scooter::motion {
@@ -110,6 +112,66 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
     break;
   }
   EXPECT_TRUE(target_hits);
+}
+
+TEST(CollisionWorld, ASupportPlaneIsExactWhereTheOctreeIsCubes) {
+  // A table top at 0.46 m ahead of the arm (2 mm depth noise, a point every 4 mm) with a flat
+  // object (15 mm) standing on it. A top-down hand whose fingertips (the URDF's finger boxes end
+  // 21.5 mm ahead of the tcp) are 1.5 mm above the table, beside the object: the octree's 1 cm
+  // cubes of the table meet the fingers, the plane given as a support does not; the hand pushed
+  // 3 mm into the table meets the support.
+  std::mt19937_64 rng(9);
+  std::normal_distribution<float> noise(0, 0.002f);
+  perception::PointCloud cloud;
+  for (double x = -0.3; x <= 0.3; x += 0.004)
+    for (double y = 0.85; y <= 1.25; y += 0.004)
+      cloud.points_V.emplace_back(x, y, 0.46f + noise(rng));
+  for (double x = 0.1; x <= 0.2; x += 0.004)  // the flat object's top, 15 mm up
+    for (double y = 1.0; y <= 1.05; y += 0.004) cloud.points_V.emplace_back(x, y, 0.475);
+  perception::Plane table;
+  table.d = -0.46;
+  table.noise_m = 0.002;
+  table.surface_m = 0.006;
+  table.band_m = 0.015;
+  const Kinematics k = Kinematics::loadDefault();
+  const Ur5Ik ik(k);
+  const wire::ArmVector home = wire::armHome_rad();
+  CollisionWorld bare(k);
+  bare.setCloud({}, home);
+  const auto topDown = [&](double tips_z) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(-0.05, 1.0, tips_z + 0.0215);
+    // The nearest branch free of the scooter and itself.
+    for (const auto& q : ik.solveNear(X, home))
+      if (!bare.collision(q, 0.04)) return q;
+    ADD_FAILURE() << "no free IK branch at " << tips_z;
+    return home;
+  };
+  CollisionWorld cubes(k), exact(k);
+  cubes.setCloud(cloud, home);
+  exact.setSupports({table});
+  exact.setCloud(cloud, home);
+  const wire::ArmVector above = topDown(0.4615), into = topDown(0.457);
+  const auto hit = cubes.collision(above, 0.04);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->b, "octree");
+  EXPECT_FALSE(exact.collision(above, 0.04))
+      << exact.collision(above, 0.04)->a << " / " << exact.collision(above, 0.04)->b;
+  const auto into_hit = exact.collision(into, 0.04);
+  ASSERT_TRUE(into_hit);
+  EXPECT_EQ(into_hit->b, "support");
+  // The table's surface left the octree; the object on it stayed.
+  EXPECT_LT(exact.occupiedVoxels(), cubes.occupiedVoxels() / 10);
+  EXPECT_GT(exact.occupiedVoxels(), 0u);
+  // The boxes cover the table's 60 x 40 cm (5 cm cells) and no more than a cell beyond.
+  double area = 0;
+  for (const auto& box : exact.supportBoxes()) {
+    area += 4 * box.half_extents.x() * box.half_extents.y();
+    EXPECT_NEAR(box.X_VB.translation().z() + box.half_extents.z(), 0.46, 1e-9);
+  }
+  EXPECT_GT(area, 0.6 * 0.4 * 0.9);
+  EXPECT_LT(area, 0.7 * 0.5);
 }
 
 TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {

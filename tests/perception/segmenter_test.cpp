@@ -47,7 +47,9 @@ TEST(Segmenter, RemovesTheTableAndKeepsTheObjectUnderTheLaser) {
   addTable(cloud, rng);
   const auto near = addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.06f, 0.96f, 0.60f}, 0.003f);
   const auto far = addBox(cloud, {-0.3f, 0.7f, 0.46f}, {-0.24f, 0.76f, 0.60f}, 0.003f);
-  const Segment s = Segmenter().compute(cloud, Eigen::Vector3d(0.03, 0.9, 0.55));
+  SegmenterParams paper;  // the band stays removed (the regrow has its own test)
+  paper.regrow_in_band = false;
+  const Segment s = Segmenter(paper).compute(cloud, Eigen::Vector3d(0.03, 0.9, 0.55));
   ASSERT_EQ(s.planes.size(), 1u);
   EXPECT_NEAR(-s.planes[0].d, 0.46, 0.005);
   EXPECT_FALSE(s.ball_fallback);
@@ -66,7 +68,9 @@ TEST(Segmenter, TheSurfaceAnObjectStandsOnIsItsRemovedPlaneNotItsSegmentsBottom)
   PointCloud cloud;
   addTable(cloud, rng);
   addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.06f, 0.96f, 0.60f}, 0.003f);
-  const Segment s = Segmenter().compute(cloud, Eigen::Vector3d(0.03, 0.9, 0.55));
+  SegmenterParams paper;
+  paper.regrow_in_band = false;
+  const Segment s = Segmenter(paper).compute(cloud, Eigen::Vector3d(0.03, 0.9, 0.55));
   const PointCloud segment = select(cloud, s.indices);
   ASSERT_FALSE(segment.empty());
   float lowest = 1e9f;
@@ -78,6 +82,46 @@ TEST(Segmenter, TheSurfaceAnObjectStandsOnIsItsRemovedPlaneNotItsSegmentsBottom)
   EXPECT_TRUE(std::isnan(supportHeightBelow(s.planes, Eigen::Vector3d(0.03, 0.93, 0.56), 0.04)));
   EXPECT_TRUE(std::isnan(supportHeightBelow(s.planes, Eigen::Vector3d(0.03, 0.93, 0.40), 0.04)));
   EXPECT_TRUE(std::isnan(supportHeightBelow({}, bottom, 0.04)));
+}
+
+TEST(Segmenter, AFlatObjectGrowsBackDownIntoThePlaneBandToItsSurfaceNoise) {
+  // A remote 22 mm tall: the paper's 15 mm band leaves its top 7 mm. The table's noise (2 mm) is
+  // measured on the plane; the segment takes back the box's walls down to three sigmas above it,
+  // and nothing of the table but its noise tail beside the walls; a neighbour 8 mm away (its own
+  // cluster above the band) stays out.
+  std::mt19937_64 rng(7);
+  PointCloud cloud;
+  addTable(cloud, rng);
+  const auto remote = addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.18f, 0.95f, 0.482f}, 0.002f);
+  const auto neighbour = addBox(cloud, {0.0f, 0.958f, 0.46f}, {0.05f, 1.0f, 0.50f}, 0.002f);
+  const Eigen::Vector3d laser(0.09, 0.92, 0.482);
+  SegmenterParams paper;
+  paper.regrow_in_band = false;
+  const Segment before = Segmenter(paper).compute(cloud, laser);
+  const Segment after = Segmenter().compute(cloud, laser);
+  ASSERT_EQ(after.planes.size(), 1u);
+  EXPECT_NEAR(after.planes[0].noise_m, 0.002, 0.0005);
+  EXPECT_NEAR(after.planes[0].surface_m, 3 * after.planes[0].noise_m, 1e-12);
+  // Through the median of its inliers: the walls in the band (sampled at 2 mm, the table at 5)
+  // are a share of them, and lift it 1 mm here.
+  EXPECT_NEAR(-after.planes[0].d, 0.46, 0.002);
+  const auto lowest = [&](const Segment& s) {
+    float z = 1e9f;
+    for (int i : s.indices) z = std::min(z, cloud.points_V[i].z());
+    return z;
+  };
+  EXPECT_GT(lowest(before), 0.46f + 0.015f - 0.0005f);
+  EXPECT_LT(lowest(after), 0.46f + 0.0085f);  // 3 sigmas, then the next 2 mm sample
+  EXPECT_GT(after.regrown_points, 0u);
+  EXPECT_EQ(after.indices.size(), before.indices.size() + after.regrown_points);
+  size_t from_remote = 0, from_neighbour = 0;
+  for (int i : after.indices) {
+    from_remote += std::count(remote.begin(), remote.end(), i);
+    from_neighbour += std::count(neighbour.begin(), neighbour.end(), i);
+  }
+  EXPECT_EQ(from_neighbour, 0u);
+  EXPECT_GE(from_remote, after.indices.size() - 10);  // the table's tail: a handful at most
+  EXPECT_GT(from_remote, before.indices.size() + 0.5 * after.regrown_points);
 }
 
 TEST(Segmenter, ASmallClusterFallsBackToTheBall) {

@@ -16,6 +16,7 @@
 #include "scooter/grasping/grasp.hpp"
 #include "scooter/grasping/hand_geometry.hpp"
 #include "scooter/perception/point_cloud.hpp"
+#include "scooter/perception/segmenter.hpp"
 #include "scooter/wire/types.hpp"
 
 namespace scooter::grasping {
@@ -44,9 +45,14 @@ struct DetectorParams {
   double friction = 0.5;              // Coulomb coefficient of the antipodal test
   double hidden_contact = 0.15;       // a jaw without a seen good contact counts as unseen (half
                                       //   credit) when this much of the slab inside it is hidden
-  double min_score = 0.3;             // keep grasps scoring at least this (scores in [0, 1])
-  double dedupe_distance_m = 0.01;    // a grasp this close to a better one ...
-  double dedupe_angle_deg = 20;       // ... and turned less than this is a duplicate
+  // Told the surface the object stands on (detectOn): no part of the hand, nor the fingers' way
+  // in, nearer it than this. 5 mm: the robot's collision model (the URDF's finger boxes, 21.5 mm
+  // ahead of the tcp) reaches 3.5 mm past this hand's fingertips (pad_center_m, 18 mm), and the
+  // planner must not find it in the surface; 1.5 mm to spare.
+  double support_clearance_m = 0.005;
+  double min_score = 0.3;           // keep grasps scoring at least this (scores in [0, 1])
+  double dedupe_distance_m = 0.01;  // a grasp this close to a better one ...
+  double dedupe_angle_deg = 20;     // ... and turned less than this is a duplicate
   int max_grasps = 100;
   enum class Normals { kTowardViewpoint, kOutwardFromCentroid } normals = Normals::kTowardViewpoint;
 };
@@ -103,6 +109,16 @@ class GraspDetector {
   virtual ~GraspDetector() = default;
   virtual std::vector<Grasp> detect(const perception::PointCloud& full,
                                     const perception::PointCloud& segment) const = 0;
+  /// The same, told the surface the object stands on (the segmenter's removed plane under it):
+  /// a detector that models it keeps the hand above it, its fingertips free to reach down past
+  /// the object's lowest seen points, instead of meeting the surface's points as obstacles. The
+  /// default ignores it.
+  virtual std::vector<Grasp> detectOn(const perception::PointCloud& full,
+                                      const perception::PointCloud& segment,
+                                      const perception::Plane& support) const {
+    (void)support;
+    return detect(full, segment);
+  }
 };
 
 /// Ours: GPD's candidate search with a pluggable scorer.
@@ -112,12 +128,19 @@ class OurGraspDetector : public GraspDetector {
                             std::shared_ptr<const GraspScorer> scorer = nullptr);
   std::vector<Grasp> detect(const perception::PointCloud& full,
                             const perception::PointCloud& segment) const override;
-  /// The unscored candidates (step 1), for tests and pictures.
+  /// The surface's points (within its surface_m) are no obstacles; the plane is: every hand
+  /// stays support_clearance_m above it.
+  std::vector<Grasp> detectOn(const perception::PointCloud& full,
+                              const perception::PointCloud& segment,
+                              const perception::Plane& support) const override;
+  /// The unscored candidates (step 1), for tests and pictures; `support` as detectOn's.
   std::vector<Candidate> candidates(const perception::PointCloud& full,
-                                    const perception::PointCloud& segment) const;
+                                    const perception::PointCloud& segment,
+                                    const perception::Plane* support = nullptr) const;
   const DetectorParams& params() const { return params_; }
 
  private:
+  std::vector<Grasp> scored(std::vector<Candidate> candidates) const;
   DetectorParams params_;
   std::shared_ptr<const GraspScorer> scorer_;
 };

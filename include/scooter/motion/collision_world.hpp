@@ -13,6 +13,7 @@
 
 #include "scooter/motion/kinematics.hpp"
 #include "scooter/perception/point_cloud.hpp"
+#include "scooter/perception/segmenter.hpp"
 
 namespace scooter::motion {
 
@@ -64,6 +65,14 @@ class CollisionWorld {
       const wire::ArmVector& q) const;
   /// The object to grasp: the hand may touch it; call before setCloud.
   void setTarget(const OrientedBox& target);
+  /// The surfaces the segmenter saw as planes: each one's surface points (within its surface_m)
+  /// leave the octree and the plane stands in for them exactly, as thin boxes (their top face on
+  /// the plane, 2 cm deep) over the 5 cm cells of the vehicle's x-y that hold its points. A hand
+  /// the detector kept above the surface is not turned down for the octree's 1 cm cubes of it.
+  /// Planes below min_height_m are left to the floor. Call before setCloud.
+  void setSupports(const std::vector<perception::Plane>& planes);
+  /// The support boxes setCloud made (their pose in V and half extents), for tests and pictures.
+  std::vector<OrientedBox> supportBoxes() const;
   /// After the grasp: the target's box rides with the tcp as it is at q (fingers closed on it);
   /// it then collides with everything but the gripper.
   /// Upright: the held object is to be carried without tipping (holding it for a drive and a

@@ -5,6 +5,7 @@
 // ball_radius_m of the laser point.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,13 +27,27 @@ struct SegmenterParams {
   double ball_radius_m = 0.1;       // the fallback
   double crop_half_extent_m = 0.3;  // clustering runs in this box around the laser point
                                     //   (every catalogue object fits in it)
+  // A removed plane's surface: its points within surface_sigmas of its noise (the inliers'
+  // spread about it, measured on each plane). The band above that, up to plane_distance_m, is
+  // what stands on the plane: with regrow_in_band the target's cluster grows back down into it
+  // (its points there within cluster_tolerance_m of it), so that an object 22 mm tall keeps more
+  // than the 7 mm the paper's 15 mm band leaves.
+  double surface_sigmas = 3;
+  bool regrow_in_band = true;
 };
 
-/// A removed plane: n . p + d = 0 in the vehicle frame, |n| = 1, n.z > 0.
+/// A removed plane: n . p + d = 0 in the vehicle frame, |n| = 1, n.z > 0, through the median of
+/// its inliers' distances (so that objects' feet in its band do not lift it).
 struct Plane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double d = 0;
   size_t inliers = 0;
+  double noise_m = 0;    // the inliers' spread about it: 1.4826 x their distances' median
+                         //   absolute deviation (the sensors' depth noise, their disagreement)
+  double surface_m = 0;  // points within this of it are its surface (surface_sigmas x noise_m,
+                         //   at most band_m)
+  double band_m = 0;     // its inlier distance: all within it was removed with it
+  double signedDistance(const Eigen::Vector3d& p) const { return normal.dot(p) + d; }
 };
 
 struct Segment {
@@ -41,6 +56,7 @@ struct Segment {
   size_t cluster_points = 0;  // size of the nearest cluster (before any fallback)
   std::vector<Plane> planes;  // removed, in order
   size_t plane_points_removed = 0;
+  size_t regrown_points = 0;  // of indices: the target's points taken back from the plane bands
 };
 
 class Segmenter {
@@ -54,6 +70,8 @@ class Segmenter {
   std::vector<bool> removePlanes(const PointCloud& cloud, std::vector<Plane>* planes) const;
 
  private:
+  void regrow(const PointCloud& cloud, const std::vector<bool>& keep, const Eigen::Vector3f& laser,
+              Segment* segment) const;
   SegmenterParams params_;
 };
 
@@ -62,6 +80,9 @@ class Segmenter {
 /// plane's inlier distance above it, so its lowest point is not the surface.
 double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V,
                           double max_gap_m);
+/// That plane itself (the surface the object stands on), or nothing.
+std::optional<Plane> supportBelow(const std::vector<Plane>& planes, const Eigen::Vector3d& p_V,
+                                  double max_gap_m);
 
 /// The points of a cloud at the given indices (viewpoints kept).
 PointCloud select(const PointCloud& cloud, const std::vector<int>& indices);
