@@ -357,23 +357,37 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   // counted. What stands on a surface fills its voxels; the surface's noise tail (a point past
   // three sigmas, alone in its voxel) makes none.
   std::unordered_map<std::uint64_t, int> band_voxels;
+  const auto pack = [](const octomap::OcTreeKey& key) {
+    return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
+  };
+  // The self filter for the surfaces' points, a voxel at a time: the scooter's own flat parts
+  // (the seat, the basket's floor) at a plane's height are the robot, no support.
+  std::unordered_map<std::uint64_t, bool> robot_voxel;
+  const auto onTheRobot = [&](const Eigen::Vector3f& pf) {
+    octomap::OcTreeKey key;
+    if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) return true;
+    const auto [it, added] = robot_voxel.try_emplace(pack(key), false);
+    if (added) {
+      const octomap::point3d c = octree->keyToCoord(key);
+      it->second = w.onRobot(X, Eigen::Vector3d(c.x(), c.y(), c.z()), pad);
+    }
+    return it->second;
+  };
   const auto onSupport = [&](const Eigen::Vector3f& pf) {
     int where = 0;  // 1: its surface, 2: its band
     for (std::size_t k = 0; k < w.support_planes.size() && !where; ++k) {
       const perception::Plane& plane = w.support_planes[k];
       const double distance = std::abs(plane.signedDistance(pf.cast<double>()));
       if (distance <= plane.surface_m) {
-        ++cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
-                    static_cast<int>(std::floor(pf.x() / kSupportCell_m))}];
+        if (!onTheRobot(pf))
+          ++cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
+                      static_cast<int>(std::floor(pf.x() / kSupportCell_m))}];
         where = 1;
       } else if (distance <= plane.band_m) {
         where = 2;
       }
     }
     return where;
-  };
-  const auto pack = [](const octomap::OcTreeKey& key) {
-    return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
   };
   const auto insert = [&](const octomap::OcTreeKey& key) {
     // The voxel's centre stands for all its points.
@@ -449,6 +463,14 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   w.coarse = std::move(coarse);
   w.support_boxes.clear();
   w.supports.clear();
+  // A box the robot is in as it was seen (the arm at q_now, the scooter) is the robot's own
+  // surface or no surface at all: the robot cannot stand inside a table.
+  w.place(X);
+  const auto touchesRobot = [&](const fcl::CollisionObjectd& box) {
+    for (const auto& shape : w.shapes)
+      if (touch(box, *shape.object)) return true;
+    return false;
+  };
   for (std::size_t k = 0; k < w.support_planes.size(); ++k)
     for (const OrientedBox& box : supportBoxesOf(w.support_planes[k], cells[k])) {
       const Eigen::Vector3d size = 2 * box.half_extents;
@@ -456,6 +478,7 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
           std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
       object->setTransform(toFcl(box.X_VB));
       object->computeAABB();
+      if (touchesRobot(*object)) continue;
       w.supports.push_back(std::move(object));
       w.support_boxes.push_back(box);
     }

@@ -174,6 +174,29 @@ TEST(CollisionWorld, ASupportPlaneIsExactWhereTheOctreeIsCubes) {
   EXPECT_LT(area, 0.7 * 0.5);
 }
 
+TEST(CollisionWorld, NoSupportWhereTheRobotIs) {
+  // A plane seen at the basket's floor (0.70 m) reaching under the arm at home and over the
+  // scooter, as a shelf's plane in the kitchen takes in the scooter's own flat parts: the
+  // supports keep out of the robot, and home stays free (before, a support box under the upper
+  // arm at home failed every reach of 8.2).
+  perception::PointCloud cloud;
+  for (double x = -0.4; x <= 0.4; x += 0.004)
+    for (double y = 0.2; y <= 1.4; y += 0.004) cloud.points_V.emplace_back(x, y, 0.70);
+  perception::Plane shelf;
+  shelf.d = -0.70;
+  shelf.noise_m = 0.002;
+  shelf.surface_m = 0.006;
+  shelf.band_m = 0.015;
+  const Kinematics k = Kinematics::loadDefault();
+  CollisionWorld world(k);
+  world.setSupports({shelf});
+  world.setCloud(cloud, wire::armHome_rad());
+  EXPECT_FALSE(world.collision(wire::armHome_rad()))
+      << world.collision(wire::armHome_rad())->a << " / "
+      << world.collision(wire::armHome_rad())->b;
+  EXPECT_FALSE(world.supportBoxes().empty());  // the part away from the robot is a support
+}
+
 TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
   const Kinematics k = Kinematics::loadDefault();
   const CollisionWorld world(k);
