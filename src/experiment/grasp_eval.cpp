@@ -329,6 +329,47 @@ std::array<Rate, 10> byDecile(const std::vector<GraspEvalCase>& cases) {
 
 }  // namespace
 
+std::vector<CalibrationStep> calibrate(const std::vector<GraspEvalCase>& cases) {
+  std::vector<std::pair<double, bool>> tries;
+  for (const auto& c : cases)
+    for (const auto& t : c.tries) tries.emplace_back(t.score, t.success());
+  std::sort(tries.begin(), tries.end());
+  std::vector<CalibrationStep> steps;
+  for (std::size_t i = 0; i < tries.size();) {
+    CalibrationStep step{tries[i].first, tries[i].first, 0, 0};
+    for (; i < tries.size() && tries[i].first == step.lo; ++i)
+      ++step.tries, step.held += tries[i].second;
+    steps.push_back(step);
+    // Pool while the last step's rate is below the one before it (a violator).
+    while (steps.size() >= 2 && steps.back().held * steps[steps.size() - 2].tries <
+                                    steps[steps.size() - 2].held * steps.back().tries) {
+      const CalibrationStep last = steps.back();
+      steps.pop_back();
+      steps.back().hi = last.hi;
+      steps.back().tries += last.tries;
+      steps.back().held += last.held;
+    }
+  }
+  // Neighbours the pooling left with the same rate (no violator between them) are one step.
+  std::vector<CalibrationStep> merged;
+  for (const auto& step : steps) {
+    if (!merged.empty() && step.held * merged.back().tries == merged.back().held * step.tries) {
+      merged.back().hi = step.hi;
+      merged.back().tries += step.tries;
+      merged.back().held += step.held;
+    } else {
+      merged.push_back(step);
+    }
+  }
+  return merged;
+}
+
+std::optional<double> minScoreFrom(const std::vector<CalibrationStep>& steps, double least) {
+  for (const auto& step : steps)
+    if (step.rate() >= least) return step.lo;
+  return std::nullopt;
+}
+
 std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
                                         const std::function<void(const std::string&)>& progress) {
   if (options.out.empty()) throw std::invalid_argument("grasp-eval: --out is required");
@@ -417,17 +458,29 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
   std::string sorted;
   for (const auto& c : results) sorted += caseLines(c);
   durable::replaceFile(lines, sorted);
-  durable::replaceFile(options.out / "grasp_eval.md", graspEvalTable(results, options));
+  durable::replaceFile(options.out / "grasp_eval.md",
+                       graspEvalTable(results, options, run.stack.detector.min_score));
   std::vector<ChartBar> bars;
   const std::array<Rate, 10> by_decile = byDecile(results);
   for (int d = 0; d < 10; ++d) bars.push_back({decileLabel(d), by_decile[d], std::nullopt, {}});
   writeRateChart(options.out / "reliability.png",
                  "Grasps held after the shake, by the detector's score", bars);
+  json calibration = {{"steps", json::array()}};
+  const std::vector<CalibrationStep> steps = calibrate(results);
+  for (const auto& step : steps)
+    calibration["steps"].push_back({{"lo", rounded(step.lo, 1e4)},
+                                    {"hi", rounded(step.hi, 1e4)},
+                                    {"tries", step.tries},
+                                    {"held", step.held}});
+  const std::optional<double> min_score = minScoreFrom(steps);
+  calibration["min_score"] = min_score ? json(rounded(*min_score, 1e4)) : json(nullptr);
+  calibration["run_min_score"] = run.stack.detector.min_score;
+  durable::replaceFile(options.out / "calibration.json", calibration.dump(2) + "\n");
   return results;
 }
 
-std::string graspEvalTable(const std::vector<GraspEvalCase>& cases,
-                           const GraspEvalOptions& options) {
+std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspEvalOptions& options,
+                           double run_min_score) {
   std::ostringstream md;
   md << "# Grasp evaluator\n\n"
      << "`scooter-twin grasp-eval --seed " << options.seed << " --top " << options.top
@@ -493,6 +546,26 @@ std::string graspEvalTable(const std::vector<GraspEvalCase>& cases,
                   100 * r.high());
     md << cell;
   }
+  const std::vector<CalibrationStep> steps = calibrate(cases);
+  md << "\n## The score calibrated (calibration.json)\n\n"
+     << "Success as a non-decreasing function of the score (isotonic regression over the "
+        "tries):\n\n| score | tries | held | fitted success |\n|---|---|---|---|\n";
+  for (const auto& step : steps) {
+    std::snprintf(cell, sizeof cell, "| %.3f-%.3f | %d | %d | %.0f%% |\n", step.lo, step.hi,
+                  step.tries, step.held, 100 * step.rate());
+    md << cell;
+  }
+  const std::optional<double> min_score = minScoreFrom(steps);
+  md << "\nThe lowest score from which the fitted success is at least 50%: ";
+  if (min_score) {
+    std::snprintf(cell, sizeof cell, "%.3f", *min_score);
+    md << cell;
+  } else {
+    md << "none";
+  }
+  std::snprintf(cell, sizeof cell, "%.2f", run_min_score);
+  md << " (this run's detector kept only grasps scoring " << cell << " or more";
+  md << (run_min_score > 0 ? ": run it with `min_score: 0` to set min_score from it).\n" : ").\n");
   return md.str();
 }
 

@@ -114,6 +114,39 @@ TEST(GraspEval, ARunWritesALinePerGraspTheTableAndTheChartAndResumes) {
   fs::remove_all(out);
 }
 
+TEST(GraspEvalCalibration, PoolsAdjacentViolatorsAndGivesTheLowestScoreThatHoldsHalf) {
+  // Scores 0.1 (2 of 5 held), 0.2 (4 of 5), 0.3 (3 of 5: violates, pooled with 0.2: 7 of 10),
+  // 0.9 (5 of 5), 0.95 (2 of 2).
+  GraspEvalCase c;
+  const auto add = [&](double score, int tries, int held) {
+    for (int i = 0; i < tries; ++i) {
+      GraspTry t;
+      t.score = score;
+      t.outcome = i < held ? "held" : "missed";
+      c.tries.push_back(t);
+    }
+  };
+  add(0.9, 5, 5);
+  add(0.95, 2, 2);  // the same rate as 0.9's: one step with it
+  add(0.1, 5, 2);
+  add(0.3, 5, 3);
+  add(0.2, 5, 4);
+  const auto steps = calibrate({c});
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_DOUBLE_EQ(steps[0].lo, 0.1);
+  EXPECT_EQ(steps[0].held, 2);
+  EXPECT_DOUBLE_EQ(steps[1].lo, 0.2);
+  EXPECT_DOUBLE_EQ(steps[1].hi, 0.3);
+  EXPECT_EQ(steps[1].tries, 10);
+  EXPECT_EQ(steps[1].held, 7);
+  EXPECT_EQ(steps[2].held, 7);
+  EXPECT_DOUBLE_EQ(steps[2].hi, 0.95);
+  for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_GE(steps[i].rate(), steps[i - 1].rate());
+  EXPECT_DOUBLE_EQ(minScoreFrom(steps).value(), 0.2);  // 70% >= 50%; 40% is not
+  EXPECT_DOUBLE_EQ(minScoreFrom(steps, 0.9).value(), 0.9);
+  EXPECT_FALSE(minScoreFrom({}).has_value());
+}
+
 TEST(GraspEval, BadOptionsAreErrorsNamingThem) {
   GraspEvalOptions options;
   options.out = tempDir("scooter_grasp_eval_bad");

@@ -14,12 +14,14 @@
 // a case without grasps writes one line, rank -1), OUT/grasp_eval.md (per object and pose, the
 // totals and the success rate by score decile) and OUT/reliability.png (that rate as a chart).
 // The lines are the data a learned scorer would train on: the grasp in the object's frame, its
-// score, its outcome.
+// score, its outcome. OUT/calibration.json: the score's calibration (calibrate) and the
+// min_score it gives (minScoreFrom).
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +82,24 @@ using GraspSnapshot = std::function<void(const char* phase, const twin::World& w
 GraspTry tryGrasp(twin::World& world, const grasping::Grasp& grasp, const std::string& object,
                   const motion::MotionParams& motion, const GraspSnapshot& snapshot = {});
 
+/// A step of the score's calibration: the tries scoring in [lo, hi] and how many held.
+struct CalibrationStep {
+  double lo = 0, hi = 0;
+  int tries = 0, held = 0;
+  double rate() const { return tries ? static_cast<double>(held) / tries : 0; }
+};
+
+/// The score calibrated against the evaluator's outcomes: success as a non-decreasing function
+/// of the score, fitted by pooling adjacent violators over the tries sorted by score (isotonic
+/// regression; equal scores pooled first, neighbours of equal rate joined). Steps in increasing
+/// score.
+std::vector<CalibrationStep> calibrate(const std::vector<GraspEvalCase>& cases);
+
+/// min_score from a calibration: the lowest score from which the fitted success is at least
+/// `least` (0.5: a grasp then more likely held than lost), or nothing when no step reaches it.
+/// Only as low as the run's own min_score saw: run it with `min_score: 0` to set min_score.
+std::optional<double> minScoreFrom(const std::vector<CalibrationStep>& steps, double least = 0.5);
+
 /// Runs the evaluator; `progress` gets a line per case. Throws std::invalid_argument for an
 /// unknown object or bad options (naming them), std::runtime_error for a --resume file that does
 /// not parse (naming its line), durable::WriteError for an output that cannot be written.
@@ -87,8 +107,9 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
                                         const std::function<void(const std::string&)>& progress);
 
 /// The report (Markdown): per object and pose the top-1 outcome and the top-K successes, the
-/// totals, and the success rate by score decile.
-std::string graspEvalTable(const std::vector<GraspEvalCase>& cases,
-                           const GraspEvalOptions& options);
+/// totals, the success rate by score decile and the score's calibration (`run_min_score`: the
+/// detector's min_score in the run, below which it saw nothing).
+std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspEvalOptions& options,
+                           double run_min_score);
 
 }  // namespace scooter::experiment
