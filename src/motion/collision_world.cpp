@@ -155,6 +155,23 @@ struct CollisionWorld::Impl {
   std::vector<perception::Plane> support_planes;  // setSupports
   std::vector<OrientedBox> support_boxes;         // setCloud: the planes, exactly
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> supports;
+  std::vector<std::size_t> support_plane;  // each support's plane in support_planes
+
+  /// The first support `object` (its AABB computed) meets, or none. The boxes lie under their
+  /// plane: a shape whose box is wholly above a plane meets none of that plane's supports, and
+  /// most shapes near a table are (the narrowphase skipped).
+  bool touchesSupport(const fcl::CollisionObjectd& object) const {
+    const fcl::AABBd& box = object.getAABB();
+    const Eigen::Vector3d centre = 0.5 * (box.min_ + box.max_), half = 0.5 * (box.max_ - box.min_);
+    std::vector<char> above(support_planes.size());
+    for (std::size_t k = 0; k < support_planes.size(); ++k)
+      above[k] =
+          support_planes[k].signedDistance(centre) - support_planes[k].normal.cwiseAbs().dot(half) >
+          0;
+    for (std::size_t j = 0; j < supports.size(); ++j)
+      if (!above[support_plane[j]] && touch(object, *supports[j])) return true;
+    return false;
+  }
   std::unique_ptr<fcl::CollisionObjectd> held;  // the target's box, riding with the tcp
   Eigen::Isometry3d X_tcp_held = Eigen::Isometry3d::Identity();
   bool held_upright = false;
@@ -463,6 +480,7 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   w.coarse = std::move(coarse);
   w.support_boxes.clear();
   w.supports.clear();
+  w.support_plane.clear();
   // A box the robot is in as it was seen (the arm at q_now, the scooter) is the robot's own
   // surface or no surface at all: the robot cannot stand inside a table.
   w.place(X);
@@ -480,6 +498,7 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
       object->computeAABB();
       if (touchesRobot(*object)) continue;
       w.supports.push_back(std::move(object));
+      w.support_plane.push_back(k);
       w.support_boxes.push_back(box);
     }
   w.octree = octree;
@@ -530,8 +549,8 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
         if (touch(*w.shapes[i].object, *w.shapes[v].object))
           return CollisionPair{kArmLinks[l], "vehicle:" + w.shapes[v].spec.name};
       if (touch(*w.shapes[i].object, *w.floor)) return CollisionPair{kArmLinks[l], "floor"};
-      for (const auto& support : w.supports)
-        if (touch(*w.shapes[i].object, *support)) return CollisionPair{kArmLinks[l], "support"};
+      if (!w.supports.empty() && w.touchesSupport(*w.shapes[i].object))
+        return CollisionPair{kArmLinks[l], "support"};
       if (w.octree_object && w.coarse.any(w.shapes[i].object->getAABB()) &&
           touch(*w.shapes[i].object, *w.octree_object))
         return CollisionPair{kArmLinks[l], "octree"};
@@ -544,8 +563,7 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
       if (touch(*w.held, *w.shapes[v].object))
         return CollisionPair{"target", "vehicle:" + w.shapes[v].spec.name};
     if (touch(*w.held, *w.floor)) return CollisionPair{"target", "floor"};
-    for (const auto& support : w.supports)
-      if (touch(*w.held, *support)) return CollisionPair{"target", "support"};
+    if (!w.supports.empty() && w.touchesSupport(*w.held)) return CollisionPair{"target", "support"};
     if (w.octree_object && w.coarse.any(w.held->getAABB()) && touch(*w.held, *w.octree_object))
       return CollisionPair{"target", "octree"};
     for (int l = kBase; l <= kWrist2; ++l)

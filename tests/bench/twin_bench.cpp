@@ -150,14 +150,28 @@ void BM_PerceptionFuseLaserSegment(benchmark::State& state) {
 }
 BENCHMARK(BM_PerceptionFuseLaserSegment)->Unit(benchmark::kMillisecond);
 
-/// Grasp detection on the soda can's segment (full isolation cloud for collisions).
+/// The plane the segment stands on (the segmenter's, as the workflow finds it).
+perception::Plane supportOf(const perception::Segment& s, const perception::PointCloud& segment) {
+  const motion::OrientedBox box = motion::OrientedBox::aroundSegment(segment);
+  const Eigen::Vector3d bottom =
+      box.X_VB.translation() - Eigen::Vector3d(0, 0, box.half_extents.z());
+  return perception::supportBelow(s.planes, bottom, 0.04).value();
+}
+
+/// Grasp detection on the soda can's segment (full isolation cloud for collisions). Arg 1: told
+/// the plane it stands on (detectOn, as the workflow runs it since issue 22); 0: not.
 void BM_DetectGraspsSegment(benchmark::State& state) {
   const auto& c = laserCapture();
-  const auto segment =
-      perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
+  const perception::Segment s = perception::Segmenter().compute(c.cloud, c.laser_V);
+  const auto segment = perception::select(c.cloud, s.indices);
+  const perception::Plane support = supportOf(s, segment);
+  const bool on = state.range(0) != 0;
   const grasping::OurGraspDetector detector;
-  size_t grasps = 0, candidates = detector.candidates(c.cloud, segment).size();
-  for (auto _ : state) grasps = detector.detect(c.cloud, segment).size();
+  size_t grasps = 0,
+         candidates = detector.candidates(c.cloud, segment, on ? &support : nullptr).size();
+  for (auto _ : state)
+    grasps = (on ? detector.detectOn(c.cloud, segment, support) : detector.detect(c.cloud, segment))
+                 .size();
   state.counters["seeds"] = detector.params().seeds;
   state.counters["evaluated"] =
       detector.params().seeds * detector.params().orientations * detector.params().lateral_steps;
@@ -165,7 +179,7 @@ void BM_DetectGraspsSegment(benchmark::State& state) {
   state.counters["grasps"] = static_cast<double>(grasps);
   state.counters["segment_points"] = static_cast<double>(segment.size());
 }
-BENCHMARK(BM_DetectGraspsSegment)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectGraspsSegment)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 /// Grasp detection with no segment: the whole isolation cloud (six objects, table, floor, robot)
 /// seeds the candidates, as `detect-grasps` does without --segment or --laser.
@@ -204,14 +218,16 @@ struct MotionInput {
   std::vector<grasping::Grasp> grasps;
   motion::Kinematics kinematics = motion::Kinematics::loadDefault();
   motion::OrientedBox target;
+  std::vector<perception::Plane> planes;  // the segmenter's
   wire::ArmVector q_now = homeConfiguration();
 };
 const MotionInput& motionInput() {
   static const MotionInput input = [] {
     MotionInput in;
     const auto& c = laserCapture();
-    in.segment =
-        perception::select(c.cloud, perception::Segmenter().compute(c.cloud, c.laser_V).indices);
+    const perception::Segment s = perception::Segmenter().compute(c.cloud, c.laser_V);
+    in.segment = perception::select(c.cloud, s.indices);
+    in.planes = s.planes;
     grasping::DetectorParams p;
     p.seeds = 1200;
     p.max_grasps = 200;
@@ -223,26 +239,31 @@ const MotionInput& motionInput() {
   return input;
 }
 
+/// Arg 1: the segmenter's planes as supports (as the workflow builds it since issue 22); 0: the
+/// whole cloud an octree.
 void BM_BuildCollisionWorld(benchmark::State& state) {
   const auto& in = motionInput();
   std::size_t voxels = 0;
   for (auto _ : state) {
     motion::CollisionWorld world(in.kinematics);
     world.setTarget(in.target);
+    if (state.range(0)) world.setSupports(in.planes);
     world.setCloud(laserCapture().cloud, in.q_now);
     voxels = world.occupiedVoxels();
   }
   state.counters["cloud_points"] = static_cast<double>(laserCapture().cloud.size());
   state.counters["voxels"] = static_cast<double>(voxels);
 }
-BENCHMARK(BM_BuildCollisionWorld)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildCollisionWorld)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-/// The grasp filter: collision-free IK for each grasp and its pre-grasp.
+/// The grasp filter: collision-free IK for each grasp and its pre-grasp. Arg as
+/// BM_BuildCollisionWorld's: the support planes exact (1) or octree cubes (0).
 void BM_FilterGrasps(benchmark::State& state) {
   const auto& in = motionInput();
   const motion::Ur5Ik ik(in.kinematics);
   motion::CollisionWorld world(in.kinematics);
   world.setTarget(in.target);
+  if (state.range(0)) world.setSupports(in.planes);
   world.setCloud(laserCapture().cloud, in.q_now);
   std::size_t kept = 0;
   const std::size_t first = world.checks();
@@ -252,7 +273,7 @@ void BM_FilterGrasps(benchmark::State& state) {
   state.counters["checks"] =
       static_cast<double>(world.checks() - first) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_FilterGrasps)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FilterGrasps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 /// Filter + select + plan the whole pick-and-drop (the paper's robot: 1.6 s + 2.4 s).
 void BM_FilterSelectPlan(benchmark::State& state) {
