@@ -210,12 +210,27 @@ std::string caseLines(const GraspEvalCase& c) {
   return out;
 }
 
-/// The cases a previous run's lines hold (--resume), keyed by object and pose.
-std::map<std::pair<std::string, bool>, GraspEvalCase> readCases(const std::filesystem::path& file) {
+/// The cases a previous run's lines hold (--resume), keyed by object and pose: those whose lines
+/// are all there (ranks 0 .. min(top, candidates) - 1, or the one line of a case without grasps).
+/// A last line cut short (the run stopped while writing it) is dropped with its case, and said
+/// in *note; a bad line elsewhere is an error naming it.
+std::map<std::pair<std::string, bool>, GraspEvalCase> readCases(const std::filesystem::path& file,
+                                                                int top, std::string* note) {
   std::map<std::pair<std::string, bool>, GraspEvalCase> cases;
-  std::ifstream in(file);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
+  std::vector<std::string> text;
+  {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) text.push_back(line);
+  }
+  while (!text.empty() && text.back().empty()) text.pop_back();
+  if (!text.empty() && !json::accept(text.back())) {
+    *note = file.string() + ":" + std::to_string(text.size()) +
+            ": a line cut short, dropped with its case";
+    text.pop_back();
+  }
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const std::string& line = text[k];
+    const int n = static_cast<int>(k) + 1;
     if (line.empty()) continue;
     try {
       const json j = json::parse(line);
@@ -247,6 +262,14 @@ std::map<std::pair<std::string, bool>, GraspEvalCase> readCases(const std::files
       throw std::runtime_error(file.string() + ":" + std::to_string(n) +
                                ": not a grasp-eval line (" + e.what() + ")");
     }
+  }
+  for (auto it = cases.begin(); it != cases.end();) {
+    const GraspEvalCase& c = it->second;
+    bool whole = static_cast<int>(c.tries.size()) == std::min(top, c.candidates) ||
+                 (c.tries.empty() && c.candidates == 0);
+    for (std::size_t r = 0; whole && r < c.tries.size(); ++r)
+      whole = c.tries[r].rank == static_cast<int>(r);
+    it = whole ? std::next(it) : cases.erase(it);
   }
   return cases;
 }
@@ -413,11 +436,31 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
   }
   std::filesystem::create_directories(options.out);
   const std::filesystem::path lines = options.out / "grasp_eval.jsonl";
+  // The settings the lines were made with: a resumed run must share them.
+  const json settings = {{"seed", options.seed},
+                         {"top", options.top},
+                         {"params", protocol.params.string()},
+                         {"min_score", run.stack.detector.min_score}};
+  const std::filesystem::path settings_file = options.out / "grasp_eval.run.json";
   std::map<std::pair<std::string, bool>, GraspEvalCase> done_before;
-  if (options.resume && std::filesystem::exists(lines))
-    done_before = readCases(lines);
-  else
+  if (options.resume && std::filesystem::exists(lines)) {
+    if (std::filesystem::exists(settings_file)) {
+      std::ifstream in(settings_file);
+      const json before = json::parse(in, nullptr, false);
+      for (const char* key : {"seed", "top", "params", "min_score"})
+        if (before.is_discarded() || before.value(key, json()) != settings[key])
+          throw std::invalid_argument(
+              "--resume: " + settings_file.string() + " was made with " + key + " = " +
+              (before.is_discarded() ? std::string("?") : before.value(key, json()).dump()) +
+              ", this run has " + settings[key].dump() + " (use another --out)");
+    }
+    std::string note;
+    done_before = readCases(lines, options.top, &note);
+    if (!note.empty()) progress(note);
+  } else {
     durable::replaceFile(lines, "");
+  }
+  durable::replaceFile(settings_file, settings.dump(2) + "\n");
   durable::AppendFile file(lines);
   std::vector<GraspEvalCase> results(cases.size());
   std::vector<int> pending;
@@ -455,8 +498,15 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
     progress(line);
     results[i] = std::move(c);
   });
+  // The selection's cases in catalogue order, then those of an earlier run outside it (kept).
   std::string sorted;
   for (const auto& c : results) sorted += caseLines(c);
+  for (const auto& [key, c] : done_before) {
+    const bool selected = std::any_of(cases.begin(), cases.end(), [&](const Case& k) {
+      return k.object == key.first && k.lying == key.second;
+    });
+    if (!selected) sorted += caseLines(c);
+  }
   durable::replaceFile(lines, sorted);
   durable::replaceFile(options.out / "grasp_eval.md",
                        graspEvalTable(results, options, run.stack.detector.min_score));

@@ -370,9 +370,9 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   seen.reserve(1 << 16);
   // Per support plane, its surface points per cell, keyed (y, x): a row's cells are adjacent.
   std::vector<std::map<std::pair<int, int>, int>> cells(w.support_planes.size());
-  // Voxels in a support's band (above its surface, within its inlier distance): their points,
-  // counted. What stands on a surface fills its voxels; the surface's noise tail (a point past
-  // three sigmas, alone in its voxel) makes none.
+  // Voxels in a support's band (past its surface, within its inlier distance, either side):
+  // their points, counted. What stands on a surface fills its voxels; the surface's noise tail (a
+  // point past three sigmas, alone in its voxel) makes none.
   std::unordered_map<std::uint64_t, int> band_voxels;
   const auto pack = [](const octomap::OcTreeKey& key) {
     return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];

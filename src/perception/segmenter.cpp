@@ -270,10 +270,11 @@ void Segmenter::regrow(const PointCloud& cloud, const std::vector<bool>& keep,
   // a touching neighbour's feet stay out.
   const double cell = params_.cluster_tolerance_m / 2;
   const auto key = [&](double x, double y) {
-    return (static_cast<std::int64_t>(std::floor(x / cell)) << 32) ^
-           (static_cast<std::int64_t>(std::floor(y / cell)) & 0xffffffff);
+    return (static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / cell))) << 32) ^
+           (static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(y / cell))) &
+            0xffffffffu);
   };
-  std::unordered_set<std::int64_t> footprint;
+  std::unordered_set<std::uint64_t> footprint;
   for (int i : segment->indices)
     footprint.insert(key(cloud.points_V[i].x(), cloud.points_V[i].y()));
   const auto underTarget = [&](const Eigen::Vector3f& p) {

@@ -101,6 +101,28 @@ TEST(GraspEval, ARunWritesALinePerGraspTheTableAndTheChartAndResumes) {
   ASSERT_GE(after.size(), 3u);
   EXPECT_EQ(after[0], lines[0]);
   EXPECT_EQ(after[1], lines[1]);
+  // Resumed with the upright case alone: the lying one stays in the file.
+  options.lying = false;
+  runGraspEval(options, [](const std::string&) {});
+  EXPECT_EQ(readLines(out / "grasp_eval.jsonl").size(), after.size());
+  options.lying = true;
+  // A last line cut short (a run stopped while writing) is dropped with its case, which runs
+  // again; the rest is kept.
+  std::ofstream(out / "grasp_eval.jsonl", std::ios::app) << "{\"object\": \"soda";
+  std::vector<std::string> notes;
+  runGraspEval(options, [&](const std::string& l) { notes.push_back(l); });
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes.front().find("cut short"), std::string::npos) << notes.front();
+  EXPECT_EQ(readLines(out / "grasp_eval.jsonl").size(), after.size());
+  // Other settings than the lines were made with: an error naming the setting.
+  options.top = 3;
+  try {
+    runGraspEval(options, [](const std::string&) {});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("top"), std::string::npos) << e.what();
+  }
+  options.top = 2;
   // A line that is not the evaluator's is named with its line number.
   std::ofstream(out / "grasp_eval.jsonl", std::ios::app) << "{\"object\": 3}\n";
   try {

@@ -45,8 +45,9 @@ struct Plane {
   double noise_m = 0;    // the inliers' spread about it: 1.4826 x their distances' median
                          //   absolute deviation (the sensors' depth noise, their disagreement)
   double surface_m = 0;  // points within this of it are its surface (surface_sigmas x noise_m,
-                         //   at most band_m)
-  double band_m = 0;     // its inlier distance: all within it was removed with it
+                         //   at most the inlier distance)
+  double band_m = 0;     // its inlier distance, about the fitted plane before the move to the
+                         //   median (what it removed lies within this plus the move)
   double signedDistance(const Eigen::Vector3d& p) const { return normal.dot(p) + d; }
 };
 
