@@ -168,7 +168,7 @@ scooter_library(experiment
     src/experiment/regression.cpp src/experiment/chart.cpp src/experiment/causes.cpp
     src/experiment/ladder.cpp src/experiment/run_manifest.cpp src/experiment/sweep.cpp
     src/experiment/hold.cpp
-    src/experiment/grasp_eval.cpp
+    src/experiment/grasp_eval.cpp src/experiment/grasp_eval_report.cpp
   PUBLIC wire twin perception grasping motion interface workflow
   PRIVATE common nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
     Threads::Threads)

@@ -4,21 +4,15 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <numeric>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "scooter/common/durable_file.hpp"
-#include "scooter/experiment/chart.hpp"
-#include "scooter/experiment/placement.hpp"
-#include "scooter/experiment/statistics.hpp"
 #include "scooter/interface/image_io.hpp"
 #include "scooter/motion/grasp_selection.hpp"
 #include "trial.hpp"
@@ -177,8 +171,6 @@ Eigen::Vector3d vec(const json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
 }
 
-const char* poseName(bool lying) { return lying ? "lying" : "upright"; }
-
 /// A case's lines: one per grasp tried, or one (rank -1) when the stack found none.
 std::string caseLines(const GraspEvalCase& c) {
   std::string out;
@@ -276,16 +268,12 @@ std::map<std::pair<std::string, bool>, GraspEvalCase> readCases(const std::files
 
 /// One case: the object alone at the table's middle (placed as the hold test places it), the
 /// stack's look, the free hand's tries.
-GraspEvalCase evalCase(const RunContext& run, Worker& worker, int index, const std::string& object,
-                       bool lying, const GraspEvalOptions& options) {
-  const std::uint64_t seed = trialSeed(run.options, index);
-  std::mt19937_64 rng(seed);
-  twin::World& world = worker.load({object});
-  const twin::Surface& table = nearestSurface(world);
-  world.placeOnSurface(object, table, 0, 0,
-                       std::uniform_real_distribution<double>(-M_PI, M_PI)(rng));
-  if (lying) layOnSide(world, object, table);
-  settle(world, index);
+GraspEvalCase evalCase(const RunContext& run, Worker& worker, const AloneCase& alone,
+                       const GraspEvalOptions& options) {
+  const std::string& object = alone.object;
+  const bool lying = alone.lying;
+  std::uint64_t seed = 0;
+  twin::World& world = placeAlone(run, worker, alone, &seed);
   TrialRig rig(run, worker, seed);
   rig.user.pointAt(object);
   const workflow::AttemptRecord record = rig.flow.detect();
@@ -330,68 +318,7 @@ GraspEvalCase evalCase(const RunContext& run, Worker& worker, int index, const s
   return c;
 }
 
-std::string decileLabel(int d) {
-  char label[16];
-  std::snprintf(label, sizeof label, "%.1f-%.1f", d / 10.0, (d + 1) / 10.0);
-  return label;
-}
-
-int decile(double score) { return std::clamp(static_cast<int>(score * 10), 0, 9); }
-
-/// The grasps tried and held, by the decile of their score.
-std::array<Rate, 10> byDecile(const std::vector<GraspEvalCase>& cases) {
-  std::array<Rate, 10> out{};
-  for (const auto& c : cases)
-    for (const auto& t : c.tries) {
-      Rate& r = out[decile(t.score)];
-      ++r.trials;
-      r.successes += t.success();
-    }
-  return out;
-}
-
 }  // namespace
-
-std::vector<CalibrationStep> calibrate(const std::vector<GraspEvalCase>& cases) {
-  std::vector<std::pair<double, bool>> tries;
-  for (const auto& c : cases)
-    for (const auto& t : c.tries) tries.emplace_back(t.score, t.success());
-  std::sort(tries.begin(), tries.end());
-  std::vector<CalibrationStep> steps;
-  for (std::size_t i = 0; i < tries.size();) {
-    CalibrationStep step{tries[i].first, tries[i].first, 0, 0};
-    for (; i < tries.size() && tries[i].first == step.lo; ++i)
-      ++step.tries, step.held += tries[i].second;
-    steps.push_back(step);
-    // Pool while the last step's rate is below the one before it (a violator).
-    while (steps.size() >= 2 && steps.back().held * steps[steps.size() - 2].tries <
-                                    steps[steps.size() - 2].held * steps.back().tries) {
-      const CalibrationStep last = steps.back();
-      steps.pop_back();
-      steps.back().hi = last.hi;
-      steps.back().tries += last.tries;
-      steps.back().held += last.held;
-    }
-  }
-  // Neighbours the pooling left with the same rate (no violator between them) are one step.
-  std::vector<CalibrationStep> merged;
-  for (const auto& step : steps) {
-    if (!merged.empty() && step.held * merged.back().tries == merged.back().held * step.tries) {
-      merged.back().hi = step.hi;
-      merged.back().tries += step.tries;
-      merged.back().held += step.held;
-    } else {
-      merged.push_back(step);
-    }
-  }
-  return merged;
-}
-
-std::optional<double> minScoreFrom(const std::vector<CalibrationStep>& steps, double least) {
-  for (const auto& step : steps)
-    if (step.rate() >= least) return step.lo;
-  return std::nullopt;
-}
 
 std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
                                         const std::function<void(const std::string&)>& progress) {
@@ -406,34 +333,14 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
   protocol.out = options.out;
   protocol = validated(protocol);  // the jobs' range, 8.1's scene
   auto catalogue = twin::ObjectCatalogue::loadDefault();
-  std::vector<std::string> objects = options.objects;
-  if (objects.empty())
-    for (const auto& spec : catalogue.objects()) objects.push_back(spec.name);
-  for (const auto& o : objects)
-    if (!catalogue.contains(o))
-      throw std::invalid_argument("--objects: '" + o + "' is not in the catalogue (" +
-                                  catalogue.source().string() + ")");
+  // The hold test's cases, on the same yaw and noise.
+  const std::vector<AloneCase> cases =
+      aloneCases(catalogue, options.objects, options.upright, options.lying);
   auto scene = twin::SceneModel::load(protocol.scene, catalogue.objects());
   const RunContext run{
       protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
       nullptr,  loadStackParams(protocol), OracleSet{}};
 
-  // Each case's seed from its place in the catalogue (upright 2k, lying 2k + 1), as the hold
-  // test's: a case run alone is the same case, on the same yaw and noise as its hold case.
-  struct Case {
-    std::string object;
-    bool lying;
-    int seed_index;
-  };
-  std::vector<Case> cases;
-  for (const auto& o : objects) {
-    const auto& all = run.catalogue.objects();
-    const int k = static_cast<int>(
-        std::find_if(all.begin(), all.end(), [&](const auto& s) { return s.name == o; }) -
-        all.begin());
-    if (options.upright) cases.push_back({o, false, 2 * k});
-    if (options.lying) cases.push_back({o, true, 2 * k + 1});
-  }
   std::filesystem::create_directories(options.out);
   const std::filesystem::path lines = options.out / "grasp_eval.jsonl";
   // The settings the lines were made with: a resumed run must share them.
@@ -481,8 +388,7 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
     if (!workers[thread])
       workers[thread] =
           std::make_unique<Worker>(run, mujoco_mutex, twin::SceneOptions{/*free_hand=*/true});
-    GraspEvalCase c = evalCase(run, *workers[thread], cases[i].seed_index, cases[i].object,
-                               cases[i].lying, options);
+    GraspEvalCase c = evalCase(run, *workers[thread], cases[i], options);
     std::lock_guard<std::mutex> lock(write_mutex);
     file.append(caseLines(c));
     int held = 0;
@@ -502,121 +408,14 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
   std::string sorted;
   for (const auto& c : results) sorted += caseLines(c);
   for (const auto& [key, c] : done_before) {
-    const bool selected = std::any_of(cases.begin(), cases.end(), [&](const Case& k) {
+    const bool selected = std::any_of(cases.begin(), cases.end(), [&](const AloneCase& k) {
       return k.object == key.first && k.lying == key.second;
     });
     if (!selected) sorted += caseLines(c);
   }
   durable::replaceFile(lines, sorted);
-  durable::replaceFile(options.out / "grasp_eval.md",
-                       graspEvalTable(results, options, run.stack.detector.min_score));
-  std::vector<ChartBar> bars;
-  const std::array<Rate, 10> by_decile = byDecile(results);
-  for (int d = 0; d < 10; ++d) bars.push_back({decileLabel(d), by_decile[d], std::nullopt, {}});
-  writeRateChart(options.out / "reliability.png",
-                 "Grasps held after the shake, by the detector's score", bars);
-  json calibration = {{"steps", json::array()}};
-  const std::vector<CalibrationStep> steps = calibrate(results);
-  for (const auto& step : steps)
-    calibration["steps"].push_back({{"lo", rounded(step.lo, 1e4)},
-                                    {"hi", rounded(step.hi, 1e4)},
-                                    {"tries", step.tries},
-                                    {"held", step.held}});
-  const std::optional<double> min_score = minScoreFrom(steps);
-  calibration["min_score"] = min_score ? json(rounded(*min_score, 1e4)) : json(nullptr);
-  calibration["run_min_score"] = run.stack.detector.min_score;
-  durable::replaceFile(options.out / "calibration.json", calibration.dump(2) + "\n");
+  writeGraspEvalReports(results, options, run.stack.detector.min_score);
   return results;
-}
-
-std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspEvalOptions& options,
-                           double run_min_score) {
-  std::ostringstream md;
-  md << "# Grasp evaluator\n\n"
-     << "`scooter-twin grasp-eval --seed " << options.seed << " --top " << options.top
-     << "`: each object alone at the middle of the 46 cm table, seen by the five sensors; the "
-        "stack's detector's best "
-     << options.top
-     << " grasps each tried by a free-floating 2F-85 (approach, close at the planner's force, "
-        "lift 20 cm, shake +-45 deg about two axes). Held: touching both fingers after the "
-        "shake.\n\n"
-     << "| object | pose | grasps | top-1 | top-1 score | held of the top " << options.top
-     << " | slip of the held, median mm |\n"
-     << "|---|---|---|---|---|---|---|\n";
-  int with_grasps = 0, top1_held = 0, any_held = 0, tried = 0, held = 0;
-  std::map<std::string, int> outcomes;
-  char cell[96];
-  for (const auto& c : cases) {
-    md << "| " << c.object << " | " << poseName(c.lying) << " | " << c.candidates << " | ";
-    if (c.tries.empty()) {
-      md << "no grasp (" << c.failure << ") | - | - | - |\n";
-      continue;
-    }
-    ++with_grasps;
-    int n_held = 0;
-    std::vector<double> slips;
-    for (const auto& t : c.tries) {
-      ++outcomes[t.outcome];
-      ++tried;
-      if (t.success()) ++n_held, slips.push_back(1e3 * t.slip_m);
-    }
-    held += n_held;
-    any_held += n_held > 0;
-    top1_held += c.tries.front().success();
-    std::sort(slips.begin(), slips.end());
-    std::snprintf(cell, sizeof cell, "%s | %.2f | %d of %zu | ", c.tries.front().outcome.c_str(),
-                  c.tries.front().score, n_held, c.tries.size());
-    md << cell;
-    if (slips.empty()) {
-      md << "- |\n";
-    } else {
-      std::snprintf(cell, sizeof cell, "%.1f |\n", slips[slips.size() / 2]);
-      md << cell;
-    }
-  }
-  const Rate top1{top1_held, static_cast<int>(cases.size())};
-  const Rate all{held, tried};
-  md << "\nOf " << cases.size() << " cases the stack found grasps in " << with_grasps
-     << "; the top-1 grasp held in " << top1_held << " (" << percent(top1)
-     << " of all cases), at least one of the top " << options.top << " in " << any_held
-     << "; of the " << tried << " grasps tried " << held << " held (" << percent(all) << ").";
-  md << " Outcomes:";
-  for (const auto& [o, n] : outcomes) md << " " << o << " " << n << ";";
-  md << "\n\n## Success by the detector's score (reliability.png)\n\n"
-     << "| score | grasps | held | rate | 95% interval |\n|---|---|---|---|---|\n";
-  const std::array<Rate, 10> by_decile = byDecile(cases);
-  for (int d = 0; d < 10; ++d) {
-    const Rate& r = by_decile[d];
-    if (!r.trials) {
-      md << "| " << decileLabel(d) << " | 0 | - | - | - |\n";
-      continue;
-    }
-    std::snprintf(cell, sizeof cell, "| %s | %d | %d | %.0f%% | %.0f-%.0f%% |\n",
-                  decileLabel(d).c_str(), r.trials, r.successes, 100 * r.value(), 100 * r.low(),
-                  100 * r.high());
-    md << cell;
-  }
-  const std::vector<CalibrationStep> steps = calibrate(cases);
-  md << "\n## The score calibrated (calibration.json)\n\n"
-     << "Success as a non-decreasing function of the score (isotonic regression over the "
-        "tries):\n\n| score | tries | held | fitted success |\n|---|---|---|---|\n";
-  for (const auto& step : steps) {
-    std::snprintf(cell, sizeof cell, "| %.3f-%.3f | %d | %d | %.0f%% |\n", step.lo, step.hi,
-                  step.tries, step.held, 100 * step.rate());
-    md << cell;
-  }
-  const std::optional<double> min_score = minScoreFrom(steps);
-  md << "\nThe lowest score from which the fitted success is at least 50%: ";
-  if (min_score) {
-    std::snprintf(cell, sizeof cell, "%.3f", *min_score);
-    md << cell;
-  } else {
-    md << "none";
-  }
-  std::snprintf(cell, sizeof cell, "%.2f", run_min_score);
-  md << " (this run's detector kept only grasps scoring " << cell << " or more";
-  md << (run_min_score > 0 ? ": run it with `min_score: 0` to set min_score from it).\n" : ").\n");
-  return md.str();
 }
 
 }  // namespace scooter::experiment

@@ -35,16 +35,11 @@ json toJson(const HoldResult& r) {
 }
 
 /// One case: the object alone at the table's middle, the stack's pick-and-drop, its trace read.
-HoldResult holdCase(const RunContext& run, Worker& worker, int index, const std::string& object,
-                    bool lying) {
-  const std::uint64_t seed = trialSeed(run.options, index);
-  std::mt19937_64 rng(seed);
-  twin::World& world = worker.load({object});
-  const twin::Surface& table = nearestSurface(world);
-  world.placeOnSurface(object, table, 0, 0,
-                       std::uniform_real_distribution<double>(-M_PI, M_PI)(rng));
-  if (lying) layOnSide(world, object, table);
-  settle(world, index);
+HoldResult holdCase(const RunContext& run, Worker& worker, const AloneCase& c) {
+  const std::string& object = c.object;
+  const bool lying = c.lying;
+  std::uint64_t seed = 0;
+  twin::World& world = placeAlone(run, worker, c, &seed);
   TrialRig rig(run, worker, seed);
   const JudgedAttempt attempt =
       pickAndDrop(world, rig, object, wire::deriveSeed(seed, 100), workflow::Selection::kAutomatic);
@@ -96,30 +91,13 @@ std::vector<HoldResult> runHoldTest(const HoldOptions& options,
   protocol.trace = true;
   protocol = validated(protocol);  // the jobs' range, 8.1's scene
   auto catalogue = twin::ObjectCatalogue::loadDefault();
-  std::vector<std::string> objects = options.objects;
-  if (objects.empty())
-    for (const auto& spec : catalogue.objects()) objects.push_back(spec.name);
-  for (const auto& o : objects)
-    if (!catalogue.contains(o))
-      throw std::invalid_argument("--objects: '" + o + "' is not in the catalogue (" +
-                                  catalogue.source().string() + ")");
+  const std::vector<AloneCase> cases =
+      aloneCases(catalogue, options.objects, options.upright, options.lying);
   auto scene = twin::SceneModel::load(protocol.scene, catalogue.objects());
   const RunContext run{
       protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
       nullptr,  loadStackParams(protocol), OracleSet{}};
 
-  // Each case's seed from its place in the whole test (the catalogue's order, upright then lying),
-  // so that a case run alone (--objects, --poses) is the same case.
-  std::vector<std::pair<std::string, bool>> cases;
-  std::vector<int> seed_index;
-  for (const auto& o : objects) {
-    const auto& all = run.catalogue.objects();
-    const int k = static_cast<int>(
-        std::find_if(all.begin(), all.end(), [&](const auto& s) { return s.name == o; }) -
-        all.begin());
-    if (options.upright) cases.emplace_back(o, false), seed_index.push_back(2 * k);
-    if (options.lying) cases.emplace_back(o, true), seed_index.push_back(2 * k + 1);
-  }
   std::filesystem::create_directories(options.out);
   const std::filesystem::path lines = options.out / "hold.jsonl";
   durable::replaceFile(lines, "");
@@ -132,7 +110,7 @@ std::vector<HoldResult> runHoldTest(const HoldOptions& options,
   int done = 0;
   runTrials(pending, protocol.jobs, [&](int i, int thread) {
     if (!workers[thread]) workers[thread] = std::make_unique<Worker>(run, mujoco_mutex);
-    HoldResult r = holdCase(run, *workers[thread], seed_index[i], cases[i].first, cases[i].second);
+    HoldResult r = holdCase(run, *workers[thread], cases[i]);
     std::lock_guard<std::mutex> lock(write_mutex);
     file.append(toJson(r).dump() + "\n");
     char line[160];

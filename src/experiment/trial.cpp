@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scooter/experiment/placement.hpp"
 #include "scooter/twin/scene_model.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/wire/seed.hpp"
@@ -135,6 +136,38 @@ void settle(twin::World& world, int trial) {
   if (!world.stepFor(1.0))
     throw std::runtime_error("physics diverged while trial " + std::to_string(trial) +
                              "'s objects settled");
+}
+
+std::vector<AloneCase> aloneCases(const twin::ObjectCatalogue& catalogue,
+                                  std::vector<std::string> objects, bool upright, bool lying) {
+  const auto& all = catalogue.objects();
+  if (objects.empty())
+    for (const auto& spec : all) objects.push_back(spec.name);
+  std::vector<AloneCase> cases;
+  for (const auto& o : objects) {
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const auto& spec) { return spec.name == o; });
+    if (it == all.end())
+      throw std::invalid_argument("--objects: '" + o + "' is not in the catalogue (" +
+                                  catalogue.source().string() + ")");
+    const int k = static_cast<int>(it - all.begin());
+    if (upright) cases.push_back({o, false, 2 * k});
+    if (lying) cases.push_back({o, true, 2 * k + 1});
+  }
+  return cases;
+}
+
+twin::World& placeAlone(const RunContext& run, Worker& worker, const AloneCase& c,
+                        std::uint64_t* seed) {
+  *seed = trialSeed(run.options, c.seed_index);
+  std::mt19937_64 rng(*seed);
+  twin::World& world = worker.load({c.object});
+  const twin::Surface& table = nearestSurface(world);
+  world.placeOnSurface(c.object, table, 0, 0,
+                       std::uniform_real_distribution<double>(-M_PI, M_PI)(rng));
+  if (c.lying) layOnSide(world, c.object, table);
+  settle(world, c.seed_index);
+  return world;
 }
 
 std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,

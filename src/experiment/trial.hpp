@@ -103,6 +103,23 @@ std::uint64_t trialSeed(const ProtocolOptions& options, int trial);
 /// Settles freshly placed objects; a diverging settle is the scene's fault, named.
 void settle(twin::World& world, int trial);
 
+/// One object alone at the middle of 8.1's table, upright or lying (the hold test's and the
+/// grasp evaluator's case). Its seed is its place in the whole catalogue (upright 2k, lying
+/// 2k + 1), so that a case run alone (--objects, --poses) is the same case.
+struct AloneCase {
+  std::string object;
+  bool lying = false;
+  int seed_index = 0;
+};
+/// The cases of `objects` (catalogue names; empty: all) in the poses asked, in catalogue order
+/// of the list given. Throws std::invalid_argument naming an object not in the catalogue.
+std::vector<AloneCase> aloneCases(const twin::ObjectCatalogue& catalogue,
+                                  std::vector<std::string> objects, bool upright, bool lying);
+/// Loads the case's world: the object at the table's middle at a yaw from the case's seed, laid
+/// on its side if lying, settled. Returns the world; the case's seed in *seed.
+twin::World& placeAlone(const RunContext& run, Worker& worker, const AloneCase& c,
+                        std::uint64_t* seed);
+
 /// The catalogue's names, shuffled.
 std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
                                        std::mt19937_64& rng);

@@ -63,6 +63,9 @@ struct GraspTry {
   bool success() const { return outcome == "held"; }
 };
 
+/// A case's pose as the lines and the table name it.
+inline const char* poseName(bool lying) { return lying ? "lying" : "upright"; }
+
 struct GraspEvalCase {
   std::string object;
   bool lying = false;
@@ -110,6 +113,10 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
 /// totals, the success rate by score decile and the score's calibration (`run_min_score`: the
 /// detector's min_score in the run, below which it saw nothing).
 std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspEvalOptions& options,
+                           double run_min_score);
+
+/// Writes OUT/grasp_eval.md (graspEvalTable), OUT/reliability.png and OUT/calibration.json.
+void writeGraspEvalReports(const std::vector<GraspEvalCase>& cases, const GraspEvalOptions& options,
                            double run_min_score);
 
 }  // namespace scooter::experiment
