@@ -50,6 +50,46 @@ std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane,
 
 }  // namespace
 
+std::vector<bool> CollisionWorld::robotPoints(const perception::PointCloud& cloud,
+                                              const wire::ArmVector& q) const {
+  const Impl& w = *impl_;
+  const double pad = w.params.self_filter_padding_m;
+  const auto X = w.linkPoses(q, kinematics().maxFingerOpening_m());
+  // Every shape's box, grown by the padding and a voxel: a point outside it is on none.
+  Eigen::AlignedBox3d bounds;
+  for (const auto& shape : w.shapes) {
+    const Eigen::Isometry3d X_VS =
+        (shape.arm_link < 0 ? Eigen::Isometry3d::Identity() : X[shape.arm_link]) * shape.spec.X_LS;
+    const Eigen::Vector3d half =
+        shape.spec.type == CollisionShape::Type::kBox ? Eigen::Vector3d(0.5 * shape.spec.size)
+        : shape.spec.type == CollisionShape::Type::kCylinder
+            ? Eigen::Vector3d(shape.spec.size[0], shape.spec.size[0], 0.5 * shape.spec.size[1])
+            : Eigen::Vector3d::Constant(shape.spec.size[0]);
+    const Eigen::Vector3d extent = X_VS.linear().cwiseAbs() * half;
+    bounds.extend(X_VS.translation() - extent);
+    bounds.extend(X_VS.translation() + extent);
+  }
+  const double grow = pad + w.params.voxel_m;
+  bounds.min().array() -= grow;
+  bounds.max().array() += grow;
+  const double voxel = w.params.voxel_m;
+  std::unordered_map<std::uint64_t, bool> robot_voxel;
+  std::vector<bool> robot(cloud.size(), false);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d p = cloud.points_V[i].cast<double>();
+    if (!p.allFinite() || !bounds.contains(p)) continue;
+    const Eigen::Vector3d k = (p / voxel).array().floor();
+    const auto key =
+        (static_cast<std::uint64_t>(static_cast<std::int64_t>(k.x()) & 0x1fffff) << 42) |
+        (static_cast<std::uint64_t>(static_cast<std::int64_t>(k.y()) & 0x1fffff) << 21) |
+        (static_cast<std::uint64_t>(static_cast<std::int64_t>(k.z()) & 0x1fffff));
+    const auto [it, added] = robot_voxel.try_emplace(key, false);
+    if (added) it->second = w.onRobot(X, (k.array() + 0.5).matrix() * voxel, pad);
+    robot[i] = it->second;
+  }
+  return robot;
+}
+
 void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now) {
   Impl& w = *impl_;
   const double pad = w.params.self_filter_padding_m;

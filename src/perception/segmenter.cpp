@@ -15,6 +15,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <unordered_set>
 
 #include "scooter/wire/validate.hpp"
@@ -75,18 +76,23 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
         "max_planes >= 0");
 }
 
-std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud,
-                                          std::vector<Plane>* planes) const {
+std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<Plane>* planes,
+                                          const std::vector<bool>& robot) const {
+  if (!robot.empty() && robot.size() != cloud.size())
+    throw std::invalid_argument("Segmenter: the robot mask has " + std::to_string(robot.size()) +
+                                " flags for a cloud of " + std::to_string(cloud.size()) +
+                                " points");
   std::vector<bool> keep(cloud.size(), true);
   std::vector<int> remaining;
   for (size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.points_V[i].allFinite())
+    if (cloud.points_V[i].allFinite() && (robot.empty() || !robot[i]))
       remaining.push_back(static_cast<int>(i));
     else
       keep[i] = false;
   // "We eliminate at most 70% of the points this way" (paper §6.1), read as PCL's plane
-  // extraction loop does it: look for another plane while more than 30% of the cloud remains.
-  const double keep_at_least = (1.0 - params_.max_removed_fraction) * cloud.size();
+  // extraction loop does it: look for another plane while more than 30% of the cloud remains
+  // (of what the sensors saw beyond the robot).
+  const double keep_at_least = (1.0 - params_.max_removed_fraction) * remaining.size();
   for (int k = 0; k < params_.max_planes && remaining.size() >= 3 &&
                   static_cast<double>(remaining.size()) > keep_at_least;
        ++k) {
@@ -164,12 +170,13 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud,
   return keep;
 }
 
-Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V) const {
+Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V,
+                           const std::vector<bool>& robot) const {
   Segment segment;
   if (cloud.empty() || !laser_V.allFinite()) return segment;
 
-  // 3. Horizontal planes out.
-  const std::vector<bool> keep = removePlanes(cloud, &segment.planes);
+  // 3. Horizontal planes out (the robot's own points with them).
+  const std::vector<bool> keep = removePlanes(cloud, &segment.planes, robot);
   for (const auto& plane : segment.planes) segment.plane_points_removed += plane.inliers;
 
   // 4. Euclidean clusters in a box around the laser point; the one holding the point nearest it.
@@ -245,13 +252,14 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
   // 6. The target grown back down into the plane bands: its points there stand above the
   // surface (by more than the surface's noise) and within the clustering tolerance of it.
   if (params_.regrow_in_band && !segment.ball_fallback && !segment.planes.empty())
-    regrow(cloud, keep, laser, &segment);
+    regrow(cloud, keep, robot, laser, &segment);
   std::sort(segment.indices.begin(), segment.indices.end());
   return segment;
 }
 
 void Segmenter::regrow(const PointCloud& cloud, const std::vector<bool>& keep,
-                       const Eigen::Vector3f& laser, Segment* segment) const {
+                       const std::vector<bool>& robot, const Eigen::Vector3f& laser,
+                       Segment* segment) const {
   const float h = static_cast<float>(params_.crop_half_extent_m);
   const auto inCrop = [&](const Eigen::Vector3f& p) {
     const Eigen::Vector3f d = p - laser;
@@ -285,7 +293,9 @@ void Segmenter::regrow(const PointCloud& cloud, const std::vector<bool>& keep,
   };
   std::vector<int> band;  // removed points in the crop above their plane's surface, under it
   for (size_t i = 0; i < cloud.size(); ++i) {
-    if (keep[i] || !cloud.points_V[i].allFinite() || !inCrop(cloud.points_V[i])) continue;
+    if (keep[i] || (!robot.empty() && robot[i]) || !cloud.points_V[i].allFinite() ||
+        !inCrop(cloud.points_V[i]))
+      continue;
     const std::optional<double> above = heightInBand(cloud.points_V[i]);
     if (above && *above > 0 && underTarget(cloud.points_V[i])) band.push_back(static_cast<int>(i));
   }

@@ -185,7 +185,11 @@ class PickWorkflow::Attempt {
   std::optional<Target> segment(const Capture& capture) {
     const Clock c = start();
     Target target;
-    target.segment = flow_.perception_.segmenter().compute(capture.cloud, *rec.laser_V);
+    // The robot's own points (its arm as the capture saw it, the scooter) are no plane and no
+    // object: the self filter the planner applies, applied first.
+    const motion::CollisionWorld self(flow_.kinematics_, flow_.params_.motion.collision);
+    target.segment = flow_.perception_.segmenter().compute(
+        capture.cloud, *rec.laser_V, self.robotPoints(capture.cloud, capture.joints.q_rad));
     if (flow_.oracles_.segment) target.segment.indices = oracleSegment(capture, target.segment);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();

@@ -303,6 +303,41 @@ TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
   EXPECT_FALSE(at_turned(wrist, 0.03));
 }
 
+// The self filter over a whole cloud (what the segmenter ignores) agrees point by point with
+// onRobot at the self filter's padding, give or take the voxel it decides at a time: the points
+// on the arm and the scooter in, those over a table ahead out.
+TEST(CollisionWorld, TheRobotsPointsOfACloudAreWhatOnRobotSays) {
+  const Kinematics k = Kinematics::loadDefault();
+  const CollisionWorld world(k);
+  const wire::ArmVector q = wire::armHome_rad();
+  perception::PointCloud cloud;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<float> x(-0.6f, 0.6f), y(-0.6f, 1.6f), z(0.0f, 1.6f);
+  for (int i = 0; i < 20000; ++i) cloud.points_V.emplace_back(x(rng), y(rng), z(rng));
+  const Eigen::Vector3d wrist = k.linkPose("wrist_2_link", q).translation();
+  cloud.points_V.push_back(wrist.cast<float>());
+  cloud.points_V.emplace_back(0.0f, 1.5f, 0.8f);  // over a table ahead
+  cloud.points_V.emplace_back(std::nanf(""), 0.0f, 0.0f);
+  const std::vector<bool> robot = world.robotPoints(cloud, q);
+  ASSERT_EQ(robot.size(), cloud.size());
+  EXPECT_TRUE(robot[20000]);
+  EXPECT_FALSE(robot[20001]);
+  EXPECT_FALSE(robot[20002]);
+  const double pad = world.params().self_filter_padding_m, voxel = world.params().voxel_m;
+  int on = 0, disagree = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d p = cloud.points_V[i].cast<double>();
+    on += robot[i];
+    // Away from the boundary by more than a voxel's diagonal, the two answer alike.
+    const bool inner = world.onRobot(p, q, pad - std::sqrt(3.0) * voxel);
+    const bool outer = world.onRobot(p, q, pad + std::sqrt(3.0) * voxel);
+    if ((inner && !robot[i]) || (!outer && robot[i])) ++disagree;
+  }
+  EXPECT_EQ(disagree, 0);
+  EXPECT_GT(on, 500);  // the scooter and the seated user fill much of the box sampled
+  EXPECT_LT(on, 20000 - 5000);
+}
+
 // Held for a drive and a place, the object is carried upright: a configuration that tips it
 // more than held_max_tilt_deg is no better than one that collides.
 TEST(CollisionWorld, AnObjectHeldUprightMayNotBeTippedOver) {

@@ -63,6 +63,47 @@ TEST(Segmenter, RemovesTheTableAndKeepsTheObjectUnderTheLaser) {
   EXPECT_GT(s.indices.size(), 0.8 * near.size());
 }
 
+// The scooter's own flat parts (a basket's floor, the arm's mount plate) are as large as a table
+// to RANSAC: unmasked, they make a plane at their height whose band cuts the top off an object
+// that reaches it. The robot's points masked (its self filter), the plane is not found and the
+// object keeps its top.
+TEST(Segmenter, TheRobotsOwnPointsMakeNoPlaneThatCutsAnObject) {
+  std::mt19937_64 rng(7);
+  PointCloud cloud;
+  addTable(cloud, rng);
+  // A basket's floor 0.33 x 0.21 m at z = 0.708, behind the table, every 2 mm (17,000 points).
+  std::normal_distribution<float> noise(0, 0.002f);
+  const std::size_t basket_begin = cloud.size();
+  for (int i = 0; i < 165; ++i)
+    for (int j = 0; j < 105; ++j)
+      cloud.points_V.emplace_back(-0.165f + 0.002f * i, 0.2f + 0.002f * j, 0.708f + noise(rng));
+  const std::size_t basket_end = cloud.size();
+  // A bottle 25 cm tall standing on the table: its top reaches the basket's height.
+  const auto bottle = addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.05f, 0.95f, 0.71f}, 0.003f);
+  const Eigen::Vector3d laser(0.025, 0.9, 0.6);
+  SegmenterParams params;
+  params.plane_min_inliers = 13000;
+  const auto highest = [&](const Segment& s) {
+    float top = -1;
+    for (int i : s.indices) top = std::max(top, cloud.points_V[i].z());
+    return top;
+  };
+  const Segment unmasked = Segmenter(params).compute(cloud, laser);
+  ASSERT_EQ(unmasked.planes.size(), 2u);  // the table and the basket's floor
+  EXPECT_LT(highest(unmasked), 0.71f - 0.01f);
+
+  std::vector<bool> robot(cloud.size(), false);
+  for (std::size_t i = basket_begin; i < basket_end; ++i) robot[i] = true;
+  const Segment masked = Segmenter(params).compute(cloud, laser, robot);
+  ASSERT_EQ(masked.planes.size(), 1u);
+  EXPECT_NEAR(-masked.planes[0].d, 0.46, 0.005);
+  EXPECT_NEAR(highest(masked), 0.71f, 0.002f);
+  for (int i : masked.indices) EXPECT_FALSE(robot[i]);
+  EXPECT_GT(masked.indices.size(), 0.8 * bottle.size());
+  EXPECT_THROW(Segmenter(params).compute(cloud, laser, std::vector<bool>(3, false)),
+               std::invalid_argument);
+}
+
 TEST(Segmenter, TheSurfaceAnObjectStandsOnIsItsRemovedPlaneNotItsSegmentsBottom) {
   std::mt19937_64 rng(5);
   PointCloud cloud;

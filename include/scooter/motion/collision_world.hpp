@@ -67,6 +67,11 @@ class CollisionWorld {
   /// The returned function refers to this world, which must outlive it.
   std::function<bool(const Eigen::Vector3d& p_V, double padding_m)> onRobotAt(
       const wire::ArmVector& q) const;
+  /// The self filter over a cloud, the arm at q: which points lie on the robot (within
+  /// self_filter_padding_m), decided a voxel (voxel_m) at a time as setCloud does. What the
+  /// segmenter is to ignore (perception::Segmenter::compute).
+  std::vector<bool> robotPoints(const perception::PointCloud& cloud,
+                                const wire::ArmVector& q) const;
   /// The object to grasp: the hand may touch it; call before setCloud.
   void setTarget(const OrientedBox& target);
   /// The surfaces the segmenter saw as planes: each one's surface points (within its surface_m)

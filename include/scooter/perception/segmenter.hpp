@@ -64,15 +64,20 @@ class Segmenter {
  public:
   explicit Segmenter(SegmenterParams params = {});
   /// Removes planes, then segments around laser_V. An empty cloud or a non-finite laser point
-  /// gives an empty segment (never an exception).
-  Segment compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V) const;
+  /// gives an empty segment (never an exception). `robot` (empty, or one flag per point) marks
+  /// the robot's own points (its self filter, e.g. motion::CollisionWorld::robotPoints): they
+  /// are no plane's and no segment's, as if the sensors had not seen them. The scooter's flat
+  /// parts otherwise make planes of their own whose band cuts through objects at their height.
+  Segment compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V,
+                  const std::vector<bool>& robot = {}) const;
   const SegmenterParams& params() const { return params_; }
-  /// Step 3 alone: keep[i] is false for points on removed planes.
-  std::vector<bool> removePlanes(const PointCloud& cloud, std::vector<Plane>* planes) const;
+  /// Step 3 alone: keep[i] is false for points on removed planes (and for the robot's).
+  std::vector<bool> removePlanes(const PointCloud& cloud, std::vector<Plane>* planes,
+                                 const std::vector<bool>& robot = {}) const;
 
  private:
-  void regrow(const PointCloud& cloud, const std::vector<bool>& keep, const Eigen::Vector3f& laser,
-              Segment* segment) const;
+  void regrow(const PointCloud& cloud, const std::vector<bool>& keep,
+              const std::vector<bool>& robot, const Eigen::Vector3f& laser, Segment* segment) const;
   SegmenterParams params_;
 };
 
