@@ -71,7 +71,12 @@
       <geom name="seat_back" class="chassis" type="box" size="0.24 0.04 0.25" pos="0 -0.52 0.88"/>
       <geom name="tiller" class="chassis" type="box" size="0.04 0.04 0.34" pos="0 0.36 0.58"/>
       <geom name="handlebar" class="chassis" type="capsule" size="0.015" fromto="-0.26 0.36 0.92 0.26 0.36 0.92" rgba="0.1 0.1 0.1 1"/>
-      <geom name="arm_pedestal" class="chassis" type="box" size="0.10 0.10 0.105" pos="0 0.70 0.345" rgba="0.3 0.3 0.32 1"/>
+      <!-- The arm's mount (models/README.md derives it): a bracket under the front of the deck, a
+           0.10 m square post and a 0.18 m square, 15 mm plate under the UR5's 149 mm foot; the
+           flange 0.70 m above the floor, 0.75 m ahead of the footprint's centre. -->
+      <geom name="arm_bracket" class="chassis" type="box" size="0.08 0.14 0.02" pos="0 0.67 0.22" rgba="0.3 0.3 0.32 1"/>
+      <geom name="arm_post" class="chassis" type="box" size="0.05 0.05 0.2225" pos="0 0.75 0.4625" rgba="0.3 0.3 0.32 1"/>
+      <geom name="arm_plate" class="chassis" type="box" size="0.09 0.09 0.0075" pos="0 0.75 0.6925" rgba="0.3 0.3 0.32 1"/>
       <geom name="post_left" class="chassis" type="capsule" size="0.018" fromto="-0.315 0.42 0.24 -0.315 0.42 1.54" rgba="0.25 0.25 0.25 1"/>
       <geom name="post_right" class="chassis" type="capsule" size="0.018" fromto="0.315 0.42 0.24 0.315 0.42 1.49" rgba="0.25 0.25 0.25 1"/>
       <geom name="crossbar" class="chassis" type="capsule" size="0.015" fromto="-0.315 0.42 1.48 0.315 0.42 1.48" rgba="0.25 0.25 0.25 1"/>
@@ -129,8 +134,8 @@
         <geom class="robot_visual" type="box" size="0.15 0.11 0.045" pos="0 0.36 1.50" rgba="0.92 0.92 0.9 1"/>
       </body>
 
-      <!-- UR5, mounted on the pedestal with its base x axis pointing forward (vehicle +y). -->
-      <body name="ur5_base" pos="0 0.70 0.45" quat="0.7071068 0 0 0.7071068" childclass="robot">
+      <!-- UR5, mounted on the plate with its base x axis pointing forward (vehicle +y). -->
+      <body name="ur5_base" pos="0 0.75 0.70" quat="0.7071068 0 0 0.7071068" childclass="robot">
         <inertial pos="0 0 0.03" mass="4.0" diaginertia="0.0061 0.0061 0.0056"/>
         <geom name="ur5_base_geom" type="cylinder" size="0.075 0.043" pos="0 0 0.043" rgba="0.7 0.7 0.72 1"/>
         <body name="shoulder_link" pos="0 0 0.089159">

@@ -16,7 +16,9 @@
     <collision name="user"><origin xyz="0 -0.30 0.95"/><geometry><box size="0.50 0.40 0.80"/></geometry></collision>
     <collision name="tiller"><origin xyz="0 0.36 0.58"/><geometry><box size="0.08 0.08 0.68"/></geometry></collision>
     <collision name="handlebar"><origin xyz="0 0.36 0.92"/><geometry><box size="0.55 0.04 0.04"/></geometry></collision>
-    <collision name="arm_pedestal"><origin xyz="0 0.70 0.345"/><geometry><box size="0.20 0.20 0.21"/></geometry></collision>
+    <collision name="arm_bracket"><origin xyz="0 0.67 0.22"/><geometry><box size="0.16 0.28 0.04"/></geometry></collision>
+    <collision name="arm_post"><origin xyz="0 0.75 0.4625"/><geometry><box size="0.10 0.10 0.445"/></geometry></collision>
+    <collision name="arm_plate"><origin xyz="0 0.75 0.6925"/><geometry><box size="0.18 0.18 0.015"/></geometry></collision>
     <collision name="post_left"><origin xyz="-0.315 0.42 0.89"/><geometry><cylinder radius="0.02" length="1.34"/></geometry></collision>
     <collision name="post_right"><origin xyz="0.315 0.42 0.865"/><geometry><cylinder radius="0.02" length="1.29"/></geometry></collision>
     <collision name="crossbar"><origin xyz="0 0.42 1.48"/><geometry><box size="0.66 0.03 0.03"/></geometry></collision>
@@ -30,7 +32,7 @@
 
   <joint name="arm_mount" type="fixed">
     <parent link="vehicle"/><child link="base_link"/>
-    <origin xyz="0 0.70 0.45" rpy="0 0 1.5707963267948966"/>
+    <origin xyz="0 0.75 0.70" rpy="0 0 1.5707963267948966"/>
   </joint>
 
   <link name="base_link">

@@ -25,15 +25,15 @@
     <!-- robot start pose = world origin, facing +y (stationary in 8.1) -->
     <site name="start_point" type="cylinder" group="5" rgba="0.2 0.8 0.2 0.5" pos="0 0 0" euler="0 0 0" size="0.05 0.001"/>
 
-    <!-- 46 cm table: top x in [-0.55, 0.55], y in [0.80, 1.40], top face z = 0.46 -->
-    <body name="table46" pos="0 1.1 0" euler="0 0 0">
+    <!-- 46 cm table: top x in [-0.55, 0.55], y in [0.87, 1.47], top face z = 0.46 -->
+    <body name="table46" pos="0 1.17 0" euler="0 0 0">
       <geom name="table46_top" type="box" pos="0 0 0.4475" size="0.55 0.3 0.0125" material="isolation_wood" friction="0.6 0.005 0.0001"/>
       <geom name="table46_leg_fl" type="box" pos="-0.4975 -0.2475 0.2175" size="0.0225 0.0225 0.2175" material="isolation_wood" friction="0.6 0.005 0.0001"/>
       <geom name="table46_leg_fr" type="box" pos="0.4975 -0.2475 0.2175" size="0.0225 0.0225 0.2175" material="isolation_wood" friction="0.6 0.005 0.0001"/>
       <geom name="table46_leg_bl" type="box" pos="-0.4975 0.2475 0.2175" size="0.0225 0.0225 0.2175" material="isolation_wood" friction="0.6 0.005 0.0001"/>
       <geom name="table46_leg_br" type="box" pos="0.4975 0.2475 0.2175" size="0.0225 0.0225 0.2175" material="isolation_wood" friction="0.6 0.005 0.0001"/>
     </body>
-    <site name="surface_table46" type="box" group="5" rgba="0 0 0 0" pos="0 1.1 0.46" euler="0 0 0" size="0.55 0.3 0.001"/>
+    <site name="surface_table46" type="box" group="5" rgba="0 0 0 0" pos="0 1.17 0.46" euler="0 0 0" size="0.55 0.3 0.001"/>
 
   </worldbody>
 </mujoco>

@@ -74,8 +74,9 @@ std::string restingOn(const twin::World& world, const std::string& object) {
   };
   if (std::any_of(contacts.begin(), contacts.end(), twin::isHandGeom)) return "hand";
   if (touches("floor")) return "floor";
-  if (touches("basket") || touches("chassis") || touches("seat") || touches("arm_pedestal") ||
-      touches("tiller") || touches("handlebar") || touches("post_") || touches("crossbar"))
+  if (touches("basket") || touches("chassis") || touches("seat") || touches("arm_bracket") ||
+      touches("arm_post") || touches("arm_plate") || touches("tiller") || touches("handlebar") ||
+      touches("post_") || touches("crossbar"))
     return "scooter";
   return contacts.empty() ? "nothing (in the air, or asleep off every surface)" : contacts.front();
 }

@@ -167,8 +167,9 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   EXPECT_LE(world.checks() - before, 3000u + 2000u);
   // Toward the enclosed goal and a free one: the free one's line, at once.
   wire::ArmVector open_goal = wire::armHome_rad();
-  open_goal[0] += 0.3;  // the base turned a little: away from the cage
-  ASSERT_FALSE(world.collides(open_goal));
+  open_goal[5] += 1.0;  // the hand turned about its axis at home: far from the cage
+  ASSERT_FALSE(world.collides(open_goal))
+      << world.collision(open_goal)->a << " / " << world.collision(open_goal)->b;
   ASSERT_TRUE(planner.segmentFree(wire::armHome_rad(), open_goal, 0.0425));
   const PathResult either =
       planner.planJointToAny(wire::armHome_rad(), {goal, open_goal}, 0.0425, 7);
@@ -201,8 +202,8 @@ TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
             PlanFailure::kCollision);
 }
 
-// On a shelf (69 cm, the next board 31 cm above, as the kitchen's bookshelf): the full 20 cm
-// lift would put the hand into the board;
+// On a shelf (69 cm, the next board 26 cm above; the kitchen's bookshelf has 31 cm): the full
+// 20 cm lift would put the held object's top (0.79 m) into the board, whatever the arm;
 // the planner lifts as far as it fits and carries the object out from there, the hand turned
 // to point down into the basket (pointing forward, as it took the object, it fits nowhere).
 TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
@@ -210,7 +211,7 @@ TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
   perception::PointCloud shelf;
   for (double x = -0.4; x <= 0.4; x += 0.01)
     for (double y = 1.17; y <= 1.55; y += 0.01)
-      for (double z : {0.69, 1.00}) shelf.points_V.emplace_back(x, y, z);
+      for (double z : {0.69, 0.95}) shelf.points_V.emplace_back(x, y, z);
   OrientedBox box;
   box.X_VB.translation() = Eigen::Vector3d(0.0, 1.25, 0.74);
   box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
@@ -219,7 +220,7 @@ TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
   g.X_VG.linear() << 0, 1, 0, 1, 0, 0, 0, 0, -1;  // columns: approach, closing, hand axis
   g.X_VG.translation() = box.X_VB.translation();
   g.width_m = 0.04;
-  for (double board : {1.00, 2.0}) {
+  for (double board : {0.95, 2.0}) {
     SCOPED_TRACE(board);
     perception::PointCloud cloud;
     for (const auto& p : shelf.points_V)

@@ -16,11 +16,11 @@ const Kinematics& robot() {
   return k;
 }
 
-/// The mount models/README.md derives (flange 0.70 m, 0.75 m ahead): the project's URDF with its
-/// mount and the post and plate under it changed, not yet the twin's (see the README).
-const Kinematics& derivedMount() {
+/// The mount the twin had before models/README.md derived today's (flange 0.45 m on a pedestal
+/// box, 0.70 m ahead: a guess): the project's URDF with that mount.
+const Kinematics& guessedMount() {
   static const Kinematics k =
-      Kinematics::loadUrdf(wire::projectRoot() / "tests" / "data" / "ur5_2f85_mount_070.urdf");
+      Kinematics::loadUrdf(wire::projectRoot() / "tests" / "data" / "ur5_2f85_mount_045.urdf");
   return k;
 }
 
@@ -89,17 +89,17 @@ TEST(Reach, EveryReachableCellIsReachedByForwardKinematics) {
 // The paper's robot picked and placed on every surface of 8.3, from the ground up to the 108 cm
 // table, from where the user parks (the object about 0.4-0.5 m ahead of the arm's base): each
 // surface has a reachable hand at both distances, top-down or at 45 degrees (models/README.md).
-// The derived mount meets it; the twin's mount (flange 0.45 m) does not, above 0.87 m.
-TEST(Reach, EverySurfaceOfTheKitchenIsReachableFromTheDerivedMountNotFromTodays) {
+// The derived mount (the twin's) meets it; the guessed one it replaced (flange 0.45 m) does not,
+// above 0.87 m.
+TEST(Reach, EverySurfaceOfTheKitchenIsReachableFromTheDerivedMountNotFromTheGuessedOne) {
   ReachQuery q;
   q.ahead_m = {0.4, 0.5};
   q.orientations = {HandOrientation::kTopDown, HandOrientation::kTilted45};
-  EXPECT_EQ(unreachedSurfaces(derivedMount(), q), "");
-  EXPECT_NEAR(derivedMount().linkPose("base_link", wire::armHome_rad()).translation().z(), 0.70,
-              1e-9);
-  const std::string today = unreachedSurfaces(robot(), q);
-  EXPECT_NE(today.find("1.08 m at 0.50 m"), std::string::npos) << today;
-  EXPECT_NE(today.find("1.00 m at 0.40 m"), std::string::npos) << today;
+  EXPECT_EQ(unreachedSurfaces(robot(), q), "");
+  EXPECT_NEAR(robot().linkPose("base_link", wire::armHome_rad()).translation().z(), 0.70, 1e-9);
+  const std::string guessed = unreachedSurfaces(guessedMount(), q);
+  EXPECT_NE(guessed.find("1.08 m at 0.50 m"), std::string::npos) << guessed;
+  EXPECT_NE(guessed.find("1.00 m at 0.40 m"), std::string::npos) << guessed;
 }
 
 }  // namespace

@@ -172,12 +172,13 @@ TEST(PickWorkflow, ABoxWiderThanTheGripperEverywayHasNoGrasp) {
 }
 
 TEST(PickWorkflow, ABoxOutOfTheArmsReachIsAnIkFailureWithReasons) {
-  // The same box 1.1 m from the arm's base, on a deeper table: a UR5 reaches 0.85 m.
-  const Box deep_table{{-0.6, 0.95, kTableTop_m - 0.03}, {0.6, 2.0, kTableTop_m}};
-  const Box far_can{{0.07, 1.77, kTableTop_m}, {0.13, 1.83, kTableTop_m + 0.12}};
+  // A can 1.25 m ahead of the arm's base, on a deeper table: a UR5's wrist reaches 0.85 m, the
+  // tcp (the wrist, the flange and the 2F-85) about 1.05 m.
+  const Box deep_table{{-0.6, 0.95, kTableTop_m - 0.03}, {0.6, 2.3, kTableTop_m}};
+  const Box far_can{{0.07, 1.97, kTableTop_m}, {0.13, 2.03, kTableTop_m + 0.12}};
   ScriptedRobot robot({kFloor, deep_table, far_can},
-                      Eigen::Vector3d(0.085, 1.80, kTableTop_m + 0.12), WorkflowParams().home,
-                      Eigen::Vector3d(0.0, 1.8, 0.46));
+                      Eigen::Vector3d(0.085, 2.00, kTableTop_m + 0.12), WorkflowParams().home,
+                      Eigen::Vector3d(0.0, 2.0, 0.46));
   robot.presses = aimAndConfirm();
   PickWorkflow flow(robot, kinematics());
   const AttemptRecord rec = flow.pickAndDrop(1);

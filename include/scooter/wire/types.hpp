@@ -20,14 +20,15 @@ constexpr int kArmDof = 6;
 constexpr double kGripperStroke_m = 0.085;
 using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
 
-/// The arm's home pose (rad): panned to the right and back, elbow low, forearm folded down and the
-/// gripper pointing down beside the scooter's front right corner, clear of the post: out of the
-/// user's line of sight, and of the sensors' view of a table ahead but for part of the right
-/// sensor's (the pose that left the five sensors the most table points of those tried). The robot
-/// starts there (the twin's arm), and the stack parks the arm there
-/// (workflow::WorkflowParams::home).
+/// The arm's home pose (rad) on the derived mount (models/README.md): panned to the right, the
+/// upper arm nearly level over the plate, the forearm folded back and down and the gripper pointing
+/// down beside the scooter's front right corner, 10 cm above the floor: below the user's forward
+/// view, and of the collision-free folds a search tried, one that blocks the fewest lines from the
+/// five sensors, the projector and the user's laser hand to the surfaces ahead (the base and
+/// shoulder, 0.70-0.85 m high, block the most of those in every fold). The robot starts there (the
+/// twin's arm), and the stack parks the arm there (workflow::WorkflowParams::home).
 inline ArmVector armHome_rad() {
-  return (ArmVector() << -2.15, -0.45, 1.7, -2.82, -1.5708, 0).finished();
+  return (ArmVector() << -2.10, 0.30, 1.80, -3.6708, -1.5708, 0).finished();
 }
 
 /// One capture of one depth/IR sensor. Depth and IR share the camera model (registered).
