@@ -8,6 +8,8 @@
 #include "scooter/interface/image_io.hpp"
 #include "scooter/interface/monitor.hpp"
 #include "scooter/interface/projector.hpp"
+#include "scooter/motion/collision_world.hpp"
+#include "scooter/motion/kinematics.hpp"
 #include "scooter/twin/projector.hpp"
 #include "scooter/twin/renderer.hpp"
 #include "scooter/twin/sensor_rig.hpp"
@@ -120,8 +122,15 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
   report.aim = user.aimAt(trial.target, 1);
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
   report.truth_V = X_VW * report.aim.hit_W;
+  // The robot's body as the workflow tells it (its URDF, the arm where it stands).
+  const motion::CollisionWorld self(motion::Kinematics::loadDefault());
+  const wire::ArmVector q = world.armPositions();
+  const auto on_robot = self.onRobotAt(q);
+  const auto robot_points = [&](const perception::PointCloud& cloud) {
+    return self.robotPoints(cloud, q);
+  };
   const auto aim_frames = rig.capture(world, *renderer_);
-  report.aiming = perception_.laser().compute(aim_frames);
+  report.aiming = perception_.laser().compute(aim_frames, on_robot);
 
   world.setLaserBeams(2);
   const auto frames = rig.capture(world, *renderer_);
@@ -129,7 +138,7 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
   // 3. The stack's perception on the confirming capture, cut at the aiming spot.
   std::optional<Eigen::Vector3d> previous;
   if (report.aiming.detected()) previous = report.aiming.pointOfInterest();
-  report.perception = perception_.compute(frames, previous);
+  report.perception = perception_.compute(frames, previous, on_robot, robot_points);
   const perception::PerceptionResult& result = report.perception;
   report.X_VO_target = world.X_WV().inverse() * world.objectPose(trial.target);
   report.confirming = result.laser;

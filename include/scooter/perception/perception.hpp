@@ -3,6 +3,7 @@
 // remove the planes and segment the target. Each step is its own class; this only calls them.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,10 +35,16 @@ struct PerceptionResult {
 class Perception {
  public:
   explicit Perception(PerceptionParams params = {});
+  /// The robot's own points of a cloud (its self filter), one flag per point.
+  using RobotPoints = std::function<std::vector<bool>(const PointCloud& cloud)>;
   /// 1. fuse, 2. detect the laser, 3.-4. planes out and segment at the point of interest (the
-  /// aiming spot; when confirming, the spot nearest previous_aim_V if given).
+  /// aiming spot; when confirming, the spot nearest previous_aim_V if given). on_robot and
+  /// robot_points, if given, tell the robot's own body as the workflow does (its bright areas are
+  /// no spot; its points no plane and no segment).
   PerceptionResult compute(const std::vector<wire::SensorFrame>& frames,
-                           const std::optional<Eigen::Vector3d>& previous_aim_V = {}) const;
+                           const std::optional<Eigen::Vector3d>& previous_aim_V = {},
+                           const LaserDetector::OnRobot& on_robot = {},
+                           const RobotPoints& robot_points = {}) const;
 
   const CloudFusion& fusion() const { return fusion_; }
   const LaserDetector& laser() const { return laser_; }
