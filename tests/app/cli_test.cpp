@@ -173,7 +173,7 @@ TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
   EXPECT_THAT(seeds.output, HasSubstr("--seeds: Value 0 not in range 1 to 1000000"));
 }
 
-// Issue 25: a run whose results file cannot grow (a 5000-byte file-size limit, as `ulimit -f`
+// Issue 25: a run whose results file cannot grow (a 3000-byte file-size limit, as `ulimit -f`
 // sets; a full disk fails the same write with ENOSPC) stops with exit 1, the file, the reason and
 // what is kept; the lines written are whole (a cut last one aside), and --resume finishes the run
 // with the lines an uninterrupted run writes first.
@@ -181,7 +181,7 @@ TEST(Cli, AFullDiskStopsTheRunWithNothingLostAndResumeContinuesIt) {
   const fs::path out = fs::path(testing::TempDir()) / "run_disk_full";
   fs::remove_all(out);
   const std::string args = "run isolation --trials 1 --seed 3 --out " + out.string();
-  const CommandResult full = run(args, "prlimit --fsize=5000");
+  const CommandResult full = run(args, "prlimit --fsize=3000");
   EXPECT_EQ(full.exit_code, 1) << full.output;
   EXPECT_THAT(full.output, HasSubstr("attempts.jsonl: write failed: File too large"));
   EXPECT_THAT(full.output, HasSubstr("nothing lost: "));

@@ -83,11 +83,14 @@ TEST_F(PerceptionEval, LaserWithin1cmAndSegmentsOnTheTargetAtNight) {
       "(%zu scored)\n",
       t.runs, t.on_target, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m),
       median(t.precision), median(t.recall), t.precision.size());
-  // Measured: the laser point found in 50 of 50 (median error 1.0 mm, precision 0.988, recall
-  // 0.924). Bounds: two misses of margin, and the medians with room for one more mm and 0.02.
-  EXPECT_GE(t.detected, 48);
+  // Measured on the derived mount (session 21): the user's beam on the target in 46 of 50 (the
+  // raised arm in the way of 4), the laser point found in 41 (median error 1.1 mm, precision
+  // 0.987, recall 0.950): the spot on the target unseen past the arm's base and shoulder in 5
+  // more (models/README.md). On the guessed mount before it: 50 of 50. Bounds: two misses of
+  // margin, and the medians with room for one more mm and 0.02.
+  EXPECT_GE(t.detected, 39);
   EXPECT_LE(median(t.errors_m), 0.002);
-  ASSERT_GE(t.precision.size(), 48u);
+  ASSERT_GE(t.precision.size(), 39u);
   EXPECT_GE(median(t.precision), 0.97);
   EXPECT_GE(median(t.recall), 0.90);
 }
@@ -98,9 +101,10 @@ TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
       "sunlight: %d aims, aiming detected %d, confirming detected %d, laser point found "
       "%d; median error %.1f mm\n",
       t.runs, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m));
-  // Measured: the laser point found in 50 of 50 by day too (median error 1.1 mm). Bounds: two
-  // misses of margin, and the median with room for one more mm.
-  EXPECT_GE(t.detected, 48);
+  // Measured on the derived mount (session 21): the laser point found in 44 of 50 by day
+  // (median error 1.4 mm; 50 of 50 on the guessed mount before it: the arm in the way, as at
+  // night). Bounds: two misses of margin, and the median with room for one more mm.
+  EXPECT_GE(t.detected, 42);
   EXPECT_LE(median(t.errors_m), 0.002);
 }
 

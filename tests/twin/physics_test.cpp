@@ -221,7 +221,8 @@ TEST(Physics, PadsLetGoOfAnObjectPushedPastTheirFrictionLimit) {
   // moved up in the hand as far as the hand went down.
   EXPECT_GT(descent, 0.005);
   EXPECT_NEAR((X_TcpO.translation() - X_TcpO_0.translation()).norm(), descent, 0.003);
-  EXPECT_NEAR(world.lowestCorner_z("soda_can"), 0.46, 0.005);
+  // Its box's lowest corner: the can tips a little under the pads (7 mm on the derived mount).
+  EXPECT_NEAR(world.lowestCorner_z("soda_can"), 0.46, 0.01);
 }
 
 TEST(Physics, BaseDrivesOnTheFloor) {
@@ -344,7 +345,7 @@ TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
   const double tcp_z0 = world.X_WTcp().translation().z();
   const wire::ArmVector q_start = world.armPositions();
   wire::ArmVector q1 = q_start;
-  q1[2] -= 0.4;  // the elbow opens: the hand goes up
+  q1[1] -= 0.4;  // the shoulder lifts: the hand goes up
   q1[0] += 0.3;  // and the arm turns
   ASSERT_EQ(world.executeTrajectory(testing_ik::line(world.armPositions(), q1, 1.5)).status,
             wire::MotionStatus::kSucceeded);

@@ -60,8 +60,9 @@ TEST(SensorRig, PlaneAtOneMetreRendersAtThatDepth) {
         sum += z - 1.0;
         ++n;
       }
-    // The 55-degree sensors also see the arm (home pose) in part of the centre.
-    EXPECT_GT(n, central * 0.4) << frame.sensor_name;
+    // The 55-degree sensors also see the arm (home pose) in part of the centre: on the derived
+    // mount two thirds of it for the right one (24687 of 76800 wall pixels).
+    EXPECT_GT(n, central * 0.25) << frame.sensor_name;
     EXPECT_LE(std::abs(sum / n), 0.002) << frame.sensor_name;
     std::printf("%s: mean depth error %.2e m over %d wall pixels\n", frame.sensor_name.c_str(),
                 sum / n, n);
@@ -129,7 +130,9 @@ TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
   Renderer renderer(scene->model());
   SensorRigOptions options;
   options.seed = 5;
-  const Eigen::Vector3d target_W = world.X_WV() * Eigen::Vector3d(-0.1, 1.05, 0.46);
+  // On the table beyond the shadow of the arm at home (the derived mount's shoulder and upper
+  // arm hide the table's front from the right sensors).
+  const Eigen::Vector3d target_W = world.X_WV() * Eigen::Vector3d(-0.10, 1.20, 0.46);
 
   auto captureWithAndWithout = [&]() {
     SensorRig off_rig(*scene, options), on_rig(*scene, options);  // same seed: same noise
@@ -149,7 +152,17 @@ TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
   for (size_t s = 0; s < on.size(); ++s) {
     const auto px = on[s].camera.projectFromVehicle(hit_V);
     const auto centre = spotCentre(on[s].ir, off[s].ir);
-    if (!px || !on[s].ir.contains(int(px->x()), int(px->y()))) {
+    // Hidden: outside the image, or something (the robot's own arm) nearer on the line of sight.
+    // (From 3 cm ahead of the optical centre: the sensor's own housing is behind it.)
+    Eigen::Vector3d eye_W = world.X_WV() * on[s].camera.X_VS.translation();
+    eye_W += 0.03 * (hits[0].p_W - eye_W).normalized();
+    const Eigen::Vector3d ray = hits[0].p_W - eye_W;
+    mjtNum from[3] = {eye_W.x(), eye_W.y(), eye_W.z()}, dir[3] = {ray.x(), ray.y(), ray.z()};
+    const mjtByte groups[mjNGROUP] = {1, 1, 1, 1, 0, 0};
+    int geom = -1;
+    const mjtNum first = mj_ray(world.model(), world.data(), from, dir, groups, 1, -1, &geom);
+    const bool occluded = first >= 0 && first < 1 - 0.01 / ray.norm();
+    if (!px || !on[s].ir.contains(int(px->x()), int(px->y())) || occluded) {
       EXPECT_FALSE(centre) << on[s].sensor_name << " shows a spot it cannot see";
       continue;
     }
