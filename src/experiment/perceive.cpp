@@ -91,7 +91,8 @@ PerceiveSession::PerceiveSession(const fs::path& scene, perception::PerceptionPa
     : scene_(twin::SceneModel::load(scene, twin::ObjectCatalogue::loadDefault().objects())),
       world_(std::make_unique<twin::World>(scene_)),
       renderer_(std::make_unique<twin::Renderer>(scene_->model())),
-      perception_(params) {}
+      perception_(params),
+      self_(std::make_unique<motion::CollisionWorld>(motion::Kinematics::loadDefault())) {}
 
 PerceiveSession::~PerceiveSession() = default;
 
@@ -122,12 +123,11 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
   report.aim = user.aimAt(trial.target, 1);
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
   report.truth_V = X_VW * report.aim.hit_W;
-  // The robot's body as the workflow tells it (its URDF, the arm where it stands).
-  const motion::CollisionWorld self(motion::Kinematics::loadDefault());
+  // The robot's body as the workflow tells it (the arm where it stands).
   const wire::ArmVector q = world.armPositions();
-  const auto on_robot = self.onRobotAt(q);
+  const auto on_robot = self_->onRobotAt(q);
   const auto robot_points = [&](const perception::PointCloud& cloud) {
-    return self.robotPoints(cloud, q);
+    return self_->robotPoints(cloud, q);
   };
   const auto aim_frames = rig.capture(world, *renderer_);
   report.aiming = perception_.laser().compute(aim_frames, on_robot);

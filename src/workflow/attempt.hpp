@@ -27,7 +27,8 @@ class PickWorkflow::Attempt {
     ComputeTimer compute;
     double robot_start;
   };
-  explicit Attempt(PickWorkflow& flow) : flow_(flow), robot_(flow.robot_) {}
+  explicit Attempt(PickWorkflow& flow)
+      : flow_(flow), robot_(flow.robot_), self_(flow.kinematics_, flow.params_.motion.collision) {}
 
   AttemptRecord rec;
   wire::MonitorFrame monitor;
@@ -69,8 +70,7 @@ class PickWorkflow::Attempt {
     };
     if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not aim"), std::nullopt;
     // A bright area on the robot itself (its pale arm close to a sensor) is never the spot.
-    const motion::CollisionWorld self(flow_.kinematics_, flow_.params_.motion.collision);
-    const auto on_robot = self.onRobotAt(robot_.jointState().q_rad);
+    const auto on_robot = self_.onRobotAt(robot_.jointState().q_rad);
     Clock c = start();
     const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
     finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
@@ -187,9 +187,8 @@ class PickWorkflow::Attempt {
     Target target;
     // The robot's own points (its arm as the capture saw it, the scooter) are no plane and no
     // object: the self filter the planner applies, applied first.
-    const motion::CollisionWorld self(flow_.kinematics_, flow_.params_.motion.collision);
     target.segment = flow_.perception_.segmenter().compute(
-        capture.cloud, *rec.laser_V, self.robotPoints(capture.cloud, capture.joints.q_rad));
+        capture.cloud, *rec.laser_V, self_.robotPoints(capture.cloud, capture.joints.q_rad));
     if (flow_.oracles_.segment) target.segment.indices = oracleSegment(capture, target.segment);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
@@ -372,6 +371,8 @@ class PickWorkflow::Attempt {
 
   PickWorkflow& flow_;
   wire::Robot& robot_;
+  // The robot's body alone (no cloud): the self filter of the laser and the segmenter.
+  const motion::CollisionWorld self_;
   perception::PointCloud cloud_;  // what the monitor draws, once captured
 };
 

@@ -18,6 +18,9 @@ namespace scooter::twin {
 class Renderer;
 class World;
 }  // namespace scooter::twin
+namespace scooter::motion {
+class CollisionWorld;
+}  // namespace scooter::motion
 
 namespace scooter::experiment {
 
@@ -67,6 +70,8 @@ class PerceiveSession {
   std::unique_ptr<twin::World> world_;
   std::unique_ptr<twin::Renderer> renderer_;
   perception::Perception perception_;
+  // The robot's body as the stack knows it (its URDF): the workflow's self filter.
+  std::unique_ptr<motion::CollisionWorld> self_;
 };
 
 }  // namespace scooter::experiment

@@ -21,12 +21,13 @@ constexpr double kGripperStroke_m = 0.085;
 using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
 
 /// The arm's home pose (rad) on the derived mount (models/README.md): panned to the right, the
-/// upper arm nearly level over the plate, the forearm folded back and down and the gripper pointing
-/// down beside the scooter's front right corner, 10 cm above the floor: below the user's forward
-/// view, and of the collision-free folds a search tried, one that blocks the fewest lines from the
-/// five sensors, the projector and the user's laser hand to the surfaces ahead (the base and
-/// shoulder, 0.70-0.85 m high, block the most of those in every fold). The robot starts there (the
-/// twin's arm), and the stack parks the arm there (workflow::WorkflowParams::home).
+/// upper arm reaching right and back from the shoulder, 17 deg below level (the elbow at (0.36,
+/// 0.56, 0.66) m), the forearm down and inward and the gripper pointing down beside the scooter's
+/// front right corner, 10 cm above the floor: below the user's forward view, and of the
+/// collision-free folds a search tried, one that blocks the fewest lines from the five sensors,
+/// the projector and the user's laser hand to the surfaces ahead (the base and shoulder, 0.70-0.85
+/// m high, block the most of those in every fold). The robot starts there (the twin's arm), and
+/// the stack parks the arm there (workflow::WorkflowParams::home).
 inline ArmVector armHome_rad() {
   return (ArmVector() << -2.10, 0.30, 1.80, -3.6708, -1.5708, 0).finished();
 }
