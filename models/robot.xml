@@ -119,13 +119,12 @@
         <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="-0.27 -0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
         <geom class="robot_visual" type="cylinder" size="0.13 0.04" pos="0.27 -0.42 0.13" quat="0.7071068 0 0.7071068 0" rgba="0.05 0.05 0.05 1"/>
         <geom class="robot_visual" type="capsule" size="0.15" fromto="0 -0.36 0.75 0 -0.38 1.12" rgba="0.3 0.45 0.3 1"/>
-        <geom class="robot_visual" type="sphere" size="0.1" pos="0 -0.34 1.34" rgba="0.85 0.7 0.6 1"/>
+        <geom class="robot_visual" type="sphere" size="0.1" pos="0 -0.32 1.43" rgba="0.85 0.7 0.6 1"/>
         <geom class="robot_visual" type="capsule" size="0.065" fromto="-0.1 -0.32 0.69 -0.1 0.0 0.69" rgba="0.2 0.2 0.35 1"/>
         <geom class="robot_visual" type="capsule" size="0.065" fromto="0.1 -0.32 0.69 0.1 0.0 0.69" rgba="0.2 0.2 0.35 1"/>
         <geom class="robot_visual" type="capsule" size="0.05" fromto="-0.1 0.02 0.66 -0.1 0.1 0.28" rgba="0.2 0.2 0.35 1"/>
         <geom class="robot_visual" type="capsule" size="0.05" fromto="0.1 0.02 0.66 0.1 0.1 0.28" rgba="0.2 0.2 0.35 1"/>
-        <geom class="robot_visual" type="capsule" size="0.04" fromto="-0.19 -0.34 1.08 -0.44 0.46 1.10" rgba="0.3 0.45 0.3 1"/>
-        <geom class="robot_visual" type="capsule" size="0.04" fromto="0.19 -0.34 1.08 0.22 0.32 0.93" rgba="0.3 0.45 0.3 1"/>
+        <geom class="robot_visual" type="capsule" size="0.04" fromto="0.20 -0.34 1.235 0.22 0.26 0.93" rgba="0.3 0.45 0.3 1"/>
         <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.34 0.43 1.14" rgba="0.6 0.6 0.65 1"/>
         <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="-0.29 0.43 1.11" rgba="0.6 0.6 0.65 1"/>
         <geom class="robot_visual" type="box" size="0.06 0.012 0.015" pos="0.34 0.43 1.14" rgba="0.6 0.6 0.65 1"/>
@@ -200,6 +199,14 @@
           </body>
         </body>
       </body>
+    </body>
+
+    <!-- The user's left arm, holding the laser device: a mocap body the twin puts at the
+         shoulder, its +y towards the device (World::setLaser; models/README.md, "The seated
+         user": the pointing reach 0.60 m). In the device's group (4): drawn in the overview
+         camera with it, never by the sensors, never met by the beams. -->
+    <body name="user_arm" mocap="true" pos="-0.20 -0.34 1.235">
+      <geom type="capsule" size="0.04" fromto="0 0 0 0 0.56 0" contype="0" conaffinity="0" group="4" mass="0" rgba="0.3 0.45 0.3 1"/>
     </body>
 
     <!-- Dual laser pointer held by the user: two parallel 650 nm beams along the device's +y,

@@ -151,7 +151,8 @@ void AttemptTracer::watch() {
   }
 }
 
-std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
+std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
+                                  const twin::Aim& aim) const {
   auto stepName = [&](int i) -> std::string {
     if (i >= 0 && i < static_cast<int>(record.steps_run.size()))
       return motion::name(record.steps_run[i]);
@@ -161,6 +162,12 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record) const {
   json j;
   j["start_on"] = start_on_;
   j["laser"] = {{"detected", record.laser_V.has_value()}};
+  j["laser"]["aim"] = {{"tries", aim.tries},
+                       {"on_target", aim.on_target},
+                       {"hand_V_m", vec(X_WV_start_.inverse() * aim.hand_W)},
+                       {"last_hit", aim.hit_geom.empty() ? "nothing" : aim.hit_geom},
+                       {"last_hit_V_m", vec(X_WV_start_.inverse() * aim.hit_W)},
+                       {"aimed_V_m", vec(X_WV_start_.inverse() * aim.aimed_W)}};
   if (record.laser_V)
     j["laser"]["to_target_m"] =
         mm(distanceToBox(X_WV_start_ * *record.laser_V, X_WO_start_, object.spec.size_m));

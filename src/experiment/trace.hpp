@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scooter/experiment/scoring.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/types.hpp"
 #include "scooter/workflow/pick_workflow.hpp"
@@ -41,8 +42,9 @@ class AttemptTracer {
     grasp_check_held_ = held_rank;
     grasp_check_why_ = std::move(why_not);
   }
-  /// The attempt's trace: a JSON object's text. `record`: the stack's record of it.
-  std::string finish(const workflow::AttemptRecord& record) const;
+  /// The attempt's trace: a JSON object's text. `record`: the stack's record of it; `aim`: the
+  /// user's last aim at the keys.
+  std::string finish(const workflow::AttemptRecord& record, const twin::Aim& aim) const;
 
  private:
   struct Step {

@@ -125,7 +125,7 @@ void TrialRig::beginAttempt(const std::string& target) {
 
 std::optional<std::string> TrialRig::endAttempt(const workflow::AttemptRecord& record) {
   if (!tracer_) return std::nullopt;
-  return tracer_->finish(record);
+  return tracer_->finish(record, user.lastAim());
 }
 
 std::uint64_t trialSeed(const ProtocolOptions& options, int trial) {

@@ -6,8 +6,30 @@
 
 namespace scooter::twin {
 
+namespace {
+
+/// Whether the line from `hand` to `p_W` reaches it: its first hit on `body` (when >= 0), else
+/// within 2 cm of p_W.
+bool lineReaches(const World& world, const Eigen::Vector3d& hand, const Eigen::Vector3d& p_W,
+                 int body) {
+  const auto hit = world.castBeam(hand, p_W - hand);
+  return hit && (body >= 0 ? hit->body == body : (hit->p_W - p_W).norm() < 0.02);
+}
+
+/// The first posture from `from` on, in the order a person tries them, from which the line to p_W
+/// is clear (what a person leaning to see past the arm finds).
+std::optional<int> clearPosture(const World& world, const Eigen::Vector3d& p_W, int body,
+                                int from = 0) {
+  for (int k = 0; k < World::kLaserHandPostures; ++k) {
+    const int posture = (from + k) % World::kLaserHandPostures;
+    if (lineReaches(world, world.laserHandFor_W(p_W, posture), p_W, body)) return posture;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object) {
-  const int lit = world.laserBeamsLit();
   std::vector<Eigen::Vector3d> aims{p_W};
   int body = -1;
   if (!object.empty()) {
@@ -21,25 +43,17 @@ bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& objec
           Eigen::Vector3d(0, -0.3, 0), Eigen::Vector3d(0, 0, 0.3)})
       aims.push_back(X_WO * Eigen::Vector3d(d.cwiseProduct(half)));
   }
-  bool reaches = false;
-  for (const auto& aim : aims) {
-    world.aimLaserAt(aim, 1);
-    const auto hits = world.laserHits();
-    reaches = !hits.empty() &&
-              (body >= 0 ? hits.front().body == body : (hits.front().p_W - aim).norm() < 0.02);
-    if (reaches) break;
-  }
-  world.setLaserBeams(lit);
-  return reaches;
+  return std::any_of(aims.begin(), aims.end(),
+                     [&](const Eigen::Vector3d& aim) { return clearPosture(world, aim, body); });
 }
 
 ExpertUser::ExpertUser(World& world, std::uint64_t seed, ExpertUserParams params)
     : world_(world), params_(params), rng_(seed) {}
 
-std::vector<LaserHit> ExpertUser::point(const Eigen::Vector3d& aimed_W,
+std::vector<LaserHit> ExpertUser::point(const Eigen::Vector3d& aimed_W, int posture,
                                         std::normal_distribution<double>& jitter,
                                         Eigen::Vector3d* origin, Eigen::Vector3d* direction) {
-  const Eigen::Vector3d hand = world_.laserHandPosition_W();
+  const Eigen::Vector3d hand = world_.laserHandFor_W(aimed_W, posture);
   // The hand's tremor tilts the device a little.
   Eigen::Vector3d d = (aimed_W - hand).normalized();
   const Eigen::Vector3d a = d.unitOrthogonal(), b = d.cross(a);
@@ -55,13 +69,29 @@ std::vector<LaserHit> ExpertUser::point(const Eigen::Vector3d& aimed_W,
   return world_.laserHits();
 }
 
+bool ExpertUser::takePosture(const Eigen::Vector3d& aimed_W, int body, Aim* aim) {
+  if (const auto posture = clearPosture(world_, aimed_W, body, posture_)) {
+    posture_ = *posture;
+    return true;
+  }
+  // Nowhere to point from: what the line from where the user sits meets, for the record.
+  const Eigen::Vector3d hand = world_.laserHandFor_W(aimed_W, 0);
+  const auto hit = world_.castBeam(hand, aimed_W - hand);
+  aim->hand_W = hand;
+  aim->hit_W = hit ? hit->p_W : aimed_W;
+  aim->hit_geom = hit ? world_.geomName(hit->geom) : "";
+  return false;
+}
+
 Aim ExpertUser::aimAtSpot(const Eigen::Vector3d& spot_W, double radius_m, int beams) {
   std::normal_distribution<double> jitter(0.0, params_.hand_jitter_deg * M_PI / 180.0);
   Aim aim;
   aim.aimed_W = spot_W;
   Eigen::Vector3d origin = world_.laserHandPosition_W(), direction = Eigen::Vector3d::UnitY();
   for (aim.tries = 1; aim.tries <= params_.max_tries; ++aim.tries) {
-    const auto hits = point(spot_W, jitter, &origin, &direction);
+    if (!takePosture(spot_W, -1, &aim)) break;  // the spot is seen from nowhere: no try helps
+    const auto hits = point(spot_W, posture_, jitter, &origin, &direction);
+    aim.hand_W = origin;
     if (hits.empty()) continue;
     aim.hit_W = hits.front().p_W;
     aim.hit_geom = world_.geomName(hits.front().geom);
@@ -91,7 +121,9 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
                               spread * 0.6 * half.y() * unit(rng_),
                               spread * 0.6 * half.z() * unit(rng_));
     aim.aimed_W = X_WO * p_O;
-    const auto hits = point(aim.aimed_W, jitter, &origin, &direction);
+    if (!takePosture(aim.aimed_W, target.body, &aim)) continue;  // that point is hidden
+    const auto hits = point(aim.aimed_W, posture_, jitter, &origin, &direction);
+    aim.hand_W = origin;
     if (hits.empty()) continue;
     aim.hit_W = hits.front().p_W;
     aim.hit_geom = world_.geomName(hits.front().geom);
@@ -107,6 +139,7 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
 
 void ExpertUser::pointAt(const std::string& target) {
   target_ = target;
+  posture_ = 0;
   spot_.reset();
   place_z_W_.reset();
   presses_ = 0;
@@ -115,6 +148,7 @@ void ExpertUser::pointAt(const std::string& target) {
 
 void ExpertUser::pointAtSpot(const Eigen::Vector3d& spot_W) {
   target_.clear();
+  posture_ = 0;
   spot_ = spot_W;
   presses_ = 0;
 }
@@ -122,10 +156,13 @@ void ExpertUser::pointAtSpot(const Eigen::Vector3d& spot_W) {
 std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monitor) {
   const int press = presses_++;
   auto key = [&](wire::Key k) { return wire::KeyEvent{k, world_.time_s()}; };
-  if (press == 0) {
+  if (press == 0 || monitor.status == wire::kMonitorAimAgain) {
+    // Told the sensors saw no spot, a person points elsewhere: the hand's next posture, another
+    // point of the target.
+    if (press > 0) presses_ = 1, posture_ = (posture_ + 1) % World::kLaserHandPostures;
     const Aim aim = spot_ ? aimAtSpot(*spot_, 0.02, 1) : aimAt(target_, 1);
     last_aim_ = aim;
-    if (!aim.on_target) return std::nullopt;
+    if (!aim.on_target) return press == 0 ? std::nullopt : std::optional(key(wire::Key::kCancel));
     return key(wire::Key::kConfirm);
   }
   if (press == 1) {

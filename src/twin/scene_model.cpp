@@ -260,6 +260,7 @@ void SceneModel::index() {
   r.arm_base_body = requireId(m, mjOBJ_BODY, "ur5_base", scene);
   r.laser_body = requireId(m, mjOBJ_BODY, "laser_pointer", scene);
   r.laser_mocap = m->body_mocapid[r.laser_body];
+  r.user_arm_mocap = m->body_mocapid[requireId(m, mjOBJ_BODY, "user_arm", scene)];
   r.tcp_site = requireId(m, mjOBJ_SITE, "tcp", scene);
   r.basket_site = requireId(m, mjOBJ_SITE, "basket_volume", scene);
   r.laser_site[0] = requireId(m, mjOBJ_SITE, "laser_beam_a", scene);

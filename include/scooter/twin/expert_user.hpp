@@ -2,10 +2,14 @@
 // The simulated expert user (DESIGN §1, paper §5.1): the one person of every protocol. A person
 // sees the object, so the user aims with ground truth: the laser from the hand at a visible point
 // of the target, with a seeded angular jitter of the hand, as a person holding a pointer would.
-// At the keys, the first press comes after aiming one beam at the target, the second after
-// lighting the second beam to confirm. In manual selection the user then looks at the monitor and
+// The hand holds the device on the line from the eyes to the point (World::laserHandFor_W); when
+// that line meets something first (the arm, the basket) the person leans and moves the hand to
+// the first posture from which it is clear, and a point seen from none is not aimed at.
+// At the keys, the first press comes after aiming one beam at the target (again, from the next
+// posture, each time the monitor says the sensors saw no spot), the second after lighting the
+// second beam to confirm. In manual selection the user then looks at the monitor and
 // at the scene: toggles to the first cluster (in the monitor's order) whose gripper outline is on
-// the target, or the one nearest the target if none is, by the shorter way round, and confirms.
+// the target, by the shorter way round, and confirms; with none on it, cancels.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -29,12 +33,14 @@ struct Aim {
   Eigen::Vector3d aimed_W = Eigen::Vector3d::Zero();  // the point the user meant
   Eigen::Vector3d hit_W = Eigen::Vector3d::Zero();    // where the first beam landed
   std::string hit_geom;                               // on what (nothing: into the void)
+  Eigen::Vector3d hand_W = Eigen::Vector3d::Zero();   // where the device was held, last
   int tries = 0;
 };
 
 /// Whether the user, from where the scooter stands, can point the beam at `p_W`: its first hit
 /// is on `object`'s body when one is named (the centre or one of a few points around it a person
-/// would aim at), else within 2 cm of p_W. No jitter; the lit beams are left as they were.
+/// would aim at), else within 2 cm of p_W, from any of the hand's postures (World::laserHandFor_W).
+/// No jitter; the device is not moved.
 bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object = "");
 
 class ExpertUser {
@@ -85,7 +91,10 @@ class ExpertUser {
 
  private:
   /// Points the device from the hand at a point, with the hand's jitter; what the lit beam hits.
-  std::vector<LaserHit> point(const Eigen::Vector3d& aimed_W,
+  /// Takes the first posture, from the present one on, whose line to aimed_W reaches it (`body`,
+  /// or within 2 cm when -1); false, with what the line from the seat meets in `aim`, if none.
+  bool takePosture(const Eigen::Vector3d& aimed_W, int body, Aim* aim);
+  std::vector<LaserHit> point(const Eigen::Vector3d& aimed_W, int posture,
                               std::normal_distribution<double>& jitter, Eigen::Vector3d* origin,
                               Eigen::Vector3d* direction);
 
@@ -96,6 +105,7 @@ class ExpertUser {
   std::optional<Eigen::Vector3d> spot_;
   std::optional<double> place_z_W_;  // willPlaceAt
   int presses_ = 0;
+  int posture_ = 0;  // the hand's posture (World::laserHandFor_W), kept from aim to aim
   Aim last_aim_;
   bool cancelled_off_target_ = false;
 };

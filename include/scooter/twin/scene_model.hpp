@@ -58,6 +58,7 @@ struct RobotIndex {
   int arm_base_body = -1;  // ur5_base: where the arm is mounted
   int laser_body = -1;
   int laser_mocap = -1;
+  int user_arm_mocap = -1;  // the user's left arm (what is seen of it), shoulder to device
   int tcp_site = -1;
   int basket_site = -1;
   std::array<int, 2> laser_site{};

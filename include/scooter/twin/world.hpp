@@ -138,8 +138,9 @@ class World {
   /// Places the handheld device at origin_W pointing along direction_W with 0, 1 (aiming) or 2
   /// (confirming) beams lit.
   void setLaser(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W, int beams_lit);
-  /// Aims from the user's hand at a world point (the beams are 3 cm apart: one lands beside it).
-  void aimLaserAt(const Eigen::Vector3d& target_W, int beams_lit);
+  /// Aims from the user's hand, held in `posture` (laserHandFor_W), at a world point (the beams
+  /// are 3 cm apart: one lands beside it).
+  void aimLaserAt(const Eigen::Vector3d& target_W, int beams_lit, int posture = 0);
   int laserBeamsLit() const { return beams_lit_; }
   /// Switches beams on or off (0, 1, 2) without moving the device.
   void setLaserBeams(int beams_lit);
@@ -147,7 +148,24 @@ class World {
   Eigen::Vector3d laserBeamOrigin_W(int beam) const;
   /// Ray-casts the lit beams against the scene (the laser device itself excluded).
   std::vector<LaserHit> laserHits() const;
-  /// The user's hand, where the laser device is held, in the world.
+  /// The seated user's eyes (between them) and left shoulder, in the world (models/README.md, "The
+  /// seated user": a men's 50th-percentile body on the scooter's seat).
+  Eigen::Vector3d userEye_W() const;
+  Eigen::Vector3d userShoulder_W() const;
+  /// Where the user's left hand holds the laser device to point at `target_W`, in one of
+  /// kLaserHandPostures (models/README.md, "The seated user"). Posture 0: on the line from the
+  /// eyes to the target, the pointing reach (0.60 m) from the shoulder: a person points along
+  /// what they see. Then, sitting up, leaning forward, leaning forward and to the left, and to the
+  /// right (16 each): on the line from the leaning eyes, then at 15 places on the pointing arm's
+  /// sphere about the leaning shoulder (straight ahead to out to the left, across to the right;
+  /// level, below, above).
+  Eigen::Vector3d laserHandFor_W(const Eigen::Vector3d& target_W, int posture = 0) const;
+  static constexpr int kLaserHandPostures = 64;
+  /// The first thing a beam from origin_W along direction_W meets, as laserHits sees it (the
+  /// laser device and the hand holding it excluded); nothing when it meets nothing.
+  std::optional<LaserHit> castBeam(const Eigen::Vector3d& origin_W,
+                                   const Eigen::Vector3d& direction_W) const;
+  /// The hand at rest: pointing straight ahead at the floor 1.5 m ahead of the scooter.
   Eigen::Vector3d laserHandPosition_W() const;
 
   // ---- physics ----

@@ -87,6 +87,10 @@ struct MonitorGrasp {
   double width_m = 0;
   int members = 1;  // grasps in the cluster
 };
+/// The monitor's status when the aiming look saw no spot: the user may aim again (at another
+/// point, from elsewhere) and press, or cancel (workflow::WorkflowParams::aim_looks).
+inline constexpr const char* kMonitorAimAgain = "no spot seen: aim again and press, or cancel";
+
 struct MonitorFrame {
   std::string status;
   std::optional<Eigen::Vector3d> laser_V;
