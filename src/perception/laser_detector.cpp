@@ -29,9 +29,10 @@ const char* name(LaserDetection::State state) {
 
 Eigen::Vector3d LaserDetection::pointOfInterest(const Eigen::Vector3d* previous_V) const {
   if (spots_V.empty()) return Eigen::Vector3d::Constant(std::nan(""));
-  if (state != State::kConfirming || !previous_V || spots_V.size() < 2) return spots_V.front();
-  return (spots_V[0] - *previous_V).norm() <= (spots_V[1] - *previous_V).norm() ? spots_V[0]
-                                                                                : spots_V[1];
+  if (!previous_V) return spots_V.front();
+  return *std::min_element(spots_V.begin(), spots_V.end(), [&](const auto& a, const auto& b) {
+    return (a - *previous_V).norm() < (b - *previous_V).norm();
+  });
 }
 
 LaserDetector::LaserDetector(LaserDetectorParams params) : params_(params) {
@@ -256,9 +257,13 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
     result.spots_V = {supported[best_i].second, supported[best_j].second};
     result.support = {supported[best_i].first, supported[best_j].first};
   } else {
+    // No two at the beams' spacing: every supported spot, most supported first (the second beam
+    // past a small object's edge lands far behind it; the aiming spot tells which is meant).
     result.state = LaserDetection::State::kAiming;
-    result.spots_V = {supported.front().second};
-    result.support = {supported.front().first};
+    for (const auto& [support, position] : supported) {
+      result.spots_V.push_back(position);
+      result.support.push_back(support);
+    }
   }
   for (auto& c : result.candidates)
     for (const auto& spot : result.spots_V) c.kept |= c.has_depth && (c.p_V - spot).norm() <= agree;

@@ -71,19 +71,29 @@ class PickWorkflow::Attempt {
     if (!userPresses()) return fail(Failure::kDetectLaser, "the user did not aim"), std::nullopt;
     // A bright area on the robot itself (its pale arm close to a sensor) is never the spot.
     const auto on_robot = self_.onRobotAt(robot_.jointState().q_rad);
-    Clock c = start();
-    const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
-    finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
-    c = start();
-    const perception::LaserDetection aiming =
-        flow_.perception_.laser().compute(aim_frames, on_robot);
-    finish(Stage::kDetectLaser, c, aiming.detected(),
-           aiming.detected() ? "aiming" : "aiming: " + aiming.reason);
+    perception::LaserDetection aiming;
+    for (int look = 1;; ++look) {
+      Clock c = start();
+      const std::vector<wire::SensorFrame> aim_frames = robot_.captureSensors();
+      finish(Stage::kAcquire, c, !aim_frames.empty(), "aiming");
+      c = start();
+      aiming = flow_.perception_.laser().compute(aim_frames, on_robot);
+      finish(Stage::kDetectLaser, c, aiming.detected(),
+             aiming.detected() ? "aiming" : "aiming: " + aiming.reason);
+      // (With a laser oracle the point of interest is the oracle's: no look asks for another.)
+      if (aiming.detected() || flow_.oracles_.laser || look >= flow_.params_.aim_looks) break;
+      show(wire::kMonitorAimAgain);
+      if (!userPresses())
+        return fail(Failure::kDetectLaser,
+                    "the user gave up aiming (no spot seen in " + std::to_string(look) +
+                        (look == 1 ? " look: " : " looks: ") + aiming.reason + ")"),
+               std::nullopt;
+    }
     show(aiming.detected() ? "light the second beam to confirm and press"
                            : "no spot seen: confirm or aim again");
     if (!userPresses())
       return fail(Failure::kDetectLaser, "the user did not confirm"), std::nullopt;
-    c = start();
+    Clock c = start();
     const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
     Capture capture;
     capture.joints = robot_.jointState();

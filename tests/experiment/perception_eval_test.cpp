@@ -83,14 +83,15 @@ TEST_F(PerceptionEval, LaserWithin1cmAndSegmentsOnTheTargetAtNight) {
       "(%zu scored)\n",
       t.runs, t.on_target, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m),
       median(t.precision), median(t.recall), t.precision.size());
-  // Measured on the derived mount (session 21): the user's beam on the target in 46 of 50 (the
-  // raised arm in the way of 4), the laser point found in 41 (median error 1.1 mm, precision
-  // 0.987, recall 0.950): the spot on the target unseen past the arm's base and shoulder in 5
-  // more (models/README.md). On the guessed mount before it: 50 of 50. Bounds: two misses of
+  // Measured with the seated user (session 22, models/README.md): the beam on the target in 50
+  // of 50 (46 with session 21's fixed hand: the raised arm in the way of 4), the laser point
+  // found in 45 (41; median error 1.1 mm, precision 0.987, recall 0.951): the spot on the target
+  // unseen by every sensor past the arm's base and shoulder in 5 (this evaluation looks once; the
+  // workflow's dialogue looks again). On the guessed mount: 50 of 50. Bounds: two misses of
   // margin, and the medians with room for one more mm and 0.02.
-  EXPECT_GE(t.detected, 39);
+  EXPECT_GE(t.detected, 43);
   EXPECT_LE(median(t.errors_m), 0.002);
-  ASSERT_GE(t.precision.size(), 39u);
+  ASSERT_GE(t.precision.size(), 43u);
   EXPECT_GE(median(t.precision), 0.97);
   EXPECT_GE(median(t.recall), 0.90);
 }
@@ -101,9 +102,9 @@ TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
       "sunlight: %d aims, aiming detected %d, confirming detected %d, laser point found "
       "%d; median error %.1f mm\n",
       t.runs, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m));
-  // Measured on the derived mount (session 21): the laser point found in 44 of 50 by day
-  // (median error 1.4 mm; 50 of 50 on the guessed mount before it: the arm in the way, as at
-  // night). Bounds: two misses of margin, and the median with room for one more mm.
+  // Measured with the seated user (session 22): the laser point found in 44 of 50 by day (median
+  // error 1.0 mm; session 21's fixed hand: 44, 1.4 mm; 50 of 50 on the guessed mount: the arm in
+  // the way, as at night). Bounds: two misses of margin, and the median with room for one more mm.
   EXPECT_GE(t.detected, 42);
   EXPECT_LE(median(t.errors_m), 0.002);
 }

@@ -70,6 +70,26 @@ TEST(LaserDetector, TwoSpotsAtTheBeamSpacingAreConfirming) {
   EXPECT_LT((d.pointOfInterest(&previous) - s2).norm(), 0.005);
 }
 
+// The second beam past a small object's edge lands on the table far behind it (8.1's toothpaste
+// box: 13-20 cm; here 11): no pair at the beams' spacing, two spots; the one the user means is the
+// one nearest the aiming spot, whichever more sensors see.
+TEST(LaserDetector, TheSecondBeamFarBehindLeavesTheSpotNearestTheAimingOne) {
+  const Eigen::Vector3d on_box(0.0, 0.0, 0), behind(0.09, 0.07, 0);
+  auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.04, 0.03, 1}, "b"),
+       c = floorFrame({0.08, 0.12, 1}, "c");
+  drawSpots(a, {on_box, behind});
+  drawSpots(b, {on_box, behind});
+  drawSpot(c, behind);
+  const LaserDetection d = LaserDetector().compute({a, b, c});
+  ASSERT_EQ(d.state, LaserDetection::State::kAiming) << d.reason;
+  ASSERT_EQ(d.spots_V.size(), 2u);
+  EXPECT_LT((d.spots_V[0] - behind).norm(), 0.005);  // three sensors see it, two the other
+  EXPECT_EQ(d.support, (std::vector<int>{3, 2}));
+  EXPECT_LT((d.pointOfInterest() - behind).norm(), 0.005);
+  const Eigen::Vector3d aimed(0.004, -0.002, 0);
+  EXPECT_LT((d.pointOfInterest(&aimed) - on_box).norm(), 0.005);
+}
+
 TEST(LaserDetector, SpotsThatDoNotAgreeAcrossSensorsAreRejected) {
   // Each sensor sees a bright spot, at different places: glints, not the laser.
   auto a = floorFrame({0, 0, 1}, "a"), b = floorFrame({0.05, 0, 1}, "b");

@@ -133,15 +133,46 @@ TEST(PickWorkflow, AUserWhoDoesNotAimIsALaserFailureBeforeAnyCapture) {
 
 TEST(PickWorkflow, NoSpotInTheImagesIsALaserFailure) {
   ScriptedRobot robot = robotWith({kFloor, kTable, kCan});
+  // The beam lands nowhere seen: at the first aim, at each of the two aims again the monitor asks
+  // for, and when confirming.
   robot.presses = {{wire::Key::kConfirm, 0},
-                   {wire::Key::kConfirm, 0}};  // the beam lands nowhere seen
+                   {wire::Key::kConfirm, 0},
+                   {wire::Key::kConfirm, 0},
+                   {wire::Key::kConfirm, 0}};
   PickWorkflow flow(robot, kinematics());
   const AttemptRecord rec = flow.pickAndDrop(1);
   EXPECT_EQ(rec.failure, Failure::kDetectLaser);
   EXPECT_THAT(rec.detail, HasSubstr("no laser point found"));
   EXPECT_FALSE(rec.laser_V);
-  EXPECT_EQ(robot.captures, 2);
+  EXPECT_EQ(robot.captures, WorkflowParams().aim_looks + 1);
   EXPECT_TRUE(robot.trajectories.empty());
+  const auto prompts =
+      std::count_if(robot.monitor_frames.begin(), robot.monitor_frames.end(),
+                    [](const wire::MonitorFrame& f) { return f.status == wire::kMonitorAimAgain; });
+  EXPECT_EQ(prompts, WorkflowParams().aim_looks - 1);
+}
+
+// The sensors saw no spot at the first aim (the dot on a face none of them sees): the monitor
+// says so, the user aims again and presses, the next look sees it, and the attempt goes on. A
+// user who cancels at the prompt has given up: a laser failure.
+TEST(PickWorkflow, NoSpotSeenTheUserAimsAgainWhenTheMonitorSaysSo) {
+  ScriptedRobot robot = robotWith({kFloor, kTable, kCan});
+  robot.presses = {{wire::Key::kConfirm, 0}, {wire::Key::kConfirm, 1}, {wire::Key::kConfirm, 2}};
+  PickWorkflow flow(robot, kinematics());
+  const AttemptRecord rec = flow.pickAndDrop(1);
+  ASSERT_TRUE(rec.laser_V) << rec.detail;
+  EXPECT_LT((*rec.laser_V - kAimOnCan).norm(), 0.01);
+  EXPECT_EQ(robot.captures, 3);
+  ASSERT_GE(robot.monitor_frames.size(), 2u);
+  EXPECT_EQ(robot.monitor_frames[1].status, wire::kMonitorAimAgain);
+
+  ScriptedRobot gives_up = robotWith({kFloor, kTable, kCan});
+  gives_up.presses = {{wire::Key::kConfirm, 0}, {wire::Key::kCancel, 0}};
+  PickWorkflow flow2(gives_up, kinematics());
+  const AttemptRecord rec2 = flow2.pickAndDrop(1);
+  EXPECT_EQ(rec2.failure, Failure::kDetectLaser);
+  EXPECT_THAT(rec2.detail, HasSubstr("the user gave up aiming (no spot seen in 1 look:"));
+  EXPECT_EQ(gives_up.captures, 1);
 }
 
 TEST(PickWorkflow, ALaserOnTheBareTableIsAGraspDetectionFailure) {

@@ -59,16 +59,17 @@ struct SpotCandidate {
 struct LaserDetection {
   enum class State { kNotDetected, kAiming, kConfirming };
   State state = State::kNotDetected;
-  /// The detected spots (one when aiming, two when confirming), vehicle frame, most supported
-  /// first; each is the mean of the agreeing sensors' positions.
+  /// The detected spots, vehicle frame, most supported first; each is the mean of the agreeing
+  /// sensors' positions. Confirming: the pair at the beams' spacing; aiming: every supported spot
+  /// (one, unless a second beam or a glint lies apart from it).
   std::vector<Eigen::Vector3d> spots_V;
   std::vector<int> support;               // sensors agreeing on each spot
   std::vector<SpotCandidate> candidates;  // every bright area found, for drawing
   std::string reason;                     // why nothing was detected
 
   bool detected() const { return state != State::kNotDetected; }
-  /// The point the user means: the aiming spot; when confirming, the spot nearest previous_V
-  /// (the aiming spot seen before the second beam came on), or the first spot.
+  /// The point the user means: the spot nearest previous_V (the aiming spot seen before the
+  /// second beam came on), or without it the first (most supported) spot.
   Eigen::Vector3d pointOfInterest(const Eigen::Vector3d* previous_V = nullptr) const;
 };
 

@@ -30,6 +30,9 @@ struct WorkflowParams {
   double empty_hand_width_m = 0.004;  // holding: pads closer than this hold nothing
   double place_clearance_m = 0.01;    // placing: let go this far above the surface
   double support_gap_m = 0.04;  // the plane an object stood on: at most this far below its segment
+  /// Looks for the aiming spot before the user confirms: when the sensors saw no spot, the monitor
+  /// says so and the user may aim again (at another point, from elsewhere) and press, or cancel.
+  int aim_looks = 3;
   /// The projector's calibration (intrinsics by the wall procedure, pose on the scooter); none:
   /// the projector stays dark.
   std::optional<wire::CameraModel> projector;
