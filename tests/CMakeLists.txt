@@ -31,7 +31,8 @@ scooter_test(depth_noise_test SOURCES twin/depth_noise_test.cpp LIBS twin LABELS
 scooter_test(ir_model_test SOURCES twin/ir_model_test.cpp LIBS twin perception LABELS quick)
 scooter_test(sensor_test SOURCES twin/sensor_rig_test.cpp LIBS twin perception mujoco::mujoco
              LABELS render)
-scooter_test(physics_test SOURCES twin/physics_test.cpp LIBS twin motion LABELS physics)
+scooter_test(physics_test SOURCES twin/physics_test.cpp LIBS twin motion mujoco::mujoco
+             LABELS physics)
 scooter_test(driver_test SOURCES twin/driver_test.cpp LIBS twin LABELS physics)
 scooter_test(midphase_test SOURCES twin/midphase_test.cpp LIBS twin mujoco::mujoco LABELS physics)
 scooter_test(perception_test

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 
 #include "mj_convert.hpp"
 #include "scooter/twin/midphase.hpp"
@@ -62,6 +63,7 @@ bool World::step(int n) {
     const int before = data_->warning[mjWARN_BADQPOS].number +
                        data_->warning[mjWARN_BADQVEL].number +
                        data_->warning[mjWARN_BADQACC].number;
+    keepGoodState();
     stepOnce();
     bool bad = data_->warning[mjWARN_BADQPOS].number + data_->warning[mjWARN_BADQVEL].number +
                    data_->warning[mjWARN_BADQACC].number !=
@@ -69,7 +71,8 @@ bool World::step(int n) {
     for (int k = 0; k < model()->nq && !bad; ++k) bad = !std::isfinite(data_->qpos[k]);
     if (bad) {
       diverged_ = true;
-      unstick();  // MuJoCo reset the state: nothing is in the hand
+      restoreGoodState();  // where it was before this step, at rest (not the model's origin)
+      unstick();           // what was in the hand is let go
       return false;
     }
     updateGrip();
@@ -85,6 +88,46 @@ bool World::step(int n) {
     }
   }
   return true;
+}
+
+namespace {
+
+/// The mjData arrays a step's state lives in, with their lengths.
+template <typename F>
+void forEachStateArray(const mjModel* m, mjData* d, F&& f) {
+  static_assert(std::is_same_v<mjtNum, double>);
+  f(d->qpos, m->nq);
+  f(d->qvel, m->nv);
+  f(d->act, m->na);
+  f(d->qacc_warmstart, m->nv);
+  f(d->ctrl, m->nu);
+  f(d->qfrc_applied, m->nv);
+  f(d->xfrc_applied, 6 * m->nbody);
+  f(d->mocap_pos, 3 * m->nmocap);
+  f(d->mocap_quat, 4 * m->nmocap);
+  f(&d->time, 1);
+}
+
+}  // namespace
+
+void World::keepGoodState() {
+  good_state_.clear();
+  forEachStateArray(model(), data_, [&](const mjtNum* a, int n) {
+    good_state_.insert(good_state_.end(), a, a + n);
+  });
+}
+
+void World::restoreGoodState() {
+  if (good_state_.empty()) return;  // no good step yet: MuJoCo's reset stands
+  std::size_t at = 0;
+  forEachStateArray(model(), data_, [&](mjtNum* a, int n) {
+    std::copy_n(good_state_.begin() + static_cast<std::ptrdiff_t>(at), n, a);
+    at += static_cast<std::size_t>(n);
+  });
+  // At rest there: the velocities that diverged are not given back.
+  mju_zero(data_->qvel, model()->nv);
+  mju_zero(data_->qacc_warmstart, model()->nv);
+  mj_forward(model(), data_);
 }
 
 void World::setObserver(std::function<void()> observer, double period_s) {

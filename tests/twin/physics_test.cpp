@@ -2,6 +2,7 @@
 // can through a lift. Label: physics.
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "../common/test_ik.hpp"
 #include "scooter/motion/kinematics.hpp"
@@ -31,6 +32,32 @@ TEST(Physics, EveryObjectDroppedUprightOnTheTableRestsAndStays) {
     EXPECT_NEAR(end.translation().z(), 0.46 + object.size_m.z() / 2, 0.005);
     EXPECT_GT(end.linear().col(2).z(), std::cos(5 * M_PI / 180));  // still upright
   }
+}
+
+// A diverging step (here a velocity MuJoCo rejects) fails, and leaves every object where it was
+// before it, at rest; the world steps on from there. (MuJoCo's own reset put them all at the
+// model's origin: 8.2's trial 3, session 22, then judged five later attempts "wrong object".)
+TEST(Physics, ADivergingStepLeavesTheObjectsWhereTheyWere) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene =
+      SceneModel::load(isolation(), {catalogue.get("soda_can"), catalogue.get("mug")});
+  const Surface& table = scene->surface("table46");
+  World world(scene);
+  world.placeOnSurface("soda_can", table, 0.05, 0.02, 0.0);
+  world.placeOnSurface("mug", table, -0.20, 0.05, 0.0);
+  ASSERT_TRUE(world.stepFor(0.5));
+  const Eigen::Vector3d can = world.objectPose("soda_can").translation();
+  const Eigen::Vector3d mug = world.objectPose("mug").translation();
+  const int dof =
+      world.model()->jnt_dofadr[world.model()->body_jntadr[scene->object("soda_can").body]];
+  world.data()->qvel[dof + 2] = 1e12;  // beyond mjMAXVAL: MuJoCo resets
+  EXPECT_FALSE(world.step());
+  EXPECT_TRUE(world.diverged());
+  EXPECT_LT((world.objectPose("soda_can").translation() - can).norm(), 1e-9);
+  EXPECT_LT((world.objectPose("mug").translation() - mug).norm(), 1e-9);
+  EXPECT_LT(world.objectLinearVelocity("soda_can").norm(), 1e-9);
+  EXPECT_TRUE(world.stepFor(0.2));
+  EXPECT_LT((world.objectPose("soda_can").translation() - can).norm(), 0.002);
 }
 
 enum class Approach { kTopDown, kSide };

@@ -170,7 +170,8 @@ class World {
 
   // ---- physics ----
   /// Steps physics n times (controllers run every step). Returns false if MuJoCo reported the
-  /// simulation unstable (it then resets the state: the attempt is lost, not the run).
+  /// simulation unstable: the world is then put back as it was before that step, at rest, and
+  /// what was in the hand let go (the attempt is lost, not the run nor the trial's other objects).
   bool step(int n = 1);
   /// Steps for a duration of simulated time.
   bool stepFor(double duration_s);
@@ -258,6 +259,13 @@ class World {
   double drive_yaw_rate_radps_ = 0;
   int beams_lit_ = 0;
   bool diverged_ = false;
+  /// The state before the step being taken (positions, velocities, controls, mocap, applied
+  /// forces, the solver's warm start, time): a diverging step puts the world back there, at rest
+  /// (MuJoCo's own reset put every object at the model's origin pose: the rest of the trial then
+  /// judged objects it had not touched as lifted).
+  std::vector<double> good_state_;
+  void keepGoodState();
+  void restoreGoodState();
   std::function<void()> observer_;
   double observer_period_s_ = 0, observer_next_s_ = 0;
   std::string fixed_to_hand_;
