@@ -63,6 +63,10 @@ TEST(LitScene, TheProjectorLightsTheTargetAndNotItsNeighbours) {
     trial.score = false;
     const PerceiveReport report = session.run(trial);
     if (!report.laser_V || report.perception.segment_cloud.empty()) continue;  // nothing to light
+    // A laser point off the target lights what it points at, which is not this test's subject:
+    // seed 15's tennis ball, the aiming spot on it unseen by every sensor and the second beam past
+    // its edge on the table 13 cm behind it, by the tea box (the workflow looks again then).
+    if (report.laser_error_m > 0.05) continue;
     twin::World& world = session.world();
     if (!renderer) renderer = std::make_unique<twin::Renderer>(world.model());
     const workflow::WorkflowParams params = calibratedParams(world);

@@ -133,12 +133,21 @@ TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
   // On the table beyond the shadow of the arm at home (the derived mount's shoulder and upper
   // arm hide the table's front from the right sensors).
   const Eigen::Vector3d target_W = world.X_WV() * Eigen::Vector3d(-0.10, 1.20, 0.46);
+  // The seated user holds the pointer where its line to the spot is clear (the basket and the
+  // arm stand in the eyes' line to the table's near part: the user leans).
+  int posture = 0;
+  for (; posture < World::kLaserHandPostures; ++posture) {
+    const Eigen::Vector3d hand = world.laserHandFor_W(target_W, posture);
+    const auto hit = world.castBeam(hand, target_W - hand);
+    if (hit && (hit->p_W - target_W).norm() < 0.01) break;
+  }
+  ASSERT_LT(posture, World::kLaserHandPostures);
 
   auto captureWithAndWithout = [&]() {
     SensorRig off_rig(*scene, options), on_rig(*scene, options);  // same seed: same noise
-    world.aimLaserAt(target_W, 0);
+    world.aimLaserAt(target_W, 0, posture);
     const auto off = off_rig.capture(world, renderer);
-    world.aimLaserAt(target_W, 1);
+    world.aimLaserAt(target_W, 1, posture);
     const auto on = on_rig.capture(world, renderer);
     return std::make_pair(on, off);
   };
