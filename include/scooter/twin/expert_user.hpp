@@ -73,9 +73,11 @@ class ExpertUser {
   /// (`place_z_W`), the first on the target whose hand is not top-down (its approach nearer 45°
   /// than straight down: more than 22.5° from it), if one is shown: a person who has watched the
   /// arm knows it cannot put a top-down hand's object down up there (the wrist would have to come
-  /// over the surface by the hand's length and the object's height: the reach table,
-  /// models/README.md, has no top-down hand 10 cm over the 87 to 108 cm surfaces, and 45° hands
-  /// there).
+  /// over the surface by the hand's length and the object's height). The rule was derived on the
+  /// guessed mount, whose reach table had no top-down hand 10 cm over the 87 to 108 cm surfaces;
+  /// on the derived mount (models/README.md) a top-down hand reaches 0.5 m ahead over the 87 and
+  /// 100 cm surfaces and only 0.4 m over the 108 cm table: the rule is to be re-derived (and
+  /// A/B'd) from that table.
   static int chooseCluster(const World& world, const std::string& target,
                            const wire::MonitorFrame& monitor,
                            std::optional<double> place_z_W = std::nullopt);
