@@ -67,7 +67,6 @@ void World::reset() {
   steps_since_sleep_check_ = 0;  // the checks fall on the same steps of every trial
   for (std::size_t i = 0; i < asleep_.size(); ++i) setContacts(i, true);
   diverged_ = false;
-  good_state_.clear();
   drive_forward_mps_ = drive_yaw_rate_radps_ = 0;
   for (const auto& object : scene_->objects()) stowObject(object.spec.name);
   setBasePose(scene_->defaultStart());

@@ -40,7 +40,6 @@ void World::copyStateFrom(const World& other) {
   drive_yaw_rate_radps_ = other.drive_yaw_rate_radps_;
   beams_lit_ = other.beams_lit_;
   diverged_ = other.diverged_;
-  good_state_ = other.good_state_;
   fixed_to_hand_ = other.fixed_to_hand_;
 }
 

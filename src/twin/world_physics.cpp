@@ -92,16 +92,15 @@ bool World::step(int n) {
 
 namespace {
 
-/// The mjData arrays a step's state lives in, with their lengths.
+/// The mjData arrays a diverging step is put back to: positions, activations, controls, the
+/// forces the twin applies to bodies, the mocap bodies, time. (Velocities and the solver's warm
+/// start are not kept: they are zeroed, the world put back at rest.)
 template <typename F>
 void forEachStateArray(const mjModel* m, mjData* d, F&& f) {
   static_assert(std::is_same_v<mjtNum, double>);
   f(d->qpos, m->nq);
-  f(d->qvel, m->nv);
   f(d->act, m->na);
-  f(d->qacc_warmstart, m->nv);
   f(d->ctrl, m->nu);
-  f(d->qfrc_applied, m->nv);
   f(d->xfrc_applied, 6 * m->nbody);
   f(d->mocap_pos, 3 * m->nmocap);
   f(d->mocap_quat, 4 * m->nmocap);
@@ -118,13 +117,11 @@ void World::keepGoodState() {
 }
 
 void World::restoreGoodState() {
-  if (good_state_.empty()) return;  // no good step yet: MuJoCo's reset stands
   std::size_t at = 0;
   forEachStateArray(model(), data_, [&](mjtNum* a, int n) {
     std::copy_n(good_state_.begin() + static_cast<std::ptrdiff_t>(at), n, a);
     at += static_cast<std::size_t>(n);
   });
-  // At rest there: the velocities that diverged are not given back.
   mju_zero(data_->qvel, model()->nv);
   mju_zero(data_->qacc_warmstart, model()->nv);
   mj_forward(model(), data_);

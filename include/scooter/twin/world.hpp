@@ -259,10 +259,10 @@ class World {
   double drive_yaw_rate_radps_ = 0;
   int beams_lit_ = 0;
   bool diverged_ = false;
-  /// The state before the step being taken (positions, velocities, controls, mocap, applied
-  /// forces, the solver's warm start, time): a diverging step puts the world back there, at rest
-  /// (MuJoCo's own reset put every object at the model's origin pose: the rest of the trial then
-  /// judged objects it had not touched as lifted).
+  /// The state before the step being taken (World::step keeps it before every step; a buffer
+  /// reused): a diverging step puts the world back there, at rest (MuJoCo's own reset put every
+  /// object at the model's origin pose: the rest of the trial then judged objects it had not
+  /// touched as lifted).
   std::vector<double> good_state_;
   void keepGoodState();
   void restoreGoodState();
