@@ -1,6 +1,7 @@
 // CollisionWorld::setCloud (collision_world.hpp): the fused cloud made into the octree, the
 // target's own octree and the support planes' boxes.
 #include <map>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -48,6 +49,35 @@ std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane,
   return boxes;
 }
 
+std::uint64_t packKey(const octomap::OcTreeKey& key) {
+  return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
+}
+
+/// The self filter a voxel of `grid` at a time (the voxel's centre stands for its points), each
+/// voxel asked once: setCloud's surfaces and robotPoints decide alike. `on_robot(centre)`.
+template <typename OnRobot>
+class RobotVoxels {
+ public:
+  RobotVoxels(const octomap::OcTree& grid, OnRobot on_robot)
+      : grid_(grid), on_robot_(std::move(on_robot)) {}
+  /// Whether the voxel holding p is on the robot; nothing if p is outside the grid.
+  std::optional<bool> operator()(const Eigen::Vector3f& p) {
+    octomap::OcTreeKey key;
+    if (!grid_.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return std::nullopt;
+    const auto [it, added] = memo_.try_emplace(packKey(key), false);
+    if (added) {
+      const octomap::point3d c = grid_.keyToCoord(key);
+      it->second = on_robot_(Eigen::Vector3d(c.x(), c.y(), c.z()));
+    }
+    return it->second;
+  }
+
+ private:
+  const octomap::OcTree& grid_;
+  OnRobot on_robot_;
+  std::unordered_map<std::uint64_t, bool> memo_;
+};
+
 }  // namespace
 
 std::vector<bool> CollisionWorld::robotPoints(const perception::PointCloud& cloud,
@@ -72,20 +102,13 @@ std::vector<bool> CollisionWorld::robotPoints(const perception::PointCloud& clou
   const double grow = pad + w.params.voxel_m;
   bounds.min().array() -= grow;
   bounds.max().array() += grow;
-  const double voxel = w.params.voxel_m;
-  std::unordered_map<std::uint64_t, bool> robot_voxel;
+  const octomap::OcTree grid(w.params.voxel_m);  // setCloud's voxels (only their keys are used)
+  RobotVoxels onTheRobot(grid, [&](const Eigen::Vector3d& c) { return w.onRobot(X, c, pad); });
   std::vector<bool> robot(cloud.size(), false);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3d p = cloud.points_V[i].cast<double>();
-    if (!p.allFinite() || !bounds.contains(p)) continue;
-    const Eigen::Vector3d k = (p / voxel).array().floor();
-    const auto key =
-        (static_cast<std::uint64_t>(static_cast<std::int64_t>(k.x()) & 0x1fffff) << 42) |
-        (static_cast<std::uint64_t>(static_cast<std::int64_t>(k.y()) & 0x1fffff) << 21) |
-        (static_cast<std::uint64_t>(static_cast<std::int64_t>(k.z()) & 0x1fffff));
-    const auto [it, added] = robot_voxel.try_emplace(key, false);
-    if (added) it->second = w.onRobot(X, (k.array() + 0.5).matrix() * voxel, pad);
-    robot[i] = it->second;
+    const Eigen::Vector3f& p = cloud.points_V[i];
+    if (!p.allFinite() || !bounds.contains(p.cast<double>())) continue;
+    robot[i] = onTheRobot(p).value_or(false);
   }
   return robot;
 }
@@ -103,21 +126,12 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   // their points, counted. What stands on a surface fills its voxels; the surface's noise tail (a
   // point past three sigmas, alone in its voxel) makes none.
   std::unordered_map<std::uint64_t, int> band_voxels;
-  const auto pack = [](const octomap::OcTreeKey& key) {
-    return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
-  };
+  const auto pack = packKey;
   // The self filter for the surfaces' points, a voxel at a time: the scooter's own flat parts
   // (the seat, the basket's floor) at a plane's height are the robot, no support.
-  std::unordered_map<std::uint64_t, bool> robot_voxel;
+  RobotVoxels robot_voxels(*octree, [&](const Eigen::Vector3d& c) { return w.onRobot(X, c, pad); });
   const auto onTheRobot = [&](const Eigen::Vector3f& pf) {
-    octomap::OcTreeKey key;
-    if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) return true;
-    const auto [it, added] = robot_voxel.try_emplace(pack(key), false);
-    if (added) {
-      const octomap::point3d c = octree->keyToCoord(key);
-      it->second = w.onRobot(X, Eigen::Vector3d(c.x(), c.y(), c.z()), pad);
-    }
-    return it->second;
+    return robot_voxels(pf).value_or(true);
   };
   const auto onSupport = [&](const Eigen::Vector3f& pf) {
     int where = 0;  // 1: its surface, 2: its band
