@@ -25,11 +25,11 @@ namespace {
 // Sitting shoulder height (seat to acromion) 0.595 m, biacromial breadth 0.40 m, sitting eye
 // height 0.79 m; the eyes 6 cm ahead of the head's centre over the seat, the shoulders 8 cm
 // behind them. Shoulder-grip length (acromion to a gripped object's centre, the elbow straight)
-// 0.665 m; pointing, the elbow a little bent: 0.60 m. Leaning forward 30 degrees at the hips moves
-// the shoulders and the eyes, 0.60 m above the hips, 0.30 m forward and 0.08 m down: within a
-// healthy adult's functional reach beyond arm's length (Duncan et al. 1990, J Gerontol 45:
-// M192-7: 37-42 cm at 20-40 years, standing); bending 15 degrees to a side as well (about half
-// the trunk's lateral flexion), 0.155 m to that side and 0.10 m down in all.
+// 0.665 m. Not from a source but chosen: pointing with the elbow a little bent, 0.60 m; leaning
+// forward 30 degrees at the hips (the shoulders and the eyes, 0.60 m above the hips, 0.30 m
+// forward and 0.08 m down), taken to lie within the reach beyond arm's length that the functional
+// reach test measures in healthy adults (Duncan et al. 1990, J Gerontol 45:M192-7; its figures
+// not checked here); bending 15 degrees to a side as well, 0.155 m to that side and 0.10 m down.
 constexpr double kSeatTop_m = 0.64;
 const Eigen::Vector3d kEye_V(0.0, -0.26, kSeatTop_m + 0.79);
 const Eigen::Vector3d kLeftShoulder_V(-0.20, -0.34, kSeatTop_m + 0.595);
