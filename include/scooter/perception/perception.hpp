@@ -38,7 +38,7 @@ class Perception {
   /// The robot's own points of a cloud (its self filter), one flag per point.
   using RobotPoints = std::function<std::vector<bool>(const PointCloud& cloud)>;
   /// 1. fuse, 2. detect the laser, 3.-4. planes out and segment at the point of interest (the
-  /// aiming spot; when confirming, the spot nearest previous_aim_V if given). on_robot and
+  /// detected spot nearest previous_aim_V if given, else the most supported one). on_robot and
   /// robot_points, if given, tell the robot's own body as the workflow does (its bright areas are
   /// no spot; its points no plane and no segment).
   PerceptionResult compute(const std::vector<wire::SensorFrame>& frames,
