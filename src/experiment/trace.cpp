@@ -172,6 +172,12 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
     j["laser"]["to_target_m"] =
         mm(distanceToBox(X_WV_start_ * *record.laser_V, X_WO_start_, object.spec.size_m));
   j["points"] = {{"cloud", record.cloud_points}, {"segment", record.segment_points}};
+  // The removed planes, in order: their height in the vehicle frame and their inliers.
+  j["planes"] = nlohmann::json::array();
+  for (const perception::Plane& plane : record.planes)
+    j["planes"].push_back({{"height_m", mm(-plane.d / plane.normal.z())},
+                           {"inliers", plane.inliers},
+                           {"noise_m", mm(plane.noise_m)}});
   std::vector<int> by_score(10, 0);
   float best = 0;
   for (float score : record.candidate_scores) {

@@ -242,9 +242,11 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   carry.detail = "no IK above the place spot";
   std::vector<wire::ArmVector> above;
   for (const auto& q : ik_.solveNear(X_above, q_now)) {
-    if (world_.collides(q, holding_opening)) {
+    // The first (nearest) branch's pair names the collision, as the pick's filter does.
+    if (const auto pair = world_.collision(q, holding_opening)) {
+      if (carry.failure != PlanFailure::kCollision)
+        carry.detail = "above the place spot in collision: " + pair->a + " / " + pair->b;
       carry.failure = PlanFailure::kCollision;
-      carry.detail = "above the place spot in collision";
       continue;
     }
     above.push_back(q);

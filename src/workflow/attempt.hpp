@@ -202,6 +202,7 @@ class PickWorkflow::Attempt {
     if (flow_.oracles_.segment) target.segment.indices = oracleSegment(capture, target.segment);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
+    rec.planes = target.segment.planes;
     if (flow_.params_.keep_artifacts)
       rec.segment_cloud = std::make_shared<const perception::PointCloud>(target.cloud);
     if (!finish(Stage::kSegment, c, !target.cloud.empty()))
