@@ -172,12 +172,18 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
     j["laser"]["to_target_m"] =
         mm(distanceToBox(X_WV_start_ * *record.laser_V, X_WO_start_, object.spec.size_m));
   j["points"] = {{"cloud", record.cloud_points}, {"segment", record.segment_points}};
-  // The removed planes, in order: their height in the vehicle frame and their inliers.
+  // The removed planes, in order: their height under the laser point (vehicle frame), their
+  // tilt, their inliers and their noise.
   j["planes"] = nlohmann::json::array();
+  const Eigen::Vector3d at_V = record.laser_V.value_or(Eigen::Vector3d::Zero());
   for (const perception::Plane& plane : record.planes)
-    j["planes"].push_back({{"height_m", mm(-plane.d / plane.normal.z())},
-                           {"inliers", plane.inliers},
-                           {"noise_m", mm(plane.noise_m)}});
+    j["planes"].push_back(
+        {{"height_m",
+          mm(-(plane.normal.head<2>().dot(at_V.head<2>()) + plane.d) / plane.normal.z())},
+         {"tilt_deg",
+          std::round(10 * std::acos(std::min(1.0, plane.normal.z())) * 180 / M_PI) / 10},
+         {"inliers", plane.inliers},
+         {"noise_m", mm(plane.noise_m)}});
   std::vector<int> by_score(10, 0);
   float best = 0;
   for (float score : record.candidate_scores) {

@@ -68,7 +68,8 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
                    {"ball_radius_m", field(&s.ball_radius_m)},
                    {"crop_half_extent_m", field(&s.crop_half_extent_m)},
                    {"surface_sigmas", field(&s.surface_sigmas)},
-                   {"regrow_in_band", field(&s.regrow_in_band)}});
+                   {"regrow_in_band", field(&s.regrow_in_band)},
+                   {"max_band_spread", field(&s.max_band_spread)}});
           }}});
   // The rules live in the steps' constructors; re-throw their messages with the file's name.
   try {

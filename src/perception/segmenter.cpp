@@ -59,6 +59,7 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
   positive(params_.ball_radius_m, "ball_radius_m");
   positive(params_.crop_half_extent_m, "crop_half_extent_m");
   wire::requireInRange(params_.surface_sigmas, 0, 20, "perception.segment.surface_sigmas");
+  wire::requireInRange(params_.max_band_spread, 0, 10, "perception.segment.max_band_spread");
   positive(params_.ransac_sample_points, "ransac_sample_points");
   positive(params_.ransac_iterations, "ransac_iterations");
   wire::requireInRange(params_.max_removed_fraction, 0, 1,
@@ -77,7 +78,8 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
 }
 
 std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<Plane>* planes,
-                                          const std::vector<bool>& robot) const {
+                                          const std::vector<bool>& robot,
+                                          const Eigen::Vector3d* below_V) const {
   if (!robot.empty() && robot.size() != cloud.size())
     throw std::invalid_argument("Segmenter: the robot mask has " + std::to_string(robot.size()) +
                                 " flags for a cloud of " + std::to_string(cloud.size()) +
@@ -93,80 +95,121 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
   // extraction loop does it: look for another plane while more than 30% of the cloud remains
   // (of what the sensors saw beyond the robot).
   const double keep_at_least = (1.0 - params_.max_removed_fraction) * remaining.size();
-  for (int k = 0; k < params_.max_planes && remaining.size() >= 3 &&
-                  static_cast<double>(remaining.size()) > keep_at_least;
-       ++k) {
-    // RANSAC on an even subsample of what remains: the largest near-horizontal plane.
-    const size_t stride = std::max<size_t>(1, remaining.size() / params_.ransac_sample_points);
-    std::vector<int> sample;
-    for (size_t i = 0; i < remaining.size(); i += stride) sample.push_back(remaining[i]);
-    pcl::SACSegmentation<pcl::PointXYZ>
-        sac;  // deterministic: PCL seeds its sampler with a constant
-    sac.setOptimizeCoefficients(true);
-    sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-    sac.setMethodType(pcl::SAC_RANSAC);
-    sac.setAxis(Eigen::Vector3f::UnitZ());
-    sac.setEpsAngle(params_.plane_max_angle_deg * M_PI / 180.0);
-    sac.setDistanceThreshold(params_.plane_distance_m);
-    sac.setMaxIterations(params_.ransac_iterations);
-    sac.setInputCloud(toPcl(cloud, sample));
-    pcl::PointIndices inliers;
-    pcl::ModelCoefficients coefficients;
-    {
-      // No plane left is an outcome here (the loop ends), not an error for the console.
-      const pcl::console::VERBOSITY_LEVEL was = pcl::console::getVerbosityLevel();
-      pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-      sac.segment(inliers, coefficients);
-      pcl::console::setVerbosityLevel(was);
-    }
-    if (inliers.indices.empty() || coefficients.values.size() != 4) break;
+  std::vector<Plane> found;
+  const auto distance = [&](const Plane& plane, int i) {
+    return std::abs(plane.signedDistance(cloud.points_V[i].cast<double>()));
+  };
 
-    Plane plane;
-    plane.normal =
-        Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-    const double norm = plane.normal.norm();
-    if (!(norm > 0)) break;
-    plane.d = coefficients.values[3] / norm;
-    plane.normal /= norm;
-    if (plane.normal.z() < 0) {
-      plane.normal = -plane.normal;
-      plane.d = -plane.d;
-    }
-    // The optimised fit may tilt; hold it to the rule.
-    if (std::acos(std::min(1.0, plane.normal.z())) > params_.plane_max_angle_deg * M_PI / 180.0)
-      break;
+  // One pass: RANSAC draws from `pool` (a subsample of it), the inliers are counted there and
+  // removed from the whole cloud; `pool` loses each plane's points within two inlier distances
+  // (its surface's noise beyond the band and the feet of what stands on it, which RANSAC would
+  // otherwise fit as a second plane a few centimetres above it).
+  const auto pass = [&](std::vector<int>* pool) {
+    for (int k = 0; k < params_.max_planes && pool->size() >= 3 &&
+                    static_cast<double>(remaining.size()) > keep_at_least;
+         ++k) {
+      const size_t stride = std::max<size_t>(1, pool->size() / params_.ransac_sample_points);
+      std::vector<int> sample;
+      for (size_t i = 0; i < pool->size(); i += stride) sample.push_back((*pool)[i]);
+      pcl::SACSegmentation<pcl::PointXYZ>
+          sac;  // deterministic: PCL seeds its sampler with a constant
+      sac.setOptimizeCoefficients(true);
+      sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+      sac.setMethodType(pcl::SAC_RANSAC);
+      sac.setAxis(Eigen::Vector3f::UnitZ());
+      sac.setEpsAngle(params_.plane_max_angle_deg * M_PI / 180.0);
+      sac.setDistanceThreshold(params_.plane_distance_m);
+      sac.setMaxIterations(params_.ransac_iterations);
+      sac.setInputCloud(toPcl(cloud, sample));
+      pcl::PointIndices inliers;
+      pcl::ModelCoefficients coefficients;
+      {
+        // No plane left is an outcome here (the pass ends), not an error for the console.
+        const pcl::console::VERBOSITY_LEVEL was = pcl::console::getVerbosityLevel();
+        pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+        sac.segment(inliers, coefficients);
+        pcl::console::setVerbosityLevel(was);
+      }
+      if (inliers.indices.empty() || coefficients.values.size() != 4) return;
 
-    // Inliers on the whole remaining cloud.
-    std::vector<int> on_plane, off_plane;
+      Plane plane;
+      plane.normal =
+          Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+      const double norm = plane.normal.norm();
+      if (!(norm > 0)) return;
+      plane.d = coefficients.values[3] / norm;
+      plane.normal /= norm;
+      if (plane.normal.z() < 0) {
+        plane.normal = -plane.normal;
+        plane.d = -plane.d;
+      }
+      // The optimised fit may tilt; hold it to the rule.
+      if (std::acos(std::min(1.0, plane.normal.z())) > params_.plane_max_angle_deg * M_PI / 180.0)
+        return;
+      std::size_t counted = 0;
+      for (int i : *pool) counted += distance(plane, i) <= params_.plane_distance_m;
+      if (static_cast<int>(counted) < params_.plane_min_inliers) return;
+
+      // Inliers on the whole remaining cloud.
+      std::vector<int> on_plane, off_plane;
+      for (int i : remaining)
+        (distance(plane, i) <= params_.plane_distance_m ? on_plane : off_plane).push_back(i);
+      plane.inliers = on_plane.size();
+      // Its noise, from an even sample of its inliers: the plane moved to their median distance
+      // (objects' feet in the band pull a least-squares fit up) and their spread about it.
+      {
+        std::vector<double> signed_distance;
+        const size_t every = std::max<size_t>(1, on_plane.size() / 20000);
+        for (size_t j = 0; j < on_plane.size(); j += every)
+          signed_distance.push_back(
+              plane.signedDistance(cloud.points_V[on_plane[j]].cast<double>()));
+        const auto median = [](std::vector<double> v) {
+          std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+          return v[v.size() / 2];
+        };
+        const double centre = median(signed_distance);
+        for (double& x : signed_distance) x = std::abs(x - centre);
+        plane.d -= centre;
+        plane.noise_m = 1.4826 * median(signed_distance);
+        plane.surface_m =
+            std::min(params_.plane_distance_m, params_.surface_sigmas * plane.noise_m);
+        plane.band_m = params_.plane_distance_m;
+      }
+      // A slice through vertical things, not a surface: no plane left to remove here.
+      if (plane.noise_m > params_.max_band_spread * 1.4826 * params_.plane_distance_m / 2) return;
+      for (int i : on_plane) keep[i] = false;
+      remaining.swap(off_plane);
+      found.push_back(plane);
+      std::vector<int> rest;
+      for (int i : *pool)
+        if (distance(plane, i) > 2 * params_.plane_distance_m) rest.push_back(i);
+      pool->swap(rest);
+    }
+  };
+
+  // 1. Over the whole cloud: its largest planes (a room's floor, its tables).
+  std::vector<int> everything = remaining;
+  pass(&everything);
+  // 2. Under the point of interest, in the crop box the cluster is cut from: what the object
+  // stands on, which a room's floor and walls can hide from the first pass (a shelf's board
+  // holding 15% of what remained gave RANSAC's 300 three-point draws about one chance in all of
+  // them to land on it; left in, it joined the cup lying on it to the shelf). Not above the
+  // point: there the object's own top would be a plane.
+  if (below_V) {
+    const Eigen::Vector3f c = below_V->cast<float>();
+    const float h = static_cast<float>(params_.crop_half_extent_m);
+    std::vector<int> under;
     for (int i : remaining) {
-      const double distance =
-          std::abs(plane.normal.dot(cloud.points_V[i].cast<double>()) + plane.d);
-      (distance <= params_.plane_distance_m ? on_plane : off_plane).push_back(i);
+      const Eigen::Vector3f d = cloud.points_V[i] - c;
+      if (d.z() > 0 || (d.cwiseAbs().array() > h).any()) continue;
+      bool near_found = false;
+      for (const Plane& plane : found)
+        near_found = near_found || distance(plane, i) <= 2 * params_.plane_distance_m;
+      if (!near_found) under.push_back(i);
     }
-    plane.inliers = on_plane.size();
-    if (static_cast<int>(on_plane.size()) < params_.plane_min_inliers) break;
-    // Its noise, from an even sample of its inliers: the plane moved to their median distance
-    // (objects' feet in the band pull a least-squares fit up) and their spread about it.
-    {
-      std::vector<double> distance;
-      const size_t every = std::max<size_t>(1, on_plane.size() / 20000);
-      for (size_t j = 0; j < on_plane.size(); j += every)
-        distance.push_back(plane.normal.dot(cloud.points_V[on_plane[j]].cast<double>()) + plane.d);
-      const auto median = [](std::vector<double> v) {
-        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-        return v[v.size() / 2];
-      };
-      const double centre = median(distance);
-      for (double& x : distance) x = std::abs(x - centre);
-      plane.d -= centre;
-      plane.noise_m = 1.4826 * median(distance);
-      plane.surface_m = std::min(params_.plane_distance_m, params_.surface_sigmas * plane.noise_m);
-      plane.band_m = params_.plane_distance_m;
-    }
-    for (int i : on_plane) keep[i] = false;
-    remaining.swap(off_plane);
-    if (planes) planes->push_back(plane);
+    pass(&under);
   }
+  if (planes) *planes = found;
   return keep;
 }
 
@@ -176,7 +219,7 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
   if (cloud.empty() || !laser_V.allFinite()) return segment;
 
   // 3. Horizontal planes out (the robot's own points with them).
-  const std::vector<bool> keep = removePlanes(cloud, &segment.planes, robot);
+  const std::vector<bool> keep = removePlanes(cloud, &segment.planes, robot, &laser_V);
   for (const auto& plane : segment.planes) segment.plane_points_removed += plane.inliers;
 
   // 4. Euclidean clusters in a box around the laser point; the one holding the point nearest it.

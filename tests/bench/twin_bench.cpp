@@ -143,6 +143,16 @@ void BM_RemovePlanes(benchmark::State& state) {
 }
 BENCHMARK(BM_RemovePlanes)->Unit(benchmark::kMillisecond);
 
+// The segmenter's two passes: the whole cloud's, then the crop's below the laser point (against
+// BM_RemovePlanes, the first alone).
+void BM_RemovePlanesBelowTheLaserPoint(benchmark::State& state) {
+  const auto& c = laserCapture();
+  const perception::Segmenter segmenter;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(segmenter.removePlanes(c.cloud, nullptr, {}, &c.laser_V));
+}
+BENCHMARK(BM_RemovePlanesBelowTheLaserPoint)->Unit(benchmark::kMillisecond);
+
 void BM_PerceptionFuseLaserSegment(benchmark::State& state) {
   const auto& c = laserCapture();
   const perception::Perception perception;

@@ -71,12 +71,13 @@ TEST(Segmenter, TheRobotsOwnPointsMakeNoPlaneThatCutsAnObject) {
   std::mt19937_64 rng(7);
   PointCloud cloud;
   addTable(cloud, rng);
-  // A basket's floor 0.33 x 0.21 m at z = 0.708, behind the table, every 2 mm (17,000 points).
+  // A basket's floor 0.33 x 0.21 m at z = 0.708 in the crop around the laser point (the scooter's
+  // basket beside the table's edge), every 2 mm (17,000 points).
   std::normal_distribution<float> noise(0, 0.002f);
   const std::size_t basket_begin = cloud.size();
   for (int i = 0; i < 165; ++i)
     for (int j = 0; j < 105; ++j)
-      cloud.points_V.emplace_back(-0.165f + 0.002f * i, 0.2f + 0.002f * j, 0.708f + noise(rng));
+      cloud.points_V.emplace_back(-0.25f + 0.002f * i, 0.62f + 0.002f * j, 0.708f + noise(rng));
   const std::size_t basket_end = cloud.size();
   // A bottle 25 cm tall standing on the table: its top reaches the basket's height.
   const auto bottle = addBox(cloud, {0.0f, 0.9f, 0.46f}, {0.05f, 0.95f, 0.71f}, 0.003f);
@@ -256,6 +257,88 @@ TEST(Segmenter, TheGrownClusterIsPclsEuclideanClusterOfTheLaserVoxel) {
     }
   }
   EXPECT_GE(grown, 3);
+}
+
+/// A vertical panel x in [x0, x1] at y (or, with along_y, y in [x0, x1] at x = y), z in [z0, z1],
+/// sampled every `step` metres with 2 mm of noise across it.
+void addPanel(PointCloud& c, std::mt19937_64& rng, bool along_y, float at, float a0, float a1,
+              float z0, float z1, float step) {
+  std::normal_distribution<float> noise(0, 0.002f);
+  for (float a = a0; a <= a1 + 1e-6f; a += step)
+    for (float z = z0; z <= z1 + 1e-6f; z += step)
+      c.points_V.push_back(along_y ? Eigen::Vector3f(at + noise(rng), a, z)
+                                   : Eigen::Vector3f(a, at + noise(rng), z));
+}
+
+// A shelf's board in a room: the walls and the floor outnumber it twenty-five to one, so RANSAC's
+// draws over the whole cloud seldom land three points on it, and an object on an unremoved board
+// is one cluster with it. The draws from the crop below the laser point find it.
+TEST(Segmenter, AShelfsBoardInARoomIsRemovedThoughTheWallsOutnumberIt) {
+  std::mt19937_64 rng(11);
+  PointCloud cloud;
+  addPanel(cloud, rng, false, 3.0f, -2.0f, 2.0f, 0.0f, 2.5f, 0.007f);  // back wall, 200k points
+  addPanel(cloud, rng, true, -2.0f, 0.0f, 3.0f, 0.0f, 2.5f, 0.007f);   // side walls
+  addPanel(cloud, rng, true, 2.0f, 0.0f, 3.0f, 0.0f, 2.5f, 0.007f);
+  std::normal_distribution<float> noise(0, 0.002f);
+  for (int i = 0; i < 400; ++i)  // the floor, 160k points
+    for (int j = 0; j < 300; ++j)
+      cloud.points_V.emplace_back(-2.0f + 0.01f * i, 0.01f * j, noise(rng));
+  for (int i = 0; i < 267; ++i)  // the board, 0.8 x 0.3 m at 0.69 m, 27k points
+    for (int j = 0; j < 100; ++j)
+      cloud.points_V.emplace_back(-0.4f + 0.003f * i, 1.2f + 0.003f * j, 0.69f + noise(rng));
+  addPanel(cloud, rng, false, 1.5f, -0.4f, 0.4f, 0.69f, 0.98f, 0.003f);  // the shelf's back
+  const auto object = addBox(cloud, {0.0f, 1.3f, 0.69f}, {0.06f, 1.36f, 0.79f}, 0.003f);
+  const auto board = [](const std::vector<Plane>& planes) {
+    int n = 0;  // planes at the board's height under the object
+    for (const Plane& p : planes)
+      n +=
+          std::abs(-p.signedDistance(Eigen::Vector3d(0.03, 1.33, 0)) / p.normal.z() - 0.69) < 0.005;
+    return n;
+  };
+  std::vector<Plane> whole_cloud;  // the draws over the whole cloud alone: the floor, no board
+  Segmenter().removePlanes(cloud, &whole_cloud);
+  EXPECT_EQ(board(whole_cloud), 0);
+  SegmenterParams paper;
+  paper.regrow_in_band = false;
+  const Eigen::Vector3d laser(0.03, 1.3, 0.75);
+  const Segment s = Segmenter(paper).compute(cloud, laser);
+  EXPECT_EQ(board(s.planes), 1);
+  size_t from_object = 0;
+  for (int i : s.indices) from_object += std::count(object.begin(), object.end(), i);
+  EXPECT_EQ(from_object, s.indices.size());  // nothing of the board, the shelf's back or the walls
+  EXPECT_GT(s.indices.size(), 0.8 * object.size());
+}
+
+// RANSAC's near-horizontal planes also run through a corner's two panels and an object's sides,
+// every height holding more than 13k of their points in a dense cloud: such a slice fills the
+// inlier band evenly, a surface's points crowd about it. No slice is removed, and the object in
+// the corner keeps its top.
+TEST(Segmenter, ASliceThroughACornersPanelsIsNoPlane) {
+  std::mt19937_64 rng(13);
+  PointCloud cloud;
+  addPanel(cloud, rng, false, 1.5f, -0.3f, 0.3f, 0.4f, 1.0f, 0.001f);  // 360k points each
+  addPanel(cloud, rng, true, 0.3f, 0.9f, 1.5f, 0.4f, 1.0f, 0.001f);
+  const auto object = addBox(cloud, {0.1f, 1.3f, 0.55f}, {0.16f, 1.36f, 0.75f}, 0.003f);
+  std::vector<Plane> planes;
+  const Eigen::Vector3d laser(0.13, 1.3, 0.7);
+  // Draws enough that RANSAC finds a slice (two panels alone give it few near-horizontal
+  // three-point planes; a kitchen's shelf, its objects' sides and rims give it many).
+  SegmenterParams params;
+  params.ransac_iterations = 5000;
+  SegmenterParams any_spread = params;  // the slice is there: without the rule it is removed
+  any_spread.max_band_spread = 10;
+  Segmenter(any_spread).removePlanes(cloud, &planes, {}, &laser);
+  ASSERT_FALSE(planes.empty());
+  EXPECT_GT(planes.front().noise_m, 0.009);  // an even 15 mm band: 11 mm
+  planes.clear();
+  Segmenter(params).removePlanes(cloud, &planes, {}, &laser);
+  EXPECT_TRUE(planes.empty()) << planes.size() << " planes, the first at "
+                              << -planes.front().d / planes.front().normal.z() << " m, spread "
+                              << planes.front().noise_m << " m";
+  const Segment s = Segmenter(params).compute(cloud, laser);
+  float top = 0;
+  for (int i : s.indices) top = std::max(top, cloud.points_V[i].z());
+  EXPECT_NEAR(top, 0.75f, 0.004f);
 }
 
 TEST(Segmenter, SmallPlanesStayAndBadInputGivesAnEmptySegment) {

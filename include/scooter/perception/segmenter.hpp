@@ -34,6 +34,11 @@ struct SegmenterParams {
   // than the 7 mm the paper's 15 mm band leaves.
   double surface_sigmas = 3;
   bool regrow_in_band = true;
+  // A surface's inliers crowd about it (the sensors' depth noise); RANSAC's near-horizontal
+  // planes through walls, a shelf's back and the objects' sides fill the band evenly (a spread
+  // of 1.4826 x plane_distance_m / 2, 11 mm for the paper's 15 mm). A plane is removed only if
+  // its inliers' spread (noise_m) is under this fraction of that even band's.
+  double max_band_spread = 0.75;
 };
 
 /// A removed plane: n . p + d = 0 in the vehicle frame, |n| = 1, n.z > 0, through the median of
@@ -71,9 +76,12 @@ class Segmenter {
   Segment compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V,
                   const std::vector<bool>& robot = {}) const;
   const SegmenterParams& params() const { return params_; }
-  /// Step 3 alone: keep[i] is false for points on removed planes (and for the robot's).
+  /// Step 3 alone: keep[i] is false for points on removed planes (and for the robot's). RANSAC
+  /// draws from the whole cloud first; with `below_V` (the point of interest), then from the
+  /// crop box around it, below it: each plane found is removed from the whole cloud.
   std::vector<bool> removePlanes(const PointCloud& cloud, std::vector<Plane>* planes,
-                                 const std::vector<bool>& robot = {}) const;
+                                 const std::vector<bool>& robot = {},
+                                 const Eigen::Vector3d* below_V = nullptr) const;
 
  private:
   void regrow(const PointCloud& cloud, const std::vector<bool>& keep,
