@@ -141,7 +141,7 @@ void ExpertUser::pointAt(const std::string& target) {
   target_ = target;
   posture_ = 0;
   spot_.reset();
-  place_z_W_.reset();
+  place_.reset();
   presses_ = 0;
   cancelled_off_target_ = false;
 }
@@ -172,7 +172,7 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   // Manual selection: the toggle is on monitor.current.
   const int n = static_cast<int>(monitor.clusters.size());
   if (n == 0 || monitor.current < 0) return key(wire::Key::kConfirm);
-  const int choice = chooseCluster(world_, target_, monitor, place_z_W_);
+  const int choice = chooseCluster(world_, target_, monitor, place_);
   if (choice < 0) {  // nothing shown on the target: a person does not take a grasp off it
     cancelled_off_target_ = true;
     return key(wire::Key::kCancel);
@@ -182,8 +182,12 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
 }
 
+void ExpertUser::willPlaceOn(const Surface& surface) {
+  place_ = PlaceIntent{surface.X_WS.translation().z(), world_.clearanceAbove_m(surface)};
+}
+
 int ExpertUser::chooseCluster(const World& world, const std::string& target,
-                              const wire::MonitorFrame& monitor, std::optional<double> place_z_W) {
+                              const wire::MonitorFrame& monitor, std::optional<PlaceIntent> place) {
   if (monitor.clusters.empty()) return -1;
   // The person sees the object and the outline's fingers: the grip point between the pads on the
   // object (its box, grown 5 mm, where it stands now) reads as "on it".
@@ -191,20 +195,30 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target,
   const Eigen::Isometry3d X_VO = X_VW * world.objectPose(target);
   const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
   const Eigen::Vector3d down_V = X_VW.linear() * -Eigen::Vector3d::UnitZ();
-  const bool high = place_z_W && *place_z_W > world.armShoulder_W().z();
+  // The grip point to the wrist (the tool flange's joint) and the approach the arm lowers from.
+  constexpr double kHandLength_m = 0.0823 + 0.1425, kLowered_m = 0.10;
+  const Eigen::Matrix3d R_WO = world.objectPose(target).linear();
+  const double height_m = R_WO.row(2).cwiseAbs().dot(2 * half);  // as it lies now
+  const bool under_board = place && place->clearance_m < height_m + kHandLength_m + kLowered_m;
+  const bool high = place && place->z_W > world.armShoulder_W().z();
   const int n = static_cast<int>(monitor.clusters.size());
-  int first = -1;
+  int first = -1, most_level = -1;
+  double best_level = -1;
   for (int i = 0; i < n; ++i) {  // in the monitor's order (the stack's best first)
     const Eigen::Isometry3d& X_V_tcp = monitor.clusters[i].X_V_tcp;
     const Eigen::Vector3d q = X_VO.inverse() * X_V_tcp.translation();
     const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
     if (outside_m > 0.005) continue;
-    if (!high) return i;
+    if (!high && !under_board) return i;
     if (first < 0) first = i;
     const double from_down = std::acos(std::clamp(X_V_tcp.linear().col(2).dot(down_V), -1.0, 1.0));
-    if (from_down > M_PI / 8) return i;  // nearer 45 degrees than top-down
+    // Under a board: the hand nearest level (from the front, as a person puts a thing on a
+    // shelf); above the shoulder: the first nearer 45 degrees than top-down.
+    if (!under_board && from_down > M_PI / 8) return i;
+    const double level = std::min(from_down, M_PI - from_down);  // 90 degrees: level
+    if (level > best_level) best_level = level, most_level = i;
   }
-  return first;
+  return under_board && best_level > M_PI / 8 ? most_level : first;
 }
 
 std::vector<std::string> ExpertUser::order(const World& world, std::vector<std::string> objects) {

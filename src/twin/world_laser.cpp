@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -127,6 +128,30 @@ std::optional<LaserHit> World::castBeam(const Eigen::Vector3d& origin_W,
   hit.geom = geom;
   hit.body = m->geom_bodyid[geom];
   return hit;
+}
+
+double World::clearanceAbove_m(const Surface& surface) const {
+  const mjModel* m = model();
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& [fx, fy] : std::array<std::pair<double, double>, 5>{
+           {{0, 0}, {0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}}}) {
+    const Eigen::Vector3d top = surface.X_WS * Eigen::Vector3d(fx * surface.half_extent_m.x(),
+                                                               fy * surface.half_extent_m.y(), 0);
+    Eigen::Vector3d from = top + Eigen::Vector3d(0, 0, 0.005);  // over the tags on it
+    for (int hop = 0; hop < 20; ++hop) {
+      const std::optional<LaserHit> hit = castBeam(from, Eigen::Vector3d::UnitZ());
+      if (!hit) break;
+      bool movable = false;  // under a body with joints or a mocap (objects, the arm, the user)
+      for (int b = hit->body; b > 0; b = m->body_parentid[b])
+        movable = movable || m->body_jntnum[b] > 0 || m->body_mocapid[b] >= 0;
+      if (!movable) {
+        least = std::min(least, hit->p_W.z() - top.z());
+        break;
+      }
+      from = hit->p_W + Eigen::Vector3d(0, 0, 0.001);
+    }
+  }
+  return least;
 }
 
 std::vector<LaserHit> World::laserHits() const {

@@ -506,11 +506,38 @@ TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   monitor.clusters = {turned(grasp_at("soda_can", 0.03), 0), turned(grasp_at("mug", 0.0), 45),
                       turned(grasp_at("soda_can", 0.0), 20), turned(grasp_at("soda_can", 0.0), 45)};
   const double shoulder_z = world.armShoulder_W().z();
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shoulder_z + 0.3), 3);
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shoulder_z - 0.1), 0);
+  using Place = ExpertUser::PlaceIntent;
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z + 0.3}), 3);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z - 0.1}), 0);
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), 0);
-  monitor.clusters.pop_back();  // only top-down-ish hands on the can: the first of them
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shoulder_z + 0.3), 0);
+  // Under a board 0.29 m over the surface (a shelf's), the hand nearest level on the target.
+  const Place shelf{shoulder_z - 0.3, 0.29};
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shelf), 3);
+  monitor.clusters.push_back(turned(grasp_at("soda_can", 0.0), 80));
+  monitor.clusters.push_back(turned(grasp_at("soda_can", 0.0), 60));
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shelf), 4);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z + 0.3}), 3);
+  // A board 1.5 m up leaves room for a hand from above: the first on the target.
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z - 0.3, 1.5}), 0);
+  monitor.clusters = {turned(grasp_at("soda_can", 0.03), 0), turned(grasp_at("soda_can", 0.0), 20)};
+  // Only top-down-ish hands on the can: the first of them, under a board or above the shoulder.
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z + 0.3}), 0);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shelf), 0);
+}
+
+// The free height over a surface: to the shelf's next board (0.98 m over the middle board's
+// 0.69), past the objects standing on it; the open sky over a table.
+TEST(Physics, TheClearanceOverASurfaceIsToTheNextBoardPastTheObjects) {
+  const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
+  const auto scene = SceneModel::load(wire::projectRoot() / "scenes" / "kitchen_pnp.xml",
+                                      {catalogue.get("soda_can"), catalogue.get("mug")});
+  World world(scene);
+  const Surface& shelf = scene->surface("shelf_middle");
+  world.placeOnSurface("soda_can", shelf, 0, 0);  // under the centre's ray
+  world.placeOnSurface("mug", shelf, 0.19, 0.078);
+  world.forward();
+  EXPECT_NEAR(world.clearanceAbove_m(shelf), 0.29, 0.002);
+  EXPECT_TRUE(std::isinf(world.clearanceAbove_m(scene->surface("table31"))));
 }
 
 }  // namespace

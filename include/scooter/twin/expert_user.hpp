@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <string>
@@ -64,23 +65,35 @@ class ExpertUser {
   /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
   /// cannot be made to land on the target.
   std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
-  /// Where the user will put the object being pointed at (8.3): the place surface's top, m in
-  /// the world (nullopt: nowhere yet, as in 8.1, 8.2 and 8.4). Until the next pointAt.
-  void willPlaceAt(std::optional<double> surface_z_W) { place_z_W_ = surface_z_W; }
+  /// Where the user will put the object being pointed at (8.3): the place surface (nothing:
+  /// nowhere yet, as in 8.1, 8.2 and 8.4). Until the next pointAt.
+  void willPlaceOn(const Surface& surface);
+  void willPlaceNowhere() { place_.reset(); }
+  /// What the expert knows of the place when choosing the grasp: the surface's top (m in the
+  /// world) and the free height over it (World::clearanceAbove_m).
+  struct PlaceIntent {
+    double z_W = 0;
+    double clearance_m = std::numeric_limits<double>::infinity();
+  };
   /// The cluster a person would choose for `target` on this monitor frame: the first (the
   /// stack's best) whose grip point lies on the target; -1 if none shown is on it (until session
-  /// 13 the nearest one was confirmed then). With a place surface above the arm's shoulder
-  /// (`place_z_W`), the first on the target whose hand is not top-down (its approach nearer 45°
-  /// than straight down: more than 22.5° from it), if one is shown: a person who has watched the
-  /// arm knows it cannot put a top-down hand's object down up there (the wrist would have to come
-  /// over the surface by the hand's length and the object's height). The rule was derived on the
-  /// guessed mount, whose reach table had no top-down hand 10 cm over the 87 to 108 cm surfaces;
-  /// on the derived mount (models/README.md) a top-down hand reaches 0.5 m ahead over the 87 and
-  /// 100 cm surfaces and only 0.4 m over the 108 cm table: the rule is to be re-derived (and
-  /// A/B'd) from that table.
+  /// 13 the nearest one was confirmed then). With a place (8.3) that a top-down hand cannot put
+  /// the object down on, a hand that is not top-down, if one is shown on the target: a person who
+  /// has watched the arm put things down knows a hand from above brings its wrist over the
+  /// object, so that
+  /// - under a board (a shelf's next one) a hand from above needs the object's height, the
+  ///   hand's length from the grip point to the wrist (0.225 m in the model: the 2F-85's 0.1425
+  ///   and the tool flange's 0.0823) and the 10 cm it is lowered from, and the shelves' 0.29 m is
+  ///   too little for any object: the hand nearest level (from the front, as a person puts a
+  ///   thing on a shelf), if one is more than 22.5° from top-down;
+  /// - above the arm's shoulder the wrist would have to come over the surface by that length:
+  ///   the first on the target nearer 45° than straight down (more than 22.5° from it). (Derived
+  ///   on the guessed mount; on the derived mount a top-down hand reaches 0.5 m ahead over the 87
+  ///   and 100 cm surfaces and 0.4 m over the 108 cm table, models/README.md: this half of the
+  ///   rule is to be re-derived from that table.)
   static int chooseCluster(const World& world, const std::string& target,
                            const wire::MonitorFrame& monitor,
-                           std::optional<double> place_z_W = std::nullopt);
+                           std::optional<PlaceIntent> place = std::nullopt);
   /// The order an expert takes objects in: nearest the arm's base first (nothing stands
   /// between the arm and it).
   static std::vector<std::string> order(const World& world, std::vector<std::string> objects);
@@ -105,7 +118,7 @@ class ExpertUser {
   std::mt19937_64 rng_;
   std::string target_;
   std::optional<Eigen::Vector3d> spot_;
-  std::optional<double> place_z_W_;  // willPlaceAt
+  std::optional<PlaceIntent> place_;  // willPlaceOn
   int presses_ = 0;
   int posture_ = 0;  // the hand's posture (World::laserHandFor_W), kept from aim to aim
   Aim last_aim_;

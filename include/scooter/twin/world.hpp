@@ -165,6 +165,10 @@ class World {
   /// laser device and the hand holding it excluded); nothing when it meets nothing.
   std::optional<LaserHit> castBeam(const Eigen::Vector3d& origin_W,
                                    const Eigen::Vector3d& direction_W) const;
+  /// The free height over a surface: how far up from its top (its centre and four points halfway
+  /// to its edges, the least of them) the first fixed thing is (a shelf's next board), movable
+  /// ones (objects, the arm) looked past; infinity under the open sky.
+  double clearanceAbove_m(const Surface& surface) const;
   /// The hand at rest: pointing straight ahead at the floor 1.5 m ahead of the scooter.
   Eigen::Vector3d laserHandPosition_W() const;
 
