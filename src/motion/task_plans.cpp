@@ -235,27 +235,60 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
     plan.steps.push_back(armStep(step, r, &step_start));
   };
   if (!world_.holding()) throw std::logic_error("planPlace: the world holds no object");
-  Eigen::Isometry3d X_above = X_place;
-  X_above.translation().z() += params_.place_approach_m;
-  PathResult carry;
-  carry.failure = PlanFailure::kNoIk;
-  carry.detail = "no IK above the place spot";
-  std::vector<wire::ArmVector> above;
-  for (const auto& q : ik_.solveNear(X_above, q_now)) {
-    // The first (nearest) branch's pair names the collision, as the pick's filter does.
-    if (const auto pair = world_.collision(q, holding_opening)) {
-      if (carry.failure != PlanFailure::kCollision)
-        carry.detail = "above the place spot in collision: " + pair->a + " / " + pair->b;
-      carry.failure = PlanFailure::kCollision;
+  // Where the object is set down from: place_approach_m above the place pose, and for a hand
+  // that is not top-down also that far back along its approach, as a person slides a thing onto a
+  // shelf from the front (from above, the wrist over a level hand meets the board above).
+  const Eigen::Vector3d approach = X_place.linear().col(2);  // tcp z is the approach
+  struct Way {
+    std::string name, where;
+    Eigen::Vector3d offset;
+  };
+  std::vector<Way> ways{{"", "above the place spot", {0, 0, params_.place_approach_m}}};
+  if (approach.z() > -std::cos(M_PI / 8))
+    ways.push_back(
+        {"from the front: ", "in front of the place spot", -params_.place_approach_m * approach});
+  PathResult carry, lower;
+  std::string failures;  // each way's, in order: "carry: ..." (from above) first
+  auto failed = [&](PlanFailure failure, const std::string& why) {
+    if (failures.empty()) plan.failure = failure;  // the first way's names the plan's failure
+    failures += (failures.empty() ? "" : "; ") + why;
+  };
+  for (const Way& way : ways) {
+    Eigen::Isometry3d X_from = X_place;
+    X_from.translation() += way.offset;
+    carry = PathResult{};
+    carry.failure = PlanFailure::kNoIk;
+    carry.detail = "no IK " + way.where;
+    std::vector<wire::ArmVector> starts;
+    for (const auto& q : ik_.solveNear(X_from, q_now)) {
+      // The first (nearest) branch's pair names the collision, as the pick's filter does.
+      if (const auto pair = world_.collision(q, holding_opening)) {
+        if (carry.failure != PlanFailure::kCollision)
+          carry.detail = way.where + " in collision: " + pair->a + " / " + pair->b;
+        carry.failure = PlanFailure::kCollision;
+        continue;
+      }
+      starts.push_back(q);
+    }
+    if (!starts.empty()) carry = planJointToAny(q_now, starts, holding_opening, 101);
+    if (!carry.ok()) {
+      failed(carry.failure, way.name + describe("carry", carry));
       continue;
     }
-    above.push_back(q);
+    lower = planCartesian(carry.path.back(), X_place, holding_opening);
+    if (lower.ok()) break;
+    failed(lower.failure, way.name + describe("lower", lower));
+    carry.failure = lower.failure;  // no straight line in this way: the next one
   }
-  if (!above.empty()) carry = planJointToAny(q_now, above, holding_opening, 101);
-  if (!carry.ok()) return fail("carry", carry);
+  if (!carry.ok() || !lower.ok()) {
+    plan.detail = failures;
+    plan.steps.clear();
+    plan.collision_checks = world_.checks() - first_check;
+    plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return plan;
+  }
+  plan.failure = PlanFailure::kNone;
   arm(TaskStep::Step::kCarry, carry);
-  const PathResult lower = planCartesian(carry.path.back(), X_place, holding_opening);
-  if (!lower.ok()) return fail("lower", lower);
   arm(TaskStep::Step::kLower, lower);
   plan.steps.push_back(gripperStep(TaskStep::Step::kRelease, params_.release_width_m));
   if (params_.release_dwell_s > 0) plan.steps.push_back(waitStep(lower.path.back()));

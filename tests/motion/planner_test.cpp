@@ -282,5 +282,43 @@ TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {
   EXPECT_TRUE(plan.steps[5].trajectory.points.back().q_rad.isApprox(wire::armHome_rad()));
 }
 
+// A shelf: the held box (4 x 4 x 10 cm) in a level hand pointing ahead, to be set down on a
+// board at 0.90 m with the next board at 1.11 m. From above, the box would meet the next board 10
+// cm over the spot; the hand comes from the front instead, 10 cm back along its approach, and
+// slides in.
+TEST(MotionPlanner, PlacesUnderABoardFromTheFront) {
+  Fixture f;
+  perception::PointCloud shelf;
+  for (double x = 0.0; x <= 0.4; x += 0.01)  // the shelf to the right; the box was taken at left
+    for (double y = 1.05; y <= 1.4; y += 0.01) {
+      shelf.points_V.emplace_back(x, y, 0.90);
+      if (y >= 1.15) shelf.points_V.emplace_back(x, y, 1.11);  // the next board, set back
+    }
+  OrientedBox box;
+  box.X_VB.translation() = Eigen::Vector3d(-0.15, 1.2, 0.96);
+  box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
+  CollisionWorld world(f.k);
+  world.setTarget(box);
+  world.setCloud(shelf, wire::armHome_rad());
+  Eigen::Isometry3d X_grasp = Eigen::Isometry3d::Identity();  // approach +y, closing along x
+  X_grasp.linear().col(0) = Eigen::Vector3d::UnitZ();
+  X_grasp.linear().col(1) = Eigen::Vector3d::UnitX();
+  X_grasp.linear().col(2) = Eigen::Vector3d::UnitY();
+  X_grasp.translation() = box.X_VB.translation();
+  const wire::ArmVector q_grasp = f.solve(world, X_grasp);
+  world.attachTarget(q_grasp, true);
+  const MotionPlanner planner(f.ik, world);
+  const Eigen::Isometry3d X_place = placePose(X_grasp, 0.89, {0.15, 1.2, 0.90});
+  const TaskPlan plan = planner.planPlace(q_grasp, X_place, 0.04, wire::armHome_rad());
+  ASSERT_TRUE(plan.ok()) << plan.detail;
+  ASSERT_GE(plan.steps.size(), 2u);
+  ASSERT_EQ(plan.steps[1].step, TaskStep::Step::kLower);
+  const Eigen::Vector3d from =
+      f.ik.forward(plan.steps[1].trajectory.points.front().q_rad).translation();
+  EXPECT_LT((from - (X_place.translation() - 0.10 * Eigen::Vector3d::UnitY())).norm(), 1e-3)
+      << from.transpose();
+  EXPECT_FALSE(world.holding());
+}
+
 }  // namespace
 }  // namespace scooter::motion

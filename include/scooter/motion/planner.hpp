@@ -148,7 +148,9 @@ class MotionPlanner {
 
   /// The placing task, the object held (the world's target attached at the grasp): carry to
   /// `place_approach_m` above the place pose, lower along a straight line, open, retreat
-  /// straight back along the approach, return to q_home.
+  /// straight back along the approach, return to q_home. A hand more than 22.5° from top-down
+  /// that cannot come from above comes from the front: that far back along its approach, then
+  /// straight in (as a thing is slid onto a shelf under the next board).
   TaskPlan planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_V_tcp_place,
                      double holding_opening_m, const wire::ArmVector& q_home) const;
 
