@@ -26,7 +26,7 @@ perception:
     plane_max_angle_deg: 5
     plane_min_inliers: 13000
     max_removed_fraction: 0.7  # no new plane once 70% is removed
-    max_planes: 5
+    max_planes: 5              # per pass (the whole cloud, then the crop below the laser point)
     ransac_sample_points: 20000
     ransac_iterations: 300
     cluster_tolerance_m: 0.005

@@ -18,7 +18,7 @@ struct SegmenterParams {
   double plane_max_angle_deg = 5;     // a plane's normal at most this far from vertical
   int plane_min_inliers = 13000;      // a plane is removed only with this many inliers
   double max_removed_fraction = 0.7;  // no new plane is sought once this much is removed
-  int max_planes = 5;
+  int max_planes = 5;  // per pass of removePlanes (the whole cloud's, then the crop's)
   int ransac_sample_points = 20000;  // RANSAC fits on an even subsample (speed); inliers are
                                      //   then counted and removed on the whole cloud
   int ransac_iterations = 300;
