@@ -172,8 +172,8 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
     j["laser"]["to_target_m"] =
         mm(distanceToBox(X_WV_start_ * *record.laser_V, X_WO_start_, object.spec.size_m));
   j["points"] = {{"cloud", record.cloud_points}, {"segment", record.segment_points}};
-  // The removed planes, in order: their height under the laser point (vehicle frame), their
-  // tilt, their inliers and their noise.
+  // The removed planes, in order: their height under the laser point (vehicle frame; at its
+  // origin when no point was found), their tilt, their inliers and their noise.
   j["planes"] = nlohmann::json::array();
   const Eigen::Vector3d at_V = record.laser_V.value_or(Eigen::Vector3d::Zero());
   for (const perception::Plane& plane : record.planes)

@@ -209,7 +209,7 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
     }
     pass(&under);
   }
-  if (planes) *planes = found;
+  if (planes) planes->insert(planes->end(), found.begin(), found.end());
   return keep;
 }
 

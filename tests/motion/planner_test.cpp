@@ -315,7 +315,8 @@ TEST(MotionPlanner, PlacesUnderABoardFromTheFront) {
   ASSERT_EQ(plan.steps[1].step, TaskStep::Step::kLower);
   const Eigen::Vector3d from =
       f.ik.forward(plan.steps[1].trajectory.points.front().q_rad).translation();
-  EXPECT_LT((from - (X_place.translation() - 0.10 * Eigen::Vector3d::UnitY())).norm(), 1e-3)
+  const double back = PlannerParams{}.place_approach_m;
+  EXPECT_LT((from - (X_place.translation() - back * Eigen::Vector3d::UnitY())).norm(), 1e-3)
       << from.transpose();
   EXPECT_FALSE(world.holding());
 }

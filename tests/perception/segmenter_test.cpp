@@ -71,8 +71,8 @@ TEST(Segmenter, TheRobotsOwnPointsMakeNoPlaneThatCutsAnObject) {
   std::mt19937_64 rng(7);
   PointCloud cloud;
   addTable(cloud, rng);
-  // A basket's floor 0.33 x 0.21 m at z = 0.708 in the crop around the laser point (the scooter's
-  // basket beside the table's edge), every 2 mm (17,000 points).
+  // A basket's floor 0.33 x 0.21 m at z = 0.708 beside the table's edge, every 2 mm (17,000
+  // points): the whole cloud's pass finds it (the crop's pass draws only below the laser point).
   std::normal_distribution<float> noise(0, 0.002f);
   const std::size_t basket_begin = cloud.size();
   for (int i = 0; i < 165; ++i)
