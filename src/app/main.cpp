@@ -186,8 +186,7 @@ int runPerceiveCommand(PerceiveCommand command) {
         r.segment.ball_fallback ? " (ball fallback)" : "", r.score.precision, r.score.recall);
     for (const auto& plane : r.segment.planes)
       std::printf("  plane at %.3f m: %zu points, noise %.1f mm, surface +-%.1f mm\n",
-                  -plane.d / plane.normal.z(), plane.inliers, 1e3 * plane.noise_m,
-                  1e3 * plane.surface_m);
+                  plane.heightAt(0, 0), plane.inliers, 1e3 * plane.noise_m, 1e3 * plane.surface_m);
     std::printf("  segment: %zu points taken back from the plane bands\n",
                 r.segment.regrown_points);
   }

@@ -178,8 +178,7 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
   const Eigen::Vector3d at_V = record.laser_V.value_or(Eigen::Vector3d::Zero());
   for (const perception::Plane& plane : record.planes)
     j["planes"].push_back(
-        {{"height_m",
-          mm(-(plane.normal.head<2>().dot(at_V.head<2>()) + plane.d) / plane.normal.z())},
+        {{"height_m", mm(plane.heightAt(at_V.x(), at_V.y()))},
          {"tilt_deg",
           std::round(10 * std::acos(std::min(1.0, plane.normal.z())) * 180 / M_PI) / 10},
          {"inliers", plane.inliers},

@@ -64,7 +64,7 @@ void CollisionWorld::setTarget(const OrientedBox& target) { impl_->target = targ
 void CollisionWorld::setSupports(const std::vector<perception::Plane>& planes) {
   impl_->support_planes.clear();
   for (const auto& plane : planes)
-    if (plane.normal.z() > 0 && -plane.d / plane.normal.z() >= impl_->params.min_height_m)
+    if (plane.normal.z() > 0 && plane.heightAt(0, 0) >= impl_->params.min_height_m)
       impl_->support_planes.push_back(plane);
 }
 

@@ -21,9 +21,6 @@ std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane,
   std::vector<OrientedBox> boxes;
   const Eigen::Matrix3d R =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), plane.normal).toRotationMatrix();
-  const auto heightAt = [&](double x, double y) {
-    return -(plane.d + plane.normal.x() * x + plane.normal.y() * y) / plane.normal.z();
-  };
   for (auto it = cells.begin(); it != cells.end();) {
     if (it->second < kSupportCellPoints) {
       ++it;
@@ -40,7 +37,7 @@ std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane,
     OrientedBox box;
     box.X_VB.linear() = R;
     box.X_VB.translation() =
-        Eigen::Vector3d(cx, cy, heightAt(cx, cy)) - R.col(2) * (kSupportDepth_m / 2);
+        Eigen::Vector3d(cx, cy, plane.heightAt(cx, cy)) - R.col(2) * (kSupportDepth_m / 2);
     box.half_extents = Eigen::Vector3d((x1 - x0 + 1) * kSupportCell_m / 2, kSupportCell_m / 2,
                                        kSupportDepth_m / 2);
     boxes.push_back(box);

@@ -382,8 +382,7 @@ std::optional<Plane> supportBelow(const std::vector<Plane>& planes, const Eigen:
   double best_z = std::nan("");
   for (const Plane& plane : planes) {
     if (plane.normal.z() <= 0) continue;
-    const double z =
-        -(plane.d + plane.normal.x() * p_V.x() + plane.normal.y() * p_V.y()) / plane.normal.z();
+    const double z = plane.heightAt(p_V.x(), p_V.y());
     if (z <= p_V.z() && z >= p_V.z() - max_gap_m && !(z <= best_z)) best_z = z, best = plane;
   }
   return best;
@@ -393,8 +392,7 @@ double supportHeightBelow(const std::vector<Plane>& planes, const Eigen::Vector3
                           double max_gap_m) {
   const std::optional<Plane> plane = supportBelow(planes, p_V, max_gap_m);
   if (!plane) return std::nan("");
-  return -(plane->d + plane->normal.x() * p_V.x() + plane->normal.y() * p_V.y()) /
-         plane->normal.z();
+  return plane->heightAt(p_V.x(), p_V.y());
 }
 
 }  // namespace scooter::perception

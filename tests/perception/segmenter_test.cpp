@@ -290,9 +290,7 @@ TEST(Segmenter, AShelfsBoardInARoomIsRemovedThoughTheWallsOutnumberIt) {
   const auto object = addBox(cloud, {0.0f, 1.3f, 0.69f}, {0.06f, 1.36f, 0.79f}, 0.003f);
   const auto board = [](const std::vector<Plane>& planes) {
     int n = 0;  // planes at the board's height under the object
-    for (const Plane& p : planes)
-      n +=
-          std::abs(-p.signedDistance(Eigen::Vector3d(0.03, 1.33, 0)) / p.normal.z() - 0.69) < 0.005;
+    for (const Plane& p : planes) n += std::abs(p.heightAt(0.03, 1.33) - 0.69) < 0.005;
     return n;
   };
   std::vector<Plane> whole_cloud;  // the draws over the whole cloud alone: the floor, no board
@@ -333,7 +331,7 @@ TEST(Segmenter, ASliceThroughACornersPanelsIsNoPlane) {
   planes.clear();
   Segmenter(params).removePlanes(cloud, &planes, {}, &laser);
   EXPECT_TRUE(planes.empty()) << planes.size() << " planes, the first at "
-                              << -planes.front().d / planes.front().normal.z() << " m, spread "
+                              << planes.front().heightAt(0, 0) << " m, spread "
                               << planes.front().noise_m << " m";
   const Segment s = Segmenter(params).compute(cloud, laser);
   float top = 0;

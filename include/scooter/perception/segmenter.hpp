@@ -54,6 +54,10 @@ struct Plane {
   double band_m = 0;     // its inlier distance, about the fitted plane before the move to the
                          //   median (what it removed lies within this plus the move)
   double signedDistance(const Eigen::Vector3d& p) const { return normal.dot(p) + d; }
+  /// Its height at (x, y) in the vehicle frame (n.z > 0).
+  double heightAt(double x, double y) const {
+    return -(d + normal.x() * x + normal.y() * y) / normal.z();
+  }
 };
 
 struct Segment {
