@@ -221,7 +221,8 @@ class PnpTrial {
     rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
     rig_.beginAttempt(thing);
     rig_.user.pointAt(thing);
-    rig_.user.willPlaceOn(then_on);  // chooses a grasp it can put there
+    // The user chooses a grasp it can put there, having seen how the arm puts things down.
+    rig_.user.willPlaceOn(then_on, rig_.flow.params().motion.planner.place_approach_m);
     const Poses_V poses_V = objectPoses_V(world_);
     JudgedAttempt attempt;
     attempt.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),

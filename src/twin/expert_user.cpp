@@ -16,18 +16,16 @@ bool lineReaches(const World& world, const Eigen::Vector3d& hand, const Eigen::V
   return hit && (body >= 0 ? hit->body == body : (hit->p_W - p_W).norm() < 0.02);
 }
 
-/// The first posture from `from` on, in the order a person tries them, from which the line to p_W
-/// is clear (what a person leaning to see past the arm finds).
+}  // namespace
+
 std::optional<int> clearPosture(const World& world, const Eigen::Vector3d& p_W, int body,
-                                int from = 0) {
+                                int from) {
   for (int k = 0; k < World::kLaserHandPostures; ++k) {
     const int posture = (from + k) % World::kLaserHandPostures;
     if (lineReaches(world, world.laserHandFor_W(p_W, posture), p_W, body)) return posture;
   }
   return std::nullopt;
 }
-
-}  // namespace
 
 bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object) {
   std::vector<Eigen::Vector3d> aims{p_W};
@@ -182,8 +180,9 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
 }
 
-void ExpertUser::willPlaceOn(const Surface& surface) {
-  place_ = PlaceIntent{surface.X_WS.translation().z(), world_.clearanceAbove_m(surface)};
+void ExpertUser::willPlaceOn(const Surface& surface, double lowered_from_m) {
+  place_ =
+      PlaceIntent{surface.X_WS.translation().z(), world_.clearanceAbove_m(surface), lowered_from_m};
 }
 
 int ExpertUser::chooseCluster(const World& world, const std::string& target,
@@ -192,14 +191,12 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target,
   // The person sees the object and the outline's fingers: the grip point between the pads on the
   // object (its box, grown 5 mm, where it stands now) reads as "on it".
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
-  const Eigen::Isometry3d X_VO = X_VW * world.objectPose(target);
+  const Eigen::Isometry3d X_WO = world.objectPose(target), X_VO = X_VW * X_WO;
   const Eigen::Vector3d half = 0.5 * world.scene().object(target).spec.size_m;
   const Eigen::Vector3d down_V = X_VW.linear() * -Eigen::Vector3d::UnitZ();
-  // The grip point to the wrist (the tool flange's joint) and the approach the arm lowers from.
-  constexpr double kHandLength_m = 0.0823 + 0.1425, kLowered_m = 0.10;
-  const Eigen::Matrix3d R_WO = world.objectPose(target).linear();
-  const double height_m = R_WO.row(2).cwiseAbs().dot(2 * half);  // as it lies now
-  const bool under_board = place && place->clearance_m < height_m + kHandLength_m + kLowered_m;
+  const double height_m = X_WO.linear().row(2).cwiseAbs().dot(2 * half);  // as it lies now
+  const bool under_board =
+      place && place->clearance_m < height_m + world.tcpToWrist_m() + place->lowered_from_m;
   const bool high = place && place->z_W > world.armShoulder_W().z();
   const int n = static_cast<int>(monitor.clusters.size());
   int first = -1, most_level = -1;

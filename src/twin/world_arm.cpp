@@ -184,6 +184,11 @@ Eigen::Vector3d World::armShoulder_W() const {
   return mj::toVec(data_->xpos + 3 * b);
 }
 
+double World::tcpToWrist_m() const {
+  const int b = mj_name2id(model_, mjOBJ_BODY, "wrist_3_link");
+  return (X_WTcp().translation() - mj::toVec(data_->xpos + 3 * b)).norm();
+}
+
 Eigen::Vector3d World::armBase_W() const {
   return mj::toVec(data_->xpos + 3 * scene_->robot().arm_base_body);
 }

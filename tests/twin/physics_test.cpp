@@ -510,7 +510,10 @@ TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z + 0.3}), 3);
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z - 0.1}), 0);
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), 0);
-  // Under a board 0.29 m over the surface (a shelf's), the hand nearest level on the target.
+  // Under a board 0.29 m over the surface (a shelf's), the hand nearest level on the target: a
+  // hand from above would need the can's 12 cm, the hand's length to the wrist (the URDF's tcp
+  // and tool flange) and the 10 cm it is lowered from.
+  EXPECT_NEAR(world.tcpToWrist_m(), 0.1425 + 0.0823, 1e-6);
   const Place shelf{shoulder_z - 0.3, 0.29};
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shelf), 3);
   monitor.clusters.push_back(turned(grasp_at("soda_can", 0.0), 80));

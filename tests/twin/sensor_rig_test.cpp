@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "scooter/perception/cloud_fusion.hpp"
+#include "scooter/twin/expert_user.hpp"
 #include "scooter/wire/paths.hpp"
 
 namespace scooter::twin {
@@ -135,13 +136,9 @@ TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
   const Eigen::Vector3d target_W = world.X_WV() * Eigen::Vector3d(-0.10, 1.20, 0.46);
   // The seated user holds the pointer where its line to the spot is clear (the basket and the
   // arm stand in the eyes' line to the table's near part: the user leans).
-  int posture = 0;
-  for (; posture < World::kLaserHandPostures; ++posture) {
-    const Eigen::Vector3d hand = world.laserHandFor_W(target_W, posture);
-    const auto hit = world.castBeam(hand, target_W - hand);
-    if (hit && (hit->p_W - target_W).norm() < 0.01) break;
-  }
-  ASSERT_LT(posture, World::kLaserHandPostures);
+  const std::optional<int> clear = clearPosture(world, target_W);
+  ASSERT_TRUE(clear);
+  const int posture = *clear;
 
   auto captureWithAndWithout = [&]() {
     SensorRig off_rig(*scene, options), on_rig(*scene, options);  // same seed: same noise

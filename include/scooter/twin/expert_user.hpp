@@ -43,6 +43,11 @@ struct Aim {
 /// would aim at), else within 2 cm of p_W, from any of the hand's postures (World::laserHandFor_W).
 /// No jitter; the device is not moved.
 bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object = "");
+/// The first of the hand's postures (World::laserHandFor_W) from `from` on, in the order a person
+/// tries them, whose line to p_W reaches it (its first hit on `body` when >= 0, else within 2 cm
+/// of p_W): what a person leaning to see past the arm finds. Nothing if none does.
+std::optional<int> clearPosture(const World& world, const Eigen::Vector3d& p_W, int body = -1,
+                                int from = 0);
 
 class ExpertUser {
  public:
@@ -66,14 +71,17 @@ class ExpertUser {
   /// cannot be made to land on the target.
   std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
   /// Where the user will put the object being pointed at (8.3): the place surface (nothing:
-  /// nowhere yet, as in 8.1, 8.2 and 8.4). Until the next pointAt.
-  void willPlaceOn(const Surface& surface);
+  /// nowhere yet, as in 8.1, 8.2 and 8.4), and how far above it the user has seen the arm bring
+  /// a held thing before it lowers it (the planner's place_approach_m). Until the next pointAt.
+  void willPlaceOn(const Surface& surface, double lowered_from_m);
   void willPlaceNowhere() { place_.reset(); }
   /// What the expert knows of the place when choosing the grasp: the surface's top (m in the
-  /// world) and the free height over it (World::clearanceAbove_m).
+  /// world), the free height over it (World::clearanceAbove_m) and how far above it a held thing
+  /// is brought before it is lowered.
   struct PlaceIntent {
     double z_W = 0;
     double clearance_m = std::numeric_limits<double>::infinity();
+    double lowered_from_m = 0.10;
   };
   /// The cluster a person would choose for `target` on this monitor frame: the first (the
   /// stack's best) whose grip point lies on the target; -1 if none shown is on it (until session
@@ -82,8 +90,8 @@ class ExpertUser {
   /// has watched the arm put things down knows a hand from above brings its wrist over the
   /// object, so that
   /// - under a board (a shelf's next one) a hand from above needs the object's height, the
-  ///   hand's length from the grip point to the wrist (0.225 m in the model: the 2F-85's 0.1425
-  ///   and the tool flange's 0.0823) and the 10 cm it is lowered from, and the shelves' 0.29 m is
+  ///   hand's length from the grip point to the wrist (World::tcpToWrist_m, 0.225 m) and the
+  ///   height it is lowered from (PlaceIntent::lowered_from_m, 10 cm), and the shelves' 0.29 m is
   ///   too little for any object: the hand nearest level (from the front, as a person puts a
   ///   thing on a shelf), if one is more than 22.5° from top-down;
   /// - above the arm's shoulder the wrist would have to come over the surface by that length:

@@ -113,6 +113,9 @@ class World {
   /// The arm's shoulder joint (the UR5's shoulder_link origin, 89 mm above the base) in the
   /// world.
   Eigen::Vector3d armShoulder_W() const;
+  /// The hand's length from the tool centre point to the wrist's last joint (wrist_3_link's
+  /// origin), in the model: 0.1425 m of the 2F-85 and 0.0823 m of the tool flange.
+  double tcpToWrist_m() const;
   /// The judge's "in the basket", as a person looking into it would say: the object at rest
   /// (slower than 2 cm/s, or asleep), its centre inside the basket's walls (the MJCF's
   /// basket_volume site, in x and y), its lowest corner below the rim by 1 cm or more (supported

@@ -118,6 +118,7 @@ class PickWorkflow {
   /// Throws std::logic_error if nothing is held.
   AttemptRecord place(std::uint64_t seed);
   bool holding() const { return held_.has_value(); }
+  const WorkflowParams& params() const { return params_; }
   /// The user gives up placing and takes the object: the hand opens, nothing is held.
   void release();
   /// The user presses "home" (after a pick that lost its object, or a release): the sensors
