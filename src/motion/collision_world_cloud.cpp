@@ -123,7 +123,6 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   // their points, counted. What stands on a surface fills its voxels; the surface's noise tail (a
   // point past three sigmas, alone in its voxel) makes none.
   std::unordered_map<std::uint64_t, int> band_voxels;
-  const auto pack = packKey;
   // The self filter for the surfaces' points, a voxel at a time: the scooter's own flat parts
   // (the seat, the basket's floor) at a plane's height are the robot, no support.
   RobotVoxels robot_voxels(*octree, [&](const Eigen::Vector3d& c) { return w.onRobot(X, c, pad); });
@@ -162,7 +161,7 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   const auto insertTarget = [&](const Eigen::Vector3f& pf) {
     octomap::OcTreeKey key;
     if (!target_octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key) ||
-        !target_seen.insert(pack(key)).second)
+        !target_seen.insert(packKey(key)).second)
       return;
     const octomap::point3d c = target_octree->keyToCoord(key);
     if (!w.onRobot(X, Eigen::Vector3d(c.x(), c.y(), c.z()), pad))
@@ -185,15 +184,15 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
     if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
     const bool target = nearTarget(pf.cast<double>());
     if (support == 2) {
-      ++band_voxels[pack(key)];
-      if (target) target_band[pack(key)].push_back(pf);
+      ++band_voxels[packKey(key)];
+      if (target) target_band[packKey(key)].push_back(pf);
       continue;
     }
     if (target) {
       insertTarget(pf);
       continue;
     }
-    if (!seen.insert(pack(key)).second) continue;
+    if (!seen.insert(packKey(key)).second) continue;
     insert(key);
   }
   for (const auto& [packed, points] : band_voxels) {

@@ -223,13 +223,16 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   TaskPlan plan;
   const double open = world_.kinematics().maxFingerOpening_m();
   std::size_t step_start = world_.checks();
-  auto fail = [&](const std::string& stage, const PathResult& r) {
-    plan.failure = r.failure;
-    plan.detail = describe(stage, r);
+  auto failWith = [&](PlanFailure failure, std::string detail) {
+    plan.failure = failure;
+    plan.detail = std::move(detail);
     plan.steps.clear();
     plan.collision_checks = world_.checks() - first_check;
     plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return plan;
+  };
+  auto fail = [&](const std::string& stage, const PathResult& r) {
+    return failWith(r.failure, describe(stage, r));
   };
   auto arm = [&](TaskStep::Step step, const PathResult& r) {
     plan.steps.push_back(armStep(step, r, &step_start));
@@ -248,9 +251,11 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
     ways.push_back(
         {"from the front: ", "in front of the place spot", -params_.place_approach_m * approach});
   PathResult carry, lower;
-  std::string failures;  // each way's, in order: "carry: ..." (from above) first
+  bool in = false;
+  PlanFailure first_failure = PlanFailure::kNone;  // the first way's names the plan's failure
+  std::string failures;                            // each way's, in order: from above first
   auto failed = [&](PlanFailure failure, const std::string& why) {
-    if (failures.empty()) plan.failure = failure;  // the first way's names the plan's failure
+    if (failures.empty()) first_failure = failure;
     failures += (failures.empty() ? "" : "; ") + why;
   };
   for (const Way& way : ways) {
@@ -276,18 +281,10 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
       continue;
     }
     lower = planCartesian(carry.path.back(), X_place, holding_opening);
-    if (lower.ok()) break;
+    if ((in = lower.ok())) break;
     failed(lower.failure, way.name + describe("lower", lower));
-    carry.failure = lower.failure;  // no straight line in this way: the next one
   }
-  if (!carry.ok() || !lower.ok()) {
-    plan.detail = failures;
-    plan.steps.clear();
-    plan.collision_checks = world_.checks() - first_check;
-    plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    return plan;
-  }
-  plan.failure = PlanFailure::kNone;
+  if (!in) return failWith(first_failure, failures);
   arm(TaskStep::Step::kCarry, carry);
   arm(TaskStep::Step::kLower, lower);
   plan.steps.push_back(gripperStep(TaskStep::Step::kRelease, params_.release_width_m));
