@@ -66,8 +66,8 @@ grasping:                    # GPD-style detection for the Robotiq 2F-85 (graspi
   # From the grasp evaluator with min_score 0 (results/grasp_eval/min_score_0/grasp_eval.md, its
   # last lines): min_score the lowest score whose fitted success is at least 50%; the score's
   # calibration ([score, chance of holding] steps), the selection's Cg.
-  min_score: 0.046
-  score_calibration: [[0.000, 0.478], [0.046, 0.750], [0.125, 0.950], [0.313, 1.000]]
+  min_score: 0.011
+  score_calibration: [[0.000, 0.327], [0.011, 0.500], [0.050, 0.667], [0.099, 0.917], [0.250, 0.970], [0.388, 0.986], [0.480, 1.000]]
   dedupe_distance_m: 0.01
   dedupe_angle_deg: 20
   max_grasps: 100
