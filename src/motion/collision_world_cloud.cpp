@@ -129,13 +129,15 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   const auto onTheRobot = [&](const Eigen::Vector3f& pf) {
     return robot_voxels(pf).value_or(true);
   };
-  const auto onSupport = [&](const Eigen::Vector3f& pf) {
+  // `target`: near the target's box. Its points at a plane's height (a held object's, carried
+  // at a board's height to a place) are no surface under it: they make no support cell.
+  const auto onSupport = [&](const Eigen::Vector3f& pf, bool target) {
     int where = 0;  // 1: its surface, 2: its band
     for (std::size_t k = 0; k < w.support_planes.size() && !where; ++k) {
       const perception::Plane& plane = w.support_planes[k];
       const double distance = std::abs(plane.signedDistance(pf.cast<double>()));
       if (distance <= plane.surface_m) {
-        if (!onTheRobot(pf))
+        if (!target && !onTheRobot(pf))
           ++cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
                       static_cast<int>(std::floor(pf.x() / kSupportCell_m))}];
         where = 1;
@@ -178,11 +180,11 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> target_band;
   for (const auto& pf : cloud.points_V) {
     if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
-    const int support = w.support_planes.empty() ? 0 : onSupport(pf);
+    const bool target = nearTarget(pf.cast<double>());
+    const int support = w.support_planes.empty() ? 0 : onSupport(pf, target);
     if (support == 1) continue;
     octomap::OcTreeKey key;
     if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
-    const bool target = nearTarget(pf.cast<double>());
     if (support == 2) {
       ++band_voxels[packKey(key)];
       if (target) target_band[packKey(key)].push_back(pf);

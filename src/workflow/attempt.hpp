@@ -191,6 +191,18 @@ class PickWorkflow::Attempt {
     /// The removed plane it stands on (the segment stops that plane's surface above it), if any.
     std::optional<perception::Plane> support;
   };
+  /// The surfaces at the laser point: the segmenter's plane removal over the capture (the
+  /// robot's points left out, as for a segment; its second pass drawing below the point), for
+  /// the collision world to hold as planes (CollisionWorld::setSupports) rather than as the
+  /// octree's 1 cm cubes of them. The place's (the pick's come with its segment).
+  std::vector<perception::Plane> surfaces(const Capture& capture) {
+    std::vector<perception::Plane> planes;
+    flow_.perception_.segmenter().removePlanes(
+        capture.cloud, &planes, self_.robotPoints(capture.cloud, capture.joints.q_rad),
+        &*rec.laser_V);
+    rec.planes = planes;
+    return planes;
+  }
   /// The segment at the laser point; nothing (the attempt failed) when it is empty.
   std::optional<Target> segment(const Capture& capture) {
     const Clock c = start();

@@ -101,6 +101,12 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   ASSERT_TRUE(place.laser_V.has_value());
   EXPECT_LT((world.X_WV() * *place.laser_V - spot.p_W).norm(), 0.03);
   EXPECT_TRUE(place.find(workflow::Stage::kExecute));
+  // The place's collision world had the counter as a plane (the one under the spot, within its
+  // band), not as the octree's cubes.
+  bool counter_plane = false;
+  for (const perception::Plane& plane : place.planes)
+    counter_plane |= std::abs(plane.signedDistance(*place.laser_V)) <= plane.band_m;
+  EXPECT_TRUE(counter_plane) << place.planes.size() << " planes";
 }
 
 /// An arm left out (a pick that lost its object leaves it over the basket, where it stood in the

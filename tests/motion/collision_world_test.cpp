@@ -281,6 +281,38 @@ TEST(CollisionWorld, NoSupportWhereTheRobotIs) {
   EXPECT_FALSE(world.supportBoxes().empty());  // the part away from the robot is a support
 }
 
+TEST(CollisionWorld, TheTargetsOwnPointsMakeNoSupport) {
+  // Held for a place: a bowl's flat bottom (10 x 10 cm, a point every 4 mm) carried at the
+  // height of a shelf's board seen elsewhere (a plane at 0.69 m, 40 cm to its left). The plane
+  // covers the board, not the bowl: a support box in the held object collides with it wherever
+  // the arm goes (8.3's "target / support at 0%").
+  perception::PointCloud cloud;
+  for (double x = -0.6; x <= -0.3; x += 0.004)
+    for (double y = 1.0; y <= 1.3; y += 0.004) cloud.points_V.emplace_back(x, y, 0.69);
+  OrientedBox bowl;
+  bowl.X_VB.translation() = Eigen::Vector3d(0.1, 1.1, 0.72);
+  bowl.half_extents = Eigen::Vector3d(0.05, 0.05, 0.03);
+  for (double x = 0.05; x <= 0.15; x += 0.004)
+    for (double y = 1.05; y <= 1.15; y += 0.004) cloud.points_V.emplace_back(x, y, 0.69);
+  const Kinematics k = Kinematics::loadDefault();
+  CollisionWorld world(k), untargeted(k);
+  for (CollisionWorld* w : {&world, &untargeted}) w->setSupports({levelPlane(0.69)});
+  world.setTarget(bowl);
+  world.setCloud(cloud, wire::armHome_rad());
+  untargeted.setCloud(cloud, wire::armHome_rad());
+  const auto boxesOver = [](const CollisionWorld& w, double x_lo, double x_hi) {
+    int n = 0;
+    for (const auto& box : w.supportBoxes()) {
+      const double x = box.X_VB.translation().x();
+      n += x + box.half_extents.x() > x_lo && x - box.half_extents.x() < x_hi;
+    }
+    return n;
+  };
+  EXPECT_GT(boxesOver(untargeted, 0.05, 0.15), 0);  // the same points, not the target's: a support
+  EXPECT_EQ(boxesOver(world, 0.05, 0.15), 0);
+  EXPECT_GT(boxesOver(world, -0.6, -0.3), 0);  // the board's are
+}
+
 TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {
   const Kinematics k = Kinematics::loadDefault();
   const CollisionWorld world(k);
