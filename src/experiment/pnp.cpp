@@ -10,6 +10,8 @@
 #include <map>
 
 #include "scooter/experiment/pnp_layout.hpp"
+#include "scooter/motion/reach.hpp"
+#include "scooter/twin/driver.hpp"
 #include "scooter/wire/seed.hpp"
 #include "trial.hpp"
 
@@ -86,7 +88,9 @@ class PnpTrial {
         layout_(layOut(t, run, worker, rng_)),
         world_(worker.world()),
         rig_(run, worker, trial_seed_, false),
-        start_(run.scene->startPoint("start_point_2").value_or(run.scene->defaultStart())) {
+        start_(run.scene->startPoint("start_point_2").value_or(run.scene->defaultStart())),
+        top_down_reach_m_(motion::topDownReach_m(run.kinematics, twin::kComfortableReach_m,
+                                                 rig_.flow.params().motion.selection)) {
     for (const auto& item : layout_.items) stood_[item.object] = world_.objectPose(item.object);
   }
 
@@ -222,7 +226,8 @@ class PnpTrial {
     rig_.beginAttempt(thing);
     rig_.user.pointAt(thing);
     // The user chooses a grasp it can put there, having seen how the arm puts things down.
-    rig_.user.willPlaceOn(then_on, rig_.flow.params().motion.planner.place_approach_m);
+    rig_.user.willPlaceOn(then_on, rig_.flow.params().motion.planner.place_approach_m,
+                          top_down_reach_m_);
     const Poses_V poses_V = objectPoses_V(world_);
     JudgedAttempt attempt;
     attempt.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),
@@ -350,6 +355,9 @@ class PnpTrial {
   twin::World& world_;
   TrialRig rig_;
   const twin::Pose2d start_;
+  // How high the expert has seen a hand from above go where the user parks for a place (the
+  // tcp, m above the floor; from the stack's URDF, as `scooter-twin reach` tabulates it).
+  const double top_down_reach_m_;
   int n_ = 0;                                       // the trial's next attempt number
   std::optional<HeldBack> held_back_;               // the last line, not yet written
   std::string home_detail_;                         // why the arm could not go home before the pick

@@ -133,6 +133,25 @@ ReachTable reachTable(const Kinematics& kinematics, const ReachQuery& query,
   return table;
 }
 
+double topDownReach_m(const Kinematics& kinematics, double ahead_m,
+                      const SelectionParams& selection) {
+  ReachQuery query;
+  query.ahead_m = {ahead_m};
+  query.orientations = {HandOrientation::kTopDown};
+  const auto reached = [&](int cm) {
+    query.heights_m = {cm / 100.0};
+    const ReachCell cell = reachTable(kinematics, query, selection).cells.front();
+    return cell.reachable > 0 && !cell.over_edge;
+  };
+  // Down from 1.5 m in 5 cm steps to the first surface reached, then up again by 1 cm.
+  for (int cm = 150; cm >= 30; cm -= 5) {
+    if (!reached(cm)) continue;
+    while (cm < 150 && reached(cm + 1)) ++cm;
+    return cm / 100.0 + query.tcp_above_m;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 std::string markdown(const ReachTable& table, const ReachQuery& query) {
   std::ostringstream out;
   char line[512];

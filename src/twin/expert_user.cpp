@@ -180,9 +180,10 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   return key(2 * ahead <= n ? wire::Key::kNext : wire::Key::kPrevious);
 }
 
-void ExpertUser::willPlaceOn(const Surface& surface, double lowered_from_m) {
-  place_ =
-      PlaceIntent{surface.X_WS.translation().z(), world_.clearanceAbove_m(surface), lowered_from_m};
+void ExpertUser::willPlaceOn(const Surface& surface, double lowered_from_m,
+                             double top_down_reach_m) {
+  place_ = PlaceIntent{surface.X_WS.translation().z(), world_.clearanceAbove_m(surface),
+                       lowered_from_m, top_down_reach_m};
 }
 
 int ExpertUser::chooseCluster(const World& world, const std::string& target,
@@ -197,7 +198,9 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target,
   const double height_m = X_WO.linear().row(2).cwiseAbs().dot(2 * half);  // as it lies now
   const bool under_board =
       place && place->clearance_m < height_m + world.tcpToWrist_m() + place->lowered_from_m;
-  const bool high = place && place->z_W > world.armShoulder_W().z();
+  // The object's bottom as it stands now: it is carried upright, so a grip point this far
+  // above it stands that far above the place surface.
+  const double bottom_z_W = X_WO.translation().z() - height_m / 2;
   const int n = static_cast<int>(monitor.clusters.size());
   int first = -1, most_level = -1;
   double best_level = -1;
@@ -206,12 +209,16 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target,
     const Eigen::Vector3d q = X_VO.inverse() * X_V_tcp.translation();
     const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
     if (outside_m > 0.005) continue;
-    if (!high && !under_board) return i;
+    if (!place) return i;
     if (first < 0) first = i;
     const double from_down = std::acos(std::clamp(X_V_tcp.linear().col(2).dot(down_V), -1.0, 1.0));
     // Under a board: the hand nearest level (from the front, as a person puts a thing on a
-    // shelf); above the shoulder: the first nearer 45 degrees than top-down.
-    if (!under_board && from_down > M_PI / 8) return i;
+    // shelf). Elsewhere: the first that is not top-down, or whose tcp over the spot stays
+    // within a top-down hand's reach.
+    if (!under_board) {
+      const double grip_m = (world.X_WV() * X_V_tcp.translation()).z() - bottom_z_W;
+      if (from_down > M_PI / 8 || place->z_W + grip_m <= place->top_down_reach_m) return i;
+    }
     const double level = std::min(from_down, M_PI - from_down);  // 90 degrees: level
     if (level > best_level) best_level = level, most_level = i;
   }

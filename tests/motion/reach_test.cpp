@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "scooter/motion/collision_world.hpp"
@@ -100,6 +101,26 @@ TEST(Reach, EverySurfaceOfTheKitchenIsReachableFromTheDerivedMountNotFromTheGues
   const std::string guessed = unreachedSurfaces(guessedMount(), q);
   EXPECT_NE(guessed.find("1.08 m at 0.50 m"), std::string::npos) << guessed;
   EXPECT_NE(guessed.find("1.00 m at 0.40 m"), std::string::npos) << guessed;
+}
+
+// The expert's top-down ceiling (twin::ExpertUser::PlaceIntent::top_down_reach_m): the highest
+// tcp of the table's top-down column at a distance, the cells of the table just under and over
+// it reachable and not; farther ahead the arm reaches less high.
+TEST(Reach, TheTopDownReachIsTheTopDownColumnsHighestTcp) {
+  const double at_half_m = topDownReach_m(robot(), 0.5);
+  ASSERT_TRUE(std::isfinite(at_half_m));
+  ReachQuery q;
+  q.heights_m = {at_half_m - q.tcp_above_m, at_half_m - q.tcp_above_m + 0.01};
+  q.ahead_m = {0.5};
+  q.orientations = {HandOrientation::kTopDown, HandOrientation::kTilted45};
+  const ReachTable table = reachTable(robot(), q);
+  ASSERT_EQ(table.cells.size(), 4u);
+  EXPECT_GT(table.cells[0].reachable, 0);  // top-down at the ceiling
+  EXPECT_EQ(table.cells[2].reachable, 0);  // and 1 cm over it
+  EXPECT_GT(table.cells[3].reachable, 0);  // a hand tilted 45 degrees does reach there
+  EXPECT_GT(topDownReach_m(robot(), 0.4), at_half_m);
+  // On the derived mount (models/README.md): 1.10 m, the 100 cm board's top-down cell.
+  EXPECT_NEAR(at_half_m, 1.10, 0.005);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <limits>
+
 #include "../common/test_ik.hpp"
 #include "scooter/motion/kinematics.hpp"
 #include "scooter/motion/ur5_ik.hpp"
@@ -466,8 +468,9 @@ namespace {
 
 // The expert never confirms a grasp off the target (issue 21 item 5): of the clusters shown, the
 // first whose grip point lies on the target's box (grown 5 mm); none on it: -1 (the expert
-// cancels, and the judge counts a grasp-detection failure). For a place above the arm's
-// shoulder, the first on it with a hand more than 22.5 degrees from top-down.
+// cancels, and the judge counts a grasp-detection failure). For a place where a hand from above
+// would hold the object beyond the top-down hand's reach, the first on it with a hand more than
+// 22.5 degrees from top-down, or gripping it low enough.
 TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
   const auto scene =
@@ -492,8 +495,10 @@ TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   monitor.clusters.clear();
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), -1);
 
-  // Placing above the shoulder (8.3's high surfaces), the expert takes the first cluster on the
-  // target whose hand is not top-down; below it, or with none such shown, the first on it.
+  // Placing where a hand from above would stand over the top-down reach (1.10 m here), the
+  // expert takes the first cluster on the target whose hand is not top-down, or whose grip
+  // point (9 and 6 cm over the can's bottom, the can 12 cm tall) keeps the tcp within it; with
+  // none such shown, the first on it.
   auto turned = [&](wire::MonitorGrasp g, double from_down_deg) {
     // tcp z (the approach) from straight down toward the vehicle's forward axis.
     const double a = from_down_deg * M_PI / 180;
@@ -505,26 +510,30 @@ TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   };
   monitor.clusters = {turned(grasp_at("soda_can", 0.03), 0), turned(grasp_at("mug", 0.0), 45),
                       turned(grasp_at("soda_can", 0.0), 20), turned(grasp_at("soda_can", 0.0), 45)};
-  const double shoulder_z = world.armShoulder_W().z();
   using Place = ExpertUser::PlaceIntent;
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z + 0.3}), 3);
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z - 0.1}), 0);
+  const double inf = std::numeric_limits<double>::infinity(), reach = 1.10;
+  const Place high{1.08, inf, 0.10, reach};  // the 108 cm table: 1.17 and 1.14 m over it
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, high), 3);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{1.02, inf, 0.10, reach}),
+            2);  // the first's tcp at 1.11 m, the third's at 1.08 m
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{0.87, inf, 0.10, reach}),
+            0);  // the counter: 0.96 m
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor), 0);
   // Under a board 0.29 m over the surface (a shelf's), the hand nearest level on the target: a
   // hand from above would need the can's 12 cm, the hand's length to the wrist (the URDF's tcp
   // and tool flange) and the 10 cm it is lowered from.
   EXPECT_NEAR(world.tcpToWrist_m(), 0.1425 + 0.0823, 1e-6);
-  const Place shelf{shoulder_z - 0.3, 0.29};
+  const Place shelf{0.69, 0.29};
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shelf), 3);
   monitor.clusters.push_back(turned(grasp_at("soda_can", 0.0), 80));
   monitor.clusters.push_back(turned(grasp_at("soda_can", 0.0), 60));
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shelf), 4);
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z + 0.3}), 3);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, high), 3);
   // A board 1.5 m up leaves room for a hand from above: the first on the target.
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z - 0.3, 1.5}), 0);
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{0.69, 1.5}), 0);
   monitor.clusters = {turned(grasp_at("soda_can", 0.03), 0), turned(grasp_at("soda_can", 0.0), 20)};
-  // Only top-down-ish hands on the can: the first of them, under a board or above the shoulder.
-  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, Place{shoulder_z + 0.3}), 0);
+  // Only top-down-ish hands on the can: the first of them, under a board or up high.
+  EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, high), 0);
   EXPECT_EQ(ExpertUser::chooseCluster(world, "soda_can", monitor, shelf), 0);
 }
 

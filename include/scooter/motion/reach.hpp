@@ -54,6 +54,13 @@ Eigen::Isometry3d reachPose(const Kinematics& kinematics, double height_m, doubl
 ReachTable reachTable(const Kinematics& kinematics, const ReachQuery& query = {},
                       const SelectionParams& selection = {});
 
+/// The highest the tcp of a top-down hand `ahead_m` ahead of the base's axis stands (m above
+/// the floor) with a turn that passes the filter: the table's top-down column at that distance,
+/// scanned down from a 1.5 m surface in 5 cm steps to the first reached, then up by 1 cm. NaN if
+/// none down to 0.3 m is.
+double topDownReach_m(const Kinematics& kinematics, double ahead_m,
+                      const SelectionParams& selection = {});
+
 /// Markdown: one table per orientation, rows the heights, columns the distances ahead; each
 /// cell "n/N" turns reachable ("-" over the scooter, not the surface).
 std::string markdown(const ReachTable& table, const ReachQuery& query);

@@ -71,17 +71,20 @@ class ExpertUser {
   /// cannot be made to land on the target.
   std::optional<wire::KeyEvent> press(const wire::MonitorFrame& monitor = {});
   /// Where the user will put the object being pointed at (8.3): the place surface (nothing:
-  /// nowhere yet, as in 8.1, 8.2 and 8.4), and how far above it the user has seen the arm bring
-  /// a held thing before it lowers it (the planner's place_approach_m). Until the next pointAt.
-  void willPlaceOn(const Surface& surface, double lowered_from_m);
+  /// nowhere yet, as in 8.1, 8.2 and 8.4), how far above it the user has seen the arm bring a
+  /// held thing before it lowers it (the planner's place_approach_m), and how high the user has
+  /// seen a hand from above go where the user parks for a place (its tcp, m above the floor:
+  /// motion::topDownReach_m at twin::kComfortableReach_m). Until the next pointAt.
+  void willPlaceOn(const Surface& surface, double lowered_from_m, double top_down_reach_m);
   void willPlaceNowhere() { place_.reset(); }
   /// What the expert knows of the place when choosing the grasp: the surface's top (m in the
-  /// world), the free height over it (World::clearanceAbove_m) and how far above it a held thing
-  /// is brought before it is lowered.
+  /// world), the free height over it (World::clearanceAbove_m), how far above it a held thing
+  /// is brought before it is lowered, and the top-down hand's highest tcp there.
   struct PlaceIntent {
     double z_W = 0;
     double clearance_m = std::numeric_limits<double>::infinity();
     double lowered_from_m = 0.10;
+    double top_down_reach_m = std::numeric_limits<double>::infinity();
   };
   /// The cluster a person would choose for `target` on this monitor frame: the first (the
   /// stack's best) whose grip point lies on the target; -1 if none shown is on it (until session
@@ -94,11 +97,11 @@ class ExpertUser {
   ///   height it is lowered from (PlaceIntent::lowered_from_m, 10 cm), and the shelves' 0.29 m is
   ///   too little for any object: the hand nearest level (from the front, as a person puts a
   ///   thing on a shelf), if one is more than 22.5° from top-down;
-  /// - above the arm's shoulder the wrist would have to come over the surface by that length:
-  ///   the first on the target nearer 45° than straight down (more than 22.5° from it). (Derived
-  ///   on the guessed mount; on the derived mount a top-down hand reaches 0.5 m ahead over the 87
-  ///   and 100 cm surfaces and 0.4 m over the 108 cm table, models/README.md: this half of the
-  ///   rule is to be re-derived from that table.)
+  /// - up high, a hand from above holds the object at its grip point's height over its bottom:
+  ///   where that tcp would stand above the top-down hand's reach (PlaceIntent::top_down_reach_m,
+  ///   1.10 m 0.5 m ahead on the derived mount, models/README.md), the first on the target that
+  ///   is not top-down (more than 22.5° from straight down) or whose grip is low enough. A hand
+  ///   tilted 45° reaches 1.30 m there (README, protocol 8.3).
   static int chooseCluster(const World& world, const std::string& target,
                            const wire::MonitorFrame& monitor,
                            std::optional<PlaceIntent> place = std::nullopt);
