@@ -1,5 +1,6 @@
 // CollisionWorld::setCloud (collision_world.hpp): the fused cloud made into the octree, the
 // target's own octree and the support planes' boxes.
+#include <limits>
 #include <map>
 #include <optional>
 #include <unordered_map>
@@ -15,31 +16,61 @@ constexpr int kSupportCellPoints = 50;    // a cell this full of surface points 
 constexpr double kSupportDepth_m = 0.02;  // the boxes' depth below the plane
 constexpr int kBandVoxelPoints = 5;       // a voxel in a support's band needs this many points
 
+/// A support cell: its surface points, counted, and their extent in the vehicle's x-y.
+struct SupportCell {
+  int points = 0;
+  Eigen::Vector2f lo = Eigen::Vector2f::Constant(std::numeric_limits<float>::max());
+  Eigen::Vector2f hi = -lo;
+  void add(const Eigen::Vector3f& p) {
+    ++points;
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  }
+};
+using SupportCells = std::map<std::pair<int, int>, SupportCell>;  // keyed (y, x)
+
 /// A plane's surface cells as boxes: each row of the grid (fixed y) merged into runs along x.
-std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane,
-                                        const std::map<std::pair<int, int>, int>& cells) {
+/// A run ends where its points end (a board's edge inside a cell): at its first and last cells'
+/// points in x, and in y at its points' extent unless the next row's cell beside it is surface
+/// too (there the boxes meet at the cells' border).
+std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane, const SupportCells& cells) {
   std::vector<OrientedBox> boxes;
   const Eigen::Matrix3d R =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), plane.normal).toRotationMatrix();
+  const auto full = [&](int y, int x) {
+    const auto it = cells.find({y, x});
+    return it != cells.end() && it->second.points >= kSupportCellPoints;
+  };
   for (auto it = cells.begin(); it != cells.end();) {
-    if (it->second < kSupportCellPoints) {
+    if (it->second.points < kSupportCellPoints) {
       ++it;
       continue;
     }
     // A run: consecutive full cells of the same row.
     const int y = it->first.first, x0 = it->first.second;
     int x1 = x0;
+    double y_lo = it->second.lo.y(), y_hi = it->second.hi.y();
+    bool below = full(y - 1, x0), above = full(y + 1, x0);
+    const double x_lo = it->second.lo.x();
+    double x_hi = it->second.hi.x();
     auto next = std::next(it);
     while (next != cells.end() && next->first.first == y && next->first.second == x1 + 1 &&
-           next->second >= kSupportCellPoints)
-      x1 = next->first.second, ++next;
-    const double cx = (x0 + x1 + 1) * kSupportCell_m / 2, cy = (y + 0.5) * kSupportCell_m;
+           next->second.points >= kSupportCellPoints) {
+      x1 = next->first.second;
+      x_hi = next->second.hi.x();
+      y_lo = std::min<double>(y_lo, next->second.lo.y());
+      y_hi = std::max<double>(y_hi, next->second.hi.y());
+      below |= full(y - 1, x1), above |= full(y + 1, x1);
+      ++next;
+    }
+    if (below) y_lo = y * kSupportCell_m;
+    if (above) y_hi = (y + 1) * kSupportCell_m;
+    const double cx = (x_lo + x_hi) / 2, cy = (y_lo + y_hi) / 2;
     OrientedBox box;
     box.X_VB.linear() = R;
     box.X_VB.translation() =
         Eigen::Vector3d(cx, cy, plane.heightAt(cx, cy)) - R.col(2) * (kSupportDepth_m / 2);
-    box.half_extents = Eigen::Vector3d((x1 - x0 + 1) * kSupportCell_m / 2, kSupportCell_m / 2,
-                                       kSupportDepth_m / 2);
+    box.half_extents = Eigen::Vector3d((x_hi - x_lo) / 2, (y_hi - y_lo) / 2, kSupportDepth_m / 2);
     boxes.push_back(box);
     it = next;
   }
@@ -118,7 +149,7 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   std::unordered_set<std::uint64_t> seen;
   seen.reserve(1 << 16);
   // Per support plane, its surface points per cell, keyed (y, x): a row's cells are adjacent.
-  std::vector<std::map<std::pair<int, int>, int>> cells(w.support_planes.size());
+  std::vector<SupportCells> cells(w.support_planes.size());
   // Voxels in a support's band (past its surface, within its inlier distance, either side):
   // their points, counted. What stands on a surface fills its voxels; the surface's noise tail (a
   // point past three sigmas, alone in its voxel) makes none.
@@ -138,8 +169,9 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
       const double distance = std::abs(plane.signedDistance(pf.cast<double>()));
       if (distance <= plane.surface_m) {
         if (!target && !onTheRobot(pf))
-          ++cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
-                      static_cast<int>(std::floor(pf.x() / kSupportCell_m))}];
+          cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
+                    static_cast<int>(std::floor(pf.x() / kSupportCell_m))}]
+              .add(pf);
         where = 1;
       } else if (distance <= plane.band_m) {
         where = 2;

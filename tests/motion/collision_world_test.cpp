@@ -281,6 +281,30 @@ TEST(CollisionWorld, NoSupportWhereTheRobotIs) {
   EXPECT_FALSE(world.supportBoxes().empty());  // the part away from the robot is a support
 }
 
+TEST(CollisionWorld, ASupportEndsAtTheBoardsEdgeNotAtItsCell) {
+  // A board whose far edge (y 1.53 m) and side (x 0.13 m) fall inside the 5 cm cells: the
+  // boxes end at its points (a point every 4 mm), not up to a cell beyond, where a finger
+  // reaching down in front of the board would meet a box that is not there; inside, the rows'
+  // boxes meet. (Away from the arm's base, 0.75 m ahead at the board's height.)
+  perception::PointCloud cloud;
+  for (double x = -0.2; x <= 0.13; x += 0.004)
+    for (double y = 1.2; y <= 1.53; y += 0.004) cloud.points_V.emplace_back(x, y, 0.69);
+  const Kinematics k = Kinematics::loadDefault();
+  CollisionWorld world(k);
+  world.setSupports({levelPlane(0.69)});
+  world.setCloud(cloud, wire::armHome_rad());
+  ASSERT_FALSE(world.supportBoxes().empty());
+  double area = 0, y_max = -1, x_max = -1;
+  for (const auto& box : world.supportBoxes()) {
+    area += 4 * box.half_extents.x() * box.half_extents.y();
+    y_max = std::max(y_max, box.X_VB.translation().y() + box.half_extents.y());
+    x_max = std::max(x_max, box.X_VB.translation().x() + box.half_extents.x());
+  }
+  EXPECT_NEAR(y_max, 1.53, 0.004);
+  EXPECT_NEAR(x_max, 0.13, 0.004);
+  EXPECT_NEAR(area, 0.33 * 0.33, 0.33 * 0.33 * 0.03);  // no gaps between the rows
+}
+
 TEST(CollisionWorld, TheTargetsOwnPointsMakeNoSupport) {
   // Held for a place: a bowl's flat bottom (10 x 10 cm, a point every 4 mm) carried at the
   // height of a shelf's board seen elsewhere (a plane at 0.69 m, 40 cm to its left). The plane
