@@ -6,8 +6,10 @@
 // moves that neighbour aside with a separate pick and place, counted), drives to the target
 // surface and points at a free spot there; the stack places the object (re-pointing up to the
 // retry limit). At night (the paper ran 8.3 at night).
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 
 #include "scooter/experiment/pnp_layout.hpp"
 #include "scooter/motion/reach.hpp"
@@ -91,6 +93,10 @@ class PnpTrial {
         start_(run.scene->startPoint("start_point_2").value_or(run.scene->defaultStart())),
         top_down_reach_m_(motion::topDownReach_m(run.kinematics, twin::kComfortableReach_m,
                                                  rig_.flow.params().motion.selection)) {
+    if (!std::isfinite(top_down_reach_m_))
+      throw std::runtime_error(
+          "pick-and-place: no top-down hand of the robot's URDF reaches a surface 0.5 m ahead of "
+          "the arm's base (motion::topDownReach_m), the expert's rule up high needs one");
     for (const auto& item : layout_.items) stood_[item.object] = world_.objectPose(item.object);
   }
 

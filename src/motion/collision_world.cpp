@@ -59,7 +59,10 @@ CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
-void CollisionWorld::setTarget(const OrientedBox& target) { impl_->target = target; }
+void CollisionWorld::setTarget(const OrientedBox& target, bool held) {
+  impl_->target = target;
+  impl_->target_held = held;
+}
 
 void CollisionWorld::setSupports(const std::vector<perception::Plane>& planes) {
   impl_->support_planes.clear();

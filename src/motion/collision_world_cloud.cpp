@@ -1,5 +1,6 @@
 // CollisionWorld::setCloud (collision_world.hpp): the fused cloud made into the octree, the
 // target's own octree and the support planes' boxes.
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <optional>
@@ -11,10 +12,11 @@
 namespace scooter::motion {
 namespace {
 
-constexpr double kSupportCell_m = 0.05;   // the support boxes' grid in the vehicle's x-y
-constexpr int kSupportCellPoints = 50;    // a cell this full of surface points is surface
-constexpr double kSupportDepth_m = 0.02;  // the boxes' depth below the plane
-constexpr int kBandVoxelPoints = 5;       // a voxel in a support's band needs this many points
+constexpr double kSupportCell_m = 0.05;      // the support boxes' grid in the vehicle's x-y
+constexpr int kSupportCellPoints = 50;       // a cell this full of surface points is surface
+constexpr double kSupportDepth_m = 0.02;     // the boxes' depth below the plane
+constexpr int kBandVoxelPoints = 5;          // a voxel in a support's band needs this many points
+constexpr double kSupportMinHalf_m = 0.002;  // a run of one line of points: a box 4 mm across
 
 /// A support cell: its surface points, counted, and their extent in the vehicle's x-y.
 struct SupportCell {
@@ -70,7 +72,9 @@ std::vector<OrientedBox> supportBoxesOf(const perception::Plane& plane, const Su
     box.X_VB.linear() = R;
     box.X_VB.translation() =
         Eigen::Vector3d(cx, cy, plane.heightAt(cx, cy)) - R.col(2) * (kSupportDepth_m / 2);
-    box.half_extents = Eigen::Vector3d((x_hi - x_lo) / 2, (y_hi - y_lo) / 2, kSupportDepth_m / 2);
+    box.half_extents =
+        Eigen::Vector3d(std::max((x_hi - x_lo) / 2, kSupportMinHalf_m),
+                        std::max((y_hi - y_lo) / 2, kSupportMinHalf_m), kSupportDepth_m / 2);
     boxes.push_back(box);
     it = next;
   }
@@ -160,15 +164,16 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   const auto onTheRobot = [&](const Eigen::Vector3f& pf) {
     return robot_voxels(pf).value_or(true);
   };
-  // `target`: near the target's box. Its points at a plane's height (a held object's, carried
-  // at a board's height to a place) are no surface under it: they make no support cell.
-  const auto onSupport = [&](const Eigen::Vector3f& pf, bool target) {
+  // `held`: near the box of a target held in the hand (setTarget's `held`). Its points at a
+  // plane's height (carried at a board's height to a place) are no surface under it: they make
+  // no support cell.
+  const auto onSupport = [&](const Eigen::Vector3f& pf, bool held) {
     int where = 0;  // 1: its surface, 2: its band
     for (std::size_t k = 0; k < w.support_planes.size() && !where; ++k) {
       const perception::Plane& plane = w.support_planes[k];
       const double distance = std::abs(plane.signedDistance(pf.cast<double>()));
       if (distance <= plane.surface_m) {
-        if (!target && !onTheRobot(pf))
+        if (!held && !onTheRobot(pf))
           cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
                     static_cast<int>(std::floor(pf.x() / kSupportCell_m))}]
               .add(pf);
@@ -213,7 +218,7 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   for (const auto& pf : cloud.points_V) {
     if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
     const bool target = nearTarget(pf.cast<double>());
-    const int support = w.support_planes.empty() ? 0 : onSupport(pf, target);
+    const int support = w.support_planes.empty() ? 0 : onSupport(pf, target && w.target_held);
     if (support == 1) continue;
     octomap::OcTreeKey key;
     if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;

@@ -148,6 +148,7 @@ struct CollisionWorld::Impl {
   } coarse;
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   std::optional<OrientedBox> target;
+  bool target_held = false;  // setTarget's `held`: its points make no support cell
   std::vector<perception::Plane> support_planes;  // setSupports
   std::vector<OrientedBox> support_boxes;         // setCloud: the planes, exactly
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> supports;

@@ -198,8 +198,9 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target,
   const double height_m = X_WO.linear().row(2).cwiseAbs().dot(2 * half);  // as it lies now
   const bool under_board =
       place && place->clearance_m < height_m + world.tcpToWrist_m() + place->lowered_from_m;
-  // The object's bottom as it stands now: it is carried upright, so a grip point this far
-  // above it stands that far above the place surface.
+  // The object's bottom as it lies now: it is carried without tipping (the planner's held
+  // object stays within its tilt limit), so a grip point this far above it stands about that far
+  // above the place surface (the 1 cm it is let go above left out).
   const double bottom_z_W = X_WO.translation().z() - height_m / 2;
   const int n = static_cast<int>(monitor.clusters.size());
   int first = -1, most_level = -1;

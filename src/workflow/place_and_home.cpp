@@ -49,7 +49,7 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   motion::OrientedBox box;
   box.X_VB = kinematics_.linkPose("tcp", q) * held_->X_tcp_box;
   box.half_extents = held_->half_extents;
-  world.setTarget(box);
+  world.setTarget(box, true);
   // The surface it goes on as a plane, as the pick's: the octree's cubes of it stand up to a
   // voxel above it, where the held object's bottom and a low hand's fingertips end.
   world.setSupports(a.surfaces(*capture));

@@ -105,7 +105,8 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   // band), not as the octree's cubes.
   bool counter_plane = false;
   for (const perception::Plane& plane : place.planes)
-    counter_plane |= std::abs(plane.signedDistance(*place.laser_V)) <= plane.band_m;
+    counter_plane |= plane.normal.z() > std::cos(5 * M_PI / 180) &&
+                     std::abs(plane.signedDistance(*place.laser_V)) <= plane.band_m;
   EXPECT_TRUE(counter_plane) << place.planes.size() << " planes";
 }
 

@@ -302,14 +302,19 @@ TEST(CollisionWorld, ASupportEndsAtTheBoardsEdgeNotAtItsCell) {
   }
   EXPECT_NEAR(y_max, 1.53, 0.004);
   EXPECT_NEAR(x_max, 0.13, 0.004);
-  EXPECT_NEAR(area, 0.33 * 0.33, 0.33 * 0.33 * 0.03);  // no gaps between the rows
+  // No gaps between the rows: the area the points span (x from -0.2 m, the float steps leaving
+  // the last column at 0.128 m; y from 1.2 to 1.528 m), less the first column, which falls in the
+  // cell before, of too few points to be surface.
+  const double spanned = (0.128 - (-0.2 + 0.004)) * (1.528 - 1.2);
+  EXPECT_NEAR(area, spanned, spanned * 0.01);
 }
 
-TEST(CollisionWorld, TheTargetsOwnPointsMakeNoSupport) {
+TEST(CollisionWorld, AHeldObjectsOwnPointsMakeNoSupport) {
   // Held for a place: a bowl's flat bottom (10 x 10 cm, a point every 4 mm) carried at the
   // height of a shelf's board seen elsewhere (a plane at 0.69 m, 40 cm to its left). The plane
   // covers the board, not the bowl: a support box in the held object collides with it wherever
-  // the arm goes (8.3's "target / support at 0%").
+  // the arm goes (8.3's "target / support at 0%"). The same box standing on a table (a pick's
+  // target): the table's points around and under it are the support's.
   perception::PointCloud cloud;
   for (double x = -0.6; x <= -0.3; x += 0.004)
     for (double y = 1.0; y <= 1.3; y += 0.004) cloud.points_V.emplace_back(x, y, 0.69);
@@ -319,11 +324,12 @@ TEST(CollisionWorld, TheTargetsOwnPointsMakeNoSupport) {
   for (double x = 0.05; x <= 0.15; x += 0.004)
     for (double y = 1.05; y <= 1.15; y += 0.004) cloud.points_V.emplace_back(x, y, 0.69);
   const Kinematics k = Kinematics::loadDefault();
-  CollisionWorld world(k), untargeted(k);
-  for (CollisionWorld* w : {&world, &untargeted}) w->setSupports({levelPlane(0.69)});
-  world.setTarget(bowl);
-  world.setCloud(cloud, wire::armHome_rad());
-  untargeted.setCloud(cloud, wire::armHome_rad());
+  CollisionWorld held(k), standing(k);
+  for (CollisionWorld* w : {&held, &standing}) w->setSupports({levelPlane(0.69)});
+  held.setTarget(bowl, true);
+  standing.setTarget(bowl);
+  held.setCloud(cloud, wire::armHome_rad());
+  standing.setCloud(cloud, wire::armHome_rad());
   const auto boxesOver = [](const CollisionWorld& w, double x_lo, double x_hi) {
     int n = 0;
     for (const auto& box : w.supportBoxes()) {
@@ -332,9 +338,13 @@ TEST(CollisionWorld, TheTargetsOwnPointsMakeNoSupport) {
     }
     return n;
   };
-  EXPECT_GT(boxesOver(untargeted, 0.05, 0.15), 0);  // the same points, not the target's: a support
-  EXPECT_EQ(boxesOver(world, 0.05, 0.15), 0);
-  EXPECT_GT(boxesOver(world, -0.6, -0.3), 0);  // the board's are
+  EXPECT_EQ(boxesOver(held, 0.05, 0.15), 0);
+  EXPECT_GT(boxesOver(held, -0.6, -0.3), 0);  // the board's are a support
+  EXPECT_GT(boxesOver(standing, 0.05, 0.15), 0);
+  double under = 0;  // the standing target's footprint is covered
+  for (const auto& box : standing.supportBoxes())
+    if (box.X_VB.translation().x() > 0) under += 4 * box.half_extents.x() * box.half_extents.y();
+  EXPECT_GT(under, 0.8 * 0.1 * 0.1);  // (the edge cells of too few points aside)
 }
 
 TEST(CollisionWorld, APointOnTheArmOrTheScooterIsOnTheRobot) {

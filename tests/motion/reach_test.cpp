@@ -104,8 +104,8 @@ TEST(Reach, EverySurfaceOfTheKitchenIsReachableFromTheDerivedMountNotFromTheGues
 }
 
 // The expert's top-down ceiling (twin::ExpertUser::PlaceIntent::top_down_reach_m): the highest
-// tcp of the table's top-down column at a distance, the cells of the table just under and over
-// it reachable and not; farther ahead the arm reaches less high.
+// tcp of the table's top-down column at a distance (the table's cell at it reachable, the one 1
+// cm over it not, a 45 degree hand's there reachable); farther ahead the arm reaches less high.
 TEST(Reach, TheTopDownReachIsTheTopDownColumnsHighestTcp) {
   const double at_half_m = topDownReach_m(robot(), 0.5);
   ASSERT_TRUE(std::isfinite(at_half_m));

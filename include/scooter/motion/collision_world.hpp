@@ -72,11 +72,15 @@ class CollisionWorld {
   /// segmenter is to ignore (perception::Segmenter::compute).
   std::vector<bool> robotPoints(const perception::PointCloud& cloud,
                                 const wire::ArmVector& q) const;
-  /// The object to grasp: the hand may touch it; call before setCloud.
-  void setTarget(const OrientedBox& target);
+  /// The object to grasp: the hand may touch it; call before setCloud. `held`: it is in the
+  /// hand already (a place): its points are no surface of a support plane (carried at a board's
+  /// height they would make a support box inside it). Standing on its surface (a pick) the
+  /// surface's points around and under it are the support's, as everywhere.
+  void setTarget(const OrientedBox& target, bool held = false);
   /// The surfaces the segmenter saw as planes: each one's surface points (within its surface_m)
   /// leave the octree and the plane stands in for them exactly, as thin boxes (their top face on
-  /// the plane, 2 cm deep) over the 5 cm cells of the vehicle's x-y that hold its points. A hand
+  /// the plane, 2 cm deep) over the 5 cm cells of the vehicle's x-y that hold its points, ending
+  /// where the points end (a board's edge inside a cell). A hand
   /// the detector kept above the surface is not turned down for the octree's 1 cm cubes of it.
   /// Planes below min_height_m are left to the floor. Call before setCloud.
   void setSupports(const std::vector<perception::Plane>& planes);

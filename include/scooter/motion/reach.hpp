@@ -56,8 +56,9 @@ ReachTable reachTable(const Kinematics& kinematics, const ReachQuery& query = {}
 
 /// The highest the tcp of a top-down hand `ahead_m` ahead of the base's axis stands (m above
 /// the floor) with a turn that passes the filter: the table's top-down column at that distance,
-/// scanned down from a 1.5 m surface in 5 cm steps to the first reached, then up by 1 cm. NaN if
-/// none down to 0.3 m is.
+/// scanned down from a 1.5 m surface in 5 cm steps to the first reached, then up by 1 cm (so at
+/// most 1.6 m: a reach beyond is capped). NaN if no surface from 0.3 m up is reached, or if
+/// `ahead_m` is over the scooter (before the surface's front edge).
 double topDownReach_m(const Kinematics& kinematics, double ahead_m,
                       const SelectionParams& selection = {});
 
