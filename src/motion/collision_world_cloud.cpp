@@ -217,11 +217,13 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> target_band;
   for (const auto& pf : cloud.points_V) {
     if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
-    const bool target = nearTarget(pf.cast<double>());
-    const int support = w.support_planes.empty() ? 0 : onSupport(pf, target && w.target_held);
+    // Near the target: asked of a surface's point only when the target is held.
+    const bool held = w.target_held && nearTarget(pf.cast<double>());
+    const int support = w.support_planes.empty() ? 0 : onSupport(pf, held);
     if (support == 1) continue;
     octomap::OcTreeKey key;
     if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
+    const bool target = held || (!w.target_held && nearTarget(pf.cast<double>()));
     if (support == 2) {
       ++band_voxels[packKey(key)];
       if (target) target_band[packKey(key)].push_back(pf);

@@ -179,11 +179,6 @@ void World::placeFreeHand(const Eigen::Isometry3d& X_WTcp) {
   forward();
 }
 
-Eigen::Vector3d World::armShoulder_W() const {
-  const int b = mj_name2id(model_, mjOBJ_BODY, "shoulder_link");
-  return mj::toVec(data_->xpos + 3 * b);
-}
-
 double World::tcpToWrist_m() const {
   const int b = mj_name2id(model_, mjOBJ_BODY, "wrist_3_link");
   return (X_WTcp().translation() - mj::toVec(data_->xpos + 3 * b)).norm();

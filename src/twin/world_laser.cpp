@@ -141,9 +141,10 @@ double World::clearanceAbove_m(const Surface& surface) const {
     for (int hop = 0; hop < 20; ++hop) {
       const std::optional<LaserHit> hit = castBeam(from, Eigen::Vector3d::UnitZ());
       if (!hit) break;
-      bool movable = false;  // under a body with joints or a mocap (objects, the arm, the user)
-      for (int b = hit->body; b > 0; b = m->body_parentid[b])
-        movable = movable || m->body_jntnum[b] > 0 || m->body_mocapid[b] >= 0;
+      // Movable: under a body with joints (MuJoCo's weld id not the world's: objects, the arm) or
+      // under a mocap body (the scooter and its user).
+      const bool movable =
+          m->body_weldid[hit->body] != 0 || m->body_mocapid[m->body_rootid[hit->body]] >= 0;
       if (!movable) {
         least = std::min(least, hit->p_W.z() - top.z());
         break;

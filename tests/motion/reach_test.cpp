@@ -104,20 +104,25 @@ TEST(Reach, EverySurfaceOfTheKitchenIsReachableFromTheDerivedMountNotFromTheGues
 }
 
 // The expert's top-down ceiling (twin::ExpertUser::PlaceIntent::top_down_reach_m): the highest
-// tcp of the table's top-down column at a distance (the table's cell at it reachable, the one 1
-// cm over it not, a 45 degree hand's there reachable); farther ahead the arm reaches less high.
+// tcp of the table's top-down column at a distance, as the whole column in 1 cm steps gives it
+// (the function scans in 5 cm steps and refines: no gap may hide a higher reach), a 45 degree
+// hand reaching there; farther ahead the arm reaches less high.
 TEST(Reach, TheTopDownReachIsTheTopDownColumnsHighestTcp) {
   const double at_half_m = topDownReach_m(robot(), 0.5);
   ASSERT_TRUE(std::isfinite(at_half_m));
-  ReachQuery q;
-  q.heights_m = {at_half_m - q.tcp_above_m, at_half_m - q.tcp_above_m + 0.01};
-  q.ahead_m = {0.5};
-  q.orientations = {HandOrientation::kTopDown, HandOrientation::kTilted45};
-  const ReachTable table = reachTable(robot(), q);
-  ASSERT_EQ(table.cells.size(), 4u);
-  EXPECT_GT(table.cells[0].reachable, 0);  // top-down at the ceiling
-  EXPECT_EQ(table.cells[2].reachable, 0);  // and 1 cm over it
-  EXPECT_GT(table.cells[3].reachable, 0);  // a hand tilted 45 degrees does reach there
+  ReachQuery column;
+  column.heights_m.clear();
+  for (int cm = 80; cm <= 130; ++cm) column.heights_m.push_back(cm / 100.0);
+  column.ahead_m = {0.5};
+  column.orientations = {HandOrientation::kTopDown};
+  double highest = 0;
+  for (const ReachCell& cell : reachTable(robot(), column).cells)
+    if (cell.reachable > 0) highest = cell.height_m + column.tcp_above_m;
+  EXPECT_NEAR(at_half_m, highest, 1e-9);
+  ReachQuery tilted = column;
+  tilted.heights_m = {at_half_m - tilted.tcp_above_m + 0.01};
+  tilted.orientations = {HandOrientation::kTilted45};
+  EXPECT_GT(reachTable(robot(), tilted).cells.front().reachable, 0);  // 1 cm over the ceiling
   EXPECT_GT(topDownReach_m(robot(), 0.4), at_half_m);
   // On the derived mount (models/README.md): 1.10 m, the 100 cm board's top-down cell.
   EXPECT_NEAR(at_half_m, 1.10, 0.005);

@@ -76,7 +76,6 @@ class ExpertUser {
   /// seen a hand from above go where the user parks for a place (its tcp, m above the floor:
   /// motion::topDownReach_m at twin::kComfortableReach_m). Until the next pointAt.
   void willPlaceOn(const Surface& surface, double lowered_from_m, double top_down_reach_m);
-  void willPlaceNowhere() { place_.reset(); }
   /// What the expert knows of the place when choosing the grasp: the surface's top (m in the
   /// world), the free height over it (World::clearanceAbove_m), how far above it a held thing
   /// is brought before it is lowered, and the top-down hand's highest tcp there.

@@ -110,9 +110,6 @@ class World {
   Eigen::Isometry3d X_WTcp() const;
   /// The origin of the arm's base (the UR5's mounting flange on the pedestal) in the world.
   Eigen::Vector3d armBase_W() const;
-  /// The arm's shoulder joint (the UR5's shoulder_link origin, 89 mm above the base) in the
-  /// world.
-  Eigen::Vector3d armShoulder_W() const;
   /// The hand's length from the tool centre point to the wrist's last joint (wrist_3_link's
   /// origin), in the model: 0.1425 m of the 2F-85 and 0.0823 m of the tool flange.
   double tcpToWrist_m() const;
