@@ -133,6 +133,7 @@ void to_json(json& j, const AttemptLine& a) {
     putIf(j, "driving_detail", t->driving_detail);
     putIf(j, "driving_waypoints", t->driving_waypoints);
     putIf(j, "parked_beside_m", t->parked_beside_m);
+    putIf(j, "driving_tries", t->driving_tries);
     if (t->task_success) j["task_done"] = true, j["task_success"] = *t->task_success;
   }
   if (const auto& p = a.pnp) {
@@ -146,6 +147,7 @@ void to_json(json& j, const AttemptLine& a) {
     putIf(j, "moving_for", p->moving_for);
     putIf(j, "home_detail", p->home_detail);
     putIf(j, "aim_detail", p->aim_detail);
+    putIf(j, "user_action", p->user_action);
   }
 }
 
@@ -203,6 +205,7 @@ void from_json(const json& j, AttemptLine& a) {
     f.takeIf("driving_detail", t.driving_detail);
     f.takeIf("driving_waypoints", t.driving_waypoints);
     f.takeIf("parked_beside_m", t.parked_beside_m);
+    f.takeIf("driving_tries", t.driving_tries);
     std::optional<bool> done;
     f.takeIf("task_done", done);
     if (done.value_or(false)) {
@@ -223,6 +226,7 @@ void from_json(const json& j, AttemptLine& a) {
     f.takeIf("moving_for", p.moving_for);
     f.takeIf("home_detail", p.home_detail);
     f.takeIf("aim_detail", p.aim_detail);
+    f.takeIf("user_action", p.user_action);
   }
   f.checkAllTaken();
 }

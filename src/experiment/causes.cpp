@@ -66,6 +66,8 @@ std::string causeOf(const AttemptLine& a, const json* t, const json* first) {
   const std::string& f = a.failure;
   if (f == "simulation") return "the physics diverged";
   if (f == "cancelled") return "the user gave up (" + a.detail + ")";
+  if (f == "driving") return "the twin's drive did not arrive";
+  if (f == "no_free_spot") return "the twin's target surface had no free spot";
   if (!t) return "no trace";
   if (first && isPickLine(a) && t->value("start_on", "") != first->value("start_on", ""))
     return "retry at an object no longer on its surface (on " + t->value("start_on", "?") + ")";

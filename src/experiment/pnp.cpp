@@ -1,27 +1,59 @@
 // Protocol 8.3, pick-and-place in situ (DESIGN §4): 28 objects on the 28 tags (seven surfaces,
 // four each), upright or lying by a coin flip, each with a random other surface as its target; in
-// random order, for each the user drives from Start Point 2 to it and triggers a pick with manual
-// selection (re-triggering up to the retry limit; after a pick that failed in grasp detection,
-// planning, on the wrong object or in execution with a neighbour closer than 3 cm, the user first
-// moves that neighbour aside with a separate pick and place, counted), drives to the target
-// surface and points at a free spot there; the stack places the object (re-pointing up to the
-// retry limit). At night (the paper ran 8.3 at night).
+// random order, for each the user drives from Start Point 2 to it (driving again, backing out and
+// round, when the scooter is stopped on the way), moves a neighbour the hand would meet aside
+// first (neighbourInTheWay), and triggers a pick with manual selection; after a failed trigger
+// the user changes what a person sees to change (UserReaction) and triggers again, up to the
+// retry limit. Then the user drives to the target surface, points at a free spot there (deeper on
+// the surface when its front is taken) and the stack places the object, re-pointing (another
+// spot, another parking place) up to the retry limit. What the twin could not give the robot, a
+// drive that never arrived or a surface without a free spot, is its own failure (driving,
+// no_free_spot). At night (the paper ran 8.3 at night).
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "scooter/experiment/pnp_layout.hpp"
 #include "scooter/motion/reach.hpp"
 #include "scooter/twin/driver.hpp"
 #include "scooter/wire/seed.hpp"
+#include "scooter/wire/types.hpp"
 #include "trial.hpp"
 
 namespace scooter::experiment {
 namespace {
 
-/// A neighbour closer than this to the target is in the way of a pick.
+/// A neighbour closer than this to the target may be what made a pick fail.
 constexpr double kBlockingGap_m = 0.03;
+/// The 2F-85's finger, 20 mm thick along the closing direction (the URDF's pads).
+constexpr double kFingerWidth_m = 0.020;
+/// Drives to one parking place before the user gives up on it: the first and two more, each
+/// from where the scooter was stopped (driveTo backs out of a spot it cannot turn in).
+constexpr int kDriveTries = 3;
+
+/// What the user changes after a failed pick, as a person would from what the monitor shows:
+/// a neighbour that stands where the hand must go is moved aside (once each), else the aim goes
+/// to another part of the object or the scooter to another place along the edge, whichever was
+/// tried less often, in the order the failure suggests (no spot seen: the aim first; no plan:
+/// the parking first). A diverged simulation or a cancel changes nothing.
+enum class Change { kNothing, kNeighbour, kAim, kPark };
+std::vector<Change> changesFor(workflow::Failure f) {
+  using workflow::Failure;
+  switch (f) {
+    case Failure::kDetectLaser:
+      return {Change::kAim, Change::kPark};
+    case Failure::kDetectGrasp:
+    case Failure::kWrongObject:
+    case Failure::kExecute:
+      return {Change::kNeighbour, Change::kAim, Change::kPark};
+    case Failure::kIkOrPlanning:
+      return {Change::kNeighbour, Change::kPark, Change::kAim};
+    default:
+      return {};
+  }
+}
 
 /// The trial's objects on their tags, where each goes, and the order of the tasks.
 struct PnpLayout {
@@ -123,14 +155,21 @@ class PnpTrial {
     PlaceJudgement judgement;
   };
 
+  /// A drive to a parking place: where it was asked for, how it went, in how many tries.
+  struct Drive {
+    twin::Pose2d goal;
+    twin::DriveResult result;
+    int tries = 1;
+  };
+
   void runTask(std::size_t i) {
     const std::size_t k = layout_.order[i];
     const Task task{i, layout_.items[k], run_.scene->surface(layout_.items[k].surface),
                     run_.scene->surface(layout_.target_of[k])};
-    // 2. To the object, from Start Point 2; the pick, the neighbour moved aside if need be.
+    // 2. To the object, from Start Point 2; the pick, with what the user changes on the way.
     world_.setBasePose(start_);
     world_.stepFor(0.2);
-    const twin::DriveResult to_object =
+    const Drive to_object =
         drive(task.from, world_.objectPose(task.item.object).translation(), "", task.item.object);
     const bool held = pick(task, to_object);
     // 3. To the target surface; the place.
@@ -139,35 +178,107 @@ class PnpTrial {
     held_back_->line.trial_done = i + 1 == layout_.order.size();
   }
 
-  /// Picks the task's object, re-triggering up to the retry limit; true if it is held.
-  bool pick(const Task& task, const twin::DriveResult& to_object) {
+  /// Picks the task's object, re-triggering up to the retry limit and changing something after
+  /// each failure; true if it is held.
+  bool pick(const Task& task, const Drive& to_object) {
     const std::string& object = task.item.object;
-    bool held = false, moved = false;
+    if (!to_object.result.arrived) {  // the twin's failure: the robot never got there
+      emit(twinFailureLine(task, "pick", workflow::Failure::kDriving, to_object.result.detail,
+                           &to_object),
+           describe("%s from %s: not driven there", object, task.item.surface, ""), "held");
+      return false;
+    }
+    std::optional<std::string> action;
+    std::set<std::string> moved;
+    // Before the first trigger, a neighbour the hand would meet is moved aside.
+    const std::string in_the_way = neighbourInTheWay(world_, object, layout_.names,
+                                                     wire::kGripperStroke_m, kFingerWidth_m);
+    if (!in_the_way.empty()) {
+      moveAside(task, in_the_way, 0);
+      moved.insert(in_the_way);
+      action = "moved " + in_the_way + " aside first";
+    }
+    std::vector<Eigen::Vector3d> parts;  // the other parts, in the order this user tries them
+    for (const auto& part : twin::ExpertUser::aimParts())
+      if (!part.part_V.isZero()) parts.push_back(part.part_V);
+    std::shuffle(parts.begin(), parts.end(), rng_);
+    Eigen::Vector3d part = Eigen::Vector3d::Zero();
+    int aims = 0, parks = 0;
+    Drive parked = to_object;
+    const Drive* driven = &to_object;
+    bool held = false;
     for (int k = 0; k < options_.attempts_per_task && !held; ++k) {
       // The experimenter first puts it back where it stood if it fell (an earlier task or try).
       const bool reset = putBackIfFallen(world_, object, task.from, stood_.at(object));
       VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_pick");
-      const JudgedAttempt attempt = holdAttempt(object, task.to);
+      const JudgedAttempt attempt = holdAttempt(object, task.to, part);
       held = attempt.judgement.grasped;
-      AttemptLine picked =
-          line(task, "pick", k, attempt.record, attempt.judgement, k == 0 ? &to_object : nullptr);
+      AttemptLine picked = line(task, "pick", k, attempt.record, attempt.judgement, driven);
+      driven = nullptr;
       if (reset) picked.reset_by_experimenter = true;
+      picked.pnp->user_action = std::move(action);
+      action.reset();
       emit(std::move(picked),
            describe("%s from %s%s", object, task.item.surface, k ? " (again)" : ""), "held");
-      if (held || moved || k + 1 == options_.attempts_per_task) continue;
-      // The user sees what is in the way and clears it: only after a failure a neighbour can
-      // cause (not a laser the sensors missed).
-      const workflow::Failure f = attempt.judgement.failure;
-      if (f != workflow::Failure::kDetectGrasp && f != workflow::Failure::kIkOrPlanning &&
-          f != workflow::Failure::kWrongObject && f != workflow::Failure::kExecute)
-        continue;
-      const std::string neighbour =
-          blockingNeighbour(world_, object, layout_.names, kBlockingGap_m);
-      if (neighbour.empty()) continue;
-      moved = true;
-      moveAside(task, neighbour, k);
+      if (held || k + 1 == options_.attempts_per_task) continue;
+      // 4. The user changes something before the next trigger.
+      const std::vector<Change> changes = changesFor(attempt.judgement.failure);
+      const auto offered = [&](Change c) {
+        return std::find(changes.begin(), changes.end(), c) != changes.end();
+      };
+      if (offered(Change::kNeighbour)) {
+        const std::string neighbour =
+            blockingNeighbour(world_, object, layout_.names, kBlockingGap_m);
+        if (!neighbour.empty() && !moved.count(neighbour)) {
+          moved.insert(neighbour);
+          moveAside(task, neighbour, k);
+          action = "moved " + neighbour + " aside";
+          continue;
+        }
+      }
+      Change change = Change::kNothing;
+      for (Change c : changes)
+        if (c != Change::kNeighbour &&
+            (change == Change::kNothing ||
+             (c == Change::kAim ? aims : parks) < (change == Change::kAim ? aims : parks)))
+          change = c;
+      if (change == Change::kAim) {
+        part = parts[aims++ % parts.size()];
+        for (const auto& named : twin::ExpertUser::aimParts())
+          if (named.part_V == part) action = std::string("aim at the ") + named.name;
+      } else if (change == Change::kPark) {
+        ++parks;
+        const Eigen::Vector3d shift = parkingShift();
+        Drive again = drive(task.from, world_.objectPose(object).translation(), "", object, shift);
+        char what[96];
+        std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(),
+                      shift.y());
+        action = what;
+        if (!again.result.arrived) {  // back to where it stood before, which it got to
+          const Drive back = driveAgain(parked.goal, "");
+          again.result.duration_s += back.result.duration_s;
+          again.result.path_m += back.result.path_m;
+          again.result.arrived = back.result.arrived;
+          *action += " (not got there: back)";
+        } else {
+          parked = again;
+        }
+        parked_again_ = again;
+        driven = &*parked_again_;
+      }
     }
     return held;
+  }
+
+  /// Where a person whose pick failed parks instead: 10 to 25 cm along the edge either way, and
+  /// 10 cm nearer, as near or 10 cm farther (the reach table's 0.4-0.7 m band for a hand from
+  /// above or at 45 degrees, models/README.md); drawn from the trial's generator.
+  Eigen::Vector3d parkingShift() {
+    std::uniform_real_distribution<double> along(0.10, 0.25);
+    std::bernoulli_distribution left(0.5);
+    std::uniform_int_distribution<int> depth(-1, 1);
+    const double x = (left(rng_) ? -1 : 1) * along(rng_);
+    return Eigen::Vector3d(x, 0.10 * depth(rng_), 0.0);
   }
 
   /// A separate pick and place of the neighbour onto a free spot of the same surface, from where
@@ -180,8 +291,8 @@ class PnpTrial {
     picked.pnp->moving_for = task.item.object;
     emit(std::move(picked), what, "held");
     if (!attempt.judgement.grasped) return;
-    const JudgedPlace place_attempt = placeAttempt(
-        neighbour, task.from, freeSpot(world_, task.from, neighbour, layout_.names, rng_));
+    const JudgedPlace place_attempt =
+        placeAttempt(neighbour, task.from, spotOn(task.from, neighbour));
     if (rig_.flow.holding()) rig_.flow.release(), world_.stepFor(0.5);
     AttemptLine placed = placeLine(task, "move_place", retry, place_attempt, nullptr);
     placed.target = neighbour;
@@ -190,30 +301,67 @@ class PnpTrial {
     emit(std::move(placed), what, "placed");
   }
 
-  /// Drives to the target surface and places the held object, re-pointing up to the retry limit;
-  /// true if it is placed. A hand still holding it at the end is emptied by the user.
+  /// A free spot on `surface` for `object`: in its front 25 cm, else as deep as the arm reaches;
+  /// with `seen`, one the beam reaches from where the scooter stands.
+  std::optional<Eigen::Vector3d> spotOn(const twin::Surface& surface, const std::string& object,
+                                        bool seen = false) {
+    const auto beam = [&](const Eigen::Vector3d& p_W) { return twin::canPoint(world_, p_W); };
+    std::function<bool(const Eigen::Vector3d&)> test;
+    if (seen) test = beam;
+    if (auto spot = freeSpot(world_, surface, object, layout_.names, rng_, test)) return spot;
+    return freeSpot(world_, surface, object, layout_.names, rng_, test, kFreeSpotDeepest_m);
+  }
+
+  /// Drives to the target surface and places the held object, re-pointing (another spot, another
+  /// parking place) up to the retry limit; true if it is placed. A hand still holding it at the
+  /// end is emptied by the user.
   bool place(const Task& task) {
     const std::string& object = task.item.object;
-    std::optional<Eigen::Vector3d> spot = freeSpot(world_, task.to, object, layout_.names, rng_);
-    const twin::DriveResult to_place =
-        drive(task.to, spot ? *spot : task.to.X_WS.translation(), object);
+    std::optional<Eigen::Vector3d> spot = spotOn(task.to, object);
     bool placed = false;
-    for (int k = 0; k < options_.attempts_per_task && rig_.flow.holding(); ++k) {
-      VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_place");
-      const JudgedPlace place_attempt = placeAttempt(object, task.to, spot);
-      if (!spot) rig_.flow.release();
-      placed = place_attempt.judgement.placed;
-      // The beam could not be made to land on the spot from where the scooter stands (an
-      // object in the way): the user points at another free spot there, one the beam reaches.
-      if (!placed && spot && place_attempt.record.failure == workflow::Failure::kDetectLaser &&
-          !rig_.user.lastAim().on_target)
-        if (auto other =
-                freeSpot(world_, task.to, object, layout_.names, rng_,
-                         [&](const Eigen::Vector3d& p_W) { return twin::canPoint(world_, p_W); }))
-          spot = other;
-      emit(placeLine(task, "place", k, place_attempt, k == 0 ? &to_place : nullptr),
-           describe("%s onto %s%s", object, task.to.name, k ? " (again)" : ""), "placed");
-      if (placed) break;
+    if (!spot) {
+      emit(twinFailureLine(task, "place", workflow::Failure::kNoFreeSpot,
+                           "no free spot on " + task.to.name, nullptr),
+           describe("%s onto %s: no free spot", object, task.to.name, ""), "placed");
+    } else if (Drive to_place = drive(task.to, *spot, object); !to_place.result.arrived) {
+      emit(twinFailureLine(task, "place", workflow::Failure::kDriving, to_place.result.detail,
+                           &to_place),
+           describe("%s onto %s: not driven there", object, task.to.name, ""), "placed");
+    } else {
+      const Drive* driven = &to_place;
+      std::optional<std::string> action;
+      int respots = 0, parks = 0;
+      for (int k = 0; k < options_.attempts_per_task && rig_.flow.holding(); ++k) {
+        VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_place");
+        const JudgedPlace place_attempt = placeAttempt(object, task.to, spot);
+        placed = place_attempt.judgement.placed;
+        AttemptLine out = placeLine(task, "place", k, place_attempt, driven);
+        driven = nullptr;
+        out.pnp->user_action = std::move(action);
+        action.reset();
+        emit(std::move(out), describe("%s onto %s%s", object, task.to.name, k ? " (again)" : ""),
+             "placed");
+        if (placed || !rig_.flow.holding() || k + 1 == options_.attempts_per_task) break;
+        // The user changes something: the beam could not be made to land on the spot, or the
+        // sensors missed it: another free spot the beam reaches from here; no plan: another spot
+        // or another parking place, whichever was tried less often.
+        const workflow::Failure f = place_attempt.record.failure;
+        const bool repark =
+            f != workflow::Failure::kDetectLaser && f != workflow::Failure::kCancelled &&
+            parks < respots;
+        if (!repark) {
+          if (auto other = spotOn(task.to, object, true)) spot = other, action = "another spot";
+          ++respots;
+          continue;
+        }
+        ++parks;
+        const Eigen::Vector3d shift = parkingShift();
+        parked_again_ = drive(task.to, *spot, object, "", shift);
+        char what[96];
+        std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(), shift.y());
+        action = what;
+        driven = &*parked_again_;
+      }
     }
     if (rig_.flow.holding()) {  // the user gives up and takes it out of the hand
       rig_.flow.release();
@@ -224,13 +372,14 @@ class PnpTrial {
 
   /// One pick-and-hold of `thing` (manual selection) that the user will place on `then_on`,
   /// judged; a hand that holds the wrong thing is emptied.
-  JudgedAttempt holdAttempt(const std::string& thing, const twin::Surface& then_on) {
+  JudgedAttempt holdAttempt(const std::string& thing, const twin::Surface& then_on,
+                            const Eigen::Vector3d& part_V = Eigen::Vector3d::Zero()) {
     // An arm left out (a pick that lost its object, a place given up) stands in the user's line
     // of sight: the user presses "home" first.
     home_detail_.clear();
     rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
     rig_.beginAttempt(thing);
-    rig_.user.pointAt(thing);
+    rig_.user.pointAt(thing, part_V);
     // The user chooses a grasp it can put there, having seen how the arm puts things down.
     rig_.user.willPlaceOn(then_on, rig_.flow.params().motion.planner.place_approach_m,
                           top_down_reach_m_);
@@ -275,10 +424,30 @@ class PnpTrial {
     return attempt;
   }
 
+  /// A line for what the twin could not give the robot (a drive that did not arrive, no free
+  /// spot): no stage ran.
+  AttemptLine twinFailureLine(const Task& task, const char* phase, workflow::Failure failure,
+                              const std::string& detail, const Drive* driven) {
+    workflow::AttemptRecord record;
+    record.failure = failure;
+    record.detail = detail;
+    const PickJudgement judged{false, false, failure};
+    trace_.reset();
+    if (std::string(phase) == "place") {
+      JudgedPlace not_placed;
+      not_placed.record = record;
+      not_placed.judgement.failure = failure;
+      not_placed.judgement.detail = detail;
+      return placeLine(task, phase, 0, not_placed, driven);
+    }
+    return line(task, phase, 0, record, judged, driven);
+  }
+
   /// The attempt's line (and its artifacts), numbered; `driven`: the drive just before it.
   AttemptLine line(const Task& task, const std::string& phase, int retry,
                    const workflow::AttemptRecord& record, const PickJudgement& judged,
-                   const twin::DriveResult* driven) {
+                   const Drive* drove) {
+    const twin::DriveResult* driven = drove ? &drove->result : nullptr;
     const std::string& object = task.item.object;
     if (options_.dump_images)
       dumpAttempt(options_, t_, n_, object + "_" + phase, rig_.robot, worker_.renderer(), world_,
@@ -298,6 +467,7 @@ class PnpTrial {
       part.driving_waypoints = driven->route.waypoints.size();
     if (driven && driven->parked_beside_m > 0)
       part.parked_beside_m = roundedLength_m(driven->parked_beside_m);
+    if (drove && drove->tries > 1) part.driving_tries = drove->tries;
     PnpPart& pnp = out.pnp.emplace();
     pnp.phase = phase;
     pnp.target_surface = task.to.name;
@@ -318,7 +488,7 @@ class PnpTrial {
 
   /// A place attempt's line: as a pick's, success meaning placed, with the place's judgement.
   AttemptLine placeLine(const Task& task, const char* phase, int retry,
-                        const JudgedPlace& place_attempt, const twin::DriveResult* driven) {
+                        const JudgedPlace& place_attempt, const Drive* driven) {
     const PickJudgement as_pick{place_attempt.judgement.placed, place_attempt.judgement.placed,
                                 place_attempt.judgement.failure};
     AttemptLine out = line(task, phase, retry, place_attempt.record, as_pick, driven);
@@ -335,10 +505,31 @@ class PnpTrial {
     held_back_ = HeldBack{std::move(line), std::move(what), word};
   }
 
-  twin::DriveResult drive(const twin::Surface& surface, const Eigen::Vector3d& p_W,
-                          const std::string& carried, const std::string& seen = "") {
-    return twin::driveTo(world_, parkingGoal(world_, surface, p_W, options_, rng_, carried, seen),
-                         {}, carried);
+  /// Parks at `surface` to reach p_W (parkingGoal: the person's error, `shift` where the user
+  /// chose to park instead, a place from where `seen` or the spot can be pointed at).
+  Drive drive(const twin::Surface& surface, const Eigen::Vector3d& p_W,
+              const std::string& carried, const std::string& seen = "",
+              const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
+    return driveAgain(
+        parkingGoal(world_, surface, p_W, options_, rng_, carried, seen, shift), carried);
+  }
+
+  /// Drives to `goal`; a scooter stopped on the way is driven again from where it stands, with
+  /// another route (a person backs out and goes another way round), up to kDriveTries drives.
+  Drive driveAgain(const twin::Pose2d& goal, const std::string& carried) {
+    Drive out{goal, {}, 0};
+    for (int k = 0; k < kDriveTries; ++k) {
+      twin::DriveParams params;
+      if (k > 0) params.route.seed = wire::deriveSeed(trial_seed_, 70000 + 16 * n_ + k);
+      const twin::DriveResult r = twin::driveTo(world_, goal, params, carried);
+      const double duration_s = out.result.duration_s + r.duration_s;
+      const double path_m = out.result.path_m + r.path_m;
+      out.result = r;
+      out.result.duration_s = duration_s, out.result.path_m = path_m;
+      out.tries = k + 1;
+      if (r.arrived) break;
+    }
+    return out;
   }
 
   /// "trial 3/3  <what>" for the progress line.
@@ -368,6 +559,7 @@ class PnpTrial {
   std::optional<HeldBack> held_back_;               // the last line, not yet written
   std::string home_detail_;                         // why the arm could not go home before the pick
   std::optional<std::string> trace_;                // --trace: the last attempt's, for its line
+  std::optional<Drive> parked_again_;               // the last drive to another parking place
   std::map<std::string, Eigen::Isometry3d> stood_;  // where each object was put on its surface
 };
 

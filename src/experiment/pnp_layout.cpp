@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace scooter::experiment {
 
@@ -52,21 +53,19 @@ void spreadAlongLine(std::vector<OnTag*>& row, const twin::Surface& surface) {
   }
 }
 
-/// A spot on `surface` a person would point at to put `object` down: in the front 25 cm, its
-/// footprint's circle at least 3 cm from every other object's there (and, if `seen` is given,
-/// one it accepts). Nothing if none is free.
 std::optional<Eigen::Vector3d> freeSpot(const twin::World& world, const twin::Surface& surface,
                                         const std::string& object,
                                         const std::vector<std::string>& others,
                                         std::mt19937_64& rng,
-                                        const std::function<bool(const Eigen::Vector3d&)>& seen) {
+                                        const std::function<bool(const Eigen::Vector3d&)>& seen,
+                                        double front_m) {
   const auto& scene = world.scene();
   const double radius = 0.5 * scene.object(object).spec.size_m.head<2>().norm();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double hx = surface.half_extent_m.x() - radius - 0.02,
                hy = surface.half_extent_m.y() - radius - 0.02;
   if (hx <= 0 || hy <= 0) return std::nullopt;
-  const double y_hi = std::min(hy, -surface.half_extent_m.y() + 0.25);
+  const double y_hi = std::min(hy, -surface.half_extent_m.y() + front_m);
   for (int k = 0; k < 400; ++k) {
     const Eigen::Vector3d p_S((2 * unit(rng) - 1) * hx, -hy + unit(rng) * (y_hi + hy), 0);
     const Eigen::Vector3d p_W = surface.X_WS * p_S;
@@ -104,6 +103,72 @@ std::string blockingNeighbour(const twin::World& world, const std::string& targe
     if (gap < best_gap) best_gap = gap, best = other;
   }
   return best;
+}
+
+namespace {
+
+/// A box's half extent along a horizontal unit direction u_W (its three axes projected).
+double halfExtentAlong(const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& size_m,
+                       const Eigen::Vector3d& u_W) {
+  return 0.5 * (X_WO.linear().transpose() * u_W).cwiseAbs().dot(size_m);
+}
+
+}  // namespace
+
+std::string neighbourInTheWay(const twin::World& world, const std::string& target,
+                              const std::vector<std::string>& objects, double stroke_m,
+                              double finger_m, double margin_m) {
+  const auto& scene = world.scene();
+  const Eigen::Isometry3d X_WT = world.objectPose(target);
+  const Eigen::Vector3d size = scene.object(target).spec.size_m;
+  // The target's horizontal sides: its two box axes nearest level, projected onto the floor.
+  int vertical = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(X_WT.linear()(2, i)) > std::abs(X_WT.linear()(2, vertical))) vertical = i;
+  const double tilt = std::acos(std::min(1.0, std::abs(X_WT.linear()(2, vertical))));
+  struct Side {
+    Eigen::Vector3d u_W;
+    bool closable = false, blocked = false;
+  };
+  std::vector<Side> sides;
+  for (int i = 0; i < 3; ++i) {
+    if (i == vertical) continue;
+    Eigen::Vector3d u = X_WT.linear().col(i);
+    u.z() = 0;
+    if (u.norm() < 1e-6) continue;
+    u.normalize();
+    sides.push_back({u, 2 * halfExtentAlong(X_WT, size, u) + margin_m <= stroke_m});
+  }
+  const bool any_closable =
+      std::any_of(sides.begin(), sides.end(), [](const Side& s) { return s.closable; });
+  std::string nearest;
+  double nearest_gap = std::numeric_limits<double>::infinity();
+  bool leans = false;
+  for (const auto& other : objects) {
+    if (other == target) continue;
+    const Eigen::Isometry3d X_WN = world.objectPose(other);
+    const Eigen::Vector3d d = X_WN.translation() - X_WT.translation();
+    if (std::abs(d.z()) > 0.15) continue;  // not on the same surface
+    const Eigen::Vector3d other_size = scene.object(other).spec.size_m;
+    // The side it stands on (the axis its centre lies most along) and the room between the two
+    // boxes there.
+    Side* side = nullptr;
+    for (Side& s : sides)
+      if (!side || std::abs(d.dot(s.u_W)) > std::abs(d.dot(side->u_W))) side = &s;
+    if (!side) continue;
+    const double gap = std::abs(d.dot(side->u_W)) - halfExtentAlong(X_WT, size, side->u_W) -
+                       halfExtentAlong(X_WN, other_size, side->u_W);
+    if (gap >= finger_m) continue;
+    if (side->closable || !any_closable) side->blocked = true;
+    if (tilt > 10 * M_PI / 180 && tilt < 80 * M_PI / 180 && gap < 0.005) leans = true;
+    if ((side->closable || !any_closable || leans) && gap < nearest_gap)
+      nearest_gap = gap, nearest = other;
+  }
+  const bool in_the_way =
+      any_closable ? std::all_of(sides.begin(), sides.end(),
+                                 [](const Side& s) { return s.blocked || !s.closable; })
+                   : std::any_of(sides.begin(), sides.end(), [](const Side& s) { return s.blocked; });
+  return in_the_way || leans ? nearest : "";
 }
 
 }  // namespace scooter::experiment

@@ -185,16 +185,21 @@ std::string insituReport(const std::vector<AttemptLine>& attempts,
     const std::string& f = a.failure;
     laser.trials++, laser.successes += f == "detect_laser";
     wrong.trials++, wrong.successes += f == "wrong_object";
-    if (a.stages.count("segment")) grasp.trials++, grasp.successes += f == "detect_grasp";
-    if (a.stages.count("filter_grasps")) plan.trials++, plan.successes += f == "ik_planning";
+    if (a.stages.count("segment")) {
+      grasp.trials++, grasp.successes += f == "detect_grasp";
+      // §8.2: "failed to plan a grasp ... due to a failure in grasp detection, IK solving, or
+      // motion planning": the paper's row holds both, over the attempts that saw the laser.
+      plan.trials++, plan.successes += f == "detect_grasp" || f == "ik_planning";
+    }
     if (a.stages.count("execute") && f != "wrong_object")
       execute.trials++, execute.successes += f == "execute";
   }
   const RateTable table3 = rateTable(
       {{"Task SR", "task_sr", task, paper::kInsituTask, "Task SR"},
        {"Detect laser failure", "detect_laser", laser, paper::kInsituLaser, "laser"},
-       {"Detect grasp failure", "detect_grasp", grasp, std::nullopt, ""},
-       {"Plan grasp failure", "plan_grasp", plan, paper::kInsituPlan, "plan"},
+       {"Plan grasp failure (grasp detection, IK or planning)", "plan_grasp", plan,
+        paper::kInsituPlan, "plan"},
+       {"of which grasp detection", "detect_grasp", grasp, std::nullopt, ""},
        {"Wrong object failure", "wrong_object", wrong, paper::kInsituWrongObject, "wrong obj."},
        {"Execute grasp failure", "execute_grasp", execute, paper::kInsituExecute, "execute"}});
   std::string md =
@@ -261,6 +266,11 @@ std::vector<AttemptLine> phase(const std::vector<AttemptLine>& attempts, const c
   return out;
 }
 
+/// The twin's own failures (a drive that did not arrive, no free spot): never the stack's.
+bool twinFailure(const std::string& failure) {
+  return failure == "driving" || failure == "no_free_spot";
+}
+
 /// Table 5's rates over the paper's denominators (its counts: laser and grasp detection over
 /// every grasping attempt, IK/planning and wrong object over those that got grasps, execute over
 /// those executed on the target; placing: laser over every place attempt, IK/planning over those
@@ -272,6 +282,7 @@ RateTable pnpFailureTable(const std::vector<AttemptLine>& attempts,
   Rate g_laser, g_grasp, g_plan, g_wrong, g_execute, p_laser, p_plan, p_execute;
   for (const auto& a : picks) {
     const std::string& f = a.failure;
+    if (twinFailure(f)) continue;  // the robot was not given its chance
     g_laser.trials++, g_laser.successes += f == "detect_laser";
     g_grasp.trials++, g_grasp.successes += f == "detect_grasp";
     if (a.stages.count("filter_grasps")) {
@@ -283,12 +294,20 @@ RateTable pnpFailureTable(const std::vector<AttemptLine>& attempts,
   }
   for (const auto& a : places) {
     const std::string& f = a.failure;
-    if (f == "cancelled") continue;  // no free spot to point at: not the system's attempt
+    if (f == "cancelled" || twinFailure(f)) continue;  // not the system's attempt
     p_laser.trials++, p_laser.successes += f == "detect_laser";
     if (a.laser_detected) p_plan.trials++, p_plan.successes += f == "ik_planning";
     if (a.stages.count("execute")) p_execute.trials++, p_execute.successes += f == "execute";
   }
+  // How near the spot the placed objects came to rest (the paper's success is on the surface).
+  Rate near_spot;
+  for (const auto& a : places)
+    if (a.pnp && a.pnp->place_success.value_or(false))
+      near_spot.trials++,
+          near_spot.successes += a.pnp->place_error_m.value_or(1e9) <= kPlaceSpotRadius_m;
   return rateTable({{"Task SR", "task_sr", task, paper::kPnpTask, "Task SR"},
+                    {"placed within 5 cm of the spot (of the placed)", "place_near_spot",
+                     near_spot, std::nullopt, ""},
                     {"grasping: detect laser failure", "grasp_detect_laser", g_laser,
                      paper::kPnpGraspLaser, "g: laser"},
                     {"grasping: detect grasp failure", "grasp_detect_grasp", g_grasp,
@@ -307,15 +326,67 @@ RateTable pnpFailureTable(const std::vector<AttemptLine>& attempts,
                      paper::kPnpPlaceExecute, "p: execute"}});
 }
 
-/// The tasks in which the user first moved a neighbour aside.
-int movedTasks(const std::vector<AttemptLine>& attempts) {
-  int moved_tasks = 0;
+/// Whether a task succeeded (its last line says so).
+bool taskSucceeded(const std::vector<const AttemptLine*>& task) {
+  for (const AttemptLine* a : task)
+    if (a->taskDone() && *a->task->task_success) return true;
+  return false;
+}
+
+/// The neighbours moved aside: tasks with a move before the first trigger (the user's rule),
+/// with one after a failed trigger, with either, and the successful tasks with either (the
+/// paper's count: 13 of its 81 successes).
+struct MovedTasks {
+  int before = 0, after = 0, any = 0, successful = 0;
+};
+MovedTasks movedTasks(const std::vector<AttemptLine>& attempts) {
+  MovedTasks m;
   for (const auto& t : tasks(attempts)) {
-    bool moved = false;
-    for (const AttemptLine* a : t) moved = moved || a->phase() == "move_pick";
-    moved_tasks += moved;
+    bool before = false, after = false, picked = false;
+    for (const AttemptLine* a : t) {
+      picked = picked || a->phase() == "pick";
+      if (a->phase() == "move_pick") (picked ? after : before) = true;
+    }
+    m.before += before, m.after += after, m.any += before || after;
+    m.successful += (before || after) && taskSucceeded(t);
   }
-  return moved_tasks;
+  return m;
+}
+
+/// Table 5's retry curve: the Task SR had the user stopped after n triggers of each half (n
+/// picks of the task's object, n places), n = 1 .. the most any task took; and the tasks the
+/// twin ended (driving, no free spot), counted failed above. Markdown.
+std::string retryCurve(const std::vector<AttemptLine>& attempts) {
+  const auto all = tasks(attempts);
+  int most = 1;
+  std::map<std::string, int> twin_ended;
+  std::vector<int> needed;  // per successful task: the triggers of its busier half
+  for (const auto& t : all) {
+    int picks = 0, places = 0;
+    for (const AttemptLine* a : t) {
+      picks += a->phase() == "pick", places += a->phase() == "place";
+      if (twinFailure(a->failure)) twin_ended[a->failure]++;
+    }
+    most = std::max({most, picks, places});
+    if (taskSucceeded(t)) needed.push_back(std::max(picks, places));
+  }
+  std::string md =
+      "\nTask SR after n triggers (the user stopping after n picks and n places of the task's "
+      "object; the retries' share of the Task SR):\n\n| triggers |";
+  std::string rule = "|---|", row = "| Task SR |";
+  for (int n = 1; n <= most; ++n) {
+    Rate r;
+    r.trials = static_cast<int>(all.size());
+    r.successes = static_cast<int>(std::count_if(needed.begin(), needed.end(),
+                                                 [&](int k) { return k <= n; }));
+    md += " " + std::to_string(n) + " |", rule += "---|", row += " " + percent(r) + " |";
+  }
+  md += "\n" + rule + "\n" + row + "\n";
+  md += "\nTasks the twin ended (not the robot's failures; counted failed in the Task SR, left out "
+        "of the failure rates): drives that did not arrive " +
+        std::to_string(twin_ended["driving"]) + ", target surfaces with no free spot " +
+        std::to_string(twin_ended["no_free_spot"]) + ".\n";
+  return md;
 }
 
 /// Table 6: timing, grasping and placing apart; the task total over successful tasks, every
@@ -368,11 +439,15 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
       "## Table 5: pick-and-place in situ (8.3), with 95% Wilson intervals\n\n"
       "| | twin | paper (real robot) |\n|---|---|---|\n" +
       table5.md;
-  char b[256];
+  md += retryCurve(attempts);
+  const MovedTasks moved = movedTasks(attempts);
+  char b[512];
   std::snprintf(b, sizeof b,
-                "\nTasks where the user first moved a neighbour aside: %d of %d (paper: %d of %d "
-                "successful).\n",
-                movedTasks(attempts), task.trials, paper::kPnpMovedNeighbour.successes,
+                "\nTasks where the user moved a neighbour aside: %d of %d (before the first "
+                "trigger, the neighbour in the hand's way: %d; after a failed trigger: %d); of "
+                "the %d successful tasks, %d (paper: %d of %d successful).\n",
+                moved.any, task.trials, moved.before, moved.after, task.successes,
+                moved.successful, paper::kPnpMovedNeighbour.successes,
                 paper::kPnpMovedNeighbour.trials);
   md += b;
   md += pnpTimingTable(attempts, picks, places, out);
@@ -425,7 +500,7 @@ std::string selectionReport(const std::vector<AttemptLine>& attempts,
       "\nEvery outcome in the twin (the paper reports only the two failures above):\n\n"
       "| outcome | automatic | manual |\n|---|---|---|\n";
   for (const char* f : {"none", "detect_laser", "detect_grasp", "ik_planning", "wrong_object",
-                        "execute", "simulation", "cancelled"}) {
+                        "execute", "simulation", "cancelled", "driving", "no_free_spot"}) {
     const Rate a = failureRate(attempts, "auto", f), m = failureRate(attempts, "manual", f);
     if (!a.successes && !m.successes) continue;
     md += std::string("| ") + (std::string(f) == "none" ? "in the basket" : f) + " | " +

@@ -109,15 +109,23 @@ bool inHand(const twin::World& world, const std::string& target) {
   return (p - world.X_WTcp().translation()).norm() <= reach;
 }
 
+bool heldInHand(const twin::World& world, const std::string& target) {
+  const std::vector<std::string> contacts = world.objectContacts(target);
+  bool left = false, right = false;
+  for (const std::string& geom : contacts) {
+    if (!twin::isHandGeom(geom)) return false;  // it rests on something else too
+    left = left || geom.find("left") != std::string::npos;
+    right = right || geom.find("right") != std::string::npos;
+  }
+  return left && right;
+}
+
 PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& rec,
                         const std::string& target, const Poses_V& poses_V) {
   using workflow::Failure;
   PickJudgement j;
   j.detected = rec.selected && graspOnTarget(*rec.selected, world.scene(), poses_V, target);
-  const Eigen::Isometry3d& X_VO = poses_V.at(target);
-  const Eigen::Isometry3d X_WO_then = world.X_WV() * X_VO;  // the vehicle has not moved since
-  j.grasped = inHand(world, target) &&
-              world.objectPose(target).translation().z() > X_WO_then.translation().z() + 0.03;
+  j.grasped = heldInHand(world, target);
   j.failure = rec.failure;
   if (j.failure == Failure::kNone && !j.detected) j.failure = Failure::kWrongObject;
   if (j.failure == Failure::kNone && !j.grasped) j.failure = Failure::kExecute;
@@ -137,7 +145,7 @@ bool onSurface(const twin::World& world, const std::string& object, const twin::
 
 PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& rec,
                           const std::string& target, const twin::Surface& surface,
-                          const Eigen::Vector3d& spot_W, double tolerance_m) {
+                          const Eigen::Vector3d& spot_W) {
   PlaceJudgement j;
   const Eigen::Isometry3d X_WO = world.objectPose(target);
   j.error_m = (X_WO.translation() - spot_W).head<2>().norm();
@@ -147,8 +155,6 @@ PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecor
     j.detail = "not on " + surface.name;
   else if (world.objectLinearVelocity(target).norm() > 0.02)
     j.detail = "not at rest";
-  else if (j.error_m > tolerance_m)
-    j.detail = "on " + surface.name + " but " + std::to_string(j.error_m) + " m from the spot";
   j.placed = j.detail.empty();
   if (j.placed) return j;  // there, whatever the stack thinks of its last step
   if (rec.failure != workflow::Failure::kNone)

@@ -40,8 +40,14 @@ void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
     settle(world, t);
     TrialRig rig(run, worker, trial_seed);
     VideoOfAttempt video(options, rig.robot, t, m, target + "_" + workflow::name(modes[m]));
-    const JudgedAttempt judged =
+    JudgedAttempt judged =
         pickAndDrop(world, rig, target, wire::deriveSeed(trial_seed, 100), modes[m]);
+    // §8.4 counts manual selection that "only provided grasps on the wrong object" as a wrong
+    // object: the expert saw clusters, none on the target, and cancelled (8.3 counts the same
+    // as a grasp-detection failure, countOffTargetCancel).
+    if (modes[m] == workflow::Selection::kManual && rig.user.cancelledOffTarget() &&
+        judged.judgement.failure == workflow::Failure::kDetectGrasp)
+      judged.judgement.failure = workflow::Failure::kWrongObject;
     if (options.dump_images)
       dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, judged.record);
     AttemptLine line = attemptLine(options, t, m, target, judged.record, judged.judgement);

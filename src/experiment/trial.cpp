@@ -181,13 +181,13 @@ std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
 twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
                          const Eigen::Vector3d& p_W, const ProtocolOptions& options,
                          std::mt19937_64& rng, const std::string& carried,
-                         const std::string& object) {
+                         const std::string& object, const Eigen::Vector3d& shift) {
   std::normal_distribution<double> parking(0.0, 1.0);
   Eigen::Vector3d error;
   error.x() = options.parking_sigma_m * parking(rng);
   error.y() = options.parking_sigma_m * parking(rng);
   error.z() = options.parking_sigma_rad * parking(rng);
-  return twin::reachParkingInSight(world, surface, p_W, error, carried,
+  return twin::reachParkingInSight(world, surface, p_W, error + shift, carried,
                                    [&](twin::World& w) { return twin::canPoint(w, p_W, object); });
 }
 

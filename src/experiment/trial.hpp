@@ -127,10 +127,13 @@ std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
 /// Where the user parks to reach p_W on `surface` (twin::reachParking), with the person's
 /// parking error drawn from the trial's generator, where they can also point at what they want
 /// (`object`, or the spot p_W; twin::reachParkingInSight). `carried`: the object in the hand.
+/// `shift`: where the user chose to park instead (along the edge, further back, m; heading, rad),
+/// added to the parking error.
 twin::Pose2d parkingGoal(twin::World& world, const twin::Surface& surface,
                          const Eigen::Vector3d& p_W, const ProtocolOptions& options,
                          std::mt19937_64& rng, const std::string& carried = "",
-                         const std::string& object = "");
+                         const std::string& object = "",
+                         const Eigen::Vector3d& shift = Eigen::Vector3d::Zero());
 
 struct JudgedAttempt;
 /// A manual selection the expert cancelled because no cluster shown was on the target

@@ -110,14 +110,24 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::normal_distribution<double> jitter(0.0, params_.hand_jitter_deg * M_PI / 180.0);
 
+  // The part aimed at (pointAt's part_V): its offset from the middle along the vehicle's axes,
+  // in the object's extent as it stands now, clamped inside the box.
+  const Eigen::Matrix3d R_WV = world_.X_WV().linear();
+  const Eigen::Matrix3d R_VO = R_WV.transpose() * X_WO.linear();
+  const Eigen::Vector3d half_V = R_VO.cwiseAbs() * half;
+  const Eigen::Vector3d part_O = X_WO.linear().transpose() * R_WV * part_V_.cwiseProduct(half_V);
+
   Aim aim;
   Eigen::Vector3d origin = world_.laserHandPosition_W(), direction = Eigen::Vector3d::UnitY();
   for (aim.tries = 1; aim.tries <= params_.max_tries; ++aim.tries) {
-    // A point a person would pick: near the middle of the object, wider on later tries.
+    // A point a person would pick: near the middle of the part aimed at, wider on later tries.
     const double spread = std::min(1.0, 0.3 + 0.05 * aim.tries);
-    const Eigen::Vector3d p_O(spread * 0.6 * half.x() * unit(rng_),
-                              spread * 0.6 * half.y() * unit(rng_),
-                              spread * 0.6 * half.z() * unit(rng_));
+    const Eigen::Vector3d p_O =
+        (part_O + Eigen::Vector3d(spread * 0.6 * half.x() * unit(rng_),
+                                  spread * 0.6 * half.y() * unit(rng_),
+                                  spread * 0.6 * half.z() * unit(rng_)))
+            .cwiseMax(-0.9 * half)
+            .cwiseMin(0.9 * half);
     aim.aimed_W = X_WO * p_O;
     if (!takePosture(aim.aimed_W, target.body, &aim)) continue;  // that point is hidden
     const auto hits = point(aim.aimed_W, posture_, jitter, &origin, &direction);
@@ -135,8 +145,18 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
   return aim;
 }
 
-void ExpertUser::pointAt(const std::string& target) {
+const std::vector<ExpertUser::AimPart>& ExpertUser::aimParts() {
+  static const std::vector<AimPart> parts = {{"middle", {0, 0, 0}},
+                                             {"top", {0, 0, 0.6}},
+                                             {"left", {-0.6, 0, 0}},
+                                             {"right", {0.6, 0, 0}},
+                                             {"lower half", {0, 0, -0.4}}};
+  return parts;
+}
+
+void ExpertUser::pointAt(const std::string& target, const Eigen::Vector3d& part_V) {
   target_ = target;
+  part_V_ = part_V;
   posture_ = 0;
   spot_.reset();
   place_.reset();

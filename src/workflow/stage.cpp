@@ -42,6 +42,10 @@ const char* name(Failure failure) {
       return "simulation";
     case Failure::kCancelled:
       return "cancelled";
+    case Failure::kDriving:
+      return "driving";
+    case Failure::kNoFreeSpot:
+      return "no_free_spot";
   }
   return "unknown";
 }
@@ -53,7 +57,8 @@ const char* name(Selection selection) {
 std::optional<Failure> parseFailure(const std::string& text) {
   for (Failure f :
        {Failure::kNone, Failure::kDetectLaser, Failure::kDetectGrasp, Failure::kIkOrPlanning,
-        Failure::kWrongObject, Failure::kExecute, Failure::kSimulation, Failure::kCancelled})
+        Failure::kWrongObject, Failure::kExecute, Failure::kSimulation, Failure::kCancelled,
+        Failure::kDriving, Failure::kNoFreeSpot})
     if (text == name(f)) return f;
   return std::nullopt;
 }

@@ -46,8 +46,14 @@ struct TaskPart {
   std::optional<std::string> driving_detail;       // where and on what a stopped drive stopped
   std::optional<std::uint64_t> driving_waypoints;  // 8.3: the route's waypoints, round furniture
   std::optional<double> parked_beside_m;           // 8.3: parked this far beside the spot asked for
+  std::optional<int> driving_tries;                // 8.3: drives it took to get there (absent: 1)
   std::optional<bool> task_success;                // on the task's last attempt only (task_done)
 };
+
+/// How near the laser spot a placed object's centre counts as "within 5 cm of the spot" (8.3's
+/// Table 5 row beside the Task SR, from place_error_m; the paper's success is on top of the
+/// surface, wherever on it).
+constexpr double kPlaceSpotRadius_m = 0.05;
 
 /// 8.3: the pick-and-place phase, the place's judgement, and what the user saw.
 struct PnpPart {
@@ -60,6 +66,10 @@ struct PnpPart {
   std::optional<std::string> moving_for;    // move_* lines: the object the neighbour blocked
   std::optional<std::string> home_detail;   // why the arm could not go home before the pick
   std::optional<std::string> aim_detail;    // where the beam landed when it missed the target
+  /// What the user changed before this trigger, seeing the last one fail (absent: nothing, or
+  /// the task's first): "aim at the <part>", "park <m> along, <m> back", "moved <neighbour>
+  /// aside", "another spot" (places), or "moved <neighbour> aside first" (before the first).
+  std::optional<std::string> user_action;
 };
 
 struct AttemptLine {

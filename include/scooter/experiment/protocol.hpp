@@ -43,8 +43,9 @@ struct ProtocolOptions {
   bool resume = false;
   int jobs = 1;                         // trials run in parallel
   int objects_per_trial = 6;            // isolation
-  int attempts_per_task = 3;            // 8.1-8.3: re-triggers until retrieved (and 8.3's places
-                                        //   until placed), at most this many attempts
+  int attempts_per_task = 0;            // 8.1-8.3: re-triggers until retrieved (and 8.3's places
+                                        //   until placed), at most this many attempts (0: the
+                                        //   protocol's own, 8.1 and 8.2: 3, 8.3: 5)
   int tasks_per_trial = 0;              // in-situ, pick-and-place: the first N tasks of each trial
                                         //   (0: all, 10 and 28)
   bool sunlight = true;                 // in-situ: the paper's daylight in the IR images

@@ -68,11 +68,19 @@ std::string liftedOther(const twin::World& world, const Poses_V& poses_V,
 PickJudgement judgePick(const twin::World& world, const workflow::AttemptRecord& record,
                         const std::string& target, const Poses_V& poses_V);
 
-/// Pick-and-place, first half: as judgePick, but success is the target held in the hand (its
-/// centre within its own half diagonal plus 2 cm of the tcp, and off its surface).
+/// Pick-and-place, first half: as judgePick, but success is the target held (heldInHand) at the
+/// end of the pick, wherever the arm holds it (over the basket for the drive, or still at the
+/// lift): the paper's pick succeeds when the object is grasped, not when it has risen.
 PickJudgement judgeHold(const twin::World& world, const workflow::AttemptRecord& record,
                         const std::string& target, const Poses_V& poses_V);
+/// Whether `target` is near the hand: its centre within its own half diagonal plus 2 cm of the tcp
+/// (the experimenter's and the trace's quick look; the judge asks heldInHand).
 bool inHand(const twin::World& world, const std::string& target);
+/// Held, as a person looking at the hand would say: the object touches the pads or fingers of
+/// both fingers, and nothing but the gripper (no surface, no other object, not the scooter), with
+/// the contacts as last computed. An object left on its surface, lying on the scooter or resting
+/// on one finger is not held; one in the closed hand is, however high or low the arm holds it.
+bool heldInHand(const twin::World& world, const std::string& target);
 
 /// Whether the object rests on `surface`: the lowest corner of its box within `tolerance_m` of the
 /// top and its centre over the surface's extent (the place judge, the experimenter, the trace).
@@ -80,17 +88,20 @@ bool onSurface(const twin::World& world, const std::string& object, const twin::
                double tolerance_m = 0.02);
 
 struct PlaceJudgement {
-  bool placed = false;  // at rest on the target surface within the tolerance of the spot
+  bool placed = false;  // at rest on top of the target surface (the paper's §8.3 success)
   double error_m = 0;   // horizontal distance of the object's centre from the spot
   workflow::Failure failure = workflow::Failure::kNone;
   std::string detail;  // why it is not placed, when the stack thought it was
 };
 
 /// Judges a finished place attempt (call after the world settled): the stack's own failure, else
-/// execute unless the object rests on `surface` (its lowest corner within 2 cm of the top, its
-/// centre over the top, moving under 2 cm/s, out of the hand) within `tolerance_m` of spot_W.
+/// execute unless the object rests on top of `surface` (the paper: "the object was placed on top
+/// of" it, §8.3): out of the hand, its lowest corner within 2 cm of the top, its centre over the
+/// top, moving under 2 cm/s. How far from spot_W it came to rest is error_m, reported beside it:
+/// the paper's place pose puts the grasp, not the object, over the laser point (§7.3), so a side
+/// grasp sets the object's centre off the spot by design.
 PlaceJudgement judgePlace(const twin::World& world, const workflow::AttemptRecord& record,
                           const std::string& target, const twin::Surface& surface,
-                          const Eigen::Vector3d& spot_W, double tolerance_m = 0.05);
+                          const Eigen::Vector3d& spot_W);
 
 }  // namespace scooter::experiment

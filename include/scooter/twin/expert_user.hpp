@@ -63,8 +63,19 @@ class ExpertUser {
   Aim aimAtSpot(const Eigen::Vector3d& spot_W, double radius_m, int beams);
 
   // ---- At the keys ---------------------------------------------------------------------------
-  /// The next object to point at (the next press is its first).
-  void pointAt(const std::string& target);
+  /// The next object to point at (the next press is its first). `part_V`: which part of it the
+  /// person aims at, as fractions of the object's half extents along the vehicle's axes (x right,
+  /// y forward, z up, as the user sees it); zero: near its middle. After a failed pick a person
+  /// aims at another part (kAimParts).
+  void pointAt(const std::string& target, const Eigen::Vector3d& part_V = Eigen::Vector3d::Zero());
+  /// The parts of an object a person aims at after a failure, in the order tried: its middle, its
+  /// top, its left, its right, its lower half (fractions of the half extents in the vehicle's
+  /// axes), each with its name for the record.
+  struct AimPart {
+    const char* name;
+    Eigen::Vector3d part_V;
+  };
+  static const std::vector<AimPart>& aimParts();
   /// The next spot to point at on a surface (a place tag; the beam within 2 cm of it).
   void pointAtSpot(const Eigen::Vector3d& spot_W);
   /// The key press the workflow waits for, given what the monitor shows; nothing if the beam
@@ -127,6 +138,7 @@ class ExpertUser {
   ExpertUserParams params_;
   std::mt19937_64 rng_;
   std::string target_;
+  Eigen::Vector3d part_V_ = Eigen::Vector3d::Zero();  // pointAt's part of the target
   std::optional<Eigen::Vector3d> spot_;
   std::optional<PlaceIntent> place_;  // willPlaceOn
   int presses_ = 0;

@@ -29,6 +29,9 @@ enum class Failure {
   kExecute,       // the arm moved but the object was not retrieved (or placed)
   kSimulation,    // the physics diverged: the attempt is lost, not the run
   kCancelled,     // the user gave up (no key press, or cancel, during manual selection)
+  // The twin's own failures (8.2, 8.3), never the stack's: the robot was not given its chance.
+  kDriving,     // the scooter did not get to where the user meant to park, after its retries
+  kNoFreeSpot,  // the target surface had no free spot the user could point at
 };
 
 /// How the grasp is chosen among the reachable ones (paper §7.1, §7.2).
