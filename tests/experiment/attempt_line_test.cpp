@@ -7,6 +7,7 @@
 
 #include <csignal>
 #include <fstream>
+#include <iterator>
 
 #include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/trial_runner.hpp"
@@ -27,6 +28,9 @@ const char* const
             R"line({"attempt":33,"clusters":0,"compute_s":6.976408523,"detail":"","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"execute","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":true,"moving_for":"mug","phase":"move_place","place_detail":"not on table31","place_error_m":0.8694,"place_success":false,"protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.4867863449999996,"ok":true,"twin_s":3.0},"detect_laser":{"compute_s":0.204022285,"ok":true,"twin_s":0.0},"execute":{"compute_s":2.917257841,"ok":true,"twin_s":16.042},"plan":{"compute_s":0.918809329,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":0.449532723,"ok":true,"twin_s":0.0}},"surface":"table31","tag":"tag_table31_3","target":"orange","target_surface":"ground","task":8,"trial":0,"twin_s":19.042,"upright":false})line",
             R"line({"attempt":9,"clusters":0,"compute_s":3.7238482410000007,"detail":"no grasp on the segment","detection_success":false,"driving_m":2.6144,"driving_twin_s":20.38,"driving_waypoints":2,"failure":"detect_grasp","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":true,"parked_beside_m":0.2,"phase":"pick","protocol":"pnp","reachable":0,"retry":0,"seed":1,"stages":{"acquire":{"compute_s":2.787057592,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.565630874,"ok":false,"twin_s":0.0},"detect_laser":{"compute_s":0.223876428,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.147283347,"ok":true,"twin_s":0.0}},"surface":"counter87","tag":"tag_counter87_4","target":"toothpaste_box","target_surface":"table108","task":2,"trial":0,"twin_s":3.0,"upright":true})line",
             R"line({"aim_detail":"40 tries; the beam last landed on basket_left, 0.95 m from the point meant","attempt":21,"clusters":0,"compute_s":0.0,"detail":"the user did not aim","detection_success":false,"driving_m":0.0,"driving_twin_s":0.0,"failure":"detect_laser","grasp_success":false,"grasps":0,"key_presses":0,"laser_detected":false,"phase":"pick","protocol":"pnp","reachable":0,"retry":1,"seed":1,"stages":{},"surface":"table73","tag":"tag_table73_4","target":"tea_box","target_surface":"shelf_middle","task":5,"trial":0,"twin_s":0.0,"upright":true})line",
+            // 8.3 with what the user changed after a failure and a drive made twice (this
+            // build's judge, seed 1).
+            R"line({"attempt":3,"clusters":1,"compute_s":0.9573303380000001,"detail":"the user did not confirm a grasp (no grasp shown was on the target)","detection_success":false,"driving_m":5.0058,"driving_tries":2,"driving_twin_s":29.38,"failure":"detect_grasp","grasp_success":false,"grasps":25,"key_presses":1,"laser_detected":true,"phase":"pick","protocol":"pnp","reachable":1,"retry":1,"seed":1,"stages":{"acquire":{"compute_s":0.6060376510000001,"ok":true,"twin_s":3.0},"detect_grasps":{"compute_s":0.07429454,"ok":true,"twin_s":0.0},"detect_laser":{"compute_s":0.055832260999999994,"ok":true,"twin_s":0.0},"filter_grasps":{"compute_s":0.096696183,"ok":true,"twin_s":0.0},"segment":{"compute_s":0.124442762,"ok":true,"twin_s":0.0},"select_grasp":{"compute_s":2.6941e-05,"ok":false,"twin_s":0.0}},"surface":"shelf_middle","tag":"tag_shelf_middle_1","target":"plastic_cup","target_surface":"table31","task":0,"trial":0,"twin_s":3.0,"upright":false,"user_action":"park +0.21 m along, +0.00 m back"})line",
 };
 
 TEST(AttemptLine, EveryKindOfLineReadsAndPrintsBackTheSame) {
@@ -52,6 +56,10 @@ TEST(AttemptLine, ThePartsAreTheProtocols) {
   ASSERT_TRUE(pnp.pnp && pnp.task && pnp.manual);
   EXPECT_EQ(pnp.phase(), "move_place");
   EXPECT_TRUE(pnp.pnp->place_success.has_value() && pnp.pnp->moving_for.has_value());
+  const AttemptLine reacted = parseLine(kLines[std::size(kLines) - 1], "lines", 1);
+  ASSERT_TRUE(reacted.pnp && reacted.task);
+  EXPECT_THAT(reacted.pnp->user_action.value_or(""), testing::StartsWith("park "));
+  EXPECT_EQ(reacted.task->driving_tries.value_or(1), 2);
 }
 
 TEST(AttemptLine, UnknownMissingAndMistypedFieldsAreErrorsNamingThem) {

@@ -5,6 +5,7 @@
 
 #include "scooter/experiment/scoring.hpp"
 #include "scooter/experiment/attempt_line.hpp"
+#include "scooter/experiment/pnp_layout.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -194,6 +195,40 @@ TEST(Judge, APlaceSucceedsOnTopOfTheSurfaceWhereverOnIt) {
   j = judgePlace(world, record, "toy_block", counter, spot_W);
   EXPECT_FALSE(j.placed);
   EXPECT_EQ(j.detail, "still in the hand");
+}
+
+// The neighbour a person clears before the first trigger (8.3): the cracker box (60 x 160 mm
+// footprint) is grasped across its 60 mm only, so a can 1 cm beside that side is in the hand's
+// way, and 3 cm beside it (more than the 20 mm finger) is not; the can (66 x 66 mm) can be grasped
+// across either side, so one box beside it leaves the other side free, and a second one in front
+// blocks that one too.
+TEST(Judge, TheUserClearsANeighbourOnlyWhereTheHandMustGo) {
+  const auto catalogue = twin::ObjectCatalogue::loadDefault();
+  const auto scene = twin::SceneModel::load(
+      wire::projectRoot() / "scenes" / "kitchen_pnp.xml",
+      {catalogue.get("cracker_box"), catalogue.get("soda_can"), catalogue.get("toy_block")});
+  const std::vector<std::string> all = {"cracker_box", "soda_can", "toy_block"};
+  const twin::Surface& table = scene->surface("table73");
+  twin::World world(scene);
+  auto put = [&](double can_x, double block_y) {
+    world.placeOnSurface("cracker_box", table, 0.0, 0.0);
+    world.placeOnSurface("soda_can", table, can_x, 0.0);
+    world.placeOnSurface("toy_block", table, -0.3, block_y);
+    world.forward();
+  };
+  constexpr double kStroke = 0.085, kFinger = 0.020;
+  put(0.030 + 0.033 + 0.010, 0.0);  // the can 1 cm beside the box's 60 mm side
+  EXPECT_EQ(neighbourInTheWay(world, "cracker_box", all, kStroke, kFinger), "soda_can");
+  EXPECT_EQ(neighbourInTheWay(world, "soda_can", all, kStroke, kFinger), "");
+  put(0.030 + 0.033 + 0.030, 0.0);  // 3 cm beside it
+  EXPECT_EQ(neighbourInTheWay(world, "cracker_box", all, kStroke, kFinger), "");
+  // The block moved 1 cm in front of the can (the can 1 cm beside the box again): both of the
+  // can's sides blocked, the nearer neighbour cleared.
+  world.placeOnSurface("cracker_box", table, 0.0, 0.0);
+  world.placeOnSurface("soda_can", table, 0.073, 0.0);
+  world.placeOnSurface("toy_block", table, 0.073, -(0.033 + 0.025 + 0.005));
+  world.forward();
+  EXPECT_EQ(neighbourInTheWay(world, "soda_can", all, kStroke, kFinger), "toy_block");
 }
 
 }  // namespace
