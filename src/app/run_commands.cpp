@@ -42,9 +42,10 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string&
   run->add_option("--scene", o.scene,
                   "Scene MJCF (default the project's scenes/isolation.xml; 8.2: "
                   "kitchen_insitu.xml, 8.3: kitchen_pnp.xml)");
-  run->add_option("--retries", o.attempts_per_task,
-                  "8.1-8.3: attempts per object (and per place) until it succeeds (default 8.1, 8.2: 3; "
-                  "8.3: 5)")
+  run->add_option(
+         "--retries", o.attempts_per_task,
+         "8.1-8.3: attempts per object (and per place) until it succeeds (default 8.1, 8.2: 3; "
+         "8.3: 5)")
       ->check(CLI::Range(1, 20));
   run->add_flag("!--night", o.sunlight,
                 "8.2: no sunlight in the IR images (the paper ran 8.2 by day)");

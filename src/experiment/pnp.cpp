@@ -191,8 +191,8 @@ class PnpTrial {
     std::optional<std::string> action;
     std::set<std::string> moved;
     // Before the first trigger, a neighbour the hand would meet is moved aside.
-    const std::string in_the_way = neighbourInTheWay(world_, object, layout_.names,
-                                                     wire::kGripperStroke_m, kFingerWidth_m);
+    const std::string in_the_way =
+        neighbourInTheWay(world_, object, layout_.names, wire::kGripperStroke_m, kFingerWidth_m);
     if (!in_the_way.empty()) {
       moveAside(task, in_the_way, 0);
       moved.insert(in_the_way);
@@ -251,8 +251,7 @@ class PnpTrial {
         const Eigen::Vector3d shift = parkingShift();
         Drive again = drive(task.from, world_.objectPose(object).translation(), "", object, shift);
         char what[96];
-        std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(),
-                      shift.y());
+        std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(), shift.y());
         action = what;
         if (!again.result.arrived) {  // back to where it stood before, which it got to
           const Drive back = driveAgain(parked.goal, "");
@@ -346,9 +345,8 @@ class PnpTrial {
         // sensors missed it: another free spot the beam reaches from here; no plan: another spot
         // or another parking place, whichever was tried less often.
         const workflow::Failure f = place_attempt.record.failure;
-        const bool repark =
-            f != workflow::Failure::kDetectLaser && f != workflow::Failure::kCancelled &&
-            parks < respots;
+        const bool repark = f != workflow::Failure::kDetectLaser &&
+                            f != workflow::Failure::kCancelled && parks < respots;
         if (!repark) {
           if (auto other = spotOn(task.to, object, true)) spot = other, action = "another spot";
           ++respots;
@@ -507,11 +505,11 @@ class PnpTrial {
 
   /// Parks at `surface` to reach p_W (parkingGoal: the person's error, `shift` where the user
   /// chose to park instead, a place from where `seen` or the spot can be pointed at).
-  Drive drive(const twin::Surface& surface, const Eigen::Vector3d& p_W,
-              const std::string& carried, const std::string& seen = "",
+  Drive drive(const twin::Surface& surface, const Eigen::Vector3d& p_W, const std::string& carried,
+              const std::string& seen = "",
               const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
-    return driveAgain(
-        parkingGoal(world_, surface, p_W, options_, rng_, carried, seen, shift), carried);
+    return driveAgain(parkingGoal(world_, surface, p_W, options_, rng_, carried, seen, shift),
+                      carried);
   }
 
   /// Drives to `goal`; a scooter stopped on the way is driven again from where it stands, with

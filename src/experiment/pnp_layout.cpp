@@ -165,9 +165,10 @@ std::string neighbourInTheWay(const twin::World& world, const std::string& targe
       nearest_gap = gap, nearest = other;
   }
   const bool in_the_way =
-      any_closable ? std::all_of(sides.begin(), sides.end(),
-                                 [](const Side& s) { return s.blocked || !s.closable; })
-                   : std::any_of(sides.begin(), sides.end(), [](const Side& s) { return s.blocked; });
+      any_closable
+          ? std::all_of(sides.begin(), sides.end(),
+                        [](const Side& s) { return s.blocked || !s.closable; })
+          : std::any_of(sides.begin(), sides.end(), [](const Side& s) { return s.blocked; });
   return in_the_way || leans ? nearest : "";
 }
 

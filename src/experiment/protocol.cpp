@@ -101,7 +101,8 @@ ProtocolOptions validated(ProtocolOptions options) {
   // 8.3's user re-triggers "until the target object was retrieved" (§8.2, whose metrics 8.3
   // keeps), changing something after each failure: five triggers bound it. 8.1 and 8.2 keep the
   // three of their references.
-  if (options.attempts_per_task == 0) options.attempts_per_task = protocol == Protocol::kPnp ? 5 : 3;
+  if (options.attempts_per_task == 0)
+    options.attempts_per_task = protocol == Protocol::kPnp ? 5 : 3;
   if (options.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
   if (options.tasks_per_trial < 0) throw std::invalid_argument("--tasks must be >= 0 (0: all)");
   if (options.trials < 1)

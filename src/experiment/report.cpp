@@ -306,8 +306,8 @@ RateTable pnpFailureTable(const std::vector<AttemptLine>& attempts,
       near_spot.trials++,
           near_spot.successes += a.pnp->place_error_m.value_or(1e9) <= kPlaceSpotRadius_m;
   return rateTable({{"Task SR", "task_sr", task, paper::kPnpTask, "Task SR"},
-                    {"placed within 5 cm of the spot (of the placed)", "place_near_spot",
-                     near_spot, std::nullopt, ""},
+                    {"placed within 5 cm of the spot (of the placed)", "place_near_spot", near_spot,
+                     std::nullopt, ""},
                     {"grasping: detect laser failure", "grasp_detect_laser", g_laser,
                      paper::kPnpGraspLaser, "g: laser"},
                     {"grasping: detect grasp failure", "grasp_detect_grasp", g_grasp,
@@ -377,15 +377,16 @@ std::string retryCurve(const std::vector<AttemptLine>& attempts) {
   for (int n = 1; n <= most; ++n) {
     Rate r;
     r.trials = static_cast<int>(all.size());
-    r.successes = static_cast<int>(std::count_if(needed.begin(), needed.end(),
-                                                 [&](int k) { return k <= n; }));
+    r.successes = static_cast<int>(
+        std::count_if(needed.begin(), needed.end(), [&](int k) { return k <= n; }));
     md += " " + std::to_string(n) + " |", rule += "---|", row += " " + percent(r) + " |";
   }
   md += "\n" + rule + "\n" + row + "\n";
-  md += "\nTasks the twin ended (not the robot's failures; counted failed in the Task SR, left out "
-        "of the failure rates): drives that did not arrive " +
-        std::to_string(twin_ended["driving"]) + ", target surfaces with no free spot " +
-        std::to_string(twin_ended["no_free_spot"]) + ".\n";
+  md +=
+      "\nTasks the twin ended (not the robot's failures; counted failed in the Task SR, left out "
+      "of the failure rates): drives that did not arrive " +
+      std::to_string(twin_ended["driving"]) + ", target surfaces with no free spot " +
+      std::to_string(twin_ended["no_free_spot"]) + ".\n";
   return md;
 }
 
@@ -446,9 +447,8 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
                 "\nTasks where the user moved a neighbour aside: %d of %d (before the first "
                 "trigger, the neighbour in the hand's way: %d; after a failed trigger: %d); of "
                 "the %d successful tasks, %d (paper: %d of %d successful).\n",
-                moved.any, task.trials, moved.before, moved.after, task.successes,
-                moved.successful, paper::kPnpMovedNeighbour.successes,
-                paper::kPnpMovedNeighbour.trials);
+                moved.any, task.trials, moved.before, moved.after, task.successes, moved.successful,
+                paper::kPnpMovedNeighbour.successes, paper::kPnpMovedNeighbour.trials);
   md += b;
   md += pnpTimingTable(attempts, picks, places, out);
   durable::replaceFile(out / "table5.csv", table5.csv);

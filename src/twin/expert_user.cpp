@@ -122,12 +122,11 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
   for (aim.tries = 1; aim.tries <= params_.max_tries; ++aim.tries) {
     // A point a person would pick: near the middle of the part aimed at, wider on later tries.
     const double spread = std::min(1.0, 0.3 + 0.05 * aim.tries);
-    const Eigen::Vector3d p_O =
-        (part_O + Eigen::Vector3d(spread * 0.6 * half.x() * unit(rng_),
-                                  spread * 0.6 * half.y() * unit(rng_),
-                                  spread * 0.6 * half.z() * unit(rng_)))
-            .cwiseMax(-0.9 * half)
-            .cwiseMin(0.9 * half);
+    const Eigen::Vector3d p_O = (part_O + Eigen::Vector3d(spread * 0.6 * half.x() * unit(rng_),
+                                                          spread * 0.6 * half.y() * unit(rng_),
+                                                          spread * 0.6 * half.z() * unit(rng_)))
+                                    .cwiseMax(-0.9 * half)
+                                    .cwiseMin(0.9 * half);
     aim.aimed_W = X_WO * p_O;
     if (!takePosture(aim.aimed_W, target.body, &aim)) continue;  // that point is hidden
     const auto hits = point(aim.aimed_W, posture_, jitter, &origin, &direction);
