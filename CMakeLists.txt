@@ -141,7 +141,7 @@ scooter_library(twin
     src/twin/world_laser.cpp
     src/twin/world_physics.cpp
     src/twin/world_copy.cpp src/twin/world_grip.cpp
-    src/twin/midphase.cpp
+    src/twin/midphase.cpp src/twin/scene_check.cpp
     src/twin/gl_context.cpp
     src/twin/renderer.cpp
     src/twin/depth_noise.cpp

@@ -107,6 +107,11 @@ add_test(NAME slurm.sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:scooter-twin>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.sweep PROPERTIES LABELS "slurm" TIMEOUT 900)
+# scripts/slurm-sweep's --wrap commands with paths that hold spaces and quotes, through sh -n and
+# sh (no Slurm: its dry run).
+add_test(NAME slurm.quoting
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/quoting_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.quoting PROPERTIES LABELS "quick")
 
 # ---- The house style: the sources stay as clang-format writes them (.clang-format) -------------
 find_program(CLANG_FORMAT clang-format)

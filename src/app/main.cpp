@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -162,6 +163,9 @@ int runPerceiveCommand(PerceiveCommand command) {
   const auto params_path = command.params.empty()
                                ? scooter::wire::projectRoot() / "params" / "stack.yaml"
                                : command.params;
+  // Every section checked, whichever command reads the file (perceive uses perception's only).
+  scooter::grasping::loadDetectorParams(params_path);
+  scooter::motion::loadMotionParams(params_path);
   ex::PerceiveSession session(scooter::wire::resolveProjectPath(command.scene),
                               scooter::perception::loadPerceptionParams(params_path));
   const ex::PerceiveReport r = session.run(command.trial);
@@ -288,12 +292,27 @@ void addReach(CLI::App& app, ReachCommand& command) {
       "surface pass the grasp filter (collision-free IK at the pose and its pre-grasp). Markdown.");
   reach->add_option("--urdf", command.urdf, "Robot URDF (default models/ur5_2f85.urdf)")
       ->check(CLI::ExistingFile);
+  // CLI::Range lets "nan" through (no comparison with NaN fails): a number is checked first.
+  const auto metres = [](double lo, double hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+          char* end = nullptr;
+          const double v = std::strtod(text.c_str(), &end);
+          if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
+            char rule[96];
+            std::snprintf(rule, sizeof rule, "expected metres from %.1f to %.1f, got '", lo, hi);
+            return rule + text + "'";
+          }
+          return "";
+        },
+        "M");
+  };
   reach->add_option("--heights", command.heights_m, "Surface heights, m (default: the scenes')")
       ->delimiter(',')
-      ->check(CLI::Range(0.0, 3.0));
+      ->check(metres(0.0, 3.0));
   reach->add_option("--ahead", command.ahead_m, "Distances ahead of the base, m (0.2 .. 0.9)")
       ->delimiter(',')
-      ->check(CLI::Range(0.0, 2.0));
+      ->check(metres(0.0, 2.0));
   reach->add_option("--out", command.out, "Write the table here (default: standard output)");
   reach->add_flag("--why", command.why, "Also list each blocked cell's first filter reason");
 }

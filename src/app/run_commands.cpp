@@ -214,7 +214,15 @@ void addSweep(CLI::App& app, SweepCommand& c) {
   one->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
   one->add_option("index", c.index, "The job's index in the plan")
       ->required()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+              return "expected a job index, a whole number >= 0 (`sweep plan` lists the jobs), "
+                     "got '" +
+                     text + "'";
+            return "";
+          },
+          "INDEX >= 0"));
   CLI::App* merge = sweep->add_subcommand("merge", "Merge each run whose shards all finished");
   merge->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
   CLI::App* report = sweep->add_subcommand(
@@ -252,8 +260,11 @@ int runSweepCommand(CLI::App& app, const SweepCommand& c) {
   }
   const int failed =
       ex::runSweep(s, std::filesystem::read_symlink("/proc/self/exe"), c.jobs, print);
-  std::printf("%d jobs failed\n", failed);
-  return failed == 0 ? 0 : 1;
+  // A run left unmerged (a shard's inputs changed under it, say) is not done either: counted
+  // again, quietly (runSweep named each on the progress lines).
+  const int merged = ex::mergeSweep(s, [](const std::string&) {});
+  std::printf("%d jobs failed; %d of %zu runs merged\n", failed, merged, s.runs.size());
+  return failed == 0 && merged == static_cast<int>(s.runs.size()) ? 0 : 1;
 }
 
 void addReport(CLI::App& app, ReportCommand& c) {

@@ -1,5 +1,6 @@
 // The grasp evaluator (grasp_eval.hpp): the stack looks, a free-floating 2F-85 tries its grasps.
 #include "scooter/experiment/grasp_eval.hpp"
+#include "scooter/experiment/run_manifest.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@
 #include <stdexcept>
 
 #include "scooter/common/durable_file.hpp"
+#include "scooter/common/folder_lock.hpp"
 #include "scooter/interface/image_io.hpp"
 #include "scooter/motion/grasp_selection.hpp"
 #include "trial.hpp"
@@ -341,12 +343,14 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
       protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
       nullptr,  loadStackParams(protocol), OracleSet{}};
 
-  std::filesystem::create_directories(options.out);
+  const durable::FolderLock folder_lock(options.out);  // one writer per results folder
   const std::filesystem::path lines = options.out / "grasp_eval.jsonl";
   // The settings the lines were made with: a resumed run must share them.
+  // The parameter file by its content too: one edited in place between two runs is another file.
   const json settings = {{"seed", options.seed},
                          {"top", options.top},
                          {"params", protocol.params.string()},
+                         {"params_hash", manifestOf(protocol).params_hash},
                          {"min_score", run.stack.detector.min_score}};
   const std::filesystem::path settings_file = options.out / "grasp_eval.run.json";
   std::map<std::pair<std::string, bool>, GraspEvalCase> done_before;
@@ -354,7 +358,7 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
     if (std::filesystem::exists(settings_file)) {
       std::ifstream in(settings_file);
       const json before = json::parse(in, nullptr, false);
-      for (const char* key : {"seed", "top", "params", "min_score"})
+      for (const char* key : {"seed", "top", "params", "params_hash", "min_score"})
         if (before.is_discarded() || before.value(key, json()) != settings[key])
           throw std::invalid_argument(
               "--resume: " + settings_file.string() + " was made with " + key + " = " +
@@ -365,6 +369,9 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
     done_before = readCases(lines, options.top, &note);
     if (!note.empty()) progress(note);
   } else {
+    if (std::filesystem::exists(lines) && std::filesystem::file_size(lines) > 0)
+      throw std::invalid_argument(lines.string() +
+                                  " exists: pass --resume to continue it, or another --out");
     durable::replaceFile(lines, "");
   }
   durable::replaceFile(settings_file, settings.dump(2) + "\n");

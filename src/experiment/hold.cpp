@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "scooter/common/durable_file.hpp"
+#include "scooter/common/folder_lock.hpp"
 #include "scooter/experiment/placement.hpp"
 #include "scooter/wire/seed.hpp"
 #include "trial.hpp"
@@ -98,7 +99,7 @@ std::vector<HoldResult> runHoldTest(const HoldOptions& options,
       protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
       nullptr,  loadStackParams(protocol), OracleSet{}};
 
-  std::filesystem::create_directories(options.out);
+  const durable::FolderLock folder_lock(options.out);  // one writer per results folder
   const std::filesystem::path lines = options.out / "hold.jsonl";
   durable::replaceFile(lines, "");
   durable::AppendFile file(lines);

@@ -189,89 +189,101 @@ class PnpTrial {
       return false;
     }
     std::optional<std::string> action;
-    std::set<std::string> moved;
+    Reactions tried(to_object);
     // Before the first trigger, a neighbour the hand would meet is moved aside.
     const std::string in_the_way =
         neighbourInTheWay(world_, object, layout_.names, wire::kGripperStroke_m, kFingerWidth_m);
     if (!in_the_way.empty()) {
       moveAside(task, in_the_way, 0);
-      moved.insert(in_the_way);
+      tried.moved.insert(in_the_way);
       action = "moved " + in_the_way + " aside first";
     }
-    std::vector<Eigen::Vector3d> parts;  // the other parts, in the order this user tries them
     for (const auto& part : twin::ExpertUser::aimParts())
-      if (!part.part_V.isZero()) parts.push_back(part.part_V);
-    std::shuffle(parts.begin(), parts.end(), rng_);
-    Eigen::Vector3d part = Eigen::Vector3d::Zero();
-    int aims = 0, parks = 0;
-    Drive parked = to_object;
+      if (!part.part_V.isZero()) tried.parts.push_back(part.part_V);
+    std::shuffle(tried.parts.begin(), tried.parts.end(), rng_);
     const Drive* driven = &to_object;
     bool held = false;
     for (int k = 0; k < options_.attempts_per_task && !held; ++k) {
       // The experimenter first puts it back where it stood if it fell (an earlier task or try).
       const bool reset = putBackIfFallen(world_, object, task.from, stood_.at(object));
       VideoOfAttempt video(options_, rig_.robot, t_, n_, object + "_pick");
-      const JudgedAttempt attempt = holdAttempt(object, task.to, part);
+      const JudgedAttempt attempt = holdAttempt(object, task.to, tried.part);
       held = attempt.judgement.grasped;
       AttemptLine picked = line(task, "pick", k, attempt.record, attempt.judgement, driven);
-      driven = nullptr;
       if (reset) picked.reset_by_experimenter = true;
       picked.pnp->user_action = std::move(action);
-      action.reset();
       emit(std::move(picked),
            describe("%s from %s%s", object, task.item.surface, k ? " (again)" : ""), "held");
       if (held || k + 1 == options_.attempts_per_task) continue;
       // 4. The user changes something before the next trigger.
-      const std::vector<Change> changes = changesFor(attempt.judgement.failure);
-      const auto offered = [&](Change c) {
-        return std::find(changes.begin(), changes.end(), c) != changes.end();
-      };
-      if (offered(Change::kNeighbour)) {
-        const std::string neighbour =
-            blockingNeighbour(world_, object, layout_.names, kBlockingGap_m);
-        if (!neighbour.empty() && !moved.count(neighbour)) {
-          moved.insert(neighbour);
-          moveAside(task, neighbour, k);
-          action = "moved " + neighbour + " aside";
-          continue;
-        }
-      }
-      Change change = Change::kNothing;
-      for (Change c : changes)
-        if (c != Change::kNeighbour &&
-            (change == Change::kNothing ||
-             (c == Change::kAim ? aims : parks) < (change == Change::kAim ? aims : parks)))
-          change = c;
-      if (change == Change::kAim) {
-        part = parts[aims++ % parts.size()];
-        for (const auto& named : twin::ExpertUser::aimParts())
-          if (named.part_V == part) action = std::string("aim at the ") + named.name;
-      } else if (change == Change::kPark) {
-        ++parks;
-        const Eigen::Vector3d shift = parkingShift();
-        Drive again = drive(task.from, world_.objectPose(object).translation(), "", object, shift);
-        char what[96];
-        std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(), shift.y());
-        action = what;
-        if (!again.result.arrived) {  // back to where it stood before, which it got to
-          const Drive back = driveAgain(parked.goal, "");
-          again.result.duration_s += back.result.duration_s;
-          again.result.path_m += back.result.path_m;
-          again.result.arrived = back.result.arrived;
-          *action += " (not got there: back)";
-        } else {
-          parked = again;
-        }
-        parked_again_ = again;
-        driven = &*parked_again_;
-      }
+      action = changeAfter(task, attempt.judgement.failure, k, &tried, &driven);
     }
     return held;
   }
 
-  /// Where a person whose pick failed parks instead: 10 to 25 cm along the edge either way, and
-  /// 10 cm nearer, as near or 10 cm farther (the reach table's 0.4-0.7 m band for a hand from
-  /// above or at 45 degrees, models/README.md); drawn from the trial's generator.
+  /// What the user has changed so far in a task's picks, and what is left to change.
+  struct Reactions {
+    explicit Reactions(const Drive& first) : parked(first) {}
+    std::set<std::string> moved;                     // neighbours moved aside
+    std::vector<Eigen::Vector3d> parts;              // the object's other parts, in the order tried
+    Eigen::Vector3d part = Eigen::Vector3d::Zero();  // the part aimed at now
+    int aims = 0, parks = 0;
+    Drive parked;  // the last parking place reached
+  };
+
+  /// The change a person makes after a failed pick (changesFor): moves a neighbour within 3 cm
+  /// aside (once each) where the failure offers it, else aims at the next part or parks
+  /// elsewhere, whichever was tried less often (ties: the failure's order). Returns what was
+  /// changed, for the next line's `user_action`; *driven: a drive made for it, else null.
+  std::optional<std::string> changeAfter(const Task& task, workflow::Failure failure, int retry,
+                                         Reactions* tried, const Drive** driven) {
+    *driven = nullptr;
+    const std::string& object = task.item.object;
+    const std::vector<Change> changes = changesFor(failure);
+    if (std::find(changes.begin(), changes.end(), Change::kNeighbour) != changes.end()) {
+      const std::string neighbour =
+          blockingNeighbour(world_, object, layout_.names, kBlockingGap_m);
+      if (!neighbour.empty() && !tried->moved.count(neighbour)) {
+        tried->moved.insert(neighbour);
+        moveAside(task, neighbour, retry);
+        return "moved " + neighbour + " aside";
+      }
+    }
+    const auto uses = [&](Change c) { return c == Change::kAim ? tried->aims : tried->parks; };
+    Change change = Change::kNothing;
+    for (Change c : changes)
+      if (c != Change::kNeighbour && (change == Change::kNothing || uses(c) < uses(change)))
+        change = c;
+    if (change == Change::kAim) {
+      tried->part = tried->parts[tried->aims++ % tried->parts.size()];
+      for (const auto& named : twin::ExpertUser::aimParts())
+        if (named.part_V == tried->part) return std::string("aim at the ") + named.name;
+    }
+    if (change != Change::kPark) return std::nullopt;
+    ++tried->parks;
+    const Eigen::Vector3d shift = parkingShift();
+    Drive again = drive(task.from, world_.objectPose(object).translation(), "", object, shift);
+    char what[96];
+    std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(), shift.y());
+    std::string action = what;
+    if (!again.result.arrived) {  // back to where it stood before, which it got to
+      const Drive back = driveAgain(tried->parked.goal, "");
+      again.result.duration_s += back.result.duration_s;
+      again.result.path_m += back.result.path_m;
+      again.result.arrived = back.result.arrived;
+      action += " (not got there: back)";
+    } else {
+      tried->parked = again;
+    }
+    parked_again_ = again;
+    *driven = &*parked_again_;
+    return action;
+  }
+
+  /// Where a person whose robot failed parks instead: 10 to 25 cm along the edge either way, and
+  /// 10 cm nearer, as near or 10 cm farther (0.4 to 0.6 m ahead of the arm's base, where the
+  /// reach table's hand at 45 degrees reaches every surface up to 1.08 m, models/README.md);
+  /// drawn from the trial's generator.
   Eigen::Vector3d parkingShift() {
     std::uniform_real_distribution<double> along(0.10, 0.25);
     std::bernoulli_distribution left(0.5);

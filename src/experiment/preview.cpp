@@ -12,6 +12,7 @@
 #include "scooter/perception/cloud_fusion.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/twin/renderer.hpp"
+#include "scooter/twin/scene_check.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/twin/world.hpp"
 
@@ -52,6 +53,7 @@ PreviewReport runPreview(const PreviewOptions& options) {
 
   // 2. The scene, the objects on the surface nearest the robot, settled.
   const auto scene = twin::SceneModel::load(options.scene, specs);
+  twin::checkScene(scene, options.scene);  // what a protocol would refuse, said here first
   twin::World world(scene);
   if (!names.empty()) {
     const twin::Surface& surface = nearestSurface(world);

@@ -1,6 +1,7 @@
 #include "scooter/experiment/protocol.hpp"
 
 #include "scooter/common/durable_file.hpp"
+#include "scooter/common/folder_lock.hpp"
 #include "scooter/experiment/run_manifest.hpp"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "scooter/grasping/grasp_detector.hpp"
 #include "scooter/motion/params.hpp"
 #include "scooter/perception/perception.hpp"
+#include "scooter/twin/scene_check.hpp"
 #include "scooter/twin/scene_model.hpp"
 #include "scooter/wire/paths.hpp"
 #include "trial.hpp"
@@ -142,6 +144,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   const ProtocolOptions options = validated(requested);
   const Protocol protocol = protocolOf(options.protocol);
   std::shared_ptr<const grasping::GraspDetector> detector = graspDetector(options);
+  const durable::FolderLock folder_lock(options.out);  // one writer per results folder
   const ResultsFile results(options.out / "attempts.jsonl", options.protocol, options.seed,
                             options.resume, options.oracle);
   const std::filesystem::path trace_file =
@@ -152,6 +155,22 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   // builds' hashes, which no shard of one build matches at the merge.
   RunManifest manifest = manifestOf(options);
   const std::filesystem::path manifest_file = options.out / "run.json";
+  // The trials kept must be this run's: a trial past --trials, or another shard's, is a
+  // foreign file's.
+  for (int t : results.finishedTrials())
+    if (t >= options.trials || t % options.shards != options.shard)
+      throw std::runtime_error(
+          results.path().string() + ": trial " + std::to_string(t) +
+          " is finished there, but this run's trials are " +
+          (options.shards > 1 ? "those of shard " + std::to_string(options.shard) + "/" +
+                                    std::to_string(options.shards) + " of "
+                              : std::string()) +
+          "0 .. " + std::to_string(options.trials - 1) + " (--trials " +
+          std::to_string(options.trials) + "): --resume continues only the same run");
+  if (options.resume && results.finishedCount() > 0 && !std::filesystem::exists(manifest_file))
+    throw std::runtime_error(manifest_file.string() +
+                             ": missing, so --resume cannot tell whether the kept trials are this "
+                             "run's (parameters, scene, build); run again into another --out");
   if (options.resume && std::filesystem::exists(manifest_file)) {
     const RunManifest before = readManifest(manifest_file);
     RunManifest same_build = manifest;
@@ -169,14 +188,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   auto scene =
       twin::SceneModel::load(options.scene, catalogue.objects());  // names the file on error
   // What every protocol needs of a scene, checked before the results file is touched.
-  if (scene->surfaces().empty())
-    throw std::runtime_error(options.scene.string() +
-                             ": no site named surface_* (the protocols place their objects on "
-                             "a scene's surfaces: scenes/README.md)");
-  if (scene->startPoints().empty())
-    throw std::runtime_error(options.scene.string() +
-                             ": no site named start_point* (where the scooter starts; without one "
-                             "it would start at the origin: scenes/README.md)");
+  twin::checkScene(scene, options.scene);
   const RunContext run{options,
                        std::move(catalogue),
                        std::move(scene),

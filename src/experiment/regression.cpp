@@ -128,6 +128,16 @@ std::vector<RegressionRow> regress(const std::filesystem::path& base,
     throw std::runtime_error(now.string() + ": a " + now_attempts.front().protocol + " run, but " +
                              base.string() + " is a " + protocol +
                              " run: regress compares runs of one protocol");
+  // One run, one set of stage oracles: a file whose later lines carry another (two runs' lines
+  // joined) is no run to compare.
+  for (const auto& [dir, attempts] : {std::pair{&base, &base_attempts}, {&now, &now_attempts}})
+    for (const auto& a : *attempts)
+      if (a.oracle.value_or("") != attempts->front().oracle.value_or(""))
+        throw std::runtime_error(dir->string() + ": trial " + std::to_string(a.trial) +
+                                 ", attempt " + std::to_string(a.attempt) + " has --oracle '" +
+                                 a.oracle.value_or("") + "', the first line '" +
+                                 attempts->front().oracle.value_or("") +
+                                 "': one run's lines have one set of stage oracles");
   const std::string base_oracle = base_attempts.front().oracle.value_or(""),
                     now_oracle = now_attempts.front().oracle.value_or("");
   if (base_oracle != now_oracle)

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "scooter/common/durable_file.hpp"
+#include "scooter/common/folder_lock.hpp"
 #include "scooter/experiment/attempt_line.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -92,6 +93,9 @@ void writeManifest(const std::filesystem::path& file, const RunManifest& m) {
 }
 
 RunManifest readManifest(const std::filesystem::path& file) {
+  if (std::filesystem::exists(file) && !std::filesystem::is_regular_file(file))
+    throw std::runtime_error(file.string() +
+                             ": not a file (expected a run's run.json, written by `run`)");
   std::ifstream in(file);
   if (!in)
     throw std::runtime_error(file.string() + ": cannot read (a run's run.json, written by `run`)");
@@ -114,6 +118,15 @@ RunManifest readManifest(const std::filesystem::path& file) {
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": not a run manifest (" + e.what() + ")");
   }
+  auto rule = [&](bool ok, const std::string& field, int value, const std::string& what) {
+    if (!ok)
+      throw std::runtime_error(file.string() + ": " + field + " = " + std::to_string(value) +
+                               "; must be " + what);
+  };
+  rule(m.trials >= 1, "trials", m.trials, ">= 1");
+  rule(m.shards >= 1, "shards", m.shards, ">= 1");
+  rule(m.shard >= 0 && m.shard < m.shards, "shard", m.shard,
+       "in 0 .. shards - 1 (" + std::to_string(m.shards - 1) + ")");
   return m;
 }
 
@@ -142,6 +155,7 @@ std::string difference(const RunManifest& a, const RunManifest& b) {
 
 int mergeShards(const std::filesystem::path& out, const std::vector<std::filesystem::path>& dirs) {
   if (dirs.empty()) throw std::runtime_error("merge: no shard folders given");
+  const durable::FolderLock folder_lock(out);  // one writer per results folder
   if (std::filesystem::exists(out / "attempts.jsonl") &&
       std::filesystem::file_size(out / "attempts.jsonl") > 0)
     throw std::runtime_error((out / "attempts.jsonl").string() +
@@ -161,6 +175,7 @@ int mergeShards(const std::filesystem::path& out, const std::vector<std::filesys
                                std::to_string(m.shards) + " again (also " + it->second.string() +
                                ")");
     std::set<int> done;
+    std::map<std::pair<int, int>, int> line_of;  // (trial, attempt) -> its line
     std::ifstream in(dir / "attempts.jsonl");
     if (!in) throw std::runtime_error((dir / "attempts.jsonl").string() + ": cannot read");
     int number = 0;
@@ -175,6 +190,11 @@ int mergeShards(const std::filesystem::path& out, const std::vector<std::filesys
       if (const auto [it, fresh] = trial_dir.insert({line.trial, dir}); !fresh && it->second != dir)
         throw std::runtime_error(dir.string() + ": trial " + std::to_string(line.trial) +
                                  " is also in " + it->second.string());
+      if (const auto [it, fresh] = line_of.insert({{line.trial, line.attempt}, number}); !fresh)
+        throw std::runtime_error((dir / "attempts.jsonl").string() + ":" + std::to_string(number) +
+                                 ": trial " + std::to_string(line.trial) + ", attempt " +
+                                 std::to_string(line.attempt) + " again (also line " +
+                                 std::to_string(it->second) + ")");
       if (line.trial_done) done.insert(line.trial);
       lines.push_back({{line.trial, line.attempt}, text});
     }
@@ -185,10 +205,26 @@ int mergeShards(const std::filesystem::path& out, const std::vector<std::filesys
                                  " (run it again with --resume)");
     std::ifstream trace(dir / "trace.jsonl");
     all_traced = all_traced && static_cast<bool>(trace);
+    std::set<std::pair<int, int>> traced;
+    int trace_number = 0;
     for (std::string text; trace && std::getline(trace, text);) {
+      ++trace_number;
+      if (text.empty()) continue;
       const json j = json::parse(text, nullptr, false);
-      if (j.is_object() && j.contains("trial") && j.contains("attempt"))
-        traces.push_back({{j["trial"].get<int>(), j["attempt"].get<int>()}, text});
+      const std::string at = (dir / "trace.jsonl").string() + ":" + std::to_string(trace_number);
+      if (!j.is_object() || !j.contains("trial") || !j.contains("attempt") ||
+          !j["trial"].is_number_integer() || !j["attempt"].is_number_integer())
+        throw std::runtime_error(at +
+                                 ": not a trace line (expected a JSON object with whole-number "
+                                 "\"trial\" and \"attempt\")");
+      const std::pair<int, int> key{j["trial"].get<int>(), j["attempt"].get<int>()};
+      if (!line_of.count(key))
+        throw std::runtime_error(at + ": trial " + std::to_string(key.first) + ", attempt " +
+                                 std::to_string(key.second) + " has no line in attempts.jsonl");
+      if (!traced.insert(key).second)
+        throw std::runtime_error(at + ": trial " + std::to_string(key.first) + ", attempt " +
+                                 std::to_string(key.second) + " traced twice");
+      traces.push_back({key, text});
     }
   }
   for (int k = 0; k < first.shards; ++k)

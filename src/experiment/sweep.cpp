@@ -43,10 +43,29 @@ T scalar(const fs::path& file, const YAML::Node& node, const std::string& what) 
   }
 }
 
+/// A non-empty list, no value written twice (a repeated seed would run twice into one folder).
 std::vector<YAML::Node> list(const fs::path& file, const YAML::Node& node,
                              const std::string& what) {
   if (!node.IsSequence() || node.size() == 0) yaml::failAt(file, node, what + ": expected a list");
-  return std::vector<YAML::Node>(node.begin(), node.end());
+  std::vector<YAML::Node> items(node.begin(), node.end());
+  std::set<std::string> seen;
+  for (const auto& item : items)
+    if (item.IsScalar() && !seen.insert(item.Scalar()).second)
+      yaml::failAt(file, item, what + ": '" + item.Scalar() + "' written twice");
+  return items;
+}
+
+/// Every key of a mapping once: YAML keeps the first of a key written twice and drops the rest
+/// without a word.
+void keysOnce(const fs::path& file, const YAML::Node& node, const std::string& where) {
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node)
+    if (kv.first.IsScalar() && !seen.insert(kv.first.Scalar()).second)
+      yaml::failAt(file, kv.first,
+                   where + "key '" + kv.first.Scalar() +
+                       "' written twice (the first would be "
+                       "taken, the rest dropped)");
 }
 
 /// A mapping of names to files (relative paths: to the sweep file's folder), each file checked.
@@ -56,6 +75,7 @@ std::vector<std::pair<std::string, fs::path>> namedFiles(const fs::path& file,
                                                          const std::string& what) {
   if (!node.IsMap() || node.size() == 0)
     yaml::failAt(file, node, key + ": expected a mapping of names to " + what);
+  keysOnce(file, node, key + ": ");
   std::vector<std::pair<std::string, fs::path>> out;
   for (const auto& kv : node) {
     const auto name = kv.first.as<std::string>();
@@ -152,6 +172,7 @@ Sweep Sweep::load(const fs::path& file) {
   const YAML::Node root = yaml::load(file, "the sweep file");
   if (!root.IsMap())
     yaml::failAt(file, root, "expected a mapping (out, protocols, seeds, params, ...)");
+  keysOnce(file, root, "");
   Sweep sweep;
   sweep.file = file;
   const std::set<std::string> known = {"out",   "protocols", "seeds", "params", "trials_per_shard",
@@ -205,6 +226,7 @@ Sweep Sweep::load(const fs::path& file) {
   if (root["scenes"]) scenes = namedFiles(file, root["scenes"], "scenes", "MJCF scenes");
   if (!root["protocols"].IsMap() || root["protocols"].size() == 0)
     yaml::failAt(file, root["protocols"], "protocols: expected a mapping of protocols");
+  keysOnce(file, root["protocols"], "protocols: ");
   for (const auto& kv : root["protocols"]) {
     const auto protocol = kv.first.as<std::string>();
     if (protocol != "isolation" && protocol != "insitu" && protocol != "pnp" &&
@@ -215,6 +237,7 @@ Sweep Sweep::load(const fs::path& file) {
     if (kv.second && !kv.second.IsNull()) {
       if (!kv.second.IsMap())
         yaml::failAt(file, kv.second, protocol + ": expected {trials, tasks}");
+      keysOnce(file, kv.second, protocol + ": ");
       for (const auto& field : kv.second) {
         const auto key = field.first.as<std::string>();
         if (key == "trials")
@@ -251,6 +274,10 @@ Sweep Sweep::load(const fs::path& file) {
             }
         }
   }
+  if (sweep.runs.empty())
+    yaml::failAt(file, root["night"],
+                 "the sweep has no runs: night: [true] runs only insitu (8.2 is the protocol run "
+                 "by day), and no protocol listed is insitu");
   return sweep;
 }
 

@@ -27,13 +27,14 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
     return;
   }
   std::set<int> done;
+  std::map<std::pair<int, int>, int> line_of;  // (trial, attempt) -> its line
   std::ifstream in(file_);
   int number = 0;
   for (std::string text; std::getline(in, text);) {
     ++number;
     if (text.empty()) continue;
     // A last line that is not JSON at all was cut by a kill: its attempt is run again. Any other
-    // line must be a whole attempt line.
+    // line must be a whole attempt line, each attempt once.
     if (!nlohmann::json::accept(text) && in.peek() == EOF) break;
     const AttemptLine line = parseLine(text, file_, number);
     if (line.protocol != protocol || line.seed != seed)
@@ -44,6 +45,11 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
       throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": a run with " +
                                (line.oracle ? "--oracle " + *line.oracle : "no --oracle") +
                                "; --resume continues only the same --oracle");
+    if (const auto [it, fresh] = line_of.insert({{line.trial, line.attempt}, number}); !fresh)
+      throw std::runtime_error(file_.string() + ":" + std::to_string(number) + ": trial " +
+                               std::to_string(line.trial) + ", attempt " +
+                               std::to_string(line.attempt) + " again (also line " +
+                               std::to_string(it->second) + "); --resume keeps each attempt once");
     kept_[line.trial].push_back(text);
     if (line.trial_done) done.insert(line.trial);
   }

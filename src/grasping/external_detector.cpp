@@ -63,10 +63,14 @@ std::vector<Grasp> ExternalGraspDetector::detect(const perception::PointCloud& f
   command = replaceAll(command, "{segment}", shellWord(segment_pcd));
   command = replaceAll(command, "{out}", shellWord(out));
   // coreutils' timeout ends a hung detector: SIGTERM to its process group at the timeout, SIGKILL
-  // 2 s later to what ignored it (-k). Its output goes to a log beside the files.
+  // 2 s later to what ignored it (-k). timeout leads its own process group, and its -k waits on
+  // its child alone: a detector's shell that dies on SIGTERM while its own child ignores it would
+  // leave that child running, so whatever is left in the group is killed once timeout returns.
+  // Its output goes to a log beside the files.
   std::ostringstream shell;
   shell << "timeout -k 2 " << timeout_s_ << " sh -c " << shellWord(command) << " > "
-        << shellWord(dir / "log.txt") << " 2>&1";
+        << shellWord(dir / "log.txt") << " 2>&1 & t=$!; wait $t; rc=$?; "
+        << "kill -KILL -$t 2>/dev/null; exit $rc";
   const auto started = std::chrono::steady_clock::now();
   const int status = std::system(shell.str().c_str());
   const double took_s =

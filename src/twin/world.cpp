@@ -113,7 +113,8 @@ std::string World::geomName(int g) const {
            : "geom " + std::to_string(g) + " of " + (body ? body : "an unnamed body");
 }
 
-std::optional<std::string> World::scooterContact(const std::string& carried) const {
+std::optional<std::string> World::scooterContact(const std::string& carried,
+                                                 double* depth_m) const {
   const mjModel* m = model();
   const int held = carried.empty() ? -2 : scene_->object(carried).body;
   auto name = [&](int g) { return geomName(g); };
@@ -121,8 +122,9 @@ std::optional<std::string> World::scooterContact(const std::string& carried) con
     const mjContact& c = data_->contact[i];
     auto ours = [&](int g) { return ours_[m->geom_bodyid[g]] || m->geom_bodyid[g] == held; };
     const bool a = ours(c.geom1), b = ours(c.geom2);
-    if (a != b)
-      return a ? name(c.geom1) + " / " + name(c.geom2) : name(c.geom2) + " / " + name(c.geom1);
+    if (a == b) continue;
+    if (depth_m) *depth_m = std::max(0.0, -c.dist);
+    return a ? name(c.geom1) + " / " + name(c.geom2) : name(c.geom2) + " / " + name(c.geom1);
   }
   return std::nullopt;
 }
@@ -141,7 +143,7 @@ std::vector<std::string> World::objectContacts(const std::string& object) const 
 }
 
 std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::string& carried,
-                                                 const Eigen::Isometry3d& X_TcpO) {
+                                                 const Eigen::Isometry3d& X_TcpO, double* depth_m) {
   const RobotIndex& r = scene_->robot();
   data_->qpos[r.base_qpos[0]] = pose.x_m;
   data_->qpos[r.base_qpos[1]] = pose.y_m;
@@ -164,7 +166,7 @@ std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::
   if (held >= 0) ours_[held] = 0;
   for (std::size_t i = 0; i < asleep_.size(); ++i)
     if (asleep_[i]) setContacts(i, false);
-  return scooterContact(carried);
+  return scooterContact(carried, depth_m);
 }
 
 // ---- objects ------------------------------------------------------------------------------------

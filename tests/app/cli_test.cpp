@@ -3,8 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -59,6 +62,13 @@ TEST(Cli, BadFlagsAreClearErrors) {
   const CommandResult no_out = run("preview scenes/isolation.xml");
   EXPECT_NE(no_out.exit_code, 0);
   EXPECT_THAT(no_out.output, HasSubstr("--out"));
+  // A job index below zero: said as what it is, not as a range up to the largest double.
+  const std::string sweep_file = std::string(testing::TempDir()) + "/job_index.yaml";
+  std::ofstream(sweep_file) << "out: x\n";  // the index is checked first
+  const CommandResult job = run("sweep job " + sweep_file + " -1");
+  EXPECT_NE(job.exit_code, 0);
+  EXPECT_THAT(job.output, HasSubstr("expected a job index, a whole number >= 0"));
+  EXPECT_THAT(job.output, testing::Not(HasSubstr("1797693")));
 }
 
 // run --params: a parameter file with an unknown key stops the run before any trial, naming the
@@ -171,6 +181,17 @@ TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
       run("detect-grasps " + pcd.string() + " --seeds 0 --out " + (dir / "g.json").string());
   EXPECT_NE(seeds.exit_code, 0);
   EXPECT_THAT(seeds.output, HasSubstr("--seeds: Value 0 not in range 1 to 1000000"));
+  // perceive reads perception's section only, and checks every section all the same.
+  std::ofstream(dir / "p.yaml", std::ios::trunc) << "motion:\n  collision:\n    voxel_m: -5\n";
+  const CommandResult perceive =
+      run("perceive scenes/isolation.xml --target mug --out " + (dir / "seen").string() +
+          " --params " + (dir / "p.yaml").string());
+  EXPECT_EQ(perceive.exit_code, 1) << perceive.output;
+  EXPECT_THAT(perceive.output, HasSubstr("p.yaml:3: motion.collision.voxel_m = -5"));
+  // reach's metres: "nan" is no number in range (CLI11's range check lets it through).
+  const CommandResult nan = run("reach --heights nan");
+  EXPECT_NE(nan.exit_code, 0);
+  EXPECT_THAT(nan.output, HasSubstr("expected metres from 0.0 to 3.0, got 'nan'"));
 }
 
 // Issue 25: a run whose results file cannot grow (a 3000-byte file-size limit, as `ulimit -f`
@@ -211,6 +232,50 @@ TEST(Cli, AFullDiskStopsTheRunWithNothingLostAndResumeContinuesIt) {
   };
   for (std::size_t i = 0; i + 1 < kept.size(); ++i)
     EXPECT_EQ(withoutClock(kept[i]), withoutClock(all[i])) << "line " << i + 1;
+}
+
+// One writer per results folder (durable::FolderLock): a second run on the folder of one still
+// running is refused at once, naming the folder and the first run's process, and the first ends
+// as if alone. (Two such runs once both exited 0 and left 3 of their 4 lines.)
+TEST(Cli, TwoRunsOnOneFolderTheSecondIsRefused) {
+  const fs::path dir = fs::path(testing::TempDir()) / "two_writers";
+  const fs::path out = dir / "run";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string args = "run isolation --trials 1 --seed 5 --out " + out.string();
+  const std::string first = "(" + std::string(SCOOTER_TWIN_BIN) + " " + args + " > " +
+                            (dir / "first.log").string() + " 2>&1; echo $? > " +
+                            (dir / "first.rc").string() + ") &";
+  ASSERT_EQ(std::system(first.c_str()), 0);
+  // The first holds the lock once it has written its process into the lock file.
+  auto holder = [&] {
+    std::ifstream in(out / ".lock");
+    std::string line;
+    std::getline(in, line);
+    return line;
+  };
+  for (int i = 0; i < 600 && holder().empty(); ++i) usleep(100000);
+  ASSERT_THAT(holder(), HasSubstr("process ")) << "the first run never took the folder";
+  const CommandResult second = run(args);
+  EXPECT_EQ(second.exit_code, 1) << second.output;
+  EXPECT_THAT(second.output, HasSubstr(out.string() + ": another process is writing there"));
+  EXPECT_THAT(second.output, HasSubstr(holder()));
+  const CommandResult resumed = run(args + " --resume");
+  EXPECT_EQ(resumed.exit_code, 1) << "--resume is a writer too: " << resumed.output;
+  for (int i = 0; i < 3000 && !fs::exists(dir / "first.rc"); ++i) usleep(100000);
+  std::ifstream rc(dir / "first.rc");
+  int code = -1;
+  rc >> code;
+  EXPECT_EQ(code, 0) << std::ifstream(dir / "first.log").rdbuf();
+  // The first's file is whole: every line an attempt of trial 0, the last marking it done.
+  std::ifstream in(out / "attempts.jsonl");
+  std::string line, last;
+  int lines = 0;
+  for (; std::getline(in, line); ++lines) last = line;
+  EXPECT_GE(lines, 6);
+  EXPECT_THAT(last, HasSubstr("\"trial_done\":true"));
+  // Once it is done the folder is free: a resume finds nothing left to do and exits 0.
+  EXPECT_EQ(run(args + " --resume").exit_code, 0);
 }
 
 TEST(Cli, DetectGraspsOnAPcdWritesJson) {

@@ -2,6 +2,7 @@
 // and misses one it closes beside; a run writes a line per grasp, the table and the chart, and
 // --resume keeps what a run wrote. Label: physics.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
@@ -134,6 +135,26 @@ TEST(GraspEval, ARunWritesALinePerGraspTheTableAndTheChartAndResumes) {
               std::string::npos)
         << e.what();
   }
+  // Run again without --resume into the folder with results: refused, as `run` refuses.
+  options.resume = false;
+  EXPECT_THAT([&] { runGraspEval(options, [](const std::string&) {}); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("grasp_eval.jsonl exists: pass --resume")));
+  fs::remove_all(out);
+  // The parameter file edited in place between two runs: the same path, another file.
+  const fs::path params = tempDir("scooter_grasp_eval_params") / "p.yaml";
+  fs::create_directories(params.parent_path());
+  fs::copy_file(wire::projectRoot() / "params" / "stack.yaml", params,
+                fs::copy_options::overwrite_existing);
+  GraspEvalOptions edited = options;
+  edited.params = params;
+  edited.lying = false;
+  edited.top = 1;
+  runGraspEval(edited, [](const std::string&) {});
+  std::ofstream(params, std::ios::app) << "\n# edited after the first run\n";
+  edited.resume = true;
+  EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("params_hash")));
   fs::remove_all(out);
 }
 

@@ -73,11 +73,39 @@ TEST(Protocol, SameSeedSameAttemptsAndAResumedRunEndsTheSame) {
     for (std::size_t i = 0; i <= first_of_trial1; ++i) killed << raw[i] << '\n';
     killed << raw[first_of_trial1 + 1].substr(0, 40);
   }
+  std::filesystem::copy_file(a.out / "run.json", c.out / "run.json");  // written at the start
   c.resume = true;
   const ProtocolSummary sc = runProtocol(c, quiet);
   EXPECT_EQ(sc.trials_kept, 1);
   EXPECT_EQ(sc.trials_run, 1);
   EXPECT_EQ(repeatable(c.out / "attempts.jsonl"), lines_a);
+
+  // What --resume refuses, each naming the file: an attempt twice, a trial that is not this
+  // run's, kept trials without the run.json that says what made them.
+  using Error = std::runtime_error;
+  auto resumeOf = [&](const std::string& name, const std::vector<std::string>& lines,
+                      bool manifest) {
+    ProtocolOptions o = small(name);
+    std::filesystem::create_directories(o.out);
+    std::ofstream file(o.out / "attempts.jsonl");
+    for (const auto& l : lines) file << l << '\n';
+    file.close();
+    if (manifest) std::filesystem::copy_file(a.out / "run.json", o.out / "run.json");
+    o.resume = true;
+    return o;
+  };
+  std::vector<std::string> twice(raw.begin(), raw.begin() + first_of_trial1);
+  twice.push_back(raw.front());
+  EXPECT_THAT([&] { runProtocol(resumeOf("protocol_twice", twice, true), quiet); },
+              testing::ThrowsMessage<Error>(testing::HasSubstr("again (also line 1)")));
+  std::vector<std::string> foreign(raw.begin(), raw.begin() + first_of_trial1);
+  for (auto& l : foreign) l.replace(l.find("\"trial\":0"), 9, "\"trial\":7");
+  EXPECT_THAT([&] { runProtocol(resumeOf("protocol_foreign", foreign, true), quiet); },
+              testing::ThrowsMessage<Error>(testing::HasSubstr(
+                  "trial 7 is finished there, but this run's trials are 0 .. 1")));
+  const std::vector<std::string> kept(raw.begin(), raw.begin() + first_of_trial1);
+  EXPECT_THAT([&] { runProtocol(resumeOf("protocol_no_manifest", kept, false), quiet); },
+              testing::ThrowsMessage<Error>(testing::HasSubstr("run.json: missing")));
 }
 
 // An external detector that fails (here: a command that exits 1) fails each attempt's grasp

@@ -71,6 +71,25 @@ TEST(Regress, FlagsOnlyASignificantDrop) {
   for (const auto& row : regress(worse, base)) EXPECT_FALSE(row.dropped);
 }
 
+// A file whose later lines carry --oracle (two runs' lines joined) is no run to compare: regress
+// refuses it, naming the line, as report does.
+TEST(Regress, ARunWhoseLinesMixStageOraclesIsRefused) {
+  const auto base = results("regress_oracle_base", 20, 20, 18);
+  const auto mixed = std::filesystem::path(testing::TempDir()) / "regress_oracle_mixed";
+  std::filesystem::create_directories(mixed);
+  {
+    std::ofstream out(mixed / "attempts.jsonl");
+    for (int i = 0; i < 20; ++i) {
+      AttemptLine a = attemptOf("isolation", i, true, i < 18);
+      if (i >= 10) a.oracle = "laser";
+      out << formatLine(a) << '\n';
+    }
+  }
+  EXPECT_THAT([&] { regress(base, mixed); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("attempt 10 has --oracle 'laser', the first line ''")));
+}
+
 TEST(Regress, NearAHundredPercentCountsFishersExactTestNotTheZTest) {
   // The reference at 86 of 86, a short run at 17 of 18: the z-test's p is 0.014 (0.2 failures
   // expected among the 18); Fisher's exact test's is the chance that the one failure of the 104

@@ -103,6 +103,32 @@ TEST(Merge, RefusesWhatIsNotOneRunInPieces) {
     std::ofstream(cut / "attempts.jsonl") << first << '\n';
   }
   EXPECT_THAT(merging({a.out, cut}), ::testing::ThrowsMessage<Error>(HasSubstr("not finished")));
+  // A shard with an attempt twice, a trace line that is not one, a manifest that cannot be.
+  auto copyOf = [&](const char* name) {
+    const auto dir = std::filesystem::path(testing::TempDir()) /
+                     ("shard_" + std::to_string(::getpid()) + "_selection_" + name);
+    std::filesystem::remove_all(dir);
+    std::filesystem::copy(b.out, dir);
+    return dir;
+  };
+  std::string b_first;
+  std::getline(std::ifstream(b.out / "attempts.jsonl") >> std::ws, b_first);
+  const auto twice = copyOf("twice");
+  std::ofstream(twice / "attempts.jsonl", std::ios::app) << b_first << '\n';
+  EXPECT_THAT(merging({a.out, twice}),
+              ::testing::ThrowsMessage<Error>(HasSubstr("again (also line 1)")));
+  const auto garbage = copyOf("garbage");
+  std::ofstream(garbage / "trace.jsonl") << "{\"trial\":\"zero\",\"attempt\":0}\n";
+  EXPECT_THAT(merging({a.out, garbage}),
+              ::testing::ThrowsMessage<Error>(HasSubstr("trace.jsonl:1: not a trace line")));
+  const auto zero = copyOf("zero");
+  {
+    nlohmann::json m = nlohmann::json::parse(std::ifstream(zero / "run.json"));
+    m["shards"] = 0;
+    std::ofstream(zero / "run.json") << m.dump();
+  }
+  EXPECT_THAT(merging({a.out, zero}),
+              ::testing::ThrowsMessage<Error>(HasSubstr("run.json: shards = 0; must be >= 1")));
   // And a resumed shard must be the same run.
   ProtocolOptions resumed = b;
   resumed.resume = true;

@@ -89,6 +89,22 @@ TEST(SweepFile, BadFilesNameTheLine) {
                     "params:\n  a: " +
                         kStack + "\n"),
               HasSubstr("isolation.trials: must be >= 1"));
+  // What YAML would take silently: a key written twice (the first kept), a seed twice (two runs
+  // into one folder), a parameter name twice, a plan with no run at all.
+  EXPECT_THAT(error("twice", head + "\nseeds: [2]\n"),
+              HasSubstr("twice.yaml:7: key 'seeds' written twice"));
+  EXPECT_THAT(error("seeds", "out: x\nprotocols:\n  isolation:\nseeds: [5, 5]\nparams:\n  a: " +
+                                 kStack + "\n"),
+              HasSubstr("seeds.yaml:4: seeds: '5' written twice"));
+  EXPECT_THAT(error("names", head + "\n  a: " + kStack + "\n"),
+              HasSubstr("names.yaml:7: params: key 'a' written twice"));
+  EXPECT_THAT(error("nights", head + "\nnight: [true]\n"),
+              HasSubstr("nights.yaml:7: the sweep has no runs: night: [true] runs only insitu"));
+  EXPECT_THAT(error("protocols",
+                    "out: x\nprotocols:\n  isolation:\n  isolation:\nseeds: [1]\n"
+                    "params:\n  a: " +
+                        kStack + "\n"),
+              HasSubstr("protocols.yaml:4: protocols: key 'isolation' written twice"));
 }
 
 TEST(Sweep, RunsMergesReportsAndRegressesTwoSeeds) {

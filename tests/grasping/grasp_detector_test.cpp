@@ -565,6 +565,25 @@ TEST(ExternalGraspDetector, OneThatIgnoresTermIsKilledAndNothingIsLeftBehind) {
     if (!gone) ::usleep(20000);
   }
   EXPECT_TRUE(gone) << "the detector's child " << child << " outlived the timeout";
+  // A detector whose shell dies on SIGTERM while its child ignores it: timeout's -k waits on the
+  // shell alone and never sends the SIGKILL; the child is killed with the group all the same.
+  const std::filesystem::path orphan_file = tmp / "orphan.pid";
+  EXPECT_THAT(
+      [&] {
+        ExternalGraspDetector(
+            "(trap '' TERM; sleep 60) & echo $! > " + orphan_file.string() + "; wait # {out}", 0.5)
+            .detect(full, can);
+      },
+      ThrowsMessage<GraspDetectorError>(HasSubstr("timed out after 0.5 s")));
+  std::ifstream orphan_in(orphan_file);
+  pid_t orphan = 0;
+  ASSERT_TRUE(orphan_in >> orphan);
+  gone = false;
+  for (int i = 0; i < 50 && !gone; ++i) {
+    gone = !running(orphan);
+    if (!gone) ::usleep(20000);
+  }
+  EXPECT_TRUE(gone) << "the detector's child " << orphan << " outlived its shell";
   // Killed (SIGKILL, as the kernel's out-of-memory killer does) long before its time is up: not
   // a timeout.
   EXPECT_THAT([&] { ExternalGraspDetector("kill -KILL $$ # {out}", 60).detect(full, can); },

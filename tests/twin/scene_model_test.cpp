@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
+#include "scooter/twin/scene_check.hpp"
 #include "scooter/twin/world.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -55,6 +57,84 @@ TEST(SceneModel, EverySceneLoadsWithItsSurfacesAndStartPoints) {
   const auto pnp = SceneModel::load(scene("kitchen_pnp.xml"));
   EXPECT_NEAR(pnp->surface("table108").X_WS.translation().z(), 1.08, 1e-9);
   EXPECT_NEAR(pnp->surface("counter87").X_WS.translation().z(), 0.87, 1e-9);
+}
+
+/// scenes/isolation.xml with `from` replaced by `to`, written beside the tests' files (its
+/// include made relative to there: MuJoCo includes relative paths only).
+fs::path isolationWith(const std::string& name, const std::string& from, const std::string& to) {
+  std::stringstream in;
+  in << std::ifstream(scene("isolation.xml")).rdbuf();
+  std::string text = in.str();
+  const std::string include = "file=\"../models/";
+  const fs::path dir = fs::path(testing::TempDir());
+  text.replace(text.find(include), include.size(),
+               "file=\"" + fs::relative(wire::projectRoot() / "models", dir).string() + "/");
+  if (!from.empty()) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const fs::path path = dir / (name + ".xml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string checkError(const fs::path& file) {
+  try {
+    checkScene(SceneModel::load(file), file);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// The project's scenes are what they say.
+TEST(SceneCheck, TheProjectsScenesPass) {
+  for (const char* name : {"isolation.xml", "kitchen_insitu.xml", "kitchen_pnp.xml"})
+    EXPECT_EQ(checkError(scene(name)), "no error") << name;
+  EXPECT_EQ(checkError(isolationWith("as_is", "", "")), "no error");
+}
+
+// A slab on the table where the site says its top is: objects would be placed inside it.
+TEST(SceneCheck, SomethingStandingOnASurfaceIsAnError) {
+  const fs::path file =
+      isolationWith("slab", "<site name=\"surface_table46\"",
+                    "<geom name=\"slab\" type=\"box\" pos=\"0 1.17 0.56\" size=\"0.2 0.15 0.1\"/>\n"
+                    "    <site name=\"surface_table46\"");
+  EXPECT_THAT(checkError(file),
+              testing::AllOf(HasSubstr("slab.xml: site surface_table46 at (0.000, 1.170, 0.460)"),
+                             HasSubstr("5 mm above it is inside geom 'slab'")));
+}
+
+// A site 30 cm above the table (objects dropped onto it), one under its top, one far from any
+// furniture (objects fall to the floor).
+TEST(SceneCheck, ASurfaceSiteOffItsFurnitureIsAnError) {
+  const std::string site = "pos=\"0 1.17 0.46\" euler=\"0 0 0\" size=\"0.55 0.3 0.001\"";
+  EXPECT_THAT(checkError(isolationWith("above", site,
+                                       "pos=\"0 1.17 0.76\" euler=\"0 0 0\" size=\"0.55 "
+                                       "0.3 0.001\"")),
+              testing::AllOf(HasSubstr("no furniture within 5 mm under it"),
+                             HasSubstr("the first thing below is 'table46_top', 0.300 m down")));
+  EXPECT_THAT(checkError(isolationWith("under", site,
+                                       "pos=\"0 1.17 0.44\" euler=\"0 0 0\" size=\"0.55 "
+                                       "0.3 0.001\"")),
+              HasSubstr("5 mm above it is inside geom 'table46_top'"));
+  EXPECT_THAT(checkError(isolationWith("far", site,
+                                       "pos=\"5 6 0.46\" euler=\"0 0 0\" size=\"0.55 "
+                                       "0.3 0.001\"")),
+              HasSubstr("the first thing below is 'floor', 0.460 m down"));
+}
+
+// The scooter started inside the table: both geoms and the depth named.
+TEST(SceneCheck, AStartInsideFurnitureIsAnError) {
+  const fs::path file =
+      isolationWith("start_in_table", "pos=\"0 0 0\" euler=\"0 0 0\" size=\"0.05 0.001\"",
+                    "pos=\"0 0.9 0\" euler=\"0 0 0\" size=\"0.05 0.001\"");
+  EXPECT_THAT(
+      checkError(file),
+      testing::AllOf(HasSubstr("start_in_table.xml: site start_point: the scooter with its "
+                               "arm at home touches furniture there: "),
+                     HasSubstr(" / table46_"), HasSubstr(" mm deep) at (0.00, 0.90, 0 deg)")));
 }
 
 TEST(SceneModel, RobotModelAloneAndEveryObjectLoad) {

@@ -44,6 +44,12 @@ class ResultsFile {
   /// Whether trial `t` was finished by an earlier run (--resume).
   bool finished(int t) const { return kept_.count(t) > 0; }
   int finishedCount() const { return static_cast<int>(kept_.size()); }
+  /// The finished trials' indices, in order.
+  std::vector<int> finishedTrials() const {
+    std::vector<int> out;
+    for (const auto& [trial, lines] : kept_) out.push_back(trial);
+    return out;
+  }
   /// The attempts of the finished trials kept from before.
   int keptAttempts() const;
   /// Starts the run: the file holds the kept trials' lines only (written to a temporary and

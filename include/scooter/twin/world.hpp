@@ -62,8 +62,9 @@ class World {
   void driveBase(double forward_mps, double yaw_rate_radps);
   /// The first contact (now, as last computed) between the scooter with its arm (and the object
   /// `carried` in its hand, if named) and anything else, as "<scooter geom> / <other geom>", or
-  /// nothing.
-  std::optional<std::string> scooterContact(const std::string& carried = "") const;
+  /// nothing. `depth_m`, if given: how deep that contact is (m, >= 0).
+  std::optional<std::string> scooterContact(const std::string& carried = "",
+                                            double* depth_m = nullptr) const;
   /// The names of the geoms touching `object` now (as last computed), each once. A sleeping
   /// object has no contacts (see setSleeping); the robot near it wakes it first.
   std::vector<std::string> objectContacts(const std::string& object) const;
@@ -74,7 +75,7 @@ class World {
   /// scooterContact. Call setBasePose or forward() afterwards to make the world whole again.
   std::optional<std::string> probeScooterAt(
       const Pose2d& pose, const std::string& carried = "",
-      const Eigen::Isometry3d& X_TcpO = Eigen::Isometry3d::Identity());
+      const Eigen::Isometry3d& X_TcpO = Eigen::Isometry3d::Identity(), double* depth_m = nullptr);
 
   // ---- objects ----
   /// Puts an object at a pose (its bounding-box centre) at rest.
