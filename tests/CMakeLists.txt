@@ -113,6 +113,12 @@ add_test(NAME slurm.quoting
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/quoting_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.quoting PROPERTIES LABELS "quick")
 
+# ---- The docs: every path and flag they name exists (README.md, docs/, the results' READMEs) -----
+add_test(NAME docs.paths_and_flags
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_test.sh $<TARGET_FILE:scooter-twin>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.paths_and_flags PROPERTIES LABELS "quick")
+
 # ---- The house style: the sources stay as clang-format writes them (.clang-format) -------------
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

@@ -213,7 +213,7 @@ void addDetect(CLI::App& app, DetectCommand& command) {
       "Detect 6-DOF grasps for the Robotiq 2F-85 on any point cloud (PCD), e.g. from a real\n"
       "sensor. The segment seeds the candidates; the full cloud only vetoes hands that collide.\n"
       "Without --segment: the cluster at --laser (planes removed, z up) or, with no --laser, the\n"
-      "whole cloud. Writes the grasps as JSON (schema in the README), best first.");
+      "whole cloud. Writes the grasps as JSON (schema: docs/command-line.md), best first.");
   detect->add_option("full", command.full, "Full cloud (PCD), the environment included")
       ->required()
       ->check(CLI::ExistingFile);

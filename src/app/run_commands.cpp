@@ -64,16 +64,16 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string&
       ->check(CLI::ExistingFile);
   run->add_flag("!--no-sleep", o.sleeping,
                 "Simulate every object all the time (by default objects at rest, away from the "
-                "robot, sleep: README)");
+                "robot, sleep: docs/protocols.md)");
   run->add_option("--shard", shard,
                   "K/N: only the trials whose index % N == K, into their own folder (default "
                   "results/PROTOCOL/shard-K-of-N); `merge` joins the shards");
   run->add_flag("--trace", o.trace,
                 "Also write OUT/trace.jsonl: per attempt, each stage's statistics and, after each "
-                "arm and gripper step, where the target was in the hand (README)");
+                "arm and gripper step, where the target was in the hand (docs/results.md)");
   run->add_option("--oracle", o.oracle,
                   "Stages answered by the twin's ground truth, a comma list of laser, segment, "
-                  "grasps, execution (README: the ladder)");
+                  "grasps, execution (docs/results.md: the ladder)");
   run->add_option("--grasp-detector", o.grasp_detector, "ours (default) or external");
   run->add_option(
       "--grasp-command", o.grasp_command,
@@ -199,7 +199,7 @@ void addSweep(CLI::App& app, SweepCommand& c) {
   CLI::App* sweep = app.add_subcommand(
       "sweep",
       "Protocols x seeds x parameter files (x --night, --oracle) from a YAML sweep file, in\n"
-      "shards of a few trials (README: sweeps): plan, run here, run one job (Slurm), merge,\n"
+      "shards of a few trials (docs/sweeps.md): plan, run here, run one job (Slurm), merge,\n"
       "report over seeds.");
   sweep->require_subcommand(1);
   CLI::App* plan = sweep->add_subcommand("plan", "List the sweep's jobs, one command each");

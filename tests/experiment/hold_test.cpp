@@ -2,7 +2,7 @@
 // cube lying and a box upright. Each is held within 5 mm and 5 degrees from the close to the
 // release (with MuJoCo's friction alone, before the pads' static friction of issue 21, the ball
 // was lost during the carry, the cube slipped 13.5 mm and the box 13.6 mm: the same cases, the
-// same seed); the files are written as the README says. Label: physics.
+// same seed); the files are written as results/hold/README.md says. Label: physics.
 
 #include <gtest/gtest.h>
 #include <unistd.h>

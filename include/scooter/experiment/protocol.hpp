@@ -51,12 +51,12 @@ struct ProtocolOptions {
   bool sunlight = true;                 // in-situ: the paper's daylight in the IR images
   double parking_sigma_m = 0.04;        // in-situ: the person's parking error (along, depth)
   double parking_sigma_rad = 0.04;      //   and heading
-  bool dump_images = false;             // a folder per attempt under OUT/images (README)
+  bool dump_images = false;             // a folder per attempt under OUT/images (docs/results.md)
   bool video = false;                   // an MP4 per attempt under OUT/videos
   std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
-  std::string grasp_command;            // template with {full}, {segment}, {out} (see README)
-  std::filesystem::path params;         // the stack's parameters (empty: params/stack.yaml)
-  bool sleeping = true;       // objects at rest leave the solver (twin::World::setSleeping)
+  std::string grasp_command;     // template with {full}, {segment}, {out} (docs/command-line.md)
+  std::filesystem::path params;  // the stack's parameters (empty: params/stack.yaml)
+  bool sleeping = true;          // objects at rest leave the solver (twin::World::setSleeping)
   bool trace = false;         // OUT/trace.jsonl: a line per attempt, what each stage and step did
   int shard = 0, shards = 1;  // --shard K/N: only the trials with index % N == K
   /// Stage oracles: a comma list of laser, segment, grasps, execution (oracles.hpp); the stages

@@ -111,7 +111,7 @@ class ExpertUser {
   ///   where that tcp would stand above the top-down hand's reach (PlaceIntent::top_down_reach_m,
   ///   1.10 m 0.5 m ahead on the derived mount, models/README.md), the first on the target that
   ///   is not top-down (more than 22.5° from straight down) or whose grip is low enough. A hand
-  ///   tilted 45° reaches 1.30 m there (README, protocol 8.3).
+  ///   tilted 45° reaches 1.30 m there (docs/protocols.md, protocol 8.3).
   static int chooseCluster(const World& world, const std::string& target,
                            const wire::MonitorFrame& monitor,
                            std::optional<PlaceIntent> place = std::nullopt);
