@@ -157,19 +157,34 @@ scooter_library(twin
 target_include_directories(twin SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # ---- Experiments and the executable --------------------------------------------------------------
+# The results, read without the simulator: the attempt line's schema, the reports, statistics,
+# regressions, failure causes, the ladder, the charts, the paper's numbers, run manifests, merges
+# and a sweep's report. Its sources sit in src/experiment/ and their headers in
+# include/scooter/experiment/, but it links neither the twin nor MuJoCo (the wall's nm check), and
+# its include path holds no twin header.
+scooter_stage_headers(experiment)
+add_library(results STATIC
+    src/experiment/attempt_line.cpp src/experiment/statistics.cpp src/experiment/paper_results.cpp
+    src/experiment/report.cpp src/experiment/regression.cpp src/experiment/chart.cpp
+    src/experiment/causes.cpp src/experiment/ladder.cpp src/experiment/run_manifest.cpp
+    src/experiment/sweep_report.cpp)
+target_include_directories(results PUBLIC ${CMAKE_BINARY_DIR}/include/experiment)
+target_compile_options(results PRIVATE ${SCOOTER_WARNINGS})
+target_link_libraries(results PUBLIC wire PRIVATE common nlohmann_json::nlohmann_json opencv_core
+    opencv_imgproc opencv_imgcodecs)
+set_target_properties(results PROPERTIES OUTPUT_NAME scooter_results)
+
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
     src/experiment/scoring.cpp src/experiment/twin_robot.cpp
-    src/experiment/attempt_line.cpp src/experiment/trial_runner.cpp src/experiment/trial.cpp
+    src/experiment/trial_runner.cpp src/experiment/trial.cpp
     src/experiment/artifacts.cpp src/experiment/protocol.cpp src/experiment/isolation.cpp
     src/experiment/selection.cpp src/experiment/insitu.cpp src/experiment/pnp.cpp
     src/experiment/pnp_layout.cpp src/experiment/trace.cpp src/experiment/oracles.cpp
-    src/experiment/statistics.cpp src/experiment/paper_results.cpp src/experiment/report.cpp
-    src/experiment/regression.cpp src/experiment/chart.cpp src/experiment/causes.cpp
-    src/experiment/ladder.cpp src/experiment/run_manifest.cpp src/experiment/sweep.cpp
+    src/experiment/sweep.cpp
     src/experiment/hold.cpp
     src/experiment/grasp_eval.cpp src/experiment/grasp_eval_report.cpp
-  PUBLIC wire twin perception grasping motion interface workflow
+  PUBLIC results wire twin perception grasping motion interface workflow
   PRIVATE common nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
     Threads::Threads)
 

@@ -80,11 +80,14 @@ foreach(m ${SCOOTER_STACK_MODULES})
 endforeach()
 add_test(NAME wall.stack_links_no_simulator
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wall/check_no_simulator.sh ${stack_libs})
+# The results library (report, regress, ladder, sweep report...) reads lines without the twin.
+add_test(NAME wall.results_links_no_simulator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wall/check_no_simulator.sh $<TARGET_FILE:results>)
 add_test(NAME wall.control_twin_links_simulator
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wall/check_no_simulator.sh --expect-some $<TARGET_FILE:twin>)
 # At compile level: a source that includes a twin header, compiled as part of each stack module,
 # fails for want of the header; compiled as part of `experiment`, it builds.
-foreach(m ${SCOOTER_STACK_MODULES} experiment)
+foreach(m ${SCOOTER_STACK_MODULES} results experiment)
   add_library(wall_probe_${m} OBJECT EXCLUDE_FROM_ALL wall/includes_twin.cpp)
   target_link_libraries(wall_probe_${m} PRIVATE ${m})
   add_test(NAME wall.${m}_includes_twin
@@ -98,7 +101,8 @@ endforeach()
 set_tests_properties(wall.stack_links_no_simulator wall.control_twin_links_simulator
   wall.wire_includes_twin wall.perception_includes_twin wall.grasping_includes_twin
   wall.motion_includes_twin wall.interface_includes_twin wall.workflow_includes_twin
-  wall.experiment_includes_twin PROPERTIES LABELS "quick;wall")
+  wall.experiment_includes_twin wall.results_links_no_simulator wall.results_includes_twin
+  PROPERTIES LABELS "quick;wall")
 
 # ---- Slurm (issue 24): a single-node Slurm from Debian's packages runs a sharded sweep --------
 # scripts/slurm-sweep submits it; the merged result must be the unsharded run's. Where Slurm

@@ -10,7 +10,7 @@
 #include <tuple>
 
 #include "scooter/experiment/report.hpp"
-#include "scooter/experiment/sweep.hpp"
+#include "scooter/experiment/sweep_report.hpp"
 
 namespace scooter::experiment {
 namespace {

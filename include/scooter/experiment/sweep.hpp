@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "scooter/experiment/protocol.hpp"
+#include "scooter/experiment/sweep_report.hpp"
 
 namespace scooter::experiment {
 
@@ -67,18 +68,5 @@ int runSweep(const Sweep& sweep, const std::filesystem::path& exe, int jobs,
 /// Merges each run whose shards all finished (and is not merged yet); returns how many runs are
 /// merged now, naming on `progress` each that is not.
 int mergeSweep(const Sweep& sweep, const std::function<void(const std::string&)>& progress);
-
-/// The merged runs under a sweep's folder, by group ("<protocol>/<variant>"), seeds in order.
-std::map<std::string, std::vector<std::filesystem::path>> sweepRuns(
-    const std::filesystem::path& dir);
-/// Whether DIR is a sweep's folder (merged runs below it, no attempts.jsonl of its own).
-bool isSweep(const std::filesystem::path& dir);
-
-/// `sweep report DIR`: per protocol and variant, each seed's Detect SR, Grasp SR (and Task SR)
-/// with Wilson intervals, and the rates pooled over seeds with a cluster-robust interval (each
-/// trial of each seed a cluster: a trial's attempts are chained, and the seeds' spread is the
-/// trials' spread); writes DIR/sweep.md and DIR/sweep.png and returns the Markdown. Throws
-/// std::runtime_error when DIR holds no merged run.
-std::string sweepReport(const std::filesystem::path& dir);
 
 }  // namespace scooter::experiment
