@@ -127,17 +127,21 @@ inline void apply(const std::filesystem::path& file, const YAML::Node& section,
   throw std::runtime_error(file.string() + ": " + what);
 }
 
-/// The stack parameter file's top level: a mapping of known module sections.
+/// The stack parameter file's top level: a mapping of the sections a loader reads (perception,
+/// grasping, motion). The interface and the workflow have no parameters of their own: a section
+/// for them would be accepted and read by nothing, so it is an error too.
 inline void checkSections(const std::filesystem::path& file, const YAML::Node& root) {
   if (!root.IsMap()) failAt(file, root, "expected a mapping of module sections");
   checkUnique(file, root, "");
-  static const char* kModules[] = {"perception", "grasping", "motion", "interface", "workflow"};
+  static const char* kModules[] = {"perception", "grasping", "motion"};
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
-    if (std::find(std::begin(kModules), std::end(kModules), key) == std::end(kModules))
+    if (key == "interface" || key == "workflow")
       failAt(file, kv.first,
-             "unknown section '" + key +
-                 "' (known: perception, grasping, motion, interface, workflow)");
+             "section '" + key + "': the " + key +
+                 " has no parameters, no loader reads it (known: perception, grasping, motion)");
+    if (std::find(std::begin(kModules), std::end(kModules), key) == std::end(kModules))
+      failAt(file, kv.first, "unknown section '" + key + "' (known: perception, grasping, motion)");
   }
 }
 
