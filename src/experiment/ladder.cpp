@@ -1,4 +1,5 @@
 #include "scooter/experiment/ladder.hpp"
+#include "scooter/experiment/protocols.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -46,7 +47,7 @@ std::string ladderTable(const std::vector<std::filesystem::path>& runs) {
     if (r == 0) {
       protocol = first.protocol;
       seed = first.seed;
-      const bool tasks = protocol == "insitu" || protocol == "pnp";
+      const bool tasks = protocolNamed(protocol).tasks;
       md =
           "| Rung | Oracles | Attempts | Detect SR | Grasp SR | " +
           std::string(tasks ? "Task SR | Task SR gain (points) |\n|---|---|---:|---|---|---|---:|\n"
@@ -61,17 +62,18 @@ std::string ladderTable(const std::vector<std::filesystem::path>& runs) {
           "; a rung's oracles must include the rung before's (" + previous_oracle +
           "): the stack's run first, then one stage more per rung");
     }
-    const bool tasks = protocol == "insitu" || protocol == "pnp";
+    const ProtocolInfo& info = protocolNamed(protocol);
+    const bool tasks = info.tasks;
     std::vector<AttemptLine> picks;
     for (const auto& a : attempts)
       if (a.phase().empty() || a.phase() == "pick") picks.push_back(a);
-    const Rates rate = rates(picks, protocol == "selection" ? "auto" : "");
+    const Rates rate = rates(picks, info.paired_modes ? "auto" : "");
     Rate end;
     if (tasks) {
       end = taskRate(attempts);
     } else {
       for (const auto& a : picks)
-        if (protocol != "selection" || a.mode() == "auto")
+        if (!info.paired_modes || a.mode() == "auto")
           ++end.trials, end.successes += a.grasp_success;
     }
     char gain[32] = "";

@@ -2,6 +2,7 @@
 
 #include "scooter/common/durable_file.hpp"
 #include "scooter/common/folder_lock.hpp"
+#include "scooter/experiment/protocols.hpp"
 #include "scooter/experiment/run_manifest.hpp"
 
 #include <algorithm>
@@ -21,28 +22,17 @@
 namespace scooter::experiment {
 namespace {
 
-enum class Protocol { kIsolation, kSelection, kInsitu, kPnp };
-
-Protocol protocolOf(const std::string& name) {
-  if (name == "isolation") return Protocol::kIsolation;
-  if (name == "selection") return Protocol::kSelection;
-  if (name == "insitu") return Protocol::kInsitu;
-  if (name == "pnp") return Protocol::kPnp;
-  throw std::invalid_argument("unknown protocol '" + name +
-                              "' (this build runs: " + protocolNames() + ")");
-}
-
 /// The protocol's trial function.
 using TrialFunction = void (*)(int, const RunContext&, Worker&, AttemptSink&);
-TrialFunction trialOf(Protocol protocol) {
+TrialFunction trialOf(ProtocolId protocol) {
   switch (protocol) {
-    case Protocol::kIsolation:
+    case ProtocolId::kIsolation:
       return isolationTrial;
-    case Protocol::kSelection:
+    case ProtocolId::kSelection:
       return selectionTrial;
-    case Protocol::kInsitu:
+    case ProtocolId::kInsitu:
       return insituTrial;
-    case Protocol::kPnp:
+    case ProtocolId::kPnp:
       return pnpTrial;
   }
   return isolationTrial;
@@ -66,13 +56,13 @@ std::shared_ptr<const grasping::GraspDetector> graspDetector(const ProtocolOptio
 }
 
 /// Roughly how many attempts and tasks the pending trials take (for the time to go).
-std::pair<int, int> expectedWork(const ProtocolOptions& options, Protocol protocol, int trials) {
-  const bool insitu = protocol == Protocol::kInsitu, pnp = protocol == Protocol::kPnp;
+std::pair<int, int> expectedWork(const ProtocolOptions& options, ProtocolId protocol, int trials) {
+  const bool insitu = protocol == ProtocolId::kInsitu, pnp = protocol == ProtocolId::kPnp;
   const int tasks = options.tasks_per_trial > 0 ? options.tasks_per_trial : insitu ? 10 : 28;
-  const int per_trial = protocol == Protocol::kIsolation ? options.objects_per_trial * 6 / 5
-                        : insitu                         ? tasks * 13 / 10
-                        : pnp                            ? tasks * 5 / 2
-                                                         : 2;
+  const int per_trial = protocol == ProtocolId::kIsolation ? options.objects_per_trial * 6 / 5
+                        : insitu                           ? tasks * 13 / 10
+                        : pnp                              ? tasks * 5 / 2
+                                                           : 2;
   return {trials * std::max(1, per_trial), insitu || pnp ? trials * tasks : 0};
 }
 
@@ -90,21 +80,12 @@ workflow::WorkflowParams loadStackParams(const ProtocolOptions& options) {
   return stack;
 }
 
-const char* protocolNames() { return "isolation (8.1), insitu (8.2), pnp (8.3), selection (8.4)"; }
+const char* protocolNames() { return protocolList().c_str(); }
 
 ProtocolOptions validated(ProtocolOptions options) {
-  const Protocol protocol = protocolOf(options.protocol);
-  if (options.trials == 0) {
-    options.trials = protocol == Protocol::kIsolation ? 15
-                     : protocol == Protocol::kInsitu  ? 5
-                     : protocol == Protocol::kPnp     ? 3
-                                                      : 50;
-  }
-  // 8.3's user re-triggers "until the target object was retrieved" (§8.2, whose metrics 8.3
-  // keeps), changing something after each failure: five triggers bound it. 8.1 and 8.2 keep the
-  // three of their references.
-  if (options.attempts_per_task == 0)
-    options.attempts_per_task = protocol == Protocol::kPnp ? 5 : 3;
+  const ProtocolInfo& protocol = protocolNamed(options.protocol);
+  if (options.trials == 0) options.trials = protocol.default_trials;
+  if (options.attempts_per_task == 0) options.attempts_per_task = protocol.default_retries;
   if (options.attempts_per_task < 1) throw std::invalid_argument("--retries must be >= 1");
   if (options.tasks_per_trial < 0) throw std::invalid_argument("--tasks must be >= 0 (0: all)");
   if (options.trials < 1)
@@ -126,9 +107,7 @@ ProtocolOptions validated(ProtocolOptions options) {
           "shard-" + std::to_string(options.shard) + "-of-" + std::to_string(options.shards);
   }
   if (options.scene.empty()) {
-    const char* scene = protocol == Protocol::kInsitu ? "kitchen_insitu.xml"
-                        : protocol == Protocol::kPnp  ? "kitchen_pnp.xml"
-                                                      : "isolation.xml";
+    const char* scene = protocol.scene;
     options.scene = wire::projectRoot() / "scenes" / scene;
   }
   options.oracle = OracleSet::parse(options.oracle).str();  // canonical, or names the bad word
@@ -142,7 +121,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
                             const std::function<void(const std::string&)>& progress) {
   // 1. The options, the detector and the results file checked before anything is loaded.
   const ProtocolOptions options = validated(requested);
-  const Protocol protocol = protocolOf(options.protocol);
+  const ProtocolId protocol = protocolNamed(options.protocol).id;
   std::shared_ptr<const grasping::GraspDetector> detector = graspDetector(options);
   const durable::FolderLock folder_lock(options.out);  // one writer per results folder
   const ResultsFile results(options.out / "attempts.jsonl", options.protocol, options.seed,

@@ -1,4 +1,5 @@
 #include "scooter/experiment/regression.hpp"
+#include "scooter/experiment/protocols.hpp"
 
 #include <boost/math/distributions/hypergeometric.hpp>
 
@@ -147,7 +148,8 @@ std::vector<RegressionRow> regress(const std::filesystem::path& base,
                              (base_oracle.empty() ? "none" : "--oracle " + base_oracle) +
                              ": regress compares runs with the same stage oracles");
   std::vector<RegressionRow> rows;
-  if (protocol == "insitu" || protocol == "pnp") {
+  const ProtocolInfo& info = protocolNamed(protocol);
+  if (info.tasks) {
     // Tasks are the independent units: Task SR is one per task; the attempt rates' variance is
     // taken over tasks.
     const Rates a = rates(base_attempts), b = rates(now_attempts);
@@ -159,7 +161,7 @@ std::vector<RegressionRow> regress(const std::filesystem::path& base,
     return rows;
   }
   std::vector<std::pair<std::string, std::string>> groups = {{"", ""}};
-  if (protocol == "selection") groups = {{"auto", " (auto)"}, {"manual", " (manual)"}};
+  if (info.paired_modes) groups = {{"auto", " (auto)"}, {"manual", " (manual)"}};
   for (const auto& [mode, suffix] : groups) {
     const Rates a = rates(base_attempts, mode), b = rates(now_attempts, mode);
     for (const auto& [name, ra, rb] :

@@ -14,6 +14,7 @@
 #include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/chart.hpp"
 #include "scooter/experiment/paper_results.hpp"
+#include "scooter/experiment/protocols.hpp"
 #include "scooter/experiment/statistics.hpp"
 
 namespace scooter::experiment {
@@ -30,8 +31,9 @@ std::vector<AttemptLine> readRun(const std::filesystem::path& dir) {
   for (const auto& a : attempts)
     if (a.protocol != p)
       throw std::runtime_error(file.string() + ": mixes protocols " + p + " and " + a.protocol);
-  if (p != "isolation" && p != "selection" && p != "insitu" && p != "pnp")
-    throw std::runtime_error(file.string() + ": unknown protocol '" + p + "'");
+  if (!findProtocol(p))
+    throw std::runtime_error(file.string() + ": unknown protocol '" + p + "' (" + protocolList() +
+                             ")");
   return attempts;
 }
 
@@ -528,10 +530,21 @@ std::string writeReport(const std::filesystem::path& dir) {
           dir.string() + ": a run with --oracle " + *a.oracle +
           ": its rates are not the stack's, and report puts them beside the paper's real robot "
           "(scripts/ladder tabulates oracle runs against the stack's)");
-  std::string md = protocol == "selection" ? selectionReport(attempts, out)
-                   : protocol == "insitu"  ? insituReport(attempts, out)
-                   : protocol == "pnp"     ? pnpReport(attempts, out)
-                                           : isolationReport(attempts, out);
+  std::string md;
+  switch (protocolNamed(protocol).id) {
+    case ProtocolId::kIsolation:
+      md = isolationReport(attempts, out);
+      break;
+    case ProtocolId::kSelection:
+      md = selectionReport(attempts, out);
+      break;
+    case ProtocolId::kInsitu:
+      md = insituReport(attempts, out);
+      break;
+    case ProtocolId::kPnp:
+      md = pnpReport(attempts, out);
+      break;
+  }
   if (std::filesystem::exists(out / "trace.jsonl"))
     md += "\n## Failure causes (from trace.jsonl)\n\n" +
           causeTable(failureCauses(attempts, out / "trace.jsonl"));

@@ -18,6 +18,7 @@
 #include "scooter/common/durable_file.hpp"
 #include "scooter/common/yaml_errors.hpp"
 #include "scooter/experiment/chart.hpp"
+#include "scooter/experiment/protocols.hpp"
 #include "scooter/experiment/report.hpp"
 #include "scooter/experiment/run_manifest.hpp"
 #include "scooter/experiment/statistics.hpp"
@@ -29,10 +30,6 @@ namespace scooter::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-
-int defaultTrials(const std::string& protocol) {
-  return protocol == "isolation" ? 15 : protocol == "insitu" ? 5 : protocol == "pnp" ? 3 : 50;
-}
 
 template <typename T>
 T scalar(const fs::path& file, const YAML::Node& node, const std::string& what) {
@@ -210,11 +207,10 @@ Sweep Sweep::load(const fs::path& file) {
   keysOnce(file, root["protocols"], "protocols: ");
   for (const auto& kv : root["protocols"]) {
     const auto protocol = kv.first.as<std::string>();
-    if (protocol != "isolation" && protocol != "insitu" && protocol != "pnp" &&
-        protocol != "selection")
-      yaml::failAt(file, kv.first,
-                   "unknown protocol '" + protocol + "' (isolation, insitu, pnp, selection)");
-    int trials = defaultTrials(protocol), tasks = 0;
+    const ProtocolInfo* info = findProtocol(protocol);
+    if (!info)
+      yaml::failAt(file, kv.first, "unknown protocol '" + protocol + "' (" + protocolList() + ")");
+    int trials = info->default_trials, tasks = 0;
     if (kv.second && !kv.second.IsNull()) {
       if (!kv.second.IsMap())
         yaml::failAt(file, kv.second, protocol + ": expected {trials, tasks}");
@@ -235,7 +231,7 @@ Sweep Sweep::load(const fs::path& file) {
     for (const auto& [name, path] : params)
       for (const auto& [scene_name, scene] : scenes)
         for (bool night : nights) {
-          if (night && protocol != "insitu") continue;  // only 8.2 runs by day
+          if (night && !info->by_day) continue;  // --night turns daylight off: 8.2's only
           for (const auto& oracle : oracles)
             for (std::uint64_t seed : seeds) {
               SweepRun run;

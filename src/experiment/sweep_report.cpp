@@ -8,6 +8,7 @@
 
 #include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/chart.hpp"
+#include "scooter/experiment/protocols.hpp"
 #include "scooter/experiment/report.hpp"
 #include "scooter/experiment/run_manifest.hpp"
 #include "scooter/experiment/statistics.hpp"
@@ -77,7 +78,7 @@ std::string sweepReport(const fs::path& dir) {
     for (const auto& run : runs) {
       const std::vector<AttemptLine> attempts = readRun(run);
       protocol = attempts.front().protocol;
-      const bool tasks = protocol == "insitu" || protocol == "pnp";
+      const bool tasks = protocolNamed(protocol).tasks;
       std::map<int, std::vector<AttemptLine>> by_trial;
       for (const auto& a : attempts) by_trial[a.trial].push_back(a);
       for (const auto& [t, lines] : by_trial) {
