@@ -76,11 +76,11 @@ wire::RgbImage drawMonitor(const wire::MonitorFrame& frame, const perception::Po
     const cv::Scalar colour = current ? cv::Scalar(60, 220, 60) : cv::Scalar(40, 150, 255);
     const wire::MonitorGrasp& g = frame.clusters[i];
     for (const auto& [a, b] : gripperOutline(g.width_m)) {
-      const auto pa = pixel(viewpoint, g.X_V_tcp * a), pb = pixel(viewpoint, g.X_V_tcp * b);
+      const auto pa = pixel(viewpoint, g.X_VTcp * a), pb = pixel(viewpoint, g.X_VTcp * b);
       if (pa && pb) cv::line(image, *pa, *pb, colour, current ? 3 : 1, cv::LINE_AA);
     }
     if (current)
-      if (const auto label = pixel(viewpoint, g.X_V_tcp * Eigen::Vector3d(0, 0, -0.16)))
+      if (const auto label = pixel(viewpoint, g.X_VTcp * Eigen::Vector3d(0, 0, -0.16)))
         cv::putText(image, std::to_string(i + 1) + "/" + std::to_string(n),
                     *label + cv::Point(6, 0), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2,
                     cv::LINE_AA);

@@ -90,13 +90,13 @@ void CollisionWorld::attachTarget(const wire::ArmVector& q, bool upright) {
   if (!w.target) throw std::logic_error("attachTarget: no target set");
   w.held_upright = upright;
   w.target_taken = true;
-  const Eigen::Isometry3d X_V_tcp = w.kinematics.linkPose("tcp", q);
+  const Eigen::Isometry3d X_VTcp = w.kinematics.linkPose("tcp", q);
   // Padded at the sides and the top (the sensors saw its front only, and the arm tracks its path
   // only so well); not at the bottom, which stands on its surface as the lift starts.
   const double pad = w.params.held_padding_m;
   Eigen::Isometry3d X_VB = w.target->X_VB;
   X_VB.translation().z() += pad / 2;
-  w.X_tcp_held = X_V_tcp.inverse() * X_VB;
+  w.X_tcp_held = X_VTcp.inverse() * X_VB;
   const Eigen::Vector3d size = 2 * w.target->half_extents + Eigen::Vector3d(2 * pad, 2 * pad, pad);
   w.held = std::make_unique<fcl::CollisionObjectd>(
       std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));

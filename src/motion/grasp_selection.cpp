@@ -154,11 +154,11 @@ std::vector<std::vector<std::size_t>> clusterCompleteLinkage(const std::vector<E
   return out;
 }
 
-Eigen::Isometry3d placePose(const Eigen::Isometry3d& X_V_tcp_grasp, double surface_height_m,
+Eigen::Isometry3d placePose(const Eigen::Isometry3d& X_VTcp_grasp, double surface_height_m,
                             const Eigen::Vector3d& place_laser_V) {
-  Eigen::Isometry3d X = X_V_tcp_grasp;
+  Eigen::Isometry3d X = X_VTcp_grasp;
   X.translation() =
-      place_laser_V + Eigen::Vector3d(0, 0, X_V_tcp_grasp.translation().z() - surface_height_m);
+      place_laser_V + Eigen::Vector3d(0, 0, X_VTcp_grasp.translation().z() - surface_height_m);
   return X;
 }
 

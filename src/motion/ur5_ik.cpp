@@ -87,9 +87,9 @@ bool Ur5Ik::withinLimits(const wire::ArmVector& q) const {
   return (q.array() >= lower_.array() - 1e-12).all() && (q.array() <= upper_.array() + 1e-12).all();
 }
 
-std::vector<wire::ArmVector> Ur5Ik::solve(const Eigen::Isometry3d& X_V_tcp) const {
+std::vector<wire::ArmVector> Ur5Ik::solve(const Eigen::Isometry3d& X_VTcp) const {
   // The flange in the DH base.
-  const Eigen::Isometry3d T = (X_VB_ * X_BD_).inverse() * X_V_tcp * X_F_tcp_.inverse();
+  const Eigen::Isometry3d T = (X_VB_ * X_BD_).inverse() * X_VTcp * X_F_tcp_.inverse();
   const Eigen::Matrix3d& R = T.linear();
   const Eigen::Vector3d p = T.translation();
   const double d1 = dh_.d1, a2 = dh_.a2, a3 = dh_.a3, d4 = dh_.d4, d5 = dh_.d5, d6 = dh_.d6;
@@ -154,9 +154,9 @@ wire::ArmVector Ur5Ik::nearestEquivalent(const wire::ArmVector& q,
   return out;
 }
 
-std::vector<wire::ArmVector> Ur5Ik::solveNear(const Eigen::Isometry3d& X_V_tcp,
+std::vector<wire::ArmVector> Ur5Ik::solveNear(const Eigen::Isometry3d& X_VTcp,
                                               const wire::ArmVector& reference) const {
-  std::vector<wire::ArmVector> out = solve(X_V_tcp);
+  std::vector<wire::ArmVector> out = solve(X_VTcp);
   for (auto& q : out) q = nearestEquivalent(q, reference);
   std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {
     return (a - reference).norm() < (b - reference).norm();

@@ -225,18 +225,18 @@ int ExpertUser::chooseCluster(const World& world, const std::string& target,
   int first = -1, most_level = -1;
   double best_level = -1;
   for (int i = 0; i < n; ++i) {  // in the monitor's order (the stack's best first)
-    const Eigen::Isometry3d& X_V_tcp = monitor.clusters[i].X_V_tcp;
-    const Eigen::Vector3d q = X_VO.inverse() * X_V_tcp.translation();
+    const Eigen::Isometry3d& X_VTcp = monitor.clusters[i].X_VTcp;
+    const Eigen::Vector3d q = X_VO.inverse() * X_VTcp.translation();
     const double outside_m = (q.cwiseAbs() - half).cwiseMax(0.0).norm();
     if (outside_m > 0.005) continue;
     if (!place) return i;
     if (first < 0) first = i;
-    const double from_down = std::acos(std::clamp(X_V_tcp.linear().col(2).dot(down_V), -1.0, 1.0));
+    const double from_down = std::acos(std::clamp(X_VTcp.linear().col(2).dot(down_V), -1.0, 1.0));
     // Under a board: the hand nearest level (from the front, as a person puts a thing on a
     // shelf). Elsewhere: the first that is not top-down, or whose tcp over the spot stays
     // within a top-down hand's reach.
     if (!under_board) {
-      const double grip_m = (world.X_WV() * X_V_tcp.translation()).z() - bottom_z_W;
+      const double grip_m = (world.X_WV() * X_VTcp.translation()).z() - bottom_z_W;
       if (from_down > M_PI / 8 || place->z_W + grip_m <= place->top_down_reach_m) return i;
     }
     const double level = std::min(from_down, M_PI - from_down);  // 90 degrees: level

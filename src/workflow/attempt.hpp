@@ -271,10 +271,10 @@ class PickWorkflow::Attempt {
 
   /// What the stack keeps of the object it now holds, taken with `grasp`.
   Held heldObject(const grasping::Grasp& grasp, const Target& target) const {
-    const Eigen::Isometry3d X_V_tcp_grasp = motion::tcpPose(grasp);
+    const Eigen::Isometry3d X_VTcp_grasp = motion::tcpPose(grasp);
     Held h;
-    h.X_V_tcp_grasp = X_V_tcp_grasp;
-    h.X_tcp_box = X_V_tcp_grasp.inverse() * target.box.X_VB;
+    h.X_VTcp_grasp = X_VTcp_grasp;
+    h.X_tcp_box = X_VTcp_grasp.inverse() * target.box.X_VB;
     h.half_extents = target.box.half_extents;
     // The surface it stood on: the removed plane under the object's box (the segment stops
     // above that plane's surface), else the box's bottom.

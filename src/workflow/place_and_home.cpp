@@ -59,7 +59,7 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   // the grasp's orientation kept (then turned about the vertical if that has no plan), the
   // object let go a little above the surface.
   const Eigen::Isometry3d X_place = motion::placePose(
-      held_->X_V_tcp_grasp, held_->support_height_m - params_.place_clearance_m, *rec.laser_V);
+      held_->X_VTcp_grasp, held_->support_height_m - params_.place_clearance_m, *rec.laser_V);
   a.finish(Stage::kSelectGrasp, c, true, "place");
 
   motion::PlannerParams planner_params = params_.motion.planner;

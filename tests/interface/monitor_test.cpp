@@ -21,8 +21,8 @@ TEST(Monitor, DrawsTheCloudTheLaserTheClustersAndTheStatus) {
   frame.laser_V = Eigen::Vector3d(0.0, 1.1, 0.5);
   for (double x : {-0.15, 0.15}) {
     wire::MonitorGrasp g;
-    g.X_V_tcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // approach straight down
-    g.X_V_tcp.translation() = Eigen::Vector3d(x, 1.1, 0.52);
+    g.X_VTcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // approach straight down
+    g.X_VTcp.translation() = Eigen::Vector3d(x, 1.1, 0.52);
     g.width_m = 0.06;
     frame.clusters.push_back(g);
   }

@@ -482,7 +482,7 @@ TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
   auto grasp_at = [&](const std::string& object, double dz) {
     wire::MonitorGrasp g;
-    g.X_V_tcp.translation() =
+    g.X_VTcp.translation() =
         X_VW * world.objectPose(object).translation() + Eigen::Vector3d(0, 0, dz);
     return g;
   };
@@ -503,9 +503,9 @@ TEST(Physics, TheExpertChoosesOnlyAClusterOnTheTarget) {
     // tcp z (the approach) from straight down toward the vehicle's forward axis.
     const double a = from_down_deg * M_PI / 180;
     const Eigen::Vector3d z(0, std::sin(a), -std::cos(a)), y(1, 0, 0);
-    g.X_V_tcp.linear().col(0) = y.cross(z);
-    g.X_V_tcp.linear().col(1) = y;
-    g.X_V_tcp.linear().col(2) = z;
+    g.X_VTcp.linear().col(0) = y.cross(z);
+    g.X_VTcp.linear().col(1) = y;
+    g.X_VTcp.linear().col(2) = z;
     return g;
   };
   monitor.clusters = {turned(grasp_at("soda_can", 0.03), 0), turned(grasp_at("mug", 0.0), 45),

@@ -111,7 +111,7 @@ class ClusterCursor {
 
 /// Place selection: the grasp's height above the surface the object stood on, carried to the
 /// place spot the laser marks; the grasp's orientation kept.
-Eigen::Isometry3d placePose(const Eigen::Isometry3d& X_V_tcp_grasp, double surface_height_m,
+Eigen::Isometry3d placePose(const Eigen::Isometry3d& X_VTcp_grasp, double surface_height_m,
                             const Eigen::Vector3d& place_laser_V);
 
 }  // namespace scooter::motion

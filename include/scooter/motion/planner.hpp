@@ -151,7 +151,7 @@ class MotionPlanner {
   /// straight back along the approach, return to q_home. A hand more than 22.5° from top-down
   /// that cannot come from above comes from the front: that far back along its approach, then
   /// straight in (as a thing is slid onto a shelf under the next board).
-  TaskPlan planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_V_tcp_place,
+  TaskPlan planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_VTcp_place,
                      double holding_opening_m, const wire::ArmVector& q_home) const;
 
   const PlannerParams& params() const { return params_; }

@@ -21,12 +21,12 @@ class Ur5Ik {
   /// Throws std::runtime_error if the URDF's arm does not match the UR5's DH structure.
   explicit Ur5Ik(const Kinematics& kinematics);
 
-  /// Every solution (up to 8) placing the tcp at X_V_tcp, each joint in (-pi, pi] and inside the
+  /// Every solution (up to 8) placing the tcp at X_VTcp, each joint in (-pi, pi] and inside the
   /// URDF's limits. Near-singular wrists (sin q5 ~ 0) give one q6 (0): any q6 works there.
-  std::vector<wire::ArmVector> solve(const Eigen::Isometry3d& X_V_tcp) const;
+  std::vector<wire::ArmVector> solve(const Eigen::Isometry3d& X_VTcp) const;
   /// The solutions each moved to the 2 pi-equivalent nearest `reference` (within limits), nearest
   /// first by joint distance.
-  std::vector<wire::ArmVector> solveNear(const Eigen::Isometry3d& X_V_tcp,
+  std::vector<wire::ArmVector> solveNear(const Eigen::Isometry3d& X_VTcp,
                                          const wire::ArmVector& reference) const;
   /// The tcp pose from the DH chain (the URDF's forward kinematics, faster).
   Eigen::Isometry3d forward(const wire::ArmVector& q) const;

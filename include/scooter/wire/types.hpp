@@ -83,7 +83,7 @@ using ProjectorImage = GrayImage;
 /// laser point, and in manual selection the grasp clusters with the toggle's current one. Each
 /// cluster is drawn as the gripper outline of its best grasp.
 struct MonitorGrasp {
-  Eigen::Isometry3d X_V_tcp = Eigen::Isometry3d::Identity();  // tcp: z approach, y closing
+  Eigen::Isometry3d X_VTcp = Eigen::Isometry3d::Identity();  // tcp: z approach, y closing
   double width_m = 0;
   int members = 1;  // grasps in the cluster
 };

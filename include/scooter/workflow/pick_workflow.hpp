@@ -133,8 +133,8 @@ class PickWorkflow {
   class Attempt;
   /// What the stack keeps of a held object between the two halves (its own estimates).
   struct Held {
-    Eigen::Isometry3d X_V_tcp_grasp;  // the grasp, in the vehicle frame where it was taken
-    Eigen::Isometry3d X_tcp_box;      // the object's box in the hand
+    Eigen::Isometry3d X_VTcp_grasp;  // the grasp, in the vehicle frame where it was taken
+    Eigen::Isometry3d X_tcp_box;     // the object's box in the hand
     Eigen::Vector3d half_extents;
     double support_height_m = 0;  // the surface it stood on, in that same frame
     double opening_m = 0;         // per finger, while holding
