@@ -165,7 +165,7 @@ target_include_directories(twin SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 scooter_stage_headers(experiment)
 add_library(results STATIC
     src/experiment/attempt_line.cpp src/experiment/statistics.cpp src/experiment/paper_results.cpp
-    src/experiment/report.cpp src/experiment/regression.cpp src/experiment/chart.cpp
+    src/experiment/report.cpp src/experiment/report_pnp.cpp src/experiment/regression.cpp src/experiment/chart.cpp
     src/experiment/causes.cpp src/experiment/ladder.cpp src/experiment/run_manifest.cpp
     src/experiment/sweep_report.cpp src/experiment/protocols.cpp)
 target_include_directories(results PUBLIC ${CMAKE_BINARY_DIR}/include/experiment)
@@ -180,7 +180,7 @@ scooter_library(experiment
     src/experiment/trial_runner.cpp src/experiment/trial.cpp
     src/experiment/artifacts.cpp src/experiment/protocol.cpp src/experiment/isolation.cpp
     src/experiment/selection.cpp src/experiment/insitu.cpp src/experiment/pnp.cpp
-    src/experiment/pnp_layout.cpp src/experiment/trace.cpp src/experiment/oracles.cpp
+    src/experiment/pnp_layout.cpp src/experiment/pnp_trial_layout.cpp src/experiment/pnp_user.cpp src/experiment/trace.cpp src/experiment/oracles.cpp
     src/experiment/sweep.cpp
     src/experiment/hold.cpp
     src/experiment/grasp_eval.cpp src/experiment/grasp_eval_report.cpp

@@ -165,11 +165,11 @@ namespace {
 /// x to `per` parts of a unit (1e4: to the 0.1 mm, the trace's rounding).
 double rounded(double x, double per) { return std::round(x * per) / per; }
 
-json vec(const Eigen::Vector3d& v) {
+json vector3Json(const Eigen::Vector3d& v) {
   return {rounded(v.x(), 1e4), rounded(v.y(), 1e4), rounded(v.z(), 1e4)};
 }
 
-Eigen::Vector3d vec(const json& j) {
+Eigen::Vector3d vector3Json(const json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
 }
 
@@ -193,9 +193,9 @@ std::string caseLines(const GraspEvalCase& c) {
               {"candidates", c.candidates},
               {"score", rounded(t.score, 1e4)},
               {"width_m", rounded(t.width_m, 1e4)},
-              {"p_O", vec(t.p_O)},
-              {"approach_O", vec(t.approach_O)},
-              {"closing_O", vec(t.closing_O)},
+              {"p_O", vector3Json(t.p_O)},
+              {"approach_O", vector3Json(t.approach_O)},
+              {"closing_O", vector3Json(t.closing_O)},
               {"outcome", t.outcome},
               {"pushed", t.pushed}};
     if (t.success()) j["slip"] = {{"m", rounded(t.slip_m, 1e4)}, {"deg", rounded(t.slip_deg, 10)}};
@@ -242,9 +242,9 @@ std::map<std::pair<std::string, bool>, GraspEvalCase> readCases(const std::files
       t.rank = j.at("rank").get<int>();
       t.score = j.at("score").get<double>();
       t.width_m = j.at("width_m").get<double>();
-      t.p_O = vec(j.at("p_O"));
-      t.approach_O = vec(j.at("approach_O"));
-      t.closing_O = vec(j.at("closing_O"));
+      t.p_O = vector3Json(j.at("p_O"));
+      t.approach_O = vector3Json(j.at("approach_O"));
+      t.closing_O = vector3Json(j.at("closing_O"));
       t.outcome = j.at("outcome").get<std::string>();
       t.pushed = j.at("pushed").get<bool>();
       if (j.contains("slip")) {

@@ -15,6 +15,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "pnp_trial_layout.hpp"
+#include "pnp_user.hpp"
 #include "scooter/experiment/pnp_layout.hpp"
 #include "scooter/motion/reach.hpp"
 #include "scooter/twin/driver.hpp"
@@ -25,87 +27,9 @@
 namespace scooter::experiment {
 namespace {
 
-/// A neighbour closer than this to the target may be what made a pick fail.
-constexpr double kBlockingGap_m = 0.03;
-/// The 2F-85's finger, 20 mm thick along the closing direction (the URDF's pads).
-constexpr double kFingerWidth_m = 0.020;
 /// Drives to one parking place before the user gives up on it: the first and two more, each
 /// from where the scooter was stopped (driveTo backs out of a spot it cannot turn in).
 constexpr int kDriveTries = 3;
-
-/// What the user changes after a failed pick, as a person would from what the monitor shows:
-/// a neighbour that stands where the hand must go is moved aside (once each), else the aim goes
-/// to another part of the object or the scooter to another place along the edge, whichever was
-/// tried less often, in the order the failure suggests (no spot seen: the aim first; no plan:
-/// the parking first). A diverged simulation or a cancel changes nothing.
-enum class Change { kNothing, kNeighbour, kAim, kPark };
-std::vector<Change> changesFor(workflow::Failure f) {
-  using workflow::Failure;
-  switch (f) {
-    case Failure::kDetectLaser:
-      return {Change::kAim, Change::kPark};
-    case Failure::kDetectGrasp:
-    case Failure::kWrongObject:
-    case Failure::kExecute:
-      return {Change::kNeighbour, Change::kAim, Change::kPark};
-    case Failure::kIkOrPlanning:
-      return {Change::kNeighbour, Change::kPark, Change::kAim};
-    default:
-      return {};
-  }
-}
-
-/// The trial's objects on their tags, where each goes, and the order of the tasks.
-struct PnpLayout {
-  std::vector<std::string> names;      // the objects, in the tags' order
-  std::vector<OnTag> items;            // each on its tag
-  std::vector<std::string> target_of;  // each one's target surface
-  std::vector<std::size_t> order;      // the tasks (indices into items), the first --tasks
-};
-
-/// 1. Draws the objects, poses each on its tag, draws its target surface, spreads the rows and
-/// places them; the world loaded with them.
-PnpLayout layOut(int t, const RunContext& run, Worker& worker, std::mt19937_64& rng) {
-  const std::vector<twin::Tag>& tags = run.scene->tags();
-  PnpLayout layout;
-  layout.names = shuffledNames(run.catalogue, rng);
-  layout.names.resize(std::min(layout.names.size(), tags.size()));
-  twin::World& world = worker.load(layout.names);
-  std::vector<std::string> surfaces;
-  for (const auto& tag : tags)
-    if (std::find(surfaces.begin(), surfaces.end(), tag.surface) == surfaces.end())
-      surfaces.push_back(tag.surface);
-  std::bernoulli_distribution coin(0.5);
-  for (std::size_t k = 0; k < layout.names.size(); ++k) {
-    layout.items.push_back(poseOnTag(*run.scene, tags[k], layout.names[k], coin(rng)));
-    std::vector<std::string> elsewhere;
-    for (const auto& surface : surfaces)
-      if (surface != tags[k].surface) elsewhere.push_back(surface);
-    layout.target_of.push_back(
-        elsewhere[std::uniform_int_distribution<std::size_t>(0, elsewhere.size() - 1)(rng)]);
-  }
-  for (const auto& surface : surfaces) {
-    std::vector<OnTag*> row;
-    for (auto& item : layout.items)
-      if (item.surface == surface) row.push_back(&item);
-    spreadAlongLine(row, run.scene->surface(surface));
-  }
-  for (const auto& item : layout.items) {
-    const twin::Surface& surface = run.scene->surface(item.surface);
-    Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();
-    X_SO.linear() = item.R_SO;
-    X_SO.translation() = Eigen::Vector3d(item.x_S, item.y_S, item.half_S.z() + 0.002);
-    world.placeObject(item.object, surface.X_WS * X_SO);
-  }
-  settle(world, t);
-  layout.order.resize(layout.items.size());
-  for (std::size_t k = 0; k < layout.order.size(); ++k) layout.order[k] = k;
-  std::shuffle(layout.order.begin(), layout.order.end(), rng);
-  const int tasks = run.options.tasks_per_trial;
-  if (tasks > 0 && static_cast<std::size_t>(tasks) < layout.order.size())
-    layout.order.resize(tasks);
-  return layout;
-}
 
 /// One trial: its layout, the robot and the user, and the lines going out one behind (so that
 /// the task's last can be marked when it is known).
@@ -249,11 +173,7 @@ class PnpTrial {
         return "moved " + neighbour + " aside";
       }
     }
-    const auto uses = [&](Change c) { return c == Change::kAim ? tried->aims : tried->parks; };
-    Change change = Change::kNothing;
-    for (Change c : changes)
-      if (c != Change::kNeighbour && (change == Change::kNothing || uses(c) < uses(change)))
-        change = c;
+    const Change change = lessTried(changes, tried->aims, tried->parks);
     if (change == Change::kAim) {
       tried->part = tried->parts[tried->aims++ % tried->parts.size()];
       for (const auto& named : twin::ExpertUser::aimParts())
@@ -261,7 +181,7 @@ class PnpTrial {
     }
     if (change != Change::kPark) return std::nullopt;
     ++tried->parks;
-    const Eigen::Vector3d shift = parkingShift();
+    const Eigen::Vector3d shift = parkingShift(rng_);
     Drive again = drive(task.from, world_.objectPose(object).translation(), "", object, shift);
     char what[96];
     std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(), shift.y());
@@ -278,18 +198,6 @@ class PnpTrial {
     parked_again_ = again;
     *driven = &*parked_again_;
     return action;
-  }
-
-  /// Where a person whose robot failed parks instead: 10 to 25 cm along the edge either way, and
-  /// 10 cm nearer, as near or 10 cm farther (0.4 to 0.6 m ahead of the arm's base, where the
-  /// reach table's hand at 45 degrees reaches every surface up to 1.08 m, models/README.md);
-  /// drawn from the trial's generator.
-  Eigen::Vector3d parkingShift() {
-    std::uniform_real_distribution<double> along(0.10, 0.25);
-    std::bernoulli_distribution left(0.5);
-    std::uniform_int_distribution<int> depth(-1, 1);
-    const double x = (left(rng_) ? -1 : 1) * along(rng_);
-    return Eigen::Vector3d(x, 0.10 * depth(rng_), 0.0);
   }
 
   /// A separate pick and place of the neighbour onto a free spot of the same surface, from where
@@ -365,7 +273,7 @@ class PnpTrial {
           continue;
         }
         ++parks;
-        const Eigen::Vector3d shift = parkingShift();
+        const Eigen::Vector3d shift = parkingShift(rng_);
         parked_again_ = drive(task.to, *spot, object, "", shift);
         char what[96];
         std::snprintf(what, sizeof what, "park %+.2f m along, %+.2f m back", shift.x(), shift.y());

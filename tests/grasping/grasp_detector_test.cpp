@@ -559,12 +559,15 @@ TEST(ExternalGraspDetector, OneThatIgnoresTermIsKilledAndNothingIsLeftBehind) {
     std::string pid_text, name, state;
     return static_cast<bool>(stat >> pid_text >> name >> state) && state != "Z";
   };
-  bool gone = false;
-  for (int i = 0; i < 50 && !gone; ++i) {
-    gone = !running(child);
-    if (!gone) ::usleep(20000);
-  }
-  EXPECT_TRUE(gone) << "the detector's child " << child << " outlived the timeout";
+  // Gone within a second.
+  auto goneSoon = [&](pid_t pid) {
+    for (int i = 0; i < 50; ++i) {
+      if (!running(pid)) return true;
+      ::usleep(20000);
+    }
+    return false;
+  };
+  EXPECT_TRUE(goneSoon(child)) << "the detector's child " << child << " outlived the timeout";
   // A detector whose shell dies on SIGTERM while its child ignores it: timeout's -k waits on the
   // shell alone and never sends the SIGKILL; the child is killed with the group all the same.
   const std::filesystem::path orphan_file = tmp / "orphan.pid";
@@ -578,12 +581,7 @@ TEST(ExternalGraspDetector, OneThatIgnoresTermIsKilledAndNothingIsLeftBehind) {
   std::ifstream orphan_in(orphan_file);
   pid_t orphan = 0;
   ASSERT_TRUE(orphan_in >> orphan);
-  gone = false;
-  for (int i = 0; i < 50 && !gone; ++i) {
-    gone = !running(orphan);
-    if (!gone) ::usleep(20000);
-  }
-  EXPECT_TRUE(gone) << "the detector's child " << orphan << " outlived its shell";
+  EXPECT_TRUE(goneSoon(orphan)) << "the detector's child " << orphan << " outlived its shell";
   // Killed (SIGKILL, as the kernel's out-of-memory killer does) long before its time is up: not
   // a timeout.
   EXPECT_THAT([&] { ExternalGraspDetector("kill -KILL $$ # {out}", 60).detect(full, can); },
