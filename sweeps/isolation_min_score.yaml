@@ -1,5 +1,5 @@
-# 8.1 over two seeds, the committed parameters against the detector's min_score at 0.2 (issue 22:
-# the mustard bottle's best grasps scored 0.24-0.29, under the 0.3 kept). Run it here with
+# 8.1 over two seeds, the committed parameters against the detector's min_score at 0.2 (at 0.3
+# the mustard bottle's best grasps, scored 0.24-0.29, were dropped). Run it here with
 #   build/scooter-twin sweep run sweeps/isolation_min_score.yaml --jobs 2
 # or on a cluster with scripts/slurm-sweep sweeps/isolation_min_score.yaml; then
 #   build/scooter-twin sweep report results/sweeps/isolation_min_score

@@ -24,8 +24,8 @@ namespace {
 
 using nlohmann::json;
 
-// The free hand moves as the arm's hand does in 8.1 (results/isolation/trace.jsonl of the session
-// 16 reference, medians of its 90 executions, each step's time to its end and settle): the
+// The free hand moves as the arm's hand does in 8.1 (results/isolation/trace.jsonl of the
+// reference of 59d4d74, medians of its 90 executions, each step's time to its end and settle): the
 // approach's 0.10 m in 0.755 s, the lift's 0.20 m in 1.057 s, each with a triangular speed
 // profile. The shake's turns run at the planner's joint limits (params: max_velocity_radps,
 // max_acceleration_radps2), as the wrist would turn them.

@@ -27,7 +27,7 @@ void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
   // uniform (a person sets them side by side; the boxes of round objects touch at a point). The
   // paper's 26% wrong-object rate, grasps on the neighbour scoring higher, needs the pair to come
   // out as one segment, which the segmenter's 5 mm cluster tolerance gives only below 5 mm (with
-  // the 0-20 mm gap of sessions 1-13 most pairs were two segments: wrong object 1 of 50).
+  // the 0-20 mm gap before c9980b9 most pairs were two segments: wrong object 1 of 50).
   const std::vector<Placement> pair =
       sideBySidePlacements(*run.scene, table, names[0], names[1], 0.0, 0.005, rng);
 

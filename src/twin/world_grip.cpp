@@ -1,4 +1,4 @@
-// twin::World: static friction at the finger pads (issue 21 item 2).
+// twin::World: static friction at the finger pads.
 //
 // MuJoCo's friction is a velocity-level constraint with no stick state: an object held well
 // inside its friction cone still drifts in the hand while the hand moves (measured: a 75 g cube
@@ -71,7 +71,7 @@ void World::setPadFriction(bool on) {
 }
 
 void World::unstick() {
-  // Known (session 16's review): grip_candidate_ and X_HO_last_ are left as they were before the
+  // Known: grip_candidate_ and X_HO_last_ are left as they were before the
   // stick, so the first test to stick again compares with that pose, not the last step's.
   // Resetting them here changes the references' outcomes (8.1 from trial 0): to be A/B'd.
   if (stuck_ < 0) return;

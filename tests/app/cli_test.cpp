@@ -131,7 +131,7 @@ TEST(Cli, PerceiveFindsTheLaserAndWritesTheSegment) {
   EXPECT_THAT(bad_params.output, HasSubstr("--params"));
 }
 
-// Issue 25: a parameter file with a key given twice, a number that is not finite or a value
+// A parameter file with a key given twice, a number that is not finite or a value
 // that breaks a rule is refused with its line, whichever command reads it (detect-grasps checks
 // every section, as run does); seeds and counts out of range are refused, not wrapped.
 TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
@@ -194,7 +194,7 @@ TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
   EXPECT_THAT(nan.output, HasSubstr("expected metres from 0.0 to 3.0, got 'nan'"));
 }
 
-// Issue 25: a run whose results file cannot grow (a 3000-byte file-size limit, as `ulimit -f`
+// A run whose results file cannot grow (a 3000-byte file-size limit, as `ulimit -f`
 // sets; a full disk fails the same write with ENOSPC) stops with exit 1, the file, the reason and
 // what is kept; the lines written are whole (a cut last one aside), and --resume finishes the run
 // with the lines an uninterrupted run writes first.

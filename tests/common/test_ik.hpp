@@ -1,6 +1,6 @@
 #pragma once
 // Test utilities: a numerical IK on the URDF's forward kinematics and joint-space lines. The
-// stack's analytic UR5 IK and planner come with the motion module (issue 5); tests that only need
+// stack's analytic UR5 IK and planner are the motion module's; tests that only need
 // "put the hand there" use these.
 
 #include <Eigen/Geometry>

@@ -5,7 +5,8 @@
 # OUT/..., build/... or results/run/..., aside), or a Markdown link to a local file (relative to
 # the page); it must exist in the tree. A flag is a `--word` in a code span or a code block; it
 # must be one that `scooter-twin SUBCOMMAND --help` lists, or that a script under scripts/ or
-# tests/ reads.
+# tests/ reads. And no file of the tree (CHANGELOG.md aside) dates a fact by a numbered work
+# period.
 #   docs_test.sh SCOOTER_TWIN PROJECT_ROOT
 set -euo pipefail
 BIN="$(realpath "${1:?usage: docs_test.sh SCOOTER_TWIN PROJECT_ROOT}")"
@@ -80,8 +81,17 @@ for page in "${PAGES[@]}"; do
   done <<<"$flags"
 done
 
+# No file of the tree dates a fact by a numbered work period ("session 21", "issue 22 item 1"):
+# history is the commit messages' and CHANGELOG.md's, by date and commit.
+files() { git ls-files 2>/dev/null || find . -type f -not -path './build*' -not -path './.git/*'; }
+dated="$(files | grep -vE '^(CHANGELOG\.md|tests/docs/docs_test\.sh)$' |
+         xargs -d '\n' grep -nIE '\b[Ss]essions? [0-9]+|\b[Ss]ession-[0-9]+|\b[Ii]ssues? #?[0-9]+|\b[Ww]ork periods? [0-9]+' 2>/dev/null || true)"
+while IFS= read -r line; do
+  [ -n "$line" ] && fail "$line: dates a fact by a work period (say it by commit or date)"
+done <<<"$dated"
+
 if [ "$failures" -gt 0 ]; then
   echo "docs: $failures name(s) the tree does not have" >&2
   exit 1
 fi
-echo "docs: every path and flag in ${#PAGES[@]} pages exists"
+echo "docs: every path and flag in ${#PAGES[@]} pages exists; no file dates a fact by a work period"

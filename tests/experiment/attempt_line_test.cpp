@@ -15,8 +15,8 @@
 namespace scooter::experiment {
 namespace {
 
-// Lines as the four protocols wrote them (seed 1, session 11), one of each kind with the most
-// optional fields: every key must parse into its field and print back byte for byte.
+// Lines as the four protocols wrote them (seed 1, the references of 1004b73), one of each kind with
+// the most optional fields: every key must parse into its field and print back byte for byte.
 const char* const
     kLines[] =
         {
@@ -162,7 +162,7 @@ TEST(ResultsFile, EndsInTrialAndAttemptOrder) {
   EXPECT_EQ(std::make_pair(lines[2].trial, lines[2].attempt), std::make_pair(1, 0));
 }
 
-// Issue 25: the end's rewrite goes through a temporary; when it cannot be written (here the
+// The end's rewrite goes through a temporary; when it cannot be written (here the
 // temporary's name is taken by a folder) the run's file is left as it was.
 TEST(ResultsFile, AWriteErrorAtTheEndLeavesTheFileAsItWas) {
   const auto file = fileWith("end_error", {isolationLine(1, 0, true), isolationLine(0, 0, true)});
@@ -177,7 +177,7 @@ TEST(ResultsFile, AWriteErrorAtTheEndLeavesTheFileAsItWas) {
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after_in)), {}), before);
 }
 
-// Issue 25: a write the file system refuses (here a file-size limit, as `ulimit -f` sets; a
+// A write the file system refuses (here a file-size limit, as `ulimit -f` sets; a
 // full disk fails the same write with ENOSPC) stops the sink with the file, the reason and what
 // is kept, and nothing is written after it.
 TEST(AttemptSink, AFailedWriteSaysWhatIsKeptAndWritesNothingAfter) {
@@ -215,7 +215,7 @@ TEST(AttemptSink, AFailedWriteSaysWhatIsKeptAndWritesNothingAfter) {
   EXPECT_EQ(resumed.finishedCount(), 0);
 }
 
-// Issue 25: a detail holding bytes that are not UTF-8 (an external detector's message) is
+// A detail holding bytes that are not UTF-8 (an external detector's message) is
 // written with U+FFFD in their place rather than making the line unwritable.
 TEST(AttemptLine, BytesThatAreNotUtf8AreWrittenAsReplacementCharacters) {
   AttemptLine line = parseLine(kLines[0], "lines", 1);

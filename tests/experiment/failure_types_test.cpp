@@ -1,5 +1,5 @@
 // Every failure type the results can hold is provoked once, through what would cause it on the
-// real robot, and the judge records it as that type (issue 6). One scene (a soda can and a mug on
+// real robot, and the judge records it as that type. One scene (a soda can and a mug on
 // the 46 cm table), reset before each case:
 //   detect_laser  the user presses without lighting the laser;
 //   detect_grasp  the (external) detector finds no grasp;

@@ -1,4 +1,4 @@
-// Grasp detection on the twin's own clouds (issue 4): each catalogue object alone on the
+// Grasp detection on the twin's own clouds: each catalogue object alone on the
 // isolation table, aimed at and segmented by the stack; ours must find grasps whose best closing
 // region lies on the object, and no grasp's hand may touch the full cloud. Label: render.
 
@@ -52,9 +52,9 @@ TEST(GraspEval, EveryObjectAloneGetsAGraspOnItAndNoHandTouchesTheCloud) {
   }
   std::printf("grasps found for %d of 30 objects, best grasp on the object for %d;%s\n",
               with_grasps, best_on_object, failures.c_str());
-  // Issue 4 asks for all 30. Known short: the TV remote (22 mm tall, lying): the paper's 1.5 cm
+  // All 30 are the aim. Known short: the TV remote (22 mm tall, lying): the paper's 1.5 cm
   // plane band removes most of it with the table, and what is left gives no antipodal grasp; and
-  // since the derived mount (session 21) the glasses case (not traced yet: the sensors' view of
+  // on the derived mount the glasses case (not traced yet: the sensors' view of
   // the table's front past the raised arm is the suspect, models/README.md).
   EXPECT_GE(with_grasps, 28) << failures;
   EXPECT_EQ(best_on_object, with_grasps) << failures;

@@ -1,4 +1,4 @@
-// The physics check of issue 4: the best grasp ours finds on each of the 30 objects (alone on the
+// The grasps' physics check: the best grasp ours finds on each of the 30 objects (alone on the
 // isolation table, perceived by the stack), executed by joint commands in the twin: teleport the
 // hand to a pre-grasp 10 cm back along the approach, approach and lift 20 cm along straight tcp
 // lines (test IK on the URDF, no planner), close at 100 N, hold 1 s. Label: physics.
@@ -68,7 +68,7 @@ TEST(GraspPhysics, TheBestGraspHoldsMostObjectsThroughALift) {
     const PerceiveReport r = session.run(trial);
     const auto grasps = detector.detect(r.perception.cloud, r.perception.segment_cloud);
     std::string outcome = "no grasp";
-    // The best-scored grasp the arm can reach (the filter of issue 5 will do this properly).
+    // The best-scored grasp the arm can reach by the test IK (not motion::filterGrasps).
     for (size_t i = 0; i < std::min<size_t>(grasps.size(), 10) && outcome != "held"; ++i) {
       const Eigen::Isometry3d grasp = motion::tcpPose(grasps[i]);
       Eigen::Isometry3d pre = grasp, lift = grasp;
@@ -133,7 +133,7 @@ TEST(GraspPhysics, TheBestGraspHoldsMostObjectsThroughALift) {
     report += "\n  " + object.name + ": " + outcome;
   }
   std::printf("held %d of 30:%s\n", held, report.c_str());
-  // Issue 4 asks for >= 24 of 30.
+  // The floor: >= 24 of 30 held.
   EXPECT_GE(held, 24) << report;
 }
 

@@ -1,6 +1,6 @@
 // The hold test (experiment/hold.hpp) on three objects that the stack picks: a ball upright, a
 // cube lying and a box upright. Each is held within 5 mm and 5 degrees from the close to the
-// release (with MuJoCo's friction alone, before the pads' static friction of issue 21, the ball
+// release (with MuJoCo's friction alone, without the pads' static friction, the ball
 // was lost during the carry, the cube slipped 13.5 mm and the box 13.6 mm: the same cases, the
 // same seed); the files are written as results/hold/README.md says. Label: physics.
 

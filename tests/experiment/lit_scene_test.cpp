@@ -1,4 +1,4 @@
-// What the user sees (issue 8): the stack's DSAR image of the segment, projected by the twin's
+// What the user sees: the stack's DSAR image of the segment, projected by the twin's
 // projector into the overview, lights the target and not its neighbours. Over 20 seeded isolation
 // scenes (a target and three others), the lit region's IoU with the target's ground-truth mask in
 // the overview and the share of each neighbour it lights. The masks come from depth: the pixels

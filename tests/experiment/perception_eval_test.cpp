@@ -1,5 +1,5 @@
-// The stack's perception scored by the twin's ground truth on seeded isolation scenes
-// (issue 3): laser accuracy and detection rate by night and by day, segment precision and
+// The stack's perception scored by the twin's ground truth on seeded isolation scenes:
+// laser accuracy and detection rate by night and by day, segment precision and
 // recall against the object-id images. Label: render.
 
 #include <gtest/gtest.h>
@@ -83,8 +83,8 @@ TEST_F(PerceptionEval, LaserWithin1cmAndSegmentsOnTheTargetAtNight) {
       "(%zu scored)\n",
       t.runs, t.on_target, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m),
       median(t.precision), median(t.recall), t.precision.size());
-  // Measured with the seated user (session 22, models/README.md): the beam on the target in 50
-  // of 50 (46 with session 21's fixed hand: the raised arm in the way of 4), the laser point
+  // Measured with the seated user (models/README.md): the beam on the target in 50
+  // of 50 (46 with the earlier fixed hand: the raised arm in the way of 4), the laser point
   // found in 45 (41; median error 1.1 mm, precision 0.987, recall 0.951): the spot on the target
   // unseen by every sensor past the arm's base and shoulder in 5 (this evaluation looks once; the
   // workflow's dialogue looks again). On the guessed mount: 50 of 50. Bounds: two misses of
@@ -102,8 +102,8 @@ TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
       "sunlight: %d aims, aiming detected %d, confirming detected %d, laser point found "
       "%d; median error %.1f mm\n",
       t.runs, t.aiming, t.confirming, t.detected, 1000 * median(t.errors_m));
-  // Measured with the seated user (session 22): the laser point found in 44 of 50 by day (median
-  // error 1.0 mm; session 21's fixed hand: 44, 1.4 mm; 50 of 50 on the guessed mount: the arm in
+  // Measured with the seated user: the laser point found in 44 of 50 by day (median
+  // error 1.0 mm; the earlier fixed hand: 44, 1.4 mm; 50 of 50 on the guessed mount: the arm in
   // the way, as at night). Bounds: two misses of margin, and the median with room for one more mm.
   EXPECT_GE(t.detected, 42);
   EXPECT_LE(median(t.errors_m), 0.002);

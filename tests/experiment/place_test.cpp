@@ -1,4 +1,4 @@
-// Pick-and-place end to end (issue 7): in the 8.3 kitchen, the user drives from Start Point 2 to
+// Pick-and-place end to end: in the 8.3 kitchen, the user drives from Start Point 2 to
 // the 31 cm coffee table, points at an object; the stack picks it and keeps it in the hand; the
 // user drives to the 87 cm counter and points at a tag; the stack places the object there. The
 // judge is physics: the object rests on the counter within 5 cm of the tag. Overview renders
@@ -111,7 +111,7 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
 }
 
 /// An arm left out (a pick that lost its object leaves it over the basket, where it stood in the
-/// user's beam in session 6's first 8.3 run) goes home along a collision-free path when the user
+/// user's beam in an 8.3 run before 57a5dac) goes home along a collision-free path when the user
 /// presses "home", and the user aims at the object on the middle shelf.
 TEST(Place, HomeTakesAnArmLeftOutBack) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();

@@ -1,4 +1,4 @@
-// The protocol runner's promises (issue 6): the same seed gives the same attempts (every field
+// The protocol runner's promises: the same seed gives the same attempts (every field
 // but the wall-clock compute_s ones) whatever --jobs, and a run killed mid-way and resumed ends
 // with the same file as an uninterrupted one. Small trials (3 objects) to keep it quick.
 // Label: physics.
@@ -128,7 +128,7 @@ TEST(Protocol, AFailingExternalDetectorIsAGraspDetectionFailure) {
   EXPECT_THAT(j["detail"].get<std::string>(), testing::HasSubstr("grasp detector failed"));
 }
 
-// Issue 25: an external detector's grasps carry no closing points; the judge works out what lies
+// An external detector's grasps carry no closing points; the judge works out what lies
 // between the fingers itself. Our own detector run through the external interface (detect-grasps
 // as the command) is judged a detection as it is run in-process.
 TEST(Protocol, AnExternalDetectorsGraspsAreJudgedAsOurs) {
@@ -388,7 +388,7 @@ TEST(Protocol, BadOptionsAreClearErrors) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("--resume")));
 }
 
-// Issue 25: a scene without surfaces or without a start point is refused before the results
+// A scene without surfaces or without a start point is refused before the results
 // file is touched (neither an empty attempts.jsonl left behind, nor a scooter at the origin).
 TEST(Protocol, ASceneWithoutSurfacesOrStartPointIsRefusedBeforeAnythingIsWritten) {
   const std::filesystem::path source = wire::projectRoot() / "scenes" / "isolation.xml";

@@ -201,7 +201,7 @@ TEST(Report, UnreadableResultsNameTheFileAndLine) {
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("cannot read")));
 }
 
-// Failure causes from trace lines (issue 23): each rule on a line made for it.
+// Failure causes from trace lines: each rule on a line made for it.
 TEST(Causes, EachFailureGetsItsCauseFromTheTrace) {
   const auto dir = std::filesystem::path(testing::TempDir()) / "causes";
   std::filesystem::create_directories(dir);

@@ -57,8 +57,8 @@ TEST(Judge, WhatLiesBetweenTheFingersIsWorkedOutFromTheTrueShapes) {
   EXPECT_FALSE(graspOnTarget(on_can, *scene, moved, "soda_can"));
 }
 
-// A pick that lifted anything but the target is a wrong object whatever the stack reported
-// (issue 21 item 5): the mug carried 10 cm up while the stack says its plan failed; the can
+// A pick that lifted anything but the target is a wrong object whatever the stack reported:
+// the mug carried 10 cm up while the stack says its plan failed; the can
 // knocked over (lower than it stood) is not lifted.
 TEST(Judge, APickThatLiftedAnotherObjectIsAWrongObjectWhateverTheStackSays) {
   const auto catalogue = twin::ObjectCatalogue::loadDefault();

@@ -1,4 +1,4 @@
-// Shards (issue 24): `run --shard K/N` runs the trials with index % N == K; `merge` writes the
+// Shards: `run --shard K/N` runs the trials with index % N == K; `merge` writes the
 // attempts the unsharded run writes (the wall clock aside), for every protocol, and refuses
 // shards that are not the pieces of one run. Small runs (two trials, few objects or tasks).
 // Label: physics.

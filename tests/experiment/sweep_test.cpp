@@ -1,4 +1,4 @@
-// Sweep files (issue 24): validated with file and line; planned into shards; run here as
+// Sweep files: validated with file and line; planned into shards; run here as
 // `scooter-twin run` processes, merged, reported over seeds, and regressed as a whole.
 // Label: physics (the run); the file checks are quick.
 

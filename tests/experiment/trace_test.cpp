@@ -1,4 +1,4 @@
-// --trace and the stage oracles (issue 23) on one 8.1 trial (seed 1: six objects, among them a
+// --trace and the stage oracles on one 8.1 trial (seed 1: six objects, among them a
 // box that falls out of the hand during the carry): the trace changes no attempt; each oracle
 // changes the stage it names and leaves the lines saying so. Label: physics.
 
@@ -94,9 +94,9 @@ TEST_F(TraceAndOracles, TheTraceChangesNoAttemptAndFollowsEachStep) {
     }
   }
   EXPECT_GE(executed, 4);
-  // Every failed attempt has a cause named from its trace, and the report says so. (Until issue
-  // 22 item 3 this seed's cracker box was pushed over during the reach, the target's points not
-  // yet obstacles; the causes' names are report_test's.)
+  // Every failed attempt has a cause named from its trace, and the report says so. (Before 2f13de6
+  // this seed's cracker box was pushed over during the reach, the target's points not yet
+  // obstacles; the causes' names are report_test's.)
   const auto run = readRun(*stack_);
   const auto causes = failureCauses(run, *stack_ / "trace.jsonl");
   int failed = 0, named = 0;

@@ -1,4 +1,4 @@
-// The closed loop, one isolation trial (issue 6's end-to-end check): six random objects on the
+// The closed loop, one isolation trial (the end-to-end check): six random objects on the
 // 46 cm table; for each, nearest the robot first, the simulated user aims the laser and
 // confirms, the stack's workflow runs on the wire (TwinRobot), and the twin's judge looks: is
 // the target in the basket. Overview renders of the table after each attempt go to the test's

@@ -244,7 +244,7 @@ TEST(OurGraspDetector, TooWideObjectsGetNoGrasp) {
   DetectorParams params;
   params.normals = DetectorParams::Normals::kOutwardFromCentroid;
   // The 120 mm body cannot be spanned around: every grasp fits the stroke and misses the cloud.
-  // (Known weakness, issue 4 note: the one-side-unseen credit admits grasps across the top edge.)
+  // (Known weakness: the one-side-unseen credit admits grasps across the top edge.)
   for (const auto& g : OurGraspDetector(params).detect(full, drum)) {
     EXPECT_LE(g.width_m, 0.085);
     EXPECT_EQ(
@@ -488,7 +488,7 @@ TEST(OurGraspDetector, GraspsTheMugInARealTableTopScene) {
   }
 }
 
-// Issue 25: copies of one point are one point: a cloud of 300 000 identical points gives no grasp
+// Copies of one point are one point: a cloud of 300 000 identical points gives no grasp
 // (one point has no surface). What it costs is measured, not asserted here:
 // BM_DetectGraspsIdenticalPoints against BM_DetectGraspsFullCloud (before: 4 000 radius searches
 // of 300 000 neighbours each).
@@ -530,7 +530,7 @@ TEST(ExternalGraspDetector, CrashGarbageAndHangAreDetectorErrors) {
   EXPECT_THROW(ExternalGraspDetector("no placeholder"), std::invalid_argument);
 }
 
-// Issue 25: a detector that ignores SIGTERM is killed with what it started (SIGKILL to its
+// A detector that ignores SIGTERM is killed with what it started (SIGKILL to its
 // process group 2 s after the timeout); one that makes {out} a folder is named in the error;
 // neither leaves its temporary files behind.
 TEST(ExternalGraspDetector, OneThatIgnoresTermIsKilledAndNothingIsLeftBehind) {

@@ -1,4 +1,4 @@
-// The handlebar monitor (issue 8): the cloud from the user's viewpoint, the laser ring, the
+// The handlebar monitor: the cloud from the user's viewpoint, the laser ring, the
 // grasp clusters with the toggle's current one, the status line. Label: quick.
 
 #include "scooter/interface/monitor.hpp"

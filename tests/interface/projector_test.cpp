@@ -1,4 +1,4 @@
-// The projector (issue 8): the paper's wall calibration recovers the twin projector's intrinsics,
+// The projector: the paper's wall calibration recovers the twin projector's intrinsics,
 // bad measurements are clear errors, and the DSAR image lights exactly where the points land.
 // Label: quick.
 

@@ -1,4 +1,4 @@
-// The MP4 writer (issue 8's --video): frames written come back when the file is read. Label: quick.
+// The MP4 writer (--video): frames written come back when the file is read. Label: quick.
 
 #include "scooter/interface/video.hpp"
 

@@ -61,7 +61,7 @@ TEST(CloudFusion, VoxelFilterThinsOverlappingViews) {
   EXPECT_THROW(CloudFusion{params}, std::invalid_argument);
 }
 
-// Issue 25: a millimetre leaf over a cloud tens of metres wide is more cells than PCL's 32-bit
+// A millimetre leaf over a cloud tens of metres wide is more cells than PCL's 32-bit
 // indices hold (PCL would warn and return the cloud unfiltered): it is filtered in slabs, and
 // thins as a coarse grid would.
 TEST(CloudFusion, AMillimetreLeafOverARoomIsFilteredInSlabs) {
@@ -93,7 +93,7 @@ TEST(PointCloudIo, SavesAndLoadsPcd) {
   EXPECT_TRUE(loadPcd(empty_path).empty());
 }
 
-// Issue 25: malformed PCDs are errors naming the file, the line and what was expected, never a
+// Malformed PCDs are errors naming the file, the line and what was expected, never a
 // crash, an allocation failure or garbage read as points.
 TEST(PointCloudIo, MalformedFilesAreErrorsNamingTheLine) {
   const std::string header =

@@ -147,7 +147,7 @@ TEST(Driver, TheClearStandoffTouchesNothingAndACloserOneDoes) {
 
 TEST(Driver, DrivesRoundFurnitureInTheWayAndBacksAwayFromAParkingSpot) {
   // 8.3's kitchen: parked at the coffee table, then to the counter's right end, by the east wall.
-  // The straight line to the counter runs through the coffee table (session 5's drives stopped
+  // The straight line to the counter runs through the coffee table (a drive along it stops
   // at its leg); the user backs away, goes round it and parks beside the spot asked for if that
   // cannot be got to.
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
@@ -238,8 +238,8 @@ TEST(Driver, TheSeatedUsersHandPointsAlongTheEyesLineWithinTheArmsReach) {
             1e-12);
 }
 
-// Session 21's trace: from the fixed hand the twin had (-0.46, 0.56, 1.10 m, 0.84 m from a
-// seated person's shoulder, beyond any arm's reach), every beam at an object on the isolation
+// Traced from the fixed hand the twin had before the seated user (-0.46, 0.56, 1.10 m, 0.84 m from
+// a seated person's shoulder, beyond any arm's reach), every beam at an object on the isolation
 // table's front right met the UR5's base or shoulder. A person points from where they reach,
 // along what they see, and moves the hand when the beam meets something: the bottle is aimed at.
 TEST(Driver, TheUserPointsPastTheArmAtAnObjectOnTheTablesFrontRight) {

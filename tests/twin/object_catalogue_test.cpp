@@ -65,7 +65,7 @@ TEST(ObjectCatalogue, ObjectWiderThanTheGripperEverywhereIsAnError) {
                   testing::AllOf(HasSubstr("wide.yaml:4"), HasSubstr("wider than the gripper"))));
 }
 
-// Issue 25: an entry must agree with its MJCF: the mass and bounding box its geoms give (the
+// An entry must agree with its MJCF: the mass and bounding box its geoms give (the
 // soda can's geoms weigh 0.385 kg and span 66 x 66 x 122 mm), and primitive geoms only.
 TEST(ObjectCatalogue, AnEntryThatDisagreesWithItsMjcfIsAnError) {
   const auto heavy = writeCatalogue("heavy.yaml", R"(  - name: soda_can

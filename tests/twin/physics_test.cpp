@@ -38,7 +38,8 @@ TEST(Physics, EveryObjectDroppedUprightOnTheTableRestsAndStays) {
 
 // A diverging step (here a velocity MuJoCo rejects) fails, and leaves every object where it was
 // before it, at rest; the world steps on from there. (MuJoCo's own reset put them all at the
-// model's origin: 8.2's trial 3, session 22, then judged five later attempts "wrong object".)
+// model's origin before 7a44a65: the judge then counted five later attempts of 8.2's trial 3
+// "wrong object".)
 TEST(Physics, ADivergingStepLeavesTheObjectsWhereTheyWere) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
   const auto scene =
@@ -446,7 +447,7 @@ TEST(Physics, TheBasketHoldsWhatRestsInsideItsWallsNotWhatRestsOnItsRim) {
   world.forward();
   EXPECT_TRUE(world.inBasket("tea_box")) << world.lowestCorner_z("tea_box");
   // Its centre 3 mm inside the front wall's inner face (y 0.625) is inside the walls (the
-  // basket_volume site stopped 5 mm short of them until session 20); 3 mm into the wall is not.
+  // basket_volume site stopped 5 mm short of them before df3a944); 3 mm into the wall is not.
   world.placeObject("tea_box", at(0.0, 0.622, 0.86 - 0.0375, 90));
   world.forward();
   EXPECT_TRUE(world.inBasket("tea_box"));
@@ -466,7 +467,7 @@ TEST(Physics, TheBasketHoldsWhatRestsInsideItsWallsNotWhatRestsOnItsRim) {
 namespace scooter::twin {
 namespace {
 
-// The expert never confirms a grasp off the target (issue 21 item 5): of the clusters shown, the
+// The expert never confirms a grasp off the target: of the clusters shown, the
 // first whose grip point lies on the target's box (grown 5 mm); none on it: -1 (the expert
 // cancels, and the judge counts a grasp-detection failure). For a place where a hand from above
 // would hold the object beyond the top-down hand's reach, the first on it with a hand more than

@@ -1,5 +1,5 @@
 #pragma once
-// Files a user must not lose (issue 25): a whole file is written to a temporary beside it,
+// Files a user must not lose: a whole file is written to a temporary beside it,
 // flushed to the disk and checked, then renamed over the old one, so a full disk, a file-size
 // limit or a kill leaves the old file whole; an append-only log checks every write. Errors name
 // the file and the system's reason ("No space left on device", "File too large").

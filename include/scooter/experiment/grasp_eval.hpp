@@ -1,5 +1,5 @@
 #pragma once
-// The grasp evaluator (issue 22 item 1): do the stack's grasps hold, whatever the arm could
+// The grasp evaluator: do the stack's grasps hold, whatever the arm could
 // reach? Each catalogue object, upright and lying, alone at the middle of 8.1's 46 cm table (the
 // hold test's seeded yaw), is pointed at by the user; the stack's perception and detector run on
 // what the five sensors saw (PickWorkflow::detect). Each of the detector's top K grasps is then

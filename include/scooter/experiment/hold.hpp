@@ -1,5 +1,5 @@
 #pragma once
-// The hold test (issue 21 item 2): does a closed 2F-85 keep what it took? Each catalogue object,
+// The hold test: does a closed 2F-85 keep what it took? Each catalogue object,
 // upright and lying, alone at the middle of 8.1's 46 cm table (a seeded yaw), is picked by the
 // stack (the user points, automatic selection, the grasp the stack chooses) and carried through
 // the drop motion over the basket at the planner's speeds. The measure is the object's

@@ -1,5 +1,5 @@
 #pragma once
-// Sweeps (issue 24): protocols x seeds x parameter files (x --night, --oracle) as one YAML file,
+// Sweeps: protocols x seeds x parameter files (x --night, --oracle) as one YAML file,
 // cut into shards of a few trials each: the jobs a cluster (scripts/slurm-sweep) or this machine
 // (`sweep run`) runs, merged per run (`merge`), reported over seeds (`sweep report`).
 //

@@ -97,10 +97,10 @@ class ExpertUser {
     double top_down_reach_m = std::numeric_limits<double>::infinity();
   };
   /// The cluster a person would choose for `target` on this monitor frame: the first (the
-  /// stack's best) whose grip point lies on the target; -1 if none shown is on it (until session
-  /// 13 the nearest one was confirmed then). With a place (8.3) that a top-down hand cannot put
-  /// the object down on, a hand that is not top-down, if one is shown on the target: a person who
-  /// has watched the arm put things down knows a hand from above brings its wrist over the
+  /// stack's best) whose grip point lies on the target; -1 if none shown is on it (before
+  /// 8b657d1 the nearest one was confirmed then). With a place (8.3) that a top-down hand cannot
+  /// put the object down on, a hand that is not top-down, if one is shown on the target: a person
+  /// who has watched the arm put things down knows a hand from above brings its wrist over the
   /// object, so that
   /// - under a board (a shelf's next one) a hand from above needs the object's height, the
   ///   hand's length from the grip point to the wrist (World::tcpToWrist_m, 0.225 m) and the

@@ -210,8 +210,8 @@ class World {
 
   /// The object the pads hold by static friction now (world_grip.cpp), or "".
   std::string stuckInHand() const;
-  /// Static friction at the pads on (the default) or off (MuJoCo's friction alone, as before
-  /// issue 21: for measuring what it changes and costs).
+  /// Static friction at the pads on (the default) or off (MuJoCo's friction alone:
+  /// for measuring what it changes and costs).
   void setStaticFriction(bool on);
   /// How often the pads' friction gave way (a stuck object's load past the limit) since reset.
   int gripSlips() const { return grip_slips_; }
