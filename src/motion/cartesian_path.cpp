@@ -8,7 +8,7 @@
 namespace scooter::motion {
 
 PathResult MotionPlanner::planCartesian(const wire::ArmVector& q_from, const Eigen::Isometry3d& to,
-                                        double opening) const {
+                                        const Hand& hand) const {
   PathResult r;
   const Eigen::Isometry3d from = ik_.forward(q_from);
   const double angle = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
@@ -32,7 +32,7 @@ PathResult MotionPlanner::planCartesian(const wire::ArmVector& q_from, const Eig
           "no continuous IK along the line at " + std::to_string(static_cast<int>(100 * s)) + "%";
       return r;
     }
-    if (const auto hit = firstCollision(r.path.back(), solutions.front(), opening)) {
+    if (const auto hit = firstCollision(r.path.back(), solutions.front(), hand)) {
       r.failure = PlanFailure::kCollision;
       r.detail = "line collides at " + std::to_string(static_cast<int>(100 * s)) + "%: " + *hit;
       return r;

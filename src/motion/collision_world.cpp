@@ -39,7 +39,8 @@ OrientedBox OrientedBox::aroundSegment(const perception::PointCloud& segment) {
   return box;
 }
 
-CollisionWorld::CollisionWorld(const Kinematics& k, CollisionWorldParams params) {
+CollisionWorld::CollisionWorld(const Kinematics& k, const CollisionScene& scene,
+                               CollisionWorldParams params) {
   wire::requireInRange(params.voxel_m, 1e-3, 0.2, "motion.collision.voxel_m");
   wire::requireInRange(params.self_filter_padding_m, 0, 0.2,
                        "motion.collision.self_filter_padding_m");
@@ -54,22 +55,25 @@ CollisionWorld::CollisionWorld(const Kinematics& k, CollisionWorldParams params)
   wire::requireInRange(params.min_height_m, 0, 1, "motion.collision.min_height_m");
   wire::requireInRange(params.held_max_tilt_deg, 0, 180, "motion.collision.held_max_tilt_deg");
   impl_ = std::make_unique<Impl>(k, params);
+  Impl& w = *impl_;
+  w.target = scene.target;
+  w.target_held = scene.target_held;
+  for (const auto& plane : scene.supports)
+    if (plane.normal.z() > 0 && plane.heightAt(0, 0) >= params.min_height_m)
+      w.support_planes.push_back(plane);
+  if (w.target) {
+    // Grown at the sides and the top, not at the bottom (Hand's holding).
+    const double pad = params.held_padding_m;
+    const Eigen::Vector3d size =
+        2 * w.target->half_extents + Eigen::Vector3d(2 * pad, 2 * pad, pad);
+    w.held = std::make_unique<fcl::CollisionObjectd>(
+        std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
+  }
+  w.build(scene.cloud ? *scene.cloud : perception::PointCloud{}, scene.q_seen);
 }
 CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
-
-void CollisionWorld::setTarget(const OrientedBox& target, bool held) {
-  impl_->target = target;
-  impl_->target_held = held;
-}
-
-void CollisionWorld::setSupports(const std::vector<perception::Plane>& planes) {
-  impl_->support_planes.clear();
-  for (const auto& plane : planes)
-    if (plane.normal.z() > 0 && plane.heightAt(0, 0) >= impl_->params.min_height_m)
-      impl_->support_planes.push_back(plane);
-}
 
 std::vector<OrientedBox> CollisionWorld::supportBoxes() const { return impl_->support_boxes; }
 
@@ -85,38 +89,29 @@ std::function<bool(const Eigen::Vector3d&, double)> CollisionWorld::onRobotAt(
           const Eigen::Vector3d& p_V, double padding_m) { return w->onRobot(X, p_V, padding_m); };
 }
 
-void CollisionWorld::attachTarget(const wire::ArmVector& q, bool upright) {
-  Impl& w = *impl_;
-  if (!w.target) throw std::logic_error("attachTarget: no target set");
-  w.held_upright = upright;
-  w.target_taken = true;
-  const Eigen::Isometry3d X_VTcp = w.kinematics.linkPose("tcp", q);
-  // Padded at the sides and the top (the sensors saw its front only, and the arm tracks its path
-  // only so well); not at the bottom, which stands on its surface as the lift starts.
-  const double pad = w.params.held_padding_m;
-  Eigen::Isometry3d X_VB = w.target->X_VB;
-  X_VB.translation().z() += pad / 2;
-  w.X_tcp_held = X_VTcp.inverse() * X_VB;
-  const Eigen::Vector3d size = 2 * w.target->half_extents + Eigen::Vector3d(2 * pad, 2 * pad, pad);
-  w.held = std::make_unique<fcl::CollisionObjectd>(
-      std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
-}
+Hand CollisionWorld::openHand() const { return Hand{kinematics().maxFingerOpening_m()}; }
 
-void CollisionWorld::detachTarget() { impl_->held.reset(); }
-void CollisionWorld::resetTarget() {
-  impl_->held.reset();
-  impl_->target_taken = false;
+Hand CollisionWorld::holding(const wire::ArmVector& q, double opening_m, bool upright) const {
+  const Impl& w = *impl_;
+  if (!w.target) throw std::logic_error("CollisionWorld::holding: the world has no target");
+  Hand hand{opening_m, Hand::Target::kHeld};
+  hand.upright = upright;
+  Eigen::Isometry3d X_VB = w.target->X_VB;
+  X_VB.translation().z() += w.params.held_padding_m / 2;  // the box grows at its top only
+  hand.X_TcpB = w.kinematics.linkPose("tcp", q).inverse() * X_VB;
+  return hand;
 }
-bool CollisionWorld::holding() const { return impl_->held != nullptr; }
 
 std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
-                                                       double opening) const {
+                                                       const Hand& hand) const {
   const Impl& w = *impl_;
   ++w.checks;
-  const auto X = w.linkPoses(q, opening);
+  const auto X = w.linkPoses(q, hand.opening_m);
+  const bool held = hand.holds() && w.held;
+  const bool standing = hand.target == Hand::Target::kStanding;
   // Held upright: the object's vertical axis within the limit (before any geometry).
-  if (w.held && w.held_upright &&
-      (X[kGripper] * w.X_gripper_tcp * w.X_tcp_held).linear()(2, 2) <
+  if (held && hand.upright &&
+      (X[kGripper] * w.X_gripper_tcp * hand.X_TcpB).linear()(2, 2) <
           std::cos(w.params.held_max_tilt_deg * M_PI / 180))
     return CollisionPair{"target", "tilted"};
   w.place(X);
@@ -138,11 +133,12 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
       if (w.octree_object && w.coarse.any(w.shapes[i].object->getAABB()) &&
           touch(*w.shapes[i].object, *w.octree_object))
         return CollisionPair{kArmLinks[l], "octree"};
-      if (w.touchesTarget(*w.shapes[i].object, X)) return CollisionPair{kArmLinks[l], "target"};
+      if (standing && w.touchesTarget(*w.shapes[i].object, X))
+        return CollisionPair{kArmLinks[l], "target"};
     }
   // The held object: everything but the hand that holds it.
-  if (w.held) {
-    w.held->setTransform(toFcl(X[kGripper] * w.X_gripper_tcp * w.X_tcp_held));
+  if (held) {
+    w.held->setTransform(toFcl(X[kGripper] * w.X_gripper_tcp * hand.X_TcpB));
     w.held->computeAABB();
     for (int v : w.vehicle)
       if (touch(*w.held, *w.shapes[v].object))

@@ -1,5 +1,5 @@
-// CollisionWorld::setCloud (collision_world.hpp): the fused cloud made into the octree, the
-// target's own octree and the support planes' boxes.
+// The collision world's making (CollisionWorld::Impl::build): the fused cloud made into the
+// octree, the target's own octree and the support planes' boxes.
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -86,7 +86,7 @@ std::uint64_t packKey(const octomap::OcTreeKey& key) {
 }
 
 /// The self filter a voxel of `grid` at a time (the voxel's centre stands for its points), each
-/// voxel asked once: setCloud's surfaces and robotPoints decide alike. `on_robot(centre)`.
+/// voxel asked once: the world's making and robotPoints decide alike. `on_robot(centre)`.
 template <typename OnRobot>
 class RobotVoxels {
  public:
@@ -108,6 +108,149 @@ class RobotVoxels {
   const octomap::OcTree& grid_;
   OnRobot on_robot_;
   std::unordered_map<std::uint64_t, bool> memo_;
+};
+
+/// A cloud sorted into the collision world's parts a point at a time (add), then the support
+/// bands' voxels (finish): a support plane's surface points into its cells (not the robot's,
+/// not a held target's), the target's points into its own finer octree, the rest into the
+/// octree, a voxel's centre standing for its points and the robot's voxels (`on_robot(centre)`,
+/// the self filter) left out.
+template <typename OnRobot>
+class CloudSorter {
+ public:
+  CloudSorter(const CollisionWorldParams& params, const std::vector<perception::Plane>& planes,
+              const std::optional<OrientedBox>& target, bool target_held, OnRobot on_robot)
+      : params_(params),
+        planes_(planes),
+        target_(target),
+        target_held_(target_held),
+        on_robot_(on_robot),
+        octree_(std::make_shared<octomap::OcTree>(params.voxel_m)),
+        cells_(planes.size()),
+        robot_voxels_(*octree_, on_robot),
+        target_octree_(std::make_shared<octomap::OcTree>(params.target_voxel_m)) {
+    seen_.reserve(1 << 16);
+    // Near the target's box: within target_padding_m of it (its frame inverted once: this runs
+    // for every point of the cloud).
+    if (target_) {
+      X_BV_ = target_->X_VB.inverse();
+      near_half_ = target_->half_extents.array() + params.target_padding_m;
+    }
+  }
+
+  void add(const Eigen::Vector3f& pf) {
+    if (!pf.allFinite() || pf.z() < params_.min_height_m) return;
+    // Near the target: asked of a surface's point only when the target is held.
+    const bool held = target_held_ && nearTarget(pf.cast<double>());
+    const int support = planes_.empty() ? 0 : onSupport(pf, held);
+    if (support == 1) return;
+    octomap::OcTreeKey key;
+    if (!octree_->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) return;
+    const bool target = held || (!target_held_ && nearTarget(pf.cast<double>()));
+    if (support == 2) {
+      ++band_voxels_[packKey(key)];
+      if (target) target_band_[packKey(key)].push_back(pf);
+      return;
+    }
+    if (target) {
+      insertTarget(pf);
+      return;
+    }
+    if (!seen_.insert(packKey(key)).second) return;
+    insert(key);
+  }
+
+  /// The bands' voxels full enough to stand on a surface join the octree (or, near the target,
+  /// the target's octree); the octrees' inner nodes are updated.
+  void finish() {
+    for (const auto& [packed, points] : band_voxels_) {
+      if (points < kBandVoxelPoints) continue;
+      if (const auto it = target_band_.find(packed); it != target_band_.end())
+        for (const auto& pf : it->second) insertTarget(pf);
+      if (!seen_.insert(packed).second) continue;
+      octomap::OcTreeKey key;
+      key[0] = static_cast<octomap::key_type>(packed >> 32);
+      key[1] = static_cast<octomap::key_type>((packed >> 16) & 0xffff);
+      key[2] = static_cast<octomap::key_type>(packed & 0xffff);
+      const octomap::point3d c = octree_->keyToCoord(key);
+      if (!nearTarget(Eigen::Vector3d(c.x(), c.y(), c.z()))) insert(key);
+    }
+    octree_->updateInnerOccupancy();
+    target_octree_->updateInnerOccupancy();
+  }
+
+  std::shared_ptr<octomap::OcTree> octree() const { return octree_; }
+  /// The target's octree, or none if no point was the target's.
+  std::shared_ptr<octomap::OcTree> targetOctree() const {
+    return target_seen_.empty() ? nullptr : target_octree_;
+  }
+  const SupportCells& supportCells(std::size_t plane) const { return cells_[plane]; }
+
+ private:
+  bool nearTarget(const Eigen::Vector3d& p) const {
+    return target_ && ((X_BV_ * p).cwiseAbs().array() <= near_half_.array()).all();
+  }
+  /// 1: on a plane's surface (a cell's point unless `held` or the robot's), 2: in its band, 0:
+  /// neither. `held`: near the box of a target held in the hand (CollisionScene::target_held):
+  /// its points at a plane's height (carried at a board's height to a place) are no surface
+  /// under it.
+  int onSupport(const Eigen::Vector3f& pf, bool held) {
+    int where = 0;
+    for (std::size_t k = 0; k < planes_.size() && !where; ++k) {
+      const perception::Plane& plane = planes_[k];
+      const double distance = std::abs(plane.signedDistance(pf.cast<double>()));
+      if (distance <= plane.surface_m) {
+        // The self filter a voxel at a time: the scooter's own flat parts (the seat, the
+        // basket's floor) at a plane's height are the robot, no support.
+        if (!held && !robot_voxels_(pf).value_or(true))
+          cells_[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
+                     static_cast<int>(std::floor(pf.x() / kSupportCell_m))}]
+              .add(pf);
+        where = 1;
+      } else if (distance <= plane.band_m) {
+        where = 2;
+      }
+    }
+    return where;
+  }
+  /// Into the target's octree, the self filter a fine voxel at a time.
+  void insertTarget(const Eigen::Vector3f& pf) {
+    octomap::OcTreeKey key;
+    if (!target_octree_->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key) ||
+        !target_seen_.insert(packKey(key)).second)
+      return;
+    const octomap::point3d c = target_octree_->keyToCoord(key);
+    if (!on_robot_(Eigen::Vector3d(c.x(), c.y(), c.z())))
+      target_octree_->updateNode(key, true, true);
+  }
+  /// Into the octree: the voxel's centre stands for all its points.
+  void insert(const octomap::OcTreeKey& key) {
+    const octomap::point3d c = octree_->keyToCoord(key);
+    const Eigen::Vector3d p(c.x(), c.y(), c.z());
+    if (!on_robot_(p)) octree_->updateNode(key, true, true);
+  }
+
+  const CollisionWorldParams& params_;
+  const std::vector<perception::Plane>& planes_;
+  const std::optional<OrientedBox>& target_;
+  bool target_held_;
+  OnRobot on_robot_;
+  std::shared_ptr<octomap::OcTree> octree_;
+  std::unordered_set<std::uint64_t> seen_;
+  // Per support plane, its surface points per cell, keyed (y, x): a row's cells are adjacent.
+  std::vector<SupportCells> cells_;
+  // Voxels in a support's band (past its surface, within its inlier distance, either side):
+  // their points, counted. What stands on a surface fills its voxels; the surface's noise tail
+  // (a point past three sigmas, alone in its voxel) makes none.
+  std::unordered_map<std::uint64_t, int> band_voxels_;
+  RobotVoxels<OnRobot> robot_voxels_;
+  std::shared_ptr<octomap::OcTree> target_octree_;
+  std::unordered_set<std::uint64_t> target_seen_;
+  // The band's points near the target, by their (octree) voxel: they join the target's octree
+  // when their voxel is full enough to stand on the surface.
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> target_band_;
+  Eigen::Isometry3d X_BV_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d near_half_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace
@@ -134,7 +277,7 @@ std::vector<bool> CollisionWorld::robotPoints(const perception::PointCloud& clou
   const double grow = pad + w.params.voxel_m;
   bounds.min().array() -= grow;
   bounds.max().array() += grow;
-  const octomap::OcTree grid(w.params.voxel_m);  // setCloud's voxels (only their keys are used)
+  const octomap::OcTree grid(w.params.voxel_m);  // the making's voxels (only their keys are used)
   RobotVoxels onTheRobot(grid, [&](const Eigen::Vector3d& c) { return w.onRobot(X, c, pad); });
   std::vector<bool> robot(cloud.size(), false);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -145,138 +288,25 @@ std::vector<bool> CollisionWorld::robotPoints(const perception::PointCloud& clou
   return robot;
 }
 
-void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::ArmVector& q_now) {
-  Impl& w = *impl_;
-  const double pad = w.params.self_filter_padding_m;
-  const auto X = w.linkPoses(q_now, kinematics().maxFingerOpening_m());
-  auto octree = std::make_shared<octomap::OcTree>(w.params.voxel_m);
-  std::unordered_set<std::uint64_t> seen;
-  seen.reserve(1 << 16);
-  // Per support plane, its surface points per cell, keyed (y, x): a row's cells are adjacent.
-  std::vector<SupportCells> cells(w.support_planes.size());
-  // Voxels in a support's band (past its surface, within its inlier distance, either side):
-  // their points, counted. What stands on a surface fills its voxels; the surface's noise tail (a
-  // point past three sigmas, alone in its voxel) makes none.
-  std::unordered_map<std::uint64_t, int> band_voxels;
-  // The self filter for the surfaces' points, a voxel at a time: the scooter's own flat parts
-  // (the seat, the basket's floor) at a plane's height are the robot, no support.
-  RobotVoxels robot_voxels(*octree, [&](const Eigen::Vector3d& c) { return w.onRobot(X, c, pad); });
-  const auto onTheRobot = [&](const Eigen::Vector3f& pf) {
-    return robot_voxels(pf).value_or(true);
-  };
-  // `held`: near the box of a target held in the hand (setTarget's `held`). Its points at a
-  // plane's height (carried at a board's height to a place) are no surface under it: they make
-  // no support cell.
-  const auto onSupport = [&](const Eigen::Vector3f& pf, bool held) {
-    int where = 0;  // 1: its surface, 2: its band
-    for (std::size_t k = 0; k < w.support_planes.size() && !where; ++k) {
-      const perception::Plane& plane = w.support_planes[k];
-      const double distance = std::abs(plane.signedDistance(pf.cast<double>()));
-      if (distance <= plane.surface_m) {
-        if (!held && !onTheRobot(pf))
-          cells[k][{static_cast<int>(std::floor(pf.y() / kSupportCell_m)),
-                    static_cast<int>(std::floor(pf.x() / kSupportCell_m))}]
-              .add(pf);
-        where = 1;
-      } else if (distance <= plane.band_m) {
-        where = 2;
-      }
-    }
-    return where;
-  };
-  // The target's points, in their own finer octree (the self filter a fine voxel at a time).
-  auto target_octree = std::make_shared<octomap::OcTree>(w.params.target_voxel_m);
-  std::unordered_set<std::uint64_t> target_seen;
-  // Near the target's box: within target_padding_m of it (its frame inverted once: this runs
-  // for every point of the cloud).
-  const Eigen::Isometry3d X_BV =
-      w.target ? w.target->X_VB.inverse() : Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d near_half =
-      w.target ? Eigen::Vector3d(w.target->half_extents.array() + w.params.target_padding_m)
-               : Eigen::Vector3d::Zero().eval();
-  const auto nearTarget = [&](const Eigen::Vector3d& p) {
-    return w.target && ((X_BV * p).cwiseAbs().array() <= near_half.array()).all();
-  };
-  const auto insertTarget = [&](const Eigen::Vector3f& pf) {
-    octomap::OcTreeKey key;
-    if (!target_octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key) ||
-        !target_seen.insert(packKey(key)).second)
-      return;
-    const octomap::point3d c = target_octree->keyToCoord(key);
-    if (!w.onRobot(X, Eigen::Vector3d(c.x(), c.y(), c.z()), pad))
-      target_octree->updateNode(key, true, true);
-  };
-  const auto insert = [&](const octomap::OcTreeKey& key) {
-    // The voxel's centre stands for all its points.
-    const octomap::point3d c = octree->keyToCoord(key);
-    const Eigen::Vector3d p(c.x(), c.y(), c.z());
-    if (!w.onRobot(X, p, pad)) octree->updateNode(key, true, true);
-  };
-  // The band's points near the target, by their (octree) voxel: they join the target's octree
-  // when their voxel is full enough to stand on the surface.
-  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> target_band;
-  for (const auto& pf : cloud.points_V) {
-    if (!pf.allFinite() || pf.z() < w.params.min_height_m) continue;
-    // Near the target: asked of a surface's point only when the target is held.
-    const bool held = w.target_held && nearTarget(pf.cast<double>());
-    const int support = w.support_planes.empty() ? 0 : onSupport(pf, held);
-    if (support == 1) continue;
-    octomap::OcTreeKey key;
-    if (!octree->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key)) continue;
-    const bool target = held || (!w.target_held && nearTarget(pf.cast<double>()));
-    if (support == 2) {
-      ++band_voxels[packKey(key)];
-      if (target) target_band[packKey(key)].push_back(pf);
-      continue;
-    }
-    if (target) {
-      insertTarget(pf);
-      continue;
-    }
-    if (!seen.insert(packKey(key)).second) continue;
-    insert(key);
-  }
-  for (const auto& [packed, points] : band_voxels) {
-    if (points < kBandVoxelPoints) continue;
-    if (const auto it = target_band.find(packed); it != target_band.end())
-      for (const auto& pf : it->second) insertTarget(pf);
-    if (!seen.insert(packed).second) continue;
-    octomap::OcTreeKey key;
-    key[0] = static_cast<octomap::key_type>(packed >> 32);
-    key[1] = static_cast<octomap::key_type>((packed >> 16) & 0xffff);
-    key[2] = static_cast<octomap::key_type>(packed & 0xffff);
-    const octomap::point3d c = octree->keyToCoord(key);
-    if (!nearTarget(Eigen::Vector3d(c.x(), c.y(), c.z()))) insert(key);
-  }
-  octree->updateInnerOccupancy();
-  target_octree->updateInnerOccupancy();
-  w.target_taken = false;
-  w.target_octree = target_seen.empty() ? nullptr : target_octree;
-  w.target_object = nullptr;
-  if (w.target_octree) {
-    w.target_object =
-        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(target_octree));
-    w.target_object->computeAABB();
-  }
-  // The coarse grid: one cell per 5 cm, over the occupied voxels' extent (plus a voxel).
-  Impl::Coarse coarse;
+// One cell per 5 cm over the occupied voxels' extent (plus a voxel), each voxel marking every
+// cell its cube touches.
+CollisionWorld::Impl::Coarse CollisionWorld::Impl::coarseGrid(const octomap::OcTree& octree,
+                                                              double voxel_m) {
+  Coarse coarse;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
   std::vector<Eigen::Vector3d> centres;
-  for (auto it = octree->begin_leafs(); it != octree->end_leafs(); ++it)
-    if (octree->isNodeOccupied(*it)) {
+  for (auto it = octree.begin_leafs(); it != octree.end_leafs(); ++it)
+    if (octree.isNodeOccupied(*it)) {
       centres.emplace_back(it.getX(), it.getY(), it.getZ());
       lo = lo.cwiseMin(centres.back());
       hi = hi.cwiseMax(centres.back());
     }
   if (!centres.empty()) {
-    coarse.origin = lo.array() - w.params.voxel_m;
-    coarse.size = (((hi - coarse.origin).array() + w.params.voxel_m) / coarse.cell)
-                      .ceil()
-                      .cast<int>()
-                      .max(1)
-                      .matrix();
+    coarse.origin = lo.array() - voxel_m;
+    coarse.size =
+        (((hi - coarse.origin).array() + voxel_m) / coarse.cell).ceil().cast<int>().max(1).matrix();
     coarse.occupied.assign(static_cast<std::size_t>(coarse.size.prod()), 0);
-    const double half = 0.5 * w.params.voxel_m;
+    const double half = 0.5 * voxel_m;
     for (const auto& c : centres)  // each voxel marks every cell its cube touches
       for (int dx : {-1, 1})
         for (int dy : {-1, 1})
@@ -294,33 +324,59 @@ void CollisionWorld::setCloud(const perception::PointCloud& cloud, const wire::A
                             k.z()] = 1;
           }
   }
-  w.coarse = std::move(coarse);
-  w.support_boxes.clear();
-  w.supports.clear();
-  w.support_plane.clear();
+  return coarse;
+}
+
+void CollisionWorld::Impl::addSupports(const std::vector<std::vector<OrientedBox>>& boxes,
+                                       const std::array<Eigen::Isometry3d, 10>& X) {
+  support_boxes.clear();
+  supports.clear();
+  support_plane.clear();
   // A box the robot is in as it was seen (the arm at q_now, the scooter) is the robot's own
   // surface or no surface at all: the robot cannot stand inside a table.
-  w.place(X);
+  place(X);
   const auto touchesRobot = [&](const fcl::CollisionObjectd& box) {
-    for (const auto& shape : w.shapes)
+    for (const auto& shape : shapes)
       if (touch(box, *shape.object)) return true;
     return false;
   };
-  for (std::size_t k = 0; k < w.support_planes.size(); ++k)
-    for (const OrientedBox& box : supportBoxesOf(w.support_planes[k], cells[k])) {
+  for (std::size_t k = 0; k < support_planes.size(); ++k)
+    for (const OrientedBox& box : boxes[k]) {
       const Eigen::Vector3d size = 2 * box.half_extents;
       auto object = std::make_unique<fcl::CollisionObjectd>(
           std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
       object->setTransform(toFcl(box.X_VB));
       object->computeAABB();
       if (touchesRobot(*object)) continue;
-      w.supports.push_back(std::move(object));
-      w.support_plane.push_back(k);
-      w.support_boxes.push_back(box);
+      supports.push_back(std::move(object));
+      support_plane.push_back(k);
+      support_boxes.push_back(box);
     }
-  w.octree = octree;
-  w.octree_object = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(octree));
-  w.octree_object->computeAABB();
+}
+
+void CollisionWorld::Impl::build(const perception::PointCloud& cloud,
+                                 const wire::ArmVector& q_now) {
+  const double pad = params.self_filter_padding_m;
+  const auto X = linkPoses(q_now, kinematics.maxFingerOpening_m());
+  CloudSorter sorter(params, support_planes, target, target_held,
+                     [&](const Eigen::Vector3d& c) { return onRobot(X, c, pad); });
+  for (const auto& pf : cloud.points_V) sorter.add(pf);
+  sorter.finish();
+  target_octree = sorter.targetOctree();
+  target_object = nullptr;
+  if (target_octree) {
+    target_object =
+        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(target_octree));
+    target_object->computeAABB();
+  }
+  octree = sorter.octree();
+  coarse = coarseGrid(*octree, params.voxel_m);
+  std::vector<std::vector<OrientedBox>> boxes;
+  for (std::size_t k = 0; k < support_planes.size(); ++k)
+    boxes.push_back(supportBoxesOf(support_planes[k], sorter.supportCells(k)));
+  addSupports(boxes, X);
+  octree_object = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(octree));
+  octree_object->computeAABB();
 }
 
 }  // namespace scooter::motion

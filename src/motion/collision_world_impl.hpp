@@ -148,9 +148,9 @@ struct CollisionWorld::Impl {
   } coarse;
   std::unique_ptr<fcl::CollisionObjectd> octree_object;
   std::optional<OrientedBox> target;
-  bool target_held = false;  // setTarget's `held`: its points make no support cell
-  std::vector<perception::Plane> support_planes;  // setSupports
-  std::vector<OrientedBox> support_boxes;         // setCloud: the planes, exactly
+  bool target_held = false;  // CollisionScene::target_held: its points make no support cell
+  std::vector<perception::Plane> support_planes;  // the scene's, above min_height_m
+  std::vector<OrientedBox> support_boxes;         // the planes, exactly
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> supports;
   std::vector<std::size_t> support_plane;  // each support's plane in support_planes
 
@@ -171,13 +171,12 @@ struct CollisionWorld::Impl {
   }
   // The target's own points (those near its box), finer than the octree: obstacles to every
   // link but where they lie between the fingers (the closing region, in the gripper's frame at
-  // the fingers' opening), until the hand takes the target (attachTarget).
+  // the fingers' opening), while the target stands (Hand::Target::kStanding).
   std::shared_ptr<octomap::OcTree> target_octree;
   std::unique_ptr<fcl::CollisionObjectd> target_object;
-  bool target_taken = false;
-  std::unique_ptr<fcl::CollisionObjectd> held;  // the target's box, riding with the tcp
-  Eigen::Isometry3d X_tcp_held = Eigen::Isometry3d::Identity();
-  bool held_upright = false;
+  // The target's box as the hand holds it (grown by held_padding_m at its sides and top), placed
+  // at each query's hand (Hand::X_TcpB).
+  std::unique_ptr<fcl::CollisionObjectd> held;
   Eigen::Isometry3d X_gripper_tcp = Eigen::Isometry3d::Identity();  // tcp in gripper_base
   mutable std::size_t checks = 0;
 
@@ -309,10 +308,11 @@ struct CollisionWorld::Impl {
     return r;
   }
 
-  /// Whether `object` meets the target's points outside the closing region at link poses X.
+  /// Whether `object` meets the target's points (standing) outside the closing region at link
+  /// poses X.
   bool touchesTarget(const fcl::CollisionObjectd& object,
                      const std::array<Eigen::Isometry3d, 10>& X) const {
-    if (!target_object || target_taken || !aabbOverlap(object, *target_object)) return false;
+    if (!target_object || !aabbOverlap(object, *target_object)) return false;
     fcl::CollisionRequestd request(kTargetContacts, true);
     fcl::CollisionResultd result;
     if (fcl::collide(&object, target_object.get(), request, result) == 0) return false;
@@ -324,6 +324,16 @@ struct CollisionWorld::Impl {
       if (!region.contains(result.getContact(k).pos, pad)) return true;
     return result.numContacts() >= kTargetContacts;  // more than counted: some may lie outside
   }
+
+  /// The cloud made into the octree, the target's own octree and the support boxes
+  /// (collision_world_cloud.cpp).
+  void build(const perception::PointCloud& cloud, const wire::ArmVector& q_seen);
+  /// The coarse grid over an octree's occupied voxels.
+  static Coarse coarseGrid(const octomap::OcTree& octree, double voxel_m);
+  /// Each support plane's boxes (boxes[k] on support_planes[k]), kept unless the robot as it was
+  /// seen (link poses X) touches one.
+  void addSupports(const std::vector<std::vector<OrientedBox>>& boxes,
+                   const std::array<Eigen::Isometry3d, 10>& X);
 
   void place(const std::array<Eigen::Isometry3d, 10>& X) const {
     for (size_t l = 0; l < kArmLinks.size(); ++l)

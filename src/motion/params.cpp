@@ -92,7 +92,7 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
   try {  // the rules live in the constructors and validate()
     validate(s);
     const Kinematics k = Kinematics::loadDefault();
-    CollisionWorld world(k, c);
+    const CollisionWorld world(k, {}, c);
     const Ur5Ik ik(k);
     MotionPlanner check(ik, world, m);
   } catch (const std::invalid_argument& e) {

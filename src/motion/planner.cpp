@@ -43,10 +43,10 @@ wire::ArmVector toArm(const ob::State* s) {
 class LeverMotionValidator : public ob::MotionValidator {
  public:
   LeverMotionValidator(const ob::SpaceInformationPtr& si, const MotionPlanner& planner,
-                       double opening)
-      : ob::MotionValidator(si), planner_(planner), opening_(opening) {}
+                       const Hand& hand)
+      : ob::MotionValidator(si), planner_(planner), hand_(hand) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = planner_.segmentFree(toArm(s1), toArm(s2), opening_);
+    const bool ok = planner_.segmentFree(toArm(s1), toArm(s2), hand_);
     (ok ? valid_ : invalid_)++;
     return ok;
   }
@@ -63,7 +63,7 @@ class LeverMotionValidator : public ob::MotionValidator {
 
  private:
   const MotionPlanner& planner_;
-  double opening_;
+  Hand hand_;
 };
 
 double leverDisplacement(const wire::ArmVector& d, bool holding) {
@@ -88,7 +88,7 @@ const char* toString(PlanFailure f) {
   return "?";
 }
 
-MotionPlanner::MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerParams params)
+MotionPlanner::MotionPlanner(const Ur5Ik& ik, const CollisionWorld& world, PlannerParams params)
     : ik_(ik), world_(world), params_(params) {
   const std::string at = "motion.planner.";
   wire::requirePositive(params_.max_velocity_radps, at + "max_velocity_radps");
@@ -109,29 +109,29 @@ MotionPlanner::MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerPara
 
 std::optional<std::string> MotionPlanner::firstCollision(const wire::ArmVector& a,
                                                          const wire::ArmVector& b,
-                                                         double opening) const {
-  const int n = std::max(1, static_cast<int>(std::ceil(leverDisplacement(b - a, world_.holding()) /
+                                                         const Hand& hand) const {
+  const int n = std::max(1, static_cast<int>(std::ceil(leverDisplacement(b - a, hand.holds()) /
                                                        params_.check_displacement_m)));
   for (int k = 1; k <= n; ++k)
-    if (const auto hit = world_.collision(a + (b - a) * (static_cast<double>(k) / n), opening))
+    if (const auto hit = world_.collision(a + (b - a) * (static_cast<double>(k) / n), hand))
       return hit->a + " / " + hit->b + " at " + std::to_string(100 * k / n) + "%";
   return std::nullopt;
 }
 
 PathResult MotionPlanner::planJoint(const wire::ArmVector& a, const wire::ArmVector& b,
-                                    double opening, std::uint64_t salt) const {
-  if (const auto hit = world_.collision(b, opening)) {
+                                    const Hand& hand, std::uint64_t salt) const {
+  if (const auto hit = world_.collision(b, hand)) {
     PathResult r;
     r.failure = PlanFailure::kCollision;
     r.detail = "goal in collision: " + hit->a + " / " + hit->b;
     return r;
   }
-  return planJointToAny(a, {b}, opening, salt);
+  return planJointToAny(a, {b}, hand, salt);
 }
 
 PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a,
-                                         const std::vector<wire::ArmVector>& goals, double opening,
-                                         std::uint64_t salt) const {
+                                         const std::vector<wire::ArmVector>& goals,
+                                         const Hand& hand, std::uint64_t salt) const {
   PathResult r;
   if (goals.empty()) throw std::invalid_argument("planJointToAny: no goal");
   std::optional<std::string> blocked;  // what the first goal's line meets, for the record
@@ -139,7 +139,7 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a,
   // the first goal's line is blocked.
   std::vector<char> via_reachable;
   for (const auto& b : goals) {
-    const auto hit = firstCollision(a, b, opening);
+    const auto hit = firstCollision(a, b, hand);
     if (!hit) {
       r.path = {a, b};
       return r;
@@ -147,10 +147,10 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a,
     if (!blocked) {
       blocked = hit;
       for (const auto& via : params_.via)
-        via_reachable.push_back(!world_.collides(via, opening) && segmentFree(a, via, opening));
+        via_reachable.push_back(!world_.collides(via, hand) && segmentFree(a, via, hand));
     }
     for (std::size_t k = 0; k < params_.via.size(); ++k)
-      if (via_reachable[k] && segmentFree(params_.via[k], b, opening)) {
+      if (via_reachable[k] && segmentFree(params_.via[k], b, hand)) {
         r.path = {a, params_.via[k], b};
         return r;
       }
@@ -173,8 +173,8 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a,
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(
-      [this, opening](const ob::State* s) { return !world_.collides(toArm(s), opening); });
-  si->setMotionValidator(std::make_shared<LeverMotionValidator>(si, *this, opening));
+      [this, hand](const ob::State* s) { return !world_.collides(toArm(s), hand); });
+  si->setMotionValidator(std::make_shared<LeverMotionValidator>(si, *this, hand));
   si->setup();
   ob::ScopedState<> start(space);
   for (int i = 0; i < 6; ++i) start[i] = a[i];
@@ -216,7 +216,7 @@ PathResult MotionPlanner::planJointToAny(const wire::ArmVector& a,
   r.path = {raw.front()};
   for (std::size_t i = 0; i + 1 < raw.size();) {
     std::size_t j = raw.size() - 1;
-    while (j > i + 1 && !segmentFree(raw[i], raw[j], opening)) --j;
+    while (j > i + 1 && !segmentFree(raw[i], raw[j], hand)) --j;
     r.path.push_back(raw[j]);
     i = j;
   }

@@ -108,9 +108,9 @@ ReachTable reachTable(const Kinematics& kinematics, const ReachQuery& query,
   table.rotations = query.rotations;
   table.edge_ahead_m = scooterFront_m(kinematics) + query.edge_margin_m - base.y();
   for (double h : query.heights_m) {
-    CollisionWorld world(kinematics);
-    world.setCloud(surfaceCloud(h, base.y() + table.edge_ahead_m, base.x(), query.top_thickness_m),
-                   q_home);
+    const perception::PointCloud top =
+        surfaceCloud(h, base.y() + table.edge_ahead_m, base.x(), query.top_thickness_m);
+    const CollisionWorld world(kinematics, {&top, q_home});
     for (double d : query.ahead_m) {
       for (HandOrientation o : query.orientations) {
         ReachCell cell;

@@ -92,6 +92,55 @@ TaskPlan MotionPlanner::planPickAndHold(const std::vector<ReachableGrasp>& ranke
   return planPick(ranked, q_now, target, true);
 }
 
+PathResult MotionPlanner::planLift(const wire::ArmVector& q_grasp, const Eigen::Isometry3d& X_grasp,
+                                   const Hand& held) const {
+  PathResult lift;
+  for (double up = params_.lift_m;; up = std::max(up / 2, params_.min_lift_m)) {
+    Eigen::Isometry3d X_lift = X_grasp;
+    X_lift.translation().z() += up;
+    PathResult attempt = planCartesian(q_grasp, X_lift, held);
+    const bool full = up == params_.lift_m;
+    if (full || attempt.ok()) lift = std::move(attempt);  // if all fail: the full lift's reason
+    if (lift.ok() || up <= params_.min_lift_m) break;
+  }
+  return lift;
+}
+
+PathResult MotionPlanner::planOverBasket(const wire::ArmVector& q_lift,
+                                         const Eigen::Isometry3d& X_TcpO,
+                                         const Eigen::Vector3d& half_extents, const Hand& held,
+                                         std::uint64_t salt) const {
+  const Eigen::Isometry3d X_lift = ik_.forward(q_lift);
+  PathResult carry;
+  carry.failure = PlanFailure::kNoIk;
+  carry.detail = "no IK above the basket";
+  std::vector<Eigen::Matrix3d> turns;
+  for (double tilt : {0.0, M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2})
+    for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI})
+      turns.push_back(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_lift.linear() *
+                      Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix());
+  std::vector<wire::ArmVector> drops;  // every free IK solution of every turn, in that order
+  for (const Eigen::Matrix3d& R : turns) {
+    Eigen::Isometry3d X_drop = X_lift;
+    X_drop.linear() = R;
+    const Eigen::Isometry3d X_obj = X_drop * X_TcpO;
+    double lowest = 1e9;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner((c & 1 ? 1 : -1) * half_extents.x(),
+                                   (c & 2 ? 1 : -1) * half_extents.y(),
+                                   (c & 4 ? 1 : -1) * half_extents.z());
+      lowest = std::min(lowest, (X_obj * corner).z());
+    }
+    X_drop.translation().head<2>() +=
+        params_.basket_rim_V.head<2>() - X_obj.translation().head<2>();
+    X_drop.translation().z() += params_.basket_rim_V.z() + params_.drop_clearance_m - lowest;
+    for (const auto& q_drop : ik_.solveNear(X_drop, q_lift))
+      if (!world_.collides(q_drop, held)) drops.push_back(q_drop);
+  }
+  if (!drops.empty()) carry = planJointToAny(q_lift, drops, held, salt);
+  return carry;
+}
+
 TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
                                  const wire::ArmVector& q_now, const OrientedBox& target,
                                  bool hold) const {
@@ -100,19 +149,17 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
   TaskPlan plan;
   plan.failure = PlanFailure::kNoIk;
   plan.detail = "no grasp to plan for";
-  const double open = world_.kinematics().maxFingerOpening_m();
+  const Hand open = world_.openHand();  // the target standing where it was seen
   const std::size_t tries = std::min<std::size_t>(ranked.size(), std::max(0, params_.max_grasps));
   for (std::size_t g = 0; g < tries; ++g) {
     const ReachableGrasp& rg = ranked[g];
-    const double holding_opening = std::clamp(rg.grasp.width_m / 2, 0.0, open);
+    const double holding_opening = std::clamp(rg.grasp.width_m / 2, 0.0, open.opening_m);
     std::vector<TaskStep> steps;
     auto reject = [&](const std::string& stage, const PathResult& r) {
       plan.rejected.push_back({rg.index, describe(stage, r)});
       plan.failure = r.failure;
       plan.detail = plan.rejected.back().reason;
-      world_.resetTarget();  // as seen, for the next grasp or the caller
     };
-    world_.resetTarget();  // standing where it was seen
     std::size_t step_start = world_.checks();
     auto arm = [&](TaskStep::Step step, const PathResult& r) {
       steps.push_back(armStep(step, r, &step_start));
@@ -134,71 +181,30 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
     arm(TaskStep::Step::kApproach, approach);
     gripper(TaskStep::Step::kClose, 0.0);
     const wire::ArmVector q_grasp = approach.path.back();
-    world_.attachTarget(q_grasp, hold);  // held for a drive: carried upright
-    // Straight up by lift_m, or as far as the space above allows (halving, down to min_lift_m):
-    // under a shelf's board the object comes up a little and the carry takes it out.
-    PathResult lift;
-    for (double up = params_.lift_m;; up = std::max(up / 2, params_.min_lift_m)) {
-      Eigen::Isometry3d X_lift = tcpPose(rg.grasp);
-      X_lift.translation().z() += up;
-      PathResult attempt = planCartesian(q_grasp, X_lift, holding_opening);
-      const bool full = up == params_.lift_m;
-      if (full || attempt.ok()) lift = std::move(attempt);  // if all fail: the full lift's reason
-      if (lift.ok() || up <= params_.min_lift_m) break;
-    }
+    const Hand held = world_.holding(q_grasp, holding_opening, hold);  // for a drive: upright
+    const PathResult lift = planLift(q_grasp, tcpPose(rg.grasp), held);
     if (!lift.ok()) {
       reject("lift", lift);
       continue;
     }
     arm(TaskStep::Step::kLift, lift);
-    const Eigen::Isometry3d X_lift = ik_.forward(lift.path.back());
-    // Above the basket: the object's box centred over the rim, its lowest corner clear of it,
-    // the hand turned about the vertical as needed, and if that does not fit, tilted about the
-    // closing axis too (a hand that took the object from the front cannot point forward or
-    // sideways over the basket, behind the arm, between the posts: it points down into it).
-    const Eigen::Isometry3d X_tcp_obj = tcpPose(rg.grasp).inverse() * target.X_VB;
-    PathResult carry;
-    carry.failure = PlanFailure::kNoIk;
-    carry.detail = "no IK above the basket";
-    std::vector<Eigen::Matrix3d> turns;
-    for (double tilt : {0.0, M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2})
-      for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI})
-        turns.push_back(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_lift.linear() *
-                        Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix());
-    std::vector<wire::ArmVector> drops;  // every free IK solution of every turn, in that order
-    for (const Eigen::Matrix3d& R : turns) {
-      Eigen::Isometry3d X_drop = X_lift;
-      X_drop.linear() = R;
-      const Eigen::Isometry3d X_obj = X_drop * X_tcp_obj;
-      double lowest = 1e9;
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d corner((c & 1 ? 1 : -1) * target.half_extents.x(),
-                                     (c & 2 ? 1 : -1) * target.half_extents.y(),
-                                     (c & 4 ? 1 : -1) * target.half_extents.z());
-        lowest = std::min(lowest, (X_obj * corner).z());
-      }
-      X_drop.translation().head<2>() +=
-          params_.basket_rim_V.head<2>() - X_obj.translation().head<2>();
-      X_drop.translation().z() += params_.basket_rim_V.z() + params_.drop_clearance_m - lowest;
-      for (const auto& q_drop : ik_.solveNear(X_drop, lift.path.back()))
-        if (!world_.collides(q_drop, holding_opening)) drops.push_back(q_drop);
-    }
-    if (!drops.empty()) carry = planJointToAny(lift.path.back(), drops, holding_opening, 8 * g + 2);
+    const PathResult carry =
+        planOverBasket(lift.path.back(), tcpPose(rg.grasp).inverse() * target.X_VB,
+                       target.half_extents, held, 8 * g + 2);
     if (!carry.ok()) {
       reject(hold ? "stow" : "carry", carry);
       continue;
     }
     if (hold) {
-      // Held over the basket, inside the scooter's footprint, for the drive (and attached in the
-      // world).
+      // Held over the basket, inside the scooter's footprint, for the drive.
       arm(TaskStep::Step::kStow, carry);
     } else {
       arm(TaskStep::Step::kCarry, carry);
       gripper(TaskStep::Step::kRelease, params_.release_width_m);
       if (params_.release_dwell_s > 0) steps.push_back(waitStep(carry.path.back()));
-      world_.detachTarget();
       // Nothing below the hand to back away from: straight home.
-      const PathResult back = planJoint(carry.path.back(), q_now, open, 8 * g + 3);
+      const PathResult back =
+          planJoint(carry.path.back(), q_now, held.released(open.opening_m), 8 * g + 3);
       if (!back.ok()) {
         reject("home", back);
         continue;
@@ -216,12 +222,33 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
   return plan;
 }
 
+PathResult MotionPlanner::planCarryTo(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_to,
+                                      const std::string& where, const Hand& held,
+                                      std::uint64_t salt) const {
+  PathResult carry;
+  carry.failure = PlanFailure::kNoIk;
+  carry.detail = "no IK " + where;
+  std::vector<wire::ArmVector> starts;
+  for (const auto& q : ik_.solveNear(X_to, q_now)) {
+    // The first (nearest) branch's pair names the collision, as the pick's filter does.
+    if (const auto pair = world_.collision(q, held)) {
+      if (carry.failure != PlanFailure::kCollision)
+        carry.detail = where + " in collision: " + pair->a + " / " + pair->b;
+      carry.failure = PlanFailure::kCollision;
+      continue;
+    }
+    starts.push_back(q);
+  }
+  if (!starts.empty()) carry = planJointToAny(q_now, starts, held, salt);
+  return carry;
+}
+
 TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_place,
-                                  double holding_opening, const wire::ArmVector& q_home) const {
+                                  const Hand& held, const wire::ArmVector& q_home) const {
   const auto started = std::chrono::steady_clock::now();
   const std::size_t first_check = world_.checks();
   TaskPlan plan;
-  const double open = world_.kinematics().maxFingerOpening_m();
+  const Hand gone = held.released(world_.kinematics().maxFingerOpening_m());
   std::size_t step_start = world_.checks();
   auto failWith = [&](PlanFailure failure, std::string detail) {
     plan.failure = failure;
@@ -237,7 +264,7 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   auto arm = [&](TaskStep::Step step, const PathResult& r) {
     plan.steps.push_back(armStep(step, r, &step_start));
   };
-  if (!world_.holding()) throw std::logic_error("planPlace: the world holds no object");
+  if (!held.holds()) throw std::logic_error("planPlace: the hand holds no object");
   // Where the object is set down from: place_approach_m above the place pose, and for a hand
   // that is not top-down also that far back along its approach, as a person slides a thing onto a
   // shelf from the front (from above, the wrist over a level hand meets the board above).
@@ -261,26 +288,12 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   for (const Way& way : ways) {
     Eigen::Isometry3d X_from = X_place;
     X_from.translation() += way.offset;
-    carry = PathResult{};
-    carry.failure = PlanFailure::kNoIk;
-    carry.detail = "no IK " + way.where;
-    std::vector<wire::ArmVector> starts;
-    for (const auto& q : ik_.solveNear(X_from, q_now)) {
-      // The first (nearest) branch's pair names the collision, as the pick's filter does.
-      if (const auto pair = world_.collision(q, holding_opening)) {
-        if (carry.failure != PlanFailure::kCollision)
-          carry.detail = way.where + " in collision: " + pair->a + " / " + pair->b;
-        carry.failure = PlanFailure::kCollision;
-        continue;
-      }
-      starts.push_back(q);
-    }
-    if (!starts.empty()) carry = planJointToAny(q_now, starts, holding_opening, 101);
+    carry = planCarryTo(q_now, X_from, way.where, held, 101);
     if (!carry.ok()) {
       failed(carry.failure, way.name + describe("carry", carry));
       continue;
     }
-    lower = planCartesian(carry.path.back(), X_place, holding_opening);
+    lower = planCartesian(carry.path.back(), X_place, held);
     if ((in = lower.ok())) break;
     failed(lower.failure, way.name + describe("lower", lower));
   }
@@ -289,13 +302,12 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
   arm(TaskStep::Step::kLower, lower);
   plan.steps.push_back(gripperStep(TaskStep::Step::kRelease, params_.release_width_m));
   if (params_.release_dwell_s > 0) plan.steps.push_back(waitStep(lower.path.back()));
-  world_.detachTarget();
   Eigen::Isometry3d X_back = X_place;
   X_back.translation() -= params_.retreat_m * X_place.linear().col(2);  // tcp z is the approach
-  const PathResult retreat = planCartesian(lower.path.back(), X_back, open);
+  const PathResult retreat = planCartesian(lower.path.back(), X_back, gone);
   if (!retreat.ok()) return fail("retreat", retreat);
   arm(TaskStep::Step::kRetreat, retreat);
-  const PathResult back = planJoint(retreat.path.back(), q_home, open, 102);
+  const PathResult back = planJoint(retreat.path.back(), q_home, gone, 102);
   if (!back.ok()) return fail("home", back);
   arm(TaskStep::Step::kHome, back);
   plan.collision_checks = world_.checks() - first_check;

@@ -28,7 +28,9 @@ class PickWorkflow::Attempt {
     double robot_start;
   };
   explicit Attempt(PickWorkflow& flow)
-      : flow_(flow), robot_(flow.robot_), self_(flow.kinematics_, flow.params_.motion.collision) {}
+      : flow_(flow),
+        robot_(flow.robot_),
+        self_(flow.kinematics_, {}, flow.params_.motion.collision) {}
 
   AttemptRecord rec;
   wire::MonitorFrame monitor;
@@ -193,7 +195,7 @@ class PickWorkflow::Attempt {
   };
   /// The surfaces at the laser point: the segmenter's plane removal over the capture (the
   /// robot's points left out, as for a segment; its second pass drawing below the point), for
-  /// the collision world to hold as planes (CollisionWorld::setSupports) rather than as the
+  /// the collision world to hold as planes (CollisionScene::supports) rather than as the
   /// octree's 1 cm cubes of them. The place's (the pick's come with its segment).
   std::vector<perception::Plane> surfaces(const Capture& capture) {
     std::vector<perception::Plane> planes;

@@ -86,10 +86,12 @@ AttemptRecord PickWorkflow::pick(std::uint64_t seed, Selection selection, bool h
   // 4. The grasps with a collision-free IK solution, in the collision world of what was seen
   // (its making is the filter stage's too).
   const Attempt::Clock filter_clock = a.start();
-  motion::CollisionWorld world(kinematics_, params_.motion.collision);
-  world.setTarget(target->box);
-  world.setSupports(target->segment.planes);
-  world.setCloud(capture->cloud, capture->joints.q_rad);
+  motion::CollisionScene seen;
+  seen.cloud = &capture->cloud;
+  seen.q_seen = capture->joints.q_rad;
+  seen.target = target->box;
+  seen.supports = target->segment.planes;
+  const motion::CollisionWorld world(kinematics_, seen, params_.motion.collision);
   std::optional<std::vector<motion::ReachableGrasp>> reachable =
       a.filterGrasps(*grasps, world, capture->joints, filter_clock);
   if (!reachable) return a.rec;

@@ -19,13 +19,13 @@ bool PickWorkflow::goHome(std::uint64_t seed, std::string* why) {
   robot_.commandGripper(wire::GripperCommand{});
   held_.reset();
   const std::vector<wire::SensorFrame> frames = robot_.captureSensors();
-  motion::CollisionWorld world(kinematics_, params_.motion.collision);
-  world.setCloud(perception_.fusion().compute(frames), joints.q_rad);
+  const perception::PointCloud cloud = perception_.fusion().compute(frames);
+  const motion::CollisionWorld world(kinematics_, {&cloud, joints.q_rad}, params_.motion.collision);
   motion::PlannerParams planner_params = params_.motion.planner;
   planner_params.seed = seed;
   const motion::MotionPlanner planner(*ik_, world, planner_params);
-  const motion::PathResult path =
-      planner.planJoint(joints.q_rad, params_.home, params_.motion.selection.max_width_m / 2, 1);
+  const motion::PathResult path = planner.planJoint(
+      joints.q_rad, params_.home, motion::Hand{params_.motion.selection.max_width_m / 2}, 1);
   if (!path.ok())
     return failed("home: " + std::string(motion::toString(path.failure)) + " (" + path.detail +
                   ")");
@@ -45,16 +45,19 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   // The held object where the hand is now (the vehicle has moved since the pick: the frame is
   // new, the hand's hold is not).
   Attempt::Clock c = a.start();
-  motion::CollisionWorld world(kinematics_, params_.motion.collision);
+  motion::CollisionScene seen;
+  seen.cloud = &capture->cloud;
+  seen.q_seen = q;
   motion::OrientedBox box;
   box.X_VB = kinematics_.linkPose("tcp", q) * held_->X_tcp_box;
   box.half_extents = held_->half_extents;
-  world.setTarget(box, true);
+  seen.target = box;
+  seen.target_held = true;
   // The surface it goes on as a plane, as the pick's: the octree's cubes of it stand up to a
   // voxel above it, where the held object's bottom and a low hand's fingertips end.
-  world.setSupports(a.surfaces(*capture));
-  world.setCloud(capture->cloud, q);
-  world.attachTarget(q, true);
+  seen.supports = a.surfaces(*capture);
+  const motion::CollisionWorld world(kinematics_, seen, params_.motion.collision);
+  const motion::Hand held = world.holding(q, held_->opening_m, true);
   // Place selection (DESIGN §3): the grasp's height above its old surface carried to the spot,
   // the grasp's orientation kept (then turned about the vertical if that has no plan), the
   // object let go a little above the surface.
@@ -71,8 +74,7 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
     Eigen::Isometry3d X = X_place;
     X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_place.linear();
-    if (!world.holding()) world.attachTarget(q, true);
-    task = planner.planPlace(q, X, held_->opening_m, params_.home);
+    task = planner.planPlace(q, X, held, params_.home);
     if (task.ok()) break;
   }
   a.finish(Stage::kPlan, c, task.ok(), task.detail);

@@ -169,7 +169,7 @@ perception::Plane supportOf(const perception::Segment& s, const perception::Poin
 }
 
 /// Grasp detection on the soda can's segment (full isolation cloud for collisions). Arg 1: told
-/// the plane it stands on (detectOn, as the workflow runs it since issue 22); 0: not.
+/// the plane it stands on (detectOn, as the workflow runs it); 0: not.
 void BM_DetectGraspsSegment(benchmark::State& state) {
   const auto& c = laserCapture();
   const perception::Segment s = perception::Segmenter().compute(c.cloud, c.laser_V);
@@ -204,7 +204,7 @@ void BM_DetectGraspsFullCloud(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectGraspsFullCloud)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-/// Issue 25: a degenerate cloud (the full isolation cloud's size, every point the same) must cost
+/// A degenerate cloud (the full isolation cloud's size, every point the same) must cost
 /// no more than BM_DetectGraspsFullCloud's real one of that size (before: quadratic in the
 /// normals' radius searches, past 150 s for 10 M points).
 void BM_DetectGraspsIdenticalPoints(benchmark::State& state) {
@@ -250,7 +250,7 @@ const MotionInput& motionInput() {
 }
 
 /// The fused cloud; without (range 1 = 0) the points near the target's box, as the collision
-/// world dropped them before issue 22 item 3 made them the target's obstacles: the cost of those,
+/// world dropped them before 2f13de6 made them the target's obstacles: the cost of those,
 /// measured in the same run.
 const perception::PointCloud& worldCloud(const benchmark::State& state) {
   static const perception::PointCloud without = [] {
@@ -268,18 +268,17 @@ const perception::PointCloud& worldCloud(const benchmark::State& state) {
   return state.range(1) ? laserCapture().cloud : without;
 }
 
-/// Args: the segmenter's planes as supports (1, as the workflow builds it since issue 22) or the
-/// whole cloud an octree (0); the target's points kept as its obstacles (1, since item 3) or
-/// dropped (0).
+/// Args: the segmenter's planes as supports (1, as the workflow builds it) or the
+/// whole cloud an octree (0); the target's points kept as its obstacles (1, as the workflow keeps
+/// them) or dropped (0).
 void BM_BuildCollisionWorld(benchmark::State& state) {
   const auto& in = motionInput();
   const perception::PointCloud& cloud = worldCloud(state);
   std::size_t voxels = 0;
   for (auto _ : state) {
-    motion::CollisionWorld world(in.kinematics);
-    world.setTarget(in.target);
-    if (state.range(0)) world.setSupports(in.planes);
-    world.setCloud(cloud, in.q_now);
+    motion::CollisionScene seen{&cloud, in.q_now, in.target};
+    if (state.range(0)) seen.supports = in.planes;
+    const motion::CollisionWorld world(in.kinematics, seen);
     voxels = world.occupiedVoxels();
   }
   state.counters["cloud_points"] = static_cast<double>(cloud.size());
@@ -296,10 +295,9 @@ BENCHMARK(BM_BuildCollisionWorld)
 void BM_FilterGrasps(benchmark::State& state) {
   const auto& in = motionInput();
   const motion::Ur5Ik ik(in.kinematics);
-  motion::CollisionWorld world(in.kinematics);
-  world.setTarget(in.target);
-  if (state.range(0)) world.setSupports(in.planes);
-  world.setCloud(worldCloud(state), in.q_now);
+  motion::CollisionScene seen{&worldCloud(state), in.q_now, in.target};
+  if (state.range(0)) seen.supports = in.planes;
+  const motion::CollisionWorld world(in.kinematics, seen);
   std::size_t kept = 0;
   const std::size_t first = world.checks();
   for (auto _ : state) kept = motion::filterGrasps(in.grasps, ik, world, in.q_now, {}).size();
@@ -314,9 +312,7 @@ BENCHMARK(BM_FilterGrasps)->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(bench
 void BM_FilterSelectPlan(benchmark::State& state) {
   const auto& in = motionInput();
   const motion::Ur5Ik ik(in.kinematics);
-  motion::CollisionWorld world(in.kinematics);
-  world.setTarget(in.target);
-  world.setCloud(laserCapture().cloud, in.q_now);
+  const motion::CollisionWorld world(in.kinematics, {&laserCapture().cloud, in.q_now, in.target});
   motion::TaskPlan plan;
   // The detector's default output: its best 100.
   std::vector<grasping::Grasp> grasps(

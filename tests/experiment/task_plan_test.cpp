@@ -1,8 +1,7 @@
-// The motion stack on what the robot perceived (issue 5), then executed in the twin's physics as
-// a first look at issue 6: each of the 30 objects alone on the isolation table; the grasps
-// detected, filtered (collision-free IK), ranked by C, the pick-and-drop planned and run by the
-// arm's actuators and the force-limited gripper. The twin's ground truth only judges the end:
-// is the object in the handlebar basket. Label: physics.
+// The motion stack on what the robot perceived, then executed in the twin's physics: each of the 30
+// objects alone on the isolation table; the grasps detected, filtered (collision-free IK), ranked
+// by C, the pick-and-drop planned and run by the arm's actuators and the force-limited gripper. The
+// twin's ground truth only judges the end: is the object in the handlebar basket. Label: physics.
 
 #include <gtest/gtest.h>
 
@@ -47,10 +46,8 @@ PlannedPick planPick(PerceiveSession& session, const std::string& object, bool h
   PlannedPick out;
   out.grasps = detector.detect(r.perception.cloud, r.perception.segment_cloud);
   const auto started = std::chrono::steady_clock::now();
-  motion::CollisionWorld collision(kinematics);
   const motion::OrientedBox target = motion::OrientedBox::aroundSegment(r.perception.segment_cloud);
-  collision.setTarget(target);
-  collision.setCloud(r.perception.cloud, q_now);
+  const motion::CollisionWorld collision(kinematics, {&r.perception.cloud, q_now, target});
   out.reachable = motion::filterGrasps(out.grasps, ik, collision, q_now, selection, &out.rejected);
   motion::rankGrasps(&out.reachable, q_now, r.perception.segment_cloud,
                      r.laser_V.value_or(Eigen::Vector3d::Zero()), selection);
@@ -115,8 +112,8 @@ TEST(TaskPlan, PickAndDropPlansAndRunsOnTheIsolationTable) {
   std::sort(compute_ms.begin(), compute_ms.end());
   std::printf("planned %d of 30, in the basket %d; filter + select + plan median %.0f ms:%s\n",
               planned, in_basket, compute_ms[compute_ms.size() / 2], report.c_str());
-  // Measured by this build: 26 planned, 17 in the basket (the note of issue 5 says why the
-  // others fail). Floors against regressions; issue 6 owns the execution's success rate.
+  // Measured by this build: 26 planned, 17 in the basket. Floors against regressions; the
+  // protocols measure the execution's success rate.
   EXPECT_GE(planned, 24) << report;
   EXPECT_GE(in_basket, 14) << report;
 }
@@ -226,8 +223,8 @@ TEST(TaskPlan, PickAndHoldWhereTheObjectIsLost) {
   }
   std::printf("planned %d of %zu, held after the stow %d\n", planned, chosen.size(), held);
   // Measured (deterministic, perception seed 77): 5 of the 8 planned, 2 held after the stow (the
-  // lines above say where each of the others left the hand: issue 21's grip). The bounds are the
-  // measurement: a change that loses one fails here; one meant to move it updates them.
+  // lines above say where each of the others left the hand: the grip loses them). The bounds are
+  // the measurement: a change that loses one fails here; one meant to move it updates them.
   EXPECT_GE(planned, 5);
   EXPECT_GE(held, 2);
 }

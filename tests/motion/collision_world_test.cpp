@@ -24,8 +24,7 @@ perception::PointCloud wall(double x0, double x1, double y, double z0, double z1
 
 TEST(CollisionWorld, HomeIsFreeAndTheArmMeetsTheScooterTheFloorAndItself) {
   const Kinematics k = Kinematics::loadDefault();
-  CollisionWorld world(k);
-  world.setCloud({}, wire::armHome_rad());
+  const CollisionWorld world(k);
   EXPECT_FALSE(world.collision(wire::armHome_rad()))
       << world.collision(wire::armHome_rad())->a << " / "
       << world.collision(wire::armHome_rad())->b;
@@ -45,7 +44,7 @@ TEST(CollisionWorld, HomeIsFreeAndTheArmMeetsTheScooterTheFloorAndItself) {
 TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
   const Kinematics k = Kinematics::loadDefault();
   const Ur5Ik ik(k);
-  CollisionWorld world(k);
+  const CollisionWorld world(k);
   // A tcp pose in front of the robot, hand pointing down.
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // tcp z (approach) along -z
@@ -54,7 +53,6 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
   ASSERT_FALSE(solutions.empty());
   wire::ArmVector q;
   bool found = false;
-  world.setCloud({}, wire::armHome_rad());
   for (const auto& s : solutions)
     if (!world.collides(s)) {
       q = s;
@@ -63,18 +61,17 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
     }
   ASSERT_TRUE(found);
   // A wall through the hand: collision with the octree.
-  CollisionWorld walled(k);
-  walled.setCloud(wall(-0.3, 0.3, 1.1, 0.3, 0.9), wire::armHome_rad());
+  const perception::PointCloud through = wall(-0.3, 0.3, 1.1, 0.3, 0.9);
+  const CollisionWorld walled(k, {&through, wire::armHome_rad()});
   const auto hit = walled.collision(q);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->b, "octree");
   EXPECT_GT(walled.occupiedVoxels(), 1000u);
   // The same points seen while the arm stood there are the arm itself (self filter).
-  CollisionWorld self_seen(k);
   perception::PointCloud on_arm;
   for (const char* link : {"forearm_link", "wrist_2_link", "gripper_base"})
     on_arm.points_V.push_back(k.linkPose(link, q).translation().cast<float>());
-  self_seen.setCloud(on_arm, q);
+  const CollisionWorld self_seen(k, {&on_arm, q});
   EXPECT_EQ(self_seen.occupiedVoxels(), 0u);
   // A target box between the fingers (up to 3 cm behind the tcp, short of the palm): its points
   // leave the octree; held, it collides with a wall.
@@ -84,21 +81,17 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
   perception::PointCloud object;
   for (double z = -0.05; z <= 0.03; z += 0.005)
     object.points_V.emplace_back(0.0f, 1.1f, static_cast<float>(0.6 + z));
-  CollisionWorld grasping(k);
-  grasping.setTarget(box);
-  grasping.setCloud(object, wire::armHome_rad());
+  const CollisionWorld grasping(k, {&object, wire::armHome_rad(), box});
   EXPECT_EQ(grasping.occupiedVoxels(), 0u);
   EXPECT_FALSE(grasping.collides(q, 0.02));
-  grasping.attachTarget(q);
-  EXPECT_TRUE(grasping.holding());
-  EXPECT_FALSE(grasping.collides(q, 0.02));
+  const Hand holding = grasping.holding(q, 0.02);
+  EXPECT_TRUE(holding.holds());
+  EXPECT_FALSE(grasping.collides(q, holding));
   // Carried over a small table 3 cm below it: lowered 4 cm, the held box hits the table first.
   perception::PointCloud table;
   for (double x = -0.1; x <= 0.1; x += 0.01)
     for (double y = 1.0; y <= 1.2; y += 0.01) table.points_V.emplace_back(x, y, 0.515);
-  CollisionWorld carrying(k);
-  carrying.setTarget(box);
-  carrying.setCloud(table, wire::armHome_rad());
+  const CollisionWorld carrying(k, {&table, wire::armHome_rad(), box});
   Eigen::Isometry3d lower = X;
   lower.translation().z() -= 0.04;
   bool target_hits = false;
@@ -106,13 +99,14 @@ TEST(CollisionWorld, TheCloudIsAnObstacleButNotTheRobotOrTheTarget) {
     if (carrying.collides(s, 0.02)) continue;
     const wire::ArmVector s_low = ik.solveNear(lower, s).front();
     if (carrying.collides(s_low, 0.02)) continue;  // the hand alone clears the table
-    carrying.attachTarget(s);
-    EXPECT_FALSE(carrying.collides(s, 0.02));
-    const auto hit_low = carrying.collision(s_low, 0.02);
+    const Hand carried = carrying.holding(s, 0.02);
+    EXPECT_FALSE(carrying.collides(s, carried));
+    const auto hit_low = carrying.collision(s_low, carried);
     ASSERT_TRUE(hit_low);
     EXPECT_EQ(hit_low->a, "target");
     target_hits = true;
-    carrying.detachTarget();
+    // Let go, the box no longer rides with the hand.
+    EXPECT_FALSE(carrying.collides(s_low, carried.released(0.02)));
     break;
   }
   EXPECT_TRUE(target_hits);
@@ -141,10 +135,7 @@ TEST(CollisionWorld, TheTargetIsAnObstacleButBetweenTheFingers) {
         bar.points_V.emplace_back(static_cast<float>(x), static_cast<float>(y),
                                   static_cast<float>(z));
   OrientedBox box = OrientedBox::aroundSegment(bar);
-  CollisionWorld empty(k), world(k);
-  empty.setCloud({}, wire::armHome_rad());
-  world.setTarget(box);
-  world.setCloud(bar, wire::armHome_rad());
+  const CollisionWorld empty(k), world(k, {&bar, wire::armHome_rad(), box});
   EXPECT_EQ(world.occupiedVoxels(), 0u);  // all of it the target's
   const double open = k.maxFingerOpening_m();
   // The grasp: the tcp at the bar's upper part, the bar between the open fingers; the pads'
@@ -176,9 +167,7 @@ TEST(CollisionWorld, TheTargetIsAnObstacleButBetweenTheFingers) {
           block.points_V.emplace_back(static_cast<float>(x),
                                       static_cast<float>(1.1 - width / 2 + width * j / n),
                                       static_cast<float>(z));
-    CollisionWorld held(k);
-    held.setTarget(OrientedBox::aroundSegment(block));
-    held.setCloud(block, wire::armHome_rad());
+    const CollisionWorld held(k, {&block, wire::armHome_rad(), OrientedBox::aroundSegment(block)});
     const auto hit = held.collision(*grasp, open);
     EXPECT_EQ(hit.has_value(), into_pads) << width << " m: " << (hit ? hit->a : "");
     if (hit) {
@@ -186,12 +175,11 @@ TEST(CollisionWorld, TheTargetIsAnObstacleButBetweenTheFingers) {
       EXPECT_EQ(hit->b, "target");
     }
   }
-  // Taken, its points are gone from where it stood (the held box rides with the hand); each
-  // grasp's plan starts from the target standing again.
-  world.attachTarget(*grasp);
-  EXPECT_FALSE(world.collision(*aside, open));
-  world.resetTarget();
-  EXPECT_FALSE(world.holding());
+  // Taken, its points are gone from where it stood (the held box rides with the hand); let go
+  // elsewhere, they are still gone; the world itself does not change: standing, the target is
+  // where it was seen.
+  EXPECT_FALSE(world.collision(*aside, world.holding(*grasp, open)));
+  EXPECT_FALSE(world.collision(*aside, world.holding(*grasp, open).released(open)));
   EXPECT_TRUE(world.collision(*aside, open));
 }
 
@@ -224,8 +212,7 @@ TEST(CollisionWorld, ASupportPlaneIsExactWhereTheOctreeIsCubes) {
   const Kinematics k = Kinematics::loadDefault();
   const Ur5Ik ik(k);
   const wire::ArmVector home = wire::armHome_rad();
-  CollisionWorld bare(k);
-  bare.setCloud({}, home);
+  const CollisionWorld bare(k);
   const auto topDown = [&](double tips_z) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -236,10 +223,10 @@ TEST(CollisionWorld, ASupportPlaneIsExactWhereTheOctreeIsCubes) {
     ADD_FAILURE() << "no free IK branch at " << tips_z;
     return home;
   };
-  CollisionWorld cubes(k), exact(k);
-  cubes.setCloud(cloud, home);
-  exact.setSupports({table});
-  exact.setCloud(cloud, home);
+  CollisionScene seen{&cloud, home};
+  const CollisionWorld cubes(k, seen);
+  seen.supports = {table};
+  const CollisionWorld exact(k, seen);
   const wire::ArmVector above = topDown(0.4615), into = topDown(0.457);
   const auto hit = cubes.collision(above, 0.04);
   ASSERT_TRUE(hit);
@@ -272,9 +259,9 @@ TEST(CollisionWorld, NoSupportWhereTheRobotIs) {
     for (double y = 0.2; y <= 1.4; y += 0.004) cloud.points_V.emplace_back(x, y, 0.70);
   const perception::Plane shelf = levelPlane(0.70);
   const Kinematics k = Kinematics::loadDefault();
-  CollisionWorld world(k);
-  world.setSupports({shelf});
-  world.setCloud(cloud, wire::armHome_rad());
+  CollisionScene seen{&cloud, wire::armHome_rad()};
+  seen.supports = {shelf};
+  const CollisionWorld world(k, seen);
   EXPECT_FALSE(world.collision(wire::armHome_rad()))
       << world.collision(wire::armHome_rad())->a << " / "
       << world.collision(wire::armHome_rad())->b;
@@ -290,9 +277,9 @@ TEST(CollisionWorld, ASupportEndsAtTheBoardsEdgeNotAtItsCell) {
   for (double x = -0.2; x <= 0.13; x += 0.004)
     for (double y = 1.2; y <= 1.53; y += 0.004) cloud.points_V.emplace_back(x, y, 0.69);
   const Kinematics k = Kinematics::loadDefault();
-  CollisionWorld world(k);
-  world.setSupports({levelPlane(0.69)});
-  world.setCloud(cloud, wire::armHome_rad());
+  CollisionScene seen{&cloud, wire::armHome_rad()};
+  seen.supports = {levelPlane(0.69)};
+  const CollisionWorld world(k, seen);
   ASSERT_FALSE(world.supportBoxes().empty());
   double area = 0, y_max = -1, x_max = -1;
   for (const auto& box : world.supportBoxes()) {
@@ -324,12 +311,11 @@ TEST(CollisionWorld, AHeldObjectsOwnPointsMakeNoSupport) {
   for (double x = 0.05; x <= 0.15; x += 0.004)
     for (double y = 1.05; y <= 1.15; y += 0.004) cloud.points_V.emplace_back(x, y, 0.69);
   const Kinematics k = Kinematics::loadDefault();
-  CollisionWorld held(k), standing(k);
-  for (CollisionWorld* w : {&held, &standing}) w->setSupports({levelPlane(0.69)});
-  held.setTarget(bowl, true);
-  standing.setTarget(bowl);
-  held.setCloud(cloud, wire::armHome_rad());
-  standing.setCloud(cloud, wire::armHome_rad());
+  CollisionScene seen{&cloud, wire::armHome_rad(), bowl};
+  seen.supports = {levelPlane(0.69)};
+  const CollisionWorld standing(k, seen);
+  seen.target_held = true;
+  const CollisionWorld held(k, seen);
   const auto boxesOver = [](const CollisionWorld& w, double x_lo, double x_hi) {
     int n = 0;
     for (const auto& box : w.supportBoxes()) {
@@ -408,15 +394,14 @@ TEST(CollisionWorld, TheRobotsPointsOfACloudAreWhatOnRobotSays) {
 // more than held_max_tilt_deg is no better than one that collides.
 TEST(CollisionWorld, AnObjectHeldUprightMayNotBeTippedOver) {
   const Kinematics k = Kinematics::loadDefault();
-  CollisionWorld world(k);
   const wire::ArmVector q = wire::armHome_rad();
   OrientedBox box;
   box.X_VB.translation() = k.linkPose("tcp", q).translation();
   box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
-  world.setTarget(box);
-  world.setCloud({}, q);
+  const CollisionWorld world(k, {nullptr, q, box});
+  Hand hand;
   auto tilted = [&](const wire::ArmVector& at) {
-    const auto hit = world.collision(at, 0.02);
+    const auto hit = world.collision(at, hand);
     return hit && hit->b == "tilted";
   };
   wire::ArmVector tipped = q;
@@ -424,10 +409,10 @@ TEST(CollisionWorld, AnObjectHeldUprightMayNotBeTippedOver) {
   const double tip = std::acos(std::abs(
       (k.linkPose("tcp", q).linear().transpose() * k.linkPose("tcp", tipped).linear())(2, 2)));
   ASSERT_GT(tip, 0.9);  // the test's premise: wrist 2 tips the tool here
-  world.attachTarget(q, true);
+  hand = world.holding(q, 0.02, true);
   EXPECT_FALSE(tilted(q));
   EXPECT_TRUE(tilted(tipped));
-  world.attachTarget(q, false);  // dropped into the basket soon: it may tip
+  hand = world.holding(q, 0.02, false);  // dropped into the basket soon: it may tip
   EXPECT_FALSE(tilted(tipped));
 }
 

@@ -35,7 +35,7 @@ bool collidesDensely(const CollisionWorld& world, const JointPath& path, double 
 struct Fixture {
   Kinematics k = Kinematics::loadDefault();
   Ur5Ik ik{k};
-  wire::ArmVector solve(CollisionWorld& world, const Eigen::Isometry3d& X,
+  wire::ArmVector solve(const CollisionWorld& world, const Eigen::Isometry3d& X,
                         const wire::ArmVector& near = wire::armHome_rad()) const {
     for (const auto& q : ik.solveNear(X, near))
       if (!world.collides(q)) return q;
@@ -51,16 +51,15 @@ TEST(MotionPlanner, GoesAroundAWallAndTheSameSeedGivesTheSamePath) {
   for (double y = 1.0; y <= 1.3; y += 0.01)
     for (double z = 0.30; z <= 0.80; z += 0.01)
       wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
-  CollisionWorld world(f.k);
-  world.setCloud(wall, wire::armHome_rad());
+  const CollisionWorld world(f.k, {&wall, wire::armHome_rad()});
   const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
   const wire::ArmVector b = f.solve(world, down(0.25, 1.15, 0.6), a);  // the same IK branch
   PlannerParams params;
   params.seed = 11;
   MotionPlanner planner(f.ik, world, params);
-  ASSERT_FALSE(planner.segmentFree(a, b, 0.0425)) << "the line must cross the wall";
+  ASSERT_FALSE(planner.segmentFree(a, b, Hand{0.0425})) << "the line must cross the wall";
   const std::size_t before = world.checks();
-  const PathResult r = planner.planJoint(a, b, 0.0425, 1);
+  const PathResult r = planner.planJoint(a, b, Hand{0.0425}, 1);
   ASSERT_TRUE(r.ok()) << r.detail;
   EXPECT_TRUE(r.used_sampling);
   std::printf("around the wall: %zu waypoints, %zu collision checks\n", r.path.size(),
@@ -69,7 +68,7 @@ TEST(MotionPlanner, GoesAroundAWallAndTheSameSeedGivesTheSamePath) {
   EXPECT_TRUE(r.path.back().isApprox(b));
   EXPECT_FALSE(collidesDensely(world, r.path, 0.0425));
   // Reproducible: same seed and salt, same path; the trajectory respects the limits.
-  const PathResult again = planner.planJoint(a, b, 0.0425, 1);
+  const PathResult again = planner.planJoint(a, b, Hand{0.0425}, 1);
   ASSERT_EQ(again.path.size(), r.path.size());
   for (std::size_t i = 0; i < r.path.size(); ++i) EXPECT_EQ(again.path[i], r.path[i]);
   const wire::JointTrajectory t = planner.timeParameterise(r.path);
@@ -92,8 +91,7 @@ TEST(MotionPlanner, ToAnyOfSeveralGoalsTheLineFirstThenOneQueryTowardAll) {
   for (double y = 1.0; y <= 1.3; y += 0.01)
     for (double z = 0.30; z <= 0.80; z += 0.01)
       wall.points_V.emplace_back(0.0f, static_cast<float>(y), static_cast<float>(z));
-  CollisionWorld world(f.k);
-  world.setCloud(wall, wire::armHome_rad());
+  const CollisionWorld world(f.k, {&wall, wire::armHome_rad()});
   const wire::ArmVector a = f.solve(world, down(-0.25, 1.15, 0.6));
   const wire::ArmVector b = f.solve(world, down(0.25, 1.15, 0.6), a);
   const wire::ArmVector b2 = f.solve(world, down(0.25, 1.05, 0.5), a);
@@ -101,41 +99,40 @@ TEST(MotionPlanner, ToAnyOfSeveralGoalsTheLineFirstThenOneQueryTowardAll) {
   PlannerParams params;
   params.seed = 11;
   MotionPlanner planner(f.ik, world, params);
-  ASSERT_FALSE(planner.segmentFree(a, b, 0.0425));
-  ASSERT_FALSE(planner.segmentFree(a, b2, 0.0425));
-  ASSERT_TRUE(planner.segmentFree(a, near, 0.0425));
+  ASSERT_FALSE(planner.segmentFree(a, b, Hand{0.0425}));
+  ASSERT_FALSE(planner.segmentFree(a, b2, Hand{0.0425}));
+  ASSERT_TRUE(planner.segmentFree(a, near, Hand{0.0425}));
   // One goal: exactly planJoint's path.
-  const PathResult one = planner.planJointToAny(a, {b}, 0.0425, 1),
-                   joint = planner.planJoint(a, b, 0.0425, 1);
+  const PathResult one = planner.planJointToAny(a, {b}, Hand{0.0425}, 1),
+                   joint = planner.planJoint(a, b, Hand{0.0425}, 1);
   ASSERT_TRUE(one.ok()) << one.detail;
   ASSERT_EQ(one.path.size(), joint.path.size());
   for (std::size_t i = 0; i < one.path.size(); ++i) EXPECT_EQ(one.path[i], joint.path[i]);
   // A free line to a later goal wins over sampling toward an earlier one.
-  const PathResult line = planner.planJointToAny(a, {b, near}, 0.0425, 1);
+  const PathResult line = planner.planJointToAny(a, {b, near}, Hand{0.0425}, 1);
   ASSERT_TRUE(line.ok()) << line.detail;
   EXPECT_FALSE(line.used_sampling);
   EXPECT_TRUE(line.path.back().isApprox(near));
   // Both behind the wall: one query, within one budget, ends at one of them, free, reproducible.
   const std::size_t before = world.checks();
-  const PathResult both = planner.planJointToAny(a, {b, b2}, 0.0425, 3);
+  const PathResult both = planner.planJointToAny(a, {b, b2}, Hand{0.0425}, 3);
   ASSERT_TRUE(both.ok()) << both.detail;
   EXPECT_TRUE(both.used_sampling);
   EXPECT_LE(world.checks() - before, static_cast<std::size_t>(params.check_budget) + 2000u);
   EXPECT_TRUE(both.path.back().isApprox(b) || both.path.back().isApprox(b2));
   EXPECT_TRUE(both.path.front().isApprox(a));
   EXPECT_FALSE(collidesDensely(world, both.path, 0.0425));
-  const PathResult again = planner.planJointToAny(a, {b, b2}, 0.0425, 3);
+  const PathResult again = planner.planJointToAny(a, {b, b2}, Hand{0.0425}, 3);
   ASSERT_EQ(again.path.size(), both.path.size());
   for (std::size_t i = 0; i < both.path.size(); ++i) EXPECT_EQ(again.path[i], both.path[i]);
-  EXPECT_THROW(planner.planJointToAny(a, {}, 0.0425, 3), std::invalid_argument);
+  EXPECT_THROW(planner.planJointToAny(a, {}, Hand{0.0425}, 3), std::invalid_argument);
 }
 
 TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   Fixture f;
   CollisionWorldParams tight;
   tight.self_filter_padding_m = 0.01;
-  CollisionWorld free_world(f.k, tight);
-  free_world.setCloud({}, wire::armHome_rad());
+  const CollisionWorld free_world(f.k, {}, tight);
   const Eigen::Isometry3d X_goal = down(0.0, 1.1, 0.6);
   const wire::ArmVector goal = f.solve(free_world, X_goal);
   // A closed box (1 cm points) around the hand at the goal; the self filter cuts the snug hole
@@ -151,8 +148,7 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
           p[axis] = side, p[(axis + 1) % 3] = u, p[(axis + 2) % 3] = v;
           cage.points_V.push_back((c + p).cast<float>());
         }
-  CollisionWorld world(f.k, tight);
-  world.setCloud(cage, goal);
+  const CollisionWorld world(f.k, {&cage, goal}, tight);
   ASSERT_FALSE(world.collides(goal))
       << world.collision(goal)->a << " / " << world.collision(goal)->b;
   ASSERT_FALSE(world.collides(wire::armHome_rad()));
@@ -160,7 +156,7 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   params.check_budget = 3000;
   MotionPlanner planner(f.ik, world, params);
   const std::size_t before = world.checks();
-  const PathResult r = planner.planJoint(wire::armHome_rad(), goal, 0.0425, 7);
+  const PathResult r = planner.planJoint(wire::armHome_rad(), goal, Hand{0.0425}, 7);
   EXPECT_EQ(r.failure, PlanFailure::kBudget) << r.detail;
   EXPECT_FALSE(r.ok());
   // Stops on the count (one motion check may overrun it by its own steps).
@@ -170,20 +166,19 @@ TEST(MotionPlanner, AnEnclosedGoalFailsWithinTheBudget) {
   open_goal[5] += 1.0;  // the hand turned about its axis at home: far from the cage
   ASSERT_FALSE(world.collides(open_goal))
       << world.collision(open_goal)->a << " / " << world.collision(open_goal)->b;
-  ASSERT_TRUE(planner.segmentFree(wire::armHome_rad(), open_goal, 0.0425));
+  ASSERT_TRUE(planner.segmentFree(wire::armHome_rad(), open_goal, Hand{0.0425}));
   const PathResult either =
-      planner.planJointToAny(wire::armHome_rad(), {goal, open_goal}, 0.0425, 7);
+      planner.planJointToAny(wire::armHome_rad(), {goal, open_goal}, Hand{0.0425}, 7);
   ASSERT_TRUE(either.ok()) << either.detail;
   EXPECT_TRUE(either.path.back().isApprox(open_goal));
 }
 
 TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
   Fixture f;
-  CollisionWorld world(f.k);
-  world.setCloud({}, wire::armHome_rad());
+  const CollisionWorld world(f.k);
   const wire::ArmVector a = f.solve(world, down(0.1, 1.05, 0.7));
   MotionPlanner planner(f.ik, world);
-  const PathResult r = planner.planCartesian(a, down(0.1, 1.05, 0.55), 0.0425);
+  const PathResult r = planner.planCartesian(a, down(0.1, 1.05, 0.55), Hand{0.0425});
   ASSERT_TRUE(r.ok()) << r.detail;
   EXPECT_GE(r.path.size(), 30u);  // 15 cm in 5 mm steps
   for (const auto& q : r.path) {
@@ -195,10 +190,9 @@ TEST(MotionPlanner, CartesianLinesKeepTheToolStraight) {
   perception::PointCloud table;
   for (double x = -0.3; x <= 0.5; x += 0.01)
     for (double y = 0.85; y <= 1.35; y += 0.01) table.points_V.emplace_back(x, y, 0.55);
-  CollisionWorld blocked(f.k);
-  blocked.setCloud(table, wire::armHome_rad());
+  const CollisionWorld blocked(f.k, {&table, wire::armHome_rad()});
   MotionPlanner blocked_planner(f.ik, blocked);
-  EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), 0.0425).failure,
+  EXPECT_EQ(blocked_planner.planCartesian(a, down(0.1, 1.05, 0.52), Hand{0.0425}).failure,
             PlanFailure::kCollision);
 }
 
@@ -225,9 +219,7 @@ TEST(MotionPlanner, LiftsAsFarAsTheBoardAboveAllows) {
     perception::PointCloud cloud;
     for (const auto& p : shelf.points_V)
       if (p.z() < 0.9 || board < 1.5) cloud.points_V.push_back(p);
-    CollisionWorld world(f.k);
-    world.setTarget(box);
-    world.setCloud(cloud, wire::armHome_rad());
+    const CollisionWorld world(f.k, {&cloud, wire::armHome_rad(), box});
     ReachableGrasp r;
     r.grasp = g;
     r.q_grasp = f.solve(world, tcpPose(g));
@@ -259,21 +251,18 @@ TEST(MotionPlanner, PlacesAHeldObjectOnATableAndBacksAway) {
   OrientedBox box;
   box.X_VB.translation() = Eigen::Vector3d(-0.2, 1.05, 0.51 + 0.015);
   box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05 - 0.015);  // the segment misses the bottom
-  CollisionWorld world(f.k);
-  world.setTarget(box);
-  world.setCloud(table, wire::armHome_rad());
+  const CollisionWorld world(f.k, {&table, wire::armHome_rad(), box});
   const Eigen::Isometry3d X_grasp = down(-0.2, 1.05, 0.56);
   const wire::ArmVector q_grasp = f.solve(world, X_grasp);
-  world.attachTarget(q_grasp);
   MotionPlanner planner(f.ik, world);
   const Eigen::Isometry3d X_place = placePose(X_grasp, 0.46, {0.2, 1.1, 0.46});
-  const TaskPlan plan = planner.planPlace(q_grasp, X_place, 0.02, wire::armHome_rad());
+  const TaskPlan plan =
+      planner.planPlace(q_grasp, X_place, world.holding(q_grasp, 0.02), wire::armHome_rad());
   ASSERT_TRUE(plan.ok()) << plan.detail;
   std::vector<std::string> names;
   for (const auto& s : plan.steps) names.push_back(name(s.step));
   EXPECT_EQ(names,
             (std::vector<std::string>{"carry", "lower", "release", "wait", "retreat", "home"}));
-  EXPECT_FALSE(world.holding());
   // The lowered tcp is at the place pose; the retreat backs 10 cm up.
   const auto& lower = plan.steps[1].trajectory.points.back().q_rad;
   EXPECT_LT((f.ik.forward(lower).translation() - X_place.translation()).norm(), 1e-6);
@@ -297,19 +286,17 @@ TEST(MotionPlanner, PlacesUnderABoardFromTheFront) {
   OrientedBox box;
   box.X_VB.translation() = Eigen::Vector3d(-0.15, 1.2, 0.96);
   box.half_extents = Eigen::Vector3d(0.02, 0.02, 0.05);
-  CollisionWorld world(f.k);
-  world.setTarget(box);
-  world.setCloud(shelf, wire::armHome_rad());
+  const CollisionWorld world(f.k, {&shelf, wire::armHome_rad(), box});
   Eigen::Isometry3d X_grasp = Eigen::Isometry3d::Identity();  // approach +y, closing along x
   X_grasp.linear().col(0) = Eigen::Vector3d::UnitZ();
   X_grasp.linear().col(1) = Eigen::Vector3d::UnitX();
   X_grasp.linear().col(2) = Eigen::Vector3d::UnitY();
   X_grasp.translation() = box.X_VB.translation();
   const wire::ArmVector q_grasp = f.solve(world, X_grasp);
-  world.attachTarget(q_grasp, true);
   const MotionPlanner planner(f.ik, world);
   const Eigen::Isometry3d X_place = placePose(X_grasp, 0.89, {0.15, 1.2, 0.90});
-  const TaskPlan plan = planner.planPlace(q_grasp, X_place, 0.04, wire::armHome_rad());
+  const TaskPlan plan =
+      planner.planPlace(q_grasp, X_place, world.holding(q_grasp, 0.04, true), wire::armHome_rad());
   ASSERT_TRUE(plan.ok()) << plan.detail;
   ASSERT_GE(plan.steps.size(), 2u);
   ASSERT_EQ(plan.steps[1].step, TaskStep::Step::kLower);
@@ -318,7 +305,6 @@ TEST(MotionPlanner, PlacesUnderABoardFromTheFront) {
   const double back = PlannerParams{}.place_approach_m;
   EXPECT_LT((from - (X_place.translation() - back * Eigen::Vector3d::UnitY())).norm(), 1e-3)
       << from.transpose();
-  EXPECT_FALSE(world.holding());
 }
 
 }  // namespace

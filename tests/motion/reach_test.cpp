@@ -65,8 +65,7 @@ TEST(Reach, EveryReachableCellIsReachedByForwardKinematics) {
   const ReachTable table = reachTable(robot(), q);
   ASSERT_EQ(table.cells.size(), 2u * 2u * 3u);
   const Ur5Ik ik(robot());
-  CollisionWorld bare(robot());
-  bare.setCloud({}, wire::armHome_rad());
+  const CollisionWorld bare(robot());
   int checked = 0;
   for (const ReachCell& c : table.cells) {
     if (c.reachable == 0) continue;

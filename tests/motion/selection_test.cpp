@@ -179,8 +179,7 @@ TEST(GraspFilter, ARejectionNamesItsNearestIkBranchsReason) {
   const CollisionWorld scooter_only(kinematics);
   for (const auto& q : branches)
     if (!scooter_only.collision(q)) blob(middle("upper_arm_link", "forearm_link", q));
-  CollisionWorld world(kinematics);
-  world.setCloud(cloud, q_now);
+  const CollisionWorld world(kinematics, {&cloud, q_now});
   const auto nearest = world.collision(branches.front());
   ASSERT_TRUE(nearest);
   std::vector<RejectedGrasp> rejected;

@@ -108,19 +108,20 @@ struct TaskPlan {
 
 class MotionPlanner {
  public:
-  MotionPlanner(const Ur5Ik& ik, CollisionWorld& world, PlannerParams params = {});
+  /// Plans against `world` as it was built (it must outlive the planner); each query says the
+  /// hand it moves (its opening, and the target standing, held or let go).
+  MotionPlanner(const Ur5Ik& ik, const CollisionWorld& world, PlannerParams params = {});
 
   /// What the straight joint-space segment a -> b meets first at the check resolution ("<link> /
   /// <what> at N%"), or nothing if it is free.
   std::optional<std::string> firstCollision(const wire::ArmVector& a, const wire::ArmVector& b,
-                                            double finger_opening_m) const;
-  bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b,
-                   double finger_opening_m) const {
-    return !firstCollision(a, b, finger_opening_m);
+                                            const Hand& hand) const;
+  bool segmentFree(const wire::ArmVector& a, const wire::ArmVector& b, const Hand& hand) const {
+    return !firstCollision(a, b, hand);
   }
   /// a -> b: the line if free, else two lines through a `via` configuration, else RRTConnect
   /// seeded from `seed_salt` and the run's seed, shortcut.
-  PathResult planJoint(const wire::ArmVector& a, const wire::ArmVector& b, double finger_opening_m,
+  PathResult planJoint(const wire::ArmVector& a, const wire::ArmVector& b, const Hand& hand,
                        std::uint64_t seed_salt) const;
   /// a -> any of `goals` (collision-free ones; in order of preference): each goal's line, then its
   /// `via`s, as planJoint; if none is free, one RRTConnect query toward all of them at once (its
@@ -128,31 +129,31 @@ class MotionPlanner {
   /// What a hand pose with several IK solutions, or several hand poses, is planned with: one
   /// query, not one failed query per unreachable solution.
   PathResult planJointToAny(const wire::ArmVector& a, const std::vector<wire::ArmVector>& goals,
-                            double finger_opening_m, std::uint64_t seed_salt) const;
+                            const Hand& hand, std::uint64_t seed_salt) const;
   /// A straight tcp line from the tcp at q_from to X_to, orientation slerped, IK continuous.
   PathResult planCartesian(const wire::ArmVector& q_from, const Eigen::Isometry3d& X_to,
-                           double finger_opening_m) const;
+                           const Hand& hand) const;
   /// Rest-to-rest trapezoidal timing of a path within the joint limits (synchronised joints).
   wire::JointTrajectory timeParameterise(const JointPath& path) const;
 
   /// The pick-and-drop task for the first grasp (in ranked order) whose whole plan works:
   /// reach the pre-grasp, approach, close, lift, carry above the basket with the object attached,
-  /// release, return to q_now ("home"). The world's target must be set (and the cloud given).
+  /// release, return to q_now ("home"). The world must have been built with `target`.
   TaskPlan planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
                            const OrientedBox& target) const;
   /// Pick-and-place's first half: reach, approach, close, lift, and over the basket ("stow": as
   /// the drop's carry, inside the scooter's footprint for the drive) with the object in the
-  /// hand. On success the world keeps the target attached.
+  /// hand.
   TaskPlan planPickAndHold(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
                            const OrientedBox& target) const;
 
-  /// The placing task, the object held (the world's target attached at the grasp): carry to
+  /// The placing task, the object held by `held` (CollisionWorld::holding): carry to
   /// `place_approach_m` above the place pose, lower along a straight line, open, retreat
   /// straight back along the approach, return to q_home. A hand more than 22.5° from top-down
   /// that cannot come from above comes from the front: that far back along its approach, then
   /// straight in (as a thing is slid onto a shelf under the next board).
   TaskPlan planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_VTcp_place,
-                     double holding_opening_m, const wire::ArmVector& q_home) const;
+                     const Hand& held, const wire::ArmVector& q_home) const;
 
   const PlannerParams& params() const { return params_; }
 
@@ -162,11 +163,28 @@ class MotionPlanner {
   /// A task step from a planned path (timed), charged the checks spent since *since.
   TaskStep armStep(TaskStep::Step step, const PathResult& r, std::size_t* since) const;
   TaskStep gripperStep(TaskStep::Step step, double width_m) const;
+  /// Straight up from the grasp X_grasp by lift_m, or as far as the space above allows (halving,
+  /// down to min_lift_m): under a shelf's board the object comes up a little and the carry takes
+  /// it out. If every height fails, the full lift's reason.
+  PathResult planLift(const wire::ArmVector& q_grasp, const Eigen::Isometry3d& X_grasp,
+                      const Hand& held) const;
+  /// From q_lift to above the basket: the held object's box (X_TcpO, half_extents) centred over
+  /// the rim, its lowest corner drop_clearance_m clear of it, the hand turned about the vertical
+  /// as needed, and if that does not fit, tilted about the closing axis too (a hand that took the
+  /// object from the front cannot point forward or sideways over the basket, behind the arm,
+  /// between the posts: it points down into it). One query toward every free IK solution.
+  PathResult planOverBasket(const wire::ArmVector& q_lift, const Eigen::Isometry3d& X_TcpO,
+                            const Eigen::Vector3d& half_extents, const Hand& held,
+                            std::uint64_t seed_salt) const;
+  /// From q_now to any free IK solution of X_to (`where` names it in the failure: "no IK <where>",
+  /// "<where> in collision: <pair>" of the nearest branch), one query toward all of them.
+  PathResult planCarryTo(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_to,
+                         const std::string& where, const Hand& held, std::uint64_t seed_salt) const;
   /// The arm held still at q for release_dwell_s.
   TaskStep waitStep(const wire::ArmVector& q) const;
 
   const Ur5Ik& ik_;
-  CollisionWorld& world_;
+  const CollisionWorld& world_;
   PlannerParams params_;
 };
 
