@@ -10,10 +10,165 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "scooter/wire/validate.hpp"
 
 namespace scooter::perception {
+namespace {
+
+/// Candidates placed in 3D off the robot, and how many were on it.
+struct PlacedCandidates {
+  std::vector<const SpotCandidate*> off_robot;  // into the detection's candidates
+  int on_robot = 0;
+};
+
+/// The candidates whose positions agree (a single-linkage group within agree_m).
+struct SpotCluster {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();  // of the members' p_V
+  int members = 0;
+  std::set<int> sensors;
+};
+
+/// A spot position and the number of sensors that saw it.
+using SupportedSpot = std::pair<int, Eigen::Vector3d>;  // (sensors, position)
+
+/// Whether the candidate's sensor ray, out to its depth, or its position meets the robot.
+bool rayMeetsRobot(const wire::CameraModel& camera, const SpotCandidate& c,
+                   const LaserDetector::OnRobot& on_robot, double robot_padding_m) {
+  // The sensor's ray through the area, from the camera out to the area's depth: if it meets the
+  // robot the bright area is the robot (its arm may be nearer than the sensor's range and give no
+  // depth: the median depth is then the scene behind it).
+  const double z_end = (camera.X_VS.inverse() * c.p_V).z();
+  for (double z = 0.05; z <= z_end; z += 0.01)
+    if (on_robot(camera.X_VS * camera.backProject(c.px.x(), c.px.y(), z), 0.0)) return true;
+  return on_robot(c.p_V, robot_padding_m);
+}
+
+/// Sets on_robot of each candidate placed in 3D; the placed ones off the robot, the count on it.
+PlacedCandidates placeOffRobot(const std::vector<wire::SensorFrame>& frames,
+                               const LaserDetector::OnRobot& on_robot, double robot_padding_m,
+                               std::vector<SpotCandidate>* candidates) {
+  PlacedCandidates placed;
+  for (auto& c : *candidates) {
+    if (!c.has_depth || !c.p_V.allFinite()) continue;
+    c.on_robot = on_robot && rayMeetsRobot(frames[c.sensor].camera, c, on_robot, robot_padding_m);
+    if (c.on_robot)
+      ++placed.on_robot;
+    else
+      placed.off_robot.push_back(&c);
+  }
+  return placed;
+}
+
+/// The candidates' single-linkage groups within agree_m, one cluster per group.
+std::vector<SpotCluster> clusterAgreeingSpots(const std::vector<const SpotCandidate*>& placed,
+                                              double agree_m) {
+  std::vector<int> group;
+  const int groups =
+      cv::partition(placed, group, [agree_m](const SpotCandidate* a, const SpotCandidate* b) {
+        return (a->p_V - b->p_V).norm() <= agree_m;
+      });
+  std::vector<SpotCluster> clusters(groups);
+  for (size_t i = 0; i < placed.size(); ++i) {
+    SpotCluster& c = clusters[group[i]];
+    c.sum += placed[i]->p_V;
+    ++c.members;
+    c.sensors.insert(placed[i]->sensor);
+  }
+  return clusters;
+}
+
+/// Single-sensor spots to accept: the only cluster, or the only beams' pair within one image.
+std::vector<SupportedSpot> uniqueSingleSensorSpots(const std::vector<SpotCluster>& clusters,
+                                                   const LaserDetectorParams& params) {
+  std::vector<SupportedSpot> supported;
+  auto position = [](const SpotCluster& c) { return Eigen::Vector3d(c.sum / c.members); };
+  const int groups = static_cast<int>(clusters.size());
+  if (groups == 1) {
+    supported.emplace_back(static_cast<int>(clusters[0].sensors.size()), position(clusters[0]));
+  } else {
+    // Both beams in the one image that sees them, at their spacing: the confirming pair (the
+    // paper's potential location), when it is the only such pair. Lone bright areas in other
+    // images (a saturated dot on a pale floor close in) are no pair and do not confuse it.
+    std::vector<std::pair<int, int>> pairs;
+    for (int a = 0; a < groups; ++a)
+      for (int b = a + 1; b < groups; ++b) {
+        if (clusters[a].sensors.size() != 1 || clusters[a].sensors != clusters[b].sensors) continue;
+        const double d = (position(clusters[a]) - position(clusters[b])).norm();
+        if (d >= params.pair_min_m && d <= params.pair_max_m) pairs.emplace_back(a, b);
+      }
+    if (pairs.size() == 1)
+      for (int c : {pairs[0].first, pairs[0].second})
+        supported.emplace_back(1, position(clusters[c]));
+  }
+  return supported;
+}
+
+/// Positions seen by min_sensors, most sensors first; else (if accepted) unique single ones.
+std::vector<SupportedSpot> supportedSpots(const std::vector<SpotCluster>& clusters,
+                                          const LaserDetectorParams& params) {
+  std::vector<SupportedSpot> supported;
+  for (const auto& c : clusters)
+    if (static_cast<int>(c.sensors.size()) >= params.min_sensors)
+      supported.emplace_back(static_cast<int>(c.sensors.size()), c.sum / c.members);
+  std::stable_sort(supported.begin(), supported.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (supported.empty() && params.accept_single_if_unique)
+    supported = uniqueSingleSensorSpots(clusters, params);
+  return supported;
+}
+
+/// Why no position has the sensors' support: the candidates, and how near two sensors came.
+std::string noAgreementReason(const PlacedCandidates& placed, int min_sensors) {
+  const std::vector<const SpotCandidate*>& off_robot = placed.off_robot;
+  const int robot = placed.on_robot;
+  // How far apart the closest two positions of different sensors are (the agreement missed).
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < off_robot.size(); ++i)
+    for (size_t j = i + 1; j < off_robot.size(); ++j)
+      if (off_robot[i]->sensor != off_robot[j]->sensor)
+        nearest = std::min(nearest, (off_robot[i]->p_V - off_robot[j]->p_V).norm());
+  char apart[64] = "";
+  if (std::isfinite(nearest))
+    std::snprintf(apart, sizeof apart, "; the nearest two of different sensors %.3f m apart",
+                  nearest);
+  return "no spot position seen by " + std::to_string(min_sensors) + " sensors (" +
+         std::to_string(off_robot.size()) + " single-sensor candidates" + apart +
+         (robot ? "; " + std::to_string(robot) + " more on the robot itself" : std::string()) + ")";
+}
+
+/// Confirming with the best supported pair at the beams' spacing, else aiming at every spot.
+void chooseLaserSpots(const std::vector<SupportedSpot>& supported,
+                      const LaserDetectorParams& params, LaserDetection* result) {
+  int best_i = -1, best_j = -1, best_support = 0;
+  for (size_t i = 0; i < supported.size(); ++i)
+    for (size_t j = i + 1; j < supported.size(); ++j) {
+      const double d = (supported[i].second - supported[j].second).norm();
+      const int support = supported[i].first + supported[j].first;
+      if (d >= params.pair_min_m && d <= params.pair_max_m && support > best_support) {
+        best_i = static_cast<int>(i);
+        best_j = static_cast<int>(j);
+        best_support = support;
+      }
+    }
+  if (best_i >= 0) {
+    result->state = LaserDetection::State::kConfirming;
+    result->spots_V = {supported[best_i].second, supported[best_j].second};
+    result->support = {supported[best_i].first, supported[best_j].first};
+  } else {
+    // No two at the beams' spacing: every supported spot, most supported first (the second beam
+    // past a small object's edge lands far behind it; the aiming spot tells which is meant).
+    result->state = LaserDetection::State::kAiming;
+    for (const auto& [support, position] : supported) {
+      result->spots_V.push_back(position);
+      result->support.push_back(support);
+    }
+  }
+}
+
+}  // namespace
 
 const char* name(LaserDetection::State state) {
   switch (state) {
@@ -148,27 +303,10 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
   // 1.-3. Candidates in every image, placed in 3D (and not on the robot).
   for (size_t s = 0; s < frames.size(); ++s)
     for (const auto& c : candidates(frames[s], static_cast<int>(s))) result.candidates.push_back(c);
-  // The sensor's ray through the area, from the camera out to the area's depth: if it meets the
-  // robot the bright area is the robot (its arm may be nearer than the sensor's range and give no
-  // depth: the median depth is then the scene behind it).
-  auto rayMeetsRobot = [&](const SpotCandidate& c) {
-    const wire::CameraModel& camera = frames[c.sensor].camera;
-    const double z_end = (camera.X_VS.inverse() * c.p_V).z();
-    for (double z = 0.05; z <= z_end; z += 0.01)
-      if (on_robot(camera.X_VS * camera.backProject(c.px.x(), c.px.y(), z), 0.0)) return true;
-    return on_robot(c.p_V, params_.robot_padding_m);
-  };
-  std::vector<const SpotCandidate*> placed;
-  int robot = 0;
-  for (auto& c : result.candidates) {
-    if (!c.has_depth || !c.p_V.allFinite()) continue;
-    c.on_robot = on_robot && rayMeetsRobot(c);
-    if (c.on_robot)
-      ++robot;
-    else
-      placed.push_back(&c);
-  }
-  if (placed.empty()) {
+  const PlacedCandidates placed =
+      placeOffRobot(frames, on_robot, params_.robot_padding_m, &result.candidates);
+  const int robot = placed.on_robot;
+  if (placed.off_robot.empty()) {
     result.reason =
         result.candidates.empty() ? "no bright spot in any IR image"
         : robot > 0 ? "bright spots, but only on the robot itself (" + std::to_string(robot) + ")"
@@ -177,94 +315,16 @@ LaserDetection LaserDetector::compute(const std::vector<wire::SensorFrame>& fram
   }
 
   // 4. Positions that agree across sensors: single-linkage groups within agree_m.
-  std::vector<int> group;
-  const double agree = params_.agree_m;
-  const int groups =
-      cv::partition(placed, group, [agree](const SpotCandidate* a, const SpotCandidate* b) {
-        return (a->p_V - b->p_V).norm() <= agree;
-      });
-  struct Cluster {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int members = 0;
-    std::set<int> sensors;
-  };
-  std::vector<Cluster> clusters(groups);
-  for (size_t i = 0; i < placed.size(); ++i) {
-    Cluster& c = clusters[group[i]];
-    c.sum += placed[i]->p_V;
-    ++c.members;
-    c.sensors.insert(placed[i]->sensor);
-  }
-  std::vector<std::pair<int, Eigen::Vector3d>> supported;  // (sensors, position)
-  for (const auto& c : clusters)
-    if (static_cast<int>(c.sensors.size()) >= params_.min_sensors)
-      supported.emplace_back(static_cast<int>(c.sensors.size()), c.sum / c.members);
-  std::stable_sort(supported.begin(), supported.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
-  if (supported.empty() && params_.accept_single_if_unique) {
-    auto position = [](const Cluster& c) { return Eigen::Vector3d(c.sum / c.members); };
-    if (groups == 1) {
-      supported.emplace_back(static_cast<int>(clusters[0].sensors.size()), position(clusters[0]));
-    } else {
-      // Both beams in the one image that sees them, at their spacing: the confirming pair (the
-      // paper's potential location), when it is the only such pair. Lone bright areas in other
-      // images (a saturated dot on a pale floor close in) are no pair and do not confuse it.
-      std::vector<std::pair<int, int>> pairs;
-      for (int a = 0; a < groups; ++a)
-        for (int b = a + 1; b < groups; ++b) {
-          if (clusters[a].sensors.size() != 1 || clusters[a].sensors != clusters[b].sensors)
-            continue;
-          const double d = (position(clusters[a]) - position(clusters[b])).norm();
-          if (d >= params_.pair_min_m && d <= params_.pair_max_m) pairs.emplace_back(a, b);
-        }
-      if (pairs.size() == 1)
-        for (int c : {pairs[0].first, pairs[0].second})
-          supported.emplace_back(1, position(clusters[c]));
-    }
-  }
+  const std::vector<SupportedSpot> supported =
+      supportedSpots(clusterAgreeingSpots(placed.off_robot, params_.agree_m), params_);
   if (supported.empty()) {
-    // How far apart the closest two positions of different sensors are (the agreement missed).
-    double nearest = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < placed.size(); ++i)
-      for (size_t j = i + 1; j < placed.size(); ++j)
-        if (placed[i]->sensor != placed[j]->sensor)
-          nearest = std::min(nearest, (placed[i]->p_V - placed[j]->p_V).norm());
-    char apart[64] = "";
-    if (std::isfinite(nearest))
-      std::snprintf(apart, sizeof apart, "; the nearest two of different sensors %.3f m apart",
-                    nearest);
-    result.reason =
-        "no spot position seen by " + std::to_string(params_.min_sensors) + " sensors (" +
-        std::to_string(placed.size()) + " single-sensor candidates" + apart +
-        (robot ? "; " + std::to_string(robot) + " more on the robot itself" : std::string()) + ")";
+    result.reason = noAgreementReason(placed, params_.min_sensors);
     return result;
   }
 
   // 5. One spot: aiming. Two spots at the beams' spacing: confirming (the best supported pair).
-  int best_i = -1, best_j = -1, best_support = 0;
-  for (size_t i = 0; i < supported.size(); ++i)
-    for (size_t j = i + 1; j < supported.size(); ++j) {
-      const double d = (supported[i].second - supported[j].second).norm();
-      const int support = supported[i].first + supported[j].first;
-      if (d >= params_.pair_min_m && d <= params_.pair_max_m && support > best_support) {
-        best_i = static_cast<int>(i);
-        best_j = static_cast<int>(j);
-        best_support = support;
-      }
-    }
-  if (best_i >= 0) {
-    result.state = LaserDetection::State::kConfirming;
-    result.spots_V = {supported[best_i].second, supported[best_j].second};
-    result.support = {supported[best_i].first, supported[best_j].first};
-  } else {
-    // No two at the beams' spacing: every supported spot, most supported first (the second beam
-    // past a small object's edge lands far behind it; the aiming spot tells which is meant).
-    result.state = LaserDetection::State::kAiming;
-    for (const auto& [support, position] : supported) {
-      result.spots_V.push_back(position);
-      result.support.push_back(support);
-    }
-  }
+  chooseLaserSpots(supported, params_, &result);
+  const double agree = params_.agree_m;
   for (auto& c : result.candidates)
     for (const auto& spot : result.spots_V) c.kept |= c.has_depth && (c.p_V - spot).norm() <= agree;
   return result;

@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
+#include <utility>
 
 #include "scooter/wire/validate.hpp"
 
@@ -32,6 +33,149 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const PointCloud& cloud,
     out->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   }
   return out;
+}
+
+/// The unsigned distance of the cloud's point i from the plane.
+double distanceToPlane(const PointCloud& cloud, const Plane& plane, int i) {
+  return std::abs(plane.signedDistance(cloud.points_V[i].cast<double>()));
+}
+
+/// The median of v (its upper median for an even size).
+double medianOf(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+/// removePlanes' state across its passes.
+struct PlaneRemoval {
+  std::vector<bool> keep;      // per point: false if removed (a plane's, the robot's, not finite)
+  std::vector<int> remaining;  // the points seen beyond the robot and on no plane found yet
+  std::vector<Plane> found;    // in order
+  double keep_at_least = 0;    // a pass seeks no plane once remaining holds no more than this
+};
+
+/// The finite points not flagged as the robot's; keep[i] false for every other point.
+std::vector<int> seenBeyondRobot(const PointCloud& cloud, const std::vector<bool>& robot,
+                                 std::vector<bool>* keep) {
+  std::vector<int> seen;
+  for (size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.points_V[i].allFinite() && (robot.empty() || !robot[i]))
+      seen.push_back(static_cast<int>(i));
+    else
+      (*keep)[i] = false;
+  return seen;
+}
+
+/// RANSAC's near-horizontal plane (|n| = 1, n.z > 0) through an even subsample of pool, if any.
+std::optional<Plane> fitHorizontalPlane(const PointCloud& cloud, const std::vector<int>& pool,
+                                        const SegmenterParams& params) {
+  const size_t stride = std::max<size_t>(1, pool.size() / params.ransac_sample_points);
+  std::vector<int> sample;
+  for (size_t i = 0; i < pool.size(); i += stride) sample.push_back(pool[i]);
+  pcl::SACSegmentation<pcl::PointXYZ> sac;  // deterministic: PCL seeds its sampler with a constant
+  sac.setOptimizeCoefficients(true);
+  sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setAxis(Eigen::Vector3f::UnitZ());
+  sac.setEpsAngle(params.plane_max_angle_deg * M_PI / 180.0);
+  sac.setDistanceThreshold(params.plane_distance_m);
+  sac.setMaxIterations(params.ransac_iterations);
+  sac.setInputCloud(toPcl(cloud, sample));
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  {
+    // No plane left is an outcome here (the pass ends), not an error for the console.
+    const pcl::console::VERBOSITY_LEVEL was = pcl::console::getVerbosityLevel();
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    sac.segment(inliers, coefficients);
+    pcl::console::setVerbosityLevel(was);
+  }
+  if (inliers.indices.empty() || coefficients.values.size() != 4) return std::nullopt;
+
+  Plane plane;
+  plane.normal =
+      Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+  const double norm = plane.normal.norm();
+  if (!(norm > 0)) return std::nullopt;
+  plane.d = coefficients.values[3] / norm;
+  plane.normal /= norm;
+  if (plane.normal.z() < 0) {
+    plane.normal = -plane.normal;
+    plane.d = -plane.d;
+  }
+  // The optimised fit may tilt; hold it to the rule.
+  if (std::acos(std::min(1.0, plane.normal.z())) > params.plane_max_angle_deg * M_PI / 180.0)
+    return std::nullopt;
+  return plane;
+}
+
+/// Moves the plane to its inliers' median distance and sets its noise_m, surface_m and band_m.
+void measurePlaneNoise(const PointCloud& cloud, const std::vector<int>& on_plane,
+                       const SegmenterParams& params, Plane* plane) {
+  // Its noise, from an even sample of its inliers: the plane moved to their median distance
+  // (objects' feet in the band pull a least-squares fit up) and their spread about it.
+  std::vector<double> signed_distance;
+  const size_t every = std::max<size_t>(1, on_plane.size() / 20000);
+  for (size_t j = 0; j < on_plane.size(); j += every)
+    signed_distance.push_back(plane->signedDistance(cloud.points_V[on_plane[j]].cast<double>()));
+  const double centre = medianOf(signed_distance);
+  for (double& x : signed_distance) x = std::abs(x - centre);
+  plane->d -= centre;
+  plane->noise_m = 1.4826 * medianOf(signed_distance);
+  plane->surface_m = std::min(params.plane_distance_m, params.surface_sigmas * plane->noise_m);
+  plane->band_m = params.plane_distance_m;
+}
+
+/// One pass of removePlanes: the planes RANSAC finds in pool, removed from the whole cloud.
+void removePlanesFrom(std::vector<int>* pool, const PointCloud& cloud,
+                      const SegmenterParams& params, PlaneRemoval* removal) {
+  // RANSAC draws from `pool` (a subsample of it), the inliers are counted there and removed from
+  // the whole cloud; `pool` loses each plane's points within two inlier distances (its surface's
+  // noise beyond the band and the feet of what stands on it, which RANSAC would otherwise fit as
+  // a second plane a few centimetres above it).
+  for (int k = 0; k < params.max_planes && pool->size() >= 3 &&
+                  static_cast<double>(removal->remaining.size()) > removal->keep_at_least;
+       ++k) {
+    std::optional<Plane> plane = fitHorizontalPlane(cloud, *pool, params);
+    if (!plane) return;
+    std::size_t counted = 0;
+    for (int i : *pool) counted += distanceToPlane(cloud, *plane, i) <= params.plane_distance_m;
+    if (static_cast<int>(counted) < params.plane_min_inliers) return;
+
+    // Inliers on the whole remaining cloud.
+    std::vector<int> on_plane, off_plane;
+    for (int i : removal->remaining)
+      (distanceToPlane(cloud, *plane, i) <= params.plane_distance_m ? on_plane : off_plane)
+          .push_back(i);
+    plane->inliers = on_plane.size();
+    measurePlaneNoise(cloud, on_plane, params, &*plane);
+    // A slice through vertical things, not a surface: no plane left to remove here.
+    if (plane->noise_m > params.max_band_spread * 1.4826 * params.plane_distance_m / 2) return;
+    for (int i : on_plane) removal->keep[i] = false;
+    removal->remaining.swap(off_plane);
+    removal->found.push_back(*plane);
+    std::vector<int> rest;
+    for (int i : *pool)
+      if (distanceToPlane(cloud, *plane, i) > 2 * params.plane_distance_m) rest.push_back(i);
+    pool->swap(rest);
+  }
+}
+
+/// The remaining points in the crop box below below_V, beyond two inlier distances of each plane.
+std::vector<int> poolBelowPoint(const PointCloud& cloud, const PlaneRemoval& removal,
+                                const Eigen::Vector3d& below_V, const SegmenterParams& params) {
+  const Eigen::Vector3f c = below_V.cast<float>();
+  const float h = static_cast<float>(params.crop_half_extent_m);
+  std::vector<int> under;
+  for (int i : removal.remaining) {
+    const Eigen::Vector3f d = cloud.points_V[i] - c;
+    if (d.z() > 0 || (d.cwiseAbs().array() > h).any()) continue;
+    bool near_found = false;
+    for (const Plane& plane : removal.found)
+      near_found = near_found || distanceToPlane(cloud, plane, i) <= 2 * params.plane_distance_m;
+    if (!near_found) under.push_back(i);
+  }
+  return under;
 }
 
 }  // namespace
@@ -84,133 +228,28 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
     throw std::invalid_argument("Segmenter: the robot mask has " + std::to_string(robot.size()) +
                                 " flags for a cloud of " + std::to_string(cloud.size()) +
                                 " points");
-  std::vector<bool> keep(cloud.size(), true);
-  std::vector<int> remaining;
-  for (size_t i = 0; i < cloud.size(); ++i)
-    if (cloud.points_V[i].allFinite() && (robot.empty() || !robot[i]))
-      remaining.push_back(static_cast<int>(i));
-    else
-      keep[i] = false;
+  PlaneRemoval removal;
+  removal.keep.assign(cloud.size(), true);
+  removal.remaining = seenBeyondRobot(cloud, robot, &removal.keep);
   // "We eliminate at most 70% of the points this way" (paper §6.1), read as PCL's plane
   // extraction loop does it: look for another plane while more than 30% of the cloud remains
   // (of what the sensors saw beyond the robot).
-  const double keep_at_least = (1.0 - params_.max_removed_fraction) * remaining.size();
-  std::vector<Plane> found;
-  const auto distance = [&](const Plane& plane, int i) {
-    return std::abs(plane.signedDistance(cloud.points_V[i].cast<double>()));
-  };
-
-  // One pass: RANSAC draws from `pool` (a subsample of it), the inliers are counted there and
-  // removed from the whole cloud; `pool` loses each plane's points within two inlier distances
-  // (its surface's noise beyond the band and the feet of what stands on it, which RANSAC would
-  // otherwise fit as a second plane a few centimetres above it).
-  const auto pass = [&](std::vector<int>* pool) {
-    for (int k = 0; k < params_.max_planes && pool->size() >= 3 &&
-                    static_cast<double>(remaining.size()) > keep_at_least;
-         ++k) {
-      const size_t stride = std::max<size_t>(1, pool->size() / params_.ransac_sample_points);
-      std::vector<int> sample;
-      for (size_t i = 0; i < pool->size(); i += stride) sample.push_back((*pool)[i]);
-      pcl::SACSegmentation<pcl::PointXYZ>
-          sac;  // deterministic: PCL seeds its sampler with a constant
-      sac.setOptimizeCoefficients(true);
-      sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-      sac.setMethodType(pcl::SAC_RANSAC);
-      sac.setAxis(Eigen::Vector3f::UnitZ());
-      sac.setEpsAngle(params_.plane_max_angle_deg * M_PI / 180.0);
-      sac.setDistanceThreshold(params_.plane_distance_m);
-      sac.setMaxIterations(params_.ransac_iterations);
-      sac.setInputCloud(toPcl(cloud, sample));
-      pcl::PointIndices inliers;
-      pcl::ModelCoefficients coefficients;
-      {
-        // No plane left is an outcome here (the pass ends), not an error for the console.
-        const pcl::console::VERBOSITY_LEVEL was = pcl::console::getVerbosityLevel();
-        pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-        sac.segment(inliers, coefficients);
-        pcl::console::setVerbosityLevel(was);
-      }
-      if (inliers.indices.empty() || coefficients.values.size() != 4) return;
-
-      Plane plane;
-      plane.normal =
-          Eigen::Vector3d(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-      const double norm = plane.normal.norm();
-      if (!(norm > 0)) return;
-      plane.d = coefficients.values[3] / norm;
-      plane.normal /= norm;
-      if (plane.normal.z() < 0) {
-        plane.normal = -plane.normal;
-        plane.d = -plane.d;
-      }
-      // The optimised fit may tilt; hold it to the rule.
-      if (std::acos(std::min(1.0, plane.normal.z())) > params_.plane_max_angle_deg * M_PI / 180.0)
-        return;
-      std::size_t counted = 0;
-      for (int i : *pool) counted += distance(plane, i) <= params_.plane_distance_m;
-      if (static_cast<int>(counted) < params_.plane_min_inliers) return;
-
-      // Inliers on the whole remaining cloud.
-      std::vector<int> on_plane, off_plane;
-      for (int i : remaining)
-        (distance(plane, i) <= params_.plane_distance_m ? on_plane : off_plane).push_back(i);
-      plane.inliers = on_plane.size();
-      // Its noise, from an even sample of its inliers: the plane moved to their median distance
-      // (objects' feet in the band pull a least-squares fit up) and their spread about it.
-      {
-        std::vector<double> signed_distance;
-        const size_t every = std::max<size_t>(1, on_plane.size() / 20000);
-        for (size_t j = 0; j < on_plane.size(); j += every)
-          signed_distance.push_back(
-              plane.signedDistance(cloud.points_V[on_plane[j]].cast<double>()));
-        const auto median = [](std::vector<double> v) {
-          std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-          return v[v.size() / 2];
-        };
-        const double centre = median(signed_distance);
-        for (double& x : signed_distance) x = std::abs(x - centre);
-        plane.d -= centre;
-        plane.noise_m = 1.4826 * median(signed_distance);
-        plane.surface_m =
-            std::min(params_.plane_distance_m, params_.surface_sigmas * plane.noise_m);
-        plane.band_m = params_.plane_distance_m;
-      }
-      // A slice through vertical things, not a surface: no plane left to remove here.
-      if (plane.noise_m > params_.max_band_spread * 1.4826 * params_.plane_distance_m / 2) return;
-      for (int i : on_plane) keep[i] = false;
-      remaining.swap(off_plane);
-      found.push_back(plane);
-      std::vector<int> rest;
-      for (int i : *pool)
-        if (distance(plane, i) > 2 * params_.plane_distance_m) rest.push_back(i);
-      pool->swap(rest);
-    }
-  };
+  removal.keep_at_least = (1.0 - params_.max_removed_fraction) * removal.remaining.size();
 
   // 1. Over the whole cloud: its largest planes (a room's floor, its tables).
-  std::vector<int> everything = remaining;
-  pass(&everything);
+  std::vector<int> everything = removal.remaining;
+  removePlanesFrom(&everything, cloud, params_, &removal);
   // 2. Under the point of interest, in the crop box the cluster is cut from: what the object
   // stands on, which a room's floor and walls can hide from the first pass (a shelf's board
   // holding 15% of what remained gave RANSAC's 300 three-point draws about one chance in all of
   // them to land on it; left in, it joined the cup lying on it to the shelf). Not above the
   // point: there the object's own top would be a plane.
   if (below_V) {
-    const Eigen::Vector3f c = below_V->cast<float>();
-    const float h = static_cast<float>(params_.crop_half_extent_m);
-    std::vector<int> under;
-    for (int i : remaining) {
-      const Eigen::Vector3f d = cloud.points_V[i] - c;
-      if (d.z() > 0 || (d.cwiseAbs().array() > h).any()) continue;
-      bool near_found = false;
-      for (const Plane& plane : found)
-        near_found = near_found || distance(plane, i) <= 2 * params_.plane_distance_m;
-      if (!near_found) under.push_back(i);
-    }
-    pass(&under);
+    std::vector<int> under = poolBelowPoint(cloud, removal, *below_V, params_);
+    removePlanesFrom(&under, cloud, params_, &removal);
   }
-  if (planes) planes->insert(planes->end(), found.begin(), found.end());
-  return keep;
+  if (planes) planes->insert(planes->end(), removal.found.begin(), removal.found.end());
+  return std::move(removal.keep);
 }
 
 Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser_V,
