@@ -129,7 +129,9 @@ scooter_library(interface
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 scooter_library(workflow
   SOURCES src/workflow/stage.cpp src/workflow/pick_workflow.cpp src/workflow/place_and_home.cpp
-  PUBLIC wire perception grasping motion interface)
+    src/workflow/params.cpp
+  PUBLIC wire perception grasping motion interface
+  PRIVATE common yaml-cpp)
 
 # ---- The twin (MuJoCo + OSMesa; the only target that sees the simulator) ------------------------
 scooter_library(twin

@@ -23,6 +23,7 @@ scooter_test(grasping_test SOURCES grasping/grasp_test.cpp grasping/grasp_detect
 # The workflow on the wire alone: a scripted robot, no simulator (links `workflow` only).
 scooter_test(workflow_wire_test SOURCES workflow/pick_workflow_test.cpp workflow/scripted_robot.cpp
              LIBS workflow LABELS quick)
+scooter_test(workflow_params_test SOURCES workflow/params_test.cpp LIBS workflow LABELS quick)
 scooter_test(catalogue_test SOURCES twin/object_catalogue_test.cpp LIBS twin LABELS quick)
 scooter_test(scene_test SOURCES twin/scene_model_test.cpp LIBS twin LABELS quick)
 scooter_test(kinematics_twin_test SOURCES twin/kinematics_cross_test.cpp
@@ -104,7 +105,7 @@ set_tests_properties(wall.stack_links_no_simulator wall.control_twin_links_simul
   wall.experiment_includes_twin wall.results_links_no_simulator wall.results_includes_twin
   PROPERTIES LABELS "quick;wall")
 
-# ---- Slurm (issue 24): a single-node Slurm from Debian's packages runs a sharded sweep --------
+# ---- Slurm: a single-node Slurm from Debian's packages runs a sharded sweep ----------------------
 # scripts/slurm-sweep submits it; the merged result must be the unsharded run's. Where Slurm
 # cannot start, the test fails with the reason.
 add_test(NAME slurm.sweep

@@ -34,6 +34,7 @@
 #include "scooter/perception/segmenter.hpp"
 #include "scooter/twin/object_catalogue.hpp"
 #include "scooter/wire/paths.hpp"
+#include "scooter/workflow/params.hpp"
 
 namespace {
 
@@ -164,10 +165,8 @@ int runPerceiveCommand(PerceiveCommand command) {
                                ? scooter::wire::projectRoot() / "params" / "stack.yaml"
                                : command.params;
   // Every section checked, whichever command reads the file (perceive uses perception's only).
-  scooter::grasping::loadDetectorParams(params_path);
-  scooter::motion::loadMotionParams(params_path);
   ex::PerceiveSession session(scooter::wire::resolveProjectPath(command.scene),
-                              scooter::perception::loadPerceptionParams(params_path));
+                              scooter::workflow::loadWorkflowParams(params_path).perception);
   const ex::PerceiveReport r = session.run(command.trial);
   std::printf("placed:");
   for (const auto& p : r.placed) std::printf(" %s", p.c_str());
@@ -240,10 +239,8 @@ int runDetectCommand(const DetectCommand& command) {
   const std::filesystem::path params_file =
       command.params.empty() ? scooter::wire::projectRoot() / "params" / "stack.yaml"
                              : command.params;
-  g::DetectorParams params = g::loadDetectorParams(params_file);
   // The whole file is checked, as `run` checks it, though only grasping: is used here.
-  scooter::perception::loadPerceptionParams(params_file);
-  scooter::motion::loadMotionParams(params_file);
+  g::DetectorParams params = scooter::workflow::loadWorkflowParams(params_file).detector;
   p::PointCloud full = p::loadPcd(command.full);
   p::PointCloud segment;
   if (!command.segment.empty()) {

@@ -17,6 +17,7 @@
 #include "scooter/twin/scene_check.hpp"
 #include "scooter/twin/scene_model.hpp"
 #include "scooter/wire/paths.hpp"
+#include "scooter/workflow/params.hpp"
 #include "trial.hpp"
 
 namespace scooter::experiment {
@@ -68,16 +69,11 @@ std::pair<int, int> expectedWork(const ProtocolOptions& options, ProtocolId prot
 
 }  // namespace
 
-/// The stack's parameters from the parameter file (each loader names the file, the line and the
-/// rule on error).
+/// The stack's parameters from --params or params/stack.yaml, as the stack loads them
+/// (workflow::loadWorkflowParams names the file, the line and the rule on error).
 workflow::WorkflowParams loadStackParams(const ProtocolOptions& options) {
-  const std::filesystem::path file =
-      options.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : options.params;
-  workflow::WorkflowParams stack;
-  stack.perception = perception::loadPerceptionParams(file);
-  stack.detector = grasping::loadDetectorParams(file);
-  stack.motion = motion::loadMotionParams(file);
-  return stack;
+  return workflow::loadWorkflowParams(
+      options.params.empty() ? wire::projectRoot() / "params" / "stack.yaml" : options.params);
 }
 
 const char* protocolNames() { return protocolList().c_str(); }

@@ -5,6 +5,7 @@
 
 #include "scooter/interface/projector.hpp"
 #include "scooter/twin/projector.hpp"
+#include "scooter/workflow/params.hpp"
 
 namespace scooter::experiment {
 
@@ -99,9 +100,8 @@ void TwinRobot::showMonitor(const wire::MonitorFrame& frame) {
 
 workflow::WorkflowParams calibratedParams(const twin::World& world,
                                           workflow::WorkflowParams params) {
-  wire::CameraModel projector = twin::projectorModel(world);
-  projector.intrinsics = interface::calibrateProjector(twin::measureOnWall(world, 2.0));
-  params.projector = projector;
+  params.projector =
+      workflow::calibratedProjector(twin::projectorModel(world), twin::measureOnWall(world, 2.0));
   return params;
 }
 

@@ -2,6 +2,7 @@
 
 #include "scooter/interface/monitor.hpp"
 #include "scooter/interface/projector.hpp"
+#include "scooter/workflow/params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +45,9 @@ PickWorkflow::PickWorkflow(wire::Robot& robot, const motion::Kinematics& kinemat
       detector_(detector ? std::move(detector)
                          : std::make_shared<grasping::OurGraspDetector>(params_.detector)),
       perception_(params_.perception),
-      ik_(std::make_unique<motion::Ur5Ik>(kinematics)) {}
+      ik_(std::make_unique<motion::Ur5Ik>(kinematics)) {
+  validate(params_);
+}
 
 PickWorkflow::~PickWorkflow() = default;
 

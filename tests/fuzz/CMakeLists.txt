@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 25), built by scripts/fuzz with clang into build-fuzz/ (configure with
+# libFuzzer targets, built by scripts/fuzz with clang into build-fuzz/ (configure with
 # -DSCOOTER_FUZZ=ON; every library is compiled with -fsanitize=fuzzer-no-link,address,undefined so
 # the fuzzer sees their branches). One target per file format a user hands the project: each
 # feeds its input to the loader and accepts any std::exception (a clear error is the loader's
@@ -11,7 +11,7 @@ function(scooter_fuzz_target name)
 endfunction()
 
 scooter_fuzz_target(fuzz_pcd LIBS perception)
-scooter_fuzz_target(fuzz_params LIBS perception grasping motion)
+scooter_fuzz_target(fuzz_params LIBS workflow)
 scooter_fuzz_target(fuzz_catalogue LIBS twin)
 scooter_fuzz_target(fuzz_grasps_json LIBS grasping)
 scooter_fuzz_target(fuzz_attempts LIBS experiment)

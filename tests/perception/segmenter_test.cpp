@@ -395,11 +395,12 @@ TEST(PerceptionParams, BadKeysTypesAndValuesAreClearErrors) {
           testing::AllOf(HasSubstr("rule.yaml"), HasSubstr("ball_radius_m = -0.1"))));
   EXPECT_THAT([&] { loadPerceptionParams(write("section.yaml", "perceptoin: {}\n")); },
               ThrowsMessage<std::runtime_error>(HasSubstr("unknown section 'perceptoin'")));
-  // A section no loader reads is no silent default: `workflow: {aim_looks: 5}` did nothing.
+  // A section no loader reads is no silent default.
   EXPECT_THAT(
-      [&] { loadPerceptionParams(write("unread.yaml", "workflow:\n  aim_looks: 5\n")); },
-      ThrowsMessage<std::runtime_error>(HasSubstr("unread.yaml:1: section 'workflow': the workflow "
-                                                  "has no parameters, no loader reads it")));
+      [&] { loadPerceptionParams(write("unread.yaml", "interface:\n  dsar_close_px: 5\n")); },
+      ThrowsMessage<std::runtime_error>(
+          HasSubstr("unread.yaml:1: section 'interface': the "
+                    "interface has no parameters, no loader reads it")));
 }
 
 }  // namespace

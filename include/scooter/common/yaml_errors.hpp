@@ -128,20 +128,21 @@ inline void apply(const std::filesystem::path& file, const YAML::Node& section,
 }
 
 /// The stack parameter file's top level: a mapping of the sections a loader reads (perception,
-/// grasping, motion). The interface and the workflow have no parameters of their own: a section
-/// for them would be accepted and read by nothing, so it is an error too.
+/// grasping, motion, workflow: workflow::loadWorkflowParams reads them all). The interface has no
+/// parameters of its own: a section for it would be accepted and read by nothing, so it is an
+/// error too.
 inline void checkSections(const std::filesystem::path& file, const YAML::Node& root) {
   if (!root.IsMap()) failAt(file, root, "expected a mapping of module sections");
   checkUnique(file, root, "");
-  static const char* kModules[] = {"perception", "grasping", "motion"};
+  static const char* kModules[] = {"perception", "grasping", "motion", "workflow"};
+  const std::string known = "(known: perception, grasping, motion, workflow)";
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
-    if (key == "interface" || key == "workflow")
+    if (key == "interface")
       failAt(file, kv.first,
-             "section '" + key + "': the " + key +
-                 " has no parameters, no loader reads it (known: perception, grasping, motion)");
+             "section 'interface': the interface has no parameters, no loader reads it " + known);
     if (std::find(std::begin(kModules), std::end(kModules), key) == std::end(kModules))
-      failAt(file, kv.first, "unknown section '" + key + "' (known: perception, grasping, motion)");
+      failAt(file, kv.first, "unknown section '" + key + "' " + known);
   }
 }
 
