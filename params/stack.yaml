@@ -91,6 +91,7 @@ motion:                      # arm motion (motion/*.hpp): collision world, grasp
     laser_threshold_m: 0.05    # th
     laser_gain: 10
     pregrasp_distance_m: 0.10
+    pregrasp_margin_m: 0.013   # the fingers come in open to the grasp's width + this each side
     max_branch_jump_rad: 1.0
     cluster_distance_m: 0.02   # manual selection, complete linkage
   planner:

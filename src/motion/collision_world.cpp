@@ -46,6 +46,7 @@ CollisionWorld::CollisionWorld(const Kinematics& k, const CollisionScene& scene,
                        "motion.collision.self_filter_padding_m");
   wire::requireInRange(params.target_padding_m, 0, 0.2, "motion.collision.target_padding_m");
   wire::requireInRange(params.target_voxel_m, 1e-3, 0.05, "motion.collision.target_voxel_m");
+  wire::requireInRange(params.near_target_m, 0, 0.3, "motion.collision.near_target_m");
   // A point just beyond target_padding_m keeps its whole voxel in the octree: the cubes come
   // within target_padding_m - voxel_m of the box.
   wire::requireInRange(
@@ -133,6 +134,8 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
       if (w.octree_object && w.coarse.any(w.shapes[i].object->getAABB()) &&
           touch(*w.shapes[i].object, *w.octree_object))
         return CollisionPair{kArmLinks[l], "octree"};
+      if (w.near_object && touch(*w.shapes[i].object, *w.near_object))
+        return CollisionPair{kArmLinks[l], "octree"};
       if (standing && w.touchesTarget(*w.shapes[i].object, X))
         return CollisionPair{kArmLinks[l], "target"};
     }
@@ -147,6 +150,7 @@ std::optional<CollisionPair> CollisionWorld::collision(const wire::ArmVector& q,
     if (!w.supports.empty() && w.touchesSupport(*w.held)) return CollisionPair{"target", "support"};
     if (w.octree_object && w.coarse.any(w.held->getAABB()) && touch(*w.held, *w.octree_object))
       return CollisionPair{"target", "octree"};
+    if (w.near_object && touch(*w.held, *w.near_object)) return CollisionPair{"target", "octree"};
     for (int l = kBase; l <= kWrist2; ++l)
       for (int i : w.by_link[l])
         if (touch(*w.held, *w.shapes[i].object)) return CollisionPair{"target", kArmLinks[l]};

@@ -112,7 +112,8 @@ class RobotVoxels {
 
 /// A cloud sorted into the collision world's parts a point at a time (add), then the support
 /// bands' voxels (finish): a support plane's surface points into its cells (not the robot's,
-/// not a held target's), the target's points into its own finer octree, the rest into the
+/// not a held target's), the target's points into its own finer octree, the other points near a
+/// target to be picked into a fine octree too (where the fingers come in), the rest into the
 /// octree, a voxel's centre standing for its points and the robot's voxels (`on_robot(centre)`,
 /// the self filter) left out.
 template <typename OnRobot>
@@ -128,13 +129,15 @@ class CloudSorter {
         octree_(std::make_shared<octomap::OcTree>(params.voxel_m)),
         cells_(planes.size()),
         robot_voxels_(*octree_, on_robot),
-        target_octree_(std::make_shared<octomap::OcTree>(params.target_voxel_m)) {
+        target_octree_(std::make_shared<octomap::OcTree>(params.target_voxel_m)),
+        near_octree_(std::make_shared<octomap::OcTree>(params.target_voxel_m)) {
     seen_.reserve(1 << 16);
     // Near the target's box: within target_padding_m of it (its frame inverted once: this runs
     // for every point of the cloud).
     if (target_) {
       X_BV_ = target_->X_VB.inverse();
       near_half_ = target_->half_extents.array() + params.target_padding_m;
+      around_half_ = target_->half_extents.array() + params.near_target_m;
     }
   }
 
@@ -154,6 +157,10 @@ class CloudSorter {
     }
     if (target) {
       insertTarget(pf);
+      return;
+    }
+    if (!target_held_ && aroundTarget(pf.cast<double>())) {
+      insertNear(pf);
       return;
     }
     if (!seen_.insert(packKey(key)).second) return;
@@ -177,9 +184,14 @@ class CloudSorter {
     }
     octree_->updateInnerOccupancy();
     target_octree_->updateInnerOccupancy();
+    near_octree_->updateInnerOccupancy();
   }
 
   std::shared_ptr<octomap::OcTree> octree() const { return octree_; }
+  /// The fine octree of the other points near the target, or none.
+  std::shared_ptr<octomap::OcTree> nearOctree() const {
+    return near_seen_.empty() ? nullptr : near_octree_;
+  }
   /// The target's octree, or none if no point was the target's.
   std::shared_ptr<octomap::OcTree> targetOctree() const {
     return target_seen_.empty() ? nullptr : target_octree_;
@@ -189,6 +201,19 @@ class CloudSorter {
  private:
   bool nearTarget(const Eigen::Vector3d& p) const {
     return target_ && ((X_BV_ * p).cwiseAbs().array() <= near_half_.array()).all();
+  }
+  /// Within near_target_m of the target's box.
+  bool aroundTarget(const Eigen::Vector3d& p) const {
+    return target_ && ((X_BV_ * p).cwiseAbs().array() <= around_half_.array()).all();
+  }
+  /// Into the fine octree of the target's surroundings, the self filter a fine voxel at a time.
+  void insertNear(const Eigen::Vector3f& pf) {
+    octomap::OcTreeKey key;
+    if (!near_octree_->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key) ||
+        !near_seen_.insert(packKey(key)).second)
+      return;
+    const octomap::point3d c = near_octree_->keyToCoord(key);
+    if (!on_robot_(Eigen::Vector3d(c.x(), c.y(), c.z()))) near_octree_->updateNode(key, true, true);
   }
   /// 1: on a plane's surface (a cell's point unless `held` or the robot's), 2: in its band, 0:
   /// neither. `held`: near the box of a target held in the hand (CollisionScene::target_held):
@@ -246,11 +271,14 @@ class CloudSorter {
   RobotVoxels<OnRobot> robot_voxels_;
   std::shared_ptr<octomap::OcTree> target_octree_;
   std::unordered_set<std::uint64_t> target_seen_;
+  std::shared_ptr<octomap::OcTree> near_octree_;
+  std::unordered_set<std::uint64_t> near_seen_;
   // The band's points near the target, by their (octree) voxel: they join the target's octree
   // when their voxel is full enough to stand on the surface.
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> target_band_;
   Eigen::Isometry3d X_BV_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d near_half_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d around_half_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace
@@ -368,6 +396,11 @@ void CollisionWorld::Impl::build(const perception::PointCloud& cloud,
     target_object =
         std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(target_octree));
     target_object->computeAABB();
+  }
+  near_object = nullptr;
+  if (const auto near = sorter.nearOctree()) {
+    near_object = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(near));
+    near_object->computeAABB();
   }
   octree = sorter.octree();
   coarse = coarseGrid(*octree, params.voxel_m);

@@ -174,6 +174,9 @@ struct CollisionWorld::Impl {
   // the fingers' opening), while the target stands (Hand::Target::kStanding).
   std::shared_ptr<octomap::OcTree> target_octree;
   std::unique_ptr<fcl::CollisionObjectd> target_object;
+  // The other points near a target to be picked (within near_target_m of its box), as finely:
+  // an obstacle to every link and the held object, where the fingers come in beside it.
+  std::unique_ptr<fcl::CollisionObjectd> near_object;
   // The target's box as the hand holds it (grown by held_padding_m at its sides and top), placed
   // at each query's hand (Hand::X_TcpB).
   std::unique_ptr<fcl::CollisionObjectd> held;

@@ -48,13 +48,18 @@ double laserFactor(const Eigen::Vector3d& b, const Eigen::Vector3d& laser,
   return std::exp(-p.laser_gain * std::max(0.0, (laser - b).norm() - p.laser_threshold_m));
 }
 
+double pregraspOpening(const grasping::Grasp& grasp, const SelectionParams& p,
+                       double max_finger_opening_m) {
+  return std::clamp(grasp.width_m / 2 + p.pregrasp_margin_m, 0.0, max_finger_opening_m);
+}
+
 std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& grasps,
                                          const Ur5Ik& ik, const CollisionWorld& world,
                                          const wire::ArmVector& q_now, const SelectionParams& p,
                                          std::vector<RejectedGrasp>* rejected) {
   std::vector<ReachableGrasp> out;
-  const double open = world.kinematics().maxFingerOpening_m();
   for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const Hand open{pregraspOpening(grasps[i], p, world.kinematics().maxFingerOpening_m())};
     std::optional<ReachableGrasp> best;
     // A rejection names why its nearest IK branch (of both flips: the grasp solution nearest
     // q_now) failed, the branch the arm would have taken; the farther ones fail for reasons of
@@ -89,6 +94,7 @@ std::vector<ReachableGrasp> filterGrasps(const std::vector<grasping::Grasp>& gra
         r.grasp = g;
         r.q_grasp = q_grasp;
         r.q_pre = pre.front();
+        r.opening_m = open.opening_m;
         best = r;
         break;  // the nearest collision-free solution of this flip
       }

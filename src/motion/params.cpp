@@ -19,6 +19,7 @@ void validate(const SelectionParams& p) {
   wire::requireInRange(p.laser_threshold_m, 0, 10, "motion.selection.laser_threshold_m");
   wire::requireInRange(p.laser_gain, 0, 1e3, "motion.selection.laser_gain");
   wire::requireInRange(p.pregrasp_distance_m, 0, 0.5, "motion.selection.pregrasp_distance_m");
+  wire::requireInRange(p.pregrasp_margin_m, 0, 0.1, "motion.selection.pregrasp_margin_m");
   wire::requirePositive(p.max_branch_jump_rad, "motion.selection.max_branch_jump_rad");
   wire::requirePositive(p.cluster_distance_m, "motion.selection.cluster_distance_m");
 }
@@ -42,6 +43,7 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
                                {"self_filter_padding_m", field(&c.self_filter_padding_m)},
                                {"target_padding_m", field(&c.target_padding_m)},
                                {"target_voxel_m", field(&c.target_voxel_m)},
+                               {"near_target_m", field(&c.near_target_m)},
                                {"held_padding_m", field(&c.held_padding_m)},
                                {"held_max_tilt_deg", field(&c.held_max_tilt_deg)},
                                {"min_height_m", field(&c.min_height_m)}});
@@ -58,6 +60,7 @@ MotionParams loadMotionParams(const std::filesystem::path& path) {
                                {"laser_threshold_m", field(&s.laser_threshold_m)},
                                {"laser_gain", field(&s.laser_gain)},
                                {"pregrasp_distance_m", field(&s.pregrasp_distance_m)},
+                               {"pregrasp_margin_m", field(&s.pregrasp_margin_m)},
                                {"max_branch_jump_rad", field(&s.max_branch_jump_rad)},
                                {"cluster_distance_m", field(&s.cluster_distance_m)}});
                 }},

@@ -19,6 +19,8 @@ std::string describe(const std::string& stage, const PathResult& r) {
 const char* name(TaskStep::Step step) {
   using Step = TaskStep::Step;
   switch (step) {
+    case Step::kOpen:
+      return "open";
     case Step::kReach:
       return "reach";
     case Step::kApproach:
@@ -167,13 +169,17 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
     auto gripper = [&](TaskStep::Step step, double width) {
       steps.push_back(gripperStep(step, width));
     };
-    const PathResult reach = planJoint(q_now, rg.q_pre, open, 8 * g + 1);
+    // The fingers open to the grasp's width and a margin on the way in (the filter checked them
+    // so), not wider than the stroke.
+    const Hand coming{std::min(rg.opening_m, open.opening_m)};
+    gripper(TaskStep::Step::kOpen, 2 * coming.opening_m);
+    const PathResult reach = planJoint(q_now, rg.q_pre, coming, 8 * g + 1);
     if (!reach.ok()) {
       reject("reach", reach);
       continue;
     }
     arm(TaskStep::Step::kReach, reach);
-    const PathResult approach = planCartesian(rg.q_pre, tcpPose(rg.grasp), open);
+    const PathResult approach = planCartesian(rg.q_pre, tcpPose(rg.grasp), coming);
     if (!approach.ok()) {
       reject("approach", approach);
       continue;

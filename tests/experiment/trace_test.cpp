@@ -88,8 +88,9 @@ TEST_F(TraceAndOracles, TheTraceChangesNoAttemptAndFollowsEachStep) {
       ++executed;
       const json& steps = traces[i]["steps"];
       ASSERT_GE(steps.size(), 4u);
-      EXPECT_EQ(steps[0]["step"], "reach");
-      EXPECT_EQ(steps[2]["step"], "close");
+      EXPECT_EQ(steps[0]["step"], "open");  // to the pre-grasp opening
+      EXPECT_EQ(steps[1]["step"], "reach");
+      EXPECT_EQ(steps[3]["step"], "close");
       EXPECT_TRUE(traces[i].contains("selected"));
     }
   }

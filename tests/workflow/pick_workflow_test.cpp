@@ -86,10 +86,16 @@ TEST(PickWorkflow, PicksTheBoxAndDropsItInTheBasket) {
       EXPECT_LE(points[i].qd_radps.cwiseAbs().maxCoeff(), max_speed + 1e-6);
     }
   }
-  ASSERT_EQ(robot.gripper_commands.size(), 2u);
-  EXPECT_LT(robot.gripper_commands[0].width_m, 0.01);  // close
-  EXPECT_GT(robot.gripper_commands[1].width_m, 0.06);  // release over the basket
-  EXPECT_DOUBLE_EQ(robot.gripper_commands[0].force_N,
+  // Opened to the box's 6 cm and the pre-grasp margin on each side (at most the stroke), closed,
+  // released.
+  ASSERT_EQ(robot.gripper_commands.size(), 3u);
+  const motion::SelectionParams selection = WorkflowParams().motion.selection;
+  EXPECT_GE(robot.gripper_commands[0].width_m,
+            std::min(0.06 + 2 * selection.pregrasp_margin_m, wire::kGripperStroke_m));
+  EXPECT_LE(robot.gripper_commands[0].width_m, wire::kGripperStroke_m + 1e-9);
+  EXPECT_LT(robot.gripper_commands[1].width_m, 0.01);  // close
+  EXPECT_GT(robot.gripper_commands[2].width_m, 0.06);  // release over the basket
+  EXPECT_DOUBLE_EQ(robot.gripper_commands[1].force_N,
                    WorkflowParams().motion.planner.grasp_force_n);
   EXPECT_TRUE(
       robot.projector_images.empty());  // no projector calibration: the projector stays dark
@@ -293,7 +299,8 @@ TEST(PickWorkflow, PickAndHoldKeepsTheObjectForThePlace) {
   const AttemptRecord rec = flow.pickAndHold(1);
   ASSERT_EQ(rec.failure, Failure::kNone) << rec.detail;
   EXPECT_TRUE(flow.holding());
-  ASSERT_EQ(robot.gripper_commands.size(), 1u);  // closed, not released
+  ASSERT_EQ(robot.gripper_commands.size(), 2u);  // opened to the pre-grasp, closed, not released
+  EXPECT_LT(robot.gripper_commands[1].width_m, 0.01);
   flow.release();
   EXPECT_FALSE(flow.holding());
 }

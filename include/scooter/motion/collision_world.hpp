@@ -27,6 +27,10 @@ struct CollisionWorldParams {
                                         //   target's: obstacles but between the fingers
   double target_voxel_m = 0.003;        // their octree's resolution (the detector's collision
                                         //   voxel: the fingers checked as finely as it did)
+  double near_target_m = 0.05;          // the other points this close to the target's box: an
+                                        //   octree at target_voxel_m too (a neighbour where the
+                                        //   fingers come in: 13 mm of pre-grasp margin and the
+                                        //   URDF's 32 mm of pad and knuckle beyond the pad's face)
   double held_padding_m = 0.0;          // the held object's box grows by this at its sides and top
                                         //   (at most target_padding_m - voxel_m: the cloud kept
                                         //   round it must not touch it as the lift starts)

@@ -26,8 +26,12 @@ struct SelectionParams {
   double laser_threshold_m = 0.05;    // th
   double laser_gain = 10;             // Cp = exp(-gain max(0, |p - Gb| - th))
   double pregrasp_distance_m = 0.10;  // the pre-grasp stands this far back along the approach
-  double max_branch_jump_rad = 1.0;   // pre-grasp and grasp on one IK branch: no joint moves more
-  double cluster_distance_m = 0.02;   // manual selection: complete linkage, at most this inside
+  // The fingers come in open to the grasp's width plus this on each side (then close): where the
+  // arm's hand ends relative to the object along the closing direction, off the plan by up to
+  // 13 mm in three of four approaches (results/pnp/README.md, "Fingers where they will be").
+  double pregrasp_margin_m = 0.013;
+  double max_branch_jump_rad = 1.0;  // pre-grasp and grasp on one IK branch: no joint moves more
+  double cluster_distance_m = 0.02;  // manual selection: complete linkage, at most this inside
 };
 
 /// The tcp pose of a grasp (URDF tcp: z approach, y closing, x = -hand axis).
@@ -54,12 +58,15 @@ struct SelectionFactors {
 };
 
 /// A grasp the arm can take: its IK solutions (grasp and pre-grasp, on one branch, collision-free
-/// with the fingers open) and, once ranked, its factors.
+/// with the fingers at the pre-grasp opening) and, once ranked, its factors.
 struct ReachableGrasp {
   std::size_t index = 0;  // in the detector's list
   grasping::Grasp grasp;
   wire::ArmVector q_pre = wire::ArmVector::Zero();
   wire::ArmVector q_grasp = wire::ArmVector::Zero();
+  // Each finger's opening on the reach and the approach (pregraspOpening); fully open until the
+  // filter sets it.
+  double opening_m = wire::kGripperStroke_m / 2;
   SelectionFactors factors;
 };
 
@@ -69,7 +76,13 @@ struct RejectedGrasp {
                        //   <what>", ...
 };
 
-/// The grasp filter. The hand is symmetric about its approach, so both hand flips are tried;
+/// Each finger's opening as the hand comes in for a grasp: half its width plus the pre-grasp
+/// margin, at most `max_finger_opening_m` (Kinematics::maxFingerOpening_m).
+double pregraspOpening(const grasping::Grasp& grasp, const SelectionParams& p,
+                       double max_finger_opening_m);
+
+/// The grasp filter, the fingers at each grasp's pre-grasp opening (the target's own points
+/// between them). The hand is symmetric about its approach, so both hand flips are tried;
 /// each grasp keeps the collision-free solution pair nearest q_now. A rejected grasp's reason is
 /// its nearest IK branch's (of both flips, the grasp solution nearest q_now): why the arm could
 /// not take the branch it would have taken.

@@ -67,6 +67,7 @@ struct PathResult {
 struct TaskStep {
   /// What the step does in the task. The approach and the lowering end in contact by design.
   enum class Step {
+    kOpen,
     kReach,
     kApproach,
     kClose,
@@ -88,8 +89,8 @@ struct TaskStep {
   std::string detail;      // when sampled: what the line met
 };
 
-/// "reach", "approach", "close", "lift", "stow", "carry", "lower", "release", "wait", "retreat",
-/// "home".
+/// "open", "reach", "approach", "close", "lift", "stow", "carry", "lower", "release", "wait",
+/// "retreat", "home".
 const char* name(TaskStep::Step step);
 /// The steps that end in contact by design (the approach, the lowering, and the wait that holds
 /// the lowering's end): stopping short is their normal end, not a failure.
@@ -136,9 +137,10 @@ class MotionPlanner {
   /// Rest-to-rest trapezoidal timing of a path within the joint limits (synchronised joints).
   wire::JointTrajectory timeParameterise(const JointPath& path) const;
 
-  /// The pick-and-drop task for the first grasp (in ranked order) whose whole plan works:
-  /// reach the pre-grasp, approach, close, lift, carry above the basket with the object attached,
-  /// release, return to q_now ("home"). The world must have been built with `target`.
+  /// The pick-and-drop task for the first grasp (in ranked order) whose whole plan works: open
+  /// the fingers to the grasp's pre-grasp opening (ReachableGrasp::opening_m), reach the
+  /// pre-grasp and approach with them so, close, lift, carry above the basket with the object
+  /// attached, release, return to q_now ("home"). The world must have been built with `target`.
   TaskPlan planPickAndDrop(const std::vector<ReachableGrasp>& ranked, const wire::ArmVector& q_now,
                            const OrientedBox& target) const;
   /// Pick-and-place's first half: reach, approach, close, lift, and over the basket ("stow": as
