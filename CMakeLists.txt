@@ -140,9 +140,12 @@ scooter_library(twin
     src/twin/scene_model.cpp
     src/twin/world.cpp
     src/twin/world_arm.cpp
-    src/twin/world_laser.cpp
     src/twin/world_physics.cpp
-    src/twin/world_copy.cpp src/twin/world_grip.cpp
+    src/twin/world_copy.cpp
+    src/twin/model_edits.cpp
+    src/twin/seated_user.cpp
+    src/twin/laser_device.cpp
+    src/twin/grip.cpp
     src/twin/midphase.cpp src/twin/scene_check.cpp
     src/twin/gl_context.cpp
     src/twin/renderer.cpp

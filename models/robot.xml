@@ -42,7 +42,7 @@
       <default class="pad">
         <!-- Silicone finger pads: high friction, torsional friction (condim 4). Contact priority:
              a pad's contact takes the pad's parameters (condim, friction, solref, solimp), so the
-             twin's static friction (world_grip.cpp) can make the pads' contacts frictionless
+             twin's static friction (src/twin/grip.cpp) can make the pads' contacts frictionless
              while the object sticks. Stiff (solref 0.004 1, solimp 0.95 0.99 0.001, the pads of
              MuJoCo Menagerie's 2F-85, derived from Robotiq's CAD): silicone pads on a rigid
              linkage give well under a millimetre at 100 N. The softer 0.012 1 / 0.925 0.97 0.001
@@ -202,7 +202,7 @@
     </body>
 
     <!-- The user's left arm, holding the laser device: a mocap body the twin puts at the
-         shoulder, its +y towards the device (World::setLaser; models/README.md, "The seated
+         shoulder, its +y towards the device (LaserDevice::set; models/README.md, "The seated
          user": the pointing reach 0.60 m). In the device's group (4): drawn in the overview
          camera with it, never by the sensors, never met by the beams. -->
     <body name="user_arm" mocap="true" pos="-0.20 -0.34 1.235">

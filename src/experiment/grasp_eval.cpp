@@ -279,7 +279,7 @@ GraspEvalCase evalCase(const RunContext& run, Worker& worker, const AloneCase& a
   TrialRig rig(run, worker, seed);
   rig.user.pointAt(object);
   const workflow::AttemptRecord record = rig.flow.detect();
-  world.setLaserBeams(0);
+  world.laser().setBeams(0);
   GraspEvalCase c;
   c.object = object;
   c.lying = lying;

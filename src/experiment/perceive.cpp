@@ -132,7 +132,7 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
   const auto aim_frames = rig.capture(world, *renderer_);
   report.aiming = perception_.laser().compute(aim_frames, on_robot);
 
-  world.setLaserBeams(2);
+  world.laser().setBeams(2);
   const auto frames = rig.capture(world, *renderer_);
 
   // 3. The stack's perception on the confirming capture, cut at the aiming spot.

@@ -305,7 +305,7 @@ class PnpTrial {
     JudgedAttempt attempt;
     attempt.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),
                                            workflow::Selection::kManual);
-    world_.setLaserBeams(0);
+    world_.laser().setBeams(0);
     world_.stepFor(0.5);
     attempt.judgement = judgeHold(world_, attempt.record, thing, poses_V);
     countOffTargetCancel(rig_.user, &attempt);
@@ -331,7 +331,7 @@ class PnpTrial {
       rig_.beginAttempt(thing);
       rig_.user.pointAtSpot(*spot);
       attempt.record = rig_.flow.place(wire::deriveSeed(trial_seed_, 100 + n_));
-      world_.setLaserBeams(0);
+      world_.laser().setBeams(0);
       world_.stepFor(1.0);
       attempt.judgement = judgePlace(world_, attempt.record, thing, surface, *spot);
       trace_ = rig_.endAttempt(attempt.record);

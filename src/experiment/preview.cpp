@@ -65,8 +65,8 @@ PreviewReport runPreview(const PreviewOptions& options) {
   world.stepFor(1.0);
 
   // 3. The laser, aimed by the user at a vehicle-frame point.
-  if (options.laser_V) world.aimLaserAt(world.X_WV() * *options.laser_V, 2);
-  for (const auto& hit : world.laserHits())
+  if (options.laser_V) world.laser().aimAt(world.X_WV() * *options.laser_V, 2);
+  for (const auto& hit : world.laser().hits())
     report.laser_hits_V.push_back(world.X_WV().inverse() * hit.p_W);
 
   // 4. Capture.

@@ -91,7 +91,7 @@ void AttemptTracer::begin(const std::string& target) {
   steps_.clear();
   closed_ = false;
   slip_before_release_.reset();
-  gave_way_start_ = world_.gripSlips();
+  gave_way_start_ = world_.grip().slips();
   gave_way_ = 0;
   left_t_s_.reset();
   left_step_ = -1;
@@ -136,7 +136,7 @@ void AttemptTracer::beforeGripper(const wire::GripperCommand& command) {
     const Eigen::Isometry3d X_TcpO = observe().X_TcpO;
     slip_before_release_ = {mm((X_TcpO.translation() - X_TcpO_closed_.translation()).norm()),
                             angleDeg(X_TcpO_closed_.linear(), X_TcpO.linear())};
-    gave_way_ = world_.gripSlips() - gave_way_start_;
+    gave_way_ = world_.grip().slips() - gave_way_start_;
   }
   closed_ = false;
 }

@@ -72,7 +72,7 @@ class AttemptTracer {
   /// The target's displacement in the hand from the close to the release's command, when it was
   /// still in the hand then: metres and degrees.
   std::optional<std::pair<double, double>> slip_before_release_;
-  int gave_way_start_ = 0;  // twin::World::gripSlips at the attempt's start
+  int gave_way_start_ = 0;  // twin::Grip::slips at the attempt's start
   int gave_way_ = 0;        // and how often the pads' friction gave way before the release
   std::optional<double> left_t_s_;
   int left_step_ = -1;  // the index of the step running when it left

@@ -254,7 +254,7 @@ JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& 
   const Poses_V poses_V = objectPoses_V(world);
   JudgedAttempt judged;
   judged.record = rig.flow.pickAndDrop(seed, selection);
-  world.setLaserBeams(0);
+  world.laser().setBeams(0);
   // Whatever was dropped comes to rest: a person judging the basket waits for it (a can still
   // rolling on the basket's floor after a second), up to 5 s more.
   world.stepFor(1.0);

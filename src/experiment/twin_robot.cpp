@@ -43,13 +43,13 @@ wire::MotionResult TwinRobot::execute(const wire::JointTrajectory& trajectory) {
 
 wire::MotionResult TwinRobot::commandGripper(const wire::GripperCommand& command) {
   const bool opening = command.width_m > world_.gripperWidth();
-  if (opening) world_.freeFromHand();
+  if (opening) world_.grip().freeFromHand();
   if (step_watcher_) step_watcher_(&command, nullptr);
   const wire::MotionResult result = world_.runGripper(command);
   if (!opening && !hold_oracle_.empty()) {
     for (const auto& geom : world_.objectContacts(hold_oracle_))
       if (geom.rfind("pad_", 0) == 0) {
-        world_.fixToHand(hold_oracle_);
+        world_.grip().fixToHand(hold_oracle_);
         break;
       }
   }

@@ -12,7 +12,7 @@ namespace {
 /// within 2 cm of p_W.
 bool lineReaches(const World& world, const Eigen::Vector3d& hand, const Eigen::Vector3d& p_W,
                  int body) {
-  const auto hit = world.castBeam(hand, p_W - hand);
+  const auto hit = world.laser().castBeam(hand, p_W - hand);
   return hit && (body >= 0 ? hit->body == body : (hit->p_W - p_W).norm() < 0.02);
 }
 
@@ -20,9 +20,10 @@ bool lineReaches(const World& world, const Eigen::Vector3d& hand, const Eigen::V
 
 std::optional<int> clearPosture(const World& world, const Eigen::Vector3d& p_W, int body,
                                 int from) {
-  for (int k = 0; k < World::kLaserHandPostures; ++k) {
-    const int posture = (from + k) % World::kLaserHandPostures;
-    if (lineReaches(world, world.laserHandFor_W(p_W, posture), p_W, body)) return posture;
+  const SeatedUser user = world.user();
+  for (int k = 0; k < SeatedUser::kHandPostures; ++k) {
+    const int posture = (from + k) % SeatedUser::kHandPostures;
+    if (lineReaches(world, user.handFor_W(p_W, posture), p_W, body)) return posture;
   }
   return std::nullopt;
 }
@@ -51,20 +52,20 @@ ExpertUser::ExpertUser(World& world, std::uint64_t seed, ExpertUserParams params
 std::vector<LaserHit> ExpertUser::point(const Eigen::Vector3d& aimed_W, int posture,
                                         std::normal_distribution<double>& jitter,
                                         Eigen::Vector3d* origin, Eigen::Vector3d* direction) {
-  const Eigen::Vector3d hand = world_.laserHandFor_W(aimed_W, posture);
+  const Eigen::Vector3d hand = world_.user().handFor_W(aimed_W, posture);
   // The hand's tremor tilts the device a little.
   Eigen::Vector3d d = (aimed_W - hand).normalized();
   const Eigen::Vector3d a = d.unitOrthogonal(), b = d.cross(a);
   d = (d + jitter(rng_) * a + jitter(rng_) * b).normalized();
   // The lit beam leaves the device beside its centre: shift the device so that beam runs from
   // the hand towards the chosen point, as a person correcting by eye does.
-  world_.setLaser(hand, d, 1);
-  Eigen::Vector3d offset = world_.laserBeamOrigin_W(0) - hand;
+  world_.laser().set(hand, d, 1);
+  Eigen::Vector3d offset = world_.laser().beamOrigin_W(0) - hand;
   offset -= d.dot(offset) * d;
   *origin = hand - offset;
   *direction = d;
-  world_.setLaser(*origin, d, 1);
-  return world_.laserHits();
+  world_.laser().set(*origin, d, 1);
+  return world_.laser().hits();
 }
 
 bool ExpertUser::takePosture(const Eigen::Vector3d& aimed_W, int body, Aim* aim) {
@@ -73,8 +74,8 @@ bool ExpertUser::takePosture(const Eigen::Vector3d& aimed_W, int body, Aim* aim)
     return true;
   }
   // Nowhere to point from: what the line from where the user sits meets, for the record.
-  const Eigen::Vector3d hand = world_.laserHandFor_W(aimed_W, 0);
-  const auto hit = world_.castBeam(hand, aimed_W - hand);
+  const Eigen::Vector3d hand = world_.user().handFor_W(aimed_W, 0);
+  const auto hit = world_.laser().castBeam(hand, aimed_W - hand);
   aim->hand_W = hand;
   aim->hit_W = hit ? hit->p_W : aimed_W;
   aim->hit_geom = hit ? world_.geomName(hit->geom) : "";
@@ -85,7 +86,7 @@ Aim ExpertUser::aimAtSpot(const Eigen::Vector3d& spot_W, double radius_m, int be
   std::normal_distribution<double> jitter(0.0, params_.hand_jitter_deg * M_PI / 180.0);
   Aim aim;
   aim.aimed_W = spot_W;
-  Eigen::Vector3d origin = world_.laserHandPosition_W(), direction = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d origin = world_.user().handAtRest_W(), direction = Eigen::Vector3d::UnitY();
   for (aim.tries = 1; aim.tries <= params_.max_tries; ++aim.tries) {
     if (!takePosture(spot_W, -1, &aim)) break;  // the spot is seen from nowhere: no try helps
     const auto hits = point(spot_W, posture_, jitter, &origin, &direction);
@@ -99,7 +100,7 @@ Aim ExpertUser::aimAtSpot(const Eigen::Vector3d& spot_W, double radius_m, int be
     }
   }
   aim.tries = std::min(aim.tries, params_.max_tries);
-  world_.setLaser(origin, direction, beams);
+  world_.laser().set(origin, direction, beams);
   return aim;
 }
 
@@ -118,7 +119,7 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
   const Eigen::Vector3d part_O = X_WO.linear().transpose() * R_WV * part_V_.cwiseProduct(half_V);
 
   Aim aim;
-  Eigen::Vector3d origin = world_.laserHandPosition_W(), direction = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d origin = world_.user().handAtRest_W(), direction = Eigen::Vector3d::UnitY();
   for (aim.tries = 1; aim.tries <= params_.max_tries; ++aim.tries) {
     // A point a person would pick: near the middle of the part aimed at, wider on later tries.
     const double spread = std::min(1.0, 0.3 + 0.05 * aim.tries);
@@ -140,7 +141,7 @@ Aim ExpertUser::aimAt(const std::string& object, int beams) {
     }
   }
   aim.tries = std::min(aim.tries, params_.max_tries);
-  world_.setLaser(origin, direction, beams);
+  world_.laser().set(origin, direction, beams);
   return aim;
 }
 
@@ -176,14 +177,14 @@ std::optional<wire::KeyEvent> ExpertUser::press(const wire::MonitorFrame& monito
   if (press == 0 || monitor.status == wire::kMonitorAimAgain) {
     // Told the sensors saw no spot, a person points elsewhere: the hand's next posture, another
     // point of the target.
-    if (press > 0) presses_ = 1, posture_ = (posture_ + 1) % World::kLaserHandPostures;
+    if (press > 0) presses_ = 1, posture_ = (posture_ + 1) % SeatedUser::kHandPostures;
     const Aim aim = spot_ ? aimAtSpot(*spot_, 0.02, 1) : aimAt(target_, 1);
     last_aim_ = aim;
     if (!aim.on_target) return press == 0 ? std::nullopt : std::optional(key(wire::Key::kCancel));
     return key(wire::Key::kConfirm);
   }
   if (press == 1) {
-    world_.setLaserBeams(2);
+    world_.laser().setBeams(2);
     return key(wire::Key::kConfirm);
   }
   // Manual selection: the toggle is on monitor.current.

@@ -53,7 +53,7 @@ void checkSurface(World& world, const Surface& surface, const std::string& file)
           "' (expected the site on the top face of the furniture it names, nothing standing on "
           "it: objects would be placed inside)");
     if (staticGeomAt(world, p_W - kSurfaceTolerance_m * up) < 0) {
-      const auto below = world.castBeam(p_W, -up);
+      const auto below = world.laser().castBeam(p_W, -up);
       char what[160];
       if (below)
         std::snprintf(what, sizeof what, "the first thing below is '%s', %.3f m down",

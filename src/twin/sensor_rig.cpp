@@ -51,7 +51,7 @@ namespace {
 std::vector<Eigen::Vector3d> laserHitsInVehicle(const World& world) {
   std::vector<Eigen::Vector3d> hits_V;
   const Eigen::Isometry3d X_VW = world.X_WV().inverse();
-  for (const auto& hit : world.laserHits()) hits_V.push_back(X_VW * hit.p_W);
+  for (const auto& hit : world.laser().hits()) hits_V.push_back(X_VW * hit.p_W);
   return hits_V;
 }
 

@@ -3,11 +3,14 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
 #include "mj_convert.hpp"
+#include "model_edits.hpp"
 #include "scooter/twin/midphase.hpp"
 
 namespace scooter::twin {
@@ -16,11 +19,21 @@ using wire::ArmVector;
 
 ArmVector homeConfiguration() { return wire::armHome_rad(); }
 
-World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene)) {
-  if (!scene_) throw std::invalid_argument("[twin::World] scene must not be null");
+namespace {
+
+std::shared_ptr<const SceneModel> nonNullScene(std::shared_ptr<const SceneModel> scene) {
+  if (!scene) throw std::invalid_argument("[twin::World] scene must not be null");
+  return scene;
+}
+
+}  // namespace
+
+World::World(std::shared_ptr<const SceneModel> scene)
+    : scene_(nonNullScene(std::move(scene))),
+      edits_(std::make_unique<ModelEdits>(scene_->model())),
+      model_(edits_->model()),
+      grip_(*this, *edits_) {
   installMidphase();  // the same contacts, found cheaper (midphase.hpp)
-  model_ = mj_copyModel(nullptr, scene_->model());
-  if (!model_) throw std::runtime_error("[twin::World] MuJoCo could not copy the model");
   data_ = mj_makeData(model_);
   if (!data_) throw std::runtime_error("[twin::World] MuJoCo could not allocate mjData");
   const mjModel* m = model_;
@@ -43,23 +56,18 @@ World::World(std::shared_ptr<const SceneModel> scene) : scene_(std::move(scene))
       robot_geoms_.push_back(g);  // moves: the scooter, its arm and hand
     }
   }
-  initGrip();
   initFreeHand();
   reset();
 }
 
 World::~World() {
-  if (data_) mj_deleteData(data_);
-  if (model_) mj_deleteModel(model_);
+  if (data_) mj_deleteData(data_);  // before edits_ deletes the model it was made for
 }
 
 void World::reset() {
   const mjModel* m = model();
   mj_resetData(m, data_);
-  freeFromHand();
-  unstick();
-  grip_candidate_ = -1;
-  grip_slips_ = 0;
+  grip_.reset();
   still_s_.assign(scene_->objects().size(), 0);
   asleep_.assign(scene_->objects().size(), 0);
   stowed_.assign(scene_->objects().size(), 0);
@@ -72,7 +80,7 @@ void World::reset() {
   setBasePose(scene_->defaultStart());
   setArmConfiguration(homeConfiguration());
   setGripperWidth(wire::kGripperStroke_m);
-  setLaser(laserHandPosition_W(), X_WV().linear().col(1), 0);
+  laser_.set(user().handAtRest_W(), X_WV().linear().col(1), 0);
   forward();
 }
 
@@ -173,13 +181,13 @@ std::optional<std::string> World::probeScooterAt(const Pose2d& pose, const std::
 
 void World::placeObject(const std::string& name, const Eigen::Isometry3d& X_WO) {
   const SceneObject& object = scene_->object(name);
-  if (stuck_ >= 0 && &scene_->objects()[stuck_] == &object) unstick();  // taken from the hand
+  const auto& objects = scene_->objects();
+  const std::size_t index = &object - objects.data();
+  grip_.unstick(static_cast<int>(index));  // taken from the hand
   mjtNum* qpos = data_->qpos + object.qpos_adr;
   mj::fromVec(X_WO.translation(), qpos);
   mj::fromQuat(Eigen::Quaterniond(X_WO.linear()).normalized(), qpos + 3);
   for (int i = 0; i < 6; ++i) data_->qvel[object.dof_adr + i] = 0;
-  const auto& objects = scene_->objects();
-  const std::size_t index = &object - objects.data();
   stowed_[index] = 0;
   if (asleep_[index]) wakeIsland(index);  // what leant on it must not hang in the air
   still_s_[index] = 0;
@@ -228,6 +236,33 @@ Eigen::Isometry3d World::objectPose(const std::string& name) const {
 
 Eigen::Vector3d World::objectLinearVelocity(const std::string& name) const {
   return mj::toVec(data_->qvel + scene_->object(name).dof_adr);
+}
+
+// ---- the scene ----------------------------------------------------------------------------------
+
+double World::clearanceAbove_m(const Surface& surface) const {
+  const mjModel* m = model();
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& [fx, fy] : std::array<std::pair<double, double>, 5>{
+           {{0, 0}, {0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}}}) {
+    const Eigen::Vector3d top = surface.X_WS * Eigen::Vector3d(fx * surface.half_extent_m.x(),
+                                                               fy * surface.half_extent_m.y(), 0);
+    Eigen::Vector3d from = top + Eigen::Vector3d(0, 0, 0.005);  // over the tags on it
+    for (int hop = 0; hop < 20; ++hop) {
+      const std::optional<LaserHit> hit = laser_.castBeam(from, Eigen::Vector3d::UnitZ());
+      if (!hit) break;
+      // Movable: under a body with joints (MuJoCo's weld id not the world's: objects, the arm) or
+      // under a mocap body (the scooter and its user).
+      const bool movable =
+          m->body_weldid[hit->body] != 0 || m->body_mocapid[m->body_rootid[hit->body]] >= 0;
+      if (!movable) {
+        least = std::min(least, hit->p_W.z() - top.z());
+        break;
+      }
+      from = hit->p_W + Eigen::Vector3d(0, 0, 0.001);
+    }
+  }
+  return least;
 }
 
 }  // namespace scooter::twin

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "mj_convert.hpp"
+#include "model_edits.hpp"
 #include "scooter/twin/midphase.hpp"
 
 namespace scooter::twin {
@@ -31,7 +32,7 @@ ArmVector World::armVelocities() const {
 }
 
 void World::setArmConfiguration(const ArmVector& q) {
-  unstick();  // a teleport of the hand takes nothing with it
+  grip_.unstick();  // a teleport of the hand takes nothing with it
   const RobotIndex& r = scene_->robot();
   for (int i = 0; i < 6; ++i) {
     data_->qpos[r.arm_qpos[i]] = q[i];
@@ -73,7 +74,7 @@ wire::MotionResult World::executeTrajectory(const wire::JointTrajectory& traject
 }
 
 void World::setGripperWidth(double width_m) {
-  unstick();
+  grip_.unstick();
   const RobotIndex& r = scene_->robot();
   const double q = std::clamp(width_m / 2, 0.0, GripperDriver::kMaxFingerTravel_m);
   for (int i = 0; i < 2; ++i) {
@@ -144,13 +145,8 @@ void World::initFreeHand() {
   const RobotIndex& r = scene_->robot();
   if (!r.freeHand()) return;
   // The drive's weld holds the hand at its target: the weld's anchor at the hand's origin, at
-  // the target's origin, in the same orientation (the data's layout as in activateHandWeld).
-  mjtNum* d = model_->eq_data + mjNEQDATA * r.free_hand_weld;
-  mj::fromVec(Eigen::Vector3d::Zero(), d);
-  mj::fromVec(Eigen::Vector3d::Zero(), d + 3);
-  mj::fromQuat(Eigen::Quaterniond::Identity(), d + 6);
-  d[10] = 1;
-  model_->eq_active[r.free_hand_weld] = 1;
+  // the target's origin, in the same orientation.
+  edits_->activateWeld(r.free_hand_weld, Eigen::Isometry3d::Identity());
 }
 
 void World::requireFreeHand(const char* what) const {
@@ -171,7 +167,7 @@ void World::driveFreeHand(const Eigen::Isometry3d& X_WTcp) {
 void World::placeFreeHand(const Eigen::Isometry3d& X_WTcp) {
   requireFreeHand("placeFreeHand");
   const RobotIndex& r = scene_->robot();
-  unstick();
+  grip_.unstick();
   driveFreeHand(X_WTcp);
   mju_copy(data_->qpos + r.free_hand_qpos, data_->mocap_pos + 3 * r.free_hand_mocap, 3);
   mju_copy(data_->qpos + r.free_hand_qpos + 3, data_->mocap_quat + 4 * r.free_hand_mocap, 4);

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "mj_convert.hpp"
+#include "model_edits.hpp"
 #include "scooter/twin/midphase.hpp"
 
 namespace scooter::twin {
@@ -72,10 +73,10 @@ bool World::step(int n) {
     if (bad) {
       diverged_ = true;
       restoreGoodState();  // where it was before this step, at rest (not the model's origin)
-      unstick();           // what was in the hand is let go
+      grip_.unstick();     // what was in the hand is let go
       return false;
     }
-    updateGrip();
+    grip_.update(gripper_.state(), asleep_);
     if (sleeping_ && ++steps_since_sleep_check_ >= kSleepCheckSteps) {
       steps_since_sleep_check_ = 0;
       updateSleep();
@@ -149,10 +150,7 @@ bool World::asleep(const std::string& object) const {
 }
 
 void World::setContacts(std::size_t i, bool on) {
-  for (int g : object_geoms_[i]) {
-    model_->geom_contype[g] = on ? scene_->model()->geom_contype[g] : 0;
-    model_->geom_conaffinity[g] = on ? scene_->model()->geom_conaffinity[g] : 0;
-  }
+  for (int g : object_geoms_[i]) edits_->setContacts(g, on);
 }
 
 void World::holdUp(std::size_t i) {

@@ -358,7 +358,7 @@ void sweepEachIteration(benchmark::State& state, World& world, const wire::ArmVe
 void BM_PhysicsArmMovingSixObjects(benchmark::State& state) {
   const auto scene = sixObjects();
   World world(scene);
-  world.setStaticFriction(state.range(0) != 0);
+  world.grip().setStaticFriction(state.range(0) != 0);
   placeSix(world);
   // A 2 s sweep of the arm between its home and a reach over the table, and back.
   const wire::ArmVector home = homeConfiguration();
@@ -380,7 +380,7 @@ void BM_PhysicsCarryingAnObject(benchmark::State& state) {
   const auto scene = sixObjects();
   World world(scene);
   placeSix(world);
-  world.setStaticFriction(state.range(0) != 0);
+  world.grip().setStaticFriction(state.range(0) != 0);
   // Over the table with the elbow opened (the hand raised clear of it), and turned 1 rad away
   // from the table's objects.
   const wire::ArmVector a = (wire::ArmVector() << 0, -1.3, 1.5, -1.77, -1.5708, 0).finished();
@@ -392,12 +392,12 @@ void BM_PhysicsCarryingAnObject(benchmark::State& state) {
   world.placeObject("toy_block", world.X_WTcp());
   world.forward();
   world.runGripper({0.0, 0.05, 100});
-  state.SetLabel(world.stuckInHand().empty() ? "slides" : "stuck");
+  state.SetLabel(world.grip().stuckInHand().empty() ? "slides" : "stuck");
   const Eigen::Isometry3d X_TcpO_0 = world.X_WTcp().inverse() * world.objectPose("toy_block");
   sweepEachIteration(state, world, a, b);
   const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("toy_block");
   state.counters["slip_mm"] = 1e3 * (X_TcpO.translation() - X_TcpO_0.translation()).norm();
-  state.counters["gave_way"] = world.gripSlips();
+  state.counters["gave_way"] = world.grip().slips();
 }
 BENCHMARK(BM_PhysicsCarryingAnObject)
     ->ArgName("static_friction")

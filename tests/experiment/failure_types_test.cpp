@@ -130,7 +130,7 @@ class FailureTypes : public testing::Test {
     const Poses_V poses_V = objectPoses_V(world);
     workflow::PickWorkflow flow(robot, kinematics_, {}, c.detector);
     const workflow::AttemptRecord rec = flow.pickAndDrop(c.seed, c.selection);
-    world.setLaserBeams(0);
+    world.laser().setBeams(0);
     world.stepFor(1.0);
     if (out) *out = rec;
     return judgePick(world, rec, target, poses_V);

@@ -73,7 +73,7 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   const Poses_V poses_V = objectPoses_V(world);
   user.pointAt(object);
   const workflow::AttemptRecord pick = flow.pickAndHold(11);
-  world.setLaserBeams(0);
+  world.laser().setBeams(0);
   ASSERT_TRUE(world.stepFor(0.5));
   const PickJudgement held = judgeHold(world, pick, object, poses_V);
   snap("1_holding");
@@ -89,7 +89,7 @@ TEST(Place, FromTheCoffeeTableOntoTheCounterAtATag) {
   EXPECT_TRUE(inHand(world, object)) << "dropped while driving";
   user.pointAtSpot(spot.p_W);
   const workflow::AttemptRecord place = flow.place(12);
-  world.setLaserBeams(0);
+  world.laser().setBeams(0);
   ASSERT_TRUE(world.stepFor(1.0));
   snap("2_after");
   const PlaceJudgement judged = judgePlace(world, place, object, counter, spot.p_W);
@@ -189,7 +189,7 @@ TEST(Place, ParkingErrorDoesNotBreakPerception) {
     user.pointAt(object);
     const Poses_V poses_V = objectPoses_V(world);
     const workflow::AttemptRecord rec = flow.pickAndDrop(seed);
-    world.setLaserBeams(0);
+    world.laser().setBeams(0);
     world.stepFor(1.0);
     const PickJudgement judged = judgePick(world, rec, object, poses_V);
     std::string why;

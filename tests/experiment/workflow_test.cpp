@@ -50,7 +50,7 @@ TEST(Workflow, OneIsolationTrialPicksSixObjectsIntoTheBasket) {
     const std::string& target = order[i];
     user.pointAt(target);
     const workflow::AttemptRecord rec = flow.pickAndDrop(100 + i);
-    world.setLaserBeams(0);
+    world.laser().setBeams(0);
     world.stepFor(1.0);
     const bool basket = world.inBasket(target);
     picked += basket;

@@ -102,7 +102,7 @@ TEST(Driver, TheUserParksWhereTheBeamReachesTheObject) {
   // The box just before the can on the line from the user's eyes, broadside (16 cm wide, 21 cm
   // tall against the can's 12): leaning or raising the hand does not show the can past it; a
   // person sees it from further along the table's edge.
-  const Eigen::Vector3d eye_S = table.X_WS.inverse() * world.userEye_W();
+  const Eigen::Vector3d eye_S = table.X_WS.inverse() * world.user().eye_W();
   const Eigen::Vector2d towards = (eye_S.head<2>() - Eigen::Vector2d(0.0, y_can)).normalized();
   const Eigen::Vector2d box = Eigen::Vector2d(0.0, y_can) + 0.10 * towards;
   world.placeOnSurface("cracker_box", table, box.x(), box.y(),
@@ -207,35 +207,36 @@ TEST(Driver, ABlockedDriveStopsAndSaysWhere) {
 // leans to: at most 0.30 m forward and 0.155 m to a side), the leaning eyes' line further ahead.
 TEST(Driver, TheSeatedUsersHandPointsAlongTheEyesLineWithinTheArmsReach) {
   World world(kitchen());
-  const Eigen::Vector3d eye = world.userEye_W(), shoulder = world.userShoulder_W();
+  const Eigen::Vector3d eye = world.user().eye_W(), shoulder = world.user().shoulder_W();
   const Eigen::Isometry3d X_WV = world.X_WV();
   const double lean_m = std::hypot(0.30, 0.155, 0.10);
-  constexpr int kPerLean = World::kLaserHandPostures / 4;
+  constexpr int kPerLean = SeatedUser::kHandPostures / 4;
   // The table's front right, the floor ahead, a 108 cm table, and far to the left.
   for (const Eigen::Vector3d& t_V :
        {Eigen::Vector3d(0.38, 1.06, 0.50), Eigen::Vector3d(0.0, 1.5, 0.0),
         Eigen::Vector3d(-0.2, 1.2, 1.10), Eigen::Vector3d(-1.0, 0.8, 0.4)}) {
     SCOPED_TRACE(t_V.transpose());
     const Eigen::Vector3d t = X_WV * t_V;
-    const Eigen::Vector3d h0 = world.laserHandFor_W(t, 0);
+    const Eigen::Vector3d h0 = world.user().handFor_W(t, 0);
     const Eigen::Vector3d u = (t - eye).normalized();
     EXPECT_LT(((h0 - eye) - (h0 - eye).dot(u) * u).norm(), 1e-9);  // on the eye's line
     EXPECT_GT((h0 - eye).dot(u), 0.0);                             // ahead of the eyes
     EXPECT_NEAR((h0 - shoulder).norm(), 0.60, 1e-9);
-    for (int p = 1; p < World::kLaserHandPostures; ++p) {
-      const Eigen::Vector3d h = world.laserHandFor_W(t, p);
+    for (int p = 1; p < SeatedUser::kHandPostures; ++p) {
+      const Eigen::Vector3d h = world.user().handFor_W(t, p);
       if (p < kPerLean)
         EXPECT_NEAR((h - shoulder).norm(), 0.60, 1e-9) << "posture " << p;
       else
         EXPECT_LE((h - shoulder).norm(), 0.60 + lean_m + 1e-9) << "posture " << p;
     }
-    const Eigen::Vector3d leaning = world.laserHandFor_W(t, kPerLean);  // forward, eye's line
+    const Eigen::Vector3d leaning = world.user().handFor_W(t, kPerLean);  // forward, eye's line
     EXPECT_GT((X_WV.inverse() * leaning).y(), (X_WV.inverse() * h0).y() + 0.2);
   }
   // The hand at rest points at the floor 1.5 m ahead (the device's place between aims).
-  EXPECT_LT((world.laserHandPosition_W() - world.laserHandFor_W(X_WV * Eigen::Vector3d(0, 1.5, 0)))
-                .norm(),
-            1e-12);
+  EXPECT_LT(
+      (world.user().handAtRest_W() - world.user().handFor_W(X_WV * Eigen::Vector3d(0, 1.5, 0)))
+          .norm(),
+      1e-12);
 }
 
 // Traced from the fixed hand the twin had before the seated user (-0.46, 0.56, 1.10 m, 0.84 m from
@@ -255,8 +256,8 @@ TEST(Driver, TheUserPointsPastTheArmAtAnObjectOnTheTablesFrontRight) {
   const Eigen::Vector3d bottle = world.objectPose("mustard_bottle").translation();
   const int body = scene->object("mustard_bottle").body;
   const Eigen::Vector3d old_hand = world.X_WV() * Eigen::Vector3d(-0.46, 0.56, 1.10);
-  world.setLaser(old_hand, bottle - old_hand, 1);
-  const auto hits = world.laserHits();
+  world.laser().set(old_hand, bottle - old_hand, 1);
+  const auto hits = world.laser().hits();
   ASSERT_FALSE(hits.empty());
   EXPECT_NE(hits.front().body, body) << "the old hand's beam now reaches the bottle";
   const std::string met = world.geomName(hits.front().geom);
@@ -268,7 +269,7 @@ TEST(Driver, TheUserPointsPastTheArmAtAnObjectOnTheTablesFrontRight) {
   const Aim aim = user.aimAt("mustard_bottle", 1);
   EXPECT_TRUE(aim.on_target) << aim.tries << " tries, last on " << aim.hit_geom;
   EXPECT_LE(aim.tries, 10);
-  EXPECT_LE((aim.hand_W - world.userShoulder_W()).norm(),
+  EXPECT_LE((aim.hand_W - world.user().shoulder_W()).norm(),
             0.60 + std::hypot(0.30, 0.155, 0.10) + 0.02);
   EXPECT_TRUE(canPoint(world, bottle, "mustard_bottle"));
 }

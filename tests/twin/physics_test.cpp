@@ -171,7 +171,7 @@ struct TurnResult {
 TurnResult turnHolding(bool static_friction) {
   const ObjectCatalogue catalogue = ObjectCatalogue::loadDefault();
   World world(SceneModel::load(isolation(), {catalogue.get("toy_block")}));
-  world.setStaticFriction(static_friction);
+  world.grip().setStaticFriction(static_friction);
   const wire::ArmVector a = (wire::ArmVector() << 0, -1.3, 1.5, -1.77, -1.5708, 0).finished();
   wire::ArmVector b = a;
   b[0] -= 1.0;
@@ -182,7 +182,7 @@ TurnResult turnHolding(bool static_friction) {
   world.forward();
   world.runGripper({0.0, 0.05, 100});
   TurnResult r;
-  r.stuck = world.stuckInHand() == "toy_block";
+  r.stuck = world.grip().stuckInHand() == "toy_block";
   const Eigen::Isometry3d X_TcpO_0 = world.X_WTcp().inverse() * world.objectPose("toy_block");
   for (int k = 0; k < 2; ++k) {
     EXPECT_EQ(world.executeTrajectory(testing_ik::line(a, b, 1.0)).status,
@@ -193,12 +193,12 @@ TurnResult turnHolding(bool static_friction) {
   world.stepFor(0.2);
   const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("toy_block");
   r.slip_m = (X_TcpO.translation() - X_TcpO_0.translation()).norm();
-  r.gave_way = world.gripSlips();
+  r.gave_way = world.grip().slips();
   return r;
 }
 
 // MuJoCo's friction alone lets a held object drift in the hand while the hand turns (it has no
-// stick state); the pads' static friction holds it where it closed (world_grip.cpp).
+// stick state); the pads' static friction holds it where it closed (src/twin/grip.cpp).
 TEST(Physics, PadsHoldAnObjectStillInTheHandThroughTurnsOfTheArm) {
   const TurnResult sliding = turnHolding(false), sticking = turnHolding(true);
   RecordProperty("slip_without_m", std::to_string(sliding.slip_m));
@@ -238,7 +238,7 @@ TEST(Physics, PadsLetGoOfAnObjectPushedPastTheirFrictionLimit) {
   world.forward();
   world.runGripper({0.0, 0.05, 100});
   world.stepFor(0.1);
-  ASSERT_EQ(world.stuckInHand(), "soda_can");
+  ASSERT_EQ(world.grip().stuckInHand(), "soda_can");
   const Eigen::Isometry3d X_TcpO_0 = world.X_WTcp().inverse() * world.objectPose("soda_can");
   const double tcp_z0 = world.X_WTcp().translation().z();
   world.executeTrajectory(testing_ik::line(q_grasp.front(), q_pushed.front(), 2.0));
@@ -246,7 +246,7 @@ TEST(Physics, PadsLetGoOfAnObjectPushedPastTheirFrictionLimit) {
   const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("soda_can");
   const double descent = tcp_z0 - world.X_WTcp().translation().z();
   RecordProperty("descent_m", std::to_string(descent));
-  EXPECT_GE(world.gripSlips(), 1);
+  EXPECT_GE(world.grip().slips(), 1);
   // The hand went down (until its fingertips met the table), the can stayed on the table: it
   // moved up in the hand as far as the hand went down.
   EXPECT_GT(descent, 0.005);
@@ -368,8 +368,8 @@ TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
   World world(scene);
   world.placeOnSurface("soda_can", scene->surface("table46"), 0.05, 0.10);
   ASSERT_TRUE(world.stepFor(0.5));
-  ASSERT_TRUE(world.fixToHand("soda_can"));
-  EXPECT_EQ(world.fixedToHand(), "soda_can");
+  ASSERT_TRUE(world.grip().fixToHand("soda_can"));
+  EXPECT_EQ(world.grip().fixedToHand(), "soda_can");
   const Eigen::Isometry3d X_TcpO = world.X_WTcp().inverse() * world.objectPose("soda_can");
   const double z0 = world.objectPose("soda_can").translation().z();
   const double tcp_z0 = world.X_WTcp().translation().z();
@@ -385,8 +385,8 @@ TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
   EXPECT_LT((X_TcpO_after.translation() - X_TcpO.translation()).norm(), 0.002);
   // Rigidly with the hand (the can is half a metre from the tcp here: the hand's turn swings it).
   EXPECT_GT(std::abs(world.objectPose("soda_can").translation().z() - z0), 0.05);
-  world.freeFromHand();
-  EXPECT_EQ(world.fixedToHand(), "");
+  world.grip().freeFromHand();
+  EXPECT_EQ(world.grip().fixedToHand(), "");
   const Eigen::Vector3d p_left = world.objectPose("soda_can").translation();
   world.executeTrajectory(testing_ik::line(world.armPositions(), q_start, 1.5));
   // The hand went back; the can, free, did not go with it (it lies where it was let go, or fell).
@@ -394,7 +394,7 @@ TEST(Physics, AnObjectFixedToTheHandStaysWhereItIsInTheHandUntilFreed) {
   EXPECT_GT((X_TcpO_freed.translation() - X_TcpO.translation()).norm(), 0.05);
   EXPECT_LT(world.objectPose("soda_can").translation().z(), p_left.z() + 0.01);
   World plain(SceneModel::load(isolation(), {catalogue.get("mug")}));
-  EXPECT_FALSE(plain.fixToHand("soda_can"));
+  EXPECT_FALSE(plain.grip().fixToHand("soda_can"));
 }
 
 }  // namespace

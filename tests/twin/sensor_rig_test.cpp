@@ -142,15 +142,15 @@ TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
 
   auto captureWithAndWithout = [&]() {
     SensorRig off_rig(*scene, options), on_rig(*scene, options);  // same seed: same noise
-    world.aimLaserAt(target_W, 0, posture);
+    world.laser().aimAt(target_W, 0, posture);
     const auto off = off_rig.capture(world, renderer);
-    world.aimLaserAt(target_W, 1, posture);
+    world.laser().aimAt(target_W, 1, posture);
     const auto on = on_rig.capture(world, renderer);
     return std::make_pair(on, off);
   };
 
   auto [on, off] = captureWithAndWithout();
-  const auto hits = world.laserHits();
+  const auto hits = world.laser().hits();
   ASSERT_EQ(hits.size(), 1u);
   const Eigen::Vector3d hit_V = world.X_WV().inverse() * hits[0].p_W;
   EXPECT_NEAR(hit_V.z(), 0.46, 1e-6);  // on the table top
@@ -185,7 +185,7 @@ TEST(SensorRig, LaserSpotAppearsWhereItsHitPointProjectsUnlessOccluded) {
   Eigen::Isometry3d X_occluder = Eigen::Isometry3d::Identity();
   X_occluder.translation() = 0.5 * (sensor_W + hits[0].p_W);
   setMocap(world, "occluder", X_occluder);
-  ASSERT_EQ(world.laserHits().size(), 1u);  // the beam itself still reaches the table
+  ASSERT_EQ(world.laser().hits().size(), 1u);  // the beam itself still reaches the table
   auto [on2, off2] = captureWithAndWithout();
   EXPECT_FALSE(spotCentre(on2[high].ir, off2[high].ir));
   int still_seen = 0;

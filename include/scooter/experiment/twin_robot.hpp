@@ -70,7 +70,7 @@ class TwinRobot : public wire::Robot {
   /// Called every `period_s` of simulated time while the world steps (--trace), beside the video.
   void setMotionWatcher(std::function<void()> watcher, double period_s);
   /// The execution oracle (--oracle execution): once the fingers close touching `object`, it is
-  /// fixed to the hand until they open (twin::World::fixToHand); "" ends it.
+  /// fixed to the hand until they open (twin::Grip::fixToHand); "" ends it.
   void setHoldOracle(std::string object) { hold_oracle_ = std::move(object); }
 
  private:

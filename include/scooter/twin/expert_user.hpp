@@ -2,7 +2,7 @@
 // The simulated expert user (DESIGN §1, paper §5.1): the one person of every protocol. A person
 // sees the object, so the user aims with ground truth: the laser from the hand at a visible point
 // of the target, with a seeded angular jitter of the hand, as a person holding a pointer would.
-// The hand holds the device on the line from the eyes to the point (World::laserHandFor_W); when
+// The hand holds the device on the line from the eyes to the point (SeatedUser::handFor_W); when
 // that line meets something first (the arm, the basket) the person leans and moves the hand to
 // the first posture from which it is clear, and a point seen from none is not aimed at.
 // At the keys, the first press comes after aiming one beam at the target (again, from the next
@@ -40,10 +40,10 @@ struct Aim {
 
 /// Whether the user, from where the scooter stands, can point the beam at `p_W`: its first hit
 /// is on `object`'s body when one is named (the centre or one of a few points around it a person
-/// would aim at), else within 2 cm of p_W, from any of the hand's postures (World::laserHandFor_W).
+/// would aim at), else within 2 cm of p_W, from any of the hand's postures (SeatedUser::handFor_W).
 /// No jitter; the device is not moved.
 bool canPoint(World& world, const Eigen::Vector3d& p_W, const std::string& object = "");
-/// The first of the hand's postures (World::laserHandFor_W) from `from` on, in the order a person
+/// The first of the hand's postures (SeatedUser::handFor_W) from `from` on, in the order a person
 /// tries them, whose line to p_W reaches it (its first hit on `body` when >= 0, else within 2 cm
 /// of p_W): what a person leaning to see past the arm finds. Nothing if none does.
 std::optional<int> clearPosture(const World& world, const Eigen::Vector3d& p_W, int body = -1,
@@ -142,7 +142,7 @@ class ExpertUser {
   std::optional<Eigen::Vector3d> spot_;
   std::optional<PlaceIntent> place_;  // willPlaceOn
   int presses_ = 0;
-  int posture_ = 0;  // the hand's posture (World::laserHandFor_W), kept from aim to aim
+  int posture_ = 0;  // the hand's posture (SeatedUser::handFor_W), kept from aim to aim
   Aim last_aim_;
   bool cancelled_off_target_ = false;
 };

@@ -116,8 +116,8 @@ class SceneModel {
   /// std::runtime_error naming the file (scene or object) and MuJoCo's message with its line, or
   /// naming the missing robot element when the scene does not include models/robot.xml.
   /// Each object also gets an inactive weld to the gripper's base, named "scooter_hold_<object>":
-  /// the pads' static friction (World, world_grip.cpp) and the execution oracle of
-  /// `run --oracle` (World::fixToHand) hold it with it.
+  /// the pads' static friction (twin::Grip, grip.cpp) and the execution oracle of
+  /// `run --oracle` (Grip::fixToHand) hold it with it.
   static std::shared_ptr<const SceneModel> load(const std::filesystem::path& scene_xml,
                                                 const std::vector<ObjectSpec>& objects = {},
                                                 const SceneOptions& options = {});

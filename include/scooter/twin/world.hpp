@@ -1,7 +1,11 @@
 #pragma once
 // One running trial: an mjData on a shared SceneModel, with the robot's low-level controllers,
-// the scooter's planar drive, object placement and the laser device. Ground truth lives here;
-// only the twin's operator and judge may read it.
+// the scooter's planar drive and object placement. Ground truth lives here; only the twin's
+// operator and judge may read it. The face is narrow; the concerns with state of their own are
+// objects of their own, reached from it: the seated user (user(), a value), the laser device
+// (laser()), the hand's grip (grip(): the pads' static friction and the oracle's hand weld).
+// The world's own copy of the scene's model is edited at run time in one place only,
+// src/twin/model_edits.hpp (which fields, and why); everything else reads it.
 
 #include <Eigen/Geometry>
 #include <functional>
@@ -11,7 +15,10 @@
 #include <vector>
 
 #include "scooter/twin/arm_driver.hpp"
+#include "scooter/twin/grip.hpp"
+#include "scooter/twin/laser_device.hpp"
 #include "scooter/twin/scene_model.hpp"
+#include "scooter/twin/seated_user.hpp"
 #include "scooter/wire/types.hpp"
 
 struct mjData_;
@@ -19,22 +26,17 @@ typedef struct mjData_ mjData;
 
 namespace scooter::twin {
 
+class ModelEdits;
+
 /// A folded arm pose that keeps the arm out of the sensors' view of the workspace.
 wire::ArmVector homeConfiguration();
-
-/// Where a laser beam hit the scene.
-struct LaserHit {
-  int beam = 0;                                   // 0 or 1
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // hit point in the world
-  int geom = -1;                                  // the geom it hit
-  int body = -1;                                  // that geom's body
-};
 
 /// Whether a geom (by World::geomName) belongs to the gripper: a finger, a pad or its base.
 bool isHandGeom(const std::string& geom);
 
 class World {
  public:
+  /// A world on `scene` (not null), reset().
   explicit World(std::shared_ptr<const SceneModel> scene);
   ~World();
   World(const World&) = delete;
@@ -42,8 +44,9 @@ class World {
 
   const SceneModel& scene() const { return *scene_; }
   std::shared_ptr<const SceneModel> scenePtr() const { return scene_; }
-  /// This world's own copy of the scene's model (sleeping objects leave the contact solver by
-  /// their geoms' contact bits).
+  /// This world's own copy of the scene's model, read-only: what changes in it as the world runs
+  /// (sleepers' contact bits, the pads' condim, the hand's welds) changes in
+  /// src/twin/model_edits.hpp only.
   const mjModel* model() const { return model_; }
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
@@ -135,43 +138,16 @@ class World {
   /// stops against what it meets, as the arm's hand does against its PD loop).
   void driveFreeHand(const Eigen::Isometry3d& X_WTcp);
 
-  // ---- laser device ----
-  /// Places the handheld device at origin_W pointing along direction_W with 0, 1 (aiming) or 2
-  /// (confirming) beams lit.
-  void setLaser(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W, int beams_lit);
-  /// Aims from the user's hand, held in `posture` (laserHandFor_W), at a world point (the beams
-  /// are 3 cm apart: one lands beside it).
-  void aimLaserAt(const Eigen::Vector3d& target_W, int beams_lit, int posture = 0);
-  int laserBeamsLit() const { return beams_lit_; }
-  /// Switches beams on or off (0, 1, 2) without moving the device.
-  void setLaserBeams(int beams_lit);
-  /// Where beam 0 or 1 leaves the device, in the world.
-  Eigen::Vector3d laserBeamOrigin_W(int beam) const;
-  /// Ray-casts the lit beams against the scene (the laser device itself excluded).
-  std::vector<LaserHit> laserHits() const;
-  /// The seated user's eyes (between them) and left shoulder, in the world (models/README.md, "The
-  /// seated user": a men's 50th-percentile body on the scooter's seat).
-  Eigen::Vector3d userEye_W() const;
-  Eigen::Vector3d userShoulder_W() const;
-  /// Where the user's left hand holds the laser device to point at `target_W`, in one of
-  /// kLaserHandPostures (models/README.md, "The seated user"). Posture 0: on the line from the
-  /// eyes to the target, the pointing reach (0.60 m) from the shoulder: a person points along
-  /// what they see. Then, sitting up, leaning forward, leaning forward and to the left, and to the
-  /// right (16 each): on the line from the leaning eyes, then at 15 places on the pointing arm's
-  /// sphere about the leaning shoulder (straight ahead to out to the left, across to the right;
-  /// level, below, above).
-  Eigen::Vector3d laserHandFor_W(const Eigen::Vector3d& target_W, int posture = 0) const;
-  static constexpr int kLaserHandPostures = 64;
-  /// The first thing a beam from origin_W along direction_W meets, as laserHits sees it (the
-  /// laser device and the hand holding it excluded); nothing when it meets nothing.
-  std::optional<LaserHit> castBeam(const Eigen::Vector3d& origin_W,
-                                   const Eigen::Vector3d& direction_W) const;
+  // ---- the seated user and the laser device ----
+  /// The person on the seat, where the scooter now stands.
+  SeatedUser user() const { return SeatedUser(X_WV()); }
+  /// The laser device the user holds.
+  LaserDevice& laser() { return laser_; }
+  const LaserDevice& laser() const { return laser_; }
   /// The free height over a surface: how far up from its top (its centre and four points halfway
   /// to its edges, the least of them) the first fixed thing is (a shelf's next board), movable
   /// ones (objects, the arm) looked past; infinity under the open sky.
   double clearanceAbove_m(const Surface& surface) const;
-  /// The hand at rest: pointing straight ahead at the floor 1.5 m ahead of the scooter.
-  Eigen::Vector3d laserHandPosition_W() const;
 
   // ---- physics ----
   /// Steps physics n times (controllers run every step). Returns false if MuJoCo reported the
@@ -194,49 +170,22 @@ class World {
   void setSleeping(bool on);
   bool asleep(const std::string& object) const;
 
-  // ---- copies and the execution oracle (experiments, never the stack) ----
+  // ---- copies (experiments, never the stack) ----
   /// Makes this world's state a copy of `other`'s (physics, sleeping, the controllers, the
-  /// laser; not the observer): for trying something out without touching the trial's world.
-  /// Throws std::invalid_argument unless both run on the same scene.
+  /// laser, the grip; not the observer): for trying something out without touching the trial's
+  /// world. Throws std::invalid_argument unless both run on the same scene.
   void copyStateFrom(const World& other);
-  /// Fixes `object` to the gripper's base where it now is in the hand (its weld) until
-  /// freeFromHand, whatever the load (the execution oracle). False, nothing fixed, when the scene
-  /// has no weld for it.
-  bool fixToHand(const std::string& object);
-  /// Frees whatever fixToHand fixed.
-  void freeFromHand();
-  /// The object fixed to the hand, or "".
-  const std::string& fixedToHand() const { return fixed_to_hand_; }
 
-  /// The object the pads hold by static friction now (world_grip.cpp), or "".
-  std::string stuckInHand() const;
-  /// Static friction at the pads on (the default) or off (MuJoCo's friction alone:
-  /// for measuring what it changes and costs).
-  void setStaticFriction(bool on);
-  /// How often the pads' friction gave way (a stuck object's load past the limit) since reset.
-  int gripSlips() const { return grip_slips_; }
+  // ---- the hand's grip ----
+  /// The pads' static friction and the execution oracle's hand weld (experiments only fix an
+  /// object to the hand).
+  Grip& grip() { return grip_; }
+  const Grip& grip() const { return grip_; }
 
  private:
   void stepOnce();
-  // Static friction at the pads (world_grip.cpp).
-  struct PadContacts {
-    struct Point {
-      Eigen::Vector3d p_W;
-      double normal_N, mu, mu_torsion_m;
-      double cone_used;  // of its friction cone (1: it slides)
-    };
-    std::vector<Point> points;
-    bool left = false, right = false;  // a pad of that finger presses on the object
-  };
-  void activateHandWeld(int weld);  // the object's weld to the hand, where it is now
-  void initGrip();
   void initFreeHand();
   void requireFreeHand(const char* what) const;
-  void updateGrip();
-  void unstick();
-  void setPadFriction(bool on);
-  PadContacts padContacts(int object) const;
-  bool frictionHolds(int object, const PadContacts& contacts) const;
   void updateSleep();
   void setContacts(std::size_t object, bool on);
   void holdUp(std::size_t object);  // its weight cancelled
@@ -245,7 +194,8 @@ class World {
   void wakeIsland(std::size_t object);  // with every object it fell asleep with
 
   std::shared_ptr<const SceneModel> scene_;
-  mjModel* model_ = nullptr;
+  std::unique_ptr<ModelEdits> edits_;  // owns the model's copy
+  const mjModel* model_ = nullptr;     // edits_'s copy
   mjData* data_ = nullptr;
   // Sleeping, per object (the scene's order): bounding radius about the body's origin, how long
   // it has been still, whether it sleeps or is stowed; the robot's colliding geoms.
@@ -262,7 +212,6 @@ class World {
   GripperDriver gripper_;
   double drive_forward_mps_ = 0;
   double drive_yaw_rate_radps_ = 0;
-  int beams_lit_ = 0;
   bool diverged_ = false;
   /// The state before the step being taken (World::step keeps it before every step; a buffer
   /// reused): a diverging step puts the world back there, at rest (MuJoCo's own reset put every
@@ -273,15 +222,8 @@ class World {
   void restoreGoodState();
   std::function<void()> observer_;
   double observer_period_s_ = 0, observer_next_s_ = 0;
-  std::string fixed_to_hand_;
-  std::vector<char> pad_left_;       // per pad geom: on the left finger
-  std::vector<int> pad_condim_;      // per pad geom: its condim while it slides
-  std::vector<int> weld_of_object_;  // per object: its weld to the hand (-1: none)
-  bool static_friction_ = true;
-  int grip_slips_ = 0;
-  int stuck_ = -1;           // the object stuck to the pads, or -1
-  int grip_candidate_ = -1;  // the object both fingers touched at the last step
-  Eigen::Isometry3d X_HO_last_ = Eigen::Isometry3d::Identity();  // and where it was in the hand
+  LaserDevice laser_{*this};
+  Grip grip_;  // after edits_ and model_: made from them
 };
 
 }  // namespace scooter::twin

@@ -1,4 +1,4 @@
-// twin::World: static friction at the finger pads.
+// twin::Grip: static friction at the finger pads, and the execution oracle's hand weld.
 //
 // MuJoCo's friction is a velocity-level constraint with no stick state: an object held well
 // inside its friction cone still drifts in the hand while the hand moves (measured: a 75 g cube
@@ -20,12 +20,18 @@
 // <= 1, and the torques in the pads' plane within what the normal forces' spread resists. Past it
 // the weld lets go and MuJoCo's (kinetic) friction takes over until the object moves with the
 // hand again. Opening the hand, or losing either finger's contact, ends the stick.
+//
+// The execution oracle (experiments only, `run --oracle`) holds an object with the same weld,
+// whatever the load, from fixToHand to freeFromHand; static friction is idle meanwhile.
+#include "scooter/twin/grip.hpp"
+
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "mj_convert.hpp"
+#include "model_edits.hpp"
 #include "scooter/twin/world.hpp"
 
 namespace scooter::twin {
@@ -40,60 +46,106 @@ constexpr double kStickSpeed_mps = 0.02, kStickRate_radps = 0.2;
 
 }  // namespace
 
-void World::initGrip() {
-  const mjModel* m = model_;
-  const RobotIndex& r = scene_->robot();
+Grip::Grip(const World& world, ModelEdits& edits) : world_(world), edits_(edits) {
+  const mjModel* m = edits_.model();
+  const RobotIndex& r = world_.scene().robot();
   const int left = mj_name2id(m, mjOBJ_BODY, "finger_left");
-  pad_left_.clear();
   for (int g : r.pad_geoms) pad_left_.push_back(m->geom_bodyid[g] == left);
-  pad_condim_.clear();
   for (int g : r.pad_geoms) pad_condim_.push_back(m->geom_condim[g]);
-  weld_of_object_.clear();
-  for (const auto& o : scene_->objects())
+  for (const auto& o : world_.scene().objects())
     weld_of_object_.push_back(
         mj_name2id(m, mjOBJ_EQUALITY, ("scooter_hold_" + o.spec.name).c_str()));
-  stuck_ = -1;
 }
 
-std::string World::stuckInHand() const {
-  return stuck_ < 0 ? std::string() : scene_->objects()[stuck_].spec.name;
+void Grip::reset() {
+  freeFromHand();
+  unstick();
+  grip_candidate_ = -1;
+  grip_slips_ = 0;
 }
 
-void World::setStaticFriction(bool on) {
+void Grip::copyStateFrom(const Grip& other) {
+  static_friction_ = other.static_friction_;
+  grip_slips_ = other.grip_slips_;
+  stuck_ = other.stuck_;
+  grip_candidate_ = other.grip_candidate_;
+  X_HO_last_ = other.X_HO_last_;
+  fixed_to_hand_ = other.fixed_to_hand_;
+}
+
+std::string Grip::stuckInHand() const {
+  return stuck_ < 0 ? std::string() : world_.scene().objects()[stuck_].spec.name;
+}
+
+void Grip::setStaticFriction(bool on) {
   static_friction_ = on;
   if (!on) unstick();
 }
 
-void World::setPadFriction(bool on) {
-  const RobotIndex& r = scene_->robot();
+void Grip::setPadFriction(bool on) {
+  const RobotIndex& r = world_.scene().robot();
   for (std::size_t k = 0; k < r.pad_geoms.size(); ++k)
-    model_->geom_condim[r.pad_geoms[k]] = on ? pad_condim_[k] : 1;
+    edits_.setCondim(r.pad_geoms[k], on ? pad_condim_[k] : 1);
 }
 
-void World::unstick() {
+void Grip::unstick() {
   // Known: grip_candidate_ and X_HO_last_ are left as they were before the
   // stick, so the first test to stick again compares with that pose, not the last step's.
   // Resetting them here changes the references' outcomes (8.1 from trial 0): to be A/B'd.
   if (stuck_ < 0) return;
-  model_->eq_active[weld_of_object_[stuck_]] = 0;
+  edits_.deactivateWeld(weld_of_object_[stuck_]);
   setPadFriction(true);
   stuck_ = -1;
 }
 
-World::PadContacts World::padContacts(int object) const {
-  const mjModel* m = model_;
-  const RobotIndex& r = scene_->robot();
+void Grip::unstick(int object) {
+  if (object == stuck_) unstick();
+}
+
+void Grip::activateHandWeld(int weld) {
+  // Body1 is the hand, body2 the object, held where it is now.
+  const mjModel* m = edits_.model();
+  const mjData* d = world_.data();
+  const int hand = m->eq_obj1id[weld], body = m->eq_obj2id[weld];
+  const Eigen::Isometry3d X_WH = mj::pose(d->xpos + 3 * hand, d->xmat + 9 * hand);
+  const Eigen::Isometry3d X_WB = mj::pose(d->xpos + 3 * body, d->xmat + 9 * body);
+  edits_.activateWeld(weld, X_WH.inverse() * X_WB);
+}
+
+bool Grip::fixToHand(const std::string& object) {
+  freeFromHand();
+  unstick();  // the oracle's weld is the same one
+  const int weld = mj_name2id(edits_.model(), mjOBJ_EQUALITY, ("scooter_hold_" + object).c_str());
+  if (weld < 0) return false;
+  activateHandWeld(weld);
+  fixed_to_hand_ = object;
+  return true;
+}
+
+void Grip::freeFromHand() {
+  if (fixed_to_hand_.empty()) return;
+  const int weld =
+      mj_name2id(edits_.model(), mjOBJ_EQUALITY, ("scooter_hold_" + fixed_to_hand_).c_str());
+  if (weld >= 0) edits_.deactivateWeld(weld);
+  fixed_to_hand_.clear();
+}
+
+Grip::PadContacts Grip::padContacts(int object) const {
+  const mjModel* m = edits_.model();
+  const mjData* data = world_.data();
+  const RobotIndex& r = world_.scene().robot();
+  const int body = world_.scene().objects()[object].body;
   PadContacts pc;
-  for (int c = 0; c < data_->ncon; ++c) {
-    const mjContact& con = data_->contact[c];
+  for (int c = 0; c < data->ncon; ++c) {
+    const mjContact& con = data->contact[c];
     const int b1 = m->geom_bodyid[con.geom1], b2 = m->geom_bodyid[con.geom2];
     int pad = -1;
-    if (object_of_body_[b1] == object) pad = con.geom2;
-    if (object_of_body_[b2] == object) pad = con.geom1;
+    if (b1 == body) pad = con.geom2;
+    if (b2 == body) pad = con.geom1;
     const auto it = std::find(r.pad_geoms.begin(), r.pad_geoms.end(), pad);
     if (pad < 0 || it == r.pad_geoms.end()) continue;
     mjtNum f[6];
-    mj_contactForce(m, data_, c, f);
+    mj_contactForce(m, data, c, f);
     if (f[0] <= 0) continue;
     const std::size_t k = it - r.pad_geoms.begin();
     (pad_left_[k] ? pc.left : pc.right) = true;
@@ -107,28 +159,29 @@ World::PadContacts World::padContacts(int object) const {
   return pc;
 }
 
-bool World::frictionHolds(int object, const PadContacts& pc) const {
-  const mjModel* m = model_;
-  const SceneObject& o = scene_->objects()[object];
+bool Grip::frictionHolds(int object, const PadContacts& pc) const {
+  const mjModel* m = edits_.model();
+  const mjData* data = world_.data();
+  const SceneObject& o = world_.scene().objects()[object];
   const int weld = weld_of_object_[object];
   // The weld's generalized force on the object's free joint: the force (world frame) and the
   // torque about the body's origin (body frame).
   mjtNum q[6] = {0, 0, 0, 0, 0, 0};
   const bool sparse = mj_isSparse(m);
-  for (int row = 0; row < data_->nefc; ++row) {
-    if (data_->efc_type[row] != mjCNSTR_EQUALITY || data_->efc_id[row] != weld) continue;
-    const mjtNum f = data_->efc_force[row];
+  for (int row = 0; row < data->nefc; ++row) {
+    if (data->efc_type[row] != mjCNSTR_EQUALITY || data->efc_id[row] != weld) continue;
+    const mjtNum f = data->efc_force[row];
     if (sparse) {
-      const int adr = data_->efc_J_rowadr[row];
-      for (int k = 0; k < data_->efc_J_rownnz[row]; ++k) {
-        const int j = data_->efc_J_colind[adr + k] - o.dof_adr;
-        if (j >= 0 && j < 6) q[j] += data_->efc_J[adr + k] * f;
+      const int adr = data->efc_J_rowadr[row];
+      for (int k = 0; k < data->efc_J_rownnz[row]; ++k) {
+        const int j = data->efc_J_colind[adr + k] - o.dof_adr;
+        if (j >= 0 && j < 6) q[j] += data->efc_J[adr + k] * f;
       }
     } else {
-      for (int j = 0; j < 6; ++j) q[j] += data_->efc_J[row * m->nv + o.dof_adr + j] * f;
+      for (int j = 0; j < 6; ++j) q[j] += data->efc_J[row * m->nv + o.dof_adr + j] * f;
     }
   }
-  const Eigen::Isometry3d X_WO = mj::pose(data_->xpos + 3 * o.body, data_->xmat + 9 * o.body);
+  const Eigen::Isometry3d X_WO = mj::pose(data->xpos + 3 * o.body, data->xmat + 9 * o.body);
   const Eigen::Vector3d F = mj::toVec(q);
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   double N = 0;
@@ -136,7 +189,7 @@ bool World::frictionHolds(int object, const PadContacts& pc) const {
   c /= N;
   const Eigen::Vector3d tau = X_WO.linear() * mj::toVec(q + 3) + (X_WO.translation() - c).cross(F);
   // The hand's axes: y closing, z approach, x across the pads.
-  const Eigen::Matrix3d R_WH = mj::toMat(data_->site_xmat + 9 * scene_->robot().tcp_site);
+  const Eigen::Matrix3d R_WH = mj::toMat(data->site_xmat + 9 * world_.scene().robot().tcp_site);
   const Eigen::Vector3d x = R_WH.col(0), y = R_WH.col(1), z = R_WH.col(2);
   // What friction at the contacts can carry along each of the grasp's axes: a force across the
   // pads (mu N), a twist about the closing axis (each contact's friction at its distance from
@@ -164,9 +217,9 @@ bool World::frictionHolds(int object, const PadContacts& pc) const {
          1;
 }
 
-void World::updateGrip() {
+void Grip::update(GripperDriver::State gripper, const std::vector<char>& asleep) {
   if (!static_friction_ || !fixed_to_hand_.empty()) return;  // off, or the oracle holds it
-  const bool squeezing = gripper_.state() == GripperDriver::State::kHolding;
+  const bool squeezing = gripper == GripperDriver::State::kHolding;
   if (stuck_ >= 0) {
     const PadContacts pc = padContacts(stuck_);
     if (!squeezing || !pc.left || !pc.right) {
@@ -177,14 +230,15 @@ void World::updateGrip() {
     }
     return;
   }
-  const int hand = scene_->robot().gripper_body;  // the welds' body1
-  const Eigen::Isometry3d X_WH = mj::pose(data_->xpos + 3 * hand, data_->xmat + 9 * hand);
+  const mjData* d = world_.data();
+  const int hand = world_.scene().robot().gripper_body;  // the welds' body1
+  const Eigen::Isometry3d X_WH = mj::pose(d->xpos + 3 * hand, d->xmat + 9 * hand);
   // The object the pads of both fingers touch, and how it moved in the hand since the last step.
   int touched = -1;
   bool sliding = false;
   if (squeezing) {
     for (std::size_t i = 0; i < weld_of_object_.size() && touched < 0; ++i) {
-      if (weld_of_object_[i] < 0 || asleep_[i]) continue;
+      if (weld_of_object_[i] < 0 || asleep[i]) continue;
       const PadContacts pc = padContacts(static_cast<int>(i));
       if (!pc.left || !pc.right) continue;
       touched = static_cast<int>(i);
@@ -195,10 +249,10 @@ void World::updateGrip() {
     grip_candidate_ = -1;
     return;
   }
-  const SceneObject& o = scene_->objects()[touched];
+  const SceneObject& o = world_.scene().objects()[touched];
   const Eigen::Isometry3d X_HO =
-      X_WH.inverse() * mj::pose(data_->xpos + 3 * o.body, data_->xmat + 9 * o.body);
-  const double dt = model_->opt.timestep;
+      X_WH.inverse() * mj::pose(d->xpos + 3 * o.body, d->xmat + 9 * o.body);
+  const double dt = edits_.model()->opt.timestep;
   const bool still =
       grip_candidate_ == touched && !sliding &&
       (X_HO.translation() - X_HO_last_.translation()).norm() < kStickSpeed_mps * dt &&
