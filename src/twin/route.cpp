@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <vector>
 
 #include "scooter/common/ompl_seeded_sampler.hpp"
 #include "scooter/twin/driver.hpp"
@@ -93,6 +95,127 @@ Eigen::Vector2d toXy(const ob::State* s) {
   return {v[0], v[1]};
 }
 
+/// The legs of a route from `from` to `to`, checked on the footprint as the driver drives them.
+class RouteLegs {
+ public:
+  RouteLegs(Footprint& footprint, const Pose2d& from, const Pose2d& to)
+      : footprint_(footprint),
+        from_(from),
+        to_(to),
+        start_(from.x_m, from.y_m),
+        goal_(to.x_m, to.y_m) {}
+  const Eigen::Vector2d& start() const { return start_; }
+  const Eigen::Vector2d& goal() const { return goal_; }
+  bool isStart(const Eigen::Vector2d& q) const { return (q - start_).norm() < 1e-9; }
+  bool isGoal(const Eigen::Vector2d& q) const { return (q - goal_).norm() < 1e-9; }
+  /// A leg a -> b as the driver drives it, arriving at a facing `yaw_in`: turn at a to face b,
+  /// straight, and at the goal the turn to its heading.
+  bool drivable(const Eigen::Vector2d& a, double yaw_in, const Eigen::Vector2d& b) const {
+    const double yaw = heading(a, b);
+    if (!footprint_.turnFree(a, yaw_in, yaw) || !footprint_.legFree(a, b)) return false;
+    return !isGoal(b) || footprint_.turnFree(b, yaw, to_.yaw_rad);
+  }
+  /// For the search, where the heading on arrival is not known: the turns at the ends only.
+  bool searchable(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    const double yaw = heading(a, b);
+    if (isStart(a) && !footprint_.turnFree(a, from_.yaw_rad, yaw)) return false;
+    if (!footprint_.legFree(a, b)) return false;
+    return !isGoal(b) || footprint_.turnFree(b, yaw, to_.yaw_rad);
+  }
+
+ private:
+  Footprint& footprint_;
+  const Pose2d from_, to_;
+  const Eigen::Vector2d start_, goal_;
+};
+
+/// OMPL's check of a leg between two states: RouteLegs::searchable.
+class RouteLegValidator : public ob::MotionValidator {
+ public:
+  RouteLegValidator(const ob::SpaceInformationPtr& si, const RouteLegs& legs)
+      : ob::MotionValidator(si), legs_(legs) {}
+  bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    const bool ok = legs_.searchable(toXy(a), toXy(b));
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+  bool checkMotion(const ob::State* a, const ob::State* b,
+                   std::pair<ob::State*, double>& last) const override {
+    const bool ok = checkMotion(a, b);  // RRTConnect uses only the answer
+    if (!ok) {
+      if (last.first) si_->copyState(last.first, a);
+      last.second = 0;
+    }
+    return ok;
+  }
+
+ private:
+  const RouteLegs& legs_;
+};
+
+/// RRT-Connect on the floor around both ends, within the footprint-check budget: the solution
+/// path's states, or nothing when it found none.
+std::optional<std::vector<Eigen::Vector2d>> searchRoute(const RouteLegs& legs, Footprint& footprint,
+                                                        const RouteParams& p) {
+  const Eigen::Vector2d &start = legs.start(), &goal = legs.goal();
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  for (int i = 0; i < 2; ++i) {
+    bounds.setLow(i, std::min(start[i], goal[i]) - 4.0);
+    bounds.setHigh(i, std::max(start[i], goal[i]) + 4.0);
+  }
+  space->setBounds(bounds);
+  const std::uint64_t seed = wire::deriveSeed(
+      wire::deriveSeed(wire::deriveSeed(p.seed, bits(start.x()) ^ bits(start.y())), bits(goal.x())),
+      bits(goal.y()));
+  auto allocations = std::make_shared<std::uint64_t>(0);
+  space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
+    return std::make_shared<ompl_seeded::SeededSampler>(s,
+                                                        wire::deriveSeed(seed, (*allocations)++));
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&](const ob::State* s) {
+    const Eigen::Vector2d q = toXy(s);
+    return legs.isStart(q) || legs.isGoal(q) || footprint.fitsSomeWay(q);
+  });
+  si->setMotionValidator(std::make_shared<RouteLegValidator>(si, legs));
+  si->setup();
+  ob::ScopedState<> s0(space), s1(space);
+  s0[0] = start.x(), s0[1] = start.y(), s1[0] = goal.x(), s1[1] = goal.y();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(s0, s1);
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  planner->setRange(p.range_m);
+  planner->setProblemDefinition(pdef);
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  const std::size_t budget = static_cast<std::size_t>(p.check_budget);
+  const ob::PlannerTerminationCondition stop([&] { return footprint.checks() >= budget; });
+  if (planner->solve(stop) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  std::vector<Eigen::Vector2d> states;
+  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates())
+    states.push_back(toXy(s));
+  return states;
+}
+
+/// Deterministic shortcut, with the turns as they will be driven: from each kept waypoint, on to
+/// the farthest one of `path` a drivable leg reaches, starting out facing `start_yaw_rad`. False
+/// when none is reached from one (`waypoints` then holds those kept before it).
+bool shortcutRoute(const RouteLegs& legs, double start_yaw_rad,
+                   const std::vector<Eigen::Vector2d>& path,
+                   std::vector<Eigen::Vector2d>* waypoints) {
+  double yaw_in = start_yaw_rad;
+  for (std::size_t i = 0; i + 1 < path.size();) {
+    std::size_t j = path.size() - 1;
+    while (j > i && !legs.drivable(path[i], yaw_in, path[j])) --j;
+    if (j == i) return false;
+    waypoints->push_back(path[j]);
+    yaw_in = heading(path[i], path[j]);
+    i = j;
+  }
+  return true;
+}
+
 }  // namespace
 
 Pose2d stagingPose(World& world, const Pose2d& goal, double staging_m, const std::string& carried,
@@ -115,36 +238,22 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
                 const RouteParams& p) {
   Route route;
   Footprint footprint(world, carried, p);
-  const Eigen::Vector2d start(from.x_m, from.y_m), goal(to.x_m, to.y_m);
-  auto isStart = [&](const Eigen::Vector2d& q) { return (q - start).norm() < 1e-9; };
-  auto isGoal = [&](const Eigen::Vector2d& q) { return (q - goal).norm() < 1e-9; };
-  // A leg a -> b as the driver drives it, arriving at a facing `yaw_in`: turn at a to face b,
-  // straight, and at the goal the turn to its heading.
-  auto legFrom = [&](const Eigen::Vector2d& a, double yaw_in, const Eigen::Vector2d& b) {
-    const double yaw = heading(a, b);
-    if (!footprint.turnFree(a, yaw_in, yaw) || !footprint.legFree(a, b)) return false;
-    return !isGoal(b) || footprint.turnFree(b, yaw, to.yaw_rad);
-  };
-  // For the search, where the heading on arrival is not known: the turns at the ends only.
-  auto legFree = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const double yaw = heading(a, b);
-    if (isStart(a) && !footprint.turnFree(a, from.yaw_rad, yaw)) return false;
-    if (!footprint.legFree(a, b)) return false;
-    return !isGoal(b) || footprint.turnFree(b, yaw, to.yaw_rad);
-  };
+  const RouteLegs legs(footprint, from, to);
+  const Eigen::Vector2d &start = legs.start(), &goal = legs.goal();
   auto finish = [&](bool found, const std::string& detail) {
     route.found = found;
     route.checks = footprint.checks();
     route.detail = detail;
     return route;
   };
+  // 1. What needs no search: no way to go, the straight line, no room at either end.
   if ((goal - start).norm() < 1e-6) {
     route.waypoints = {goal};
     route.straight_line = true;
     return finish(footprint.turnFree(goal, from.yaw_rad, to.yaw_rad),
                   "no room to turn to the goal's heading");
   }
-  if (legFree(start, goal)) {
+  if (legs.searchable(start, goal)) {
     route.waypoints = {goal};
     route.straight_line = true;
     return finish(true, "");
@@ -155,82 +264,15 @@ Route planRoute(World& world, const Pose2d& from, const Pose2d& to, const std::s
   if (!footprint.turnFree(start, from.yaw_rad, from.yaw_rad + M_PI / 2) &&
       !footprint.turnFree(start, from.yaw_rad, from.yaw_rad - M_PI / 2))
     return finish(false, "no room to turn where it stands");
-
-  // RRT-Connect on the floor around both ends, within the footprint-check budget.
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds bounds(2);
-  for (int i = 0; i < 2; ++i) {
-    bounds.setLow(i, std::min(start[i], goal[i]) - 4.0);
-    bounds.setHigh(i, std::max(start[i], goal[i]) + 4.0);
-  }
-  space->setBounds(bounds);
-  const std::uint64_t seed = wire::deriveSeed(
-      wire::deriveSeed(wire::deriveSeed(p.seed, bits(start.x()) ^ bits(start.y())), bits(goal.x())),
-      bits(goal.y()));
-  auto allocations = std::make_shared<std::uint64_t>(0);
-  space->setStateSamplerAllocator([seed, allocations](const ob::StateSpace* s) {
-    return std::make_shared<ompl_seeded::SeededSampler>(s,
-                                                        wire::deriveSeed(seed, (*allocations)++));
-  });
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([&](const ob::State* s) {
-    const Eigen::Vector2d q = toXy(s);
-    return isStart(q) || isGoal(q) || footprint.fitsSomeWay(q);
-  });
-  class LegValidator : public ob::MotionValidator {
-   public:
-    LegValidator(const ob::SpaceInformationPtr& si,
-                 std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> f)
-        : ob::MotionValidator(si), free_(std::move(f)) {}
-    bool checkMotion(const ob::State* a, const ob::State* b) const override {
-      const bool ok = free_(toXy(a), toXy(b));
-      (ok ? valid_ : invalid_)++;
-      return ok;
-    }
-    bool checkMotion(const ob::State* a, const ob::State* b,
-                     std::pair<ob::State*, double>& last) const override {
-      const bool ok = checkMotion(a, b);  // RRTConnect uses only the answer
-      if (!ok) {
-        if (last.first) si_->copyState(last.first, a);
-        last.second = 0;
-      }
-      return ok;
-    }
-
-   private:
-    std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)> free_;
-  };
-  si->setMotionValidator(std::make_shared<LegValidator>(si, legFree));
-  si->setup();
-  ob::ScopedState<> s0(space), s1(space);
-  s0[0] = start.x(), s0[1] = start.y(), s1[0] = goal.x(), s1[1] = goal.y();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(s0, s1);
-  auto planner = std::make_shared<og::RRTConnect>(si);
-  planner->setRange(p.range_m);
-  planner->setProblemDefinition(pdef);
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-  const std::size_t budget = static_cast<std::size_t>(p.check_budget);
-  const ob::PlannerTerminationCondition stop([&] { return footprint.checks() >= budget; });
-  if (planner->solve(stop) != ob::PlannerStatus::EXACT_SOLUTION)
-    return finish(false, "no way found within " + std::to_string(budget) + " footprint checks");
-
-  std::vector<Eigen::Vector2d> raw;
-  for (const ob::State* s : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates())
-    raw.push_back(toXy(s));
-  // Deterministic shortcut, with the turns as they will be driven: from each kept waypoint, on to
-  // the farthest one a free leg reaches.
-  double yaw_in = from.yaw_rad;
-  for (std::size_t i = 0; i + 1 < raw.size();) {
-    std::size_t j = raw.size() - 1;
-    while (j > i && !legFrom(raw[i], yaw_in, raw[j])) --j;
-    if (j == i)
-      return finish(false, "no room to turn at waypoint " + std::to_string(route.waypoints.size()));
-    route.waypoints.push_back(raw[j]);
-    yaw_in = heading(raw[i], raw[j]);
-    i = j;
-  }
+  // 2. The search.
+  const std::optional<std::vector<Eigen::Vector2d>> path = searchRoute(legs, footprint, p);
+  if (!path)
+    return finish(false, "no way found within " +
+                             std::to_string(static_cast<std::size_t>(p.check_budget)) +
+                             " footprint checks");
+  // 3. Its path shortened to the legs the driver drives.
+  if (!shortcutRoute(legs, from.yaw_rad, *path, &route.waypoints))
+    return finish(false, "no room to turn at waypoint " + std::to_string(route.waypoints.size()));
   return finish(true, "");
 }
 

@@ -148,6 +148,125 @@ bool startsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }
 
+/// Where the robot's parts are in a compiled scene (and, with `free_hand`, the free hand's
+/// drive); throws naming the first one missing (a scene without models/robot.xml).
+RobotIndex indexSceneRobot(const mjModel* m, const fs::path& scene, bool free_hand) {
+  RobotIndex r;
+  const char* base[3] = {"base_x", "base_y", "base_yaw"};
+  const char* base_act[3] = {"base_x_vel", "base_y_vel", "base_yaw_vel"};
+  for (int i = 0; i < 3; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, base[i], scene);
+    r.base_qpos[i] = m->jnt_qposadr[j];
+    r.base_dof[i] = m->jnt_dofadr[j];
+    r.base_actuator[i] = requireId(m, mjOBJ_ACTUATOR, base_act[i], scene);
+  }
+  const char* arm[6] = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
+  for (int i = 0; i < 6; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, arm[i], scene);
+    r.arm_qpos[i] = m->jnt_qposadr[j];
+    r.arm_dof[i] = m->jnt_dofadr[j];
+    r.arm_actuator[i] =
+        requireId(m, mjOBJ_ACTUATOR, (std::string(arm[i]) + "_motor").c_str(), scene);
+  }
+  const char* fingers[2] = {"finger_left", "finger_right"};
+  for (int i = 0; i < 2; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, fingers[i], scene);
+    r.finger_qpos[i] = m->jnt_qposadr[j];
+    r.finger_dof[i] = m->jnt_dofadr[j];
+  }
+  r.gripper_actuator = requireId(m, mjOBJ_ACTUATOR, "gripper_motor", scene);
+  r.scooter_body = requireId(m, mjOBJ_BODY, "scooter", scene);
+  r.gripper_body = requireId(m, mjOBJ_BODY, "gripper_base", scene);
+  r.arm_base_body = requireId(m, mjOBJ_BODY, "ur5_base", scene);
+  r.laser_body = requireId(m, mjOBJ_BODY, "laser_pointer", scene);
+  r.laser_mocap = m->body_mocapid[r.laser_body];
+  r.user_arm_mocap = m->body_mocapid[requireId(m, mjOBJ_BODY, "user_arm", scene)];
+  r.tcp_site = requireId(m, mjOBJ_SITE, "tcp", scene);
+  r.basket_site = requireId(m, mjOBJ_SITE, "basket_volume", scene);
+  r.laser_site[0] = requireId(m, mjOBJ_SITE, "laser_beam_a", scene);
+  r.laser_site[1] = requireId(m, mjOBJ_SITE, "laser_beam_b", scene);
+  for (const char* pad : {"pad_left_a", "pad_left_b", "pad_right_a", "pad_right_b"})
+    r.pad_geoms.push_back(requireId(m, mjOBJ_GEOM, pad, scene));
+  for (int c = 0; c < m->ncam; ++c) {
+    const char* name = mj_id2name(m, mjOBJ_CAMERA, c);
+    if (name && startsWith(name, "sensor_")) {
+      r.sensor_cameras.push_back(c);
+      r.sensor_names.push_back(name);
+    }
+  }
+  if (r.sensor_cameras.empty())
+    throw std::runtime_error(scene.string() + ": no cameras named 'sensor_*' (the depth sensors)");
+  r.projector_camera = requireId(m, mjOBJ_CAMERA, "projector", scene);
+  if (free_hand) {
+    const int joint = requireId(m, mjOBJ_JOINT, "free_hand", scene);
+    r.free_hand_qpos = m->jnt_qposadr[joint];
+    r.free_hand_dof = m->jnt_dofadr[joint];
+    r.free_hand_mocap = m->body_mocapid[requireId(m, mjOBJ_BODY, "free_hand_target", scene)];
+    r.free_hand_weld = requireId(m, mjOBJ_EQUALITY, "free_hand_drive", scene);
+  }
+  return r;
+}
+
+/// A catalogue object's body, free joint and geoms in the compiled scene; throws naming its file
+/// when the body is missing, has other joints than one free joint, or a geom is no primitive.
+void indexSceneObject(const mjModel* m, SceneObject* object) {
+  const ObjectSpec& spec = object->spec;
+  object->body = mj_name2id(m, mjOBJ_BODY, spec.name.c_str());
+  if (object->body < 0)
+    throw std::runtime_error(spec.file.string() + ": defines no body named '" + spec.name +
+                             "' (the body name must equal the catalogue name)");
+  const int joint = m->body_jntadr[object->body];
+  if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE || m->body_jntnum[object->body] != 1)
+    throw std::runtime_error(spec.file.string() + ": body '" + spec.name +
+                             "' must have exactly one <freejoint/>");
+  object->qpos_adr = m->jnt_qposadr[joint];
+  object->dof_adr = m->jnt_dofadr[joint];
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != object->body) continue;
+    const std::optional<Primitive> p = Primitive::fromGeom(m, g);
+    if (!p)
+      throw std::runtime_error(spec.file.string() + ": geom " + std::to_string(g) + " of '" +
+                               spec.name + "' is not a primitive");
+    object->shape.push_back(*p);
+  }
+}
+
+/// The named sites in world coordinates at qpos0 (surfaces, tags and start points are static):
+/// `surface_*`, `start_point*` (sorted by name) and `tag_<surface>_<k>`, appended.
+void indexSceneSites(const mjModel* m, std::vector<Surface>* surfaces,
+                     std::vector<std::pair<std::string, Pose2d>>* starts, std::vector<Tag>* tags) {
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  for (int s = 0; s < m->nsite; ++s) {
+    const char* raw = mj_id2name(m, mjOBJ_SITE, s);
+    if (!raw) continue;
+    const std::string name(raw);
+    const Eigen::Isometry3d X_WS = mj::pose(d->site_xpos + 3 * s, d->site_xmat + 9 * s);
+    if (startsWith(name, "surface_")) {
+      Surface surface;
+      surface.name = name.substr(8);
+      surface.X_WS = X_WS;
+      surface.half_extent_m = Eigen::Vector2d(m->site_size[3 * s], m->site_size[3 * s + 1]);
+      surfaces->push_back(surface);
+    } else if (startsWith(name, "start_point")) {
+      const Eigen::Vector3d y = X_WS.linear().col(1);
+      starts->emplace_back(
+          name, Pose2d{X_WS.translation().x(), X_WS.translation().y(), std::atan2(-y.x(), y.y())});
+    } else if (startsWith(name, "tag_")) {
+      const auto last = name.rfind('_');
+      Tag tag;
+      tag.name = name;
+      tag.surface = name.substr(4, last - 4);
+      tag.number = std::atoi(name.c_str() + last + 1);
+      tag.p_W = X_WS.translation();
+      tags->push_back(tag);
+    }
+  }
+  mj_deleteData(d);
+  std::sort(starts->begin(), starts->end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
 }  // namespace
 
 Eigen::Isometry3d Pose2d::toIsometry() const {
@@ -228,116 +347,9 @@ SceneModel::~SceneModel() {
 }
 
 void SceneModel::index() {
-  const mjModel* m = model_;
-  const fs::path& scene = scene_path_;
-  RobotIndex& r = robot_;
-
-  const char* base[3] = {"base_x", "base_y", "base_yaw"};
-  const char* base_act[3] = {"base_x_vel", "base_y_vel", "base_yaw_vel"};
-  for (int i = 0; i < 3; ++i) {
-    const int j = requireId(m, mjOBJ_JOINT, base[i], scene);
-    r.base_qpos[i] = m->jnt_qposadr[j];
-    r.base_dof[i] = m->jnt_dofadr[j];
-    r.base_actuator[i] = requireId(m, mjOBJ_ACTUATOR, base_act[i], scene);
-  }
-  const char* arm[6] = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
-  for (int i = 0; i < 6; ++i) {
-    const int j = requireId(m, mjOBJ_JOINT, arm[i], scene);
-    r.arm_qpos[i] = m->jnt_qposadr[j];
-    r.arm_dof[i] = m->jnt_dofadr[j];
-    r.arm_actuator[i] =
-        requireId(m, mjOBJ_ACTUATOR, (std::string(arm[i]) + "_motor").c_str(), scene);
-  }
-  const char* fingers[2] = {"finger_left", "finger_right"};
-  for (int i = 0; i < 2; ++i) {
-    const int j = requireId(m, mjOBJ_JOINT, fingers[i], scene);
-    r.finger_qpos[i] = m->jnt_qposadr[j];
-    r.finger_dof[i] = m->jnt_dofadr[j];
-  }
-  r.gripper_actuator = requireId(m, mjOBJ_ACTUATOR, "gripper_motor", scene);
-  r.scooter_body = requireId(m, mjOBJ_BODY, "scooter", scene);
-  r.gripper_body = requireId(m, mjOBJ_BODY, "gripper_base", scene);
-  r.arm_base_body = requireId(m, mjOBJ_BODY, "ur5_base", scene);
-  r.laser_body = requireId(m, mjOBJ_BODY, "laser_pointer", scene);
-  r.laser_mocap = m->body_mocapid[r.laser_body];
-  r.user_arm_mocap = m->body_mocapid[requireId(m, mjOBJ_BODY, "user_arm", scene)];
-  r.tcp_site = requireId(m, mjOBJ_SITE, "tcp", scene);
-  r.basket_site = requireId(m, mjOBJ_SITE, "basket_volume", scene);
-  r.laser_site[0] = requireId(m, mjOBJ_SITE, "laser_beam_a", scene);
-  r.laser_site[1] = requireId(m, mjOBJ_SITE, "laser_beam_b", scene);
-  for (const char* pad : {"pad_left_a", "pad_left_b", "pad_right_a", "pad_right_b"})
-    r.pad_geoms.push_back(requireId(m, mjOBJ_GEOM, pad, scene));
-  for (int c = 0; c < m->ncam; ++c) {
-    const char* name = mj_id2name(m, mjOBJ_CAMERA, c);
-    if (name && startsWith(name, "sensor_")) {
-      r.sensor_cameras.push_back(c);
-      r.sensor_names.push_back(name);
-    }
-  }
-  if (r.sensor_cameras.empty())
-    throw std::runtime_error(scene.string() + ": no cameras named 'sensor_*' (the depth sensors)");
-  r.projector_camera = requireId(m, mjOBJ_CAMERA, "projector", scene);
-  if (options_.free_hand) {
-    const int joint = requireId(m, mjOBJ_JOINT, "free_hand", scene);
-    r.free_hand_qpos = m->jnt_qposadr[joint];
-    r.free_hand_dof = m->jnt_dofadr[joint];
-    r.free_hand_mocap = m->body_mocapid[requireId(m, mjOBJ_BODY, "free_hand_target", scene)];
-    r.free_hand_weld = requireId(m, mjOBJ_EQUALITY, "free_hand_drive", scene);
-  }
-
-  for (auto& object : objects_) {
-    object.body = mj_name2id(m, mjOBJ_BODY, object.spec.name.c_str());
-    if (object.body < 0)
-      throw std::runtime_error(object.spec.file.string() + ": defines no body named '" +
-                               object.spec.name +
-                               "' (the body name must equal the catalogue name)");
-    const int joint = m->body_jntadr[object.body];
-    if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE || m->body_jntnum[object.body] != 1)
-      throw std::runtime_error(object.spec.file.string() + ": body '" + object.spec.name +
-                               "' must have exactly one <freejoint/>");
-    object.qpos_adr = m->jnt_qposadr[joint];
-    object.dof_adr = m->jnt_dofadr[joint];
-    for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_bodyid[g] != object.body) continue;
-      const std::optional<Primitive> p = Primitive::fromGeom(m, g);
-      if (!p)
-        throw std::runtime_error(object.spec.file.string() + ": geom " + std::to_string(g) +
-                                 " of '" + object.spec.name + "' is not a primitive");
-      object.shape.push_back(*p);
-    }
-  }
-
-  // Sites in world coordinates at qpos0 (surfaces, tags and start points are static).
-  mjData* d = mj_makeData(m);
-  mj_kinematics(m, d);
-  for (int s = 0; s < m->nsite; ++s) {
-    const char* raw = mj_id2name(m, mjOBJ_SITE, s);
-    if (!raw) continue;
-    const std::string name(raw);
-    const Eigen::Isometry3d X_WS = mj::pose(d->site_xpos + 3 * s, d->site_xmat + 9 * s);
-    if (startsWith(name, "surface_")) {
-      Surface surface;
-      surface.name = name.substr(8);
-      surface.X_WS = X_WS;
-      surface.half_extent_m = Eigen::Vector2d(m->site_size[3 * s], m->site_size[3 * s + 1]);
-      surfaces_.push_back(surface);
-    } else if (startsWith(name, "start_point")) {
-      const Eigen::Vector3d y = X_WS.linear().col(1);
-      starts_.emplace_back(
-          name, Pose2d{X_WS.translation().x(), X_WS.translation().y(), std::atan2(-y.x(), y.y())});
-    } else if (startsWith(name, "tag_")) {
-      const auto last = name.rfind('_');
-      Tag tag;
-      tag.name = name;
-      tag.surface = name.substr(4, last - 4);
-      tag.number = std::atoi(name.c_str() + last + 1);
-      tag.p_W = X_WS.translation();
-      tags_.push_back(tag);
-    }
-  }
-  mj_deleteData(d);
-  std::sort(starts_.begin(), starts_.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  robot_ = indexSceneRobot(model_, scene_path_, options_.free_hand);
+  for (auto& object : objects_) indexSceneObject(model_, &object);
+  indexSceneSites(model_, &surfaces_, &starts_, &tags_);
 }
 
 bool Primitive::contains(const Eigen::Vector3d& p_O) const {
