@@ -204,13 +204,15 @@ std::string caseLines(const GraspEvalCase& c) {
   return out;
 }
 
+/// Cases by object and pose (lying or not).
+using GraspEvalCasesByKey = std::map<std::pair<std::string, bool>, GraspEvalCase>;
+
 /// The cases a previous run's lines hold (--resume), keyed by object and pose: those whose lines
 /// are all there (ranks 0 .. min(top, candidates) - 1, or the one line of a case without grasps).
 /// A last line cut short (the run stopped while writing it) is dropped with its case, and said
 /// in *note; a bad line elsewhere is an error naming it.
-std::map<std::pair<std::string, bool>, GraspEvalCase> readCases(const std::filesystem::path& file,
-                                                                int top, std::string* note) {
-  std::map<std::pair<std::string, bool>, GraspEvalCase> cases;
+GraspEvalCasesByKey readCases(const std::filesystem::path& file, int top, std::string* note) {
+  GraspEvalCasesByKey cases;
   std::vector<std::string> text;
   {
     std::ifstream in(file);
@@ -320,40 +322,22 @@ GraspEvalCase evalCase(const RunContext& run, Worker& worker, const AloneCase& a
   return c;
 }
 
-}  // namespace
-
-std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
-                                        const std::function<void(const std::string&)>& progress) {
+/// The options a run needs: an --out, a pose, --top 1 or more.
+void checkGraspEvalOptions(const GraspEvalOptions& options) {
   if (options.out.empty()) throw std::invalid_argument("grasp-eval: --out is required");
   if (!options.upright && !options.lying)
     throw std::invalid_argument("--poses names no pose (upright, lying)");
   if (options.top < 1) throw std::invalid_argument("--top must be 1 or more");
-  ProtocolOptions protocol;
-  protocol.seed = options.seed;
-  protocol.jobs = options.jobs;
-  protocol.params = options.params;
-  protocol.out = options.out;
-  protocol = validated(protocol);  // the jobs' range, 8.1's scene
-  auto catalogue = twin::ObjectCatalogue::loadDefault();
-  // The hold test's cases, on the same yaw and noise.
-  const std::vector<AloneCase> cases =
-      aloneCases(catalogue, options.objects, options.upright, options.lying);
-  auto scene = twin::SceneModel::load(protocol.scene, catalogue.objects());
-  const RunContext run{
-      protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
-      nullptr,  loadStackParams(protocol), OracleSet{}};
+}
 
-  const durable::FolderLock folder_lock(options.out);  // one writer per results folder
-  const std::filesystem::path lines = options.out / "grasp_eval.jsonl";
-  // The settings the lines were made with: a resumed run must share them.
-  // The parameter file by its content too: one edited in place between two runs is another file.
-  const json settings = {{"seed", options.seed},
-                         {"top", options.top},
-                         {"params", protocol.params.string()},
-                         {"params_hash", manifestOf(protocol).params_hash},
-                         {"min_score", run.stack.detector.min_score}};
-  const std::filesystem::path settings_file = options.out / "grasp_eval.run.json";
-  std::map<std::pair<std::string, bool>, GraspEvalCase> done_before;
+/// The run's lines begun (`lines`, with the settings they are made with, `settings`, written to
+/// `settings_file` by the caller). --resume: a previous run's settings must be these, and the
+/// cases its lines finished are kept (returned); else the lines must be new or empty.
+GraspEvalCasesByKey graspEvalResumed(const GraspEvalOptions& options, const json& settings,
+                                     const std::filesystem::path& lines,
+                                     const std::filesystem::path& settings_file,
+                                     const std::function<void(const std::string&)>& progress) {
+  GraspEvalCasesByKey done_before;
   if (options.resume && std::filesystem::exists(lines)) {
     if (std::filesystem::exists(settings_file)) {
       std::ifstream in(settings_file);
@@ -374,7 +358,78 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
                                   " exists: pass --resume to continue it, or another --out");
     durable::replaceFile(lines, "");
   }
+  return done_before;
+}
+
+/// A case's progress line, the `done`th of `pending`: its best grasp's outcome and how many held.
+std::string graspEvalProgress(int done, std::size_t pending, const GraspEvalCase& c) {
+  int held = 0;
+  for (const auto& t : c.tries) held += t.success();
+  char line[200];
+  if (c.tries.empty())
+    std::snprintf(line, sizeof line, "[%d/%zu] %s %s: no grasp (%s)", done, pending,
+                  c.object.c_str(), poseName(c.lying), c.failure.c_str());
+  else
+    std::snprintf(line, sizeof line, "[%d/%zu] %s %s: best %s (score %.2f); %d of %zu held", done,
+                  pending, c.object.c_str(), poseName(c.lying), c.tries.front().outcome.c_str(),
+                  c.tries.front().score, held, c.tries.size());
+  return line;
+}
+
+/// Every case's lines: the selection's (`results`, of `cases`) in catalogue order, then those of
+/// an earlier run outside it (kept).
+std::string graspEvalSortedLines(const std::vector<GraspEvalCase>& results,
+                                 const GraspEvalCasesByKey& done_before,
+                                 const std::vector<AloneCase>& cases) {
+  std::string sorted;
+  for (const auto& c : results) sorted += caseLines(c);
+  for (const auto& [key, c] : done_before) {
+    const bool selected = std::any_of(cases.begin(), cases.end(), [&](const AloneCase& k) {
+      return k.object == key.first && k.lying == key.second;
+    });
+    if (!selected) sorted += caseLines(c);
+  }
+  return sorted;
+}
+
+}  // namespace
+
+std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
+                                        const std::function<void(const std::string&)>& progress) {
+  // 1. The options, the cases, what every case reads.
+  checkGraspEvalOptions(options);
+  ProtocolOptions protocol;
+  protocol.seed = options.seed;
+  protocol.jobs = options.jobs;
+  protocol.params = options.params;
+  protocol.out = options.out;
+  protocol = validated(protocol);  // the jobs' range, 8.1's scene
+  auto catalogue = twin::ObjectCatalogue::loadDefault();
+  // The hold test's cases, on the same yaw and noise.
+  const std::vector<AloneCase> cases =
+      aloneCases(catalogue, options.objects, options.upright, options.lying);
+  auto scene = twin::SceneModel::load(protocol.scene, catalogue.objects());
+  const RunContext run{
+      protocol, std::move(catalogue),      std::move(scene), motion::Kinematics::loadDefault(),
+      nullptr,  loadStackParams(protocol), OracleSet{}};
+
+  // 2. The lines, new or resumed with the settings they were made with.
+  const durable::FolderLock folder_lock(options.out);  // one writer per results folder
+  const std::filesystem::path lines = options.out / "grasp_eval.jsonl";
+  // The settings the lines were made with: a resumed run must share them.
+  // The parameter file by its content too: one edited in place between two runs is another file.
+  const json settings = {{"seed", options.seed},
+                         {"top", options.top},
+                         {"params", protocol.params.string()},
+                         {"params_hash", manifestOf(protocol).params_hash},
+                         {"min_score", run.stack.detector.min_score}};
+  const std::filesystem::path settings_file = options.out / "grasp_eval.run.json";
+  const GraspEvalCasesByKey done_before =
+      graspEvalResumed(options, settings, lines, settings_file, progress);
   durable::replaceFile(settings_file, settings.dump(2) + "\n");
+
+  // 3. The cases not kept, on --jobs workers with a free hand, each case's lines written as it
+  // ends.
   durable::AppendFile file(lines);
   std::vector<GraspEvalCase> results(cases.size());
   std::vector<int> pending;
@@ -398,29 +453,12 @@ std::vector<GraspEvalCase> runGraspEval(const GraspEvalOptions& options,
     GraspEvalCase c = evalCase(run, *workers[thread], cases[i], options);
     std::lock_guard<std::mutex> lock(write_mutex);
     file.append(caseLines(c));
-    int held = 0;
-    for (const auto& t : c.tries) held += t.success();
-    char line[200];
-    if (c.tries.empty())
-      std::snprintf(line, sizeof line, "[%d/%zu] %s %s: no grasp (%s)", ++done, pending.size(),
-                    c.object.c_str(), poseName(c.lying), c.failure.c_str());
-    else
-      std::snprintf(line, sizeof line, "[%d/%zu] %s %s: best %s (score %.2f); %d of %zu held",
-                    ++done, pending.size(), c.object.c_str(), poseName(c.lying),
-                    c.tries.front().outcome.c_str(), c.tries.front().score, held, c.tries.size());
-    progress(line);
+    progress(graspEvalProgress(++done, pending.size(), c));
     results[i] = std::move(c);
   });
-  // The selection's cases in catalogue order, then those of an earlier run outside it (kept).
-  std::string sorted;
-  for (const auto& c : results) sorted += caseLines(c);
-  for (const auto& [key, c] : done_before) {
-    const bool selected = std::any_of(cases.begin(), cases.end(), [&](const AloneCase& k) {
-      return k.object == key.first && k.lying == key.second;
-    });
-    if (!selected) sorted += caseLines(c);
-  }
-  durable::replaceFile(lines, sorted);
+
+  // 4. The lines in order, and the reports.
+  durable::replaceFile(lines, graspEvalSortedLines(results, done_before, cases));
   writeGraspEvalReports(results, options, run.stack.detector.min_score);
   return results;
 }

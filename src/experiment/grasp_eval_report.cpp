@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
+#include <ostream>
 #include <sstream>
 
 #include "scooter/common/durable_file.hpp"
@@ -81,9 +83,12 @@ std::optional<double> minScoreFrom(const std::vector<CalibrationStep>& steps, do
   return std::nullopt;
 }
 
-std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspEvalOptions& options,
-                           double run_min_score) {
-  std::ostringstream md;
+namespace {
+
+/// The table of cases (one row each: its grasps, the top-1's outcome and score, how many of the
+/// top K held, their median slip) and the paragraph that sums it up.
+void writeGraspEvalCases(std::ostream& md, const std::vector<GraspEvalCase>& cases,
+                         const GraspEvalOptions& options) {
   md << "# Grasp evaluator\n\n"
      << "`scooter-twin grasp-eval --seed " << options.seed << " --top " << options.top
      << "`: each object alone at the middle of the 46 cm table, seen by the five sensors; the "
@@ -134,9 +139,14 @@ std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspE
      << "; of the " << tried << " grasps tried " << held << " held (" << percent(all) << ").";
   md << " Outcomes:";
   for (const auto& [o, n] : outcomes) md << " " << o << " " << n << ";";
+}
+
+/// Success by the decile of the detector's score (what reliability.png draws).
+void writeGraspEvalDeciles(std::ostream& md, const std::vector<GraspEvalCase>& cases) {
   md << "\n\n## Success by the detector's score (reliability.png)\n\n"
      << "| score | grasps | held | rate | 95% interval |\n|---|---|---|---|---|\n";
   const std::array<Rate, 10> by_decile = byDecile(cases);
+  char cell[96];
   for (int d = 0; d < 10; ++d) {
     const Rate& r = by_decile[d];
     if (!r.trials) {
@@ -148,32 +158,27 @@ std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspE
                   100 * r.high());
     md << cell;
   }
-  const std::vector<CalibrationStep> steps = calibrate(cases);
+}
+
+/// The calibration's steps (what calibration.json holds).
+void writeGraspEvalCalibration(std::ostream& md, const std::vector<CalibrationStep>& steps) {
   md << "\n## The score calibrated (calibration.json)\n\n"
      << "Success as a non-decreasing function of the score (isotonic regression over the "
         "tries):\n\n| score | tries | held | fitted success |\n|---|---|---|---|\n";
+  char cell[96];
   for (const auto& step : steps) {
     std::snprintf(cell, sizeof cell, "| %.3f-%.3f | %d | %d | %.0f%% |\n", step.lo, step.hi,
                   step.tries, step.held, 100 * step.rate());
     md << cell;
   }
-  const std::optional<double> min_score = minScoreFrom(steps);
-  md << "\nThe lowest score from which the fitted success is at least 50%: ";
-  if (min_score) {
-    std::snprintf(cell, sizeof cell, "%.3f", *min_score);
-    md << cell;
-  } else {
-    md << "none";
-  }
-  std::snprintf(cell, sizeof cell, "%.2f", run_min_score);
-  md << " (this run's detector kept only grasps scoring " << cell << " or more";
-  if (run_min_score > 0) {
-    md << ": run it with `min_score: 0` to set min_score from it).\n";
-    return md.str();
-  }
-  // Every score tried: the calibration, as the stack's parameter file takes it.
-  md << ").\n\nAs the `grasping:` section of params/stack.yaml takes it (the detector's "
+}
+
+/// A run that tried every score: the calibration, as the stack's parameter file takes it.
+void writeGraspEvalParams(std::ostream& md, const std::vector<CalibrationStep>& steps,
+                          const std::optional<double>& min_score) {
+  md << "\n\nAs the `grasping:` section of params/stack.yaml takes it (the detector's "
         "min_score, and each grasp's chance of holding for the selection's Cg):\n\n```yaml\n";
+  char cell[96];
   if (min_score) {
     std::snprintf(cell, sizeof cell, "  min_score: %.3f\n", *min_score);
     md << cell;
@@ -191,6 +196,35 @@ std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspE
     md << cell;
   }
   md << "]\n```\n";
+}
+
+}  // namespace
+
+std::string graspEvalTable(const std::vector<GraspEvalCase>& cases, const GraspEvalOptions& options,
+                           double run_min_score) {
+  std::ostringstream md;
+  writeGraspEvalCases(md, cases, options);
+  writeGraspEvalDeciles(md, cases);
+  const std::vector<CalibrationStep> steps = calibrate(cases);
+  writeGraspEvalCalibration(md, steps);
+  const std::optional<double> min_score = minScoreFrom(steps);
+  char cell[96];
+  md << "\nThe lowest score from which the fitted success is at least 50%: ";
+  if (min_score) {
+    std::snprintf(cell, sizeof cell, "%.3f", *min_score);
+    md << cell;
+  } else {
+    md << "none";
+  }
+  std::snprintf(cell, sizeof cell, "%.2f", run_min_score);
+  md << " (this run's detector kept only grasps scoring " << cell << " or more";
+  if (run_min_score > 0) {
+    md << ": run it with `min_score: 0` to set min_score from it).\n";
+    return md.str();
+  }
+  // Every score tried: the calibration, as the stack's parameter file takes it.
+  md << ").";
+  writeGraspEvalParams(md, steps, min_score);
   return md.str();
 }
 

@@ -33,13 +33,10 @@ nlohmann::json cameraJson(const wire::SensorFrame& frame) {
           {"cy_px", k.cy_px},          {"X_VS", pose}};
 }
 
-}  // namespace
-
-PreviewReport runPreview(const PreviewOptions& options) {
-  PreviewReport report;
-  // 1. Objects from the catalogue.
-  const twin::ObjectCatalogue catalogue = twin::ObjectCatalogue::loadDefault();
-  std::mt19937_64 rng(options.seed);
+/// The objects asked for by name, then `random_objects` more drawn from the catalogue.
+std::vector<std::string> previewObjectNames(const PreviewOptions& options,
+                                            const twin::ObjectCatalogue& catalogue,
+                                            std::mt19937_64& rng) {
   std::vector<std::string> names = options.objects;
   if (options.random_objects > 0) {
     std::vector<std::string> all;
@@ -48,6 +45,67 @@ PreviewReport runPreview(const PreviewOptions& options) {
     const int n = std::min<int>(options.random_objects, static_cast<int>(all.size()));
     names.insert(names.end(), all.begin(), all.begin() + n);
   }
+  return names;
+}
+
+/// What a sensor saw: the share of pixels with a depth, their median, the laser spots.
+SensorSummary previewSensorSummary(const wire::SensorFrame& frame, int laser_spots) {
+  SensorSummary summary;
+  summary.name = frame.sensor_name;
+  std::vector<float> valid;
+  for (float z : frame.depth.data)
+    if (z > 0) valid.push_back(z);
+  summary.valid_fraction = static_cast<double>(valid.size()) / frame.depth.data.size();
+  if (!valid.empty()) {
+    std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+    summary.median_depth_m = valid[valid.size() / 2];
+  }
+  summary.laser_spots_visible = laser_spots;
+  return summary;
+}
+
+/// Each sensor's depth and IR images written, and its summary; the sensors' calibration (for
+/// cameras.json).
+nlohmann::json writePreviewSensors(const PreviewOptions& options,
+                                   const std::vector<wire::SensorFrame>& frames,
+                                   const twin::SensorRig& rig, PreviewReport* report) {
+  nlohmann::json cameras = nlohmann::json::array();
+  for (size_t s = 0; s < frames.size(); ++s) {
+    const wire::SensorFrame& frame = frames[s];
+    const fs::path depth_png = options.out_dir / ("depth_" + frame.sensor_name + ".png");
+    const fs::path ir_png = options.out_dir / ("ir_" + frame.sensor_name + ".png");
+    interface::writePng(depth_png, interface::colorizeDepth(frame.depth));
+    interface::writePng(ir_png, frame.ir);
+    report->files.push_back(depth_png);
+    report->files.push_back(ir_png);
+    cameras.push_back(cameraJson(frame));
+    report->sensors.push_back(
+        previewSensorSummary(frame, static_cast<int>(rig.lastLaserSpots()[s].size())));
+  }
+  return cameras;
+}
+
+/// The overview camera's picture, shadows and the laser device drawn, written.
+void writePreviewOverview(const PreviewOptions& options, twin::Renderer& renderer,
+                          const twin::World& world, PreviewReport* report) {
+  twin::RenderOptions overview_options;
+  overview_options.shadows = true;
+  overview_options.show_laser_device = true;
+  const auto overview = renderer.renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960,
+                                            overview_options);
+  const fs::path overview_png = options.out_dir / "overview.png";
+  interface::writePng(overview_png, overview.rgb);
+  report->files.push_back(overview_png);
+}
+
+}  // namespace
+
+PreviewReport runPreview(const PreviewOptions& options) {
+  PreviewReport report;
+  // 1. Objects from the catalogue.
+  const twin::ObjectCatalogue catalogue = twin::ObjectCatalogue::loadDefault();
+  std::mt19937_64 rng(options.seed);
+  const std::vector<std::string> names = previewObjectNames(options, catalogue, rng);
   std::vector<twin::ObjectSpec> specs;
   for (const auto& n : names) specs.push_back(catalogue.get(n));
 
@@ -80,45 +138,13 @@ PreviewReport runPreview(const PreviewOptions& options) {
 
   // 5. Write each sensor's depth and IR, the fused cloud, the overview and the calibration.
   fs::create_directories(options.out_dir);
-  nlohmann::json cameras = nlohmann::json::array();
-  for (size_t s = 0; s < frames.size(); ++s) {
-    const wire::SensorFrame& frame = frames[s];
-    const fs::path depth_png = options.out_dir / ("depth_" + frame.sensor_name + ".png");
-    const fs::path ir_png = options.out_dir / ("ir_" + frame.sensor_name + ".png");
-    interface::writePng(depth_png, interface::colorizeDepth(frame.depth));
-    interface::writePng(ir_png, frame.ir);
-    report.files.push_back(depth_png);
-    report.files.push_back(ir_png);
-    cameras.push_back(cameraJson(frame));
-
-    SensorSummary summary;
-    summary.name = frame.sensor_name;
-    std::vector<float> valid;
-    for (float z : frame.depth.data)
-      if (z > 0) valid.push_back(z);
-    summary.valid_fraction = static_cast<double>(valid.size()) / frame.depth.data.size();
-    if (!valid.empty()) {
-      std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
-      summary.median_depth_m = valid[valid.size() / 2];
-    }
-    summary.laser_spots_visible = static_cast<int>(rig.lastLaserSpots()[s].size());
-    report.sensors.push_back(summary);
-  }
+  const nlohmann::json cameras = writePreviewSensors(options, frames, rig, &report);
   const perception::PointCloud cloud = perception::CloudFusion().compute(frames);
   report.cloud_points = cloud.size();
   const fs::path pcd = options.out_dir / "cloud.pcd";
   perception::savePcd(pcd, cloud);
   report.files.push_back(pcd);
-
-  twin::RenderOptions overview_options;
-  overview_options.shadows = true;
-  overview_options.show_laser_device = true;
-  const auto overview = renderer.renderFree(world, twin::Renderer::overviewCamera(world), 1280, 960,
-                                            overview_options);
-  const fs::path overview_png = options.out_dir / "overview.png";
-  interface::writePng(overview_png, overview.rgb);
-  report.files.push_back(overview_png);
-
+  writePreviewOverview(options, renderer, world, &report);
   const fs::path cameras_json = options.out_dir / "cameras.json";
   std::ofstream(cameras_json) << cameras.dump(2) << "\n";
   report.files.push_back(cameras_json);

@@ -67,6 +67,83 @@ std::pair<int, int> expectedWork(const ProtocolOptions& options, ProtocolId prot
   return {trials * std::max(1, per_trial), insitu || pnp ? trials * tasks : 0};
 }
 
+/// The trials the results file kept are this run's: none past --trials, none another shard's
+/// (a foreign file's). Throws naming the file and the first one otherwise.
+void checkKeptTrialsAreThisRuns(const ProtocolOptions& options, const ResultsFile& results) {
+  for (int t : results.finishedTrials())
+    if (t >= options.trials || t % options.shards != options.shard)
+      throw std::runtime_error(
+          results.path().string() + ": trial " + std::to_string(t) +
+          " is finished there, but this run's trials are " +
+          (options.shards > 1 ? "those of shard " + std::to_string(options.shard) + "/" +
+                                    std::to_string(options.shards) + " of "
+                              : std::string()) +
+          "0 .. " + std::to_string(options.trials - 1) + " (--trials " +
+          std::to_string(options.trials) + "): --resume continues only the same run");
+}
+
+/// What the run is (run.json), checked against what its folder holds: the trials kept must be
+/// this run's, and a resumed run must be the same run; shards are merged by it. A run resumed by
+/// another build keeps going (a fix mid-sweep), and says so: its build is both builds' hashes,
+/// which no shard of one build matches at the merge.
+RunManifest checkedManifest(const ProtocolOptions& options, const ResultsFile& results,
+                            const std::filesystem::path& manifest_file) {
+  RunManifest manifest = manifestOf(options);
+  checkKeptTrialsAreThisRuns(options, results);
+  if (options.resume && results.finishedCount() > 0 && !std::filesystem::exists(manifest_file))
+    throw std::runtime_error(manifest_file.string() +
+                             ": missing, so --resume cannot tell whether the kept trials are this "
+                             "run's (parameters, scene, build); run again into another --out");
+  if (options.resume && std::filesystem::exists(manifest_file)) {
+    const RunManifest before = readManifest(manifest_file);
+    RunManifest same_build = manifest;
+    same_build.build = before.build;
+    if (const std::string d = difference(before, same_build); !d.empty())
+      throw std::runtime_error(manifest_file.string() + ": --resume continues only the same run (" +
+                               d + ")");
+    if (before.build.find(manifest.build) == std::string::npos)
+      manifest.build = before.build + "+" + manifest.build;
+  }
+  return manifest;
+}
+
+/// What every trial reads: the catalogue, the scene (checked for what every protocol needs of
+/// one, before the results file is touched), the robot's kinematics, the stack's parameters.
+RunContext loadRunContext(const ProtocolOptions& options,
+                          std::shared_ptr<const grasping::GraspDetector> detector) {
+  auto catalogue = twin::ObjectCatalogue::loadDefault();
+  auto scene =
+      twin::SceneModel::load(options.scene, catalogue.objects());  // names the file on error
+  twin::checkScene(scene, options.scene);
+  return RunContext{options,
+                    std::move(catalogue),
+                    std::move(scene),
+                    motion::Kinematics::loadDefault(),
+                    std::move(detector),
+                    loadStackParams(options),
+                    OracleSet::parse(options.oracle)};
+}
+
+/// Runs the pending trials on --jobs workers (one simulator each, made on its first trial),
+/// each attempt's line written as it ends; what they did.
+ProtocolSummary runPendingTrials(const RunContext& run, ProtocolId protocol,
+                                 const std::vector<int>& pending, const ResultsFile& results,
+                                 const std::filesystem::path& trace_file,
+                                 const std::function<void(const std::string&)>& progress) {
+  const ProtocolOptions& options = run.options;
+  const auto [attempts, tasks] = expectedWork(options, protocol, static_cast<int>(pending.size()));
+  AttemptSink sink(results.path(), progress, attempts, tasks, trace_file, results.keptAttempts(),
+                   results.finishedCount());
+  std::mutex mujoco_mutex;
+  std::vector<std::unique_ptr<Worker>> workers(options.jobs);
+  const TrialFunction trial = trialOf(protocol);
+  runTrials(pending, options.jobs, [&](int t, int thread) {
+    if (!workers[thread]) workers[thread] = std::make_unique<Worker>(run, mujoco_mutex);
+    trial(t, run, *workers[thread], sink);
+  });
+  return sink.summary();
+}
+
 }  // namespace
 
 /// The stack's parameters from --params or params/stack.yaml, as the stack loads them
@@ -124,53 +201,12 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
                             options.resume, options.oracle);
   const std::filesystem::path trace_file =
       options.trace ? options.out / "trace.jsonl" : std::filesystem::path();
-
-  // What the run is (run.json): a resumed run must be the same run; shards are merged by it.
-  // A run resumed by another build keeps going (a fix mid-sweep), and says so: its build is both
-  // builds' hashes, which no shard of one build matches at the merge.
-  RunManifest manifest = manifestOf(options);
   const std::filesystem::path manifest_file = options.out / "run.json";
-  // The trials kept must be this run's: a trial past --trials, or another shard's, is a
-  // foreign file's.
-  for (int t : results.finishedTrials())
-    if (t >= options.trials || t % options.shards != options.shard)
-      throw std::runtime_error(
-          results.path().string() + ": trial " + std::to_string(t) +
-          " is finished there, but this run's trials are " +
-          (options.shards > 1 ? "those of shard " + std::to_string(options.shard) + "/" +
-                                    std::to_string(options.shards) + " of "
-                              : std::string()) +
-          "0 .. " + std::to_string(options.trials - 1) + " (--trials " +
-          std::to_string(options.trials) + "): --resume continues only the same run");
-  if (options.resume && results.finishedCount() > 0 && !std::filesystem::exists(manifest_file))
-    throw std::runtime_error(manifest_file.string() +
-                             ": missing, so --resume cannot tell whether the kept trials are this "
-                             "run's (parameters, scene, build); run again into another --out");
-  if (options.resume && std::filesystem::exists(manifest_file)) {
-    const RunManifest before = readManifest(manifest_file);
-    RunManifest same_build = manifest;
-    same_build.build = before.build;
-    if (const std::string d = difference(before, same_build); !d.empty())
-      throw std::runtime_error(manifest_file.string() + ": --resume continues only the same run (" +
-                               d + ")");
-    if (before.build.find(manifest.build) == std::string::npos)
-      manifest.build = before.build + "+" + manifest.build;
-  }
+  const RunManifest manifest = checkedManifest(options, results, manifest_file);
 
   // 2. What every trial reads: the catalogue, the scene, the robot's kinematics, the stack's
   // parameters.
-  auto catalogue = twin::ObjectCatalogue::loadDefault();
-  auto scene =
-      twin::SceneModel::load(options.scene, catalogue.objects());  // names the file on error
-  // What every protocol needs of a scene, checked before the results file is touched.
-  twin::checkScene(scene, options.scene);
-  const RunContext run{options,
-                       std::move(catalogue),
-                       std::move(scene),
-                       motion::Kinematics::loadDefault(),
-                       std::move(detector),
-                       loadStackParams(options),
-                       OracleSet::parse(options.oracle)};
+  const RunContext run = loadRunContext(options, std::move(detector));
 
   // 3. The trials not finished yet, on --jobs workers, each attempt's line written as it ends.
   results.start();
@@ -179,20 +215,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   std::vector<int> pending;
   for (int t = options.shard; t < options.trials; t += options.shards)
     if (!results.finished(t)) pending.push_back(t);
-  const auto [attempts, tasks] = expectedWork(options, protocol, static_cast<int>(pending.size()));
-  ProtocolSummary summary;
-  {
-    AttemptSink sink(results.path(), progress, attempts, tasks, trace_file, results.keptAttempts(),
-                     results.finishedCount());
-    std::mutex mujoco_mutex;
-    std::vector<std::unique_ptr<Worker>> workers(options.jobs);
-    const TrialFunction trial = trialOf(protocol);
-    runTrials(pending, options.jobs, [&](int t, int thread) {
-      if (!workers[thread]) workers[thread] = std::make_unique<Worker>(run, mujoco_mutex);
-      trial(t, run, *workers[thread], sink);
-    });
-    summary = sink.summary();
-  }
+  ProtocolSummary summary = runPendingTrials(run, protocol, pending, results, trace_file, progress);
 
   // 4. The file in (trial, attempt) order, as a --jobs 1 run writes it.
   try {

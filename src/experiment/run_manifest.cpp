@@ -49,6 +49,86 @@ std::string setting(const char* name, const T& value) {
   return s.str();
 }
 
+/// Lines of a run's files by (trial, attempt), in the order read.
+using KeyedLines = std::vector<std::pair<std::pair<int, int>, std::string>>;
+/// (trial, attempt) -> its line's number in a shard's attempts.jsonl.
+using ShardLineNumbers = std::map<std::pair<int, int>, int>;
+
+/// A shard's attempts.jsonl, its lines appended to `lines`: each of the shard's own trials, none
+/// also in another folder (`trial_dir`, trial -> its folder, filled as read), no (trial, attempt)
+/// twice, and every trial of the shard finished. Throws naming the file and line otherwise.
+ShardLineNumbers readShardAttempts(const std::filesystem::path& dir, const RunManifest& m,
+                                   std::map<int, std::filesystem::path>* trial_dir,
+                                   KeyedLines* lines) {
+  std::set<int> done;
+  ShardLineNumbers line_of;
+  std::ifstream in(dir / "attempts.jsonl");
+  if (!in) throw std::runtime_error((dir / "attempts.jsonl").string() + ": cannot read");
+  int number = 0;
+  for (std::string text; std::getline(in, text);) {
+    ++number;
+    if (text.empty()) continue;
+    const AttemptLine line = parseLine(text, dir / "attempts.jsonl", number);
+    if (line.trial % m.shards != m.shard || line.trial >= m.trials)
+      throw std::runtime_error((dir / "attempts.jsonl").string() + ":" + std::to_string(number) +
+                               ": trial " + std::to_string(line.trial) + " is not shard " +
+                               std::to_string(m.shard) + "/" + std::to_string(m.shards) + "'s");
+    if (const auto [it, fresh] = trial_dir->insert({line.trial, dir}); !fresh && it->second != dir)
+      throw std::runtime_error(dir.string() + ": trial " + std::to_string(line.trial) +
+                               " is also in " + it->second.string());
+    if (const auto [it, fresh] = line_of.insert({{line.trial, line.attempt}, number}); !fresh)
+      throw std::runtime_error((dir / "attempts.jsonl").string() + ":" + std::to_string(number) +
+                               ": trial " + std::to_string(line.trial) + ", attempt " +
+                               std::to_string(line.attempt) + " again (also line " +
+                               std::to_string(it->second) + ")");
+    if (line.trial_done) done.insert(line.trial);
+    lines->push_back({{line.trial, line.attempt}, text});
+  }
+  for (int t = m.shard; t < m.trials; t += m.shards)
+    if (!done.count(t))
+      throw std::runtime_error(dir.string() + ": trial " + std::to_string(t) +
+                               (trial_dir->count(t) ? " is not finished" : " is missing") +
+                               " (run it again with --resume)");
+  return line_of;
+}
+
+/// A shard's trace.jsonl, its lines appended to `traces`: each line an attempt of the shard's
+/// attempts.jsonl (`line_of`), none traced twice. False, nothing read, when the shard has none.
+bool readShardTrace(const std::filesystem::path& dir, const ShardLineNumbers& line_of,
+                    KeyedLines* traces) {
+  std::ifstream trace(dir / "trace.jsonl");
+  if (!trace) return false;
+  std::set<std::pair<int, int>> traced;
+  int trace_number = 0;
+  for (std::string text; std::getline(trace, text);) {
+    ++trace_number;
+    if (text.empty()) continue;
+    const json j = json::parse(text, nullptr, false);
+    const std::string at = (dir / "trace.jsonl").string() + ":" + std::to_string(trace_number);
+    if (!j.is_object() || !j.contains("trial") || !j.contains("attempt") ||
+        !j["trial"].is_number_integer() || !j["attempt"].is_number_integer())
+      throw std::runtime_error(at +
+                               ": not a trace line (expected a JSON object with whole-number "
+                               "\"trial\" and \"attempt\")");
+    const std::pair<int, int> key{j["trial"].get<int>(), j["attempt"].get<int>()};
+    if (!line_of.count(key))
+      throw std::runtime_error(at + ": trial " + std::to_string(key.first) + ", attempt " +
+                               std::to_string(key.second) + " has no line in attempts.jsonl");
+    if (!traced.insert(key).second)
+      throw std::runtime_error(at + ": trial " + std::to_string(key.first) + ", attempt " +
+                               std::to_string(key.second) + " traced twice");
+    traces->push_back({key, text});
+  }
+  return true;
+}
+
+/// The lines, each ending in a newline.
+std::string joinedLines(const KeyedLines& keyed) {
+  std::string text;
+  for (const auto& l : keyed) text += l.second + '\n';
+  return text;
+}
+
 }  // namespace
 
 RunManifest manifestOf(const ProtocolOptions& o) {
@@ -163,7 +243,7 @@ int mergeShards(const std::filesystem::path& out, const std::vector<std::filesys
   const RunManifest first = readManifest(dirs.front() / "run.json");
   std::map<int, std::filesystem::path> shard_dir;  // shard -> its folder
   std::map<int, std::filesystem::path> trial_dir;  // trial -> the folder that holds it
-  std::vector<std::pair<std::pair<int, int>, std::string>> lines, traces;
+  KeyedLines lines, traces;
   bool all_traced = true;
   for (const auto& dir : dirs) {
     const RunManifest m = readManifest(dir / "run.json");
@@ -174,58 +254,9 @@ int mergeShards(const std::filesystem::path& out, const std::vector<std::filesys
       throw std::runtime_error(dir.string() + ": shard " + std::to_string(m.shard) + "/" +
                                std::to_string(m.shards) + " again (also " + it->second.string() +
                                ")");
-    std::set<int> done;
-    std::map<std::pair<int, int>, int> line_of;  // (trial, attempt) -> its line
-    std::ifstream in(dir / "attempts.jsonl");
-    if (!in) throw std::runtime_error((dir / "attempts.jsonl").string() + ": cannot read");
-    int number = 0;
-    for (std::string text; std::getline(in, text);) {
-      ++number;
-      if (text.empty()) continue;
-      const AttemptLine line = parseLine(text, dir / "attempts.jsonl", number);
-      if (line.trial % m.shards != m.shard || line.trial >= m.trials)
-        throw std::runtime_error((dir / "attempts.jsonl").string() + ":" + std::to_string(number) +
-                                 ": trial " + std::to_string(line.trial) + " is not shard " +
-                                 std::to_string(m.shard) + "/" + std::to_string(m.shards) + "'s");
-      if (const auto [it, fresh] = trial_dir.insert({line.trial, dir}); !fresh && it->second != dir)
-        throw std::runtime_error(dir.string() + ": trial " + std::to_string(line.trial) +
-                                 " is also in " + it->second.string());
-      if (const auto [it, fresh] = line_of.insert({{line.trial, line.attempt}, number}); !fresh)
-        throw std::runtime_error((dir / "attempts.jsonl").string() + ":" + std::to_string(number) +
-                                 ": trial " + std::to_string(line.trial) + ", attempt " +
-                                 std::to_string(line.attempt) + " again (also line " +
-                                 std::to_string(it->second) + ")");
-      if (line.trial_done) done.insert(line.trial);
-      lines.push_back({{line.trial, line.attempt}, text});
-    }
-    for (int t = m.shard; t < m.trials; t += m.shards)
-      if (!done.count(t))
-        throw std::runtime_error(dir.string() + ": trial " + std::to_string(t) +
-                                 (trial_dir.count(t) ? " is not finished" : " is missing") +
-                                 " (run it again with --resume)");
-    std::ifstream trace(dir / "trace.jsonl");
-    all_traced = all_traced && static_cast<bool>(trace);
-    std::set<std::pair<int, int>> traced;
-    int trace_number = 0;
-    for (std::string text; trace && std::getline(trace, text);) {
-      ++trace_number;
-      if (text.empty()) continue;
-      const json j = json::parse(text, nullptr, false);
-      const std::string at = (dir / "trace.jsonl").string() + ":" + std::to_string(trace_number);
-      if (!j.is_object() || !j.contains("trial") || !j.contains("attempt") ||
-          !j["trial"].is_number_integer() || !j["attempt"].is_number_integer())
-        throw std::runtime_error(at +
-                                 ": not a trace line (expected a JSON object with whole-number "
-                                 "\"trial\" and \"attempt\")");
-      const std::pair<int, int> key{j["trial"].get<int>(), j["attempt"].get<int>()};
-      if (!line_of.count(key))
-        throw std::runtime_error(at + ": trial " + std::to_string(key.first) + ", attempt " +
-                                 std::to_string(key.second) + " has no line in attempts.jsonl");
-      if (!traced.insert(key).second)
-        throw std::runtime_error(at + ": trial " + std::to_string(key.first) + ", attempt " +
-                                 std::to_string(key.second) + " traced twice");
-      traces.push_back({key, text});
-    }
+    const ShardLineNumbers line_of = readShardAttempts(dir, m, &trial_dir, &lines);
+    const bool traced = readShardTrace(dir, line_of, &traces);
+    all_traced = all_traced && traced;
   }
   for (int k = 0; k < first.shards; ++k)
     if (!shard_dir.count(k))
@@ -236,13 +267,8 @@ int mergeShards(const std::filesystem::path& out, const std::vector<std::filesys
   std::stable_sort(lines.begin(), lines.end(), byKey);
   std::stable_sort(traces.begin(), traces.end(), byKey);
   std::filesystem::create_directories(out);
-  auto joined = [](const auto& keyed) {
-    std::string text;
-    for (const auto& l : keyed) text += l.second + '\n';
-    return text;
-  };
-  durable::replaceFile(out / "attempts.jsonl", joined(lines));
-  if (all_traced) durable::replaceFile(out / "trace.jsonl", joined(traces));
+  durable::replaceFile(out / "attempts.jsonl", joinedLines(lines));
+  if (all_traced) durable::replaceFile(out / "trace.jsonl", joinedLines(traces));
   RunManifest whole = first;
   whole.shard = 0;
   whole.shards = 1;

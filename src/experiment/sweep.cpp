@@ -88,6 +88,139 @@ std::vector<std::pair<std::string, fs::path>> namedFiles(const fs::path& file,
   return out;
 }
 
+/// The sweep file's top level: a mapping, each key once and known, the required ones there.
+void checkSweepKeys(const fs::path& file, const YAML::Node& root) {
+  if (!root.IsMap())
+    yaml::failAt(file, root, "expected a mapping (out, protocols, seeds, params, ...)");
+  keysOnce(file, root, "");
+  const std::set<std::string> known = {"out",   "protocols", "seeds", "params", "trials_per_shard",
+                                       "night", "oracle",    "scenes"};
+  for (const auto& kv : root) {
+    const auto key = kv.first.as<std::string>();
+    if (!known.count(key))
+      yaml::failAt(
+          file, kv.first,
+          "unknown key '" + key +
+              "' (known: out, protocols, seeds, params, trials_per_shard, night, oracle, scenes)");
+  }
+  for (const char* key : {"out", "protocols", "seeds", "params"})
+    if (!root[key]) yaml::failAt(file, root, std::string("missing key '") + key + "'");
+}
+
+/// What every protocol of a sweep runs with: each combination of these, one run each.
+struct SweepAxes {
+  int per_shard = 5;  // trials_per_shard
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::pair<std::string, fs::path>> params;
+  std::vector<bool> nights = {false};
+  std::vector<std::string> oracles = {""};
+  std::vector<std::pair<std::string, fs::path>> scenes = {{"", fs::path()}};
+};
+
+/// `seeds:` whole numbers in 0 .. 10^19, each once.
+std::vector<std::uint64_t> sweepSeeds(const fs::path& file, const YAML::Node& node) {
+  std::vector<std::uint64_t> seeds;
+  for (const auto& item : list(file, node, "seeds")) {
+    const auto text = scalar<std::string>(file, item, "seeds: expected whole numbers");
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+        text.size() > 19)
+      yaml::failAt(file, item, "seeds: expected a whole number in 0 .. 10^19, got '" + text + "'");
+    seeds.push_back(std::stoull(text));
+  }
+  return seeds;
+}
+
+/// `oracle:` comma lists of stage oracles, each once, in OracleSet's own spelling.
+std::vector<std::string> sweepOracles(const fs::path& file, const YAML::Node& node) {
+  std::vector<std::string> oracles;
+  for (const auto& item : list(file, node, "oracle")) {
+    const auto text = scalar<std::string>(file, item, "oracle: expected a comma list");
+    try {
+      oracles.push_back(OracleSet::parse(text).str());
+    } catch (const std::invalid_argument& e) {
+      yaml::failAt(file, item, e.what());
+    }
+  }
+  return oracles;
+}
+
+/// The axes, read in the file's order of checks: trials_per_shard, seeds, params, night, oracle,
+/// scenes (the last three optional).
+SweepAxes sweepAxes(const fs::path& file, const YAML::Node& root) {
+  SweepAxes axes;
+  axes.per_shard = root["trials_per_shard"] ? scalar<int>(file, root["trials_per_shard"],
+                                                          "trials_per_shard: expected a number")
+                                            : 5;
+  if (axes.per_shard < 1)
+    yaml::failAt(file, root["trials_per_shard"], "trials_per_shard: must be >= 1");
+  axes.seeds = sweepSeeds(file, root["seeds"]);
+  axes.params = namedFiles(file, root["params"], "params", "parameter files");
+  if (root["night"]) {
+    axes.nights.clear();
+    for (const auto& node : list(file, root["night"], "night"))
+      axes.nights.push_back(scalar<bool>(file, node, "night: expected true or false"));
+  }
+  if (root["oracle"]) axes.oracles = sweepOracles(file, root["oracle"]);
+  if (root["scenes"]) axes.scenes = namedFiles(file, root["scenes"], "scenes", "MJCF scenes");
+  return axes;
+}
+
+/// A protocol's trials and tasks in a sweep.
+struct SweepProtocolSize {
+  int trials = 0;
+  int tasks = 0;
+};
+
+/// A protocol's entry under `protocols:`: empty (its default trials), or {trials, tasks}.
+SweepProtocolSize sweepProtocolSize(const fs::path& file, const std::string& protocol,
+                                    const ProtocolInfo& info, const YAML::Node& entry) {
+  SweepProtocolSize size{info.default_trials, 0};
+  if (!entry || entry.IsNull()) return size;
+  if (!entry.IsMap()) yaml::failAt(file, entry, protocol + ": expected {trials, tasks}");
+  keysOnce(file, entry, protocol + ": ");
+  for (const auto& field : entry) {
+    const auto key = field.first.as<std::string>();
+    if (key == "trials")
+      size.trials = scalar<int>(file, field.second, protocol + ".trials: expected a number");
+    else if (key == "tasks")
+      size.tasks = scalar<int>(file, field.second, protocol + ".tasks: expected a number");
+    else
+      yaml::failAt(file, field.first,
+                   "unknown key " + protocol + "." + key + " (known: trials, tasks)");
+  }
+  if (size.trials < 1) yaml::failAt(file, entry["trials"], protocol + ".trials: must be >= 1");
+  if (size.tasks < 0) yaml::failAt(file, entry["tasks"], protocol + ".tasks: must be >= 1");
+  return size;
+}
+
+/// A protocol's runs, one for each parameter file, scene, night (a night only for the protocol
+/// run by day), oracle and seed, in that order, appended to the sweep.
+void appendSweepRuns(const SweepAxes& axes, const std::string& protocol, const ProtocolInfo& info,
+                     const SweepProtocolSize& size, Sweep* sweep) {
+  for (const auto& [name, path] : axes.params)
+    for (const auto& [scene_name, scene] : axes.scenes)
+      for (bool night : axes.nights) {
+        if (night && !info.by_day) continue;  // --night turns daylight off: 8.2's only
+        for (const auto& oracle : axes.oracles)
+          for (std::uint64_t seed : axes.seeds) {
+            SweepRun run;
+            run.protocol = protocol;
+            run.params_name = name;
+            run.params = path;
+            run.scene_name = scene_name;
+            run.scene = scene;
+            run.night = night;
+            run.oracle = oracle;
+            run.seed = seed;
+            run.trials = size.trials;
+            run.tasks = size.tasks;
+            run.shards = (size.trials + axes.per_shard - 1) / axes.per_shard;
+            run.dir = sweep->out / protocol / run.variant() / ("seed-" + std::to_string(seed));
+            sweep->runs.push_back(std::move(run));
+          }
+      }
+}
+
 /// A job's shard finished: its run.json and a trial_done line for each of its trials.
 bool shardFinished(const SweepRun& run, int k) {
   const fs::path dir = run.shardDir(k);
@@ -148,60 +281,12 @@ ProtocolOptions SweepRun::shardOptions(int k) const {
 
 Sweep Sweep::load(const fs::path& file) {
   const YAML::Node root = yaml::load(file, "the sweep file");
-  if (!root.IsMap())
-    yaml::failAt(file, root, "expected a mapping (out, protocols, seeds, params, ...)");
-  keysOnce(file, root, "");
+  checkSweepKeys(file, root);
   Sweep sweep;
   sweep.file = file;
-  const std::set<std::string> known = {"out",   "protocols", "seeds", "params", "trials_per_shard",
-                                       "night", "oracle",    "scenes"};
-  for (const auto& kv : root) {
-    const auto key = kv.first.as<std::string>();
-    if (!known.count(key))
-      yaml::failAt(
-          file, kv.first,
-          "unknown key '" + key +
-              "' (known: out, protocols, seeds, params, trials_per_shard, night, oracle, scenes)");
-  }
-  for (const char* key : {"out", "protocols", "seeds", "params"})
-    if (!root[key]) yaml::failAt(file, root, std::string("missing key '") + key + "'");
   const fs::path out(scalar<std::string>(file, root["out"], "out: expected a folder"));
   sweep.out = out.is_absolute() ? out : wire::projectRoot() / out;
-  const int per_shard =
-      root["trials_per_shard"]
-          ? scalar<int>(file, root["trials_per_shard"], "trials_per_shard: expected a number")
-          : 5;
-  if (per_shard < 1) yaml::failAt(file, root["trials_per_shard"], "trials_per_shard: must be >= 1");
-
-  std::vector<std::uint64_t> seeds;
-  for (const auto& node : list(file, root["seeds"], "seeds")) {
-    const auto text = scalar<std::string>(file, node, "seeds: expected whole numbers");
-    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
-        text.size() > 19)
-      yaml::failAt(file, node, "seeds: expected a whole number in 0 .. 10^19, got '" + text + "'");
-    seeds.push_back(std::stoull(text));
-  }
-  const auto params = namedFiles(file, root["params"], "params", "parameter files");
-  std::vector<bool> nights = {false};
-  if (root["night"]) {
-    nights.clear();
-    for (const auto& node : list(file, root["night"], "night"))
-      nights.push_back(scalar<bool>(file, node, "night: expected true or false"));
-  }
-  std::vector<std::string> oracles = {""};
-  if (root["oracle"]) {
-    oracles.clear();
-    for (const auto& node : list(file, root["oracle"], "oracle")) {
-      const auto text = scalar<std::string>(file, node, "oracle: expected a comma list");
-      try {
-        oracles.push_back(OracleSet::parse(text).str());
-      } catch (const std::invalid_argument& e) {
-        yaml::failAt(file, node, e.what());
-      }
-    }
-  }
-  std::vector<std::pair<std::string, fs::path>> scenes = {{"", fs::path()}};
-  if (root["scenes"]) scenes = namedFiles(file, root["scenes"], "scenes", "MJCF scenes");
+  const SweepAxes axes = sweepAxes(file, root);
   if (!root["protocols"].IsMap() || root["protocols"].size() == 0)
     yaml::failAt(file, root["protocols"], "protocols: expected a mapping of protocols");
   keysOnce(file, root["protocols"], "protocols: ");
@@ -210,46 +295,8 @@ Sweep Sweep::load(const fs::path& file) {
     const ProtocolInfo* info = findProtocol(protocol);
     if (!info)
       yaml::failAt(file, kv.first, "unknown protocol '" + protocol + "' (" + protocolList() + ")");
-    int trials = info->default_trials, tasks = 0;
-    if (kv.second && !kv.second.IsNull()) {
-      if (!kv.second.IsMap())
-        yaml::failAt(file, kv.second, protocol + ": expected {trials, tasks}");
-      keysOnce(file, kv.second, protocol + ": ");
-      for (const auto& field : kv.second) {
-        const auto key = field.first.as<std::string>();
-        if (key == "trials")
-          trials = scalar<int>(file, field.second, protocol + ".trials: expected a number");
-        else if (key == "tasks")
-          tasks = scalar<int>(file, field.second, protocol + ".tasks: expected a number");
-        else
-          yaml::failAt(file, field.first,
-                       "unknown key " + protocol + "." + key + " (known: trials, tasks)");
-      }
-      if (trials < 1) yaml::failAt(file, kv.second["trials"], protocol + ".trials: must be >= 1");
-      if (tasks < 0) yaml::failAt(file, kv.second["tasks"], protocol + ".tasks: must be >= 1");
-    }
-    for (const auto& [name, path] : params)
-      for (const auto& [scene_name, scene] : scenes)
-        for (bool night : nights) {
-          if (night && !info->by_day) continue;  // --night turns daylight off: 8.2's only
-          for (const auto& oracle : oracles)
-            for (std::uint64_t seed : seeds) {
-              SweepRun run;
-              run.protocol = protocol;
-              run.params_name = name;
-              run.params = path;
-              run.scene_name = scene_name;
-              run.scene = scene;
-              run.night = night;
-              run.oracle = oracle;
-              run.seed = seed;
-              run.trials = trials;
-              run.tasks = tasks;
-              run.shards = (trials + per_shard - 1) / per_shard;
-              run.dir = sweep.out / protocol / run.variant() / ("seed-" + std::to_string(seed));
-              sweep.runs.push_back(std::move(run));
-            }
-        }
+    const SweepProtocolSize size = sweepProtocolSize(file, protocol, *info, kv.second);
+    appendSweepRuns(axes, protocol, *info, size, &sweep);
   }
   if (sweep.runs.empty())
     yaml::failAt(file, root["night"],

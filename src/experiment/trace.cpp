@@ -59,6 +59,65 @@ json countByReason(const std::vector<motion::RejectedGrasp>& rejected) {
   return out;
 }
 
+/// The laser's part of the trace: whether the stack found the point, the user's last aim (in
+/// the vehicle frame where the attempt began, X_WV), and how far from the target's box (its
+/// catalogue size at X_WO) the point found was.
+json laserTraceJson(const workflow::AttemptRecord& record, const twin::Aim& aim,
+                    const Eigen::Isometry3d& X_WV, const Eigen::Isometry3d& X_WO,
+                    const Eigen::Vector3d& size_m) {
+  json laser = {{"detected", record.laser_V.has_value()}};
+  laser["aim"] = {{"tries", aim.tries},
+                  {"on_target", aim.on_target},
+                  {"hand_V_m", vec(X_WV.inverse() * aim.hand_W)},
+                  {"last_hit", aim.hit_geom.empty() ? "nothing" : aim.hit_geom},
+                  {"last_hit_V_m", vec(X_WV.inverse() * aim.hit_W)},
+                  {"aimed_V_m", vec(X_WV.inverse() * aim.aimed_W)}};
+  if (record.laser_V)
+    laser["to_target_m"] = mm(distanceToBox(X_WV * *record.laser_V, X_WO, size_m));
+  return laser;
+}
+
+/// The removed planes, in order: their height under the laser point (vehicle frame; at its
+/// origin when no point was found), their tilt, their inliers and their noise.
+json planesTraceJson(const workflow::AttemptRecord& record) {
+  json planes = json::array();
+  const Eigen::Vector3d at_V = record.laser_V.value_or(Eigen::Vector3d::Zero());
+  for (const perception::Plane& plane : record.planes)
+    planes.push_back(
+        {{"height_m", mm(plane.heightAt(at_V.x(), at_V.y()))},
+         {"tilt_deg",
+          std::round(10 * std::acos(std::min(1.0, plane.normal.z())) * 180 / M_PI) / 10},
+         {"inliers", plane.inliers},
+         {"noise_m", mm(plane.noise_m)}});
+  return planes;
+}
+
+/// The detector's candidates (by the decile of their score, the best score) and how many the
+/// filter found reachable.
+json graspsTraceJson(const workflow::AttemptRecord& record) {
+  std::vector<int> by_score(10, 0);
+  float best = 0;
+  for (float score : record.candidate_scores) {
+    ++by_score[std::clamp(static_cast<int>(score * 10), 0, 9)];
+    best = std::max(best, score);
+  }
+  return {{"candidates", record.grasps},
+          {"by_score_decile", by_score},
+          {"best_score", std::round(1e4 * best) / 1e4},
+          {"reachable", record.reachable}};
+}
+
+/// The selected grasp in the target's frame where the attempt began (X_OV: the vehicle frame in
+/// it), and whether it was on the target.
+json selectedTraceJson(const grasping::Grasp& g, const Eigen::Isometry3d& X_OV, bool on_target) {
+  return {{"score", std::round(1e4 * g.score) / 1e4},
+          {"width_m", mm(g.width_m)},
+          {"p_O", vec(X_OV * g.position())},
+          {"approach_O", vec(X_OV.linear() * g.approach())},
+          {"closing_O", vec(X_OV.linear() * g.closing())},
+          {"on_target", on_target}};
+}
+
 }  // namespace
 
 std::string restingOn(const twin::World& world, const std::string& object) {
@@ -161,38 +220,10 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
   const twin::SceneObject& object = world_.scene().object(target_);
   json j;
   j["start_on"] = start_on_;
-  j["laser"] = {{"detected", record.laser_V.has_value()}};
-  j["laser"]["aim"] = {{"tries", aim.tries},
-                       {"on_target", aim.on_target},
-                       {"hand_V_m", vec(X_WV_start_.inverse() * aim.hand_W)},
-                       {"last_hit", aim.hit_geom.empty() ? "nothing" : aim.hit_geom},
-                       {"last_hit_V_m", vec(X_WV_start_.inverse() * aim.hit_W)},
-                       {"aimed_V_m", vec(X_WV_start_.inverse() * aim.aimed_W)}};
-  if (record.laser_V)
-    j["laser"]["to_target_m"] =
-        mm(distanceToBox(X_WV_start_ * *record.laser_V, X_WO_start_, object.spec.size_m));
+  j["laser"] = laserTraceJson(record, aim, X_WV_start_, X_WO_start_, object.spec.size_m);
   j["points"] = {{"cloud", record.cloud_points}, {"segment", record.segment_points}};
-  // The removed planes, in order: their height under the laser point (vehicle frame; at its
-  // origin when no point was found), their tilt, their inliers and their noise.
-  j["planes"] = nlohmann::json::array();
-  const Eigen::Vector3d at_V = record.laser_V.value_or(Eigen::Vector3d::Zero());
-  for (const perception::Plane& plane : record.planes)
-    j["planes"].push_back(
-        {{"height_m", mm(plane.heightAt(at_V.x(), at_V.y()))},
-         {"tilt_deg",
-          std::round(10 * std::acos(std::min(1.0, plane.normal.z())) * 180 / M_PI) / 10},
-         {"inliers", plane.inliers},
-         {"noise_m", mm(plane.noise_m)}});
-  std::vector<int> by_score(10, 0);
-  float best = 0;
-  for (float score : record.candidate_scores) {
-    ++by_score[std::clamp(static_cast<int>(score * 10), 0, 9)];
-    best = std::max(best, score);
-  }
-  j["grasps"] = {{"candidates", record.grasps},
-                 {"by_score_decile", by_score},
-                 {"best_score", std::round(1e4 * best) / 1e4},
-                 {"reachable", record.reachable}};
+  j["planes"] = planesTraceJson(record);
+  j["grasps"] = graspsTraceJson(record);
   j["filter_rejections"] = countByReason(record.filtered_out);
   j["plan_rejections"] = countByReason(record.rejected);
   if (grasp_checks_ >= 0)
@@ -201,13 +232,8 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
                          {"why_not", grasp_check_why_}};
   if (record.selected) {
     const grasping::Grasp& g = *record.selected;
-    const Eigen::Isometry3d X_OV = (X_WV_start_.inverse() * X_WO_start_).inverse();
-    j["selected"] = {{"score", std::round(1e4 * g.score) / 1e4},
-                     {"width_m", mm(g.width_m)},
-                     {"p_O", vec(X_OV * g.position())},
-                     {"approach_O", vec(X_OV.linear() * g.approach())},
-                     {"closing_O", vec(X_OV.linear() * g.closing())},
-                     {"on_target", graspOnTarget(g, world_.scene(), poses_V_start_, target_)}};
+    j["selected"] = selectedTraceJson(g, (X_WV_start_.inverse() * X_WO_start_).inverse(),
+                                      graspOnTarget(g, world_.scene(), poses_V_start_, target_));
   }
   json steps = json::array();
   for (std::size_t i = 0; i < steps_.size(); ++i) {
