@@ -114,6 +114,6 @@ motion:                      # arm motion (motion/*.hpp): collision world, grasp
 workflow:                      # the paper's workflow (Fig. 3) around the modules
   aim_looks: 3                 # looks for the aiming spot before the user confirms
   empty_hand_width_m: 0.004    # holding: pads closer than this hold nothing
-  place_clearance_m: 0.01      # placing: let go this far above the surface
+  place_clearance_m: 0.003     # placing: let go this far above the surface (its fit's noise)
   support_gap_m: 0.04          # the plane an object stood on: at most this far below its segment
   # home: [-2.10, 0.30, 1.80, -3.6708, -1.5708, 0.0]   # the arm's rest pose (rad; the default)

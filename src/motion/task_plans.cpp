@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "scooter/motion/planner.hpp"
 
@@ -228,29 +230,41 @@ TaskPlan MotionPlanner::planPick(const std::vector<ReachableGrasp>& ranked,
   return plan;
 }
 
-PathResult MotionPlanner::planCarryTo(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_to,
+PathResult MotionPlanner::planCarryTo(const wire::ArmVector& q_now,
+                                      const std::vector<Eigen::Isometry3d>& X_tos,
                                       const std::string& where, const Hand& held,
-                                      std::uint64_t salt) const {
+                                      std::uint64_t salt, std::size_t* reached) const {
   PathResult carry;
   carry.failure = PlanFailure::kNoIk;
   carry.detail = "no IK " + where;
   std::vector<wire::ArmVector> starts;
-  for (const auto& q : ik_.solveNear(X_to, q_now)) {
-    // The first (nearest) branch's pair names the collision, as the pick's filter does.
-    if (const auto pair = world_.collision(q, held)) {
-      if (carry.failure != PlanFailure::kCollision)
-        carry.detail = where + " in collision: " + pair->a + " / " + pair->b;
-      carry.failure = PlanFailure::kCollision;
-      continue;
+  std::vector<std::size_t> pose_of;  // each start's pose
+  for (std::size_t k = 0; k < X_tos.size(); ++k)
+    for (const auto& q : ik_.solveNear(X_tos[k], q_now)) {
+      // The first (nearest) branch's pair names the collision, as the pick's filter does.
+      if (const auto pair = world_.collision(q, held)) {
+        if (carry.failure != PlanFailure::kCollision)
+          carry.detail = where + " in collision: " + pair->a + " / " + pair->b;
+        carry.failure = PlanFailure::kCollision;
+        continue;
+      }
+      starts.push_back(q);
+      pose_of.push_back(k);
     }
-    starts.push_back(q);
-  }
-  if (!starts.empty()) carry = planJointToAny(q_now, starts, held, salt);
+  if (starts.empty()) return carry;
+  carry = planJointToAny(q_now, starts, held, salt);
+  if (carry.ok() && reached)
+    for (std::size_t i = 0; i < starts.size(); ++i)
+      if (starts[i] == carry.path.back()) {
+        *reached = pose_of[i];
+        break;
+      }
   return carry;
 }
 
-TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_place,
-                                  const Hand& held, const wire::ArmVector& q_home) const {
+TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now,
+                                  const std::vector<Eigen::Isometry3d>& X_places, const Hand& held,
+                                  const wire::ArmVector& q_home) const {
   const auto started = std::chrono::steady_clock::now();
   const std::size_t first_check = world_.checks();
   TaskPlan plan;
@@ -264,26 +278,30 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
     plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return plan;
   };
-  auto fail = [&](const std::string& stage, const PathResult& r) {
-    return failWith(r.failure, describe(stage, r));
-  };
+  // (The carry step is charged every check of the search over the poses and their set-downs.)
   auto arm = [&](TaskStep::Step step, const PathResult& r) {
     plan.steps.push_back(armStep(step, r, &step_start));
   };
   if (!held.holds()) throw std::logic_error("planPlace: the hand holds no object");
+  if (X_places.empty()) throw std::invalid_argument("planPlace: no place pose");
   // Where the object is set down from: place_approach_m above the place pose, and for a hand
   // that is not top-down also that far back along its approach, as a person slides a thing onto a
   // shelf from the front (from above, the wrist over a level hand meets the board above).
-  const Eigen::Vector3d approach = X_place.linear().col(2);  // tcp z is the approach
   struct Way {
     std::string name, where;
-    Eigen::Vector3d offset;
+    bool front;
   };
-  std::vector<Way> ways{{"", "above the place spot", {0, 0, params_.place_approach_m}}};
-  if (approach.z() > -std::cos(M_PI / 8))
-    ways.push_back(
-        {"from the front: ", "in front of the place spot", -params_.place_approach_m * approach});
-  PathResult carry, lower;
+  const std::vector<Way> ways{{"", "above the place spot", false},
+                              {"from the front: ", "in front of the place spot", true}};
+  const auto from = [&](const Eigen::Isometry3d& X_place, bool front) {
+    Eigen::Isometry3d X_from = X_place;
+    const Eigen::Vector3d approach = X_place.linear().col(2);  // tcp z is the approach
+    X_from.translation() += front ? Eigen::Vector3d(-params_.place_approach_m * approach)
+                                  : Eigen::Vector3d(0, 0, params_.place_approach_m);
+    return X_from;
+  };
+  PathResult carry, lower, retreat, back;
+  std::size_t chosen = 0;
   bool in = false;
   PlanFailure first_failure = PlanFailure::kNone;  // the first way's names the plan's failure
   std::string failures;                            // each way's, in order: from above first
@@ -291,31 +309,50 @@ TaskPlan MotionPlanner::planPlace(const wire::ArmVector& q_now, const Eigen::Iso
     if (failures.empty()) first_failure = failure;
     failures += (failures.empty() ? "" : "; ") + why;
   };
+  // Down the line to the pose the carry reached, let go, straight back along the approach, home:
+  // the failing stage's reason, or nothing.
+  const auto setDown = [&](std::size_t k) -> std::optional<std::pair<std::string, PathResult>> {
+    lower = planCartesian(carry.path.back(), X_places[k], held);
+    if (!lower.ok()) return std::make_pair(std::string("lower"), lower);
+    Eigen::Isometry3d X_back = X_places[k];
+    X_back.translation() -= params_.retreat_m * X_places[k].linear().col(2);  // tcp z: approach
+    retreat = planCartesian(lower.path.back(), X_back, gone);
+    if (!retreat.ok()) return std::make_pair(std::string("retreat"), retreat);
+    back = planJoint(retreat.path.back(), q_home, gone, 102);
+    if (!back.ok()) return std::make_pair(std::string("home"), back);
+    return std::nullopt;
+  };
   for (const Way& way : ways) {
-    Eigen::Isometry3d X_from = X_place;
-    X_from.translation() += way.offset;
-    carry = planCarryTo(q_now, X_from, way.where, held, 101);
-    if (!carry.ok()) {
-      failed(carry.failure, way.name + describe("carry", carry));
-      continue;
+    std::vector<std::size_t> open;  // the poses this way may still try
+    for (std::size_t k = 0; k < X_places.size(); ++k)
+      if (!way.front || X_places[k].linear().col(2).z() > -std::cos(M_PI / 8)) open.push_back(k);
+    while (!open.empty() && !in) {
+      std::vector<Eigen::Isometry3d> starts;
+      for (std::size_t k : open) starts.push_back(from(X_places[k], way.front));
+      std::size_t reached = 0;
+      carry = planCarryTo(q_now, starts, way.where, held, 101, &reached);
+      if (!carry.ok()) {
+        failed(carry.failure, way.name + describe("carry", carry));
+        break;
+      }
+      chosen = open[reached];
+      const auto stopped = setDown(chosen);
+      in = !stopped;
+      if (stopped) {
+        failed(stopped->second.failure, way.name + describe(stopped->first, stopped->second));
+        open.erase(open.begin() + static_cast<std::ptrdiff_t>(reached));
+      }
     }
-    lower = planCartesian(carry.path.back(), X_place, held);
-    if ((in = lower.ok())) break;
-    failed(lower.failure, way.name + describe("lower", lower));
+    if (in) break;
   }
   if (!in) return failWith(first_failure, failures);
   arm(TaskStep::Step::kCarry, carry);
   arm(TaskStep::Step::kLower, lower);
   plan.steps.push_back(gripperStep(TaskStep::Step::kRelease, params_.release_width_m));
   if (params_.release_dwell_s > 0) plan.steps.push_back(waitStep(lower.path.back()));
-  Eigen::Isometry3d X_back = X_place;
-  X_back.translation() -= params_.retreat_m * X_place.linear().col(2);  // tcp z is the approach
-  const PathResult retreat = planCartesian(lower.path.back(), X_back, gone);
-  if (!retreat.ok()) return fail("retreat", retreat);
   arm(TaskStep::Step::kRetreat, retreat);
-  const PathResult back = planJoint(retreat.path.back(), q_home, gone, 102);
-  if (!back.ok()) return fail("home", back);
   arm(TaskStep::Step::kHome, back);
+  plan.grasp = chosen;
   plan.collision_checks = world_.checks() - first_check;
   plan.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return plan;

@@ -58,11 +58,13 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   seen.supports = a.surfaces(*capture);
   const motion::CollisionWorld world(kinematics_, seen, params_.motion.collision);
   const motion::Hand held = world.holding(q, held_->opening_m, true);
-  // Place selection (DESIGN §3): the grasp's height above its old surface carried to the spot,
-  // the grasp's orientation kept (then turned about the vertical if that has no plan), the
-  // object let go a little above the surface.
-  const Eigen::Isometry3d X_place = motion::placePose(
-      held_->X_VTcp_grasp, held_->support_height_m - params_.place_clearance_m, *rec.laser_V);
+  // Place selection (DESIGN §3, as a person places): the grasp's height above its old surface
+  // carried to the spot, the hand upright as it took the object and turned about the vertical as
+  // the arm needs, the object's centre (its box from the pick's segment, in the hand) over the
+  // spot, let go a few mm above the surface.
+  const std::vector<Eigen::Isometry3d> X_places =
+      motion::placePoses(held_->X_VTcp_grasp, held_->support_height_m - params_.place_clearance_m,
+                         *rec.laser_V, held_->X_tcp_box);
   a.finish(Stage::kSelectGrasp, c, true, "place");
 
   motion::PlannerParams planner_params = params_.motion.planner;
@@ -70,13 +72,7 @@ AttemptRecord PickWorkflow::place(std::uint64_t seed) {
   const motion::MotionPlanner planner(*ik_, world, planner_params);
   a.show("planning the place");
   c = a.start();
-  motion::TaskPlan task;
-  for (double yaw : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
-    Eigen::Isometry3d X = X_place;
-    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * X_place.linear();
-    task = planner.planPlace(q, X, held, params_.home);
-    if (task.ok()) break;
-  }
+  const motion::TaskPlan task = planner.planPlace(q, X_places, held, params_.home);
   a.finish(Stage::kPlan, c, task.ok(), task.detail);
   if (!task.ok()) return a.fail(Failure::kIkOrPlanning, task.detail);
   a.project(nullptr, &*rec.laser_V);  // the spot it will put the object on

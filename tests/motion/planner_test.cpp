@@ -307,5 +307,56 @@ TEST(MotionPlanner, PlacesUnderABoardFromTheFront) {
       << from.transpose();
 }
 
+// Placing as a person places: a bottle held from the side (a level hand pointing ahead, the
+// bottle's axis 4 cm deeper in the hand than the tcp) goes down with its centre, not the tcp, over
+// the spot on a table; the hand may turn about the vertical but stays level (the bottle upright).
+TEST(MotionPlanner, PlacesASideHeldObjectCentredOverTheSpot) {
+  Fixture f;
+  perception::PointCloud table;  // a counter top at 0.90 m to the right; the bottle was at left
+  for (double x = 0.0; x <= 0.4; x += 0.01)
+    for (double y = 1.05; y <= 1.4; y += 0.01) table.points_V.emplace_back(x, y, 0.90);
+  Eigen::Isometry3d X_grasp = Eigen::Isometry3d::Identity();  // approach +y, closing along x
+  X_grasp.linear().col(0) = Eigen::Vector3d::UnitZ();
+  X_grasp.linear().col(1) = Eigen::Vector3d::UnitX();
+  X_grasp.linear().col(2) = Eigen::Vector3d::UnitY();
+  X_grasp.translation() = Eigen::Vector3d(-0.15, 1.16, 1.00);
+  OrientedBox bottle;  // 7 cm across, 20 cm tall, standing on a 0.90 m surface, 4 cm beyond the tcp
+  bottle.X_VB.translation() = Eigen::Vector3d(-0.15, 1.20, 1.00);
+  bottle.half_extents = Eigen::Vector3d(0.035, 0.035, 0.10);
+  const Eigen::Isometry3d X_TcpB = X_grasp.inverse() * bottle.X_VB;
+  const Eigen::Vector3d spot(0.2, 1.25, 0.90);
+  const double clearance = 0.003;  // let go this far above the surface (WorkflowParams)
+  const std::vector<Eigen::Isometry3d> poses = placePoses(X_grasp, 0.90 - clearance, spot, X_TcpB);
+  ASSERT_EQ(poses.size(), 8u);
+  EXPECT_TRUE(poses[0].linear().isApprox(X_grasp.linear()));  // the grasp's orientation first
+  for (const auto& X : poses) {
+    const Eigen::Vector3d centre = (X * X_TcpB).translation();
+    EXPECT_NEAR((centre - spot).head<2>().norm(), 0, 1e-9);
+    EXPECT_NEAR(X.linear().col(0).z(), 1, 1e-9);  // the hand's x (the bottle's axis) vertical
+    EXPECT_NEAR(X.translation().z(), 1.00 + clearance, 1e-9);  // the grasp's height, and the gap
+  }
+  // The tcp alone at the spot (the paper's rule) would leave the bottle 4 cm off it.
+  EXPECT_NEAR(((placePose(X_grasp, 0.90, spot) * X_TcpB).translation() - spot).head<2>().norm(),
+              0.04, 1e-9);
+  // The table as the segmenter gives it, a plane (the place's world holds the surfaces so).
+  perception::Plane top;
+  top.d = -0.90;
+  top.noise_m = 0.002;
+  top.surface_m = 0.006;
+  top.band_m = 0.015;
+  CollisionScene seen{&table, wire::armHome_rad(), bottle};
+  seen.target_held = true;
+  seen.supports = {top};
+  const CollisionWorld world(f.k, seen);
+  const wire::ArmVector q_grasp = f.solve(world, X_grasp);
+  const MotionPlanner planner(f.ik, world);
+  const TaskPlan plan =
+      planner.planPlace(q_grasp, poses, world.holding(q_grasp, 0.035, true), wire::armHome_rad());
+  ASSERT_TRUE(plan.ok()) << plan.detail;
+  ASSERT_EQ(plan.steps[1].step, TaskStep::Step::kLower);
+  const Eigen::Isometry3d X_low = f.ik.forward(plan.steps[1].trajectory.points.back().q_rad);
+  EXPECT_LT(((X_low * X_TcpB).translation() - spot).head<2>().norm(), 0.02);
+}
+
 }  // namespace
 }  // namespace scooter::motion

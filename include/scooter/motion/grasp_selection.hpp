@@ -126,5 +126,14 @@ class ClusterCursor {
 /// place spot the laser marks; the grasp's orientation kept.
 Eigen::Isometry3d placePose(const Eigen::Isometry3d& X_VTcp_grasp, double surface_height_m,
                             const Eigen::Vector3d& place_laser_V);
+/// Place selection as a person places: the hand at placePose's height, turned about the vertical
+/// by each of `yaws` evenly spaced angles (the grasp's own orientation first, then the nearest
+/// turns; the object stays upright), and moved so that the held object's box (X_TcpB: its pose
+/// in the hand, from the pick's segment) is centred over the spot: a side grasp holds the object
+/// off the tcp, and its centre, not the tcp, goes to the spot.
+std::vector<Eigen::Isometry3d> placePoses(const Eigen::Isometry3d& X_VTcp_grasp,
+                                          double surface_height_m,
+                                          const Eigen::Vector3d& place_laser_V,
+                                          const Eigen::Isometry3d& X_TcpB, int yaws = 8);
 
 }  // namespace scooter::motion

@@ -99,7 +99,7 @@ bool endsInContact(TaskStep::Step step);
 struct TaskPlan {
   PlanFailure failure = PlanFailure::kNone;
   std::string detail;     // for the grasp that was chosen, or the last rejected
-  std::size_t grasp = 0;  // index into the ranked list that was feasible
+  std::size_t grasp = 0;  // index into the ranked list that was feasible (a place: the pose's)
   std::vector<TaskStep> steps;
   std::vector<RejectedGrasp> rejected;  // the grasps tried before, with the reason each failed
   std::size_t collision_checks = 0;
@@ -155,6 +155,14 @@ class MotionPlanner {
   /// that cannot come from above comes from the front: that far back along its approach, then
   /// straight in (as a thing is slid onto a shelf under the next board).
   TaskPlan planPlace(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_VTcp_place,
+                     const Hand& held, const wire::ArmVector& q_home) const {
+    return planPlace(q_now, std::vector<Eigen::Isometry3d>{X_VTcp_place}, held, q_home);
+  }
+  /// The same toward any of several place poses (placePoses, in order of preference): each way
+  /// (from above, then from the front for the hands that are not top-down) one query toward the
+  /// free IK solutions of every pose's start, then the line down to the pose it reached (another
+  /// pose's if that line fails).
+  TaskPlan planPlace(const wire::ArmVector& q_now, const std::vector<Eigen::Isometry3d>& X_places,
                      const Hand& held, const wire::ArmVector& q_home) const;
 
   const PlannerParams& params() const { return params_; }
@@ -178,10 +186,12 @@ class MotionPlanner {
   PathResult planOverBasket(const wire::ArmVector& q_lift, const Eigen::Isometry3d& X_TcpO,
                             const Eigen::Vector3d& half_extents, const Hand& held,
                             std::uint64_t seed_salt) const;
-  /// From q_now to any free IK solution of X_to (`where` names it in the failure: "no IK <where>",
-  /// "<where> in collision: <pair>" of the nearest branch), one query toward all of them.
-  PathResult planCarryTo(const wire::ArmVector& q_now, const Eigen::Isometry3d& X_to,
-                         const std::string& where, const Hand& held, std::uint64_t seed_salt) const;
+  /// From q_now to any free IK solution of any of X_tos (`where` names them in the failure: "no
+  /// IK <where>", "<where> in collision: <pair>" of the first pose's nearest branch), one query
+  /// toward all of them; `reached`: the index of the pose the path ends at.
+  PathResult planCarryTo(const wire::ArmVector& q_now, const std::vector<Eigen::Isometry3d>& X_tos,
+                         const std::string& where, const Hand& held, std::uint64_t seed_salt,
+                         std::size_t* reached = nullptr) const;
   /// The arm held still at q for release_dwell_s.
   TaskStep waitStep(const wire::ArmVector& q) const;
 

@@ -28,7 +28,9 @@ struct WorkflowParams {
   motion::MotionParams motion;
   wire::ArmVector home = wire::armHome_rad();
   double empty_hand_width_m = 0.004;  // holding: pads closer than this hold nothing
-  double place_clearance_m = 0.01;    // placing: let go this far above the surface
+  // Placing: let go this far above the surface as estimated (the plane fits' noise, 2.5 mm;
+  // nearer, the lowering stops on contact, its normal end).
+  double place_clearance_m = 0.003;
   double support_gap_m = 0.04;  // the plane an object stood on: at most this far below its segment
   /// Looks for the aiming spot before the user confirms: when the sensors saw no spot, the monitor
   /// says so and the user may aim again (at another point, from elsewhere) and press, or cancel.
