@@ -81,7 +81,7 @@ for page in "${PAGES[@]}"; do
   done <<<"$flags"
 done
 
-# No file of the tree dates a fact by a numbered work period ("session 21", "issue 22 item 1"):
+# No file of the tree dates a fact by a numbered work period (a session or an issue named by its number):
 # history is the commit messages' and CHANGELOG.md's, by date and commit.
 files() { git ls-files 2>/dev/null || find . -type f -not -path './build*' -not -path './.git/*'; }
 dated="$(files | grep -vE '^(CHANGELOG\.md|tests/docs/docs_test\.sh)$' |
