@@ -206,15 +206,6 @@ class CloudSorter {
   bool aroundTarget(const Eigen::Vector3d& p) const {
     return target_ && ((X_BV_ * p).cwiseAbs().array() <= around_half_.array()).all();
   }
-  /// Into the fine octree of the target's surroundings, the self filter a fine voxel at a time.
-  void insertNear(const Eigen::Vector3f& pf) {
-    octomap::OcTreeKey key;
-    if (!near_octree_->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key) ||
-        !near_seen_.insert(packKey(key)).second)
-      return;
-    const octomap::point3d c = near_octree_->keyToCoord(key);
-    if (!on_robot_(Eigen::Vector3d(c.x(), c.y(), c.z()))) near_octree_->updateNode(key, true, true);
-  }
   /// 1: on a plane's surface (a cell's point unless `held` or the robot's), 2: in its band, 0:
   /// neither. `held`: near the box of a target held in the hand (CollisionScene::target_held):
   /// its points at a plane's height (carried at a board's height to a place) are no surface
@@ -239,14 +230,17 @@ class CloudSorter {
     return where;
   }
   /// Into the target's octree, the self filter a fine voxel at a time.
-  void insertTarget(const Eigen::Vector3f& pf) {
+  void insertTarget(const Eigen::Vector3f& pf) { insertFine(*target_octree_, &target_seen_, pf); }
+  /// Into the fine octree of the target's surroundings, likewise.
+  void insertNear(const Eigen::Vector3f& pf) { insertFine(*near_octree_, &near_seen_, pf); }
+  /// A point into a fine octree, each voxel once (`seen`), unless its centre is on the robot.
+  void insertFine(octomap::OcTree& fine, std::unordered_set<std::uint64_t>* seen,
+                  const Eigen::Vector3f& pf) {
     octomap::OcTreeKey key;
-    if (!target_octree_->coordToKeyChecked(pf.x(), pf.y(), pf.z(), key) ||
-        !target_seen_.insert(packKey(key)).second)
+    if (!fine.coordToKeyChecked(pf.x(), pf.y(), pf.z(), key) || !seen->insert(packKey(key)).second)
       return;
-    const octomap::point3d c = target_octree_->keyToCoord(key);
-    if (!on_robot_(Eigen::Vector3d(c.x(), c.y(), c.z())))
-      target_octree_->updateNode(key, true, true);
+    const octomap::point3d c = fine.keyToCoord(key);
+    if (!on_robot_(Eigen::Vector3d(c.x(), c.y(), c.z()))) fine.updateNode(key, true, true);
   }
   /// Into the octree: the voxel's centre stands for all its points.
   void insert(const octomap::OcTreeKey& key) {

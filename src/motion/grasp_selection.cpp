@@ -175,18 +175,16 @@ std::vector<Eigen::Isometry3d> placePoses(const Eigen::Isometry3d& X_VTcp_grasp,
   const Eigen::Isometry3d X_kept = placePose(X_VTcp_grasp, surface_height_m, place_laser_V);
   std::vector<Eigen::Isometry3d> poses;
   const int n = std::max(1, yaws);
-  // 0, +1, -1, +2, -2, ... steps of 2 pi / n: the grasp's orientation first, the nearest next.
-  for (int k = 0; static_cast<int>(poses.size()) < n; ++k)
-    for (int sign : {1, -1}) {
-      if (static_cast<int>(poses.size()) == n || (k == 0 && sign < 0) || (2 * k == n && sign < 0))
-        continue;
-      Eigen::Isometry3d X = X_kept;
-      X.linear() =
-          Eigen::AngleAxisd(sign * 2 * M_PI * k / n, Eigen::Vector3d::UnitZ()) * X_kept.linear();
-      const Eigen::Vector3d centre = (X * X_TcpB).translation();
-      X.translation().head<2>() += place_laser_V.head<2>() - centre.head<2>();
-      poses.push_back(X);
-    }
+  // Turns of 0, +1, -1, +2, -2, ... steps of 2 pi / n: the grasp's orientation first, the nearest
+  // next.
+  for (int i = 0; i < n; ++i) {
+    const int step = (i + 1) / 2 * (i % 2 ? 1 : -1);
+    Eigen::Isometry3d X = X_kept;
+    X.linear() = Eigen::AngleAxisd(2 * M_PI * step / n, Eigen::Vector3d::UnitZ()) * X_kept.linear();
+    const Eigen::Vector3d centre = (X * X_TcpB).translation();
+    X.translation().head<2>() += place_laser_V.head<2>() - centre.head<2>();
+    poses.push_back(X);
+  }
   return poses;
 }
 

@@ -93,12 +93,6 @@ struct Hand {
   /// object's vertical) more than held_max_tilt_deg is invalid ("target / tilted").
   bool upright = false;
   bool holds() const { return target == Target::kHeld; }
-  /// The same hand at another opening, the target where it is.
-  Hand openedTo(double opening) const {
-    Hand h = *this;
-    h.opening_m = opening;
-    return h;
-  }
   /// The hand after it let the target go (open this wide).
   Hand released(double opening) const { return {opening, Target::kGone}; }
 };
