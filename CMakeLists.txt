@@ -172,7 +172,8 @@ add_library(results STATIC
     src/experiment/attempt_line.cpp src/experiment/statistics.cpp src/experiment/paper_results.cpp
     src/experiment/report.cpp src/experiment/report_pnp.cpp src/experiment/regression.cpp src/experiment/chart.cpp
     src/experiment/causes.cpp src/experiment/ladder.cpp src/experiment/run_manifest.cpp
-    src/experiment/sweep_report.cpp src/experiment/protocols.cpp)
+    src/experiment/sweep_report.cpp src/experiment/protocols.cpp src/experiment/html.cpp
+    src/experiment/report_html.cpp)
 target_include_directories(results PUBLIC ${CMAKE_BINARY_DIR}/include/experiment)
 target_compile_options(results PRIVATE ${SCOOTER_WARNINGS})
 target_link_libraries(results PUBLIC wire PRIVATE common nlohmann_json::nlohmann_json opencv_core

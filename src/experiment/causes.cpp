@@ -101,8 +101,7 @@ std::string causeOf(const AttemptLine& a, const json* t, const json* first) {
 
 }  // namespace
 
-std::vector<CauseRow> failureCauses(const std::vector<AttemptLine>& attempts,
-                                    const std::filesystem::path& trace_file) {
+std::map<std::pair<int, int>, json> readTrace(const std::filesystem::path& trace_file) {
   std::map<std::pair<int, int>, json> traces;
   std::ifstream in(trace_file);
   int number = 0;
@@ -119,6 +118,12 @@ std::vector<CauseRow> failureCauses(const std::vector<AttemptLine>& attempts,
     const std::pair<int, int> key{j["trial"].get<int>(), j["attempt"].get<int>()};
     traces[key] = std::move(j);
   }
+  return traces;
+}
+
+std::vector<CauseRow> failureCauses(const std::vector<AttemptLine>& attempts,
+                                    const std::filesystem::path& trace_file) {
+  const std::map<std::pair<int, int>, json> traces = readTrace(trace_file);
   // The first pick attempt at each target of a trial: where the object stood to begin with.
   std::map<std::pair<int, std::string>, const json*> first;
   for (const auto& a : attempts) {
@@ -140,6 +145,8 @@ std::vector<CauseRow> failureCauses(const std::vector<AttemptLine>& attempts,
       row.example_trial = a.trial;
       row.example_attempt = a.attempt;
     }
+    if (static_cast<int>(row.examples.size()) < kCauseExamples)
+      row.examples.push_back({a.trial, a.attempt});
   }
   std::vector<CauseRow> out;
   for (auto& [key, row] : rows) out.push_back(std::move(row));

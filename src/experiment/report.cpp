@@ -119,8 +119,8 @@ RateTable rateTable(const std::vector<RateRow>& rows) {
 
 namespace {
 
-std::string isolationReport(const std::vector<AttemptLine>& attempts,
-                            const std::filesystem::path& out) {
+ProtocolTables isolationReport(const std::vector<AttemptLine>& attempts,
+                               const std::filesystem::path& out) {
   const Rates r = rates(attempts);
   std::string md =
       "## Table 1: isolation (8.1), success rates with 95% Wilson intervals\n\n"
@@ -146,15 +146,15 @@ std::string isolationReport(const std::vector<AttemptLine>& attempts,
 
   durable::replaceFile(out / "table1.csv", csv1);
   durable::replaceFile(out / "table2.csv", csv2);
-  writeRateChart(out / "rates.png", "Isolation (8.1): success rates, twin and paper",
-                 {{"Detect SR", r.detect, paper::kIsolationDetect.value()},
-                  {"Grasp SR", r.grasp, paper::kIsolationGrasp.value()}});
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
-  return md;
+  return {md,
+          "Isolation (8.1): success rates, twin and paper",
+          {{"Detect SR", r.detect, paper::kIsolationDetect.value()},
+           {"Grasp SR", r.grasp, paper::kIsolationGrasp.value()}}};
 }
 
-std::string insituReport(const std::vector<AttemptLine>& attempts,
-                         const std::filesystem::path& out) {
+ProtocolTables insituReport(const std::vector<AttemptLine>& attempts,
+                            const std::filesystem::path& out) {
   // Table 3: the task success rate and each failure type over the attempts that could meet it
   // (the paper's denominators: laser and wrong object over all attempts, planning over those
   // with grasps, execution over those executed on the target).
@@ -221,14 +221,12 @@ std::string insituReport(const std::vector<AttemptLine>& attempts,
   md += b;
   durable::replaceFile(out / "table3.csv", csv3);
   durable::replaceFile(out / "table4.csv", csv4);
-  writeRateChart(out / "rates.png", "In situ (8.2): task success and failure rates, twin and paper",
-                 table3.bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
-  return md;
+  return {md, "In situ (8.2): task success and failure rates, twin and paper", table3.bars};
 }
 
-std::string selectionReport(const std::vector<AttemptLine>& attempts,
-                            const std::filesystem::path& out) {
+ProtocolTables selectionReport(const std::vector<AttemptLine>& attempts,
+                               const std::filesystem::path& out) {
   // Table 7: failure rates per mode over that mode's attempts (one per trial).
   struct Row {
     const char* label;
@@ -278,10 +276,8 @@ std::string selectionReport(const std::vector<AttemptLine>& attempts,
   md += "| Detect SR | " + percent(ra.detect) + " | " + percent(rm.detect) + " |\n";
   md += "| Grasp SR | " + percent(ra.grasp) + " | " + percent(rm.grasp) + " |\n";
   durable::replaceFile(out / "table7.csv", csv);
-  writeRateChart(out / "rates.png", "Auto vs manual selection (8.4): failure rates, twin and paper",
-                 bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
-  return md;
+  return {md, "Auto vs manual selection (8.4): failure rates, twin and paper", bars};
 }
 
 }  // namespace
@@ -296,21 +292,24 @@ std::string writeReport(const std::filesystem::path& dir) {
           dir.string() + ": a run with --oracle " + *a.oracle +
           ": its rates are not the stack's, and report puts them beside the paper's real robot "
           "(scripts/ladder tabulates oracle runs against the stack's)");
-  std::string md;
+  ProtocolTables tables;
   switch (protocolNamed(protocol).id) {
     case ProtocolId::kIsolation:
-      md = isolationReport(attempts, out);
+      tables = isolationReport(attempts, out);
       break;
     case ProtocolId::kSelection:
-      md = selectionReport(attempts, out);
+      tables = selectionReport(attempts, out);
       break;
     case ProtocolId::kInsitu:
-      md = insituReport(attempts, out);
+      tables = insituReport(attempts, out);
       break;
     case ProtocolId::kPnp:
-      md = pnpReport(attempts, out);
+      tables = pnpReport(attempts, out);
       break;
   }
+  writeRateChart(out / "rates.png", tables.chart_title, tables.bars);
+  writeReportHtml(out, attempts, tables);
+  std::string md = tables.md;
   if (std::filesystem::exists(out / "trace.jsonl"))
     md += "\n## Failure causes (from trace.jsonl)\n\n" +
           causeTable(failureCauses(attempts, out / "trace.jsonl"));

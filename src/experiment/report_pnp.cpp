@@ -194,7 +194,8 @@ std::string pnpTimingTable(const std::vector<AttemptLine>& attempts,
 
 }  // namespace
 
-std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::filesystem::path& out) {
+ProtocolTables pnpReport(const std::vector<AttemptLine>& attempts,
+                         const std::filesystem::path& out) {
   const std::vector<AttemptLine> picks = phase(attempts, "pick"), places = phase(attempts, "place");
   const Rate task = taskRate(attempts);
   const RateTable table5 = pnpFailureTable(attempts, picks, places);
@@ -214,11 +215,9 @@ std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::files
   md += b;
   md += pnpTimingTable(attempts, picks, places, out);
   durable::replaceFile(out / "table5.csv", table5.csv);
-  writeRateChart(out / "rates.png",
-                 "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
-                 table5.bars);
   md += "\nChart: rates.png (bars: the twin with 95% intervals; lines: the paper).\n";
-  return md;
+  return {md, "Pick-and-place in situ (8.3): task success and failure rates, twin and paper",
+          table5.bars};
 }
 
 }  // namespace scooter::experiment

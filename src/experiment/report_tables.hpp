@@ -46,7 +46,22 @@ struct RateTable {
 };
 RateTable rateTable(const std::vector<RateRow>& rows);
 
-/// 8.3's Tables 5 and 6 (table5.csv, table6.csv, rates.png in `out`); returns the Markdown.
-std::string pnpReport(const std::vector<AttemptLine>& attempts, const std::filesystem::path& out);
+/// A protocol's tables: their Markdown (tables.md's, the failure causes aside) and its rates
+/// chart, drawn as rates.png and as report.html's inline SVG.
+struct ProtocolTables {
+  std::string md;
+  std::string chart_title;
+  std::vector<ChartBar> bars;
+};
+
+/// 8.3's Tables 5 and 6 (table5.csv, table6.csv in `out`).
+ProtocolTables pnpReport(const std::vector<AttemptLine>& attempts,
+                         const std::filesystem::path& out);
+
+/// DIR/report.html (report_html.cpp): the tables, the chart, success by object, pose and surface,
+/// the failure causes with their examples from the trace (their steps and the pictures a
+/// --dump-images run left), and run.json. `out` holds the run's files.
+void writeReportHtml(const std::filesystem::path& out, const std::vector<AttemptLine>& attempts,
+                     const ProtocolTables& tables);
 
 }  // namespace scooter::experiment

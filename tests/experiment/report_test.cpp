@@ -247,6 +247,39 @@ TEST(Causes, EachFailureGetsItsCauseFromTheTrace) {
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("trace.jsonl:5")));
 }
 
+// report.html beside the tables: the same rates, the causes' examples with their steps from the
+// trace and the pictures a --dump-images run left, names from the run escaped, nothing fetched.
+TEST(Report, WritesAPageWithTheRatesTheCausesExamplesAndTheirPictures) {
+  const auto dir = results("report_html", 10, 9, 8);
+  {
+    std::ofstream trace(dir / "trace.jsonl");
+    for (int n = 0; n < 10; ++n)
+      trace << "{\"trial\":0,\"attempt\":" << n << ",\"start_on\":\"table46\",\"end_on\":"
+            << "\"floor\",\"steps\":[{\"step\":\"close\",\"kind\":\"gripper\",\"status\":"
+            << "\"succeeded\",\"t_s\":9.5,\"grip_width_m\":0.0536,\"pads\":[2,2],\"moved_m\":0,"
+            << "\"tilted_deg\":0,\"on\":\"table46\"},{\"step\":\"carry\",\"kind\":\"arm\","
+            << "\"status\":\"succeeded\",\"t_s\":17.5,\"grip_width_m\":0,\"pads\":[0,0],"
+            << "\"moved_m\":0.5,\"tilted_deg\":90,\"on\":\"floor\"}],\"left_hand\":{\"step\":"
+            << "\"carry\",\"t_s\":16.25}}\n";
+  }
+  // The first execute failure is attempt 8 (the 9th detected, not grasped): its pictures.
+  std::filesystem::create_directories(dir / "images" / "t00_a008_mug");
+  std::ofstream(dir / "images" / "t00_a008_mug" / "lit_scene.png") << "png";
+  writeReport(dir);
+  std::ifstream in(dir / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(html, testing::HasSubstr("90.0% (9/10) [59.6, 98.2]"));  // Detect SR
+  EXPECT_THAT(html, testing::HasSubstr("<td>Detect SR</td><td>90.0% (9/10)"));
+  EXPECT_THAT(html, testing::HasSubstr("<svg"));
+  EXPECT_THAT(html, testing::HasSubstr("execute: lost during the carry (1)"));
+  EXPECT_THAT(html, testing::HasSubstr("trial 0, attempt 8: mug"));
+  EXPECT_THAT(html, testing::HasSubstr("<td class=\"num\">53.6</td><td>2, 2</td>"));
+  EXPECT_THAT(html, testing::HasSubstr("left the closed hand</strong> at t = 16.25 s"));
+  EXPECT_THAT(html, testing::HasSubstr("<img src=\"images/t00_a008_mug/lit_scene.png\""));
+  EXPECT_THAT(html, testing::HasSubstr("No run.json beside the attempts"));
+  EXPECT_THAT(html, testing::Not(testing::HasSubstr("http")));
+}
+
 TEST(Ladder, RungsMustShareTheProtocolAndSeedAndAddOracles) {
   auto run = [](const std::string& name, const char* protocol, std::uint64_t seed,
                 const std::string& oracle, int grasped) {
