@@ -196,7 +196,7 @@ scooter_library(experiment
 
 add_executable(scooter-twin src/app/main.cpp src/app/run_commands.cpp)
 target_compile_options(scooter-twin PRIVATE ${SCOOTER_WARNINGS})
-target_link_libraries(scooter-twin PRIVATE experiment CLI11::CLI11)
+target_link_libraries(scooter-twin PRIVATE experiment common CLI11::CLI11)
 target_compile_definitions(scooter-twin PRIVATE SCOOTER_VERSION="${PROJECT_VERSION}")
 
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "run_commands.hpp"
+#include "scooter/common/durable_file.hpp"
 #include "scooter/experiment/ladder.hpp"
 #include "scooter/experiment/perceive.hpp"
 #include "scooter/experiment/preview.hpp"
@@ -426,6 +427,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("regress")) {
       const auto rows = scooter::experiment::regress(report.base, report.now);
       std::printf("%s", scooter::experiment::formatRegression(rows).c_str());
+      if (!report.regress_html.empty())
+        scooter::durable::replaceFile(report.regress_html, scooter::experiment::regressionHtml(
+                                                               rows, report.base, report.now));
       for (const auto& r : rows)
         if (r.dropped) return 1;
       return 0;

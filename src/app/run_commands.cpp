@@ -285,6 +285,9 @@ void addReport(CLI::App& app, ReportCommand& c) {
   regress->add_option("new", c.now, "New results directory")
       ->required()
       ->check(CLI::ExistingDirectory);
+  regress->add_option("--html", c.regress_html,
+                      "Also write the comparison as an HTML page to FILE: the table, and base and "
+                      "new as paired bars with their intervals and p-values");
   CLI::App* merge = app.add_subcommand(
       "merge",
       "Join the folders of a sharded run (run ... --shard K/N) into OUT: the attempts.jsonl\n"

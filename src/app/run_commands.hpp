@@ -48,6 +48,7 @@ int runSweepCommand(CLI::App& app, const SweepCommand& c);
 
 struct ReportCommand {
   std::filesystem::path dir, base, now, merge_out;
+  std::filesystem::path regress_html;  // regress --html FILE (empty: none)
   std::vector<std::filesystem::path> ladder, shards;
 };
 /// `report`, `regress`, `merge` and `ladder`.

@@ -106,6 +106,16 @@ std::string number(double v, const char* format = "%.1f") {
   return text;
 }
 
+/// A bar with its own interval, as its tooltip gives it: "80.0% (16/20) [60.1, 99.9],
+/// cluster-robust".
+std::string intervalText(const ChartBar& b) {
+  char text[128];
+  std::snprintf(text, sizeof text, "%.1f%% (%d/%d) [%.1f, %.1f], cluster-robust",
+                100 * b.twin.value(), b.twin.successes, b.twin.trials, 100 * b.interval->first,
+                100 * b.interval->second);
+  return text;
+}
+
 }  // namespace
 
 std::string escapeHtml(std::string_view text) {
@@ -188,7 +198,8 @@ std::string svgBarChart(const std::string& title, const std::vector<std::string>
   int width = left + 20;
   for (const auto& g : groups)
     width += std::max<int>(1, static_cast<int>(g.bars.size())) * (bar_w + gap) + group_gap;
-  width = std::max(width, 480);
+  // Wide enough for the title (about 7.5 px a character at 14 px).
+  width = std::max({width, 480, left + static_cast<int>(7.5 * title.size())});
   const int height = top + plot_h + bottom;
   auto y = [&](double v) { return top + (1.0 - std::clamp(v, 0.0, 1.0)) * plot_h; };
 
@@ -204,7 +215,7 @@ std::string svgBarChart(const std::string& title, const std::vector<std::string>
     svg += "<text x=\"" + std::to_string(left - 8) + "\" y=\"" + number(y(pct / 100.0) + 4) +
            "\" font-size=\"11\" text-anchor=\"end\">" + std::to_string(pct) + "%</text>\n";
   }
-  bool any_paper = false, clustered = false;
+  bool any_paper = false, clustered = false, wilson = false;
   int x = left + 16;
   for (const auto& g : groups) {
     const int group_x = x;
@@ -215,12 +226,12 @@ std::string svgBarChart(const std::string& title, const std::vector<std::string>
       svg += "<g>";
       svg += "<title>" +
              escapeHtml(g.label + (series.size() > 1 ? " (" + series[k] + ")" : "") + ": " +
-                        percent(b.twin)) +
+                        (b.interval ? intervalText(b) : percent(b.twin))) +
              "</title>";
       if (b.twin.trials > 0) {
         const double lo = b.interval ? b.interval->first : b.twin.low();
         const double hi = b.interval ? b.interval->second : b.twin.high();
-        clustered = clustered || b.interval.has_value();
+        (b.interval ? clustered : wilson) = true;
         svg += "<rect x=\"" + std::to_string(x) + "\" y=\"" + number(y(b.twin.value())) +
                "\" width=\"" + std::to_string(bar_w) + "\" height=\"" +
                number(y(0) - y(b.twin.value())) + "\" fill=\"" + colour + "\"/>";
@@ -270,7 +281,10 @@ std::string svgBarChart(const std::string& title, const std::vector<std::string>
   }
   svg += "<text x=\"" + std::to_string(lx) + "\" y=\"" + ly +
          "\" font-size=\"12\" fill=\"#555\">whiskers: 95% " +
-         (clustered ? "cluster-robust" : "Wilson") + " interval</text>\n</svg>\n";
+         (clustered && wilson ? "Wilson interval; pooled: cluster-robust"
+          : clustered         ? "cluster-robust interval"
+                              : "Wilson interval") +
+         "</text>\n</svg>\n";
   return svg;
 }
 

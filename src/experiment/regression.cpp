@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "scooter/experiment/html.hpp"
 #include "scooter/experiment/report.hpp"
 #include "scooter/experiment/sweep_report.hpp"
 
@@ -197,6 +198,26 @@ std::string formatRegression(const std::vector<RegressionRow>& rows) {
       break;
     }
   return s;
+}
+
+std::string regressionHtml(const std::vector<RegressionRow>& rows,
+                           const std::filesystem::path& base, const std::filesystem::path& now) {
+  std::vector<SvgGroup> groups;
+  for (const auto& r : rows) {
+    char note[64];
+    std::snprintf(note, sizeof note, "p (drop) %.3f%s", r.p_value, r.dropped ? " DROP" : "");
+    groups.push_back({r.rate,
+                      note,
+                      {{"base", r.base, std::nullopt, std::nullopt},
+                       {"new", r.now, std::nullopt, std::nullopt}}});
+  }
+  std::string body = "<p>Base <code>" + escapeHtml(base.string()) + "</code>, new <code>" +
+                     escapeHtml(now.string()) +
+                     "</code>. A drop significant at p &lt; 0.05 (one-sided) fails the gate.</p>\n";
+  body += svgBarChart("Base and new, 95% Wilson intervals; under each rate the p-value of a drop",
+                      {"base", "new"}, groups);
+  body += markdownToHtml(formatRegression(rows));
+  return htmlPage("ScooterTwin regress", body);
 }
 
 }  // namespace scooter::experiment

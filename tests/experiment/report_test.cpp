@@ -3,6 +3,8 @@
 #include "scooter/experiment/causes.hpp"
 #include "scooter/experiment/ladder.hpp"
 #include "scooter/experiment/regression.hpp"
+#include "scooter/experiment/run_manifest.hpp"
+#include "scooter/experiment/sweep_report.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -69,6 +71,43 @@ TEST(Regress, FlagsOnlyASignificantDrop) {
   EXPECT_THAT(formatRegression(rows), testing::HasSubstr("SIGNIFICANT DROP"));
   // An improvement is never a drop.
   for (const auto& row : regress(worse, base)) EXPECT_FALSE(row.dropped);
+}
+
+// regress --html: each rate's base and new as paired bars, the p-value of a drop under them.
+TEST(Regress, ThePageShowsBaseAndNewAsPairedBarsWithTheirPValues) {
+  const auto rows =
+      regress(results("regress_html_base", 96, 96, 90), results("regress_html_worse", 96, 96, 70));
+  const std::string html = regressionHtml(rows, "base_dir", "new_<dir>");
+  EXPECT_THAT(html, testing::HasSubstr("<title>Grasp SR (base): 93.8% (90/96)"));
+  EXPECT_THAT(html, testing::HasSubstr("<title>Grasp SR (new): 72.9% (70/96)"));
+  EXPECT_THAT(html, testing::HasSubstr(">p (drop) 0.000 DROP</text>"));
+  EXPECT_THAT(html, testing::HasSubstr("SIGNIFICANT DROP"));  // formatRegression's table
+  EXPECT_THAT(html, testing::HasSubstr("new_&lt;dir&gt;"));
+}
+
+// sweep report writes sweep.html beside sweep.md: each seed's rates and the pooled ones.
+TEST(SweepReport, WritesAPageWithEachSeedAndThePool) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "sweep_html";
+  std::filesystem::remove_all(dir);
+  for (const auto& [seed, grasped] : {std::pair{1, 9}, std::pair{2, 7}}) {
+    const auto run = dir / "isolation" / "stack" / ("seed-" + std::to_string(seed));
+    std::filesystem::create_directories(run);
+    std::filesystem::copy_file(results("sweep_html_src", 10, 10, grasped) / "attempts.jsonl",
+                               run / "attempts.jsonl");
+    RunManifest m;
+    m.protocol = "isolation";
+    m.seed = seed;
+    m.trials = 1;
+    writeManifest(run / "run.json", m);
+  }
+  sweepReport(dir);
+  std::ifstream in(dir / "sweep.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(html, testing::HasSubstr("<title>isolation/stack (seed-1): 90.0% (9/10)"));
+  EXPECT_THAT(html, testing::HasSubstr("<title>isolation/stack (seed-2): 70.0% (7/10)"));
+  EXPECT_THAT(html, testing::HasSubstr("<title>isolation/stack (pooled): 80.0% (16/20)"));
+  EXPECT_THAT(html, testing::HasSubstr("cluster-robust"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "sweep.md"));
 }
 
 // A file whose later lines carry --oracle (two runs' lines joined) is no run to compare: regress

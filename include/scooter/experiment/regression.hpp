@@ -26,5 +26,10 @@ struct RegressionRow {
 std::vector<RegressionRow> regress(const std::filesystem::path& base,
                                    const std::filesystem::path& now);
 std::string formatRegression(const std::vector<RegressionRow>& rows);
+/// The comparison as a self-contained HTML page (`regress --html FILE`): formatRegression's table,
+/// and each rate's base and new values as paired bars with their 95% Wilson intervals and the
+/// p-value of a drop under them. `base` and `now` name the two runs in its heading.
+std::string regressionHtml(const std::vector<RegressionRow>& rows,
+                           const std::filesystem::path& base, const std::filesystem::path& now);
 
 }  // namespace scooter::experiment
