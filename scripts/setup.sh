@@ -4,7 +4,8 @@
 # SCOOTER_BUILD names another build folder and the array SCOOTER_CMAKE_ARGS adds its configure
 # arguments
 # (scripts/test --sanitize: build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer);
-# SCOOTER_TARGET builds that target only.
+# SCOOTER_TARGET builds that target only. SCOOTER_TEST_SUITE=1 (scripts/test) adds the test
+# suite's own packages.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,6 +18,11 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev time
   slurm-wlm munge ${SCOOTER_EXTRA_PACKAGES:-}
 )
+# The test suite's: a real browser, headless, for the results pages (ctest report.browser,
+# tests/report/), and python3 for its check of the DOM.
+if [ "${SCOOTER_TEST_SUITE:-0}" = 1 ]; then
+  PACKAGES+=(chromium python3)
+fi
 
 install_missing_packages() {
   local missing=()

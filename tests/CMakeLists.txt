@@ -107,6 +107,16 @@ set_tests_properties(wall.stack_links_no_simulator wall.control_twin_links_simul
   wall.experiment_includes_twin wall.results_links_no_simulator wall.results_includes_twin
   PROPERTIES LABELS "quick;wall")
 
+# ---- The results pages in a real browser --------------------------------------------------------
+# Debian's headless Chromium (scripts/test installs it) opens each reference's report.html and a
+# fresh one: the rates of the lines beside each on the page, every image loaded, nothing off the
+# machine, a screenshot (tests/report/report_browser_test.sh). About 28 s alone on this 2-core
+# machine, six browser starts: not quick. Skipped without Chromium.
+add_test(NAME report.browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.sh $<TARGET_FILE:scooter-twin>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/report_browser)
+set_tests_properties(report.browser PROPERTIES LABELS "browser" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # ---- Slurm: a single-node Slurm from Debian's packages runs a sharded sweep ----------------------
 # scripts/slurm-sweep submits it; the merged result must be the unsharded run's. Where Slurm
 # cannot start, the test fails with the reason.
