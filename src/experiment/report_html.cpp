@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -231,10 +232,11 @@ std::string pictures(const fs::path& out, int trial, int attempt) {
                  "</figcaption></figure>\n";
     }
     if (figures.empty()) continue;
+    const auto files = std::distance(fs::directory_iterator(folder), fs::directory_iterator{});
     html += "<div class=\"pictures\">\n" + figures +
-            "</div>\n<p class=\"muted\">All of it: <a href=\"" +
+            "</div>\n<p class=\"muted\">The folder: <a href=\"" +
             escapeHtml(urlPath("images/" + name + "/")) + "\">images/" + escapeHtml(name) +
-            "/</a> (depth and IR per sensor, laser.json, segment.pcd, grasps.json).</p>\n";
+            "/</a> (" + std::to_string(files) + " files).</p>\n";
   }
   return html;
 }
