@@ -215,14 +215,16 @@ void addSweep(CLI::App& app, SweepCommand& c) {
   one->add_option("index", c.index, "The job's index in the plan")
       ->required()
       ->check(CLI::Validator(
+          // A whole number here; its range (the plan's jobs) once the file is read.
           [](std::string& text) -> std::string {
-            if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-              return "expected a job index, a whole number >= 0 (`sweep plan` lists the jobs), "
-                     "got '" +
+            const std::size_t digits = text.rfind('-', 0) == 0 ? 1 : 0;
+            if (text.size() == digits || text.size() > digits + 18 ||
+                text.find_first_not_of("0123456789", digits) != std::string::npos)
+              return "expected a job index, a whole number (`sweep plan` lists the jobs), got '" +
                      text + "'";
             return "";
           },
-          "INDEX >= 0"));
+          "INDEX"));
   CLI::App* merge = sweep->add_subcommand("merge", "Merge each run whose shards all finished");
   merge->add_option("file", c.file, "Sweep file (YAML)")->required()->check(CLI::ExistingFile);
   CLI::App* report = sweep->add_subcommand(

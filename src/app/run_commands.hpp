@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -41,7 +42,7 @@ int runGraspEvalCommand(GraspEvalCommand c);
 struct SweepCommand {
   std::filesystem::path file, dir;
   int jobs = 1;
-  int index = 0;
+  std::int64_t index = 0;  // checked against the plan's jobs once the file is read
 };
 void addSweep(CLI::App& app, SweepCommand& c);
 int runSweepCommand(CLI::App& app, const SweepCommand& c);

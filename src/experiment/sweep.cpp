@@ -83,7 +83,13 @@ std::vector<std::pair<std::string, fs::path>> namedFiles(const fs::path& file,
     const fs::path resolved = p.is_absolute() ? p : file.parent_path() / p;
     if (!fs::is_regular_file(resolved))
       yaml::failAt(file, kv.second, key + "." + name + ": no such file " + resolved.string());
-    out.push_back({name, fs::weakly_canonical(resolved)});
+    const fs::path canonical = fs::weakly_canonical(resolved);
+    for (const auto& [other, path] : out)
+      if (path == canonical)
+        yaml::failAt(file, kv.second,
+                     key + "." + name + ": " + canonical.string() + " is also " + key + "." +
+                         other + " (one file, one run: name it once)");
+    out.push_back({name, canonical});
   }
   return out;
 }
@@ -117,15 +123,29 @@ struct SweepAxes {
   std::vector<std::pair<std::string, fs::path>> scenes = {{"", fs::path()}};
 };
 
+/// A list's value `value` (read from `item`, written `text` in the file) not one already read
+/// in another spelling (`5` and `05`, `true` and `yes`, `laser,segment` and `segment,laser`):
+/// two runs of one value would share their folders.
+template <typename T>
+void onceByValue(const fs::path& file, const YAML::Node& item, const std::string& what,
+                 const T& value, const std::string& text, std::map<T, std::string>* seen) {
+  if (const auto [it, fresh] = seen->insert({value, text}); !fresh)
+    yaml::failAt(file, item,
+                 what + ": '" + text + "' is '" + it->second +
+                     "' again (each value once: one run, one folder)");
+}
+
 /// `seeds:` whole numbers in 0 .. 10^19, each once.
 std::vector<std::uint64_t> sweepSeeds(const fs::path& file, const YAML::Node& node) {
   std::vector<std::uint64_t> seeds;
+  std::map<std::uint64_t, std::string> seen;
   for (const auto& item : list(file, node, "seeds")) {
     const auto text = scalar<std::string>(file, item, "seeds: expected whole numbers");
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
         text.size() > 19)
       yaml::failAt(file, item, "seeds: expected a whole number in 0 .. 10^19, got '" + text + "'");
     seeds.push_back(std::stoull(text));
+    onceByValue(file, item, "seeds", seeds.back(), text, &seen);
   }
   return seeds;
 }
@@ -133,6 +153,7 @@ std::vector<std::uint64_t> sweepSeeds(const fs::path& file, const YAML::Node& no
 /// `oracle:` comma lists of stage oracles, each once, in OracleSet's own spelling.
 std::vector<std::string> sweepOracles(const fs::path& file, const YAML::Node& node) {
   std::vector<std::string> oracles;
+  std::map<std::string, std::string> seen;
   for (const auto& item : list(file, node, "oracle")) {
     const auto text = scalar<std::string>(file, item, "oracle: expected a comma list");
     try {
@@ -140,6 +161,7 @@ std::vector<std::string> sweepOracles(const fs::path& file, const YAML::Node& no
     } catch (const std::invalid_argument& e) {
       yaml::failAt(file, item, e.what());
     }
+    onceByValue(file, item, "oracle", oracles.back(), text, &seen);
   }
   return oracles;
 }
@@ -157,8 +179,11 @@ SweepAxes sweepAxes(const fs::path& file, const YAML::Node& root) {
   axes.params = namedFiles(file, root["params"], "params", "parameter files");
   if (root["night"]) {
     axes.nights.clear();
-    for (const auto& node : list(file, root["night"], "night"))
+    std::map<bool, std::string> seen;
+    for (const auto& node : list(file, root["night"], "night")) {
       axes.nights.push_back(scalar<bool>(file, node, "night: expected true or false"));
+      onceByValue(file, node, "night", static_cast<bool>(axes.nights.back()), node.Scalar(), &seen);
+    }
   }
   if (root["oracle"]) axes.oracles = sweepOracles(file, root["oracle"]);
   if (root["scenes"]) axes.scenes = namedFiles(file, root["scenes"], "scenes", "MJCF scenes");
@@ -311,15 +336,18 @@ int Sweep::jobCount() const {
   return n;
 }
 
-std::pair<const SweepRun*, int> job(const Sweep& sweep, int index) {
-  int k = index;
+std::pair<const SweepRun*, int> job(const Sweep& sweep, std::int64_t index) {
+  if (index < 0 || index >= sweep.jobCount())
+    throw std::out_of_range("job " + std::to_string(index) + ": " + sweep.file.string() +
+                            " plans " + std::to_string(sweep.jobCount()) +
+                            " jobs; the index must be in 0 .. " +
+                            std::to_string(sweep.jobCount() - 1) + " (`sweep plan` lists them)");
+  auto k = index;
   for (const auto& run : sweep.runs) {
-    if (k < run.shards) return {&run, k};
+    if (k < run.shards) return {&run, static_cast<int>(k)};
     k -= run.shards;
   }
-  throw std::out_of_range("job " + std::to_string(index) + ": the sweep has " +
-                          std::to_string(sweep.jobCount()) + " jobs (0 .. " +
-                          std::to_string(sweep.jobCount() - 1) + ")");
+  throw std::logic_error("job " + std::to_string(index) + ": past the runs' shards");
 }
 
 std::string planText(const Sweep& sweep) {

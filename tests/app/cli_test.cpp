@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../common/run_cli.hpp"
+#include "scooter/wire/paths.hpp"
 
 namespace {
 
@@ -62,13 +63,22 @@ TEST(Cli, BadFlagsAreClearErrors) {
   const CommandResult no_out = run("preview scenes/isolation.xml");
   EXPECT_NE(no_out.exit_code, 0);
   EXPECT_THAT(no_out.output, HasSubstr("--out"));
-  // A job index below zero: said as what it is, not as a range up to the largest double.
+  // A job index outside the plan: said as the range of the plan's jobs, not as a range up to the
+  // largest double.
   const std::string sweep_file = std::string(testing::TempDir()) + "/job_index.yaml";
-  std::ofstream(sweep_file) << "out: x\n";  // the index is checked first
-  const CommandResult job = run("sweep job " + sweep_file + " -1");
-  EXPECT_NE(job.exit_code, 0);
-  EXPECT_THAT(job.output, HasSubstr("expected a job index, a whole number >= 0"));
-  EXPECT_THAT(job.output, testing::Not(HasSubstr("1797693")));
+  std::ofstream(sweep_file) << "out: x\nprotocols:\n  selection: {trials: 2}\nseeds: [1]\n"
+                            << "params:\n  a: "
+                            << (scooter::wire::projectRoot() / "params" / "stack.yaml").string()
+                            << "\ntrials_per_shard: 1\n";
+  for (const char* index : {"-1", "2"}) {
+    const CommandResult job = run("sweep job " + sweep_file + " " + index);
+    EXPECT_NE(job.exit_code, 0);
+    EXPECT_THAT(job.output, HasSubstr(std::string("job ") + index + ": " + sweep_file +
+                                      " plans 2 jobs; the index must be in 0 .. 1"));
+    EXPECT_THAT(job.output, testing::Not(HasSubstr("1797693")));
+  }
+  EXPECT_THAT(run("sweep job " + sweep_file + " one").output,
+              HasSubstr("expected a job index, a whole number"));
 }
 
 // run --params: a parameter file with an unknown key stops the run before any trial, naming the

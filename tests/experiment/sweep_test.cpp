@@ -31,11 +31,14 @@ std::filesystem::path sweepFile(const std::string& name, const std::string& text
 const std::string kStack = (wire::projectRoot() / "params" / "stack.yaml").string();
 
 TEST(SweepFile, PlansEveryRunInShards) {
+  // Two parameter files (one file under two names is refused): the stack's and a copy of it.
+  const auto copy = sweepFile("stack_copy", "").parent_path() / "stack_copy.yaml";
+  std::filesystem::copy_file(kStack, copy, std::filesystem::copy_options::overwrite_existing);
   const auto file = sweepFile("plan", "out: " + std::string(testing::TempDir()) +
                                           "/sweep_plan\nprotocols:\n  isolation: {trials: 5}\n"
                                           "  insitu: {trials: 2, tasks: 3}\nseeds: [1, 2]\n"
                                           "params:\n  a: " +
-                                          kStack + "\n  b: " + kStack +
+                                          kStack + "\n  b: " + copy.string() +
                                           "\ntrials_per_shard: 2\nnight: [false, true]\n");
   const Sweep s = Sweep::load(file);
   // isolation: 2 params x 2 seeds, 3 shards each; insitu: 2 x 2 nights x 2 seeds, 1 shard each.
@@ -105,6 +108,55 @@ TEST(SweepFile, BadFilesNameTheLine) {
                     "params:\n  a: " +
                         kStack + "\n"),
               HasSubstr("protocols.yaml:4: protocols: key 'isolation' written twice"));
+}
+
+// A value written twice in another spelling is the same value: two runs into one folder (a seed
+// 05 beside 5, a night `yes` beside `true`, one set of stage oracles in two orders), or one file
+// under two names (the same run twice in two folders).
+TEST(SweepFile, AValueTwiceInAnotherSpellingIsRefused) {
+  auto error = [](const std::string& name, const std::string& text) {
+    try {
+      Sweep::load(sweepFile(name, text));
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string scene = (wire::projectRoot() / "scenes" / "isolation.xml").string();
+  const std::string head = "out: x\nprotocols:\n  insitu:\nseeds: [1]\nparams:\n  a: " + kStack;
+  EXPECT_THAT(error("seed05", "out: x\nprotocols:\n  isolation:\nseeds: [5, 05]\nparams:\n  a: " +
+                                  kStack + "\n"),
+              HasSubstr("seed05.yaml:4: seeds: '05' is '5' again (each value once"));
+  EXPECT_THAT(error("yes", head + "\nnight: [true, yes]\n"),
+              HasSubstr("yes.yaml:7: night: 'yes' is 'true' again"));
+  EXPECT_THAT(error("order", head + "\noracle: ['laser,segment', 'segment,laser']\n"),
+              HasSubstr("order.yaml:7: oracle: 'segment,laser' is 'laser,segment' again"));
+  EXPECT_THAT(error("file", head + "\n  b: " + kStack + "\n"),
+              HasSubstr("file.yaml:7: params.b: " + kStack +
+                        " is also params.a (one file, one "
+                        "run: name it once)"));
+  EXPECT_THAT(error("scene", head + "\nscenes:\n  x: " + scene + "\n  y: " + scene + "\n"),
+              HasSubstr("scene.yaml:9: scenes.y: " + scene + " is also scenes.x"));
+}
+
+// `sweep job FILE K`: K outside the plan is said as the plan's range, below zero too.
+TEST(SweepFile, AJobOutsideThePlanSaysThePlansRange) {
+  const auto file = sweepFile("jobs",
+                              "out: x\nprotocols:\n  isolation: {trials: 3}\nseeds: [1]\n"
+                              "params:\n  a: " +
+                                  kStack + "\ntrials_per_shard: 1\n");
+  const Sweep s = Sweep::load(file);
+  ASSERT_EQ(s.jobCount(), 3);
+  EXPECT_EQ(job(s, 2).second, 2);
+  for (const std::int64_t index : {std::int64_t{-1}, std::int64_t{3}, std::int64_t{1} << 40}) {
+    try {
+      job(s, index);
+      ADD_FAILURE() << "job " << index << " was taken";
+    } catch (const std::out_of_range& e) {
+      EXPECT_THAT(e.what(), HasSubstr("job " + std::to_string(index) + ": " + file.string() +
+                                      " plans 3 jobs; the index must be in 0 .. 2"));
+    }
+  }
 }
 
 TEST(Sweep, RunsMergesReportsAndRegressesTwoSeeds) {

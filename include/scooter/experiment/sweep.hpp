@@ -56,8 +56,9 @@ struct Sweep {
 
 /// `sweep plan`: one line per job (its index, run, shard and command), then the totals.
 std::string planText(const Sweep& sweep);
-/// The job with this index (in plan order): its run and shard. Throws std::out_of_range.
-std::pair<const SweepRun*, int> job(const Sweep& sweep, int index);
+/// The job with this index (in plan order): its run and shard. Throws std::out_of_range, naming
+/// the sweep file and the range 0 .. jobCount() - 1, for an index outside it (below 0 too).
+std::pair<const SweepRun*, int> job(const Sweep& sweep, std::int64_t index);
 
 /// `sweep run`: the jobs on this machine, `jobs` at a time, each a `scooter-twin run` process
 /// (`exe`) with its output in its shard folder's run.log; a shard already finished is skipped, a
