@@ -67,21 +67,6 @@ std::pair<int, int> expectedWork(const ProtocolOptions& options, ProtocolId prot
   return {trials * std::max(1, per_trial), insitu || pnp ? trials * tasks : 0};
 }
 
-/// The trials the results file kept are this run's: none past --trials, none another shard's
-/// (a foreign file's). Throws naming the file and the first one otherwise.
-void checkKeptTrialsAreThisRuns(const ProtocolOptions& options, const ResultsFile& results) {
-  for (int t : results.finishedTrials())
-    if (t >= options.trials || t % options.shards != options.shard)
-      throw std::runtime_error(
-          results.path().string() + ": trial " + std::to_string(t) +
-          " is finished there, but this run's trials are " +
-          (options.shards > 1 ? "those of shard " + std::to_string(options.shard) + "/" +
-                                    std::to_string(options.shards) + " of "
-                              : std::string()) +
-          "0 .. " + std::to_string(options.trials - 1) + " (--trials " +
-          std::to_string(options.trials) + "): --resume continues only the same run");
-}
-
 /// What the run is (run.json), checked against what its folder holds: the trials kept must be
 /// this run's, and a resumed run must be the same run; shards are merged by it. A run resumed by
 /// another build keeps going (a fix mid-sweep), and says so: its build is both builds' hashes,
@@ -89,7 +74,7 @@ void checkKeptTrialsAreThisRuns(const ProtocolOptions& options, const ResultsFil
 RunManifest checkedManifest(const ProtocolOptions& options, const ResultsFile& results,
                             const std::filesystem::path& manifest_file) {
   RunManifest manifest = manifestOf(options);
-  checkKeptTrialsAreThisRuns(options, results);
+  results.checkTrialsAreOfRun(options.trials, options.shard, options.shards);
   if (options.resume && results.finishedCount() > 0 && !std::filesystem::exists(manifest_file))
     throw std::runtime_error(manifest_file.string() +
                              ": missing, so --resume cannot tell whether the kept trials are this "

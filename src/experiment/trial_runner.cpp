@@ -51,6 +51,7 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
                                std::to_string(line.attempt) + " again (also line " +
                                std::to_string(it->second) + "); --resume keeps each attempt once");
     kept_[line.trial].push_back(text);
+    first_line_.insert({line.trial, number});
     if (line.trial_done) done.insert(line.trial);
   }
   for (auto it = kept_.begin(); it != kept_.end();)
@@ -61,6 +62,20 @@ int ResultsFile::keptAttempts() const {
   int n = 0;
   for (const auto& [trial, lines] : kept_) n += static_cast<int>(lines.size());
   return n;
+}
+
+void ResultsFile::checkTrialsAreOfRun(int trials, int shard, int shards) const {
+  for (const auto& [trial, number] : first_line_)
+    if (trial >= trials || trial % shards != shard)
+      throw std::runtime_error(
+          file_.string() + ":" + std::to_string(number) + ": trial " + std::to_string(trial) +
+          (kept_.count(trial) ? " (finished)" : " (not finished)") +
+          " is not one of this run's trials, " +
+          (shards > 1
+               ? "those of shard " + std::to_string(shard) + "/" + std::to_string(shards) + " of "
+               : std::string()) +
+          "0 .. " + std::to_string(trials - 1) + " (--trials " + std::to_string(trials) +
+          "): --resume continues only the same run");
 }
 
 void ResultsFile::start() const {

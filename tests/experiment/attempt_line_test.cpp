@@ -151,6 +151,23 @@ TEST(ResultsFile, ResumeRefusesAnotherProtocolOrSeedAndAFileWithoutResume) {
                   testing::HasSubstr("attempts.jsonl:1: not a JSON line")));
 }
 
+// A resumed file's trials are the run's, finished or not: a line of trial 7 in a 2-trial run's
+// file, or of another shard's trial, is another run's, named by its line.
+TEST(ResultsFile, ATrialThatIsNotTheRunsIsRefusedNamingItsLine) {
+  const auto file = fileWith("not_the_runs", {isolationLine(0, 0, true), isolationLine(1, 0, true),
+                                              isolationLine(7, 0, false)});
+  const ResultsFile results(file, "isolation", 1, true);
+  EXPECT_NO_THROW(results.checkTrialsAreOfRun(8, 0, 1));
+  EXPECT_THAT([&] { results.checkTrialsAreOfRun(2, 0, 1); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                  "attempts.jsonl:3: trial 7 (not finished) is not one of this run's trials, "
+                  "0 .. 1 (--trials 2)")));
+  EXPECT_THAT([&] { results.checkTrialsAreOfRun(8, 0, 2); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                  "attempts.jsonl:2: trial 1 (finished) is not one of this run's trials, those "
+                  "of shard 0/2 of 0 .. 7")));
+}
+
 TEST(ResultsFile, EndsInTrialAndAttemptOrder) {
   const auto file = fileWith(
       "order", {isolationLine(1, 0, true), isolationLine(0, 1, true), isolationLine(0, 0, false)});

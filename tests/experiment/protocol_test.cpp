@@ -102,7 +102,8 @@ TEST(Protocol, SameSeedSameAttemptsAndAResumedRunEndsTheSame) {
   for (auto& l : foreign) l.replace(l.find("\"trial\":0"), 9, "\"trial\":7");
   EXPECT_THAT([&] { runProtocol(resumeOf("protocol_foreign", foreign, true), quiet); },
               testing::ThrowsMessage<Error>(testing::HasSubstr(
-                  "trial 7 is finished there, but this run's trials are 0 .. 1")));
+                  "attempts.jsonl:1: trial 7 (finished) is not one of this run's trials, 0 .. "
+                  "1")));
   const std::vector<std::string> kept(raw.begin(), raw.begin() + first_of_trial1);
   EXPECT_THAT([&] { runProtocol(resumeOf("protocol_no_manifest", kept, false), quiet); },
               testing::ThrowsMessage<Error>(testing::HasSubstr("run.json: missing")));

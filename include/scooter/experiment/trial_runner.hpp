@@ -52,6 +52,10 @@ class ResultsFile {
   }
   /// The attempts of the finished trials kept from before.
   int keptAttempts() const;
+  /// Every line is of one of the run's trials, finished or not: `shard` of `shards` of trials 0
+  /// .. `trials` - 1 (trial % shards == shard). Throws std::runtime_error naming the file, the
+  /// first line of a trial that is not one of them and the run's trials (another run's file).
+  void checkTrialsAreOfRun(int trials, int shard, int shards) const;
   /// Starts the run: the file holds the kept trials' lines only (written to a temporary and
   /// renamed over it: durable::replaceFile). Throws durable::WriteError.
   void start() const;
@@ -66,6 +70,7 @@ class ResultsFile {
  private:
   std::filesystem::path file_;
   std::map<int, std::vector<std::string>> kept_;  // finished trials' lines, by trial
+  std::map<int, int> first_line_;  // every trial the file holds, finished or not -> its first line
 };
 
 struct ProtocolSummary {
