@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -92,6 +93,19 @@ ShardLineNumbers readShardAttempts(const std::filesystem::path& dir, const RunMa
   return line_of;
 }
 
+/// A trace line's "trial" or "attempt" (`field`): a whole number >= 0. Throws naming the line
+/// (`at`, file:line), the field and its value otherwise.
+int traceLineField(const json& j, const char* field, const std::string& at) {
+  if (!j.contains(field))
+    throw std::runtime_error(at + ": not a trace line (no field \"" + field + "\")");
+  const json& value = j[field];
+  if (!value.is_number_integer() || value.get<std::int64_t>() < 0 ||
+      value.get<std::int64_t>() > std::numeric_limits<int>::max())
+    throw std::runtime_error(at + ": not a trace line (\"" + field + "\" = " + value.dump() +
+                             "; expected a whole number >= 0)");
+  return value.get<int>();
+}
+
 /// A shard's trace.jsonl, its lines appended to `traces`: each line an attempt of the shard's
 /// attempts.jsonl (`line_of`), none traced twice. False, nothing read, when the shard has none.
 bool readShardTrace(const std::filesystem::path& dir, const ShardLineNumbers& line_of,
@@ -105,12 +119,11 @@ bool readShardTrace(const std::filesystem::path& dir, const ShardLineNumbers& li
     if (text.empty()) continue;
     const json j = json::parse(text, nullptr, false);
     const std::string at = (dir / "trace.jsonl").string() + ":" + std::to_string(trace_number);
-    if (!j.is_object() || !j.contains("trial") || !j.contains("attempt") ||
-        !j["trial"].is_number_integer() || !j["attempt"].is_number_integer())
+    if (!j.is_object())
       throw std::runtime_error(at +
                                ": not a trace line (expected a JSON object with whole-number "
                                "\"trial\" and \"attempt\")");
-    const std::pair<int, int> key{j["trial"].get<int>(), j["attempt"].get<int>()};
+    const std::pair<int, int> key{traceLineField(j, "trial", at), traceLineField(j, "attempt", at)};
     if (!line_of.count(key))
       throw std::runtime_error(at + ": trial " + std::to_string(key.first) + ", attempt " +
                                std::to_string(key.second) + " has no line in attempts.jsonl");

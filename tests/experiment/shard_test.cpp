@@ -120,7 +120,13 @@ TEST(Merge, RefusesWhatIsNotOneRunInPieces) {
   const auto garbage = copyOf("garbage");
   std::ofstream(garbage / "trace.jsonl") << "{\"trial\":\"zero\",\"attempt\":0}\n";
   EXPECT_THAT(merging({a.out, garbage}),
-              ::testing::ThrowsMessage<Error>(HasSubstr("trace.jsonl:1: not a trace line")));
+              ::testing::ThrowsMessage<Error>(HasSubstr(
+                  "trace.jsonl:1: not a trace line (\"trial\" = \"zero\"; expected a whole number "
+                  ">= 0)")));
+  std::ofstream(garbage / "trace.jsonl") << "garbage\n";
+  EXPECT_THAT(merging({a.out, garbage}),
+              ::testing::ThrowsMessage<Error>(HasSubstr(
+                  "trace.jsonl:1: not a trace line (expected a JSON object with whole-number")));
   const auto zero = copyOf("zero");
   {
     nlohmann::json m = nlohmann::json::parse(std::ifstream(zero / "run.json"));
