@@ -339,6 +339,9 @@ GraspEvalCasesByKey graspEvalResumed(const GraspEvalOptions& options, const json
                                      const std::function<void(const std::string&)>& progress) {
   GraspEvalCasesByKey done_before;
   if (options.resume && std::filesystem::exists(lines)) {
+    if (std::filesystem::exists(settings_file) && !std::filesystem::is_regular_file(settings_file))
+      throw std::invalid_argument("--resume: " + settings_file.string() +
+                                  ": not a file (expected the settings grasp-eval writes)");
     if (std::filesystem::exists(settings_file)) {
       std::ifstream in(settings_file);
       const json before = json::parse(in, nullptr, false);
@@ -351,6 +354,13 @@ GraspEvalCasesByKey graspEvalResumed(const GraspEvalOptions& options, const json
     }
     std::string note;
     done_before = readCases(lines, options.top, &note);
+    // Cases kept without the settings they were made with: nothing says they are this run's.
+    if (!done_before.empty() && !std::filesystem::exists(settings_file))
+      throw std::invalid_argument(
+          "--resume: " + settings_file.string() +
+          ": missing, so --resume cannot tell whether the cases kept in " + lines.string() +
+          " are this run's (seed, top, the parameter file and its content); run again into "
+          "another --out");
     if (!note.empty()) progress(note);
   } else {
     if (std::filesystem::exists(lines) && std::filesystem::file_size(lines) > 0)

@@ -155,6 +155,15 @@ TEST(GraspEval, ARunWritesALinePerGraspTheTableAndTheChartAndResumes) {
   edited.resume = true;
   EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
               testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("params_hash")));
+  // Kept cases without the settings that say what made them, or with a folder in their place.
+  fs::remove(out / "grasp_eval.run.json");
+  EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("grasp_eval.run.json: missing, so --resume cannot tell")));
+  fs::create_directories(out / "grasp_eval.run.json");
+  EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("grasp_eval.run.json: not a file")));
   fs::remove_all(out);
 }
 
