@@ -62,7 +62,7 @@ scooter_test(trace_test SOURCES experiment/trace_test.cpp LIBS experiment nlohma
 scooter_test(shard_test SOURCES experiment/shard_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 scooter_test(sweep_test SOURCES experiment/sweep_test.cpp LIBS experiment LABELS physics)
 scooter_test(hold_test SOURCES experiment/hold_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
-scooter_test(grasp_eval_run_test SOURCES experiment/grasp_eval_run_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
+scooter_test(grasp_eval_run_test SOURCES experiment/grasp_eval_run_test.cpp LIBS experiment common nlohmann_json::nlohmann_json LABELS physics)
 target_compile_definitions(sweep_test PRIVATE SCOOTER_EXE="$<TARGET_FILE:scooter-twin>")
 add_dependencies(sweep_test scooter-twin)
 scooter_test(cli_test SOURCES app/cli_test.cpp LIBS wire LABELS render)

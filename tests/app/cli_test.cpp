@@ -288,6 +288,27 @@ TEST(Cli, TwoRunsOnOneFolderTheSecondIsRefused) {
   EXPECT_EQ(run(args + " --resume").exit_code, 0);
 }
 
+// `sweep run` is done only when every run is merged: a parameter file edited between a run's two
+// shards leaves two shards of two runs, which the merge refuses; the sweep says so and exits 1
+// though no job failed.
+TEST(Cli, SweepRunExitsNonZeroWhileARunIsUnmerged) {
+  const fs::path dir = fs::path(testing::TempDir()) / "sweep_unmerged";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path params = dir / "p.yaml";
+  fs::copy_file(scooter::wire::projectRoot() / "params" / "stack.yaml", params);
+  const fs::path file = dir / "sweep.yaml";
+  std::ofstream(file) << "out: " << (dir / "out").string()
+                      << "\nprotocols:\n  selection: {trials: 2}\nseeds: [1]\nparams:\n  p: "
+                      << params.string() << "\ntrials_per_shard: 1\n";
+  ASSERT_EQ(run("sweep job " + file.string() + " 0").exit_code, 0);
+  std::ofstream(params, std::ios::app) << "\n# edited between the shards\n";
+  const CommandResult sweep = run("sweep run " + file.string());
+  EXPECT_EQ(sweep.exit_code, 1) << sweep.output;
+  EXPECT_THAT(sweep.output, HasSubstr("not merged: "));
+  EXPECT_THAT(sweep.output, HasSubstr("0 jobs failed; 0 of 1 runs merged"));
+}
+
 TEST(Cli, DetectGraspsOnAPcdWritesJson) {
   const fs::path dir = fs::path(testing::TempDir()) / "detect";
   fs::create_directories(dir);

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <fstream>
 #include <iterator>
 
 #include "scooter/common/durable_file.hpp"
+#include "scooter/common/folder_lock.hpp"
+#include "scooter/experiment/run_manifest.hpp"
 #include "scooter/experiment/trial_runner.hpp"
 
 namespace scooter::experiment {
@@ -166,6 +169,23 @@ TEST(ResultsFile, ATrialThatIsNotTheRunsIsRefusedNamingItsLine) {
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
                   "attempts.jsonl:2: trial 1 (finished) is not one of this run's trials, those "
                   "of shard 0/2 of 0 .. 7")));
+}
+
+// One writer per results folder: a merge into a folder another writer holds is refused before it
+// reads a shard, naming the folder and the holder; the lock goes with its holder.
+TEST(FolderLock, AMergeIntoAFolderBeingWrittenIsRefusedNamingTheHolder) {
+  const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "locked_merge";
+  std::filesystem::remove_all(out);
+  const std::vector<std::filesystem::path> shards = {out / "no_shard"};
+  {
+    const durable::FolderLock held(out);
+    EXPECT_THAT([&] { mergeShards(out, shards); },
+                testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                    out.string() + ": another process is writing there (process " +
+                    std::to_string(::getpid()) + ": ")));
+  }
+  EXPECT_THAT([&] { mergeShards(out, shards); },
+              testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("no_shard/run.json")));
 }
 
 TEST(ResultsFile, EndsInTrialAndAttemptOrder) {

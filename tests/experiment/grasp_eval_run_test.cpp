@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "scooter/common/folder_lock.hpp"
 #include "scooter/experiment/grasp_eval.hpp"
 #include "scooter/grasping/grasp.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
@@ -164,6 +165,14 @@ TEST(GraspEval, ARunWritesALinePerGraspTheTableAndTheChartAndResumes) {
   EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
               testing::ThrowsMessage<std::invalid_argument>(
                   testing::HasSubstr("grasp_eval.run.json: not a file")));
+  fs::remove_all(out);
+  // One writer per results folder: a grasp-eval into a folder another writer holds is refused.
+  {
+    const durable::FolderLock held(out);
+    EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
+                testing::ThrowsMessage<std::runtime_error>(
+                    testing::HasSubstr(out.string() + ": another process is writing there")));
+  }
   fs::remove_all(out);
 }
 
