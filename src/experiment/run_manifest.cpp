@@ -197,6 +197,20 @@ RunManifest readManifest(const std::filesystem::path& file) {
   try {
     if (!j.is_object()) throw std::invalid_argument("not a JSON object");
     m.protocol = j.at("protocol").get<std::string>();
+    // Whole numbers as the run wrote them: nlohmann would take -1 as seed 2^64 - 1 and cut a
+    // count past int.
+    for (const char* field : {"seed", "trials", "shard", "shards"}) {
+      const json& value = j.at(field);
+      const bool whole = std::string(field) == "seed"
+                             ? value.is_number_unsigned()
+                             : value.is_number_integer() &&
+                                   value.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                   value.get<std::int64_t>() <= std::numeric_limits<int>::max();
+      if (!whole)
+        throw std::invalid_argument(std::string(field) + " = " + value.dump() +
+                                    "; must be a whole number" +
+                                    (std::string(field) == "seed" ? " from 0 to 2^64 - 1" : ""));
+    }
     m.seed = j.at("seed").get<std::uint64_t>();
     m.trials = j.at("trials").get<int>();
     m.shard = j.at("shard").get<int>();

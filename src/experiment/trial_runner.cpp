@@ -20,6 +20,9 @@ ResultsFile::ResultsFile(std::filesystem::path file, const std::string& protocol
                          std::uint64_t seed, bool resume, const std::string& oracle)
     : file_(std::move(file)) {
   if (!std::filesystem::exists(file_)) return;
+  if (!std::filesystem::is_regular_file(file_))
+    throw std::runtime_error(file_.string() +
+                             ": not a file (expected the run's attempts, a JSON line each)");
   if (!resume) {
     if (std::filesystem::file_size(file_) > 0)
       throw std::invalid_argument(file_.string() +

@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -186,6 +187,54 @@ TEST(FolderLock, AMergeIntoAFolderBeingWrittenIsRefusedNamingTheHolder) {
   }
   EXPECT_THAT([&] { mergeShards(out, shards); },
               testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("no_shard/run.json")));
+}
+
+// An attempts file that is a folder is named as what it should be, resumed or not.
+TEST(ResultsFile, AFolderInTheFilesPlaceIsNamed) {
+  const auto folder = std::filesystem::path(testing::TempDir()) / "folder_run" / "attempts.jsonl";
+  std::filesystem::create_directories(folder);
+  for (bool resume : {false, true})
+    EXPECT_THAT([&] { ResultsFile(folder, "isolation", 1, resume); },
+                testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr(
+                    "attempts.jsonl: not a file (expected the run's attempts, a JSON line each)")));
+}
+
+// A run.json that cannot be a run's: each field named with its value and its rule (a seed below
+// zero, which the JSON library would take as 2^64 - 1; a count past int, which it would cut; no
+// shards; a shard out of range; a folder).
+TEST(RunManifest, ImpossibleValuesAreNamedWithTheField) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "manifests";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ProtocolOptions options;
+  options.protocol = "selection";
+  options.trials = 4;
+  writeManifest(dir / "run.json", manifestOf(options));
+  EXPECT_EQ(readManifest(dir / "run.json").trials, 4);
+  const nlohmann::json good = nlohmann::json::parse(std::ifstream(dir / "run.json"));
+  auto error = [&](const char* field, const nlohmann::json& value) {
+    nlohmann::json j = good;
+    j[field] = value;
+    std::ofstream(dir / "bad.json") << j.dump();
+    try {
+      readManifest(dir / "bad.json");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("seed", -1),
+              testing::HasSubstr("bad.json: not a run manifest (seed = -1; must be a whole number "
+                                 "from 0 to 2^64 - 1)"));
+  EXPECT_THAT(error("trials", 10000000000LL),
+              testing::HasSubstr("(trials = 10000000000; must be a whole number)"));
+  EXPECT_THAT(error("shard", "zero"), testing::HasSubstr("(shard = \"zero\"; must be"));
+  EXPECT_THAT(error("shards", 0), testing::HasSubstr("bad.json: shards = 0; must be >= 1"));
+  EXPECT_THAT(error("shard", 1), testing::HasSubstr("bad.json: shard = 1; must be in 0 .. shards"));
+  std::filesystem::create_directories(dir / "folder.json");
+  EXPECT_THAT(
+      [&] { readManifest(dir / "folder.json"); },
+      testing::ThrowsMessage<std::runtime_error>(testing::HasSubstr("folder.json: not a file")));
 }
 
 TEST(ResultsFile, EndsInTrialAndAttemptOrder) {
