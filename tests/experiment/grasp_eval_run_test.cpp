@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "scooter/common/folder_lock.hpp"
 #include "scooter/experiment/grasp_eval.hpp"
 #include "scooter/grasping/grasp.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
@@ -155,6 +156,23 @@ TEST(GraspEval, ARunWritesALinePerGraspTheTableAndTheChartAndResumes) {
   edited.resume = true;
   EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
               testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("params_hash")));
+  // Kept cases without the settings that say what made them, or with a folder in their place.
+  fs::remove(out / "grasp_eval.run.json");
+  EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("grasp_eval.run.json: missing, so --resume cannot tell")));
+  fs::create_directories(out / "grasp_eval.run.json");
+  EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
+              testing::ThrowsMessage<std::invalid_argument>(
+                  testing::HasSubstr("grasp_eval.run.json: not a file")));
+  fs::remove_all(out);
+  // One writer per results folder: a grasp-eval into a folder another writer holds is refused.
+  {
+    const durable::FolderLock held(out);
+    EXPECT_THAT([&] { runGraspEval(edited, [](const std::string&) {}); },
+                testing::ThrowsMessage<std::runtime_error>(
+                    testing::HasSubstr(out.string() + ": another process is writing there")));
+  }
   fs::remove_all(out);
 }
 
