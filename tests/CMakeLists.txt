@@ -56,6 +56,8 @@ scooter_test(report_test SOURCES experiment/report_test.cpp experiment/attempt_l
              experiment/html_test.cpp
              experiment/scoring_test.cpp LIBS experiment twin common
              LABELS quick)
+scooter_test(surface_capacity_test SOURCES experiment/surface_capacity_test.cpp LIBS experiment twin
+             LABELS quick)
 scooter_test(protocol_test SOURCES experiment/protocol_test.cpp LIBS experiment nlohmann_json::nlohmann_json LABELS physics)
 target_compile_definitions(protocol_test PRIVATE SCOOTER_EXE="$<TARGET_FILE:scooter-twin>")
 add_dependencies(protocol_test scooter-twin)

@@ -341,6 +341,8 @@ int runPreviewCommand(PreviewOptions options) {
   options.scene = scooter::wire::resolveProjectPath(options.scene);
   const auto report = scooter::experiment::runPreview(options);
   for (const auto& placed : report.placed) std::printf("placed %s\n", placed.c_str());
+  for (const auto& left : report.not_placed)
+    std::printf("not placed %s (no room for it there)\n", left.c_str());
   for (const auto& hit : report.laser_hits_V)
     std::printf("laser hit (vehicle frame) %.3f %.3f %.3f\n", hit.x(), hit.y(), hit.z());
   std::printf("%-18s %8s %10s %6s\n", "sensor", "depth %", "median m", "laser");

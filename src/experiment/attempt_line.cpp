@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace scooter::experiment {
 
@@ -23,6 +25,7 @@ const char* expected() {
   if constexpr (std::is_integral_v<T>) return "a whole number";
   if constexpr (std::is_floating_point_v<T>) return "a number";
   if constexpr (std::is_same_v<T, std::string>) return "a string";
+  if constexpr (std::is_same_v<T, std::vector<std::string>>) return "a list of strings";
   return "a JSON object";
 }
 
@@ -34,7 +37,10 @@ T as(const json& j, const std::string& key) {
                         ? j.is_number_integer() && (std::is_signed_v<T> || j.is_number_unsigned())
                     : std::is_floating_point_v<T>    ? j.is_number()
                     : std::is_same_v<T, std::string> ? j.is_string()
-                                                     : j.is_object();
+                    : std::is_same_v<T, std::vector<std::string>>
+                        ? j.is_array() && std::all_of(j.begin(), j.end(),
+                                                      [](const json& e) { return e.is_string(); })
+                        : j.is_object();
   bool in_range = true;
   if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
     if (fits && j.is_number_unsigned())
@@ -122,6 +128,7 @@ void to_json(json& j, const AttemptLine& a) {
   putIf(j, "retry", a.retry);
   putIf(j, "reset_by_experimenter", a.reset_by_experimenter);
   putIf(j, "oracle", a.oracle);
+  putIf(j, "objects_not_placed", a.objects_not_placed);
   if (a.trial_done) j["trial_done"] = true;
   if (a.pair) j["mode"] = a.pair->mode, j["neighbour"] = a.pair->neighbour;
   if (a.manual) j["clusters"] = a.manual->clusters, j["key_presses"] = a.manual->key_presses;
@@ -183,6 +190,7 @@ void from_json(const json& j, AttemptLine& a) {
   f.takeIf("retry", a.retry);
   f.takeIf("reset_by_experimenter", a.reset_by_experimenter);
   f.takeIf("oracle", a.oracle);
+  f.takeIf("objects_not_placed", a.objects_not_placed);
   std::optional<bool> trial_done;
   f.takeIf("trial_done", trial_done);
   a.trial_done = trial_done.value_or(false);

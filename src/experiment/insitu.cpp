@@ -4,7 +4,9 @@
 // random order, for each the user drives from Start Point 1 up to it, parking as a person does
 // (seeded parking error, the drive in physics, its time on the twin's clock), and triggers until
 // it is retrieved or `attempts_per_task` attempts were made. Daylight by default (the paper ran
-// 8.2 by day). The stack perceives anew where it parked.
+// 8.2 by day). The stack perceives anew where it parked. A surface too small for its share holds
+// fewer: those left out are no task, and each of the trial's lines names them.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -31,6 +33,7 @@ const std::vector<std::pair<std::string, int>>& layout() {
 struct Kitchen {
   std::vector<std::string> objects;               // in the trial's task order
   std::map<std::string, std::string> surface_of;  // object -> surface
+  std::vector<std::string> not_placed;            // drawn, but no room left on their surface
 };
 
 /// 1. Draws the ten objects and places them on their surfaces; the world loaded with them.
@@ -54,14 +57,33 @@ Kitchen setUpKitchen(int t, const RunContext& run, Worker& worker, std::mt19937_
   twin::World& world = worker.load(kitchen.objects);
   for (std::size_t k = 0; k < layout().size(); ++k) {
     const twin::Surface& top = run.scene->surface(layout()[k].first);
-    for (const auto& p : randomPlacements(*run.scene, top, on_surface[k], 0.02, rng, kFrontBand_m))
-      world.placeOnSurface(p.object, top, p.x_m, p.y_m, p.yaw_rad);
+    const std::vector<Placement> placed =
+        randomPlacements(*run.scene, top, on_surface[k], 0.02, rng, kFrontBand_m);
+    for (const auto& p : placed) world.placeOnSurface(p.object, top, p.x_m, p.y_m, p.yaw_rad);
+    for (const auto& name : notPlaced(on_surface[k], placed)) kitchen.not_placed.push_back(name);
+  }
+  // Those left out stay off the surfaces, and are no task of the trial.
+  for (const auto& name : kitchen.not_placed) {
+    kitchen.objects.erase(std::find(kitchen.objects.begin(), kitchen.objects.end(), name));
+    kitchen.surface_of.erase(name);
   }
   settle(world, t);
   return kitchen;
 }
 
 }  // namespace
+
+void checkInsituSurfaces(const RunContext& run) {
+  std::vector<std::string> from_the_side;  // those the middle shelf may get
+  for (const auto& spec : run.catalogue.objects())
+    if (!spec.top_down_only) from_the_side.push_back(spec.name);
+  for (const auto& [surface, count] : layout())
+    checkSurfaceHolds(*run.scene, run.options.scene, run.scene->surface(surface),
+                      surface == "shelf_middle" ? from_the_side : catalogueNames(run.catalogue),
+                      "8.2 puts " + std::to_string(count) + " of the catalogue's objects" +
+                          (surface == "shelf_middle" ? " (none of the top-down-only ones)" : "") +
+                          " there");
+}
 
 void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink) {
   const ProtocolOptions& options = run.options;
@@ -100,6 +122,7 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
       NumberedAttempt attempt = automaticAttempt(run, worker, rig, t, n++, trial_seed, object, k);
       AttemptLine& line = attempt.line;
       if (reset) line.reset_by_experimenter = true;
+      if (!kitchen.not_placed.empty()) line.objects_not_placed = kitchen.not_placed;
       TaskPart& task = line.task.emplace();
       task.task = static_cast<int>(i);
       task.surface = surface_name;

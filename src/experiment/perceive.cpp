@@ -110,6 +110,9 @@ PerceiveReport PerceiveSession::run(const PerceiveTrial& trial) {
     world.placeOnSurface(p.object, surface, p.x_m, p.y_m, p.yaw_rad);
     report.placed.push_back(p.object);
   }
+  if (report.placed.empty() || report.placed.front() != trial.target)  // the others may be fewer
+    throw std::runtime_error(scene_->scenePath().string() + ": surface '" + surface.name +
+                             "' cannot hold the target '" + trial.target + "'");
   if (trial.lying) layOnSide(world, trial.target, surface);  // on its side where it stood
   if (!world.stepFor(1.0)) throw std::runtime_error("physics diverged while the objects settled");
 

@@ -115,10 +115,13 @@ PreviewReport runPreview(const PreviewOptions& options) {
   twin::World world(scene);
   if (!names.empty()) {
     const twin::Surface& surface = nearestSurface(world);
-    for (const auto& p : randomPlacements(*scene, surface, names, 0.02, rng)) {
+    const std::vector<Placement> placed = randomPlacements(*scene, surface, names, 0.02, rng);
+    for (const auto& p : placed) {
       world.placeOnSurface(p.object, surface, p.x_m, p.y_m, p.yaw_rad);
       report.placed.push_back(p.object + " on " + surface.name);
     }
+    for (const auto& name : notPlaced(names, placed))
+      report.not_placed.push_back(name + " on " + surface.name);
   }
   world.stepFor(1.0);
 

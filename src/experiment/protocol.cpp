@@ -39,6 +39,20 @@ TrialFunction trialOf(ProtocolId protocol) {
   return isolationTrial;
 }
 
+/// Before the first trial: the protocol's surfaces can hold the objects it may put there.
+void checkSurfacesOf(ProtocolId protocol, const RunContext& run) {
+  switch (protocol) {
+    case ProtocolId::kIsolation:
+      return checkIsolationSurfaces(run);
+    case ProtocolId::kSelection:
+      return checkSelectionSurfaces(run);
+    case ProtocolId::kInsitu:
+      return checkInsituSurfaces(run);
+    case ProtocolId::kPnp:
+      return;  // on the scene's tags, none at random
+  }
+}
+
 /// --grasp-detector and --grasp-command: null for ours.
 std::shared_ptr<const grasping::GraspDetector> graspDetector(const ProtocolOptions& options) {
   if (options.grasp_detector == "external") {
@@ -192,6 +206,7 @@ ProtocolSummary runProtocol(const ProtocolOptions& requested,
   // 2. What every trial reads: the catalogue, the scene, the robot's kinematics, the stack's
   // parameters.
   const RunContext run = loadRunContext(options, std::move(detector));
+  checkSurfacesOf(protocol, run);  // before the results file is touched
 
   // 3. The trials not finished yet, on --jobs workers, each attempt's line written as it ends.
   results.start();

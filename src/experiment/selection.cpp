@@ -10,6 +10,21 @@
 #include "trial.hpp"
 
 namespace scooter::experiment {
+namespace {
+
+/// The pair's footprints' boxes are 0 to this far apart (§8.4's "next to each other").
+constexpr double kPairMaxGap_m = 0.005;
+
+}  // namespace
+
+void checkSelectionSurfaces(const RunContext& run) {
+  const twin::Pose2d start = run.scene->defaultStart();
+  checkSurfaceHoldsPair(*run.scene, run.options.scene,
+                        nearestSurface(*run.scene, Eigen::Vector2d(start.x_m, start.y_m)),
+                        catalogueNames(run.catalogue), kPairMaxGap_m,
+                        "8.4 sets any two of the catalogue's objects side by side on the surface "
+                        "nearest the start");
+}
 
 void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink) {
   const ProtocolOptions& options = run.options;
@@ -29,7 +44,7 @@ void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
   // out as one segment, which the segmenter's 5 mm cluster tolerance gives only below 5 mm (with
   // the 0-20 mm gap before c9980b9 most pairs were two segments: wrong object 1 of 50).
   const std::vector<Placement> pair =
-      sideBySidePlacements(*run.scene, table, names[0], names[1], 0.0, 0.005, rng);
+      sideBySidePlacements(*run.scene, table, names[0], names[1], 0.0, kPairMaxGap_m, rng);
 
   // 2. Each mode from the same scene, with the same sensor noise, aim and planner seed.
   const workflow::Selection modes[] = {workflow::Selection::kAutomatic,

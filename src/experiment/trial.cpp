@@ -170,10 +170,15 @@ twin::World& placeAlone(const RunContext& run, Worker& worker, const AloneCase& 
   return world;
 }
 
-std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
-                                       std::mt19937_64& rng) {
+std::vector<std::string> catalogueNames(const twin::ObjectCatalogue& catalogue) {
   std::vector<std::string> names;
   for (const auto& spec : catalogue.objects()) names.push_back(spec.name);
+  return names;
+}
+
+std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
+                                       std::mt19937_64& rng) {
+  std::vector<std::string> names = catalogueNames(catalogue);
   std::shuffle(names.begin(), names.end(), rng);
   return names;
 }

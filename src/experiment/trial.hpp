@@ -120,6 +120,8 @@ std::vector<AloneCase> aloneCases(const twin::ObjectCatalogue& catalogue,
 twin::World& placeAlone(const RunContext& run, Worker& worker, const AloneCase& c,
                         std::uint64_t* seed);
 
+/// The catalogue's object names, in its order.
+std::vector<std::string> catalogueNames(const twin::ObjectCatalogue& catalogue);
 /// The catalogue's names, shuffled.
 std::vector<std::string> shuffledNames(const twin::ObjectCatalogue& catalogue,
                                        std::mt19937_64& rng);
@@ -207,5 +209,14 @@ void isolationTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
 void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink);     // 8.2
 void pnpTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink);        // 8.3
 void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink);  // 8.4
+
+// Before the first trial: the surfaces a protocol places objects on at random can hold each of
+// the objects it may draw for them (8.4: any two side by side), so that no trial's setup meets
+// an object that fits nowhere; a trial whose surface has no room for all of them holds fewer and
+// says so. Throw std::runtime_error naming the scene file, the surface site and the object's
+// footprint against the surface's size. 8.3 puts its objects on the scene's tags, none at random.
+void checkIsolationSurfaces(const RunContext& run);  // 8.1
+void checkInsituSurfaces(const RunContext& run);     // 8.2
+void checkSelectionSurfaces(const RunContext& run);  // 8.4
 
 }  // namespace scooter::experiment

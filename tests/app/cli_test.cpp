@@ -208,6 +208,46 @@ TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
 // sets; a full disk fails the same write with ENOSPC) stops with exit 1, the file, the reason and
 // what is kept; the lines written are whole (a cut last one aside), and --resume finishes the run
 // with the lines an uninterrupted run writes first.
+// 8.1 on a 30 x 28 cm nightstand, which holds each object alone but not six: each trial holds
+// fewer, its lines name those left out, and the run ends (exit 0) with every trial done. (Before,
+// the run stopped in the trial that first had no room, "cannot place object ...", exit 1, and a
+// resumed run met the same trial again.)
+TEST(Cli, ASurfaceWithoutRoomForTheObjectsRunsEachTrialWithFewerAndSaysWhich) {
+  const fs::path dir = fs::path(testing::TempDir());
+  const fs::path scene = dir / "small_nightstand.xml";
+  std::ofstream(scene) << R"(<mujoco model="small_nightstand">
+  <include file=")" << fs::relative(scooter::wire::projectRoot() / "models", dir).string()
+                       << R"(/robot.xml"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="0 0 0.05"/>
+    <light name="sun" directional="true" pos="0 0 3" dir="0 0 -1"/>
+    <site name="start_point" type="cylinder" group="5" pos="0 0 0" size="0.05 0.001"/>
+    <body name="nightstand" pos="0 1.0 0">
+      <geom name="nightstand_top" type="box" pos="0 0 0.53" size="0.15 0.14 0.01"/>
+      <geom name="nightstand_leg" type="box" pos="0 0 0.26" size="0.03 0.03 0.26"/>
+    </body>
+    <site name="surface_nightstand" type="box" group="5" pos="0 1.0 0.54" size="0.15 0.14 0.001"/>
+  </worldbody>
+</mujoco>
+)";
+  const fs::path out = dir / "run_small_nightstand";
+  fs::remove_all(out);
+  const std::string args = "run isolation --trials 2 --retries 1 --seed 4 --scene " +
+                           scene.string() + " --out " + out.string();
+  const CommandResult r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "attempts.jsonl");
+  int lines = 0, done = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    EXPECT_THAT(line, HasSubstr("\"objects_not_placed\":[\"")) << line;
+    done += line.find("\"trial_done\":true") != std::string::npos;
+  }
+  EXPECT_GE(lines, 2);
+  EXPECT_EQ(done, 2);
+  const CommandResult report = run("report " + out.string());
+  EXPECT_EQ(report.exit_code, 0) << report.output;
+}
+
 TEST(Cli, AFullDiskStopsTheRunWithNothingLostAndResumeContinuesIt) {
   const fs::path out = fs::path(testing::TempDir()) / "run_disk_full";
   fs::remove_all(out);

@@ -90,7 +90,10 @@ struct AttemptLine {
                                               //   the target back on its surface (it had fallen)
   std::optional<std::string> oracle;          // `run --oracle`: the stages replaced by the twin's
                                               //   ground truth, a comma list (absent: none)
-  bool trial_done = false;                    // the trial's last line
+  /// 8.1 and 8.2: the trial's drawn objects its surfaces could not hold (no room beside the
+  /// others), which the trial goes without; on each of its lines (absent: all placed).
+  std::optional<std::vector<std::string>> objects_not_placed;
+  bool trial_done = false;  // the trial's last line
   std::optional<PairPart> pair;
   std::optional<ManualPart> manual;
   std::optional<TaskPart> task;

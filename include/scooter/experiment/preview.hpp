@@ -34,7 +34,8 @@ struct SensorSummary {
 struct PreviewReport {
   std::vector<SensorSummary> sensors;
   size_t cloud_points = 0;
-  std::vector<std::string> placed;
+  std::vector<std::string> placed;      // "<object> on <surface>"
+  std::vector<std::string> not_placed;  // "<object> on <surface>": no room for it there
   std::vector<Eigen::Vector3d> laser_hits_V;
   std::vector<std::filesystem::path> files;
 };
