@@ -110,7 +110,8 @@ scooter_library(perception
   PRIVATE common scooter_pcl opencv_core opencv_imgproc yaml-cpp)
 scooter_library(grasping
   SOURCES src/grasping/grasp.cpp src/grasping/hand_geometry.cpp src/grasping/local_frame.cpp
-    src/grasping/free_space.cpp src/grasping/hand_search.cpp src/grasping/antipodal_scorer.cpp
+    src/grasping/free_space.cpp src/grasping/unseen_estimate.cpp
+    src/grasping/hand_search.cpp src/grasping/antipodal_scorer.cpp
     src/grasping/grasp_detector.cpp src/grasping/grasp_io.cpp src/grasping/external_detector.cpp
     src/grasping/params.cpp
   PUBLIC wire perception

@@ -57,6 +57,7 @@ grasping:                    # GPD-style detection for the Robotiq 2F-85 (graspi
   collision_voxel_m: 0.003
   occlusion_check: true        # fingers stay in space a sensor saw free (needs calibration)
   occlusion_margin_m: 0.006
+  unseen_estimate: true        # ... or unseen space the estimate of what it holds leaves empty
   approach_sweep_m: 0.06
   friction: 0.5
   hidden_contact: 0.15         # a jaw's contact counts as unseen (not bad) above this hidden share

@@ -15,6 +15,7 @@
 #include "hand_search.hpp"
 #include "local_frame.hpp"
 #include "scooter/wire/validate.hpp"
+#include "unseen_estimate.hpp"
 
 #include "numeric.hpp"
 
@@ -114,6 +115,19 @@ Cloud::Ptr obstaclesNear(const perception::PointCloud& full,
   return obstacles;
 }
 
+/// Where the segment was seen from: its sensors' optical centres, each weighted by the points it
+/// saw (their mean when the points do not say).
+Eigen::Vector3f seenFrom(const perception::PointCloud& segment) {
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  double n = 0;
+  if (segment.sensor.size() == segment.size())
+    for (std::uint8_t s : segment.sensor)
+      if (s < segment.viewpoints_V.size()) sum += segment.viewpoints_V[s], ++n;
+  if (n == 0)
+    for (const auto& v : segment.viewpoints_V) sum += v, ++n;
+  return n > 0 ? Eigen::Vector3f(sum / static_cast<float>(n)) : Eigen::Vector3f::Zero();
+}
+
 /// The straight-down rotation is added where the curvature axis is within 10 deg of the support
 /// (the up direction's part across the axis at least cos 10 deg).
 constexpr float kStraightDownMinCos = 0.985f;
@@ -207,6 +221,12 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
   obstacle_tree.setInputCloud(obstacles);
   const FreeSpace free_space(full, params_.occlusion_margin_m, lo, hi);
   const bool occlusion = params_.occlusion_check && free_space.active();
+  std::optional<UnseenEstimate> unseen;
+  if (occlusion && support && params_.unseen_estimate && !segment.viewpoints_V.empty()) {
+    std::vector<Eigen::Vector3f> seen(obstacles->size());
+    for (size_t i = 0; i < seen.size(); ++i) seen[i] = obstacles->points[i].getVector3fMap();
+    unseen.emplace(free_space, *support, object, seen, seenFrom(segment));
+  }
 
   // 2. Normals and a kd-tree of the segment.
   const Cloud::Ptr object_pcl = toPcl(object);
@@ -237,7 +257,7 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
     if (!frame) continue;
 
     // Neighbourhoods once per seed; only points within the palm's height band can touch.
-    std::vector<Eigen::Vector3f> obstacle_local, object_local, object_normals;
+    std::vector<Eigen::Vector3f> obstacle_local, object_local, object_normals, far_local;
     obstacle_tree.radiusSearch(pcl::PointXYZ(seed.x(), seed.y(), seed.z()), reach, idx, d2);
     for (int j : idx) {
       const Eigen::Vector3f q = obstacles->points[j].getVector3fMap() - seed;
@@ -251,6 +271,12 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
         object_normals.push_back(n[j]);
       }
     }
+    if (unseen)
+      for (const auto& p : unseen->farSide()) {
+        const Eigen::Vector3f q = p - seed;
+        if (std::abs(q.dot(frame->axis)) <= fz && q.squaredNorm() <= reach * reach)
+          far_local.push_back(q);
+      }
 
     // 5.-8. The hand at each rotation about the curvature axis and each lateral step. On a
     // support, also the rotation whose approach points straight into it, where the axis lies
@@ -277,7 +303,8 @@ std::vector<Candidate> OurGraspDetector::candidates(const perception::PointCloud
                               static_cast<float>(support->signedDistance(seed.cast<double>())),
                               static_cast<float>(params_.support_clearance_m)};
       const HandSearch search(params_, free_space, occlusion, seed, R_VH, obstacle_local,
-                              object_local, object_normals, plane);
+                              object_local, object_normals, plane, unseen ? &*unseen : nullptr,
+                              far_local);
       const float closing_up = closing.dot(up);
       for (int l = 0; l < params_.lateral_steps; ++l)
         if (std::optional<Candidate> candidate = search.at(l)) {

@@ -12,7 +12,8 @@ HandSearch::HandSearch(const DetectorParams& params, const FreeSpace& free_space
                        const std::vector<Eigen::Vector3f>& obstacles,
                        const std::vector<Eigen::Vector3f>& object,
                        const std::vector<Eigen::Vector3f>& object_normals,
-                       std::optional<SupportInHand> support)
+                       std::optional<SupportInHand> support, const UnseenEstimate* unseen,
+                       const std::vector<Eigen::Vector3f>& far_side)
     : params_(params),
       free_space_(free_space),
       occlusion_(occlusion),
@@ -26,11 +27,14 @@ HandSearch::HandSearch(const DetectorParams& params, const FreeSpace& free_space
       tip_ahead_(static_cast<float>(params.hand.pad_center_m)),
       py_(std::max(static_cast<float>(params.hand.palm_width_m / 2), half_open_ + fw_)),
       object_H_(object.size()),
+      far_side_H_(far_side.size()),
+      unseen_(unseen),
       object_normals_(object_normals),
       support_(support) {
   std::vector<Eigen::Vector3f> obstacles_H(obstacles.size());
   for (size_t j = 0; j < obstacles_H.size(); ++j) obstacles_H[j] = R_HV_ * obstacles[j];
   for (size_t j = 0; j < object_H_.size(); ++j) object_H_[j] = R_HV_ * object[j];
+  for (size_t j = 0; j < far_side_H_.size(); ++j) far_side_H_[j] = R_HV_ * far_side[j];
   // The nearest obstacle along the approach in 1 mm bins across the closing direction: for the
   // fingers' height band and for the palm's. Queries then cost a few hundred bins.
   y_extent_ = 2 * half_open_ + fw_ + py_ + kBin;
@@ -94,10 +98,16 @@ int HandSearch::closingRegion(float c, float tip, float* ymin, float* ymax) cons
       *ymax = std::max(*ymax, q.y());
       ++count;
     }
+  if (count > 0)
+    for (const auto& q : far_side_H_)
+      if (q.x() <= tip && q.x() >= tip - hd_ && std::abs(q.y() - c) < half_open_) {
+        *ymin = std::min(*ymin, q.y());
+        *ymax = std::max(*ymax, q.y());
+      }
   return count;
 }
 
-bool HandSearch::fingersSeenFree(float c, float tip) const {
+bool HandSearch::fingersFree(float c, float tip) const {
   constexpr float kStep = 0.006f;
   const float sweep = static_cast<float>(params_.approach_sweep_m);
   for (float side : {1.0f, -1.0f}) {
@@ -105,7 +115,8 @@ bool HandSearch::fingersSeenFree(float c, float tip) const {
       for (float dy : {0.0f, fw_})
         for (float z : {-fz_, 0.0f, fz_}) {
           const Eigen::Vector3f q_H(x, c + side * (half_open_ + dy), z);
-          if (!free_space_.seen(seed_ + R_VH_ * q_H)) return false;
+          const Eigen::Vector3f q_V = seed_ + R_VH_ * q_H;
+          if (!free_space_.seen(q_V) && (!unseen_ || unseen_->filled(q_V))) return false;
         }
   }
   return true;
@@ -160,8 +171,9 @@ std::optional<Candidate> HandSearch::at(int l) const {
   if (width > params_.hand.max_opening_m) return std::nullopt;
   // The hand and the fingers' way in above the support.
   if (support_ && supportHeight(centre, tip) < support_->clearance - 1e-5f) return std::nullopt;
-  // 8. Both fingers, open, and their way in must lie in space a sensor saw free.
-  if (occlusion_ && !fingersSeenFree(centre, tip)) return std::nullopt;
+  // 8. Both fingers, open, and their way in must lie in space a sensor saw free or that the
+  // estimate of the unseen leaves empty.
+  if (occlusion_ && !fingersFree(centre, tip)) return std::nullopt;
 
   Candidate cand;
   if (occlusion_) {

@@ -12,6 +12,7 @@
 
 #include "free_space.hpp"
 #include "scooter/grasping/grasp_detector.hpp"
+#include "unseen_estimate.hpp"
 
 namespace scooter::grasping {
 
@@ -27,13 +28,17 @@ class HandSearch {
  public:
   /// `seed`: the seed point (V); R_VH: the hand's orientation (columns approach, closing, axis);
   /// `obstacles` and `object`: the full cloud's and the segment's points near the seed, relative
-  /// to it (V axes), `object_normals` the latter's normals; `occlusion`: reason with `free_space`.
+  /// to it (V axes), `object_normals` the latter's normals; `occlusion`: reason with `free_space`
+  /// and, where given, `unseen` (what the unseen space holds) and `far_side` (the target's unseen
+  /// far side, relative to the seed: it counts in the width).
   HandSearch(const DetectorParams& params, const FreeSpace& free_space, bool occlusion,
              const Eigen::Vector3f& seed, const Eigen::Matrix3f& R_VH,
              const std::vector<Eigen::Vector3f>& obstacles,
              const std::vector<Eigen::Vector3f>& object,
              const std::vector<Eigen::Vector3f>& object_normals,
-             std::optional<SupportInHand> support = std::nullopt);
+             std::optional<SupportInHand> support = std::nullopt,
+             const UnseenEstimate* unseen = nullptr,
+             const std::vector<Eigen::Vector3f>& far_side = {});
 
   /// The candidate with the hand at lateral step `l` (of params.lateral_steps across the
   /// opening), or nothing when the hand does not fit there.
@@ -51,11 +56,13 @@ class HandSearch {
     float limit() const { return std::min(cloud, support); }
   };
   Depth depth(float c) const;
-  /// The object points between the fingers for a hand at y = c with its tips at `tip`.
+  /// The object points between the fingers for a hand at y = c with its tips at `tip`; [ymin,
+  /// ymax] spans them and the far side's estimate there.
   int closingRegion(float c, float tip, float* ymin, float* ymax) const;
   /// Samples over each finger's cross-section (inner and outer face by three heights) from its
-  /// tip back through its final place and the approach sweep, all seen free.
-  bool fingersSeenFree(float c, float tip) const;
+  /// tip back through its final place and the approach sweep, each seen free or, with an
+  /// estimate of the unseen space, outside it.
+  bool fingersFree(float c, float tip) const;
   /// The fraction of the slab just inside a jaw's contact (8 mm from the outermost point between
   /// the fingers towards the other jaw), over the fingers' depth and height, that no sensor saw:
   /// high where the jaw's surface lies hidden under a seen face (a box's far face below its
@@ -73,7 +80,9 @@ class HandSearch {
   const Eigen::Vector3f seed_;
   const Eigen::Matrix3f R_VH_, R_HV_;
   const float half_open_, fw_, fz_, hd_, tip_ahead_, py_;
-  std::vector<Eigen::Vector3f> object_H_;               // the object's points, hand axes
+  std::vector<Eigen::Vector3f> object_H_;    // the object's points, hand axes
+  std::vector<Eigen::Vector3f> far_side_H_;  // its unseen far side, estimated
+  const UnseenEstimate* unseen_;
   const std::vector<Eigen::Vector3f>& object_normals_;  // their normals, V axes
   float y_extent_;
   int bins_;

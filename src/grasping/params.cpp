@@ -45,6 +45,7 @@ DetectorParams loadDetectorParams(const std::filesystem::path& path) {
                {"collision_voxel_m", field(&p.collision_voxel_m)},
                {"occlusion_check", field(&p.occlusion_check)},
                {"occlusion_margin_m", field(&p.occlusion_margin_m)},
+               {"unseen_estimate", field(&p.unseen_estimate)},
                {"approach_sweep_m", field(&p.approach_sweep_m)},
                {"friction", field(&p.friction)},
                {"hidden_contact", field(&p.hidden_contact)},

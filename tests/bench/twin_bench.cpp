@@ -169,14 +169,17 @@ perception::Plane supportOf(const perception::Segment& s, const perception::Poin
 }
 
 /// Grasp detection on the soda can's segment (full isolation cloud for collisions). Arg 1: told
-/// the plane it stands on (detectOn, as the workflow runs it); 0: not.
+/// the plane it stands on (detectOn, as the workflow runs it), with the estimate of the unseen
+/// space; 2: the same without the estimate (every finger sample seen free); 0: no plane.
 void BM_DetectGraspsSegment(benchmark::State& state) {
   const auto& c = laserCapture();
   const perception::Segment s = perception::Segmenter().compute(c.cloud, c.laser_V);
   const auto segment = perception::select(c.cloud, s.indices);
   const perception::Plane support = supportOf(s, segment);
   const bool on = state.range(0) != 0;
-  const grasping::OurGraspDetector detector;
+  grasping::DetectorParams params;
+  params.unseen_estimate = state.range(0) != 2;
+  const grasping::OurGraspDetector detector(params);
   size_t grasps = 0,
          candidates = detector.candidates(c.cloud, segment, on ? &support : nullptr).size();
   for (auto _ : state)
@@ -189,7 +192,7 @@ void BM_DetectGraspsSegment(benchmark::State& state) {
   state.counters["grasps"] = static_cast<double>(grasps);
   state.counters["segment_points"] = static_cast<double>(segment.size());
 }
-BENCHMARK(BM_DetectGraspsSegment)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectGraspsSegment)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 /// Grasp detection with no segment: the whole isolation cloud (six objects, table, floor, robot)
 /// seeds the candidates, as `detect-grasps` does without --segment or --laser.

@@ -329,10 +329,11 @@ TEST(OurGraspDetector, TellsTheScorerHowTheHandClosesAgainstItsSupport) {
 }
 
 /// What a pinhole camera at X_VS sees of an axis-aligned box [lo, hi] in front of a wall at
-/// y = wall_y (vehicle frame, no noise): the points of both, each with its sensor and pixel.
+/// y = wall_y (vehicle frame, no noise), above a floor at z = floor_z if one is given: the points
+/// of all, each with its sensor and pixel.
 void look(const wire::CameraModel& camera, int sensor, const Eigen::Vector3d& lo,
           const Eigen::Vector3d& hi, double wall_y, perception::PointCloud* full,
-          perception::PointCloud* box) {
+          perception::PointCloud* box, double floor_z = -HUGE_VAL) {
   const wire::Intrinsics& k = camera.intrinsics;
   const Eigen::Vector3d o = camera.X_VS.translation();
   for (int v = 0; v < k.height_px; ++v)
@@ -347,7 +348,9 @@ void look(const wire::CameraModel& camera, int sensor, const Eigen::Vector3d& lo
         t1 = std::min(t1, std::max(ta, tb));
       }
       const bool hits_box = t0 <= t1;
-      const double t = hits_box ? t0 : (wall_y - o.y()) / d.y();
+      double t = hits_box ? t0 : (wall_y - o.y()) / d.y();
+      if (!hits_box && d.z() < 0 && std::isfinite(floor_z))
+        t = std::min(t > 0 ? t : HUGE_VAL, (floor_z - o.z()) / d.z());
       if (!(t > 0)) continue;
       const Eigen::Vector3f p = (o + t * d).cast<float>();
       for (auto* c : {full, hits_box ? box : nullptr}) {
@@ -403,6 +406,61 @@ TEST(OurGraspDetector, KeepsTheFingersOutOfSpaceNoSensorSaw) {
   for (const auto& g : OurGraspDetector(params).detect(full, box))
     inside += pointsInsideHand(hand, g.X_VG, hand.max_opening_m, solid, 0.002) > 0;
   EXPECT_GT(inside, 0);
+}
+
+TEST(OurGraspDetector, AFingerEntersUnseenSpaceOnlyOutsideTheEstimateOfTheHiddenObject) {
+  // A box 50 mm wide (x) and deep (y, away from the sensors), 80 mm tall, on a table at z = 0;
+  // two sensors 60 mm above the table, 0.5 m away, see its front and right faces, never its top:
+  // all that lies behind it is hidden (the kitchen's 108 cm table under sensors at 114 cm).
+  const Eigen::Vector3d lo(-0.025, 0.80, 0), hi(0.025, 0.85, 0.08);
+  wire::CameraModel front, right;
+  front.intrinsics = right.intrinsics = {320, 240, 285, 285, 160, 120};
+  front.X_VS.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  front.X_VS.translation() = Eigen::Vector3d(0, 0.3, 0.06);
+  right.X_VS.linear() =
+      Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix() * front.X_VS.linear();
+  right.X_VS.translation() = Eigen::Vector3d(0.25, 0.37, 0.06);
+  perception::PointCloud full, box;
+  look(front, 0, lo, hi, 1.4, &full, &box, 0);
+  look(right, 1, lo, hi, 1.4, &full, &box, 0);
+  for (auto* c : {&full, &box}) {
+    c->viewpoints_V = {front.X_VS.translation().cast<float>(),
+                       right.X_VS.translation().cast<float>()};
+    c->cameras = {front, right};
+  }
+  perception::Plane table;
+  table.noise_m = 0.001, table.surface_m = 0.003, table.band_m = 0.01;
+  std::vector<Eigen::Vector3f> solid;
+  for (double x = lo.x(); x <= hi.x(); x += 0.003)
+    for (double y = lo.y(); y <= hi.y(); y += 0.003)
+      for (double z = lo.z(); z <= hi.z(); z += 0.003) solid.emplace_back(x, y, z);
+
+  // A grasp whose far finger stands behind the box: closing away from the sensors, the hand
+  // over the box's width.
+  const auto behind = [&](const Grasp& g) {
+    return std::abs(g.closing().y()) > 0.9 && std::abs(g.position().x()) < hi.x();
+  };
+  DetectorParams params;
+  params.min_score = 0;
+  params.unseen_estimate = false;
+  int seen_free_behind = 0;
+  for (const auto& g : OurGraspDetector(params).detectOn(full, box, table))
+    seen_free_behind += behind(g);
+
+  params.unseen_estimate = true;
+  const HandGeometry& hand = params.hand;
+  int behind_count = 0;
+  for (const auto& g : OurGraspDetector(params).detectOn(full, box, table)) {
+    EXPECT_EQ(pointsInsideHand(hand, g.X_VG, hand.max_opening_m, solid, 0.002), 0)
+        << "grasp at " << g.position().transpose() << " closing " << g.closing().transpose()
+        << " approach " << g.approach().transpose() << " width " << g.width_m;
+    if (!behind(g)) continue;
+    ++behind_count;
+    // Its width holds the far side as estimated (as deep as wide), not the front face alone.
+    EXPECT_GE(g.width_m, hi.y() - lo.y() - 0.006) << g.position().transpose();
+  }
+  // Every finger sample seen free leaves (nearly) no hand a finger behind the box.
+  EXPECT_GT(behind_count, 2 * seen_free_behind + 5) << seen_free_behind;
 }
 
 TEST(GraspJson, RoundTripsAndRejectsMalformedInput) {

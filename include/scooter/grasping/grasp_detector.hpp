@@ -39,6 +39,11 @@ struct DetectorParams {
   // space; space hidden behind a seen surface may be the unseen part of the object (the far face
   // of a box no front sensor sees).
   bool occlusion_check = true;
+  // Told the support (detectOn), the unseen space is estimated (grasping/unseen_estimate.hpp:
+  // below seen surfaces, the target's far side mirrored): a finger may enter unseen space the
+  // estimate leaves empty, and the target's estimated far side counts in the width. Off: every
+  // sample of the fingers must be seen free.
+  bool unseen_estimate = true;
   double occlusion_margin_m = 0.006;  // a point this far behind the first surface still counts
                                       //   as seen (depth noise)
   double approach_sweep_m = 0.06;     // the fingers' way in, behind their final position, checked
