@@ -17,7 +17,7 @@ struct ChartBar {
   Rate twin;                    // a bar with its Wilson interval
   std::optional<double> paper;  // a marker at the paper's value
   /// Another interval than the bar's Wilson one (a pooled rate's cluster-robust interval).
-  std::optional<std::pair<double, double>> interval;
+  std::optional<std::pair<double, double>> interval = std::nullopt;
 };
 
 /// Writes a bar chart (0..100%) of `bars`. Throws std::runtime_error naming the file on failure.

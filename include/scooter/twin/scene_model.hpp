@@ -105,7 +105,7 @@ struct SceneObject {
   int body = -1;
   int qpos_adr = -1;  // free joint: 3 position + 4 quaternion (w, x, y, z)
   int dof_adr = -1;
-  std::vector<Primitive> shape;  // its geoms: the true shape the judge tests points against
+  std::vector<Primitive> shape = {};  // its geoms: the true shape the judge tests points against
   /// Whether p_O (object frame) lies inside any of its geoms.
   bool contains(const Eigen::Vector3d& p_O) const;
 };
