@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "../common/nightstand_scene.hpp"
 #include "../common/run_cli.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -214,22 +215,7 @@ TEST(Cli, BadParametersSeedsAndCountsAreRefusedWithTheLineOrTheFlag) {
 // resumed run met the same trial again.)
 TEST(Cli, ASurfaceWithoutRoomForTheObjectsRunsEachTrialWithFewerAndSaysWhich) {
   const fs::path dir = fs::path(testing::TempDir());
-  const fs::path scene = dir / "small_nightstand.xml";
-  std::ofstream(scene) << R"(<mujoco model="small_nightstand">
-  <include file=")" << fs::relative(scooter::wire::projectRoot() / "models", dir).string()
-                       << R"(/robot.xml"/>
-  <worldbody>
-    <geom name="floor" type="plane" size="0 0 0.05"/>
-    <light name="sun" directional="true" pos="0 0 3" dir="0 0 -1"/>
-    <site name="start_point" type="cylinder" group="5" pos="0 0 0" size="0.05 0.001"/>
-    <body name="nightstand" pos="0 1.0 0">
-      <geom name="nightstand_top" type="box" pos="0 0 0.53" size="0.15 0.14 0.01"/>
-      <geom name="nightstand_leg" type="box" pos="0 0 0.26" size="0.03 0.03 0.26"/>
-    </body>
-    <site name="surface_nightstand" type="box" group="5" pos="0 1.0 0.54" size="0.15 0.14 0.001"/>
-  </worldbody>
-</mujoco>
-)";
+  const fs::path scene = scooter::testing_scenes::nightstandScene("small_nightstand", 0.30, 0.28);
   const fs::path out = dir / "run_small_nightstand";
   fs::remove_all(out);
   const std::string args = "run isolation --trials 2 --retries 1 --seed 4 --scene " +

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/nightstand_scene.hpp"
 #include "scooter/experiment/placement.hpp"
 #include "scooter/experiment/protocol.hpp"
 #include "scooter/twin/object_catalogue.hpp"
@@ -22,38 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::HasSubstr;
-
-/// A room with one nightstand `width_m` x `depth_m` (its top at 54 cm, its front edge 86 cm ahead
-/// of the start), written beside the tests' files as `name`.xml (MuJoCo includes relative paths
-/// only, so the robot's include is made relative to there).
-fs::path nightstandScene(const std::string& name, double width_m, double depth_m) {
-  std::string text = R"(<mujoco model="nightstand">
-  <include file="MODELS/robot.xml"/>
-  <worldbody>
-    <geom name="floor" type="plane" size="0 0 0.05"/>
-    <light name="sun" directional="true" pos="0 0 3" dir="0 0 -1"/>
-    <site name="start_point" type="cylinder" group="5" pos="0 0 0" size="0.05 0.001"/>
-    <body name="nightstand" pos="0 Y 0">
-      <geom name="nightstand_top" type="box" pos="0 0 0.53" size="HX HY 0.01"/>
-      <geom name="nightstand_leg" type="box" pos="0 0 0.26" size="0.03 0.03 0.26"/>
-    </body>
-    <site name="surface_nightstand" type="box" group="5" pos="0 Y 0.54" size="HX HY 0.001"/>
-  </worldbody>
-</mujoco>
-)";
-  auto put = [&](const std::string& key, const std::string& value) {
-    for (std::size_t at; (at = text.find(key)) != std::string::npos;)
-      text.replace(at, key.size(), value);
-  };
-  const fs::path dir = fs::path(testing::TempDir());
-  put("MODELS", fs::relative(wire::projectRoot() / "models", dir).string());
-  put("HX", std::to_string(0.5 * width_m));
-  put("HY", std::to_string(0.5 * depth_m));
-  put("Y", std::to_string(0.86 + 0.5 * depth_m));
-  const fs::path path = dir / (name + ".xml");
-  std::ofstream(path) << text;
-  return path;
-}
+using testing_scenes::nightstandScene;
 
 // Six of the widest objects on a 30 x 28 cm top: each fits alone, not all six. The first stands
 // on it, those without room are named, none lost or placed twice. (Before, the trial's setup
