@@ -100,6 +100,34 @@ std::vector<int> targetPoints(const twin::World& world, twin::Renderer& renderer
   return out;
 }
 
+std::map<std::string, int> segmentOwners(const twin::World& world, twin::Renderer& renderer,
+                                         const twin::SensorRig& rig,
+                                         const perception::PointCloud& fused,
+                                         const std::vector<int>& segment) {
+  std::map<std::string, int> owners;
+  if (segment.empty() || fused.sensor.size() != fused.size() || fused.cameras.empty())
+    return owners;
+  const auto& objects = world.scene().objects();
+  std::vector<wire::Image<std::int16_t>> ids;
+  for (std::size_t s = 0; s < fused.cameras.size(); ++s)
+    ids.push_back(rig.objectIds(world, renderer, static_cast<int>(s)));
+  for (int i : segment) {
+    const std::size_t s = fused.sensor[static_cast<std::size_t>(i)];
+    const auto uv = fused.cameras[s].projectFromVehicle(
+        fused.points_V[static_cast<std::size_t>(i)].cast<double>());
+    int id = -1;
+    if (uv) {
+      const int u = static_cast<int>(std::lround(uv->x())),
+                v = static_cast<int>(std::lround(uv->y()));
+      const auto& image = ids[s];
+      if (u >= 0 && v >= 0 && u < image.width_px && v < image.height_px)
+        id = image.data[static_cast<std::size_t>(v) * image.width_px + u];
+    }
+    ++owners[id >= 0 && id < static_cast<int>(objects.size()) ? objects[id].spec.name : "scene"];
+  }
+  return owners;
+}
+
 GraspCheck checkGrasp(const twin::World& world, twin::World& scratch, const motion::Ur5Ik& ik,
                       const std::string& target, const motion::ReachableGrasp& grasp,
                       double force_N, double speed_radps) {

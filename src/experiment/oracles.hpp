@@ -13,6 +13,7 @@
 //   execution  the target fixed to the hand once the fingers close touching it (a weld), until
 //              they open: no slip, no drop
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,14 @@ struct OracleSet {
   std::string str() const;
   bool any() const { return laser || segment || grasps || execution; }
 };
+
+/// What a segment holds, for the trace: its points counted by what each shows in the object-id
+/// image of the sensor that saw it (rendered now, at the projected pixel): an object's name, or
+/// "scene" (furniture, walls, the robot). Judge-side; it changes nothing.
+std::map<std::string, int> segmentOwners(const twin::World& world, twin::Renderer& renderer,
+                                         const twin::SensorRig& rig,
+                                         const perception::PointCloud& fused,
+                                         const std::vector<int>& segment);
 
 /// The segment oracle: the indices of `fused`'s points on `target`: each point projected into
 /// the sensor that saw it (its calibration in the cloud), the target's id within a pixel of there

@@ -142,6 +142,7 @@ std::string restingOn(const twin::World& world, const std::string& object) {
 
 void AttemptTracer::begin(const std::string& target) {
   target_ = target;
+  segment_owners_.clear();
   X_WO_start_ = world_.objectPose(target);
   X_WV_start_ = world_.X_WV();
   poses_V_start_ = objectPoses_V(world_);
@@ -222,6 +223,7 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
   j["start_on"] = start_on_;
   j["laser"] = laserTraceJson(record, aim, X_WV_start_, X_WO_start_, object.spec.size_m);
   j["points"] = {{"cloud", record.cloud_points}, {"segment", record.segment_points}};
+  if (!segment_owners_.empty()) j["segment_owners"] = segment_owners_;
   j["planes"] = planesTraceJson(record);
   j["grasps"] = graspsTraceJson(record);
   j["filter_rejections"] = countByReason(record.filtered_out);

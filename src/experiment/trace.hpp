@@ -6,6 +6,7 @@
 // grasp in the object's frame. Reading only: an attempt is the same with and without it.
 
 #include <Eigen/Geometry>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,8 @@ class AttemptTracer {
     grasp_check_held_ = held_rank;
     grasp_check_why_ = std::move(why_not);
   }
+  /// What the segment the stack cut holds, by owner (segmentOwners).
+  void noteSegmentOwners(std::map<std::string, int> owners) { segment_owners_ = std::move(owners); }
   /// The attempt's trace: a JSON object's text. `record`: the stack's record of it; `aim`: the
   /// user's last aim at the keys.
   std::string finish(const workflow::AttemptRecord& record, const twin::Aim& aim) const;
@@ -77,7 +80,8 @@ class AttemptTracer {
   std::optional<double> left_t_s_;
   int left_step_ = -1;  // the index of the step running when it left
   int grasp_checks_ = -1, grasp_check_held_ = -1;
-  std::vector<std::string> grasp_check_why_;  // each check that did not hold: why
+  std::vector<std::string> grasp_check_why_;   // each check that did not hold: why
+  std::map<std::string, int> segment_owners_;  // the last segment's points by owner
 };
 
 }  // namespace scooter::experiment

@@ -68,7 +68,7 @@ TrialRig::TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_se
         });
     robot.setMotionWatcher([this] { tracer_->watch(); }, 0.02);
   }
-  if (run.oracles.any()) installOracles(run, worker);
+  if (run.oracles.any() || tracer_) installOracles(run, worker);
 }
 
 void TrialRig::installOracles(const RunContext& run, Worker& worker) {
@@ -114,6 +114,12 @@ void TrialRig::installOracles(const RunContext& run, Worker& worker) {
       if (tracer_) tracer_->noteGraspChecks(checked, held, std::move(why_not));
     };
   }
+  if (tracer_)
+    oracles.watch_segment = [this, &world, &worker](const perception::PointCloud& fused,
+                                                    const std::vector<int>& segment) {
+      tracer_->noteSegmentOwners(
+          segmentOwners(world, worker.renderer(), robot.rig(), fused, segment));
+    };
   flow.setOracles(std::move(oracles));
 }
 

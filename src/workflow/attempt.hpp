@@ -214,6 +214,8 @@ class PickWorkflow::Attempt {
     target.segment = flow_.perception_.segmenter().compute(
         capture.cloud, *rec.laser_V, self_.robotPoints(capture.cloud, capture.joints.q_rad));
     if (flow_.oracles_.segment) target.segment.indices = oracleSegment(capture, target.segment);
+    if (flow_.oracles_.watch_segment)
+      flow_.oracles_.watch_segment(capture.cloud, target.segment.indices);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
     rec.planes = target.segment.planes;

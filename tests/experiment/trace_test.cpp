@@ -150,6 +150,17 @@ TEST_F(TraceAndOracles, TheSegmentOracleGivesTheTargetsPoints) {
   EXPECT_EQ(stack[0]["target"], oracle[0]["target"]);
   EXPECT_NE(stack[0]["points"]["segment"], oracle[0]["points"]["segment"]);
   EXPECT_GT(oracle[0]["points"]["segment"].get<int>(), 1000);
+  // What each segment held, by owner: the points sum to the segment; the oracle's are the
+  // target's (a rim point's pixel may show what is behind it), and so are most of the stack's on
+  // 8.1's table, its objects 2 cm apart or more.
+  for (const json* t : {&stack[0], &oracle[0]}) {
+    ASSERT_TRUE(t->contains("segment_owners")) << t->dump();
+    int sum = 0;
+    for (const auto& [owner, points] : (*t)["segment_owners"].items()) sum += points.get<int>();
+    EXPECT_EQ(sum, (*t)["points"]["segment"].get<int>());
+    const int on_target = (*t)["segment_owners"].value((*t)["target"].get<std::string>(), 0);
+    EXPECT_GE(on_target, 0.9 * sum) << t->dump();
+  }
 }
 
 TEST_F(TraceAndOracles, TheGraspOracleChecksTheRankedGraspsInPhysics) {

@@ -55,6 +55,10 @@ struct StageOracles {
   std::function<std::vector<int>(const perception::PointCloud& fused)> segment;
   /// Re-orders the ranked reachable grasps in place (those that hold first).
   std::function<void(std::vector<motion::ReachableGrasp>* ranked)> grasps;
+  /// Not an oracle: shown each segment the stack cut (indices into the fused cloud), for the
+  /// trace's judge. It changes nothing.
+  std::function<void(const perception::PointCloud& fused, const std::vector<int>& segment)>
+      watch_segment;
   bool any() const { return laser || segment || grasps; }
 };
 
