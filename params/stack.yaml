@@ -36,6 +36,7 @@ perception:
     surface_sigmas: 3          # a plane's surface: its points within 3 noise sigmas (measured)
     regrow_in_band: true       # the target grows back down into the band above that surface
     max_band_spread: 0.75      # a plane's inliers spread under 3/4 of an even band's (walls' slices fill it)
+    refit_planes: true         # RANSAC's plane refitted to the surface among its inliers
 grasping:                    # GPD-style detection for the Robotiq 2F-85 (grasping/grasp_detector.hpp)
   hand:
     max_opening_m: 0.085

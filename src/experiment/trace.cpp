@@ -77,12 +77,14 @@ json laserTraceJson(const workflow::AttemptRecord& record, const twin::Aim& aim,
   return laser;
 }
 
-/// The removed planes, in order: their height under the laser point (vehicle frame; at its
-/// origin when no point was found), their tilt, their inliers and their noise.
-json planesTraceJson(const workflow::AttemptRecord& record) {
+/// Planes (the removed ones or the slices left in), in order: their height under the laser point
+/// (vehicle frame; at its origin when no point was found), their tilt, their inliers and their
+/// noise.
+json planesTraceJson(const workflow::AttemptRecord& record,
+                     const std::vector<perception::Plane>& of) {
   json planes = json::array();
   const Eigen::Vector3d at_V = record.laser_V.value_or(Eigen::Vector3d::Zero());
-  for (const perception::Plane& plane : record.planes)
+  for (const perception::Plane& plane : of)
     planes.push_back(
         {{"height_m", mm(plane.heightAt(at_V.x(), at_V.y()))},
          {"tilt_deg",
@@ -224,7 +226,8 @@ std::string AttemptTracer::finish(const workflow::AttemptRecord& record,
   j["laser"] = laserTraceJson(record, aim, X_WV_start_, X_WO_start_, object.spec.size_m);
   j["points"] = {{"cloud", record.cloud_points}, {"segment", record.segment_points}};
   if (!segment_owners_.empty()) j["segment_owners"] = segment_owners_;
-  j["planes"] = planesTraceJson(record);
+  j["planes"] = planesTraceJson(record, record.planes);
+  if (!record.slices.empty()) j["slices"] = planesTraceJson(record, record.slices);
   j["grasps"] = graspsTraceJson(record);
   j["filter_rejections"] = countByReason(record.filtered_out);
   j["plan_rejections"] = countByReason(record.rejected);

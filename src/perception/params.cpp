@@ -69,7 +69,8 @@ PerceptionParams loadPerceptionParams(const fs::path& path) {
                    {"crop_half_extent_m", field(&s.crop_half_extent_m)},
                    {"surface_sigmas", field(&s.surface_sigmas)},
                    {"regrow_in_band", field(&s.regrow_in_band)},
-                   {"max_band_spread", field(&s.max_band_spread)}});
+                   {"max_band_spread", field(&s.max_band_spread)},
+                   {"refit_planes", field(&s.refit_planes)}});
           }}});
   // The rules live in the steps' constructors; re-throw their messages with the file's name.
   try {

@@ -51,7 +51,9 @@ struct PlaneRemoval {
   std::vector<bool> keep;      // per point: false if removed (a plane's, the robot's, not finite)
   std::vector<int> remaining;  // the points seen beyond the robot and on no plane found yet
   std::vector<Plane> found;    // in order
+  std::vector<Plane> slices;   // fitted, then left in as slices
   double keep_at_least = 0;    // a pass seeks no plane once remaining holds no more than this
+  bool of_pool = false;        //   (or, with of_pool, once the pass's pool does)
 };
 
 /// The finite points not flagged as the robot's; keep[i] false for every other point.
@@ -64,6 +66,51 @@ std::vector<int> seenBeyondRobot(const PointCloud& cloud, const std::vector<bool
     else
       (*keep)[i] = false;
   return seen;
+}
+
+/// Refits a near-horizontal plane to the surface among its inliers (of `sample`): a few rounds of
+/// least squares z = a x + b y + c over the inliers within three robust sigmas (1.4826 x the
+/// median absolute deviation) of their median distance. RANSAC keeps the draw with the most
+/// points in the band and PCL's refinement fits all of them, the feet of what stands there and a
+/// solid piece of furniture's front edge with the top: through a top seen at a slant the plane
+/// came out tilted by 2-3 degrees, which spreads the top's points across the band as evenly as a
+/// slice through walls (max_band_spread) and left the surface in. Points of vertical things fill
+/// the band evenly and stay in the fit, so a slice stays a slice.
+void refitToSurface(const PointCloud& cloud, const std::vector<int>& sample,
+                    const SegmenterParams& params, Plane* plane) {
+  constexpr int kRounds = 3;
+  std::vector<int> band;
+  std::vector<double> distance;
+  for (int round = 0; round < kRounds; ++round) {
+    band.clear();
+    distance.clear();
+    for (int i : sample) {
+      const double d = plane->signedDistance(cloud.points_V[i].cast<double>());
+      if (std::abs(d) <= params.plane_distance_m) band.push_back(i), distance.push_back(d);
+    }
+    if (band.size() < 3) return;
+    const double centre = medianOf(distance);
+    std::vector<double> spread(distance.size());
+    for (std::size_t k = 0; k < distance.size(); ++k) spread[k] = std::abs(distance[k] - centre);
+    const double limit = 3 * 1.4826 * medianOf(spread);
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    int used = 0;
+    for (std::size_t k = 0; k < band.size(); ++k) {
+      if (std::abs(distance[k] - centre) > limit) continue;
+      const Eigen::Vector3d p = cloud.points_V[band[k]].cast<double>();
+      const Eigen::Vector3d row(p.x(), p.y(), 1.0);
+      normal += row * row.transpose();
+      rhs += row * p.z();
+      ++used;
+    }
+    if (used < 3) return;
+    const Eigen::Vector3d abc = normal.ldlt().solve(rhs);  // z = a x + b y + c
+    if (!abc.allFinite()) return;
+    const Eigen::Vector3d n(-abc.x(), -abc.y(), 1.0);
+    plane->normal = n.normalized();
+    plane->d = -abc.z() / n.norm();
+  }
 }
 
 /// RANSAC's near-horizontal plane (|n| = 1, n.z > 0) through an even subsample of pool, if any.
@@ -103,6 +150,7 @@ std::optional<Plane> fitHorizontalPlane(const PointCloud& cloud, const std::vect
     plane.normal = -plane.normal;
     plane.d = -plane.d;
   }
+  if (params.refit_planes) refitToSurface(cloud, sample, params, &plane);
   // The optimised fit may tilt; hold it to the rule.
   if (std::acos(std::min(1.0, plane.normal.z())) > params.plane_max_angle_deg * M_PI / 180.0)
     return std::nullopt;
@@ -133,8 +181,10 @@ void removePlanesFrom(std::vector<int>* pool, const PointCloud& cloud,
   // the whole cloud; `pool` loses each plane's points within two inlier distances (its surface's
   // noise beyond the band and the feet of what stands on it, which RANSAC would otherwise fit as
   // a second plane a few centimetres above it).
-  for (int k = 0; k < params.max_planes && pool->size() >= 3 &&
-                  static_cast<double>(removal->remaining.size()) > removal->keep_at_least;
+  const auto left = [&] {
+    return static_cast<double>(removal->of_pool ? pool->size() : removal->remaining.size());
+  };
+  for (int k = 0; k < params.max_planes && pool->size() >= 3 && left() > removal->keep_at_least;
        ++k) {
     std::optional<Plane> plane = fitHorizontalPlane(cloud, *pool, params);
     if (!plane) return;
@@ -150,7 +200,8 @@ void removePlanesFrom(std::vector<int>* pool, const PointCloud& cloud,
     plane->inliers = on_plane.size();
     measurePlaneNoise(cloud, on_plane, params, &*plane);
     // A slice through vertical things, not a surface: no plane left to remove here.
-    if (plane->noise_m > params.max_band_spread * 1.4826 * params.plane_distance_m / 2) return;
+    if (plane->noise_m > params.max_band_spread * 1.4826 * params.plane_distance_m / 2)
+      return removal->slices.push_back(*plane);
     for (int i : on_plane) removal->keep[i] = false;
     removal->remaining.swap(off_plane);
     removal->found.push_back(*plane);
@@ -223,7 +274,8 @@ Segmenter::Segmenter(SegmenterParams params) : params_(params) {
 
 std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<Plane>* planes,
                                           const std::vector<bool>& robot,
-                                          const Eigen::Vector3d* below_V) const {
+                                          const Eigen::Vector3d* below_V,
+                                          std::vector<Plane>* slices) const {
   if (!robot.empty() && robot.size() != cloud.size())
     throw std::invalid_argument("Segmenter: the robot mask has " + std::to_string(robot.size()) +
                                 " flags for a cloud of " + std::to_string(cloud.size()) +
@@ -244,11 +296,16 @@ std::vector<bool> Segmenter::removePlanes(const PointCloud& cloud, std::vector<P
   // holding 15% of what remained gave RANSAC's 300 three-point draws about one chance in all of
   // them to land on it; left in, it joined the cup lying on it to the shelf). Not above the
   // point: there the object's own top would be a plane.
+  // The paper's 70% holds here within the box: a small room's floor alone can be 70% of the
+  // whole cloud, and a cabinet's top under the point was then never sought.
   if (below_V) {
     std::vector<int> under = poolBelowPoint(cloud, removal, *below_V, params_);
+    removal.of_pool = true;
+    removal.keep_at_least = (1.0 - params_.max_removed_fraction) * under.size();
     removePlanesFrom(&under, cloud, params_, &removal);
   }
   if (planes) planes->insert(planes->end(), removal.found.begin(), removal.found.end());
+  if (slices) slices->insert(slices->end(), removal.slices.begin(), removal.slices.end());
   return std::move(removal.keep);
 }
 
@@ -258,7 +315,8 @@ Segment Segmenter::compute(const PointCloud& cloud, const Eigen::Vector3d& laser
   if (cloud.empty() || !laser_V.allFinite()) return segment;
 
   // 3. Horizontal planes out (the robot's own points with them).
-  const std::vector<bool> keep = removePlanes(cloud, &segment.planes, robot, &laser_V);
+  const std::vector<bool> keep =
+      removePlanes(cloud, &segment.planes, robot, &laser_V, &segment.slices);
   for (const auto& plane : segment.planes) segment.plane_points_removed += plane.inliers;
 
   // 4. Euclidean clusters in a box around the laser point; the one holding the point nearest it.

@@ -201,7 +201,7 @@ class PickWorkflow::Attempt {
     std::vector<perception::Plane> planes;
     flow_.perception_.segmenter().removePlanes(
         capture.cloud, &planes, self_.robotPoints(capture.cloud, capture.joints.q_rad),
-        &*rec.laser_V);
+        &*rec.laser_V, &rec.slices);
     rec.planes = planes;
     return planes;
   }
@@ -219,6 +219,7 @@ class PickWorkflow::Attempt {
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
     rec.planes = target.segment.planes;
+    rec.slices = target.segment.slices;
     if (flow_.params_.keep_artifacts)
       rec.segment_cloud = std::make_shared<const perception::PointCloud>(target.cloud);
     if (!finish(Stage::kSegment, c, !target.cloud.empty()))

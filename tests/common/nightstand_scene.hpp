@@ -12,11 +12,13 @@
 
 namespace scooter::testing_scenes {
 
-/// A room with one nightstand `width_m` x `depth_m` (its top at 54 cm, its front edge 86 cm ahead
-/// of the start), written beside the tests' files as `name`.xml (MuJoCo includes relative paths
-/// only, so the robot's include is made relative to there).
+/// A room with one nightstand `width_m` x `depth_m` (its top at `height_m`, 54 cm unless told,
+/// its front edge 86 cm ahead of the start; a top on one leg, or with `solid` a cabinet: one box
+/// from the floor up), written beside the tests' files as `name`.xml (MuJoCo includes relative
+/// paths only, so the robot's include is made relative to there).
 inline std::filesystem::path nightstandScene(const std::string& name, double width_m,
-                                             double depth_m) {
+                                             double depth_m, double height_m = 0.54,
+                                             bool solid = false) {
   std::string text = R"(<mujoco model="nightstand">
   <include file="MODELS/robot.xml"/>
   <worldbody>
@@ -24,10 +26,9 @@ inline std::filesystem::path nightstandScene(const std::string& name, double wid
     <light name="sun" directional="true" pos="0 0 3" dir="0 0 -1"/>
     <site name="start_point" type="cylinder" group="5" pos="0 0 0" size="0.05 0.001"/>
     <body name="nightstand" pos="0 Y 0">
-      <geom name="nightstand_top" type="box" pos="0 0 0.53" size="HX HY 0.01"/>
-      <geom name="nightstand_leg" type="box" pos="0 0 0.26" size="0.03 0.03 0.26"/>
+      BODY
     </body>
-    <site name="surface_nightstand" type="box" group="5" pos="0 Y 0.54" size="HX HY 0.001"/>
+    <site name="surface_nightstand" type="box" group="5" pos="0 Y TOP" size="HX HY 0.001"/>
   </worldbody>
 </mujoco>
 )";
@@ -35,6 +36,16 @@ inline std::filesystem::path nightstandScene(const std::string& name, double wid
     for (std::size_t at; (at = text.find(key)) != std::string::npos;)
       text.replace(at, key.size(), value);
   };
+  const std::string top = std::to_string(height_m), board = std::to_string(height_m - 0.01),
+                    leg = std::to_string(0.5 * (height_m - 0.02));
+  put("BODY", solid ? "<geom name=\"nightstand_box\" type=\"box\" pos=\"0 0 " +
+                          std::to_string(0.5 * height_m) + "\" size=\"HX HY " +
+                          std::to_string(0.5 * height_m) + "\"/>"
+                    : "<geom name=\"nightstand_top\" type=\"box\" pos=\"0 0 " + board +
+                          "\" size=\"HX HY 0.01\"/>\n      <geom name=\"nightstand_leg\" "
+                          "type=\"box\" pos=\"0 0 " +
+                          leg + "\" size=\"0.03 0.03 " + leg + "\"/>");
+  put("TOP", top);
   const std::filesystem::path dir = std::filesystem::path(testing::TempDir());
   put("MODELS", std::filesystem::relative(wire::projectRoot() / "models", dir).string());
   put("HX", std::to_string(0.5 * width_m));

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <random>
 
+#include "../common/nightstand_scene.hpp"
 #include "scooter/experiment/perceive.hpp"
 #include "scooter/wire/paths.hpp"
 
@@ -107,6 +108,56 @@ TEST_F(PerceptionEval, DetectionRateInSunlightIsReported) {
   // the way, as at night). Bounds: two misses of margin, and the median with room for one more mm.
   EXPECT_GE(t.detected, 42);
   EXPECT_LE(median(t.errors_m), 0.002);
+}
+
+// A solid cabinet's top (one box from the floor up, 60 x 44 cm, as a nightstand) at several
+// heights, and a few seeds each: the plane under the laser point is removed every time, and the
+// segment is the target's. In a room this small the floor is 70% of the cloud, and the plane
+// search below the laser point, held to the paper's 70% of the whole cloud, never ran: the
+// segment was the whole top (6 of these 12 before).
+TEST(SupportPlane, ASolidCabinetsTopIsRemovedAtEveryHeight) {
+  static const twin::ObjectCatalogue catalogue = twin::ObjectCatalogue::loadDefault();
+  int runs = 0, found = 0, on_target = 0, laser_missed = 0;
+  for (const double height : {0.45, 0.54, 0.75, 0.90}) {
+    const auto scene = testing_scenes::nightstandScene(
+        "cabinet_" + std::to_string(static_cast<int>(100 * height)), 0.60, 0.44, height, true);
+    PerceiveSession session(scene);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      PerceiveTrial spec = trial(7000 + seed, false);
+      spec.others.resize(2);
+      const PerceiveReport r = session.run(spec);
+      // The laser point missed (unseen, or another bright spot taken for it) is the laser
+      // detection's to answer for (its tests above); the plane under a point on the top is this
+      // test's.
+      if (!r.laser_V || r.laser_error_m > 0.02) {
+        ++laser_missed;
+        continue;
+      }
+      ++runs;
+      bool top = false;
+      for (const auto& p : r.segment.planes)
+        top |= std::abs(p.heightAt(r.laser_V->x(), r.laser_V->y()) - height) < 0.01;
+      found += top;
+      on_target += r.score.precision >= 0.9;
+      std::string slices;
+      for (const auto& p : r.segment.slices)
+        slices += " [" + std::to_string(p.heightAt(r.laser_V->x(), r.laser_V->y())) + " m, " +
+                  std::to_string(p.inliers) + " inliers, noise " + std::to_string(p.noise_m) +
+                  ", tilt " + std::to_string(std::acos(std::min(1.0, p.normal.z())) * 180 / M_PI) +
+                  "]";
+      EXPECT_TRUE(top) << "laser error " << r.laser_error_m << " m at " << r.laser_V->transpose()
+                       << "; slices:" << slices << "; top at " << height << " m, seed " << seed
+                       << ": " << r.segment.planes.size() << " planes, segment of "
+                       << r.segment.indices.size();
+    }
+  }
+  std::printf(
+      "cabinet tops: %d runs with the laser point on the target (%d missed it), the top removed "
+      "in %d, the segment on the target in %d\n",
+      runs, laser_missed, found, on_target);
+  EXPECT_GE(runs, 9);
+  EXPECT_EQ(found, runs);
+  EXPECT_GE(on_target, runs - 1);
 }
 
 }  // namespace

@@ -39,6 +39,9 @@ struct SegmenterParams {
   // of 1.4826 x plane_distance_m / 2, 11 mm for the paper's 15 mm). A plane is removed only if
   // its inliers' spread (noise_m) is under this fraction of that even band's.
   double max_band_spread = 0.75;
+  // RANSAC's plane refitted to the surface among its inliers (robust least squares) before its
+  // spread is measured; off: PCL's least-squares refinement over the whole band alone.
+  bool refit_planes = true;
 };
 
 /// A removed plane: n . p + d = 0 in the vehicle frame, |n| = 1, n.z > 0, through the median of
@@ -65,6 +68,8 @@ struct Segment {
   bool ball_fallback = false;
   size_t cluster_points = 0;  // size of the nearest cluster (before any fallback)
   std::vector<Plane> planes;  // removed, in order
+  std::vector<Plane> slices;  // fitted but left in: spread through their band as a slice through
+                              //   vertical things is (max_band_spread), each pass's last
   size_t plane_points_removed = 0;
   size_t regrown_points = 0;  // of indices: the target's points taken back from the plane bands
 };
@@ -82,10 +87,12 @@ class Segmenter {
   const SegmenterParams& params() const { return params_; }
   /// Step 3 alone: keep[i] is false for points on removed planes (and for the robot's). RANSAC
   /// draws from the whole cloud first; with `below_V` (the point of interest), then from the
-  /// crop box around it, below it: each plane found is removed from the whole cloud.
+  /// crop box around it, below it (the 70% held within the box): each plane found is removed
+  /// from the whole cloud. `slices`, if given, gets the planes fitted but left in (a pass's last).
   std::vector<bool> removePlanes(const PointCloud& cloud, std::vector<Plane>* planes,
                                  const std::vector<bool>& robot = {},
-                                 const Eigen::Vector3d* below_V = nullptr) const;
+                                 const Eigen::Vector3d* below_V = nullptr,
+                                 std::vector<Plane>* slices = nullptr) const;
 
  private:
   void regrow(const PointCloud& cloud, const std::vector<bool>& keep,

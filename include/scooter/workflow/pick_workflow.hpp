@@ -78,6 +78,7 @@ struct AttemptRecord {
   std::optional<Eigen::Vector3d> laser_V;
   std::size_t cloud_points = 0, segment_points = 0, grasps = 0, reachable = 0;
   std::vector<perception::Plane> planes;            // the segmenter's removed planes, in order
+  std::vector<perception::Plane> slices;            // and those it left in as slices
   std::optional<grasping::Grasp> selected;          // the grasp the plan is for
   std::vector<motion::RejectedGrasp> rejected;      // by the planner, with reasons
   std::vector<motion::RejectedGrasp> filtered_out;  // by the grasp filter, with reasons
