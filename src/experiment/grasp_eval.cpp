@@ -393,11 +393,12 @@ std::string graspEvalSortedLines(const std::vector<GraspEvalCase>& results,
                                  const std::vector<AloneCase>& cases) {
   std::string sorted;
   for (const auto& c : results) sorted += caseLines(c);
-  for (const auto& [key, c] : done_before) {
+  for (const auto& done : done_before) {
+    const auto& key = done.first;  // a lambda may not capture a structured binding (C++17)
     const bool selected = std::any_of(cases.begin(), cases.end(), [&](const AloneCase& k) {
       return k.object == key.first && k.lying == key.second;
     });
-    if (!selected) sorted += caseLines(c);
+    if (!selected) sorted += caseLines(done.second);
   }
   return sorted;
 }
