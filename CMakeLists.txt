@@ -174,7 +174,7 @@ add_library(results STATIC
     src/experiment/report.cpp src/experiment/report_pnp.cpp src/experiment/regression.cpp src/experiment/chart.cpp
     src/experiment/causes.cpp src/experiment/ladder.cpp src/experiment/run_manifest.cpp
     src/experiment/sweep_report.cpp src/experiment/protocols.cpp src/experiment/html.cpp
-    src/experiment/report_html.cpp)
+    src/experiment/report_html.cpp src/experiment/wall_time.cpp)
 target_include_directories(results PUBLIC ${CMAKE_BINARY_DIR}/include/experiment)
 target_compile_options(results PRIVATE ${SCOOTER_WARNINGS})
 target_link_libraries(results PUBLIC wire PRIVATE common nlohmann_json::nlohmann_json opencv_core
@@ -183,7 +183,7 @@ set_target_properties(results PROPERTIES OUTPUT_NAME scooter_results)
 
 scooter_library(experiment
   SOURCES src/experiment/preview.cpp src/experiment/placement.cpp src/experiment/perceive.cpp
-    src/experiment/scoring.cpp src/experiment/twin_robot.cpp
+    src/experiment/scoring.cpp src/experiment/twin_robot.cpp src/experiment/wall_ledger.cpp
     src/experiment/trial_runner.cpp src/experiment/trial.cpp
     src/experiment/artifacts.cpp src/experiment/protocol.cpp src/experiment/isolation.cpp
     src/experiment/selection.cpp src/experiment/insitu.cpp src/experiment/pnp.cpp

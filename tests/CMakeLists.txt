@@ -53,7 +53,7 @@ scooter_test(place_test SOURCES experiment/place_test.cpp LIBS experiment workfl
 scooter_test(failure_types_test SOURCES experiment/failure_types_test.cpp LIBS experiment workflow mujoco::mujoco
   LABELS physics)
 scooter_test(report_test SOURCES experiment/report_test.cpp experiment/attempt_line_test.cpp
-             experiment/html_test.cpp
+             experiment/html_test.cpp experiment/wall_time_test.cpp
              experiment/scoring_test.cpp LIBS experiment twin common
              LABELS quick)
 scooter_test(surface_capacity_test SOURCES experiment/surface_capacity_test.cpp LIBS experiment twin

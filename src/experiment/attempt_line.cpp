@@ -156,6 +156,17 @@ void to_json(json& j, const AttemptLine& a) {
     putIf(j, "aim_detail", p->aim_detail);
     putIf(j, "user_action", p->user_action);
   }
+  if (const auto& w = a.timing) {
+    j["span_compute_s"] = w->span_compute_s;
+    j["capture_compute_s"] = w->capture_compute_s;
+    j["scene_compute_s"] = w->scene_compute_s;
+    j["drive_compute_s"] = w->drive_compute_s;
+    j["settle_compute_s"] = w->settle_compute_s;
+    j["judge_compute_s"] = w->judge_compute_s;
+    j["user_compute_s"] = w->user_compute_s;
+    j["home_compute_s"] = w->home_compute_s;
+    j["io_compute_s"] = w->io_compute_s;
+  }
 }
 
 void from_json(const json& j, AttemptLine& a) {
@@ -235,6 +246,18 @@ void from_json(const json& j, AttemptLine& a) {
     f.takeIf("home_detail", p.home_detail);
     f.takeIf("aim_detail", p.aim_detail);
     f.takeIf("user_action", p.user_action);
+  }
+  if (f.has("span_compute_s")) {
+    TimingPart& w = a.timing.emplace();
+    f.take("span_compute_s", w.span_compute_s);
+    f.take("capture_compute_s", w.capture_compute_s);
+    f.take("scene_compute_s", w.scene_compute_s);
+    f.take("drive_compute_s", w.drive_compute_s);
+    f.take("settle_compute_s", w.settle_compute_s);
+    f.take("judge_compute_s", w.judge_compute_s);
+    f.take("user_compute_s", w.user_compute_s);
+    f.take("home_compute_s", w.home_compute_s);
+    f.take("io_compute_s", w.io_compute_s);
   }
   f.checkAllTaken();
 }

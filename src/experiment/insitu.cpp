@@ -11,6 +11,7 @@
 #include <map>
 
 #include "scooter/experiment/placement.hpp"
+#include "scooter/experiment/wall_ledger.hpp"
 #include "scooter/wire/seed.hpp"
 #include "trial.hpp"
 
@@ -109,12 +110,15 @@ void insituTrial(int t, const RunContext& run, Worker& worker, AttemptSink& sink
     const std::string& surface_name = kitchen.surface_of[object];
     // 3. Back at Start Point 1 (that drive is not timed, as in the paper), then up to the object:
     // the person parks with it in front of the arm, within their own parking error.
-    world.setBasePose(start);
-    world.stepFor(0.2);
     const twin::Surface& surface = run.scene->surface(surface_name);
-    const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(),
-                                          options, rng, "", object);
-    const twin::DriveResult drive = twin::driveTo(world, goal);
+    const twin::DriveResult drive = [&] {
+      const ScopedWallPart driving(WallPart::kDrive);
+      world.setBasePose(start);
+      world.stepFor(0.2);
+      const twin::Pose2d goal = parkingGoal(world, surface, world.objectPose(object).translation(),
+                                            options, rng, "", object);
+      return twin::driveTo(world, goal);
+    }();
     // 4. Triggers until it is in the basket or the retries are spent; before each, the
     // experimenter puts it back where it stood if it fell.
     for (int k = 0; k < options.attempts_per_task; ++k) {

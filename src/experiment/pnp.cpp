@@ -18,6 +18,7 @@
 #include "pnp_trial_layout.hpp"
 #include "pnp_user.hpp"
 #include "scooter/experiment/pnp_layout.hpp"
+#include "scooter/experiment/wall_ledger.hpp"
 #include "scooter/motion/reach.hpp"
 #include "scooter/twin/driver.hpp"
 #include "scooter/wire/seed.hpp"
@@ -91,8 +92,11 @@ class PnpTrial {
     const Task task{i, layout_.items[k], run_.scene->surface(layout_.items[k].surface),
                     run_.scene->surface(layout_.target_of[k])};
     // 2. To the object, from Start Point 2; the pick, with what the user changes on the way.
-    world_.setBasePose(start_);
-    world_.stepFor(0.2);
+    {
+      const ScopedWallPart driving(WallPart::kDrive);
+      world_.setBasePose(start_);
+      world_.stepFor(0.2);
+    }
     const Drive to_object =
         drive(task.from, world_.objectPose(task.item.object).translation(), "", task.item.object);
     const bool held = pick(task, to_object);
@@ -224,6 +228,7 @@ class PnpTrial {
   /// with `seen`, one the beam reaches from where the scooter stands.
   std::optional<Eigen::Vector3d> spotOn(const twin::Surface& surface, const std::string& object,
                                         bool seen = false) {
+    const ScopedWallPart choosing(WallPart::kUser);
     const auto beam = [&](const Eigen::Vector3d& p_W) { return twin::canPoint(world_, p_W); };
     std::function<bool(const Eigen::Vector3d&)> test;
     if (seen) test = beam;
@@ -295,16 +300,23 @@ class PnpTrial {
     // An arm left out (a pick that lost its object, a place given up) stands in the user's line
     // of sight: the user presses "home" first.
     home_detail_.clear();
-    rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
+    {
+      const ScopedWallPart homing(WallPart::kHome);
+      rig_.flow.goHome(wire::deriveSeed(trial_seed_, 50000 + n_), &home_detail_);
+    }
     rig_.beginAttempt(thing);
-    rig_.user.pointAt(thing, part_V);
-    // The user chooses a grasp it can put there, having seen how the arm puts things down.
-    rig_.user.willPlaceOn(then_on, rig_.flow.params().motion.planner.place_approach_m,
-                          top_down_reach_m_);
+    {
+      const ScopedWallPart aiming(WallPart::kUser);
+      rig_.user.pointAt(thing, part_V);
+      // The user chooses a grasp it can put there, having seen how the arm puts things down.
+      rig_.user.willPlaceOn(then_on, rig_.flow.params().motion.planner.place_approach_m,
+                            top_down_reach_m_);
+    }
     const Poses_V poses_V = objectPoses_V(world_);
     JudgedAttempt attempt;
     attempt.record = rig_.flow.pickAndHold(wire::deriveSeed(trial_seed_, 100 + n_),
                                            workflow::Selection::kManual);
+    const ScopedWallPart judging(WallPart::kJudge);
     world_.laser().setBeams(0);
     world_.stepFor(0.5);
     attempt.judgement = judgeHold(world_, attempt.record, thing, poses_V);
@@ -329,8 +341,12 @@ class PnpTrial {
     JudgedPlace attempt;
     if (spot) {
       rig_.beginAttempt(thing);
-      rig_.user.pointAtSpot(*spot);
+      {
+        const ScopedWallPart aiming(WallPart::kUser);
+        rig_.user.pointAtSpot(*spot);
+      }
       attempt.record = rig_.flow.place(wire::deriveSeed(trial_seed_, 100 + n_));
+      const ScopedWallPart judging(WallPart::kJudge);
       world_.laser().setBeams(0);
       world_.stepFor(1.0);
       attempt.judgement = judgePlace(world_, attempt.record, thing, surface, *spot);
@@ -367,9 +383,11 @@ class PnpTrial {
                    const Drive* drove) {
     const twin::DriveResult* driven = drove ? &drove->result : nullptr;
     const std::string& object = task.item.object;
-    if (options_.dump_images)
+    if (options_.dump_images) {
+      const ScopedWallPart dumping(WallPart::kIo);
       dumpAttempt(options_, t_, n_, object + "_" + phase, rig_.robot, worker_.renderer(), world_,
                   record);
+    }
     AttemptLine out = attemptLine(options_, t_, n_++, object, record, judged);
     out.trace = std::move(trace_);
     trace_.reset();
@@ -428,6 +446,7 @@ class PnpTrial {
   Drive drive(const twin::Surface& surface, const Eigen::Vector3d& p_W, const std::string& carried,
               const std::string& seen = "",
               const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
+    const ScopedWallPart driving(WallPart::kDrive);
     return driveAgain(parkingGoal(world_, surface, p_W, options_, rng_, carried, seen, shift),
                       carried);
   }

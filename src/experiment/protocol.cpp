@@ -4,6 +4,7 @@
 #include "scooter/common/folder_lock.hpp"
 #include "scooter/experiment/protocols.hpp"
 #include "scooter/experiment/run_manifest.hpp"
+#include "scooter/experiment/wall_ledger.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -137,6 +138,7 @@ ProtocolSummary runPendingTrials(const RunContext& run, ProtocolId protocol,
   std::vector<std::unique_ptr<Worker>> workers(options.jobs);
   const TrialFunction trial = trialOf(protocol);
   runTrials(pending, options.jobs, [&](int t, int thread) {
+    WallLedger::begin();  // each line's timing: where the trial's wall time went
     if (!workers[thread]) workers[thread] = std::make_unique<Worker>(run, mujoco_mutex);
     trial(t, run, *workers[thread], sink);
   });

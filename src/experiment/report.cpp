@@ -17,6 +17,7 @@
 #include "scooter/experiment/paper_results.hpp"
 #include "scooter/experiment/protocols.hpp"
 #include "scooter/experiment/statistics.hpp"
+#include "scooter/experiment/wall_time.hpp"
 
 namespace scooter::experiment {
 
@@ -310,6 +311,10 @@ std::string writeReport(const std::filesystem::path& dir) {
   writeRateChart(out / "rates.png", tables.chart_title, tables.bars);
   writeReportHtml(out, attempts, tables);
   std::string md = tables.md;
+  // Runs whose lines carry timing (TimingPart): where a trial's wall time goes.
+  if (const auto split = wallTimeSplit(attempts))
+    md +=
+        "\n## Where a trial's wall time goes (" + split->protocol + ")\n\n" + wallTimeTable(*split);
   if (std::filesystem::exists(out / "trace.jsonl"))
     md += "\n## Failure causes (from trace.jsonl)\n\n" +
           causeTable(failureCauses(attempts, out / "trace.jsonl"));

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "scooter/experiment/placement.hpp"
+#include "scooter/experiment/wall_ledger.hpp"
 #include "scooter/wire/seed.hpp"
 #include "trial.hpp"
 
@@ -63,8 +64,10 @@ void selectionTrial(int t, const RunContext& run, Worker& worker, AttemptSink& s
     if (modes[m] == workflow::Selection::kManual && rig.user.cancelledOffTarget() &&
         judged.judgement.failure == workflow::Failure::kDetectGrasp)
       judged.judgement.failure = workflow::Failure::kWrongObject;
-    if (options.dump_images)
+    if (options.dump_images) {
+      const ScopedWallPart dumping(WallPart::kIo);
       dumpAttempt(options, t, m, target, rig.robot, worker.renderer(), world, judged.record);
+    }
     AttemptLine line = attemptLine(options, t, m, target, judged.record, judged.judgement);
     line.trace = judged.trace;
     line.pair = PairPart{workflow::name(modes[m]), neighbour};

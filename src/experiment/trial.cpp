@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "scooter/experiment/placement.hpp"
+#include "scooter/experiment/wall_ledger.hpp"
 #include "scooter/twin/scene_model.hpp"
 #include "scooter/twin/sensor_rig.hpp"
 #include "scooter/wire/seed.hpp"
@@ -36,6 +37,7 @@ workflow::WorkflowParams stackParams(const twin::World& world, const RunContext&
 }  // namespace
 
 twin::World& Worker::load(const std::vector<std::string>& objects) {
+  const ScopedWallPart compiling(WallPart::kScene);
   std::vector<twin::ObjectSpec> specs;
   for (const auto& spec : run_.catalogue.objects())
     if (std::find(objects.begin(), objects.end(), spec.name) != objects.end())
@@ -56,7 +58,10 @@ TrialRig::TrialRig(const RunContext& run, Worker& worker, std::uint64_t trial_se
             robotParams(run.options)),
       user(worker.world(), wire::deriveSeed(trial_seed, 1)),
       flow(robot, run.kinematics, stackParams(worker.world(), run), run.detector) {
-  robot.setUser([this] { return user.press(robot.monitor()); });
+  robot.setUser([this] {
+    const ScopedWallPart pressing(WallPart::kUser);
+    return user.press(robot.monitor());
+  });
   if (run.options.trace) {
     tracer_ = std::make_unique<AttemptTracer>(worker.world());
     robot.setStepWatcher(
@@ -125,6 +130,7 @@ void TrialRig::beginAttempt(const std::string& target) {
 
 std::optional<std::string> TrialRig::endAttempt(const workflow::AttemptRecord& record) {
   if (!tracer_) return std::nullopt;
+  const ScopedWallPart tracing(WallPart::kIo);
   return tracer_->finish(record, user.lastAim());
 }
 
@@ -133,6 +139,7 @@ std::uint64_t trialSeed(const ProtocolOptions& options, int trial) {
 }
 
 void settle(twin::World& world, int trial) {
+  const ScopedWallPart settling(WallPart::kSettle);
   if (!world.stepFor(1.0))
     throw std::runtime_error("physics diverged while trial " + std::to_string(trial) +
                              "'s objects settled");
@@ -209,6 +216,7 @@ void countOffTargetCancel(const twin::ExpertUser& user, JudgedAttempt* attempt) 
 
 bool putBackIfFallen(twin::World& world, const std::string& object, const twin::Surface& surface,
                      const Eigen::Isometry3d& X_W_stood) {
+  const ScopedWallPart putting_back(WallPart::kSettle);
   if (onSurface(world, object, surface) && !inHand(world, object)) return false;
   const auto radius = [&](const std::string& name) {
     return 0.5 * world.scene().object(name).spec.size_m.head<2>().norm();
@@ -255,10 +263,14 @@ double roundedLength_m(double path_m) { return std::round(1e4 * path_m) / 1e4; }
 JudgedAttempt pickAndDrop(twin::World& world, TrialRig& rig, const std::string& target,
                           std::uint64_t seed, workflow::Selection selection) {
   rig.beginAttempt(target);
-  rig.user.pointAt(target);
+  {
+    const ScopedWallPart aiming(WallPart::kUser);
+    rig.user.pointAt(target);
+  }
   const Poses_V poses_V = objectPoses_V(world);
   JudgedAttempt judged;
   judged.record = rig.flow.pickAndDrop(seed, selection);
+  const ScopedWallPart judging(WallPart::kJudge);
   world.laser().setBeams(0);
   // Whatever was dropped comes to rest: a person judging the basket waits for it (a can still
   // rolling on the basket's floor after a second), up to 5 s more.
@@ -278,8 +290,10 @@ NumberedAttempt automaticAttempt(const RunContext& run, Worker& worker, TrialRig
   NumberedAttempt out;
   out.judged = pickAndDrop(world, rig, object, wire::deriveSeed(trial_seed, 100 + n),
                            workflow::Selection::kAutomatic);
-  if (options.dump_images)
+  if (options.dump_images) {
+    const ScopedWallPart dumping(WallPart::kIo);
     dumpAttempt(options, t, n, object, rig.robot, worker.renderer(), world, out.judged.record);
+  }
   out.line = attemptLine(options, t, n, object, out.judged.record, out.judged.judgement);
   out.line.trace = out.judged.trace;
   out.line.retry = retry;

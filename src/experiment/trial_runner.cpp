@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "scooter/common/durable_file.hpp"
+#include "scooter/experiment/wall_ledger.hpp"
 #include "scooter/workflow/stage.hpp"
 
 namespace scooter::experiment {
@@ -175,8 +176,12 @@ std::string AttemptSink::nothingLost() const {
          "the finished trials and runs the others again from their start";
 }
 
-void AttemptSink::write(const AttemptLine& line, const std::string& what,
+void AttemptSink::write(const AttemptLine& attempt, const std::string& what,
                         const char* success_word) {
+  // The line's interval ends here; the writing (and any wait for another thread's) is the next's.
+  AttemptLine line = attempt;
+  if (WallLedger::running()) line.timing = WallLedger::take();
+  const ScopedWallPart io(WallPart::kIo);
   std::lock_guard<std::mutex> lock(mutex_);
   // A write that fails stops the run (the first error is rethrown by runTrials): the lines
   // written before it are whole, a part of this one may follow them (a cut last line, dropped

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "scooter/experiment/wall_ledger.hpp"
 #include "scooter/interface/projector.hpp"
 #include "scooter/twin/projector.hpp"
 #include "scooter/workflow/params.hpp"
@@ -18,6 +19,7 @@ std::vector<wire::SensorFrame> TwinRobot::captureSensors() {
   for (int i = 0; i < rig_.sensorCount(); ++i) {
     // The previous sensor's projector off, this one's on: the robot waits, the world goes on.
     world_.stepFor(params_.sensor_switch_s);
+    const ScopedWallPart rendering(WallPart::kCapture);
     frames.push_back(rig_.captureOne(world_, renderer_, i));
   }
   if (params_.record) recording_.frames = frames;

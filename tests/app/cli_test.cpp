@@ -16,6 +16,7 @@
 
 #include "../common/nightstand_scene.hpp"
 #include "../common/run_cli.hpp"
+#include "../common/without_wall_clock.hpp"
 #include "scooter/wire/paths.hpp"
 
 namespace {
@@ -259,15 +260,10 @@ TEST(Cli, AFullDiskStopsTheRunWithNothingLostAndResumeContinuesIt) {
   ASSERT_GT(all.size(), kept.size() - 1);
   // The trial was not finished, so it ran again from its start: the same attempts (the wall-clock
   // compute_s fields aside) as the lines the full disk kept whole.
-  auto withoutClock = [](std::string line) {
-    for (std::size_t at; (at = line.find("\"compute_s\":")) != std::string::npos;) {
-      const std::size_t end = line.find_first_of(",}", at);
-      line.erase(at, end - at + (line[end] == ',' ? 1 : 0));
-    }
-    return line;
-  };
   for (std::size_t i = 0; i + 1 < kept.size(); ++i)
-    EXPECT_EQ(withoutClock(kept[i]), withoutClock(all[i])) << "line " << i + 1;
+    EXPECT_EQ(scooter::testing_lines::withoutWallClock(kept[i]),
+              scooter::testing_lines::withoutWallClock(all[i]))
+        << "line " << i + 1;
 }
 
 // One writer per results folder (durable::FolderLock): a second run on the folder of one still

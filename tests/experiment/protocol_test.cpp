@@ -17,6 +17,8 @@
 #include <tuple>
 #include <utility>
 
+#include "../common/without_wall_clock.hpp"
+
 namespace scooter::experiment {
 namespace {
 
@@ -26,10 +28,7 @@ std::vector<std::string> repeatable(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::string line;
   while (std::getline(in, line)) {
-    nlohmann::json j = nlohmann::json::parse(line);
-    j.erase("compute_s");
-    for (auto& [name, stage] : j["stages"].items()) stage.erase("compute_s");
-    out.push_back(j.dump());
+    out.push_back(testing_lines::withoutWallClock(nlohmann::json::parse(line)).dump());
   }
   return out;
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../common/without_wall_clock.hpp"
 #include "scooter/experiment/protocol.hpp"
 #include "scooter/experiment/run_manifest.hpp"
 
@@ -23,10 +24,7 @@ std::vector<std::string> repeatable(const std::filesystem::path& file) {
   std::vector<std::string> out;
   std::ifstream in(file);
   for (std::string text; std::getline(in, text);) {
-    nlohmann::json j = nlohmann::json::parse(text);
-    j.erase("compute_s");
-    for (auto& [name, stage] : j["stages"].items()) stage.erase("compute_s");
-    out.push_back(j.dump());
+    out.push_back(testing_lines::withoutWallClock(nlohmann::json::parse(text)).dump());
   }
   return out;
 }

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../common/without_wall_clock.hpp"
 #include "scooter/experiment/causes.hpp"
 #include "scooter/experiment/ladder.hpp"
 #include "scooter/experiment/protocol.hpp"
@@ -33,10 +34,7 @@ std::vector<json> lines(const std::filesystem::path& file) {
 /// The attempts with the wall-clock fields dropped.
 std::vector<json> repeatable(const std::filesystem::path& file) {
   std::vector<json> out = lines(file);
-  for (json& j : out) {
-    j.erase("compute_s");
-    for (auto& [name, stage] : j["stages"].items()) stage.erase("compute_s");
-  }
+  for (json& j : out) j = testing_lines::withoutWallClock(j);
   return out;
 }
 

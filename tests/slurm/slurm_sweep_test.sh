@@ -44,7 +44,7 @@ MERGED="$WORK/out/isolation/stack/seed-7"
 [ -s "$MERGED/attempts.jsonl" ] || { echo "slurm.sweep: nothing merged in $MERGED" >&2; exit 1; }
 [ -s "$WORK/out/sweep.md" ] || { echo "slurm.sweep: no sweep report" >&2; exit 1; }
 "$BIN" run isolation --trials 2 --seed 7 --jobs 2 --out "$WORK/whole" > /dev/null
-strip() { sed -E 's/"compute_s":[^,}]*,?//g' "$1"; }
+strip() { sed -E 's/"[a-z_]*compute_s":[^,}]*,?//g; s/,}/}/g' "$1"; }
 if ! diff <(strip "$WORK/whole/attempts.jsonl") <(strip "$MERGED/attempts.jsonl") > "$WORK/diff"; then
   echo "slurm.sweep: the merged sweep differs from the unsharded run:" >&2
   head -c 4000 "$WORK/diff" >&2

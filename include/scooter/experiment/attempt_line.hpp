@@ -4,8 +4,8 @@
 // protocol writes (AttemptLine's own fields) and the parts its protocol adds: 8.4 the paired mode,
 // 8.4 and 8.3 manual selection's counts, 8.2 and 8.3 the task and the drive before it, 8.3 the
 // pick-and-place phase and the place's judgement. JSON keys are the field names; a part's keys sit
-// at the line's top level beside the rest. Fields named `compute_s` are wall-clock; every other
-// field is the same for the same seed and build.
+// at the line's top level beside the rest. Fields whose names end in `compute_s` are wall-clock;
+// every other field is the same for the same seed and build.
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -72,6 +72,23 @@ struct PnpPart {
   std::optional<std::string> user_action;
 };
 
+/// Where the trial's wall time went between its previous line and this one (the first: since
+/// the trial began), outside the stages' own clocks: summed over a trial's lines, `span` is the
+/// trial's wall time, and `span` less the stages' compute_s and these parts is what no clock
+/// names. All wall clock (the `compute_s` ending), all seconds; written by the protocols' sink
+/// (absent in lines of runs made before it was).
+struct TimingPart {
+  double span_compute_s = 0;     // the whole interval
+  double capture_compute_s = 0;  // the sensors' rendering and noise, inside stages.acquire
+  double scene_compute_s = 0;    // compiling the trial's scene (MJCF), its world and renderer
+  double drive_compute_s = 0;    // 8.2, 8.3: choosing where to park and driving there (physics)
+  double settle_compute_s = 0;   // the experimenter: objects settling, put back when they fell
+  double judge_compute_s = 0;    // what was dropped coming to rest, the ground-truth checks
+  double user_compute_s = 0;     // the simulated user aiming, choosing and pressing keys
+  double home_compute_s = 0;     // 8.3: the arm sent home before a pick (the stack, no stage)
+  double io_compute_s = 0;       // writing the trial's previous line, its trace and images
+};
+
 struct AttemptLine {
   std::string protocol;  // isolation, selection, insitu, pnp
   std::uint64_t seed = 0;
@@ -98,6 +115,7 @@ struct AttemptLine {
   std::optional<ManualPart> manual;
   std::optional<TaskPart> task;
   std::optional<PnpPart> pnp;
+  std::optional<TimingPart> timing;
   /// --trace: the attempt's trace (a JSON object's text). Not part of the line: the sink writes
   /// it to trace.jsonl beside the attempts.
   std::optional<std::string> trace;

@@ -92,8 +92,9 @@ class AttemptSink {
               const std::filesystem::path& trace_file = {}, int kept_attempts = 0,
               int kept_trials = 0);
   ~AttemptSink();
-  /// `success_word` names a success in the progress line ("in basket", "held", "placed").
-  void write(const AttemptLine& line, const std::string& what,
+  /// `success_word` names a success in the progress line ("in basket", "held", "placed"). On a
+  /// thread whose WallLedger runs, the line is written with its timing (WallLedger::take()).
+  void write(const AttemptLine& attempt, const std::string& what,
              const char* success_word = "in basket");
   ProtocolSummary summary() const;
 
