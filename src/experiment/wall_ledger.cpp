@@ -8,7 +8,7 @@ struct ThreadWallLedger {
   WallPart current = WallPart::kNone;
   std::chrono::steady_clock::time_point since{};     // when `current` last began to be charged
   std::chrono::steady_clock::time_point interval{};  // when the interval began
-  std::array<double, 9> part_s{};                    // by WallPart
+  std::array<double, kWallParts> part_s{};           // by WallPart
 };
 
 thread_local ThreadWallLedger wall_ledger;

@@ -11,8 +11,10 @@
 
 namespace scooter::experiment {
 
-/// The parts of TimingPart a ScopedWallPart can charge (span is the interval itself).
+/// The parts of TimingPart a ScopedWallPart can charge (span is the interval itself); kNone is
+/// time no part names ("other"), kIo the last.
 enum class WallPart { kNone, kCapture, kScene, kDrive, kSettle, kJudge, kUser, kHome, kIo };
+constexpr int kWallParts = static_cast<int>(WallPart::kIo) + 1;
 
 /// The calling thread's ledger.
 class WallLedger {
