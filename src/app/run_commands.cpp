@@ -62,6 +62,9 @@ void addRun(CLI::App& app, scooter::experiment::ProtocolOptions& o, std::string&
                 "the DSAR image, the lit scene, the monitor");
   run->add_option("--params", o.params, "Stack parameter file (default params/stack.yaml)")
       ->check(CLI::ExistingFile);
+  run->add_option("--catalogue", o.catalogue,
+                  "Object catalogue to draw from (default models/objects/catalogue.yaml; "
+                  "models/validation/catalogue.yaml: the validation set)");
   run->add_flag("!--no-sleep", o.sleeping,
                 "Simulate every object all the time (by default objects at rest, away from the "
                 "robot, sleep: docs/protocols.md)");

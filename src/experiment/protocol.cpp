@@ -111,7 +111,9 @@ RunManifest checkedManifest(const ProtocolOptions& options, const ResultsFile& r
 /// one, before the results file is touched), the robot's kinematics, the stack's parameters.
 RunContext loadRunContext(const ProtocolOptions& options,
                           std::shared_ptr<const grasping::GraspDetector> detector) {
-  auto catalogue = twin::ObjectCatalogue::loadDefault();
+  auto catalogue = options.catalogue.empty()
+                       ? twin::ObjectCatalogue::loadDefault()
+                       : twin::ObjectCatalogue::load(options.catalogue);  // names file and line
   auto scene =
       twin::SceneModel::load(options.scene, catalogue.objects());  // names the file on error
   twin::checkScene(scene, options.scene);
@@ -188,6 +190,10 @@ ProtocolOptions validated(ProtocolOptions options) {
   if (!std::filesystem::is_regular_file(options.scene))
     throw std::invalid_argument("--scene " + options.scene.string() +
                                 ": no such file (an MJCF scene, e.g. scenes/isolation.xml)");
+  if (!options.catalogue.empty() && !std::filesystem::is_regular_file(options.catalogue))
+    throw std::invalid_argument("--catalogue " + options.catalogue.string() +
+                                ": no such file (an object catalogue, e.g. "
+                                "models/validation/catalogue.yaml)");
   return options;
 }
 

@@ -166,6 +166,10 @@ RunManifest manifestOf(const ProtocolOptions& o) {
                 setting("sleeping", o.sleeping),
                 setting("grasp_detector", o.grasp_detector),
                 setting("grasp_command", o.grasp_command)};
+  // Only when given, so that a default run's manifest stays what it was.
+  if (!o.catalogue.empty())
+    m.settings.push_back(
+        setting("catalogue", o.catalogue.string() + " (" + contentHash(o.catalogue) + ")"));
   return m;
 }
 

@@ -101,6 +101,29 @@ TEST(Cli, RunWithABadParameterFileStopsBeforeAnyTrial) {
   EXPECT_THAT(missing.output, HasSubstr("--params"));
 }
 
+// run --catalogue: another catalogue of objects (models/validation/); one that is no file, or
+// whose entry is wrong, stops the run before any trial, naming the file and the field.
+TEST(Cli, RunWithABadCatalogueStopsBeforeAnyTrial) {
+  const fs::path out = fs::path(testing::TempDir()) / "run_bad_catalogue";
+  fs::remove_all(out);
+  const CommandResult missing =
+      run("run isolation --trials 1 --catalogue /no/such.yaml --out " + out.string());
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_THAT(missing.output, HasSubstr("--catalogue /no/such.yaml: no such file"));
+  const fs::path catalogue = fs::path(testing::TempDir()) / "bad_catalogue.yaml";
+  std::ofstream(catalogue)
+      << "objects:\n  - name: egg\n    file: "
+      << (scooter::wire::projectRoot() / "models" / "validation" / "egg.xml").string()
+      << "\n    size_m: [0.057, 0.044, 0.044]\n    mass_kg: 0.06\n"
+      << "    top_down_only: false\n    colour: white\n";
+  const CommandResult bad =
+      run("run isolation --trials 1 --catalogue " + catalogue.string() + " --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_THAT(bad.output, HasSubstr("bad_catalogue.yaml:7"));
+  EXPECT_THAT(bad.output, HasSubstr("unknown key 'colour'"));
+  EXPECT_FALSE(fs::exists(out / "attempts.jsonl"));
+}
+
 TEST(Cli, PreviewWritesEverySensorsImagesTheCloudAndTheOverview) {
   const fs::path out = fs::path(testing::TempDir()) / "preview";
   fs::remove_all(out);

@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <regex>
 
 #include "scooter/wire/paths.hpp"
@@ -39,6 +41,29 @@ TEST(ObjectCatalogue, TheProjectCatalogueHoldsThe30Objects) {
   EXPECT_EQ(top_down, 3);  // bowl, sponge, tape roll
   EXPECT_TRUE(c.get("bowl").top_down_only);
   EXPECT_THAT([&] { c.get("piano"); }, ThrowsMessage<std::out_of_range>(HasSubstr("soda_can")));
+}
+
+// models/validation/: objects kept apart from everything a parameter is fitted on. It loads
+// under the same rules, shares no name with the project's catalogue, and holds what that one
+// lacks: an ellipsoid, a very light (<= 30 g) and a heavy (>= 800 g) object, each fitting the
+// gripper somewhere.
+TEST(ObjectCatalogue, TheValidationCatalogueLoadsAndHoldsWhatTheProjectsLacks) {
+  const ObjectCatalogue project = ObjectCatalogue::loadDefault();
+  const ObjectCatalogue v =
+      ObjectCatalogue::load(wire::projectRoot() / "models" / "validation" / "catalogue.yaml");
+  ASSERT_GE(v.objects().size(), 10u);
+  double lightest_kg = 1e9, heaviest_kg = 0;
+  for (const auto& o : v.objects()) {
+    EXPECT_FALSE(project.contains(o.name)) << o.name;
+    EXPECT_LE(o.size_m.minCoeff(), kGripperStroke_m) << o.name;
+    lightest_kg = std::min(lightest_kg, o.mass_kg);
+    heaviest_kg = std::max(heaviest_kg, o.mass_kg);
+  }
+  EXPECT_LE(lightest_kg, 0.030);
+  EXPECT_GE(heaviest_kg, 0.800);
+  std::ifstream egg(v.get("egg").file);
+  const std::string egg_xml((std::istreambuf_iterator<char>(egg)), {});
+  EXPECT_THAT(egg_xml, HasSubstr("type=\"ellipsoid\""));
 }
 
 TEST(ObjectCatalogue, MissingFileIsAnError) {

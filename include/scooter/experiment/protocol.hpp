@@ -56,7 +56,10 @@ struct ProtocolOptions {
   std::string grasp_detector = "ours";  // or "external": grasp_command runs instead
   std::string grasp_command;     // template with {full}, {segment}, {out} (docs/command-line.md)
   std::filesystem::path params;  // the stack's parameters (empty: params/stack.yaml)
-  bool sleeping = true;          // objects at rest leave the solver (twin::World::setSleeping)
+  /// The objects' catalogue the protocol draws from (empty: models/objects/catalogue.yaml); e.g.
+  /// models/validation/catalogue.yaml, objects nothing of the stack is fitted on.
+  std::filesystem::path catalogue;
+  bool sleeping = true;       // objects at rest leave the solver (twin::World::setSleeping)
   bool trace = false;         // OUT/trace.jsonl: a line per attempt, what each stage and step did
   int shard = 0, shards = 1;  // --shard K/N: only the trials with index % N == K
   /// Stage oracles: a comma list of laser, segment, grasps, execution (oracles.hpp); the stages
@@ -68,7 +71,7 @@ struct ProtocolOptions {
 const char* protocolNames();
 
 /// Checks the options and fills in the protocol's defaults (trials, out, scene). Throws
-/// std::invalid_argument naming the flag and the rule.
+/// std::invalid_argument naming the flag and the rule (a --scene or --catalogue that is no file).
 ProtocolOptions validated(ProtocolOptions options);
 
 /// Runs the protocol, writing and flushing each attempt's line; `progress` gets one line per
