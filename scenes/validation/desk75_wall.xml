@@ -2,7 +2,7 @@
   <!-- Validation scene (scenes/validation/README.md): a 75 cm desk, 1.2 x 0.6 m, its back
        against a wall (a home office): objects at the desk's back edge stand at the wall.
        Conventions as scenes/README.md; the robot starts at the world origin facing +y, its
-       front-most part at 0.70-0.85 m high (the UR5's shoulder at home) at about y = 0.89 m,
+       front-most part at 0.70-0.85 m high (the UR5's shoulder at home) at about y = 0.90 m,
        so the furniture's front, at that height, is at y = 0.92 m (at 0.87 m the start check
        found the shoulder in it). Nothing of the stack is tuned on this scene. -->
   <include file="../../models/robot.xml"/>
