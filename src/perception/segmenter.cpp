@@ -71,9 +71,9 @@ std::vector<int> seenBeyondRobot(const PointCloud& cloud, const std::vector<bool
 /// Refits a near-horizontal plane to the surface among its inliers (of `sample`): a few rounds of
 /// least squares z = a x + b y + c over the inliers within three robust sigmas (1.4826 x the
 /// median absolute deviation) of their median distance. RANSAC keeps the draw with the most
-/// points in the band and PCL's refinement fits all of them, the feet of what stands there and a
-/// solid piece of furniture's front edge with the top: through a top seen at a slant the plane
-/// came out tilted by 2-3 degrees, which spreads the top's points across the band as evenly as a
+/// points in the band and PCL's refinement fits all of them, the feet of what stands there with
+/// the surface: through the 108 cm table's top, seen from 6 cm above it, the plane came out
+/// tilted by 2.5-3.3 degrees, which spreads the top's points across the band as evenly as a
 /// slice through walls (max_band_spread) and left the surface in. Points of vertical things fill
 /// the band evenly and stay in the fit, so a slice stays a slice.
 void refitToSurface(const PointCloud& cloud, const std::vector<int>& sample,
