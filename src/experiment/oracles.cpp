@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,6 +60,36 @@ std::string OracleSet::str() const {
   return out;
 }
 
+namespace {
+
+/// Each of the cloud's sensors' object-id image, rendered now.
+std::vector<wire::Image<std::int16_t>> objectIdImages(const twin::World& world,
+                                                      twin::Renderer& renderer,
+                                                      const twin::SensorRig& rig,
+                                                      const perception::PointCloud& fused) {
+  std::vector<wire::Image<std::int16_t>> ids;
+  for (std::size_t s = 0; s < fused.cameras.size(); ++s)
+    ids.push_back(rig.objectIds(world, renderer, static_cast<int>(s)));
+  return ids;
+}
+
+/// The pixel the cloud's point i projects to in the sensor that saw it (rounded), if in front.
+std::optional<Eigen::Vector2i> pixelOf(const perception::PointCloud& fused, std::size_t i) {
+  const auto uv =
+      fused.cameras[fused.sensor[i]].projectFromVehicle(fused.points_V[i].cast<double>());
+  if (!uv) return std::nullopt;
+  return Eigen::Vector2i(static_cast<int>(std::lround(uv->x())),
+                         static_cast<int>(std::lround(uv->y())));
+}
+
+/// The image's id at (x, y); -1 outside it.
+int idAt(const wire::Image<std::int16_t>& image, int x, int y) {
+  if (x < 0 || y < 0 || x >= image.width_px || y >= image.height_px) return -1;
+  return image.data[static_cast<std::size_t>(y) * image.width_px + x];
+}
+
+}  // namespace
+
 std::vector<int> targetPoints(const twin::World& world, twin::Renderer& renderer,
                               const twin::SensorRig& rig, const perception::PointCloud& fused,
                               const std::string& target) {
@@ -69,9 +100,7 @@ std::vector<int> targetPoints(const twin::World& world, twin::Renderer& renderer
   const int id = static_cast<int>(it - objects.begin());
   if (fused.sensor.size() != fused.size() || fused.cameras.empty())
     throw std::invalid_argument("[experiment::targetPoints] the cloud lacks its sensors");
-  std::vector<wire::Image<std::int16_t>> ids;
-  for (std::size_t s = 0; s < fused.cameras.size(); ++s)
-    ids.push_back(rig.objectIds(world, renderer, static_cast<int>(s)));
+  const auto ids = objectIdImages(world, renderer, rig, fused);
   // A fused point is a voxel's centroid, not a pixel's point: one on the object's rim projects
   // beside its silhouette as often as into it. So: the target's id within a pixel of where the
   // point projects, and the point within 1 cm of the target's box (its pose and catalogue size):
@@ -82,19 +111,13 @@ std::vector<int> targetPoints(const twin::World& world, twin::Renderer& renderer
   for (std::size_t i = 0; i < fused.size(); ++i) {
     const Eigen::Vector3d p_V = fused.points_V[i].cast<double>();
     if (((X_OV * p_V).cwiseAbs() - half).cwiseMax(0.0).norm() > 0.01) continue;
-    const std::size_t s = fused.sensor[i];
-    const auto uv = fused.cameras[s].projectFromVehicle(p_V);
-    if (!uv) continue;
-    const int u = static_cast<int>(std::lround(uv->x())),
-              v = static_cast<int>(std::lround(uv->y()));
-    const auto& image = ids[s];
+    const auto px = pixelOf(fused, i);
+    if (!px) continue;
+    const auto& image = ids[fused.sensor[i]];
     bool seen = false;
     for (int dv = -1; dv <= 1 && !seen; ++dv)
-      for (int du = -1; du <= 1 && !seen; ++du) {
-        const int x = u + du, y = v + dv;
-        seen = x >= 0 && y >= 0 && x < image.width_px && y < image.height_px &&
-               image.data[static_cast<std::size_t>(y) * image.width_px + x] == id;
-      }
+      for (int du = -1; du <= 1 && !seen; ++du)
+        seen = idAt(image, px->x() + du, px->y() + dv) == id;
     if (seen) out.push_back(static_cast<int>(i));
   }
   return out;
@@ -108,21 +131,10 @@ std::map<std::string, int> segmentOwners(const twin::World& world, twin::Rendere
   if (segment.empty() || fused.sensor.size() != fused.size() || fused.cameras.empty())
     return owners;
   const auto& objects = world.scene().objects();
-  std::vector<wire::Image<std::int16_t>> ids;
-  for (std::size_t s = 0; s < fused.cameras.size(); ++s)
-    ids.push_back(rig.objectIds(world, renderer, static_cast<int>(s)));
+  const auto ids = objectIdImages(world, renderer, rig, fused);
   for (int i : segment) {
-    const std::size_t s = fused.sensor[static_cast<std::size_t>(i)];
-    const auto uv = fused.cameras[s].projectFromVehicle(
-        fused.points_V[static_cast<std::size_t>(i)].cast<double>());
-    int id = -1;
-    if (uv) {
-      const int u = static_cast<int>(std::lround(uv->x())),
-                v = static_cast<int>(std::lround(uv->y()));
-      const auto& image = ids[s];
-      if (u >= 0 && v >= 0 && u < image.width_px && v < image.height_px)
-        id = image.data[static_cast<std::size_t>(v) * image.width_px + u];
-    }
+    const auto px = pixelOf(fused, static_cast<std::size_t>(i));
+    const int id = px ? idAt(ids[fused.sensor[static_cast<std::size_t>(i)]], px->x(), px->y()) : -1;
     ++owners[id >= 0 && id < static_cast<int>(objects.size()) ? objects[id].spec.name : "scene"];
   }
   return owners;

@@ -122,6 +122,7 @@ void TrialRig::installOracles(const RunContext& run, Worker& worker) {
   if (tracer_)
     oracles.watch_segment = [this, &world, &worker](const perception::PointCloud& fused,
                                                     const std::vector<int>& segment) {
+      const ScopedWallPart judging(WallPart::kJudge);  // the trace's object-id renders
       tracer_->noteSegmentOwners(
           segmentOwners(world, worker.renderer(), robot.rig(), fused, segment));
     };

@@ -214,15 +214,17 @@ class PickWorkflow::Attempt {
     target.segment = flow_.perception_.segmenter().compute(
         capture.cloud, *rec.laser_V, self_.robotPoints(capture.cloud, capture.joints.q_rad));
     if (flow_.oracles_.segment) target.segment.indices = oracleSegment(capture, target.segment);
-    if (flow_.oracles_.watch_segment)
-      flow_.oracles_.watch_segment(capture.cloud, target.segment.indices);
     target.cloud = perception::select(capture.cloud, target.segment.indices);
     rec.segment_points = target.cloud.size();
     rec.planes = target.segment.planes;
     rec.slices = target.segment.slices;
     if (flow_.params_.keep_artifacts)
       rec.segment_cloud = std::make_shared<const perception::PointCloud>(target.cloud);
-    if (!finish(Stage::kSegment, c, !target.cloud.empty()))
+    const bool found = finish(Stage::kSegment, c, !target.cloud.empty());
+    // After the stage's clock: the watcher's time is not the stack's.
+    if (flow_.oracles_.watch_segment)
+      flow_.oracles_.watch_segment(capture.cloud, target.segment.indices);
+    if (!found)
       return fail(Failure::kDetectGrasp, "the segment at the laser point is empty"), std::nullopt;
     target.box = motion::OrientedBox::aroundSegment(target.cloud);
     const Eigen::Vector3d bottom =
